@@ -1,1 +1,70 @@
-//! placeholder
+//! # shapeblend
+//!
+//! 2-D shape blending by intrinsic interpolation, after T. W. Sederberg, P. Gao, G. Wang and
+//! H. Mu, *2-D Shape Blending: An Intrinsic Solution to the Vertex Path Problem* (SIGGRAPH
+//! 1993).
+//!
+//! Linear vertex paths move every vertex on a straight line from one key to the other, so a
+//! rotating arm withers and kinks appear. The intrinsic method instead interpolates how the
+//! outline is *drawn* — edge lengths and turning angles, like turtle graphics (eq. 1–5) — then
+//! closes the resulting polygon with the least weighted change of edge lengths ([`EdgeTweak`],
+//! eq. 6–17), walks its edges (eq. 18), and places it by an anchor point path and an angle
+//! line (section 3, [`Anchor`], [`AngleLine`]).
+//!
+//! The data flow is *read → correspond → blend → place → write*; this crate holds the pure
+//! computation (no I/O):
+//!
+//! * [`Ring`]: validated closed polygons; [`IntrinsicForm`]: their lengths and angles;
+//! * [`Blend`]: the blend of two compatible rings (same vertex count, vertex `i` travels to
+//!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`ShapeBlend`] for
+//!   several contours;
+//! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
+//! * [`articulated`]: limbs of rigid segments whose true in-betweens are known.
+//!
+//! ```
+//! use shapeblend::{Blend, BlendOptions, Method, Ring};
+//! use shapeblend::articulated::{Limb, Pose};
+//!
+//! // A two-segment arm that swings by 90° while its elbow bends by 120°.
+//! let arm = Limb::new(vec![3.0, 2.5], 0.6);
+//! let (pa, pb) = (Pose { base: 0.0, joints: vec![0.0] }, Pose { base: 1.5708, joints: vec![2.0944] });
+//! let a = Ring::new(arm.outline(&pa))?;
+//! let b = Ring::new(arm.outline(&pb))?;
+//! let intrinsic = Blend::new(&a, &b, &BlendOptions::default())?.at(0.5)?;
+//! let linear = Blend::new(&a, &b, &BlendOptions { method: Method::Linear, ..Default::default() })?.at(0.5)?;
+//! // The true in-between is the arm with interpolated angles (here, placed at the same
+//! // centroid). The intrinsic in-between matches it; linear paths make the arm wither.
+//! let truth = arm.outline(&pa.lerp(&pb, 0.5));
+//! let error = |p: &[kurbo::Point]| {
+//!     let (c, ct) = (shapeblend::ring::area_centroid(p), shapeblend::ring::area_centroid(&truth));
+//!     p.iter().zip(&truth).map(|(p, q)| ((*p - c) - (*q - ct)).hypot()).fold(0.0, f64::max)
+//! };
+//! assert!(error(&intrinsic.points) < 1e-6);
+//! assert!(error(&linear.points) > 1.0);
+//! # Ok::<(), shapeblend::Error>(())
+//! ```
+//!
+//! Tolerances are stated where they are used: [`ring::COLLINEAR_TOL`],
+//! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`].
+
+#![warn(missing_docs)]
+
+pub mod articulated;
+mod blend;
+mod branches;
+pub mod closure;
+mod error;
+pub mod intrinsic;
+pub mod placement;
+pub mod ring;
+mod shape;
+
+pub use blend::{
+    frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, AXIS_TOLERANCE,
+};
+pub use closure::{Closure, EdgeTweak};
+pub use error::{Error, Key, Result};
+pub use intrinsic::IntrinsicForm;
+pub use placement::{Anchor, AngleLine};
+pub use ring::Ring;
+pub use shape::{ShapeBlend, ShapeFrame};

@@ -1,0 +1,172 @@
+//! Articulated limbs: shapes whose true in-between is known.
+//!
+//! A limb is a chain of rigid segments of given lengths and one width, joined at joints. A
+//! [`Pose`] gives the direction of the first segment and the bend at each joint. Its outline
+//! ([`Limb::outline`]) walks out along the right side of the chain, round the tip cap, and back
+//! along the left side and round the base cap (counter-clockwise in a y-up frame); at a joint
+//! both sides meet at the miter point. Because the outline's vertex layout does not depend on
+//! the pose, two poses are compatible rings with a known correspondence, and the *true*
+//! in-between at `t` is the outline of the pose whose angles are interpolated
+//! ([`Pose::lerp`]). That is the benchmark the paper's figures argue by: a rotating arm should
+//! not wither.
+
+use std::f64::consts::PI;
+
+use kurbo::{Point, Vec2};
+
+/// End caps of a limb.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cap {
+    /// Square ends.
+    Flat,
+    /// Half-discs approximated by this many interior points.
+    Round(usize),
+}
+
+/// A chain of rigid segments.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limb {
+    /// Where the first segment starts.
+    pub origin: Point,
+    /// Segment lengths.
+    pub segments: Vec<f64>,
+    /// Width of every segment.
+    pub width: f64,
+    /// End caps.
+    pub cap: Cap,
+    /// Pieces each side of each segment is divided into (≥ 1).
+    pub pieces: usize,
+}
+
+/// Angles of a limb.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pose {
+    /// Direction of the first segment, radians from the x-axis.
+    pub base: f64,
+    /// Bend at each joint (one fewer than the segments), counter-clockwise positive.
+    pub joints: Vec<f64>,
+}
+
+impl Pose {
+    /// The pose whose angles are interpolated: the true in-between.
+    pub fn lerp(&self, other: &Pose, t: f64) -> Pose {
+        Pose {
+            base: self.base + t * (other.base - self.base),
+            joints: self
+                .joints
+                .iter()
+                .zip(&other.joints)
+                .map(|(a, b)| a + t * (b - a))
+                .collect(),
+        }
+    }
+}
+
+impl Limb {
+    /// A limb of `segments` with the given width, flat caps and one piece per side.
+    pub fn new(segments: Vec<f64>, width: f64) -> Limb {
+        Limb {
+            origin: Point::ZERO,
+            segments,
+            width,
+            cap: Cap::Flat,
+            pieces: 1,
+        }
+    }
+
+    /// Joint positions (the chain's skeleton) and segment directions for `pose`.
+    pub fn skeleton(&self, pose: &Pose) -> (Vec<Point>, Vec<Vec2>) {
+        let mut dirs = Vec::with_capacity(self.segments.len());
+        let mut angle = pose.base;
+        let mut joints = vec![self.origin];
+        for (k, &len) in self.segments.iter().enumerate() {
+            if k > 0 {
+                angle += pose.joints.get(k - 1).copied().unwrap_or(0.0);
+            }
+            let d = Vec2::from_angle(angle);
+            dirs.push(d);
+            let last = joints[joints.len() - 1];
+            joints.push(last + len * d);
+        }
+        (joints, dirs)
+    }
+
+    /// The outline of the limb in `pose` (counter-clockwise, y-up).
+    pub fn outline(&self, pose: &Pose) -> Vec<Point> {
+        let (joints, dirs) = self.skeleton(pose);
+        let h = 0.5 * self.width;
+        let m = dirs.len();
+        let normal = |d: Vec2| Vec2::new(-d.y, d.x);
+        // Offset of the left side at joint j (0 = base, m = tip), miter at inner joints.
+        let offset = |j: usize| -> Vec2 {
+            if j == 0 {
+                h * normal(dirs[0])
+            } else if j == m {
+                h * normal(dirs[m - 1])
+            } else {
+                let (a, b) = (normal(dirs[j - 1]), normal(dirs[j]));
+                h * (a + b) / (1.0 + a.dot(b))
+            }
+        };
+        let pieces = self.pieces.max(1);
+        let mut out = Vec::new();
+        // Right side, base to tip.
+        for j in 0..m {
+            let (p, q) = (joints[j] - offset(j), joints[j + 1] - offset(j + 1));
+            for s in 0..pieces {
+                out.push(p.lerp(q, s as f64 / pieces as f64));
+            }
+        }
+        self.cap_points(&mut out, joints[m], dirs[m - 1], h, false);
+        // Left side, tip to base.
+        for j in (1..=m).rev() {
+            let (p, q) = (joints[j] + offset(j), joints[j - 1] + offset(j - 1));
+            for s in 0..pieces {
+                out.push(p.lerp(q, s as f64 / pieces as f64));
+            }
+        }
+        self.cap_points(&mut out, joints[0], dirs[0], h, true);
+        out
+    }
+
+    /// Points of a cap at `centre`, after the corner already pushed; `base` caps face −d.
+    fn cap_points(&self, out: &mut Vec<Point>, centre: Point, d: Vec2, h: f64, base: bool) {
+        let start = d.angle() + if base { PI / 2.0 } else { -PI / 2.0 };
+        let corner = centre + h * Vec2::from_angle(start);
+        out.push(corner);
+        if let Cap::Round(k) = self.cap {
+            for i in 1..=k {
+                let a = start + PI * i as f64 / (k + 1) as f64;
+                out.push(centre + h * Vec2::from_angle(a));
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ring::Ring;
+
+    #[test]
+    fn outline_is_a_valid_counter_clockwise_ring() {
+        let limb = Limb {
+            cap: Cap::Round(4),
+            pieces: 3,
+            ..Limb::new(vec![3.0, 2.0], 0.5)
+        };
+        let pose = Pose {
+            base: 0.3,
+            joints: vec![1.2],
+        };
+        let ring = Ring::new(limb.outline(&pose)).unwrap();
+        assert!(ring.signed_area() > 0.0);
+        // Straight limb with flat caps: a 5 × 0.5 rectangle.
+        let straight = Limb::new(vec![3.0, 2.0], 0.5).outline(&Pose {
+            base: 0.0,
+            joints: vec![0.0],
+        });
+        let r = Ring::new(straight).unwrap();
+        assert!((r.signed_area() - 2.5).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,372 @@
+//! Blends of two compatible rings: the intrinsic method of the paper and linear vertex paths.
+//!
+//! Given two rings with the same vertex count, where vertex `i` of the first travels to vertex
+//! `i` of the second, [`Blend::new`] precomputes everything that depends only on the keys:
+//! lengths `L_Ai`, `L_Bi` (eq. 2), unwrapped directions `α̃_Ai`, `α̃_Bi` (eq. 8, with the turning
+//! branches reconciled), the edge-tweak weights (eq. 7) and the placement (section 3). Then
+//! [`Blend::at`] computes one in-between in a few passes over the vertices:
+//!
+//! 1. interpolate `L̄_i = (1 − t)·L_Ai + t·L_Bi` (eq. 5) and the directions
+//!    `α_i = (1 − t)·α̃_Ai + t·α̃_Bi`, which is eq. 3 for `α_0` and eq. 4 with eq. 8 for the rest
+//!    (interpolating the cumulative sums equals summing the interpolated angles, and does not
+//!    accumulate rounding);
+//! 2. close the polygon ([`EdgeTweak`], eq. 6–17);
+//! 3. walk the edges, `P_{i+1} = P_i + L_i·(cos α_i, sin α_i)` (eq. 18);
+//! 4. place it by its anchor and angle line.
+//!
+//! The branch of the second key's directions is chosen so that the length-weighted mean edge
+//! rotation lies in [−π, π]: the in-betweens turn the shorter way and the frame does not
+//! depend on which vertex is labelled 0.
+
+use std::f64::consts::TAU;
+
+use kurbo::{Point, Vec2};
+
+use crate::branches;
+use crate::closure::{Closure, EdgeTweak};
+use crate::error::{Error, Result};
+use crate::intrinsic::IntrinsicForm;
+use crate::placement::{Anchor, AngleLine, Placement};
+use crate::ring::Ring;
+
+/// How vertices travel between the keys.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Interpolate the intrinsic form (the paper's method).
+    #[default]
+    Intrinsic,
+    /// Straight-line vertex paths, `P_i(t) = (1 − t)·P_Ai + t·P_Bi`: the baseline.
+    Linear,
+}
+
+/// Default anisotropy below which the principal axis counts as undefined.
+pub const AXIS_TOLERANCE: f64 = 1e-6;
+
+/// Options of a blend.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlendOptions {
+    /// Intrinsic or linear.
+    pub method: Method,
+    /// How intrinsic in-betweens are closed.
+    pub closure: Closure,
+    /// Anchor point (section 3).
+    pub anchor: Anchor,
+    /// Angle line (section 3).
+    pub angle_line: AngleLine,
+    /// Whole extra turns added to the angle line's rotation from the first key to the second.
+    pub turns: i32,
+    /// The principal axis is undefined when `(λ_max − λ_min)/(λ_max + λ_min)` of the area
+    /// second moment is at most this.
+    pub axis_tolerance: f64,
+}
+
+impl Default for BlendOptions {
+    fn default() -> Self {
+        BlendOptions {
+            method: Method::Intrinsic,
+            closure: Closure::EdgeTweak,
+            anchor: Anchor::Centroid,
+            angle_line: AngleLine::MeanRotation,
+            turns: 0,
+            axis_tolerance: AXIS_TOLERANCE,
+        }
+    }
+}
+
+/// What happened while computing one in-between.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameDiagnostics {
+    /// Length of the closure gap before the tweak, `|Σ L̄_i·(cos α_i, sin α_i)|`.
+    pub closure_gap: f64,
+    /// Largest relative tweak `max |S_i| / L̄_i`.
+    pub max_relative_tweak: f64,
+    /// Number of edges whose tweaked length is not positive (the in-between folds there).
+    pub non_positive_edges: usize,
+    /// The first such edge.
+    pub first_non_positive_edge: Option<usize>,
+    /// Rotation applied by the placement, in radians.
+    pub rotation: f64,
+}
+
+impl FrameDiagnostics {
+    /// A one-line warning when a tweaked length is not positive.
+    pub fn warning(&self) -> Option<String> {
+        self.first_non_positive_edge.map(|e| {
+            format!(
+                "{} tweaked edge length(s) are not positive (first: edge {e}); the in-between folds there",
+                self.non_positive_edges
+            )
+        })
+    }
+}
+
+/// One in-between.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Blend parameter.
+    pub t: f64,
+    /// Vertices (same count and order as the keys).
+    pub points: Vec<Point>,
+    /// Diagnostics (all zero for linear blends).
+    pub diagnostics: FrameDiagnostics,
+}
+
+/// The precomputed blend of two compatible rings.
+///
+/// ```
+/// use shapeblend::{Blend, BlendOptions, Ring};
+/// use kurbo::{Affine, Point};
+/// let a = Ring::new(vec![Point::new(0., 0.), Point::new(4., 0.), Point::new(4., 1.), Point::new(0., 1.)])?;
+/// // The same bar turned by 90° about the origin.
+/// let b = Ring::new(a.points().iter().map(|&p| Affine::rotate(std::f64::consts::FRAC_PI_2) * p).collect())?;
+/// let blend = Blend::new(&a, &b, &BlendOptions::default())?;
+/// let mid = blend.at(0.5)?;
+/// // The intrinsic in-between is the bar turned by 45°: its long edge keeps length 4.
+/// assert!(((mid.points[1] - mid.points[0]).hypot() - 4.0).abs() < 1e-12);
+/// # Ok::<(), shapeblend::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Blend {
+    contour: usize,
+    a: Ring,
+    b: Ring,
+    method: Method,
+    la: Vec<f64>,
+    lb: Vec<f64>,
+    da: Vec<f64>,
+    db: Vec<f64>,
+    tweak: EdgeTweak,
+    placement: Option<Placement>,
+    branch_moves: usize,
+    mean_rotation: f64,
+}
+
+impl Blend {
+    /// Precompute the blend of `a` into `b` (contour 0 in messages).
+    pub fn new(a: &Ring, b: &Ring, options: &BlendOptions) -> Result<Blend> {
+        Blend::for_contour(a, b, options, 0)
+    }
+
+    /// Precompute the blend of `a` into `b`; errors name contour `contour`.
+    pub fn for_contour(
+        a: &Ring,
+        b: &Ring,
+        options: &BlendOptions,
+        contour: usize,
+    ) -> Result<Blend> {
+        if a.len() != b.len() {
+            return Err(Error::VertexCountMismatch {
+                contour,
+                a: a.len(),
+                b: b.len(),
+            });
+        }
+        if !(options.axis_tolerance >= 0.0 && options.axis_tolerance < 1.0) {
+            return Err(Error::InvalidOption(format!(
+                "axis tolerance {} is outside [0, 1)",
+                options.axis_tolerance
+            )));
+        }
+        let fa = IntrinsicForm::new(a);
+        let fb = IntrinsicForm::new(b);
+        if fa.signed_area() * fb.signed_area() < 0.0 {
+            return Err(Error::OppositeOrientation {
+                contour,
+                area_a: fa.signed_area(),
+                area_b: fb.signed_area(),
+            });
+        }
+        // Turning-angle branches (item 4): make Σθ_A = Σθ_B with the fewest 2π moves.
+        let mut theta_b = fb.turning().to_vec();
+        let branch_moves = branches::reconcile(
+            fa.turning(),
+            &mut theta_b,
+            fa.turning_number(),
+            fb.turning_number(),
+        );
+        let da = fa.directions().to_vec();
+        let mut db = if branch_moves == 0 {
+            fb.directions().to_vec()
+        } else {
+            let raw: Vec<f64> = fb.directions().to_vec();
+            crate::intrinsic::unwrap_directions(&raw, &theta_b)
+        };
+        // Branch of the second key: length-weighted mean rotation ρ̄ in [−π, π].
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..a.len() {
+            let w = fa.lengths()[i] + fb.lengths()[i];
+            num += w * (db[i] - da[i]);
+            den += w;
+        }
+        let rho = num / den;
+        let shift = -TAU * (rho / TAU).round();
+        for d in &mut db {
+            *d += shift;
+        }
+        let mean_rotation = rho + shift;
+        let la = fa.lengths().to_vec();
+        let lb = fb.lengths().to_vec();
+        let tweak = EdgeTweak::new(&la, &lb);
+        let placement = match options.method {
+            Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
+            Method::Linear => None,
+        };
+        Ok(Blend {
+            contour,
+            a: a.clone(),
+            b: b.clone(),
+            method: options.method,
+            la,
+            lb,
+            da,
+            db,
+            tweak,
+            placement,
+            branch_moves,
+            mean_rotation,
+        })
+    }
+
+    /// Number of vertices.
+    #[allow(clippy::len_without_is_empty)]
+    pub fn len(&self) -> usize {
+        self.la.len()
+    }
+
+    /// The first key.
+    pub fn key_a(&self) -> &Ring {
+        &self.a
+    }
+
+    /// The second key.
+    pub fn key_b(&self) -> &Ring {
+        &self.b
+    }
+
+    /// How many turning angles of the second key were moved by ±2π to match branches.
+    pub fn branch_moves(&self) -> usize {
+        self.branch_moves
+    }
+
+    /// The length-weighted mean rotation of the edges from the first key to the second, in
+    /// [−π, π].
+    pub fn mean_rotation(&self) -> f64 {
+        self.mean_rotation
+    }
+
+    /// Interpolated lengths `L̄_i` (eq. 5).
+    pub fn interpolated_lengths(&self, t: f64) -> Vec<f64> {
+        self.la
+            .iter()
+            .zip(&self.lb)
+            .map(|(a, b)| a + t * (b - a))
+            .collect()
+    }
+
+    /// Interpolated directions `α_i` (eq. 3, 4 and 8), in the interpolating frame.
+    pub fn interpolated_directions(&self, t: f64) -> Vec<f64> {
+        let spin = self.placement.as_ref().map_or(0.0, |p| p.frame_spin(t));
+        self.da
+            .iter()
+            .zip(&self.db)
+            .map(|(a, b)| a + t * (b - a) + spin)
+            .collect()
+    }
+
+    /// The in-between at `t` (`t` = 0 and 1 give the keys; other values extrapolate).
+    pub fn at(&self, t: f64) -> Result<Frame> {
+        let mut points = Vec::with_capacity(self.len());
+        let diagnostics = self.at_into(t, &mut points)?;
+        Ok(Frame {
+            t,
+            points,
+            diagnostics,
+        })
+    }
+
+    /// The in-between at `t`, written into `points` (cleared first), for callers that reuse
+    /// buffers.
+    pub fn at_into(&self, t: f64, points: &mut Vec<Point>) -> Result<FrameDiagnostics> {
+        if !t.is_finite() {
+            return Err(Error::NonFiniteT(t));
+        }
+        points.clear();
+        match (&self.placement, self.method) {
+            (Some(placement), Method::Intrinsic) => self.intrinsic_into(t, placement, points),
+            _ => {
+                points.extend(
+                    self.a
+                        .points()
+                        .iter()
+                        .zip(self.b.points())
+                        .map(|(p, q)| p.lerp(*q, t)),
+                );
+                Ok(FrameDiagnostics::default())
+            }
+        }
+    }
+
+    fn intrinsic_into(
+        &self,
+        t: f64,
+        placement: &Placement,
+        points: &mut Vec<Point>,
+    ) -> Result<FrameDiagnostics> {
+        let n = self.len();
+        let spin = placement.frame_spin(t);
+        // Step 1: eq. 5 and eq. 3–4/8.
+        let lbar = self.interpolated_lengths(t);
+        let dirs: Vec<Vec2> = self
+            .da
+            .iter()
+            .zip(&self.db)
+            .map(|(a, b)| {
+                let (s, c) = (a + t * (b - a) + spin).sin_cos();
+                Vec2::new(c, s)
+            })
+            .collect();
+        // Step 2: eq. 6–17.
+        let mut lengths = vec![0.0; n];
+        let report =
+            self.tweak
+                .close(&lbar, &dirs, &mut lengths)
+                .ok_or(Error::ClosureSingular {
+                    contour: self.contour,
+                    t,
+                })?;
+        // Step 3: eq. 18.
+        let mut p = Point::ZERO;
+        points.push(p);
+        for i in 0..n - 1 {
+            p += lengths[i] * dirs[i];
+            points.push(p);
+        }
+        // Step 4: section 3.
+        let rotation = placement.place(t, points)?;
+        Ok(FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            max_relative_tweak: report.max_relative,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            rotation,
+        })
+    }
+
+    /// `count` evenly spaced in-betweens, `t = k/(count − 1)` (just `t = 0` when `count` is 1).
+    pub fn frames(&self, count: usize) -> impl Iterator<Item = Result<Frame>> + '_ {
+        frame_times(count).map(move |t| self.at(t))
+    }
+}
+
+/// `count` evenly spaced parameters `t = k/(count − 1)`, `k = 0 … count − 1`.
+pub fn frame_times(count: usize) -> impl Iterator<Item = f64> {
+    (0..count).map(move |k| {
+        if count <= 1 {
+            0.0
+        } else if k + 1 == count {
+            1.0
+        } else {
+            k as f64 / (count - 1) as f64
+        }
+    })
+}

@@ -1,0 +1,172 @@
+//! Edge tweaking (section 2.1): close the polygon by the least weighted change of lengths.
+//!
+//! With the angles fixed, write each length as the interpolated length plus a tweak (eq. 6):
+//!
+//! ```text
+//! L_i = (1 − t)·L_Ai + t·L_Bi + S_i = L̄_i + S_i
+//! ```
+//!
+//! and choose the tweaks `S_i` that minimise `f = Σ S_i² / L_ABi²` subject to closure,
+//! `Σ (L̄_i + S_i)·(cos α_i, sin α_i) = 0`. The weights follow eq. 7,
+//! `L_ABi = max(|L_Ai − L_Bi|, L_tol)` with `L_tol = 10⁻⁴ · max_i |L_Ai − L_Bi|`: an edge that
+//! has the same length in both keys keeps (nearly) that length in every in-between.
+//!
+//! Setting the gradient of the Lagrangian `Φ = f + λ₁φ₁ + λ₂φ₂` to zero gives
+//! `S_i = −½·L_ABi²·(λ₁ cos α_i + λ₂ sin α_i)` (eq. 17), and substituting into the two closure
+//! equations the 2 × 2 system (eq. 9)
+//!
+//! ```text
+//! E λ₁ + F λ₂ = U,    F λ₁ + G λ₂ = V,
+//! E = Σ L_ABi² cos² α_i,  F = Σ L_ABi² sin α_i cos α_i,  G = Σ L_ABi² sin² α_i   (eq. 10–12)
+//! U = 2 Σ L̄_i cos α_i,    V = 2 Σ L̄_i sin α_i                                    (eq. 13–14)
+//! ```
+//!
+//! solved by Cramer's rule (eq. 15–16) when `EG − F² ≠ 0`.
+//!
+//! Two rules beyond the paper, both documented constants:
+//!
+//! * **Rigid motions.** When every `|L_Ai − L_Bi|` is zero, eq. 7 has no scale; all weights are
+//!   then equal. Differences at rounding level (≤ [`RIGID_TOL`] × the mean key length) count
+//!   as zero, so a rigidly moved key is not weighted by noise.
+//! * **Singularity.** The system is singular when all edge directions are parallel; we refuse
+//!   when `EG − F² ≤ 10⁻¹⁴·(E + G)²`.
+
+use kurbo::Vec2;
+
+/// Fraction of the largest length difference used as `L_tol` (eq. 7).
+pub const TOL_FRACTION: f64 = 1e-4;
+
+/// Length differences up to this fraction of the mean key edge length count as zero.
+pub const RIGID_TOL: f64 = 1e-12;
+
+/// The edge-tweak closure of one pair of keys: the weights `L_ABi²` of eq. 7, computed once.
+///
+/// ```
+/// use shapeblend::EdgeTweak;
+/// use kurbo::Vec2;
+/// // A unit square whose bottom edge is too long by 0.5; only edges 0 and 2 differ between
+/// // the keys, so they take (almost) all of the correction.
+/// let tweak = EdgeTweak::new(&[1.0, 1.0, 1.0, 1.0], &[2.0, 1.0, 2.0, 1.0]);
+/// let dirs = [Vec2::new(1., 0.), Vec2::new(0., 1.), Vec2::new(-1., 0.), Vec2::new(0., -1.)];
+/// let mut out = [0.0; 4];
+/// let report = tweak.close(&[1.5, 1.0, 1.0, 1.0], &dirs, &mut out).unwrap();
+/// assert!((report.gap.x - 0.5).abs() < 1e-12);
+/// assert!((out[0] - 1.25).abs() < 1e-12 && (out[2] - 1.25).abs() < 1e-12);
+/// assert!((out[1] - 1.0).abs() < 1e-6);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct EdgeTweak {
+    weights: Vec<f64>,
+}
+
+/// What one closure did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TweakReport {
+    /// Closure gap before the tweak: `Σ L̄_i·(cos α_i, sin α_i)`.
+    pub gap: Vec2,
+    /// Largest relative tweak `max |S_i| / L̄_i`.
+    pub max_relative: f64,
+    /// Number of tweaked lengths that are not positive.
+    pub non_positive: usize,
+    /// The first edge whose tweaked length is not positive.
+    pub first_non_positive: Option<usize>,
+}
+
+impl EdgeTweak {
+    /// Weights from the key lengths (eq. 7, with the rigid-motion rule above).
+    ///
+    /// `la` and `lb` must have the same length.
+    pub fn new(la: &[f64], lb: &[f64]) -> EdgeTweak {
+        debug_assert_eq!(la.len(), lb.len());
+        let n = la.len().max(1) as f64;
+        let mean = la.iter().chain(lb).sum::<f64>() / (2.0 * n);
+        let max_diff = la
+            .iter()
+            .zip(lb)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0_f64, f64::max);
+        let weights = if max_diff <= RIGID_TOL * mean {
+            vec![1.0; la.len()]
+        } else {
+            let tol = TOL_FRACTION * max_diff; // L_tol, eq. 7
+            la.iter()
+                .zip(lb)
+                .map(|(a, b)| {
+                    let w = (a - b).abs().max(tol); // L_ABi, eq. 7
+                    w * w
+                })
+                .collect()
+        };
+        EdgeTweak { weights }
+    }
+
+    /// The weights `L_ABi²`.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// Close a polygon with interpolated lengths `lbar` and unit edge directions `dirs`,
+    /// writing `L_i = L̄_i + S_i` into `lengths`. Returns `None` when the system of eq. 9 is
+    /// singular (all directions parallel).
+    pub fn close(&self, lbar: &[f64], dirs: &[Vec2], lengths: &mut [f64]) -> Option<TweakReport> {
+        let (mut e, mut f, mut g, mut gap) = (0.0, 0.0, 0.0, Vec2::ZERO);
+        for ((&w, &l), d) in self.weights.iter().zip(lbar).zip(dirs) {
+            e += w * d.x * d.x; // eq. 10
+            f += w * d.x * d.y; // eq. 11
+            g += w * d.y * d.y; // eq. 12
+            gap += l * *d;
+        }
+        let (u, v) = (2.0 * gap.x, 2.0 * gap.y); // eq. 13–14
+        let det = e * g - f * f;
+        if det.is_nan() || det <= 1e-14 * (e + g) * (e + g) {
+            return None;
+        }
+        let l1 = (u * g - f * v) / det; // eq. 15
+        let l2 = (e * v - f * u) / det; // eq. 16
+        let mut report = TweakReport {
+            gap,
+            ..TweakReport::default()
+        };
+        for (i, (((&w, &l), d), out)) in self
+            .weights
+            .iter()
+            .zip(lbar)
+            .zip(dirs)
+            .zip(lengths.iter_mut())
+            .enumerate()
+        {
+            let s = -0.5 * w * (l1 * d.x + l2 * d.y); // eq. 17
+            *out = l + s;
+            let rel = s.abs() / l.abs();
+            if rel > report.max_relative {
+                report.max_relative = rel;
+            }
+            if out.is_nan() || *out <= 0.0 {
+                report.non_positive += 1;
+                report.first_non_positive.get_or_insert(i);
+            }
+        }
+        Some(report)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rigid_keys_get_equal_weights() {
+        let t = EdgeTweak::new(&[1.0, 2.0, 3.0], &[1.0, 2.0, 3.0 + 1e-15]);
+        assert_eq!(t.weights(), &[1.0, 1.0, 1.0]);
+        let t = EdgeTweak::new(&[1.0, 2.0, 3.0], &[1.0, 2.5, 3.0]);
+        assert_eq!(t.weights()[1], 0.25);
+        assert!((t.weights()[0] - (0.5e-4f64).powi(2)).abs() < 1e-24);
+    }
+
+    #[test]
+    fn parallel_edges_are_singular() {
+        let t = EdgeTweak::new(&[1.0, 1.0], &[2.0, 1.0]);
+        let dirs = [Vec2::new(1.0, 0.0), Vec2::new(-1.0, 0.0)];
+        assert!(t.close(&[1.5, 1.0], &dirs, &mut [0.0; 2]).is_none());
+    }
+}

@@ -1,0 +1,334 @@
+//! Validated closed rings.
+//!
+//! A [`Ring`] is a closed polygon `P_0 … P_{n−1}` (the first vertex is not repeated at the end);
+//! edge `i` runs from `P_i` to `P_{i+1 mod n}`. Construction checks what the intrinsic
+//! description of section 2 needs: at least three vertices, finite coordinates whose lengths do
+//! not overflow, no zero-length edge (an edge without a direction has no turning angle) and not
+//! all vertices on one line.
+//!
+//! Area and moments use the shoelace formulas with the standard (y-up, counter-clockwise
+//! positive) sign convention: a counter-clockwise ring in a y-up frame has positive signed area.
+
+use kurbo::{Point, Vec2};
+
+use crate::error::{Error, Result};
+
+/// Relative tolerance below which a ring counts as collinear: every vertex lies within
+/// `COLLINEAR_TOL × diameter` of the line through the two vertices farthest apart.
+pub const COLLINEAR_TOL: f64 = 1e-12;
+
+/// A validated closed polygon.
+///
+/// ```
+/// use shapeblend::Ring;
+/// use kurbo::Point;
+/// let square = Ring::new(vec![
+///     Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0), Point::new(0.0, 1.0),
+/// ]).unwrap();
+/// assert_eq!(square.len(), 4);
+/// assert!((square.signed_area() - 1.0).abs() < 1e-15);
+/// assert!(Ring::new(vec![Point::ZERO, Point::new(1.0, 0.0)]).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ring {
+    points: Vec<Point>,
+}
+
+impl Ring {
+    /// Validate `points` as contour 0.
+    pub fn new(points: Vec<Point>) -> Result<Ring> {
+        Ring::with_contour(points, 0)
+    }
+
+    /// Validate `points`; errors name contour `contour`.
+    pub fn with_contour(points: Vec<Point>, contour: usize) -> Result<Ring> {
+        let n = points.len();
+        if n < 3 {
+            return Err(Error::TooFewVertices { contour, count: n });
+        }
+        for (vertex, p) in points.iter().enumerate() {
+            if !(p.x.is_finite() && p.y.is_finite()) {
+                return Err(Error::NonFinite { contour, vertex });
+            }
+        }
+        for i in 0..n {
+            let j = (i + 1) % n;
+            let d = points[j] - points[i];
+            if d.x == 0.0 && d.y == 0.0 {
+                return Err(Error::ZeroLengthEdge {
+                    contour,
+                    vertex: i,
+                    next: j,
+                });
+            }
+            if !d.hypot().is_finite() || !d.x.is_finite() || !d.y.is_finite() {
+                return Err(Error::Overflow { contour, vertex: i });
+            }
+        }
+        let ring = Ring { points };
+        if !ring.signed_area().is_finite() {
+            return Err(Error::Overflow { contour, vertex: 0 });
+        }
+        if ring.is_collinear() {
+            return Err(Error::Collinear { contour });
+        }
+        Ok(ring)
+    }
+
+    /// The vertices.
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// Consume the ring, returning its vertices.
+    pub fn into_points(self) -> Vec<Point> {
+        self.points
+    }
+
+    /// Number of vertices (equal to the number of edges).
+    #[allow(clippy::len_without_is_empty)]
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Edge vector `i`, from `P_i` to `P_{i+1 mod n}`.
+    pub fn edge(&self, i: usize) -> Vec2 {
+        let n = self.points.len();
+        self.points[(i + 1) % n] - self.points[i]
+    }
+
+    /// Sum of the edge lengths.
+    pub fn perimeter(&self) -> f64 {
+        (0..self.len()).map(|i| self.edge(i).hypot()).sum()
+    }
+
+    /// Signed area (positive for counter-clockwise in a y-up frame).
+    pub fn signed_area(&self) -> f64 {
+        signed_area(&self.points)
+    }
+
+    /// Area centroid; the vertex mean when the signed area vanishes (see [`area_centroid`]).
+    pub fn centroid(&self) -> Point {
+        area_centroid(&self.points)
+    }
+
+    /// Mean of the vertices.
+    pub fn vertex_mean(&self) -> Point {
+        vertex_mean(&self.points)
+    }
+
+    /// A copy whose vertex `k` becomes vertex 0 (a relabelling of the start vertex).
+    pub fn rotated_start(&self, k: usize) -> Ring {
+        let mut p = self.points.clone();
+        p.rotate_left(k % self.len());
+        Ring { points: p }
+    }
+
+    /// A copy with the vertex order reversed (the orientation flips).
+    pub fn reversed(&self) -> Ring {
+        let mut p = self.points.clone();
+        p.reverse();
+        Ring { points: p }
+    }
+
+    fn is_collinear(&self) -> bool {
+        let p = &self.points;
+        // The vertex farthest from P_0, then the vertex farthest from that one: a diameter.
+        let far = |from: Point| {
+            p.iter()
+                .copied()
+                .max_by(|a, b| (*a - from).hypot2().total_cmp(&(*b - from).hypot2()))
+                .unwrap_or(from)
+        };
+        let a = far(p[0]);
+        let b = far(a);
+        let d = b - a;
+        let len = d.hypot();
+        if len == 0.0 {
+            return true;
+        }
+        let dist = p
+            .iter()
+            .map(|q| (d.cross(*q - a) / len).abs())
+            .fold(0.0_f64, f64::max);
+        dist <= COLLINEAR_TOL * len
+    }
+}
+
+/// Signed area of a closed polygon by the shoelace formula, computed about the first vertex to
+/// limit cancellation.
+pub fn signed_area(points: &[Point]) -> f64 {
+    let Some(&o) = points.first() else {
+        return 0.0;
+    };
+    let n = points.len();
+    let mut twice = 0.0;
+    for i in 0..n {
+        let a = points[i] - o;
+        let b = points[(i + 1) % n] - o;
+        twice += a.cross(b);
+    }
+    0.5 * twice
+}
+
+/// Mean of the vertices (the origin for an empty slice).
+pub fn vertex_mean(points: &[Point]) -> Point {
+    if points.is_empty() {
+        return Point::ZERO;
+    }
+    let s = points.iter().fold(Vec2::ZERO, |acc, p| acc + p.to_vec2());
+    (s / points.len() as f64).to_point()
+}
+
+/// Area moments of a closed polygon about its area centroid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AreaMoments {
+    /// Signed area.
+    pub area: f64,
+    /// Area centroid.
+    pub centroid: Point,
+    /// Central second moments divided by the area: `∫x²/A`, `∫xy/A`, `∫y²/A` about the centroid
+    /// (positive whatever the orientation).
+    pub sxx: f64,
+    /// See `sxx`.
+    pub sxy: f64,
+    /// See `sxx`.
+    pub syy: f64,
+}
+
+impl AreaMoments {
+    /// Direction of the major principal axis, in (−π/2, π/2], and its anisotropy
+    /// `(λ_max − λ_min) / (λ_max + λ_min)` in [0, 1] (0: isotropic, the axis is undefined).
+    pub fn principal_axis(&self) -> (f64, f64) {
+        let diff = self.sxx - self.syy;
+        let angle = 0.5 * (2.0 * self.sxy).atan2(diff);
+        let spread = (diff * diff + 4.0 * self.sxy * self.sxy).sqrt();
+        let trace = self.sxx + self.syy;
+        let anisotropy = if trace > 0.0 { spread / trace } else { 0.0 };
+        let angle = if angle <= -std::f64::consts::FRAC_PI_2 {
+            angle + std::f64::consts::PI
+        } else {
+            angle
+        };
+        (angle, anisotropy)
+    }
+}
+
+/// Area, centroid and central second moments (Green's theorem over the edges).
+///
+/// Returns `None` when the signed area is zero relative to the size of the polygon
+/// (`|A| ≤ 1e-14 · perimeter²`), where the centroid and moments do not exist.
+pub fn area_moments(points: &[Point]) -> Option<AreaMoments> {
+    let n = points.len();
+    if n < 3 {
+        return None;
+    }
+    let o = vertex_mean(points);
+    let (mut a2, mut cx, mut cy, mut ixx, mut ixy, mut iyy, mut per) =
+        (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for i in 0..n {
+        let p = points[i] - o;
+        let q = points[(i + 1) % n] - o;
+        let c = p.cross(q);
+        a2 += c;
+        cx += (p.x + q.x) * c;
+        cy += (p.y + q.y) * c;
+        ixx += (p.x * p.x + p.x * q.x + q.x * q.x) * c;
+        iyy += (p.y * p.y + p.y * q.y + q.y * q.y) * c;
+        ixy += (p.x * q.y + 2.0 * p.x * p.y + 2.0 * q.x * q.y + q.x * p.y) * c;
+        per += (q - p).hypot();
+    }
+    let area = 0.5 * a2;
+    if area.is_nan() || area.abs() <= 1e-14 * per * per {
+        return None;
+    }
+    let c = Vec2::new(cx / (6.0 * area), cy / (6.0 * area));
+    // Moments about the vertex mean, then the parallel-axis theorem to the centroid.
+    let sxx = ixx / 12.0 / area - c.x * c.x;
+    let syy = iyy / 12.0 / area - c.y * c.y;
+    let sxy = ixy / 24.0 / area - c.x * c.y;
+    Some(AreaMoments {
+        area,
+        centroid: o + c,
+        sxx,
+        sxy,
+        syy,
+    })
+}
+
+/// Area centroid of a closed polygon; the vertex mean when the area vanishes.
+pub fn area_centroid(points: &[Point]) -> Point {
+    match area_moments(points) {
+        Some(m) => m.centroid,
+        None => vertex_mean(points),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(v: &[(f64, f64)]) -> Vec<Point> {
+        v.iter().map(|&(x, y)| Point::new(x, y)).collect()
+    }
+
+    #[test]
+    fn validation_names_contour_and_vertex() {
+        let e = Ring::with_contour(pts(&[(0., 0.), (1., 0.)]), 3).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "contour 3 has 2 vertices; a ring needs at least 3"
+        );
+        let e = Ring::with_contour(pts(&[(0., 0.), (1., f64::NAN), (0., 1.)]), 1).unwrap_err();
+        assert_eq!(
+            e,
+            Error::NonFinite {
+                contour: 1,
+                vertex: 1
+            }
+        );
+        let e = Ring::new(pts(&[(0., 0.), (1., 0.), (1., 0.), (0., 1.)])).unwrap_err();
+        assert_eq!(
+            e,
+            Error::ZeroLengthEdge {
+                contour: 0,
+                vertex: 1,
+                next: 2
+            }
+        );
+        let e = Ring::new(pts(&[(0., 0.), (1., 0.), (0., 1.), (0., 0.)])).unwrap_err();
+        assert!(matches!(
+            e,
+            Error::ZeroLengthEdge {
+                vertex: 3,
+                next: 0,
+                ..
+            }
+        ));
+        let e = Ring::new(pts(&[(0., 0.), (1., 1.), (3., 3.)])).unwrap_err();
+        assert_eq!(e, Error::Collinear { contour: 0 });
+        let e = Ring::new(pts(&[(0., 0.), (1e308, 0.), (-1e308, 1e308)])).unwrap_err();
+        assert!(matches!(e, Error::Overflow { .. }));
+    }
+
+    #[test]
+    fn moments_of_a_rectangle() {
+        // A 4 × 2 rectangle centred at (5, 1): ∫x²/A = 4²/12, ∫y²/A = 2²/12.
+        let r = pts(&[(3., 0.), (7., 0.), (7., 2.), (3., 2.)]);
+        let m = area_moments(&r).unwrap();
+        assert!((m.area - 8.0).abs() < 1e-12);
+        assert!((m.centroid - Point::new(5.0, 1.0)).hypot() < 1e-12);
+        assert!((m.sxx - 16.0 / 12.0).abs() < 1e-12);
+        assert!((m.syy - 4.0 / 12.0).abs() < 1e-12);
+        assert!(m.sxy.abs() < 1e-12);
+        let (angle, aniso) = m.principal_axis();
+        assert!(angle.abs() < 1e-12);
+        assert!((aniso - 0.6).abs() < 1e-12);
+        // Clockwise: the same moments.
+        let mut cw = r.clone();
+        cw.reverse();
+        let m2 = area_moments(&cw).unwrap();
+        assert!((m2.area + 8.0).abs() < 1e-12);
+        assert!((m2.sxx - m.sxx).abs() < 1e-12);
+    }
+}
