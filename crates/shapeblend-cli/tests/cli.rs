@@ -1,0 +1,292 @@
+//! The command line as scripts see it: JSON shapes, exit codes, messages, files.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
+}
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    bin()
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("spawn shapeblend")
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const SQUARE: &str = "[[0,0],[2,0],[2,2],[0,2]]";
+const BAR: &str = "[[0,0],[4,0],[4,1],[0,1]]";
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn frames_come_out_as_json() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", SQUARE);
+    write(d.path(), "b.json", BAR);
+    let o = run(d.path(), &["blend", "a.json", "b.json", "--frames", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let frames = v["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 3);
+    let ts: Vec<f64> = frames.iter().map(|f| f["t"].as_f64().unwrap()).collect();
+    assert_eq!(ts, vec![0.0, 0.5, 1.0]);
+    let c0 = frames[0]["contours"][0].as_array().unwrap();
+    assert_eq!(c0.len(), 4);
+    // t = 0 reproduces the first key (centroid anchor, mean rotation).
+    let expect = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+    for (p, e) in c0.iter().zip(expect) {
+        assert!((p[0].as_f64().unwrap() - e[0]).abs() < 1e-12);
+        assert!((p[1].as_f64().unwrap() - e[1]).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn explicit_t_and_output_file() {
+    let d = tempfile::tempdir().unwrap();
+    write(
+        d.path(),
+        "a.json",
+        &format!("{{\"contours\": [{SQUARE}], \"name\": \"x\"}}"),
+    );
+    write(d.path(), "b.json", &format!("{{\"contours\": [{BAR}]}}"));
+    let o = run(
+        d.path(),
+        &[
+            "blend", "a.json", "b.json", "--t", "0.25", "--t", "0.75", "--method", "linear", "-o",
+            "out.json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
+    let v: Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("out.json")).unwrap()).unwrap();
+    let p = &v["frames"][0]["contours"][0][1];
+    // Linear: (2,0) → (4,0) at t = 1/4 is (2.5, 0).
+    assert_eq!(p[0].as_f64(), Some(2.5));
+    assert_eq!(v["frames"][1]["t"].as_f64(), Some(0.75));
+    // No temporary files are left behind.
+    let names: Vec<_> = std::fs::read_dir(d.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 3, "{names:?}");
+}
+
+#[test]
+fn every_placement_flag_is_accepted() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", "[[0,0],[3,0],[3,1],[0,1.5]]");
+    write(d.path(), "b.json", "[[0,0],[2,-2],[3,-1],[1,1]]");
+    for anchor in ["vertex:2", "centroid", "mean"] {
+        for line in ["edge:1", "vertices:0,2", "principal", "mean"] {
+            let o = run(
+                d.path(),
+                &[
+                    "blend",
+                    "a.json",
+                    "b.json",
+                    "--t",
+                    "0.5",
+                    "--anchor",
+                    anchor,
+                    "--angle-line",
+                    line,
+                    "--turns",
+                    "-1",
+                    "--closure",
+                    "edges",
+                    "--correspond",
+                    "index",
+                ],
+            );
+            assert!(o.status.success(), "{anchor} {line}: {}", stderr(&o));
+        }
+    }
+}
+
+fn assert_fails(dir: &Path, args: &[&str], code: i32, needle: &str) {
+    let o = run(dir, args);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {}", stderr(&o));
+    assert!(o.stdout.is_empty(), "{args:?} printed on stdout");
+    let e = stderr(&o);
+    assert!(e.contains(needle), "{args:?}: {e}");
+    assert_eq!(
+        e.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {e}"
+    );
+    assert!(!e.contains("panicked"), "{e}");
+}
+
+#[test]
+fn bad_input_exits_1_with_one_line() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path();
+    write(p, "a.json", SQUARE);
+    write(p, "two.json", "[[0,0],[1,0]]");
+    write(p, "nan.json", "[[0,0],[1,0],[1,\"x\"]]");
+    write(p, "dup.json", "[[0,0],[1,0],[1,0],[0,1]]");
+    write(p, "line.json", "[[0,0],[1,1],[2,2],[3,3]]");
+    write(p, "cw.json", "[[0,0],[0,2],[2,2],[2,0]]");
+    write(p, "five.json", "[[0,0],[2,0],[3,1],[2,2],[0,2]]");
+    write(p, "garbage.json", "\u{1}\u{2}not json");
+    write(p, "empty.json", "");
+    write(
+        p,
+        "pair.json",
+        &format!("{{\"contours\": [{SQUARE}, {BAR}]}}"),
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "two.json"],
+        1,
+        "two.json: contour 0 has 2 vertices; a ring needs at least 3",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "nan.json"],
+        1,
+        "nan.json: contour 0, vertex 2",
+    );
+    assert_fails(
+        p,
+        &["blend", "dup.json", "a.json"],
+        1,
+        "dup.json: contour 0: edge from vertex 1 to vertex 2 has zero length",
+    );
+    assert_fails(p, &["blend", "a.json", "line.json"], 1, "collinear");
+    assert_fails(
+        p,
+        &["blend", "a.json", "cw.json"],
+        1,
+        "opposite orientation",
+    );
+    assert_fails(p, &["blend", "a.json", "five.json"], 1, "4 and 5 vertices");
+    assert_fails(p, &["blend", "a.json", "pair.json"], 1, "1 and 2 contours");
+    assert_fails(
+        p,
+        &["blend", "a.json", "garbage.json"],
+        1,
+        "garbage.json: invalid JSON",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "empty.json"],
+        1,
+        "empty.json: the file is empty",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "missing.json"],
+        1,
+        "missing.json: no such file",
+    );
+    assert_fails(p, &["blend", "a.json", "."], 1, "is a folder");
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--angle-line", "principal"],
+        1,
+        "principal axis",
+    );
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path();
+    write(p, "a.json", SQUARE);
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--t", "1.5"],
+        2,
+        "outside [0, 1]",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--frames", "0"],
+        2,
+        "--frames",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--anchor", "vertex:9"],
+        2,
+        "anchor vertex 9 does not exist",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--angle-line", "edge:4"],
+        2,
+        "angle-line edge 4",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "a.json", "--t", "0.5", "--frames", "3"],
+        2,
+        "not both",
+    );
+    let o = run(p, &["blend", "a.json", "a.json", "--anchor", "elbow"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+    let o = run(p, &["frobnicate"]);
+    assert_eq!(o.status.code(), Some(2));
+    // Extrapolation when asked.
+    let o = run(
+        p,
+        &["blend", "a.json", "a.json", "--t", "1.5", "--extrapolate"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn a_failed_run_leaves_the_old_output_untouched() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path();
+    write(p, "a.json", SQUARE);
+    write(p, "bad.json", "[[0,0]]");
+    write(p, "out.json", "precious");
+    let o = run(p, &["blend", "a.json", "bad.json", "-o", "out.json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        std::fs::read_to_string(p.join("out.json")).unwrap(),
+        "precious"
+    );
+    let o = run(
+        p,
+        &["blend", "a.json", "a.json", "-o", "no/such/dir/out.json"],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("does not exist"));
+    let names: Vec<_> = std::fs::read_dir(p)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 3, "{names:?}");
+}
+
+#[test]
+fn demo_writes_json_and_a_sheet() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(d.path(), &["demo", "-o", "out"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("arm-sheet.svg"), "{text}");
+    let v: Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("out/arm-intrinsic.json")).unwrap())
+            .unwrap();
+    assert_eq!(v["frames"].as_array().unwrap().len(), 9);
+    let svg = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.matches("<path").count() == 18);
+}
