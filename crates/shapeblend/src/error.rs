@@ -35,6 +35,20 @@ pub enum Error {
         /// How many vertices it has.
         count: usize,
     },
+    /// An open polyline needs at least two points.
+    #[error("contour {contour} is an open polyline with {count} point(s); it needs at least 2")]
+    TooFewPoints {
+        /// Contour index.
+        contour: usize,
+        /// How many points it has.
+        count: usize,
+    },
+    /// One key's contour is closed and the other's open.
+    #[error("contour {contour} is closed in one key and open in the other")]
+    ClosedOpenMismatch {
+        /// Contour index.
+        contour: usize,
+    },
     /// A coordinate is NaN or infinite.
     #[error("contour {contour}, vertex {vertex}: coordinate is not a finite number")]
     NonFinite {

@@ -16,8 +16,8 @@
 //!
 //! * [`Ring`]: validated closed polygons; [`IntrinsicForm`]: their lengths and angles;
 //! * [`Blend`]: the blend of two compatible rings (same vertex count, vertex `i` travels to
-//!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`ShapeBlend`] for
-//!   several contours;
+//!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`OpenBlend`] for
+//!   open polylines (no closure needed); [`ShapeBlend`] for several contours;
 //! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
 //! * [`articulated`]: limbs of rigid segments whose true in-betweens are known.
 //!
@@ -55,6 +55,7 @@ mod branches;
 pub mod closure;
 mod error;
 pub mod intrinsic;
+mod open;
 pub mod placement;
 pub mod ring;
 mod shape;
@@ -65,6 +66,7 @@ pub use blend::{
 pub use closure::{Closure, EdgeTweak};
 pub use error::{Error, Key, Result};
 pub use intrinsic::IntrinsicForm;
+pub use open::{OpenBlend, Polyline};
 pub use placement::{Anchor, AngleLine};
 pub use ring::Ring;
-pub use shape::{ShapeBlend, ShapeFrame};
+pub use shape::{ContourPair, Outline, ShapeBlend, ShapeFrame};

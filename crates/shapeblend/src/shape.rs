@@ -1,14 +1,74 @@
 //! Shapes of several contours, each blended on its own.
+//!
+//! A shape is a list of contours: closed rings ([`Ring`]) and open polylines ([`Polyline`]).
+//! Contours are blended pairwise, each with its own anchor and angle line. A contour without a
+//! partner in the other key (an eye that opens, a hole that closes) grows from, or shrinks to,
+//! a point: its in-between at `t` is the contour scaled about that point by `t` (growing) or
+//! `1 − t` (shrinking). A ring collapsed to a point has no intrinsic form, so this similarity
+//! is the natural blend there.
 
-use crate::blend::{frame_times, Blend, BlendOptions, Frame};
+use kurbo::Point;
+
+use crate::blend::{frame_times, Blend, BlendOptions, Frame, FrameDiagnostics};
 use crate::error::{Error, Result};
+use crate::open::{OpenBlend, Polyline};
 use crate::ring::Ring;
 
-/// The blend of two shapes whose contours are paired by order: contour `k` of the first key
-/// travels to contour `k` of the second, each with its own anchor and angle line.
+/// One contour of a key: closed or open.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outline {
+    /// A closed ring.
+    Closed(Ring),
+    /// An open polyline.
+    Open(Polyline),
+}
+
+impl Outline {
+    /// The points.
+    pub fn points(&self) -> &[Point] {
+        match self {
+            Outline::Closed(r) => r.points(),
+            Outline::Open(p) => p.points(),
+        }
+    }
+}
+
+/// How one contour travels from the first key to the second.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ContourPair {
+    /// Compatible contours (same kind and count; vertex `i` travels to vertex `i`).
+    Matched(Outline, Outline),
+    /// A contour of the second key only, growing from `from` (in the second key's frame).
+    Grows {
+        /// The contour as it is in the second key.
+        to: Outline,
+        /// The point it grows from.
+        from: Point,
+    },
+    /// A contour of the first key only, shrinking to `to`.
+    Shrinks {
+        /// The contour as it is in the first key.
+        from: Outline,
+        /// The point it shrinks to.
+        to: Point,
+    },
+}
+
+#[derive(Clone, Debug)]
+enum Part {
+    Closed(Blend),
+    Open(OpenBlend),
+    Scale {
+        points: Vec<Point>,
+        centre: Point,
+        grows: bool,
+    },
+}
+
+/// The blend of two shapes, contour by contour.
 #[derive(Clone, Debug)]
 pub struct ShapeBlend {
-    contours: Vec<Blend>,
+    parts: Vec<Part>,
 }
 
 /// One in-between of a [`ShapeBlend`].
@@ -21,7 +81,7 @@ pub struct ShapeFrame {
 }
 
 impl ShapeBlend {
-    /// Pair contours by order and precompute each blend.
+    /// Pair closed contours by order and precompute each blend.
     pub fn new(a: &[Ring], b: &[Ring], options: &BlendOptions) -> Result<ShapeBlend> {
         if a.len() != b.len() {
             return Err(Error::ContourCountMismatch {
@@ -29,26 +89,86 @@ impl ShapeBlend {
                 b: b.len(),
             });
         }
-        let contours = a
+        let pairs: Vec<ContourPair> = a
             .iter()
             .zip(b)
-            .enumerate()
-            .map(|(k, (ra, rb))| Blend::for_contour(ra, rb, options, k))
-            .collect::<Result<_>>()?;
-        Ok(ShapeBlend { contours })
+            .map(|(ra, rb)| {
+                ContourPair::Matched(Outline::Closed(ra.clone()), Outline::Closed(rb.clone()))
+            })
+            .collect();
+        ShapeBlend::from_pairs(&pairs, options)
     }
 
-    /// The per-contour blends.
-    pub fn contours(&self) -> &[Blend] {
-        &self.contours
+    /// Precompute the blend of contour pairs (contour `k` in messages is `pairs[k]`).
+    pub fn from_pairs(pairs: &[ContourPair], options: &BlendOptions) -> Result<ShapeBlend> {
+        let parts = pairs
+            .iter()
+            .enumerate()
+            .map(|(k, pair)| {
+                Ok(match pair {
+                    ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
+                        Part::Closed(Blend::for_contour(a, b, options, k)?)
+                    }
+                    ContourPair::Matched(Outline::Open(a), Outline::Open(b)) => {
+                        Part::Open(OpenBlend::new(a, b, options, k)?)
+                    }
+                    ContourPair::Matched(..) => {
+                        return Err(Error::ClosedOpenMismatch { contour: k })
+                    }
+                    ContourPair::Grows { to, from } => Part::Scale {
+                        points: to.points().to_vec(),
+                        centre: *from,
+                        grows: true,
+                    },
+                    ContourPair::Shrinks { from, to } => Part::Scale {
+                        points: from.points().to_vec(),
+                        centre: *to,
+                        grows: false,
+                    },
+                })
+            })
+            .collect::<Result<_>>()?;
+        Ok(ShapeBlend { parts })
+    }
+
+    /// The blends of the matched closed contours.
+    pub fn contours(&self) -> impl Iterator<Item = &Blend> {
+        self.parts.iter().filter_map(|p| match p {
+            Part::Closed(b) => Some(b),
+            _ => None,
+        })
+    }
+
+    /// Number of contours.
+    #[allow(clippy::len_without_is_empty)]
+    pub fn len(&self) -> usize {
+        self.parts.len()
     }
 
     /// The in-between at `t`.
     pub fn at(&self, t: f64) -> Result<ShapeFrame> {
         let contours = self
-            .contours
+            .parts
             .iter()
-            .map(|b| b.at(t))
+            .map(|part| match part {
+                Part::Closed(b) => b.at(t),
+                Part::Open(b) => b.at(t),
+                Part::Scale {
+                    points,
+                    centre,
+                    grows,
+                } => {
+                    let s = if *grows { t } else { 1.0 - t };
+                    Ok(Frame {
+                        t,
+                        points: points
+                            .iter()
+                            .map(|p| *centre + s * (*p - *centre))
+                            .collect(),
+                        diagnostics: FrameDiagnostics::default(),
+                    })
+                }
+            })
             .collect::<Result<_>>()?;
         Ok(ShapeFrame { t, contours })
     }
