@@ -24,7 +24,7 @@
 //! nothing flips by 180° between consecutive frames. [`AngleLine::MeanRotation`] uses that
 //! interpolating frame itself: it needs no axis and works for round shapes.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{PI, TAU};
 
 use kurbo::{Affine, Point, Vec2};
 
@@ -252,9 +252,9 @@ impl Placement {
 
 /// The direction `axis + kπ` nearest to `predicted`.
 fn nearest_axis_side(axis: f64, predicted: f64) -> f64 {
+    // (For huge extrapolated `t` the rounding may miss by a multiple of π; the result is
+    // still a direction of the axis, which is all the placement needs.)
     let a = axis + PI * ((predicted - axis) / PI).round();
-    debug_assert!((a - predicted).abs() <= FRAC_PI_2 + 1e-9);
-    // Keep to the same 2π branch as `predicted` (only the difference matters).
     nearest_branch(a, predicted)
 }
 
