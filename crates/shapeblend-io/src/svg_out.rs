@@ -1,0 +1,286 @@
+//! SVG out: an animated SVG (SMIL) and static sheets.
+//!
+//! # Animated SVG
+//!
+//! One `<path>` per *shape* of the input (all contours of one source element go in one `d`, as
+//! subpaths, so that holes stay holes under the element's fill rule), with
+//!
+//! ```xml
+//! <animate attributeName="d" values="M…Z;M…Z;…" dur="2s" repeatCount="indefinite"/>
+//! ```
+//!
+//! one value per frame, every value with the same command structure (`M` then `L` for each
+//! further vertex, and `Z` for closed contours), so browsers interpolate between neighbouring
+//! frames. `dur` is frames ÷ fps. Fill, fill rule, stroke and opacity come from the input's
+//! style. The coordinates are the input's own (the `viewBox` is the fitted view, see
+//! [`crate::fit`]), so re-reading the file gives the frames back within the printed precision.
+//!
+//! # Precision
+//!
+//! Coordinates are printed with [`precision_for`] decimals: enough that one step of the last
+//! digit is at most 1/10 000 of the larger side of the view (3 decimals for a 24-unit icon,
+//! 1 for a 2048-unit glyph), trailing zeros trimmed. A re-read coordinate is within half a step
+//! of the original.
+
+use crate::model::{Contour, Paint, Style, Styling};
+use crate::scene::{Item, Panel, Scene};
+use kurbo::{Rect, Vec2};
+use std::fmt::Write;
+
+/// Decimals used for a view: the smallest number such that `10^-d ≤ 1e-4 × max(w, h)`,
+/// clamped to 0..=9.
+pub fn precision_for(view: Rect) -> usize {
+    let side = view.width().max(view.height());
+    if !(side.is_finite() && side > 0.0) {
+        return 3;
+    }
+    let d = -(side * 1e-4).log10().floor();
+    d.clamp(0.0, 9.0) as usize
+}
+
+/// Formats `v` with `decimals` decimals, trailing zeros (and a trailing dot) removed, `-0` → `0`.
+pub fn num(v: f64, decimals: usize) -> String {
+    let mut s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    if s == "-0" {
+        s = "0".into();
+    }
+    s
+}
+
+/// The path data of `contours` shifted by `offset`: `M x,y L x,y … Z` per contour.
+pub fn path_data(contours: &[&Contour], offset: Vec2, decimals: usize) -> String {
+    let mut d = String::new();
+    for c in contours {
+        for (i, p) in c.points.iter().enumerate() {
+            if !d.is_empty() {
+                d.push(' ');
+            }
+            d.push(if i == 0 { 'M' } else { 'L' });
+            let _ = write!(
+                d,
+                "{},{}",
+                num(p.x + offset.x, decimals),
+                num(p.y + offset.y, decimals)
+            );
+        }
+        if c.closed && !c.points.is_empty() {
+            d.push_str(" Z");
+        }
+    }
+    d
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn paint_attr(p: Option<Paint>) -> String {
+    match p {
+        None => "none".into(),
+        Some(p) => p.color().to_hex(),
+    }
+}
+
+/// The presentation attributes of a style at extra opacity `alpha`.
+pub fn style_attrs(s: &Style, alpha: f64) -> String {
+    let mut a = format!("fill=\"{}\"", paint_attr(s.fill));
+    if s.fill.is_some() {
+        let _ = write!(a, " fill-rule=\"{}\"", s.fill_rule.as_svg());
+        let o = s.fill_opacity * alpha * s.fill.map_or(1.0, |p| f64::from(p.color().a) / 255.0);
+        if o < 1.0 {
+            let _ = write!(a, " fill-opacity=\"{}\"", num(o, 3));
+        }
+    }
+    if let Some(st) = s.stroke {
+        let _ = write!(
+            a,
+            " stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"",
+            st.color().to_hex(),
+            num(s.stroke_width, 4)
+        );
+        let o = s.stroke_opacity * alpha * f64::from(st.color().a) / 255.0;
+        if o < 1.0 {
+            let _ = write!(a, " stroke-opacity=\"{}\"", num(o, 3));
+        }
+    }
+    a
+}
+
+fn header(out: &mut String, view: Rect, decimals: usize, background: Option<crate::Color>) {
+    let _ = writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\">",
+        num(view.x0, decimals),
+        num(view.y0, decimals),
+        num(view.width(), decimals),
+        num(view.height(), decimals)
+    );
+    if let Some(bg) = background {
+        let _ = write!(
+            out,
+            "  <rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"",
+            num(view.x0, decimals),
+            num(view.y0, decimals),
+            num(view.width(), decimals),
+            num(view.height(), decimals),
+            bg.to_hex()
+        );
+        if bg.a < 255 {
+            let _ = write!(out, " fill-opacity=\"{}\"", num(f64::from(bg.a) / 255.0, 3));
+        }
+        out.push_str("/>\n");
+    }
+}
+
+fn shapes_of<'a>(styling: &Styling, contours: &'a [Contour]) -> Vec<(usize, Vec<&'a Contour>)> {
+    styling
+        .groups()
+        .into_iter()
+        .enumerate()
+        .filter(|(_, g)| !g.is_empty())
+        .map(|(s, g)| (s, g.iter().filter_map(|&i| contours.get(i)).collect()))
+        .collect()
+}
+
+fn write_item(out: &mut String, item: &Item, styling: &Styling, decimals: usize) {
+    match item {
+        Item::Shapes {
+            offset,
+            contours,
+            alpha,
+        } => {
+            let st = styling.for_contours(contours);
+            for (s, cs) in shapes_of(&st, contours) {
+                let _ = writeln!(
+                    out,
+                    "  <path {} d=\"{}\"/>",
+                    style_attrs(&st.shapes[s].style, *alpha),
+                    path_data(&cs, *offset, decimals)
+                );
+            }
+        }
+        Item::Lines {
+            offset,
+            lines,
+            width,
+            color,
+        } => {
+            let _ = writeln!(
+                out,
+                "  <g fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-opacity=\"0.8\" stroke-linejoin=\"round\">",
+                color.to_hex(),
+                num(*width, decimals + 1)
+            );
+            for l in lines {
+                let c = Contour::open(l.clone());
+                let _ = writeln!(
+                    out,
+                    "    <path d=\"{}\"/>",
+                    path_data(&[&c], *offset, decimals)
+                );
+            }
+            out.push_str("  </g>\n");
+        }
+        Item::Label { at, text, size } => {
+            let _ = writeln!(
+                out,
+                "  <text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\" fill=\"#444\">{}</text>",
+                num(at.x, decimals),
+                num(at.y, decimals),
+                num(*size, decimals),
+                esc(text)
+            );
+        }
+    }
+}
+
+/// A static SVG of a scene (used for sheets).
+pub fn scene_to_svg(
+    scene: &Scene,
+    styling: &Styling,
+    background: Option<crate::Color>,
+    precision: Option<usize>,
+) -> String {
+    let decimals = precision.unwrap_or_else(|| precision_for(scene.view));
+    let mut out = String::new();
+    header(&mut out, scene.view, decimals, background);
+    for item in &scene.items {
+        write_item(&mut out, item, styling, decimals);
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+/// An animated SVG of the panels side by side (see the module docs). Frames in one panel must
+/// have the same number of contours; `fps` sets `dur`.
+pub fn animated_svg(
+    panels: &[Panel],
+    styling: &Styling,
+    overlays: &crate::Overlays,
+    opts: &crate::OutputOptions,
+) -> String {
+    let cell = opts
+        .view
+        .unwrap_or_else(|| crate::scene::cell_view(panels, overlays, opts.margin));
+    let (view, offsets, label) = crate::scene::animation_layout(panels, cell);
+    let decimals = opts.precision.unwrap_or_else(|| precision_for(view));
+    let mut out = String::new();
+    header(&mut out, view, decimals, opts.background);
+    for item in crate::scene::label_items(panels, &offsets, cell, label) {
+        write_item(&mut out, &item, styling, decimals);
+    }
+    let nframes = panels.iter().map(|p| p.frames.len()).max().unwrap_or(0);
+    let dur = nframes as f64 / opts.fps;
+    for (p, &o) in panels.iter().zip(&offsets) {
+        for item in crate::scene::overlay_items(o, p.frames, overlays, cell) {
+            write_item(&mut out, &item, styling, decimals);
+        }
+        let Some(first) = p.frames.first() else {
+            continue;
+        };
+        let st = styling.for_contours(&first.contours);
+        for (s, idx) in st.groups().into_iter().enumerate() {
+            if idx.is_empty() {
+                continue;
+            }
+            let d_of = |f: &crate::FrameData| {
+                let cs: Vec<&Contour> = idx.iter().filter_map(|&i| f.contours.get(i)).collect();
+                path_data(&cs, o, decimals)
+            };
+            let id = st.shapes[s]
+                .id
+                .as_deref()
+                .map(|i| format!(" id=\"{}\"", esc(i)))
+                .unwrap_or_default();
+            let _ = writeln!(
+                out,
+                "  <path{id} {} d=\"{}\">",
+                style_attrs(&st.shapes[s].style, 1.0),
+                d_of(first)
+            );
+            if p.frames.len() > 1 {
+                let values: Vec<String> = p.frames.iter().map(d_of).collect();
+                let _ = writeln!(
+                    out,
+                    "    <animate attributeName=\"d\" dur=\"{}s\" repeatCount=\"indefinite\" values=\"{}\"/>",
+                    num(dur, 4),
+                    values.join(";")
+                );
+            }
+            out.push_str("  </path>\n");
+        }
+    }
+    out.push_str("</svg>\n");
+    out
+}
