@@ -13,7 +13,9 @@
 //! * a path with a fill: every subpath is a closed contour (a fill closes open subpaths);
 //! * a path with only a stroke: a subpath with `Z` is a closed contour, one without is an open
 //!   polyline (`closed: false`);
-//! * a path with neither is skipped.
+//! * a path with neither is skipped;
+//! * a filled subpath with fewer than 3 distinct points (no area) is kept as an open polyline if
+//!   the path has a stroke (e.g. `<line>`), dropped otherwise.
 //!
 //! Consecutive duplicate points and the closing repeat are dropped; then, per path, the fill
 //! rule decides which closed contours are holes and [`crate::geom::orient_for_fill`] makes outer
@@ -184,6 +186,7 @@ fn convert_path(p: &usvg::Path, tolerance: f64) -> (Vec<Contour>, Style) {
         style.stroke_width = f64::from(s.width().get()) * affine.determinant().abs().sqrt();
     }
     let filled = p.fill().is_some();
+    let stroked = p.stroke().is_some();
 
     let mut bez = BezPath::new();
     for seg in p.data().segments() {
@@ -202,8 +205,12 @@ fn convert_path(p: &usvg::Path, tolerance: f64) -> (Vec<Contour>, Style) {
     let eps = tolerance * 1e-3;
     let finish = |points: &mut Vec<Point>, closed: bool, out: &mut Vec<Contour>| {
         let mut pts = std::mem::take(points);
-        let closed = closed || filled;
+        let mut closed = closed || filled;
         geom::dedup(&mut pts, closed, eps);
+        if closed && pts.len() < 3 && stroked {
+            // A filled line (e.g. `<line>`) has no area; its stroke is an open polyline.
+            closed = false;
+        }
         let min = if closed { 3 } else { 2 };
         if pts.len() >= min {
             out.push(Contour {
