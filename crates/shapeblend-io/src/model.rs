@@ -257,9 +257,9 @@ pub struct Drawing {
     pub contours: Vec<Contour>,
     /// Shapes and styles; `styling.shape_of.len() == contours.len()`.
     pub styling: Styling,
-    /// The area the input meant to show, in user units: the SVG's size (usvg maps the viewBox
-    /// onto it), the glyph's advance × (ascender − descender) for fonts, the bounding box for
-    /// JSON.
+    /// The area the input meant to show, in user units: the SVG's root `viewBox` (or its
+    /// `width`×`height` without one), the glyph's advance × (ascender − descender) for fonts,
+    /// the bounding box for JSON.
     pub view_box: Rect,
 }
 

@@ -115,7 +115,7 @@ impl OutputKind {
             let rest = &name[i + 1..];
             let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
             if let Some(suffix) = rest[digits.len()..].strip_prefix('d') {
-                if !suffix.contains('%') && ext_of(suffix) == "png" {
+                if !suffix.contains('%') && suffix.to_ascii_lowercase().ends_with(".png") {
                     return Ok(OutputKind::Pattern {
                         prefix: name[..i].to_string(),
                         width: digits.parse().unwrap_or(0),

@@ -2,10 +2,12 @@
 //!
 //! usvg resolves what an SVG file means — every shape element (`path`, `rect`, `circle`,
 //! `ellipse`, `line`, `polyline`, `polygon`), nested groups, `use`, CSS and presentation
-//! attributes — into a tree of paths with absolute transforms (the `viewBox` is folded into the
-//! root transform, so coordinates come out in the units of the document's `width`×`height`,
-//! which equal the viewBox units when the file gives no size, as icons usually do). Text is not
-//! read (usvg's `text` feature is off).
+//! attributes — into a tree of paths with absolute transforms. usvg folds the root `viewBox`
+//! into those transforms (mapping it onto `width`×`height`); this reader undoes that mapping, so
+//! coordinates are in the root **viewBox's user units** and [`Drawing::view_box`] is the viewBox
+//! (the `width`×`height` rectangle when there is none). Writing the frames back as SVG with that
+//! viewBox therefore reproduces the input's numbers. Text is not read (usvg's `text` feature is
+//! off).
 //!
 //! Every visible path in document order becomes contours, with its absolute transform applied
 //! and its curves flattened with [`kurbo::flatten`] at the tolerance of [`ReadOptions`]:
@@ -64,7 +66,10 @@ pub fn read_svg(
         msg: e.to_string(),
     })?;
     let size = tree.size();
-    let view_box = Rect::new(0.0, 0.0, f64::from(size.width()), f64::from(size.height()));
+    let (w, h) = (f64::from(size.width()), f64::from(size.height()));
+    // usvg folds the root viewBox into the transforms; undo that so coordinates stay the file's.
+    let (view_box, undo) =
+        root_view_box(data, w, h).unwrap_or((Rect::new(0.0, 0.0, w, h), Affine::IDENTITY));
     let tolerance = opts
         .tolerance
         .unwrap_or_else(|| DEFAULT_RELATIVE_TOLERANCE * view_box.width().hypot(view_box.height()));
@@ -90,7 +95,7 @@ pub fn read_svg(
     let mut contours = Vec::new();
     let mut styling = Styling::default();
     for p in paths {
-        let (mut cs, style) = convert_path(p, tolerance);
+        let (mut cs, style) = convert_path(p, undo, tolerance);
         if cs.is_empty() {
             continue;
         }
@@ -124,6 +129,52 @@ pub fn read_svg(
         styling,
         view_box,
     })
+}
+
+/// The root `viewBox` (in the file's user units) and the inverse of the transform usvg applied
+/// to fit it into the document size (`preserveAspectRatio` included). `None` without a viewBox.
+fn root_view_box(data: &[u8], w: f64, h: f64) -> Option<(Rect, Affine)> {
+    let unzipped;
+    let bytes = if data.starts_with(&[0x1f, 0x8b]) {
+        unzipped = usvg::decompress_svgz(data).ok()?;
+        &unzipped[..]
+    } else {
+        data
+    };
+    let text = std::str::from_utf8(bytes).ok()?;
+    let doc = usvg::roxmltree::Document::parse(text).ok()?;
+    let root = doc.root_element();
+    let vb: svgtypes::ViewBox = root.attribute("viewBox")?.parse().ok()?;
+    if !(vb.w > 0.0 && vb.h > 0.0) {
+        return None;
+    }
+    let aspect: svgtypes::AspectRatio = root
+        .attribute("preserveAspectRatio")
+        .and_then(|a| a.parse().ok())
+        .unwrap_or_default();
+    let (mut sx, mut sy) = (w / vb.w, h / vb.h);
+    if aspect.align != svgtypes::Align::None {
+        let s = if aspect.slice { sx.max(sy) } else { sx.min(sy) };
+        (sx, sy) = (s, s);
+    }
+    let (x, y) = (-vb.x * sx, -vb.y * sy);
+    let (rw, rh) = (w - vb.w * sx, h - vb.h * sy);
+    use svgtypes::Align as A;
+    let tx = match aspect.align {
+        A::None | A::XMinYMin | A::XMinYMid | A::XMinYMax => x,
+        A::XMidYMin | A::XMidYMid | A::XMidYMax => x + rw / 2.0,
+        A::XMaxYMin | A::XMaxYMid | A::XMaxYMax => x + rw,
+    };
+    let ty = match aspect.align {
+        A::None | A::XMinYMin | A::XMidYMin | A::XMaxYMin => y,
+        A::XMinYMid | A::XMidYMid | A::XMaxYMid => y + rh / 2.0,
+        A::XMinYMax | A::XMidYMax | A::XMaxYMax => y + rh,
+    };
+    let fit = Affine::new([sx, 0.0, 0.0, sy, tx, ty]);
+    Some((
+        Rect::new(vb.x, vb.y, vb.x + vb.w, vb.y + vb.h),
+        fit.inverse(),
+    ))
 }
 
 fn collect_node<'a>(node: &'a usvg::Node, out: &mut Vec<&'a usvg::Path>) {
@@ -163,7 +214,7 @@ fn paint(p: &usvg::Paint) -> Paint {
 }
 
 /// Converts one usvg path to contours (in absolute coordinates) and its style.
-fn convert_path(p: &usvg::Path, tolerance: f64) -> (Vec<Contour>, Style) {
+fn convert_path(p: &usvg::Path, undo: Affine, tolerance: f64) -> (Vec<Contour>, Style) {
     let mut style = Style {
         fill: None,
         ..Style::default()
@@ -171,7 +222,7 @@ fn convert_path(p: &usvg::Path, tolerance: f64) -> (Vec<Contour>, Style) {
     if !p.is_visible() || (p.fill().is_none() && p.stroke().is_none()) {
         return (Vec::new(), style);
     }
-    let affine = to_affine(p.abs_transform());
+    let affine = undo * to_affine(p.abs_transform());
     if let Some(f) = p.fill() {
         style.fill = Some(paint(f.paint()));
         style.fill_opacity = f64::from(f.opacity().get());

@@ -56,8 +56,14 @@ fn default_instance_and_weight_900_differ_but_match_in_structure() {
     assert_eq!(d.contours.len(), 2);
     assert_eq!(d.contours.iter().filter(|c| c.is_hole()).count(), 1);
     assert_eq!(
-        d.contours.iter().map(|c| c.points.len()).collect::<Vec<_>>(),
-        b.contours.iter().map(|c| c.points.len()).collect::<Vec<_>>()
+        d.contours
+            .iter()
+            .map(|c| c.points.len())
+            .collect::<Vec<_>>(),
+        b.contours
+            .iter()
+            .map(|c| c.points.len())
+            .collect::<Vec<_>>()
     );
     // Bolder means a smaller counter.
     let hole = |d: &shapeblend_io::Drawing| {
@@ -86,7 +92,10 @@ fn code_point_and_character_name_the_same_glyph() {
         return;
     }
     assert_eq!(glyph("A").expect("A"), glyph("U+0041").expect("U+0041"));
-    assert_eq!(glyph("A@wght=700").expect("A"), glyph("u+41@wght=700").expect("u+41"));
+    assert_eq!(
+        glyph("A@wght=700").expect("A"),
+        glyph("u+41@wght=700").expect("u+41")
+    );
 }
 
 #[test]
@@ -110,7 +119,10 @@ fn glyphs_are_y_down_like_svg() {
         .map(|p| p.y)
         .fold(f64::MIN, f64::max);
     let mid = a.view_box.center().x;
-    assert!((top.x - mid).abs() < a.view_box.width() * 0.2, "apex {top:?}");
+    assert!(
+        (top.x - mid).abs() < a.view_box.width() * 0.2,
+        "apex {top:?}"
+    );
     assert!(top.y < bottom);
     // The baseline is below the cap height and inside the view box.
     assert!(bottom <= a.view_box.y1 && top.y >= a.view_box.y0);
@@ -133,11 +145,17 @@ fn glyph_errors() {
     match glyph("A@wdth=100") {
         Err(e @ IoError::NoAxis { .. }) => {
             let m = e.to_string();
-            assert!(m.contains("wdth") && m.contains("wght") && m.contains("Inter"), "{m}");
+            assert!(
+                m.contains("wdth") && m.contains("wght") && m.contains("Inter"),
+                "{m}"
+            );
         }
         other => panic!("expected NoAxis, got {other:?}"),
     }
-    assert!(matches!(glyph("A@wght=2000"), Err(IoError::AxisRange { .. })));
+    assert!(matches!(
+        glyph("A@wght=2000"),
+        Err(IoError::AxisRange { .. })
+    ));
     match glyph("U+10FFFD") {
         Err(e @ IoError::GlyphMissing { .. }) => assert!(e.to_string().contains("U+10FFFD")),
         other => panic!("expected GlyphMissing, got {other:?}"),
@@ -145,7 +163,10 @@ fn glyph_errors() {
     assert!(matches!(glyph(" "), Err(IoError::NoShapes { .. })));
     assert!(matches!(glyph("AB"), Err(IoError::Selector { .. })));
     assert!(matches!(glyph("A@wght"), Err(IoError::Selector { .. })));
-    assert!(matches!(glyph("A@wght=bold"), Err(IoError::Selector { .. })));
+    assert!(matches!(
+        glyph("A@wght=bold"),
+        Err(IoError::Selector { .. })
+    ));
     let f = font().unwrap_or_default();
     assert!(matches!(
         read_input(&f, &ReadOptions::default()),
@@ -160,7 +181,10 @@ fn glyph_errors() {
         Err(IoError::Font { .. })
     ));
     assert!(matches!(
-        read_input(&format!("{}#A", tmp.path().join("absent.ttf").display()), &ReadOptions::default()),
+        read_input(
+            &format!("{}#A", tmp.path().join("absent.ttf").display()),
+            &ReadOptions::default()
+        ),
         Err(IoError::Read { .. })
     ));
 }

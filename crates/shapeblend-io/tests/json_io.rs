@@ -54,7 +54,10 @@ fn errors_name_the_problem() {
     // Deep nesting stops at serde_json's recursion limit instead of overflowing the stack.
     let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
     assert!(err(&deep).contains("recursion limit"));
-    assert!(matches!(read_json("[]", "e.json"), Err(IoError::NoShapes { .. })));
+    assert!(matches!(
+        read_json("[]", "e.json"),
+        Err(IoError::NoShapes { .. })
+    ));
     // One line each.
     assert!(!err(r#"[[0,0],["1",2]]"#).contains('\n'));
 }

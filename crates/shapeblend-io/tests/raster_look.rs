@@ -48,7 +48,10 @@ fn ring_icon_renders_filled_with_an_empty_hole_and_the_right_way_up() {
     assert!(luma(&pm, Point::new(2.0, 2.0)) > 240);
     // Fitted: the ring (2..22) spans most of the picture, margin 5% of 20 units each side.
     let left = px(2.0, 12.0);
-    assert!((left.x - 200.0 * 1.0 / 22.0).abs() < 1.5, "left edge at {left:?}");
+    assert!(
+        (left.x - 200.0 * 1.0 / 22.0).abs() < 1.5,
+        "left edge at {left:?}"
+    );
     std::fs::create_dir_all(concat!(env!("CARGO_TARGET_TMPDIR"), "/look")).expect("dir");
     let png = shapeblend_io::raster::encode_png(&pm).expect("png");
     std::fs::write(concat!(env!("CARGO_TARGET_TMPDIR"), "/look/ring.png"), png).expect("write");
@@ -83,7 +86,10 @@ fn walk_icon_has_its_head_at_the_top() {
     // The top row, in the margin above the head, is background; the feet are at the bottom.
     assert!(luma(&pm, Point::new(head.x, 1.0)) > 240);
     let foot = px(6.9, 21.9);
-    assert!(foot.y > 200.0 && luma(&pm, Point::new(foot.x, foot.y - 1.0)) < 60, "foot at {foot:?}");
+    assert!(
+        foot.y > 200.0 && luma(&pm, Point::new(foot.x, foot.y - 1.0)) < 60,
+        "foot at {foot:?}"
+    );
     let png = shapeblend_io::raster::encode_png(&pm).expect("png");
     std::fs::create_dir_all(concat!(env!("CARGO_TARGET_TMPDIR"), "/look")).expect("dir");
     std::fs::write(concat!(env!("CARGO_TARGET_TMPDIR"), "/look/walk.png"), png).expect("write");

@@ -10,7 +10,13 @@ fn svg(body: &str) -> String {
 }
 
 fn read(body: &str) -> shapeblend_io::Drawing {
-    read_svg(svg(body).as_bytes(), "test.svg", None, &ReadOptions::default()).expect("read")
+    read_svg(
+        svg(body).as_bytes(),
+        "test.svg",
+        None,
+        &ReadOptions::default(),
+    )
+    .expect("read")
 }
 
 fn near(a: Point, b: Point) -> bool {
@@ -27,15 +33,21 @@ fn mdi_icons_have_their_subpaths_as_contours() {
         ("human-handsdown", 2, 0),
         ("checkbox-blank-circle-outline", 2, 1),
     ] {
-        let d = read_input(&common::spec(&format!("mdi/{f}.svg")), &ReadOptions::default())
-            .expect(f);
+        let d = read_input(
+            &common::spec(&format!("mdi/{f}.svg")),
+            &ReadOptions::default(),
+        )
+        .expect(f);
         assert_eq!(d.contours.len(), n, "{f}: contours");
         assert_eq!(
             d.contours.iter().filter(|c| c.is_hole()).count(),
             holes,
             "{f}: holes"
         );
-        assert!(d.contours.iter().all(|c| c.closed), "{f}: filled, so closed");
+        assert!(
+            d.contours.iter().all(|c| c.closed),
+            "{f}: filled, so closed"
+        );
         assert!(d.contours.iter().all(|c| c.points.len() >= 3));
         assert_eq!(d.view_box, kurbo::Rect::new(0.0, 0.0, 24.0, 24.0));
         assert_eq!(d.styling.shape_of.len(), n);
@@ -103,10 +115,19 @@ fn transforms_groups_and_use_are_applied() {
     );
     assert_eq!(d.contours.len(), 2);
     let b0 = shapeblend_io::geom::bounds(d.contours[..1].iter()).expect("bounds");
-    assert!((b0.x0 - 52.0).abs() < 1e-4 && (b0.x1 - 62.0).abs() < 1e-4, "{b0:?}");
-    assert!((b0.y0 - 2.0).abs() < 1e-4 && (b0.y1 - 12.0).abs() < 1e-4, "{b0:?}");
+    assert!(
+        (b0.x0 - 52.0).abs() < 1e-4 && (b0.x1 - 62.0).abs() < 1e-4,
+        "{b0:?}"
+    );
+    assert!(
+        (b0.y0 - 2.0).abs() < 1e-4 && (b0.y1 - 12.0).abs() < 1e-4,
+        "{b0:?}"
+    );
     let b1 = shapeblend_io::geom::bounds(d.contours[1..].iter()).expect("bounds");
-    assert!((b1.x0 - 20.0).abs() < 1e-4 && (b1.y0 - 30.0).abs() < 1e-4, "{b1:?}");
+    assert!(
+        (b1.x0 - 20.0).abs() < 1e-4 && (b1.y0 - 30.0).abs() < 1e-4,
+        "{b1:?}"
+    );
 }
 
 #[test]
@@ -144,7 +165,9 @@ fn stroked_open_subpaths_stay_open_and_closed_ones_closed() {
     assert!(st.fill.is_none());
     assert_eq!(
         st.stroke,
-        Some(shapeblend_io::Paint::Color(shapeblend_io::Color::rgb(0x33, 0x66, 0x99)))
+        Some(shapeblend_io::Paint::Color(shapeblend_io::Color::rgb(
+            0x33, 0x66, 0x99
+        )))
     );
     assert!((st.stroke_width - 2.0).abs() < 1e-6);
     // A fill closes open subpaths.
@@ -156,17 +179,32 @@ fn stroked_open_subpaths_stay_open_and_closed_ones_closed() {
 fn id_selects_an_element_or_a_group() {
     let body = "<path id=\"a\" d=\"M0,0 L10,0 L10,10 Z\"/>\
                 <g id=\"g\"><path d=\"M20,0 L30,0 L30,10 Z\"/><path d=\"M40,0 L50,0 L50,10 Z\"/></g>";
-    let one = read_svg(svg(body).as_bytes(), "t.svg", Some("a"), &ReadOptions::default())
-        .expect("a");
+    let one = read_svg(
+        svg(body).as_bytes(),
+        "t.svg",
+        Some("a"),
+        &ReadOptions::default(),
+    )
+    .expect("a");
     assert_eq!(one.contours.len(), 1);
     assert_eq!(one.styling.shapes[0].id.as_deref(), Some("a"));
-    let grp = read_svg(svg(body).as_bytes(), "t.svg", Some("g"), &ReadOptions::default())
-        .expect("g");
+    let grp = read_svg(
+        svg(body).as_bytes(),
+        "t.svg",
+        Some("g"),
+        &ReadOptions::default(),
+    )
+    .expect("g");
     assert_eq!(grp.contours.len(), 2);
     assert!(grp.contours[0].points.iter().all(|p| p.x >= 20.0));
     let all = read(body);
     assert_eq!(all.contours.len(), 3);
-    match read_svg(svg(body).as_bytes(), "t.svg", Some("nope"), &ReadOptions::default()) {
+    match read_svg(
+        svg(body).as_bytes(),
+        "t.svg",
+        Some("nope"),
+        &ReadOptions::default(),
+    ) {
         Err(IoError::NoSuchId { id, .. }) => assert_eq!(id, "nope"),
         other => panic!("expected NoSuchId, got {other:?}"),
     }
@@ -181,10 +219,24 @@ fn id_selects_an_element_or_a_group() {
 #[test]
 fn tolerance_controls_the_flattening() {
     let body = "<circle cx=\"50\" cy=\"50\" r=\"40\"/>";
-    let coarse = read_svg(svg(body).as_bytes(), "t.svg", None, &ReadOptions { tolerance: Some(1.0) })
-        .expect("coarse");
-    let fine = read_svg(svg(body).as_bytes(), "t.svg", None, &ReadOptions { tolerance: Some(0.01) })
-        .expect("fine");
+    let coarse = read_svg(
+        svg(body).as_bytes(),
+        "t.svg",
+        None,
+        &ReadOptions {
+            tolerance: Some(1.0),
+        },
+    )
+    .expect("coarse");
+    let fine = read_svg(
+        svg(body).as_bytes(),
+        "t.svg",
+        None,
+        &ReadOptions {
+            tolerance: Some(0.01),
+        },
+    )
+    .expect("fine");
     assert!(fine.contours[0].points.len() > 3 * coarse.contours[0].points.len());
     // Chord midpoints stay within the tolerance of the circle (plus the Bézier circle error).
     let pts = &coarse.contours[0].points;
@@ -200,7 +252,9 @@ fn styles_are_kept() {
     let st = &d.styling.shapes[0].style;
     assert_eq!(
         st.fill,
-        Some(shapeblend_io::Paint::Color(shapeblend_io::Color::rgb(255, 128, 0)))
+        Some(shapeblend_io::Paint::Color(shapeblend_io::Color::rgb(
+            255, 128, 0
+        )))
     );
     assert!((st.fill_opacity - 0.5).abs() < 1e-6);
     assert!((st.stroke_width - 3.0).abs() < 1e-6);

@@ -21,7 +21,11 @@ pub fn spec(rel: &str) -> String {
 pub fn linear_frames(a: &Drawing, b: &Drawing, n: usize) -> Vec<FrameData> {
     (0..n)
         .map(|k| {
-            let t = if n > 1 { k as f64 / (n - 1) as f64 } else { 0.0 };
+            let t = if n > 1 {
+                k as f64 / (n - 1) as f64
+            } else {
+                0.0
+            };
             let contours = a
                 .contours
                 .iter()
@@ -45,7 +49,11 @@ pub fn linear_frames(a: &Drawing, b: &Drawing, n: usize) -> Vec<FrameData> {
 pub fn moving_frames(d: &Drawing, n: usize) -> Vec<FrameData> {
     (0..n)
         .map(|k| {
-            let t = if n > 1 { k as f64 / (n - 1) as f64 } else { 0.0 };
+            let t = if n > 1 {
+                k as f64 / (n - 1) as f64
+            } else {
+                0.0
+            };
             let contours = d
                 .contours
                 .iter()
