@@ -238,8 +238,11 @@ pub fn read_glyph(
     let reference = ttf_parser::Face::parse(data, 0).map_err(err_font)?;
     let mut face = reference.clone();
     for (tag, value) in &sel.variations {
-        let bytes = tag.as_bytes();
-        let t = ttf_parser::Tag::from_bytes(&[bytes[0], bytes[1], bytes[2], bytes[3]]);
+        let bytes: [u8; 4] = tag.as_bytes().try_into().map_err(|_| IoError::Selector {
+            path: label.to_string(),
+            msg: format!("axis tag \"{tag}\" should be 4 characters, like wght"),
+        })?;
+        let t = ttf_parser::Tag::from_bytes(&bytes);
         let axis = face.variation_axes().into_iter().find(|a| a.tag == t);
         let Some(axis) = axis else {
             let available: Vec<String> = face

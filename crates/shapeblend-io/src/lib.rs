@@ -33,6 +33,8 @@
 //! ending in `/`, or a `frame-%03d.png` pattern). Every file goes through
 //! [`atomic::write_atomic`], so a failure never leaves a partial file.
 
+#![warn(missing_docs)]
+
 pub mod apng_out;
 pub mod atomic;
 pub mod error;

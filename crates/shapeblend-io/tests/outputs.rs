@@ -473,3 +473,27 @@ fn failures_leave_no_partial_file_and_never_clobber() {
         Err(IoError::Format { .. })
     ));
 }
+
+#[cfg(unix)]
+#[test]
+fn written_files_get_ordinary_permissions() {
+    use std::os::unix::fs::PermissionsExt;
+    let tmp = common::tmp();
+    let p = tmp.path().join("a.json");
+    shapeblend_io::write_atomic(&p, b"{}").expect("write");
+    let mode = std::fs::metadata(&p).expect("meta").permissions().mode() & 0o777;
+    // The same as a plain File::create under the current umask, not the temp file's 0600.
+    let reference = tmp.path().join("reference");
+    std::fs::File::create(&reference).expect("create");
+    let want = std::fs::metadata(&reference)
+        .expect("meta")
+        .permissions()
+        .mode()
+        & 0o777;
+    assert_eq!(mode, want, "mode {mode:o}, File::create gives {want:o}");
+    std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o640)).expect("chmod");
+    shapeblend_io::write_atomic(&p, b"[]").expect("rewrite");
+    let mode = std::fs::metadata(&p).expect("meta").permissions().mode() & 0o777;
+    assert_eq!(mode, 0o640, "replacing keeps the mode");
+    assert_eq!(std::fs::read(&p).expect("read"), b"[]");
+}
