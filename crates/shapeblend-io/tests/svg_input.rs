@@ -259,3 +259,138 @@ fn styles_are_kept() {
     assert!((st.fill_opacity - 0.5).abs() < 1e-6);
     assert!((st.stroke_width - 3.0).abs() < 1e-6);
 }
+
+fn svg_err(text: &str) -> IoError {
+    match read_svg(text.as_bytes(), "bad.svg", None, &ReadOptions::default()) {
+        Err(e) => {
+            let m = e.to_string();
+            assert!(m.starts_with("bad.svg: "), "{m}");
+            assert!(!m.contains('\n'), "one line: {m}");
+            e
+        }
+        Ok(d) => panic!(
+            "expected an error for {text:.60}, got {} contours",
+            d.contours.len()
+        ),
+    }
+}
+
+#[test]
+fn bad_svg_inputs_give_the_right_error() {
+    assert!(matches!(
+        svg_err("<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M0,0 L1,1\"</svg>"),
+        IoError::Svg { .. }
+    ));
+    assert!(matches!(svg_err("not xml at all"), IoError::Svg { .. }));
+    assert!(matches!(svg_err(""), IoError::Svg { .. }));
+    assert!(matches!(svg_err(&svg("")), IoError::NoShapes { .. }));
+    assert!(matches!(
+        svg_err(&svg("<text x=\"1\" y=\"1\">only text</text>")),
+        IoError::NoShapes { .. }
+    ));
+    // Garbage path data: usvg keeps what parses before the error (per the SVG spec), which here
+    // is nothing drawable.
+    assert!(matches!(
+        svg_err(&svg("<path d=\"M 10 garbage L 20 20 Z\"/>")),
+        IoError::NoShapes { .. }
+    ));
+    assert!(matches!(
+        svg_err(&svg("<path d=\"@#$%\"/>")),
+        IoError::NoShapes { .. }
+    ));
+    // Invisible and unpainted shapes do not count.
+    assert!(matches!(
+        svg_err(&svg("<path d=\"M0,0 L10,0 L10,10 Z\" fill=\"none\"/>")),
+        IoError::NoShapes { .. }
+    ));
+    assert!(matches!(
+        svg_err(&svg(
+            "<path d=\"M0,0 L10,0 L10,10 Z\" visibility=\"hidden\"/>"
+        )),
+        IoError::NoShapes { .. }
+    ));
+    // A bad tolerance is refused, not looped on.
+    assert!(matches!(
+        read_svg(
+            svg("<circle r=\"5\"/>").as_bytes(),
+            "bad.svg",
+            None,
+            &ReadOptions {
+                tolerance: Some(0.0)
+            }
+        ),
+        Err(IoError::Invalid { .. })
+    ));
+    // Files: missing, and an unknown extension.
+    let tmp = common::tmp();
+    let missing = tmp.path().join("missing.svg");
+    match read_input(&missing.display().to_string(), &ReadOptions::default()) {
+        Err(e @ IoError::Read { .. }) => assert!(e.to_string().contains("missing.svg")),
+        other => panic!("expected Read, got {other:?}"),
+    }
+    assert!(matches!(
+        read_input("shape.bmp", &ReadOptions::default()),
+        Err(IoError::Format { .. })
+    ));
+}
+
+#[test]
+fn a_partly_broken_path_keeps_what_parses() {
+    let d = read("<path d=\"M0,0 L10,0 L10,10 L0,10 Z M 5 oops\"/>");
+    assert_eq!(d.contours.len(), 1);
+    assert_eq!(d.contours[0].points.len(), 4);
+}
+
+#[test]
+fn viewbox_units_are_kept_even_with_a_size() {
+    let d = read_svg(
+        b"<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"240\" height=\"120\" viewBox=\"-10 5 24 12\">\
+          <path d=\"M-10,5 L14,5 L14,17 Z\"/></svg>",
+        "t.svg",
+        None,
+        &ReadOptions::default(),
+    )
+    .expect("read");
+    assert_eq!(d.view_box, kurbo::Rect::new(-10.0, 5.0, 14.0, 17.0));
+    let pts = &d.contours[0].points;
+    assert!(near(pts[0], Point::new(-10.0, 5.0)), "{pts:?}");
+    assert!(near(pts[2], Point::new(14.0, 17.0)), "{pts:?}");
+}
+
+#[test]
+fn svgz_is_read() {
+    use std::io::Write;
+    let mut gz = Vec::new();
+    {
+        // A stored (uncompressed) deflate stream inside gzip, written by hand to avoid a
+        // dependency: header, one final stored block, CRC-32 and size.
+        let body = svg("<path d=\"M0,0 L10,0 L10,10 Z\"/>").into_bytes();
+        gz.write_all(&[0x1f, 0x8b, 8, 0, 0, 0, 0, 0, 0, 255])
+            .expect("w");
+        let len = body.len() as u16;
+        gz.push(1);
+        gz.extend_from_slice(&len.to_le_bytes());
+        gz.extend_from_slice(&(!len).to_le_bytes());
+        gz.extend_from_slice(&body);
+        gz.extend_from_slice(&crc32(&body).to_le_bytes());
+        gz.extend_from_slice(&(body.len() as u32).to_le_bytes());
+    }
+    let d = read_svg(&gz, "t.svgz", None, &ReadOptions::default()).expect("svgz");
+    assert_eq!(d.contours.len(), 1);
+    assert_eq!(d.view_box, kurbo::Rect::new(0.0, 0.0, 100.0, 100.0));
+}
+
+fn crc32(data: &[u8]) -> u32 {
+    let mut crc = 0xffff_ffffu32;
+    for &b in data {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            crc = if crc & 1 != 0 {
+                (crc >> 1) ^ 0xedb8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
