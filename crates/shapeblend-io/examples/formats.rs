@@ -86,7 +86,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         fps: 12.0,
         ..OutputOptions::default()
     };
-    let mut report = |files: Vec<std::path::PathBuf>| {
+    let report = |files: Vec<std::path::PathBuf>| {
         for f in files {
             println!("wrote {}", f.display());
         }
