@@ -7,23 +7,21 @@
 
 use tiny_skia::Pixmap;
 
-/// Encodes images (all the same size) as a looping APNG. `progress(done, total)` is called after
-/// each frame.
+/// Encodes `total` images as a looping APNG, asking `frame(k)` for image `k` only when it is
+/// needed. All images must have the size of the first. `progress(done, total)` is called after
+/// each frame is rendered and encoded.
 pub fn encode_apng(
-    images: impl ExactSizeIterator<Item = Pixmap>,
+    total: usize,
+    frame: &mut dyn FnMut(usize) -> Result<Pixmap, String>,
     fps: f64,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Vec<u8>, String> {
-    let total = images.len();
     let n = u32::try_from(total).map_err(|_| "too many frames".to_string())?;
     if n == 0 {
         return Err("no frames to write".into());
     }
-    let mut images = images.peekable();
-    let (w, h) = match images.peek() {
-        Some(p) => (p.width(), p.height()),
-        None => return Err("no frames to write".into()),
-    };
+    let first = frame(0)?;
+    let (w, h) = (first.width(), first.height());
     let ms = (1000.0 / fps).round();
     let ms = if ms.is_finite() {
         ms.clamp(1.0, 65535.0) as u16
@@ -42,7 +40,12 @@ pub fn encode_apng(
         enc.set_dispose_op(png::DisposeOp::None)
             .map_err(|e| e.to_string())?;
         let mut wr = enc.write_header().map_err(|e| e.to_string())?;
-        for (i, pm) in images.enumerate() {
+        let mut pending = Some(first);
+        for i in 0..total {
+            let pm = match pending.take() {
+                Some(p) => p,
+                None => frame(i)?,
+            };
             if pm.width() != w || pm.height() != h {
                 return Err(format!("frame {i} has a different size"));
             }

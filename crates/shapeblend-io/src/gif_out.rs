@@ -20,18 +20,21 @@ pub fn delay_centis(fps: f64) -> u16 {
     }
 }
 
-/// Encodes images (all the same size) as a looping GIF. `progress(done, total)` is called after
-/// each frame.
+/// Encodes `total` images as a looping GIF, asking `frame(k)` for image `k` only when it is
+/// needed (so one image is in memory at a time). All images must have the size of the first.
+/// `progress(done, total)` is called after each frame is rendered and encoded.
 pub fn encode_gif(
-    images: impl ExactSizeIterator<Item = Pixmap>,
+    total: usize,
+    frame: &mut dyn FnMut(usize) -> Result<Pixmap, String>,
     fps: f64,
     background: Option<Color>,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Vec<u8>, String> {
-    let total = images.len();
     let mut enc: Option<gif::Encoder<Vec<u8>>> = None;
     let delay = delay_centis(fps);
-    for (i, pm) in images.enumerate() {
+    let mut size = (0, 0);
+    for i in 0..total {
+        let pm = frame(i)?;
         let (w, h) = (pm.width(), pm.height());
         let (w16, h16) = (
             u16::try_from(w).map_err(|_| "image wider than 65535 pixels".to_string())?,
@@ -42,17 +45,20 @@ pub fn encode_gif(
             e.set_repeat(gif::Repeat::Infinite)
                 .map_err(|e| e.to_string())?;
             enc = Some(e);
+            size = (w, h);
+        } else if size != (w, h) {
+            return Err(format!("frame {i} has a different size"));
         }
         let mut px = crate::raster::rgba(&pm);
-        let mut frame = gif::Frame::from_rgba_speed(w16, h16, &mut px, 10);
-        frame.delay = delay;
-        frame.dispose = if background.is_some_and(|b| b.a == 255) {
+        let mut f = gif::Frame::from_rgba_speed(w16, h16, &mut px, 10);
+        f.delay = delay;
+        f.dispose = if background.is_some_and(|b| b.a == 255) {
             gif::DisposalMethod::Keep
         } else {
             gif::DisposalMethod::Background
         };
         if let Some(e) = enc.as_mut() {
-            e.write_frame(&frame).map_err(|e| e.to_string())?;
+            e.write_frame(&f).map_err(|e| e.to_string())?;
         }
         progress(i + 1, total);
     }

@@ -322,16 +322,21 @@ pub fn write_output(
         }
         (OutputKind::Gif, _) => {
             check_path(&path, name, opts)?;
-            let images = (0..nframes).map(render).collect::<Result<Vec<_>, _>>()?;
-            let bytes =
-                crate::gif_out::encode_gif(images.into_iter(), opts.fps, opts.background, progress)
-                    .map_err(encode)?;
+            let mut frame = |k: usize| render(k).map_err(|e| e.to_string());
+            let bytes = crate::gif_out::encode_gif(
+                nframes,
+                &mut frame,
+                opts.fps,
+                opts.background,
+                progress,
+            )
+            .map_err(encode)?;
             put(&path, name, &bytes, opts)?;
         }
         (OutputKind::Apng, None) => {
             check_path(&path, name, opts)?;
-            let images = (0..nframes).map(render).collect::<Result<Vec<_>, _>>()?;
-            let bytes = crate::apng_out::encode_apng(images.into_iter(), opts.fps, progress)
+            let mut frame = |k: usize| render(k).map_err(|e| e.to_string());
+            let bytes = crate::apng_out::encode_apng(nframes, &mut frame, opts.fps, progress)
                 .map_err(encode)?;
             put(&path, name, &bytes, opts)?;
         }
