@@ -151,3 +151,48 @@ pub fn orient_for_fill(contours: &mut [Contour], rule: FillRule) -> Vec<bool> {
     }
     reversed
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dedup_mask_matches_dedup() {
+        let pts = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 0.0),
+        ];
+        let mask = dedup_mask(&pts, true, 1e-9);
+        let kept: Vec<Point> = pts
+            .iter()
+            .zip(&mask)
+            .filter(|(_, k)| **k)
+            .map(|(p, _)| *p)
+            .collect();
+        let mut d = pts.clone();
+        dedup(&mut d, true, 1e-9);
+        assert_eq!(kept, d);
+        assert_eq!(d.len(), 3);
+    }
+
+    #[test]
+    fn winding_and_area_agree() {
+        let sq = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 1.0),
+        ];
+        assert!(signed_area(&sq) > 0.0);
+        assert_eq!(winding(&sq, Point::new(0.5, 0.5)), 1);
+        let mut rev = sq;
+        reverse_ring(&mut rev);
+        assert_eq!(rev[0], sq[0]);
+        assert_eq!(winding(&rev, Point::new(0.5, 0.5)), -1);
+        assert_eq!(winding(&sq, Point::new(2.0, 0.5)), 0);
+    }
+}

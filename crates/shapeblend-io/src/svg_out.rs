@@ -284,3 +284,26 @@ pub fn animated_svg(
     out.push_str("</svg>\n");
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_trimmed() {
+        assert_eq!(num(1.5, 3), "1.5");
+        assert_eq!(num(2.0, 3), "2");
+        assert_eq!(num(-0.0001, 3), "0");
+        assert_eq!(num(-1.23456, 2), "-1.23");
+        assert_eq!(num(120.0, 0), "120");
+    }
+
+    #[test]
+    fn precision_follows_the_view_size() {
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, 24.0, 24.0)), 3);
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, 2048.0, 3408.0)), 1);
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, 1.0, 0.5)), 4);
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, 1e7, 1.0)), 0);
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, f64::NAN, 1.0)), 3);
+    }
+}
