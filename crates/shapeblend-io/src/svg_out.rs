@@ -304,6 +304,6 @@ mod tests {
         assert_eq!(precision_for(Rect::new(0.0, 0.0, 2048.0, 3408.0)), 1);
         assert_eq!(precision_for(Rect::new(0.0, 0.0, 1.0, 0.5)), 4);
         assert_eq!(precision_for(Rect::new(0.0, 0.0, 1e7, 1.0)), 0);
-        assert_eq!(precision_for(Rect::new(0.0, 0.0, f64::NAN, 1.0)), 3);
+        assert_eq!(precision_for(Rect::new(0.0, 0.0, f64::NAN, f64::NAN)), 3);
     }
 }
