@@ -91,7 +91,8 @@ pub enum OutputKind {
     Svg,
     /// `x.gif`: animated looping GIF.
     Gif,
-    /// `x.png`: animated looping PNG (or a static sheet with [`OutputOptions::sheet`]).
+    /// `x.png`: animated looping PNG (a plain PNG for a single frame, or a static sheet with
+    /// [`OutputOptions::sheet`]).
     Apng,
     /// `x.json`: frames as JSON.
     Json,
@@ -331,6 +332,12 @@ pub fn write_output(
                 progress,
             )
             .map_err(encode)?;
+            put(&path, name, &bytes, opts)?;
+        }
+        (OutputKind::Apng, None) if nframes == 1 => {
+            // One frame: a plain PNG (an APNG of one frame is valid, but pointless).
+            let bytes = crate::raster::encode_png(&render(0)?).map_err(encode)?;
+            progress(1, 1);
             put(&path, name, &bytes, opts)?;
         }
         (OutputKind::Apng, None) => {

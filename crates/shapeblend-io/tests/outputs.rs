@@ -234,6 +234,19 @@ fn apng_has_every_frame_and_loops() {
 }
 
 #[test]
+fn one_frame_png_is_a_plain_png() {
+    let a = icon("walk");
+    let frames = common::moving_frames(&a, 1);
+    let tmp = common::tmp();
+    let out = tmp.path().join("still.png");
+    write(&out, &frames, &a.styling, &OutputOptions::default());
+    let dec = png::Decoder::new(Cursor::new(std::fs::read(&out).expect("read")));
+    let r = dec.read_info().expect("png");
+    assert!(r.info().animation_control.is_none());
+    assert_eq!(r.info().height, 480);
+}
+
+#[test]
 fn png_frames_into_a_folder_or_a_pattern() {
     let a = icon("human-handsup");
     let frames = common::moving_frames(&a, 4);
