@@ -170,8 +170,9 @@ pub struct OutputOptions {
     pub size: u32,
     /// Frames per second (`--fps`; default 24): GIF/APNG delays and the SVG `dur`.
     pub fps: f64,
-    /// Background (`--background`; default white). `None` is transparent. SVG output draws a
-    /// background rectangle only if this is set and not white... (see [`OutputOptions::svg_background`]).
+    /// Background (`--background`; default white; parse with [`Color::parse_css`]). `None` is
+    /// transparent. SVG output leaves a white background out (see
+    /// [`OutputOptions::svg_background`]).
     pub background: Option<Color>,
     /// Draw a static sheet instead of an animation (`--sheet`), for `.svg` and `.png`.
     pub sheet: Option<SheetLayout>,
