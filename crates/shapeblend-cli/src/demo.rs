@@ -1,13 +1,14 @@
 //! `shapeblend demo`: blend built-in keys and write example outputs.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use shapeblend::articulated::{Cap, Limb, Pose};
-use shapeblend::{frame_times, BlendOptions, Method, Ring, ShapeBlend};
+use shapeblend::{frame_times, BlendOptions, ContourPair, Method, Outline, Ring, ShapeBlend};
+use shapeblend_io::{Color, OutputOptions, Overlays, Panel, SheetLayout, Style, Styling};
 
+use crate::blend_cmd::{blend_frames, closed_flags};
 use crate::fail::{from_lib, Failure};
-use crate::output::{frames_json, write_atomic};
-use crate::sheet::{sheet_svg, SheetRow};
+use crate::output::{to_frame_data, write_panels};
 
 /// Options of the demo.
 #[derive(clap::Args, Debug)]
@@ -16,7 +17,7 @@ pub struct DemoCmd {
     #[arg(short, long, default_value = "shapeblend-demo")]
     output: PathBuf,
     /// Number of frames.
-    #[arg(long, default_value_t = 9)]
+    #[arg(long, default_value_t = 24)]
     frames: usize,
 }
 
@@ -36,7 +37,16 @@ pub fn demo_arm() -> (Vec<kurbo::Point>, Vec<kurbo::Point>) {
         base: std::f64::consts::FRAC_PI_2,
         joints: vec![120f64.to_radians()],
     };
-    (arm.outline(&a), arm.outline(&b))
+    // Data are y-up; pictures are y-down: mirror so the arm swings up on screen.
+    let flip = |v: Vec<kurbo::Point>| v.into_iter().map(|p| kurbo::Point::new(p.x, -p.y)).collect();
+    (flip(arm.outline(&a)), flip(arm.outline(&b)))
+}
+
+fn file(dir: &Path, name: &str) -> Result<String, Failure> {
+    dir.join(name)
+        .to_str()
+        .map(str::to_string)
+        .ok_or_else(|| Failure::usage(format!("{}: the folder name is not UTF-8", dir.display())))
 }
 
 /// Run the demo.
@@ -45,34 +55,83 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         return Err(Failure::usage("--frames must be between 2 and 1000"));
     }
     std::fs::create_dir_all(&cmd.output).map_err(|e| {
-        Failure::input(format!(
-            "{}: cannot create the folder: {e}",
-            cmd.output.display()
-        ))
+        Failure::input(format!("{}: cannot create the folder: {e}", cmd.output.display()))
     })?;
     let (a, b) = demo_arm();
     let ring = |p| Ring::new(p).map_err(|e| from_lib("built-in arm", e));
-    let (a, b) = (vec![ring(a)?], vec![ring(b)?]);
+    let pairs = vec![ContourPair::Matched(Outline::Closed(ring(a)?), Outline::Closed(ring(b)?))];
+    let closed = closed_flags(&pairs);
     let times: Vec<f64> = frame_times(cmd.frames).collect();
-    let mut rows = Vec::new();
-    for (label, method) in [("intrinsic", Method::Intrinsic), ("linear", Method::Linear)] {
+    let mut sequences = Vec::new();
+    for method in [Method::Intrinsic, Method::Linear] {
         let options = BlendOptions {
             method,
             ..BlendOptions::default()
         };
-        let blend = ShapeBlend::new(&a, &b, &options).map_err(|e| from_lib("built-in arm", e))?;
-        let frames = crate::blend_frames(&blend, &times, "built-in arm")?;
-        let path = cmd.output.join(format!("arm-{label}.json"));
-        write_atomic(&path, frames_json(&frames).as_bytes())?;
-        println!("wrote {}", path.display());
-        rows.push((label, frames));
+        let blend = ShapeBlend::from_pairs(&pairs, &options).map_err(|e| from_lib("built-in arm", e))?;
+        sequences.push(to_frame_data(&blend_frames(&blend, &times, "built-in arm")?, &closed));
     }
-    let sheet_rows: Vec<SheetRow> = rows
+    let style = Style {
+        fill: Some(shapeblend_io::Paint::Color(Color::rgb(0x4a, 0x7b, 0xd1))),
+        ..Style::default()
+    };
+    let styling = Styling::single(1, style);
+    let intrinsic = Panel {
+        label: Some("intrinsic"),
+        frames: &sequences[0],
+    };
+    let linear = Panel {
+        label: Some("linear"),
+        frames: &sequences[1],
+    };
+    let base = OutputOptions::default();
+    // Eight evenly spaced frames, both keys included, for the static sheet.
+    let every_third: Vec<_> = sequences
         .iter()
-        .map(|(label, frames)| SheetRow { label, frames })
+        .map(|s| {
+            (0..8)
+                .map(|k| s[(k * (s.len() - 1) + 3) / 7].clone())
+                .collect::<Vec<_>>()
+        })
         .collect();
-    let path = cmd.output.join("arm-sheet.svg");
-    write_atomic(&path, sheet_svg(&sheet_rows).as_bytes())?;
-    println!("wrote {}", path.display());
+    let sheet_panels = [
+        Panel {
+            label: Some("intrinsic"),
+            frames: &every_third[0],
+        },
+        Panel {
+            label: Some("linear"),
+            frames: &every_third[1],
+        },
+    ];
+    let jobs: Vec<(String, Vec<Panel>, OutputOptions)> = vec![
+        (file(&cmd.output, "arm.json")?, vec![intrinsic], base.clone()),
+        (file(&cmd.output, "arm-linear.json")?, vec![linear], base.clone()),
+        (file(&cmd.output, "arm.svg")?, vec![intrinsic], base.clone()),
+        (
+            file(&cmd.output, "arm-compare.gif")?,
+            vec![intrinsic, linear],
+            OutputOptions {
+                overlays: Overlays {
+                    paths_every: Some(7),
+                    ..Overlays::default()
+                },
+                ..base.clone()
+            },
+        ),
+        (
+            file(&cmd.output, "arm-sheet.svg")?,
+            sheet_panels.to_vec(),
+            OutputOptions {
+                sheet: Some(SheetLayout::Grid { columns: None }),
+                ..base.clone()
+            },
+        ),
+    ];
+    for (name, panels, opts) in &jobs {
+        for path in write_panels(name, panels, &styling, opts)? {
+            println!("wrote {}", path.display());
+        }
+    }
     Ok(())
 }

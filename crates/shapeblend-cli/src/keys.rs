@@ -1,115 +1,97 @@
-//! Reading keys: JSON rings and shapes.
+//! Reading keys: any input the formats crate reads (JSON, SVG, font glyphs), checked and turned
+//! into the core's outlines.
 //!
-//! A key file holds either one ring, `[[x, y], …]`, or a shape,
-//! `{"contours": [[[x, y], …], …]}` (other keys are ignored). The first vertex is not repeated
-//! at the end.
-
-use std::path::Path;
+//! Repairs are reported, never silent: consecutive repeated vertices (and a closing vertex that
+//! repeats the first) are dropped with a warning on standard error. Everything else the core
+//! refuses is an error naming the file, the contour and the vertex.
 
 use kurbo::Point;
-use serde_json::Value;
-use shapeblend::Ring;
+use shapeblend::{Outline, Polyline, Ring};
+use shapeblend_io::{Drawing, ReadOptions};
 
 use crate::fail::{from_lib, Failure};
 
-/// A key as read from a file: its name for messages and its validated contours.
-pub struct KeyShape {
-    /// What messages call it (the path as given).
+/// Largest key file accepted, in bytes.
+pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Largest number of vertices in one key (after flattening).
+pub const MAX_VERTICES: usize = 2_000_000;
+
+/// A key as read: its name for messages, what the file said, and its validated outlines.
+pub struct Key {
+    /// What messages call it (the spec as given).
     pub name: String,
-    /// Validated rings.
-    pub contours: Vec<Ring>,
+    /// The drawing (styles, view box).
+    pub drawing: Drawing,
+    /// One outline per contour of the drawing, in order.
+    pub outlines: Vec<Outline>,
 }
 
-/// Largest key file accepted, in bytes.
-pub const MAX_FILE_BYTES: u64 = 256 * 1024 * 1024;
-
-/// Read and validate a key file.
-pub fn read_key(path: &Path) -> Result<KeyShape, Failure> {
-    let name = path.display().to_string();
-    let meta = std::fs::metadata(path)
-        .map_err(|e| Failure::input(format!("{name}: {}", io_reason(&e))))?;
-    if meta.is_dir() {
-        return Err(Failure::input(format!("{name}: is a folder, not a file")));
+/// Read and validate a key (`file.json`, `file.svg[#id]`, `font.ttf#glyph[@axis=value]`).
+pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
+    let (file, _) = shapeblend_io::output::split_selector(spec);
+    match std::fs::metadata(file) {
+        Err(e) => {
+            let why = match e.kind() {
+                std::io::ErrorKind::NotFound => "no such file".to_string(),
+                std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+                _ => e.to_string(),
+            };
+            return Err(Failure::input(format!("{spec}: {why}")));
+        }
+        Ok(m) if m.is_dir() => return Err(Failure::input(format!("{spec}: is a folder, not a file"))),
+        Ok(m) if m.len() > MAX_FILE_BYTES => {
+            return Err(Failure::input(format!(
+                "{spec}: the file is larger than {} MiB",
+                MAX_FILE_BYTES >> 20
+            )))
+        }
+        Ok(m) if m.len() == 0 => return Err(Failure::input(format!("{spec}: the file is empty"))),
+        Ok(_) => {}
     }
-    if meta.len() > MAX_FILE_BYTES {
+    let drawing = shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
+    let total: usize = drawing.contours.iter().map(|c| c.points.len()).sum();
+    if total > MAX_VERTICES {
         return Err(Failure::input(format!(
-            "{name}: file is larger than {} MiB",
-            MAX_FILE_BYTES / (1024 * 1024)
+            "{spec}: {total} vertices is more than the limit of {MAX_VERTICES}; simplify the input or raise --tolerance"
         )));
     }
-    let bytes =
-        std::fs::read(path).map_err(|e| Failure::input(format!("{name}: {}", io_reason(&e))))?;
-    let contours = parse_key(&bytes).map_err(|m| Failure::input(format!("{name}: {m}")))?;
-    let rings = contours
-        .into_iter()
-        .enumerate()
-        .map(|(k, pts)| Ring::with_contour(pts, k))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| from_lib(&name, e))?;
-    Ok(KeyShape {
-        name,
-        contours: rings,
+    let mut outlines = Vec::with_capacity(drawing.contours.len());
+    for (k, c) in drawing.contours.iter().enumerate() {
+        let (points, dropped) = drop_repeats(&c.points, c.closed);
+        if dropped > 0 {
+            eprintln!(
+                "shapeblend: warning: {spec}: contour {k}: dropped {dropped} repeated vertex(es)"
+            );
+        }
+        let outline = if c.closed {
+            Outline::Closed(Ring::with_contour(points, k).map_err(|e| from_lib(spec, e))?)
+        } else {
+            Outline::Open(Polyline::with_contour(points, k).map_err(|e| from_lib(spec, e))?)
+        };
+        outlines.push(outline);
+    }
+    Ok(Key {
+        name: spec.to_string(),
+        drawing,
+        outlines,
     })
 }
 
-/// A short reason for an I/O error.
-pub fn io_reason(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".to_string(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-        _ => e.to_string(),
-    }
-}
-
-/// Parse the JSON of a key into raw contours (not yet validated as rings).
-pub fn parse_key(bytes: &[u8]) -> Result<Vec<Vec<Point>>, String> {
-    let text = std::str::from_utf8(bytes)
-        .map_err(|_| "not UTF-8 text (is it a JSON file?)".to_string())?;
-    if text.trim().is_empty() {
-        return Err("the file is empty".to_string());
-    }
-    let value: Value = serde_json::from_str(text).map_err(|e| format!("invalid JSON: {e}"))?;
-    match &value {
-        Value::Array(_) => Ok(vec![ring_of(&value, 0)?]),
-        Value::Object(map) => {
-            let contours = map
-                .get("contours")
-                .ok_or("expected a list of points or an object with \"contours\"")?;
-            let list = contours
-                .as_array()
-                .ok_or("\"contours\" must be a list of contours")?;
-            if list.is_empty() {
-                return Err("\"contours\" is empty".to_string());
-            }
-            list.iter()
-                .enumerate()
-                .map(|(k, c)| ring_of(c, k))
-                .collect()
+/// Drop vertices equal to their predecessor (and, for closed contours, a last vertex equal to
+/// the first). Returns the points and how many were dropped.
+pub fn drop_repeats(points: &[Point], closed: bool) -> (Vec<Point>, usize) {
+    let mut out: Vec<Point> = Vec::with_capacity(points.len());
+    for &p in points {
+        if out.last() != Some(&p) {
+            out.push(p);
         }
-        _ => Err("expected a list of points or an object with \"contours\"".to_string()),
     }
-}
-
-fn ring_of(value: &Value, contour: usize) -> Result<Vec<Point>, String> {
-    let list = value
-        .as_array()
-        .ok_or_else(|| format!("contour {contour} must be a list of [x, y] points"))?;
-    list.iter()
-        .enumerate()
-        .map(|(i, p)| point_of(p, contour, i))
-        .collect()
-}
-
-fn point_of(value: &Value, contour: usize, vertex: usize) -> Result<Point, String> {
-    let bad =
-        || format!("contour {contour}, vertex {vertex}: expected a point [x, y] of two numbers");
-    let pair = value.as_array().ok_or_else(bad)?;
-    if pair.len() != 2 {
-        return Err(bad());
+    while closed && out.len() > 1 && out.first() == out.last() {
+        out.pop();
     }
-    let x = pair[0].as_f64().ok_or_else(bad)?;
-    let y = pair[1].as_f64().ok_or_else(bad)?;
-    Ok(Point::new(x, y))
+    let dropped = points.len() - out.len();
+    (out, dropped)
 }
 
 #[cfg(test)]
@@ -117,32 +99,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn both_shapes_parse() {
-        let one = parse_key(b"[[0,0],[1,0],[0,1]]").unwrap();
-        assert_eq!(one.len(), 1);
-        let two = parse_key(br#"{"contours": [[[0,0],[1,0],[0,1]], [[5,5],[6,5],[5,6]]], "x": 1}"#)
-            .unwrap();
-        assert_eq!(two.len(), 2);
-        assert_eq!(two[1][2], Point::new(5.0, 6.0));
-    }
-
-    #[test]
-    fn errors_name_the_place() {
-        let e = parse_key(br#"[[0,0],[1,"a"],[0,1]]"#).unwrap_err();
-        assert_eq!(
-            e,
-            "contour 0, vertex 1: expected a point [x, y] of two numbers"
-        );
-        assert!(parse_key(b"").unwrap_err().contains("empty"));
-        assert!(parse_key(b"[[0,0],[1e999,0]]")
-            .unwrap_err()
-            .contains("invalid JSON"));
-        let deep = "[".repeat(100_000);
-        assert!(parse_key(deep.as_bytes())
-            .unwrap_err()
-            .contains("invalid JSON"));
-        assert!(parse_key(&[0xff, 0xfe, 0x00])
-            .unwrap_err()
-            .contains("UTF-8"));
+    fn repeats_are_dropped_and_counted() {
+        let p = |x: f64| Point::new(x, 0.0);
+        let (pts, n) = drop_repeats(&[p(0.), p(1.), p(1.), p(2.), p(0.)], true);
+        assert_eq!((pts.len(), n), (3, 2));
+        let (pts, n) = drop_repeats(&[p(0.), p(1.), p(0.)], false);
+        assert_eq!((pts.len(), n), (3, 0));
     }
 }

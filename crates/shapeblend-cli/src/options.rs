@@ -35,12 +35,13 @@ pub struct BlendArgs {
     /// Closure of intrinsic in-betweens.
     #[arg(long, value_enum, default_value = "edges")]
     pub closure: ClosureArg,
-    /// Anchor point: vertex:K, centroid or mean.
-    #[arg(long, default_value = "centroid", value_parser = parse_anchor)]
-    pub anchor: Anchor,
-    /// Angle line: edge:K, vertices:I,J, principal or mean (the mean edge rotation).
-    #[arg(long = "angle-line", default_value = "mean", value_parser = parse_angle_line)]
-    pub angle_line: AngleLine,
+    /// Anchor point: vertex:K, centroid or mean [default: centroid; vertex:0 for open paths].
+    #[arg(long, value_parser = parse_anchor)]
+    pub anchor: Option<Anchor>,
+    /// Angle line: edge:K, vertices:I,J, principal or mean (the mean edge rotation)
+    /// [default: mean; edge:0 for open paths].
+    #[arg(long = "angle-line", value_parser = parse_angle_line)]
+    pub angle_line: Option<AngleLine>,
     /// Whole extra turns of the angle line from the first key to the second.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub turns: i32,
@@ -50,8 +51,18 @@ pub struct BlendArgs {
 }
 
 impl BlendArgs {
-    /// The library options.
+    /// The library options for closed rings.
     pub fn options(&self) -> BlendOptions {
+        self.options_with(Anchor::Centroid, AngleLine::MeanRotation)
+    }
+
+    /// The library options for open polylines: anchored at the first point and oriented by the
+    /// first edge unless the flags say otherwise.
+    pub fn open_options(&self) -> BlendOptions {
+        self.options_with(Anchor::Vertex(0), AngleLine::Edge(0))
+    }
+
+    fn options_with(&self, anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
         BlendOptions {
             method: match self.method {
                 MethodArg::Intrinsic => Method::Intrinsic,
@@ -60,8 +71,8 @@ impl BlendArgs {
             closure: match self.closure {
                 ClosureArg::Edges => Closure::EdgeTweak,
             },
-            anchor: self.anchor,
-            angle_line: self.angle_line,
+            anchor: self.anchor.unwrap_or(anchor),
+            angle_line: self.angle_line.unwrap_or(angle_line),
             turns: self.turns,
             ..BlendOptions::default()
         }
@@ -111,6 +122,56 @@ pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
             }
         }
     }
+}
+
+/// Static sheet layouts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SheetArg {
+    /// Frames side by side in a grid.
+    Grid,
+    /// Frames drawn over each other, faint to strong.
+    Onion,
+}
+
+/// What to draw beside the blend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CompareArg {
+    /// Straight-line vertex paths.
+    Linear,
+}
+
+/// Reading and writing options.
+#[derive(Args, Debug, Clone)]
+pub struct IoArgs {
+    /// Curve flattening tolerance in the input's units [default: 1/1000 of the view-box
+    /// diagonal].
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Write a static sheet of all frames instead of an animation (.svg, .png).
+    #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "grid")]
+    pub sheet: Option<SheetArg>,
+    /// Columns of a grid sheet [default: about square].
+    #[arg(long)]
+    pub columns: Option<usize>,
+    /// Larger side of raster output in pixels.
+    #[arg(long, default_value_t = 480)]
+    pub size: u32,
+    /// Frames per second of animations.
+    #[arg(long, default_value_t = 24.0)]
+    pub fps: f64,
+    /// Background colour (CSS colour, or `none` for transparent).
+    #[arg(long, default_value = "white")]
+    pub background: String,
+    /// Draw another method's blend beside this one.
+    #[arg(long, value_enum)]
+    pub compare: Option<CompareArg>,
+    /// Draw vertex trajectories; with a value, every K-th vertex [default when given: about 60
+    /// paths per contour].
+    #[arg(long, num_args = 0..=1, default_missing_value = "0")]
+    pub paths: Option<usize>,
+    /// Ghost the two keys under every frame.
+    #[arg(long = "show-keys")]
+    pub show_keys: bool,
 }
 
 #[cfg(test)]

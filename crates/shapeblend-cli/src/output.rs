@@ -1,77 +1,34 @@
-//! Writing results: JSON frames, and atomic file writes.
+//! Writing results: JSON on standard output, or any format of the formats crate by the
+//! extension of `-o`, with a progress bar for long renders.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
-use serde::Serialize;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use shapeblend::ShapeFrame;
+use shapeblend_io::{Contour, FrameData, OutputOptions, Panel, Styling};
 
 use crate::fail::Failure;
-use crate::keys::io_reason;
 
-#[derive(Serialize)]
-struct FramesJson<'a> {
-    frames: Vec<FrameJson<'a>>,
-}
-
-#[derive(Serialize)]
-struct FrameJson<'a> {
-    t: f64,
-    contours: Vec<Vec<[f64; 2]>>,
-    #[serde(skip)]
-    _frame: std::marker::PhantomData<&'a ()>,
-}
-
-/// The frames as `{"frames": [{"t": …, "contours": [[[x, y], …], …]}, …]}` with full `f64`
-/// precision (shortest round-trip representation).
-pub fn frames_json(frames: &[ShapeFrame]) -> String {
-    let doc = FramesJson {
-        frames: frames
-            .iter()
-            .map(|f| FrameJson {
-                t: f.t,
-                contours: f
-                    .contours
-                    .iter()
-                    .map(|c| c.points.iter().map(|p| [p.x, p.y]).collect())
-                    .collect(),
-                _frame: std::marker::PhantomData,
-            })
-            .collect(),
-    };
-    // Serialising plain numbers and lists cannot fail; non-finite numbers become null, and
-    // the blend never produces them (checked before writing).
-    serde_json::to_string(&doc).unwrap_or_else(|_| String::from("{\"frames\":[]}"))
-}
-
-/// Write `bytes` to `path` atomically: into a temporary file in the same folder, then renamed
-/// over the target. A failure leaves no partial file and the old file (if any) untouched.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    let name = path.display().to_string();
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    if !dir.is_dir() {
-        return Err(Failure::input(format!(
-            "{name}: the folder {} does not exist",
-            dir.display()
-        )));
-    }
-    if path.is_dir() {
-        return Err(Failure::input(format!("{name}: is a folder")));
-    }
-    let fail =
-        |e: std::io::Error| Failure::input(format!("{name}: cannot write: {}", io_reason(&e)));
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".shapeblend-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(fail)?;
-    tmp.write_all(bytes).map_err(fail)?;
-    tmp.as_file().sync_all().map_err(fail)?;
-    tmp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
+/// Frames of the core as frames of the formats crate; `closed[k]` says whether contour `k` is
+/// a ring.
+pub fn to_frame_data(frames: &[ShapeFrame], closed: &[bool]) -> Vec<FrameData> {
+    frames
+        .iter()
+        .map(|f| FrameData {
+            t: f.t,
+            contours: f
+                .contours
+                .iter()
+                .zip(closed)
+                .map(|(c, &closed)| Contour {
+                    points: c.points.clone(),
+                    closed,
+                })
+                .collect(),
+        })
+        .collect()
 }
 
 /// Write to standard output (for `-o -` or no `-o`).
@@ -80,4 +37,34 @@ pub fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
     out.write_all(bytes)
         .and_then(|_| out.flush())
         .map_err(|e| Failure::input(format!("standard output: {e}")))
+}
+
+/// Write `panels` to `name` (format by extension), showing a progress bar on standard error
+/// once a render has taken more than a second (never when standard error is not a terminal).
+pub fn write_panels(
+    name: &str,
+    panels: &[Panel],
+    styling: &Styling,
+    opts: &OutputOptions,
+) -> Result<Vec<PathBuf>, Failure> {
+    let start = Instant::now();
+    let mut bar: Option<ProgressBar> = None;
+    let mut progress = |done: usize, total: usize| {
+        if bar.is_none() && start.elapsed() > Duration::from_secs(1) && done < total {
+            let b = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+            if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} frames") {
+                b.set_style(style.progress_chars("=> "));
+            }
+            b.set_message(format!("writing {name}"));
+            bar = Some(b);
+        }
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
+        }
+    };
+    let result = shapeblend_io::write_output(name, panels, styling, opts, &mut progress);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    result.map_err(|e| Failure::input(e.to_string()))
 }

@@ -5,9 +5,10 @@
 //! Either one ring, `[[x, y], …]`, or an object with a `contours` key holding a list of rings,
 //! `{"contours": [[[x, y], …], …]}` (other keys such as `source` or `licence` are ignored).
 //! An optional `"closed": [true, false, …]` key marks open polylines (default: all closed).
-//! Points are in user units, y down (like the shared silhouette files). Closed rings are
-//! oriented like SVG input (outer positive, holes negative, by even-odd nesting), consecutive
-//! duplicates and a repeated first point are dropped. Vertex counts are *not* checked here
+//! Points are in user units, y down (like the shared silhouette files). Contours are taken
+//! exactly as given — no reorientation and no de-duplication — because JSON keys are exact
+//! data whose vertex `i` may be matched by index; the command line reports and repairs
+//! repeated vertices, and the core refuses what it cannot blend. Vertex counts are *not* checked here
 //! (that is the core's job); only the JSON's shape: a string where a number belongs, a point
 //! with three numbers, wrong nesting — each gives a one-line error naming the place. serde_json's
 //! recursion limit (128 levels) stays on, so absurdly deep nesting is an error, not a crash.
@@ -20,7 +21,7 @@
 
 use crate::error::IoError;
 use crate::geom;
-use crate::model::{Contour, Drawing, FillRule, FrameData, Style, Styling};
+use crate::model::{Contour, Drawing, FrameData, Style, Styling};
 use kurbo::{Point, Rect};
 use serde_json::Value;
 
@@ -131,12 +132,13 @@ pub fn read_json(text: &str, label: &str) -> Result<Drawing, IoError> {
             )))
         }
     };
-    let mut contours: Vec<Contour> = rings
+    let contours: Vec<Contour> = rings
         .into_iter()
         .enumerate()
-        .map(|(i, mut pts)| {
+        .map(|(i, pts)| {
+            // Taken as given: no de-duplication and no reorientation. JSON keys are exact data
+            // (vertex i may be matched by index), so repairs are the caller's, and reported.
             let closed = closed_flags.as_ref().is_none_or(|f| f[i]);
-            geom::dedup(&mut pts, closed, 0.0);
             Contour {
                 points: pts,
                 closed,
@@ -149,7 +151,6 @@ pub fn read_json(text: &str, label: &str) -> Result<Drawing, IoError> {
             msg: "the JSON holds no points".into(),
         });
     }
-    geom::orient_for_fill(&mut contours, FillRule::EvenOdd);
     let view_box = geom::bounds(contours.iter()).unwrap_or(Rect::ZERO);
     let styling = Styling::single(contours.len(), Style::default());
     Ok(Drawing {

@@ -25,7 +25,15 @@ fn one_ring_or_an_object_with_contours() {
     )
     .expect("object");
     assert_eq!(obj.contours.len(), 2);
-    assert!(!obj.contours[0].is_hole() && obj.contours[1].is_hole());
+    // Taken as given: both run the same way, so neither is a hole; a reversed inner ring is.
+    assert!(!obj.contours[0].is_hole() && !obj.contours[1].is_hole());
+    let holed = read_json(
+        r#"{"contours": [[[0,0],[100,0],[100,100],[0,100]], [[20,20],[20,80],[80,80],[80,20]]]}"#,
+        "h.json",
+    )
+    .expect("object");
+    assert!(!holed.contours[0].is_hole() && holed.contours[1].is_hole());
+    assert_eq!(holed.contours[1].points[1], Point::new(20.0, 80.0));
     assert_eq!(obj.view_box, kurbo::Rect::new(0.0, 0.0, 100.0, 100.0));
     let open = read_json(
         r#"{"contours": [[[0,0],[1,1],[2,0]]], "closed": [false]}"#,
@@ -36,9 +44,11 @@ fn one_ring_or_an_object_with_contours() {
 }
 
 #[test]
-fn a_repeated_first_vertex_is_dropped() {
+fn json_points_are_kept_exactly() {
+    // No repair here: the command line reports repeated vertices and drops them.
     let d = read_json("[[0,0],[10,0],[10,10],[0,0]]", "a.json").expect("ring");
-    assert_eq!(d.contours[0].points.len(), 3);
+    assert_eq!(d.contours[0].points.len(), 4);
+    assert_eq!(d.contours[0].points[3], Point::new(0.0, 0.0));
 }
 
 #[test]

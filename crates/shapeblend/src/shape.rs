@@ -101,6 +101,16 @@ impl ShapeBlend {
 
     /// Precompute the blend of contour pairs (contour `k` in messages is `pairs[k]`).
     pub fn from_pairs(pairs: &[ContourPair], options: &BlendOptions) -> Result<ShapeBlend> {
+        ShapeBlend::from_pairs_with_open(pairs, options, options)
+    }
+
+    /// As [`ShapeBlend::from_pairs`], with other options (typically the anchor and angle line)
+    /// for open polylines.
+    pub fn from_pairs_with_open(
+        pairs: &[ContourPair],
+        options: &BlendOptions,
+        open: &BlendOptions,
+    ) -> Result<ShapeBlend> {
         let parts = pairs
             .iter()
             .enumerate()
@@ -110,7 +120,7 @@ impl ShapeBlend {
                         Part::Closed(Blend::for_contour(a, b, options, k)?)
                     }
                     ContourPair::Matched(Outline::Open(a), Outline::Open(b)) => {
-                        Part::Open(OpenBlend::new(a, b, options, k)?)
+                        Part::Open(OpenBlend::new(a, b, open, k)?)
                     }
                     ContourPair::Matched(..) => {
                         return Err(Error::ClosedOpenMismatch { contour: k })

@@ -1,0 +1,293 @@
+//! `shapeblend blend`: read two keys, match their contours, blend, write.
+
+use shapeblend::{frame_times, ContourPair, Method, Outline, ShapeBlend, ShapeFrame};
+use shapeblend_io::{Color, Contour, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout};
+
+use crate::fail::{from_lib, Failure};
+use crate::keys::{read_key, Key};
+use crate::options::{BlendArgs, IoArgs, SheetArg};
+use crate::output::{to_frame_data, write_panels, write_stdout};
+
+/// Options of `shapeblend blend`.
+#[derive(clap::Args, Debug)]
+pub struct BlendCmd {
+    /// First key (t = 0): `x.json`, `x.svg`, `x.svg#id`, `font.ttf#A`, `font.ttf#g@wght=900`.
+    pub a: String,
+    /// Second key (t = 1).
+    pub b: String,
+    /// Blend parameter of one frame (repeatable).
+    #[arg(long = "t", allow_hyphen_values = true)]
+    pub t: Vec<f64>,
+    /// Number of evenly spaced frames, t = k/(N−1) [default: 11 when no --t is given].
+    #[arg(long)]
+    pub frames: Option<usize>,
+    /// Allow --t outside [0, 1] (within [−MAX_EXTRAPOLATION, 1 + MAX_EXTRAPOLATION]).
+    #[arg(long)]
+    pub extrapolate: bool,
+    #[command(flatten)]
+    pub blend: BlendArgs,
+    #[command(flatten)]
+    pub io: IoArgs,
+    /// Print per-frame diagnostics on standard error.
+    #[arg(long, short)]
+    pub verbose: bool,
+    /// Output: .json, .svg (animated, or --sheet), .gif, .png (animated PNG), a folder `dir/`
+    /// or a pattern `frame-%03d.png`; `-` or absent for JSON on standard output.
+    #[arg(short, long)]
+    pub output: Option<String>,
+}
+
+/// Largest number of frames one run may ask for.
+pub const MAX_FRAMES: usize = 100_000;
+
+/// How far `--extrapolate` may go beyond [0, 1].
+pub const MAX_EXTRAPOLATION: f64 = 100.0;
+
+fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
+    if !cmd.t.is_empty() && cmd.frames.is_some() {
+        return Err(Failure::usage("give either --t or --frames, not both"));
+    }
+    if let Some(n) = cmd.frames {
+        if n == 0 || n > MAX_FRAMES {
+            return Err(Failure::usage(format!(
+                "--frames must be between 1 and {MAX_FRAMES}, got {n}"
+            )));
+        }
+        return Ok(frame_times(n).collect());
+    }
+    if cmd.t.is_empty() {
+        return Ok(frame_times(11).collect());
+    }
+    for &t in &cmd.t {
+        if !t.is_finite() {
+            return Err(Failure::usage(format!("--t {t} is not a finite number")));
+        }
+        if !cmd.extrapolate && !(0.0..=1.0).contains(&t) {
+            return Err(Failure::usage(format!(
+                "--t {t} is outside [0, 1]; add --extrapolate to allow it"
+            )));
+        }
+        if !(-MAX_EXTRAPOLATION..=1.0 + MAX_EXTRAPOLATION).contains(&t) {
+            return Err(Failure::usage(format!(
+                "--t {t} is too far outside [0, 1] (at most {MAX_EXTRAPOLATION} beyond)"
+            )));
+        }
+    }
+    if cmd.t.len() > MAX_FRAMES {
+        return Err(Failure::usage(format!("at most {MAX_FRAMES} frames")));
+    }
+    Ok(cmd.t.clone())
+}
+
+/// Contours paired by order: contour k of the first key travels to contour k of the second.
+fn pair_by_order(a: &Key, b: &Key) -> Result<Vec<ContourPair>, Failure> {
+    if a.outlines.len() != b.outlines.len() {
+        return Err(Failure::input(format!(
+            "{}, {}: the keys have {} and {} contours; pairing by order needs equal counts",
+            a.name,
+            b.name,
+            a.outlines.len(),
+            b.outlines.len()
+        )));
+    }
+    Ok(a.outlines
+        .iter()
+        .cloned()
+        .zip(b.outlines.iter().cloned())
+        .map(|(x, y)| ContourPair::Matched(x, y))
+        .collect())
+}
+
+/// Whether each pair's contour is closed (for writing).
+pub fn closed_flags(pairs: &[ContourPair]) -> Vec<bool> {
+    pairs
+        .iter()
+        .map(|p| {
+            matches!(
+                p,
+                ContourPair::Matched(Outline::Closed(_), _)
+                    | ContourPair::Grows {
+                        to: Outline::Closed(_),
+                        ..
+                    }
+                    | ContourPair::Shrinks {
+                        from: Outline::Closed(_),
+                        ..
+                    }
+            )
+        })
+        .collect()
+}
+
+/// Blend every frame, checking that each is finite.
+pub fn blend_frames(
+    blend: &ShapeBlend,
+    times: &[f64],
+    context: &str,
+) -> Result<Vec<ShapeFrame>, Failure> {
+    let mut frames = Vec::with_capacity(times.len());
+    for &t in times {
+        let f = blend.at(t).map_err(|e| from_lib(context, e))?;
+        if f
+            .contours
+            .iter()
+            .flat_map(|c| c.points.iter())
+            .any(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(Failure::input(format!(
+                "{context}: the in-between at t = {t} is not finite (coordinates too large?)"
+            )));
+        }
+        frames.push(f);
+    }
+    Ok(frames)
+}
+
+/// Build the output options from the flags.
+pub fn output_options(io: &IoArgs, keys: Option<(&[ContourPair], bool)>) -> Result<OutputOptions, Failure> {
+    let background = Color::parse_css(&io.background)
+        .map_err(|e| Failure::usage(format!("--background: {e}")))?;
+    if !(io.fps.is_finite() && io.fps > 0.0 && io.fps <= 1000.0) {
+        return Err(Failure::usage("--fps must be a number in (0, 1000]"));
+    }
+    if io.size == 0 || io.size > 16384 {
+        return Err(Failure::usage("--size must be between 1 and 16384 pixels"));
+    }
+    let mut overlays = Overlays::default();
+    if let Some((pairs, show)) = keys {
+        if show {
+            let key = |first: bool| -> Vec<Contour> {
+                pairs
+                    .iter()
+                    .filter_map(|p| match (p, first) {
+                        (ContourPair::Matched(a, _), true) | (ContourPair::Shrinks { from: a, .. }, true) => Some(a),
+                        (ContourPair::Matched(_, b), false) | (ContourPair::Grows { to: b, .. }, false) => Some(b),
+                        _ => None,
+                    })
+                    .map(|o| Contour {
+                        points: o.points().to_vec(),
+                        closed: matches!(o, Outline::Closed(_)),
+                    })
+                    .collect()
+            };
+            overlays.keys = vec![key(true), key(false)];
+        }
+    }
+    if let Some(k) = io.paths {
+        let every = if k > 0 {
+            k
+        } else {
+            let most = keys
+                .map(|(pairs, _)| pairs.iter().map(pair_len).max().unwrap_or(1))
+                .unwrap_or(1);
+            most.div_ceil(60).max(1)
+        };
+        overlays.paths_every = Some(every);
+    }
+    Ok(OutputOptions {
+        size: io.size,
+        fps: io.fps,
+        background,
+        sheet: io.sheet.map(|s| match s {
+            SheetArg::Grid => SheetLayout::Grid {
+                columns: io.columns,
+            },
+            SheetArg::Onion => SheetLayout::Onion,
+        }),
+        overlays,
+        ..OutputOptions::default()
+    })
+}
+
+fn pair_len(p: &ContourPair) -> usize {
+    match p {
+        ContourPair::Matched(a, _) => a.points().len(),
+        ContourPair::Grows { to, .. } => to.points().len(),
+        ContourPair::Shrinks { from, .. } => from.points().len(),
+    }
+}
+
+/// Run `shapeblend blend`.
+pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
+    let times = times(cmd)?;
+    if let Some(tol) = cmd.io.tolerance {
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(Failure::usage("--tolerance must be a positive number"));
+        }
+    }
+    let read = ReadOptions {
+        tolerance: cmd.io.tolerance,
+    };
+    let a = read_key(&cmd.a, &read)?;
+    let b = read_key(&cmd.b, &read)?;
+    let context = format!("{}, {}", a.name, b.name);
+    let pairs = pair_by_order(&a, &b)?;
+    let options = cmd.blend.options();
+    let open = cmd.blend.open_options();
+    let blend = ShapeBlend::from_pairs_with_open(&pairs, &options, &open)
+        .map_err(|e| from_lib(&context, e))?;
+    let frames = blend_frames(&blend, &times, &context)?;
+    report(cmd, &frames);
+    let closed = closed_flags(&pairs);
+    let data = to_frame_data(&frames, &closed);
+    let compare = match cmd.io.compare {
+        Some(_) => {
+            let lin = |o: &shapeblend::BlendOptions| shapeblend::BlendOptions {
+                method: Method::Linear,
+                ..*o
+            };
+            let linear = ShapeBlend::from_pairs_with_open(&pairs, &lin(&options), &lin(&open))
+                .map_err(|e| from_lib(&context, e))?;
+            Some(to_frame_data(&blend_frames(&linear, &times, &context)?, &closed))
+        }
+        None => None,
+    };
+    let out = cmd.output.as_deref().unwrap_or("-");
+    if out == "-" {
+        if compare.is_some() {
+            return Err(Failure::usage("--compare draws pictures; give -o with .svg, .gif or .png"));
+        }
+        let json = shapeblend_io::json_io::frames_to_json(&data);
+        return write_stdout(json.as_bytes());
+    }
+    let opts = output_options(&cmd.io, Some((&pairs, cmd.io.show_keys)))?;
+    let label = match cmd.blend.method {
+        crate::options::MethodArg::Intrinsic => "intrinsic",
+        crate::options::MethodArg::Linear => "linear",
+    };
+    let mut panels = vec![Panel {
+        label: Some(label),
+        frames: &data,
+    }];
+    if let Some(c) = &compare {
+        panels.push(Panel {
+            label: Some("linear"),
+            frames: c,
+        });
+    }
+    let styling = a.drawing.styling.for_contours(&data[0].contours);
+    let written = write_panels(out, &panels, &styling, &opts)?;
+    if cmd.verbose {
+        for w in written {
+            eprintln!("wrote {}", w.display());
+        }
+    }
+    Ok(())
+}
+
+fn report(cmd: &BlendCmd, frames: &[ShapeFrame]) {
+    for f in frames {
+        for (k, c) in f.contours.iter().enumerate() {
+            let d = &c.diagnostics;
+            if cmd.verbose {
+                eprintln!(
+                    "t={:.6} contour {k}: closure gap {:.3e}, max relative tweak {:.3e}, rotation {:.6} rad",
+                    f.t, d.closure_gap, d.max_relative_tweak, d.rotation
+                );
+            }
+            if let Some(w) = d.warning() {
+                eprintln!("shapeblend: warning: t={} contour {k}: {w}", f.t);
+            }
+        }
+    }
+}
