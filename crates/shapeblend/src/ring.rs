@@ -202,7 +202,7 @@ impl AreaMoments {
     pub fn principal_axis(&self) -> (f64, f64) {
         let diff = self.sxx - self.syy;
         let angle = 0.5 * (2.0 * self.sxy).atan2(diff);
-        let spread = (diff * diff + 4.0 * self.sxy * self.sxy).sqrt();
+        let spread = diff.hypot(2.0 * self.sxy); // no under/overflow of the squares
         let trace = self.sxx + self.syy;
         let anisotropy = if trace > 0.0 { spread / trace } else { 0.0 };
         let angle = if angle <= -std::f64::consts::FRAC_PI_2 {
@@ -224,11 +224,21 @@ pub fn area_moments(points: &[Point]) -> Option<AreaMoments> {
         return None;
     }
     let o = vertex_mean(points);
+    // Work in units of the largest coordinate offset from the vertex mean: the sums below are
+    // of degree 2 to 4 in the coordinates and would overflow (or underflow) for shapes larger
+    // than about 1e77 (smaller than about 1e−77) although the results are representable.
+    let scale = points
+        .iter()
+        .map(|p| (*p - o).x.abs().max((*p - o).y.abs()))
+        .fold(0.0_f64, f64::max);
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
     let (mut a2, mut cx, mut cy, mut ixx, mut ixy, mut iyy, mut per) =
         (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for i in 0..n {
-        let p = points[i] - o;
-        let q = points[(i + 1) % n] - o;
+        let p = (points[i] - o) / scale;
+        let q = (points[(i + 1) % n] - o) / scale;
         let c = p.cross(q);
         a2 += c;
         cx += (p.x + q.x) * c;
@@ -247,12 +257,14 @@ pub fn area_moments(points: &[Point]) -> Option<AreaMoments> {
     let sxx = ixx / 12.0 / area - c.x * c.x;
     let syy = iyy / 12.0 / area - c.y * c.y;
     let sxy = ixy / 24.0 / area - c.x * c.y;
+    // Back to the caller's units.
+    let s2 = scale * scale;
     Some(AreaMoments {
-        area,
-        centroid: o + c,
-        sxx,
-        sxy,
-        syy,
+        area: area * s2,
+        centroid: o + c * scale,
+        sxx: sxx * s2,
+        sxy: sxy * s2,
+        syy: syy * s2,
     })
 }
 

@@ -57,6 +57,13 @@ pub const RIGID_TOL: f64 = 1e-12;
 #[derive(Clone, Debug, PartialEq)]
 pub struct EdgeTweak {
     weights: Vec<f64>,
+    /// `1 / max_i L_ABi²`: [`EdgeTweak::close`] works with the weights divided by their
+    /// largest, which leaves the minimiser unchanged (the objective is only scaled) but keeps
+    /// `E, F, G` and `EG − F²` of order one whatever the size of the shape; with raw `L_ABi²`
+    /// the determinant (∝ size⁴) overflows for shapes larger than about 1e77 and underflows
+    /// for shapes smaller than about 1e−77, and valid rings were refused as "all edges
+    /// parallel".
+    inv_max_weight: f64,
 }
 
 /// What one closure did.
@@ -97,7 +104,16 @@ impl EdgeTweak {
                 })
                 .collect()
         };
-        EdgeTweak { weights }
+        let max_weight = weights.iter().copied().fold(0.0_f64, f64::max);
+        let inv_max_weight = if max_weight > 0.0 && max_weight.is_finite() {
+            1.0 / max_weight
+        } else {
+            1.0
+        };
+        EdgeTweak {
+            weights,
+            inv_max_weight,
+        }
     }
 
     /// The weights `L_ABi²`.
@@ -110,7 +126,9 @@ impl EdgeTweak {
     /// singular (all directions parallel).
     pub fn close(&self, lbar: &[f64], dirs: &[Vec2], lengths: &mut [f64]) -> Option<TweakReport> {
         let (mut e, mut f, mut g, mut gap) = (0.0, 0.0, 0.0, Vec2::ZERO);
+        let k = self.inv_max_weight;
         for ((&w, &l), d) in self.weights.iter().zip(lbar).zip(dirs) {
+            let w = w * k; // scaled weights, same minimiser (see `inv_max_weight`)
             e += w * d.x * d.x; // eq. 10
             f += w * d.x * d.y; // eq. 11
             g += w * d.y * d.y; // eq. 12
@@ -135,7 +153,7 @@ impl EdgeTweak {
             .zip(lengths.iter_mut())
             .enumerate()
         {
-            let s = -0.5 * w * (l1 * d.x + l2 * d.y); // eq. 17
+            let s = -0.5 * (w * k) * (l1 * d.x + l2 * d.y); // eq. 17
             *out = l + s;
             let rel = s.abs() / l.abs();
             if rel > report.max_relative {
@@ -161,6 +179,32 @@ mod tests {
         let t = EdgeTweak::new(&[1.0, 2.0, 3.0], &[1.0, 2.5, 3.0]);
         assert_eq!(t.weights()[1], 0.25);
         assert!((t.weights()[0] - (0.5e-4f64).powi(2)).abs() < 1e-24);
+    }
+
+    #[test]
+    fn closure_is_scale_invariant() {
+        // Regression: with raw weights L_AB² the determinant EG − F² (∝ size⁴) overflowed
+        // (underflowed) for shapes of size ≳ 1e77 (≲ 1e−77) and closure was refused.
+        let dirs = [
+            Vec2::new(1., 0.),
+            Vec2::new(0., 1.),
+            Vec2::new(-1., 0.),
+            Vec2::new(0., -1.),
+        ];
+        let mut unit = [0.0; 4];
+        EdgeTweak::new(&[1.0, 1.0, 1.0, 1.0], &[2.0, 1.0, 2.0, 1.5])
+            .close(&[1.5, 1.0, 1.0, 1.25], &dirs, &mut unit)
+            .unwrap();
+        for s in [1e-120, 1e120] {
+            let scaled = |v: [f64; 4]| v.map(|x| x * s);
+            let mut out = [0.0; 4];
+            EdgeTweak::new(&scaled([1.0; 4]), &scaled([2.0, 1.0, 2.0, 1.5]))
+                .close(&scaled([1.5, 1.0, 1.0, 1.25]), &dirs, &mut out)
+                .unwrap();
+            for (o, u) in out.iter().zip(unit) {
+                assert!((o / s - u).abs() < 1e-12, "{s:e}: {out:?} vs {unit:?}");
+            }
+        }
     }
 
     #[test]
