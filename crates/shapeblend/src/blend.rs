@@ -23,7 +23,7 @@ use std::f64::consts::TAU;
 use kurbo::{Point, Vec2};
 
 use crate::branches;
-use crate::closure::{Closure, EdgeTweak};
+use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
 use crate::placement::{Anchor, AngleLine, Placement};
@@ -211,7 +211,7 @@ impl Blend {
             Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
             Method::Linear => None,
         };
-        Ok(Blend {
+        let mut blend = Blend {
             contour,
             a: a.clone(),
             b: b.clone(),
@@ -224,7 +224,26 @@ impl Blend {
             placement,
             branch_moves,
             mean_rotation,
-        })
+        };
+        // A principal-axis line follows the axis of the unplaced in-between through the
+        // blend (see `Placement::set_axis_track`): sample it once here.
+        if let Some(placement) = &blend.placement {
+            if placement.wants_axis_track() {
+                let mut q = Vec::with_capacity(blend.len());
+                let samples: Vec<Option<f64>> = crate::placement::axis_track_times()
+                    .map(|t| {
+                        blend
+                            .walk(t, 0.0, &mut q)
+                            .ok()
+                            .and_then(|_| placement.axis_of(&q))
+                    })
+                    .collect();
+                if let Some(p) = blend.placement.as_mut() {
+                    p.set_axis_track(&samples);
+                }
+            }
+        }
+        Ok(blend)
     }
 
     /// Number of vertices.
@@ -312,8 +331,23 @@ impl Blend {
         placement: &Placement,
         points: &mut Vec<Point>,
     ) -> Result<FrameDiagnostics> {
+        let report = self.walk(t, placement.frame_spin(t), points)?;
+        // Step 4: section 3.
+        let rotation = placement.place(t, points)?;
+        Ok(FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            max_relative_tweak: report.max_relative,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            rotation,
+        })
+    }
+
+    /// Steps 1–3: the unplaced in-between at `t` (directions turned by `spin`), starting at
+    /// the origin, written into `points` (cleared first).
+    fn walk(&self, t: f64, spin: f64, points: &mut Vec<Point>) -> Result<TweakReport> {
+        points.clear();
         let n = self.len();
-        let spin = placement.frame_spin(t);
         // Step 1: eq. 5 and eq. 3–4/8.
         let lbar = self.interpolated_lengths(t);
         let dirs: Vec<Vec2> = self
@@ -341,15 +375,7 @@ impl Blend {
             p += lengths[i] * dirs[i];
             points.push(p);
         }
-        // Step 4: section 3.
-        let rotation = placement.place(t, points)?;
-        Ok(FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            max_relative_tweak: report.max_relative,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            rotation,
-        })
+        Ok(report)
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)` (just `t = 0` when `count` is 1).

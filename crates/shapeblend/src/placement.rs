@@ -17,9 +17,13 @@
 //! The principal axis is a line without a direction, so `Δ` is known only modulo π. The
 //! in-betweens are built in a frame whose edge directions interpolate those of the keys
 //! (`α_i(t) = (1 − t)·α̃_Ai + t·α̃_Bi`, with the branch of the second key chosen so that the
-//! length-weighted mean edge rotation `ρ̄` lies in [−π, π]); the axis rotation `Δ` is the one
-//! congruent modulo π to the measured axes that is nearest to `ρ̄`, and the axis of each
-//! in-between is taken on the side nearest its predicted direction. Nothing depends on vertex
+//! length-weighted mean edge rotation `ρ̄` lies in [−π, π]). In that frame the axis of the
+//! unplaced in-between moves continuously with `t`; [`crate::Blend::new`] samples it at 65
+//! values of `t` and follows it modulo π. The axis rotation `Δ` is the change along that
+//! track (congruent modulo π to the measured axes of the keys), and the axis of each
+//! in-between is taken on the side nearest the track. (When the track cannot be followed
+//! because some sampled in-between has no defined axis, `Δ` is the value nearest to `ρ̄` and
+//! the side the one nearest `φ(t)`.) Nothing depends on vertex
 //! labels, so relabelling the start vertex of both keys leaves every in-between unchanged, and
 //! nothing flips by 180° between consecutive frames. [`AngleLine::MeanRotation`] uses that
 //! interpolating frame itself: it needs no axis and works for round shapes.
@@ -69,6 +73,18 @@ pub(crate) struct Placement {
     line: LinePlan,
     spin: f64,
     axis_tolerance: f64,
+    /// For the principal axis: the axis direction of the unplaced in-between sampled at
+    /// `t = k/(len − 1)` and unwrapped modulo π into a continuous track (empty when it could
+    /// not be followed; see [`Placement::set_axis_track`]).
+    axis_track: Vec<f64>,
+}
+
+/// Number of intervals at which [`Placement::set_axis_track`] samples the in-between's axis.
+pub(crate) const AXIS_TRACK_INTERVALS: usize = 64;
+
+/// The parameters `t = k / AXIS_TRACK_INTERVALS`, `k = 0 … AXIS_TRACK_INTERVALS`.
+pub(crate) fn axis_track_times() -> impl Iterator<Item = f64> {
+    (0..=AXIS_TRACK_INTERVALS).map(|k| k as f64 / AXIS_TRACK_INTERVALS as f64)
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -185,7 +201,66 @@ impl Placement {
             line,
             spin: TAU * f64::from(options.turns),
             axis_tolerance,
+            axis_track: Vec::new(),
         })
+    }
+
+    /// Whether [`Placement::set_axis_track`] should be called (principal-axis lines only).
+    pub(crate) fn wants_axis_track(&self) -> bool {
+        matches!(self.line, LinePlan::Axis { .. })
+    }
+
+    /// The axis of the unplaced in-between `q(t)` (the interpolating frame, before any
+    /// rotation) at `t = k/(samples.len() − 1)`, in (−π/2, π/2], or `None` where it is not
+    /// defined.
+    ///
+    /// The axis of `q(t)` moves continuously with `t` while it is defined. The rotation
+    /// `Δ` is taken as the change of that continuous track from the first key to the
+    /// second (congruent modulo π to the measured axes, as it must be), and each in-between
+    /// takes the side of its axis nearest the track. Choosing `Δ` instead as the value nearest
+    /// the mean edge rotation `ρ̄` could disagree with the track by π; the correction
+    /// `φ(t) − axis(q(t))` then had to grow from 0 to π across the blend and the side choice
+    /// flipped the in-between by 180° where it crossed π/2. When some sample has no defined
+    /// axis the track cannot be followed and the `ρ̄` rule is kept.
+    pub(crate) fn set_axis_track(&mut self, samples: &[Option<f64>]) {
+        let LinePlan::Axis { phi_a, delta } = &mut self.line else {
+            return;
+        };
+        if samples.len() < 2 || samples.iter().any(Option::is_none) {
+            return;
+        }
+        let mut track = Vec::with_capacity(samples.len());
+        let mut prev = *phi_a;
+        for axis in samples.iter().flatten() {
+            prev = axis + PI * ((prev - axis) / PI).round();
+            track.push(prev);
+        }
+        // The end of the track is the second key's axis up to rounding; use the measured
+        // axis on the track's side so that the second key comes back exactly.
+        let end = track[track.len() - 1];
+        let phi_b = *phi_a + *delta;
+        let phi_b = phi_b + PI * ((end - phi_b) / PI).round();
+        *delta = phi_b - *phi_a;
+        self.axis_track = track;
+    }
+
+    /// The principal-axis direction of an unplaced in-between, with this placement's
+    /// tolerance.
+    pub(crate) fn axis_of(&self, q: &[Point]) -> Option<f64> {
+        axis_of(q, self.axis_tolerance).map(|(angle, _)| angle)
+    }
+
+    /// The tracked axis direction at `t` (piecewise linear between samples, extended
+    /// linearly beyond [0, 1]), or `None` without a track.
+    fn tracked_axis(&self, t: f64) -> Option<f64> {
+        let n = self.axis_track.len();
+        if n < 2 {
+            return None;
+        }
+        let x = t * (n - 1) as f64;
+        let k = (x.floor().max(0.0) as usize).min(n - 2);
+        let (a, b) = (self.axis_track[k], self.axis_track[k + 1]);
+        Some(a + (x - k as f64) * (b - a))
     }
 
     /// The extra rotation added to every direction of the interpolating frame at `t` (only
@@ -227,7 +302,8 @@ impl Placement {
                 })?;
                 moments = Some(m);
                 let predicted = phi_a + t * delta;
-                let side = nearest_axis_side(axis, predicted);
+                let reference = self.tracked_axis(t).unwrap_or(predicted);
+                let side = nearest_axis_side(axis, reference);
                 predicted + t * self.spin - side
             }
         };
@@ -250,12 +326,12 @@ impl Placement {
     }
 }
 
-/// The direction `axis + kπ` nearest to `predicted`.
-fn nearest_axis_side(axis: f64, predicted: f64) -> f64 {
-    let a = axis + PI * ((predicted - axis) / PI).round();
-    debug_assert!((a - predicted).abs() <= FRAC_PI_2 + 1e-9);
-    // Keep to the same 2π branch as `predicted` (only the difference matters).
-    nearest_branch(a, predicted)
+/// The direction `axis + kπ` nearest to `reference`.
+fn nearest_axis_side(axis: f64, reference: f64) -> f64 {
+    let a = axis + PI * ((reference - axis) / PI).round();
+    debug_assert!((a - reference).abs() <= FRAC_PI_2 + 1e-9);
+    // Keep to the same 2π branch as `reference` (only the difference matters).
+    nearest_branch(a, reference)
 }
 
 #[cfg(test)]
