@@ -210,8 +210,13 @@ fn elongated_pair() -> impl Strategy<Value = (Vec<Point>, Vec<Point>, usize)> {
     })
 }
 
+/// Relabelling the start vertex of both keys by `k` leaves every in-between unchanged, and
+/// consecutive frames (t step 1/200) never flip: a 180° turn of a frame would move vertices by
+/// about the size of the shape in one step, while the blend moves them by a few hundredths.
+/// Besides an absolute bound (0.25 × size per step) every step must be within 3× the larger of
+/// its two neighbours (a flip is an isolated jump; smooth motion changes its step by O(1/200)).
 fn relabel_check(line: AngleLine, random_pairs: bool) {
-    let (worst_same, worst_step) = (Max::default(), Max::default());
+    let (worst_same, worst_step, worst_ratio) = (Max::default(), Max::default(), Max::default());
     let run = |(a, b, k): (Vec<Point>, Vec<Point>, usize)| {
         let n = a.len();
         let (ra, rb) = (Ring::new(a.clone()).unwrap(), Ring::new(b.clone()).unwrap());
@@ -219,7 +224,7 @@ fn relabel_check(line: AngleLine, random_pairs: bool) {
         let blend = Blend::new(&ra, &rb, &opts).unwrap();
         let relabelled = Blend::new(&ra.rotated_start(k), &rb.rotated_start(k), &opts).unwrap();
         let size = diameter(&a).max(diameter(&b));
-        let mut prev: Option<Vec<Point>> = None;
+        let mut frames = Vec::with_capacity(201);
         for step in 0..=200 {
             let t = f64::from(step) / 200.0;
             let f = blend.at(t).unwrap();
@@ -228,11 +233,22 @@ fn relabel_check(line: AngleLine, random_pairs: bool) {
             let undone: Vec<Point> = (0..n).map(|i| g.points[(i + n - k) % n]).collect();
             let rel = worst_same.record(max_dist(&f.points, &undone) / size);
             prop_assert!(rel <= 1e-9, "{line:?} t={t}: relabelled differs by {rel:e}");
-            if let Some(p) = &prev {
-                let rel = worst_step.record(max_dist(p, &f.points) / size);
-                prop_assert!(rel <= 0.1, "{line:?} t={t}: frame jumps by {rel:e}");
-            }
-            prev = Some(f.points);
+            frames.push(f.points);
+        }
+        let steps: Vec<f64> = frames
+            .windows(2)
+            .map(|w| max_dist(&w[0], &w[1]) / size)
+            .collect();
+        for (i, &st) in steps.iter().enumerate() {
+            worst_step.record(st);
+            prop_assert!(st <= 0.25, "{line:?} step {i}: frame jumps by {st:e}");
+            let before = if i > 0 { steps[i - 1] } else { 0.0 };
+            let after = steps.get(i + 1).copied().unwrap_or(0.0);
+            let ratio = worst_ratio.record(st / before.max(after).max(1e-9));
+            prop_assert!(
+                ratio <= 3.0,
+                "{line:?} step {i}: {st:e} vs {before:e}, {after:e}"
+            );
         }
         Ok(())
     };
@@ -243,10 +259,12 @@ fn relabel_check(line: AngleLine, random_pairs: bool) {
     }
     println!(
         "start-vertex invariance ({line:?}, {} pairs): largest difference / size = {:.3e}; \
-         largest vertex move between frames 1/200 apart / size = {:.3e}",
+         largest vertex move between frames 1/200 apart / size = {:.3e}; \
+         largest step / larger neighbouring step = {:.3}",
         if random_pairs { "random" } else { "elongated" },
         worst_same.get(),
-        worst_step.get()
+        worst_step.get(),
+        worst_ratio.get()
     );
 }
 
@@ -408,4 +426,105 @@ fn blends_are_scale_invariant() {
         }
     }
     println!("scale invariance 1e-140 … 1e140: largest difference / size = {worst:.3e}");
+}
+
+/// Largest change of the placement rotation between consecutive frames (t step 1/200), and
+/// the smallest anisotropy of the in-betweens' area moments; `None` if a frame fails.
+fn rotation_steps(blend: &Blend) -> Option<(f64, f64, Vec<Vec<Point>>)> {
+    let (mut worst, mut min_aniso, mut prev) = (0.0_f64, 1.0_f64, None::<f64>);
+    let mut frames = Vec::new();
+    for step in 0..=200 {
+        let f = blend.at(f64::from(step) / 200.0).ok()?;
+        let (_, aniso) = shapeblend::ring::area_moments(&f.points)?.principal_axis();
+        min_aniso = min_aniso.min(aniso);
+        let rot = f.diagnostics.rotation;
+        if let Some(p) = prev {
+            worst = worst.max(wrap(rot - p).abs());
+        }
+        prev = Some(rot);
+        frames.push(f.points);
+    }
+    Some((worst, min_aniso, frames))
+}
+
+/// Regression: two unrelated keys whose in-betweens keep a well-defined axis (anisotropy
+/// ≥ 0.11 throughout), but whose axis, followed through the blend, turns by Δ ≈ 1.43 while
+/// the mean edge rotation is ρ̄ ≈ 3.05. Choosing Δ ≡ axis_B − axis_A (mod π) nearest ρ̄ gave
+/// Δ ≈ 4.57 = 1.43 + π, so the correction from the in-between's axis to φ(t) had to grow from 0
+/// to π and the frame flipped by 180° at t ≈ 0.39 (placement rotation +1.56 → −1.52).
+#[test]
+fn principal_axis_follows_the_inbetween_and_does_not_flip() {
+    let a = pts(&[
+        (0.15100394921144264, 0.30780728834935717),
+        (-0.33230656093185773, 0.8097095052891732),
+        (-0.9745844699282321, 0.07833455265425215),
+        (-0.3302637856548666, -0.48982320126404383),
+        (0.4594846601957705, -0.6275671886754768),
+        (0.4546445145367096, -0.015186228641107358),
+        (0.9359236790095253, 0.34990896942667554),
+    ]);
+    let b = pts(&[
+        (-0.04046841154499403, -0.5172676653461232),
+        (1.5558877549098482, 0.4242928335284831),
+        (1.5010810090193334, 1.2069554911676266),
+        (2.0627494618064754, 2.174877315214625),
+        (1.2339792077706448, 2.047860268000079),
+        (-0.15382756152951016, 1.1423859962787144),
+        (0.47481666442672854, 0.6477903686717054),
+    ]);
+    let (ra, rb) = (Ring::new(a.clone()).unwrap(), Ring::new(b.clone()).unwrap());
+    let blend = Blend::new(
+        &ra,
+        &rb,
+        &options(Anchor::Centroid, AngleLine::PrincipalAxis),
+    )
+    .unwrap();
+    let (worst, min_aniso, frames) = rotation_steps(&blend).unwrap();
+    assert!(min_aniso > 0.1, "{min_aniso}");
+    assert!(
+        worst < 0.05,
+        "placement rotation jumps by {worst} between frames"
+    );
+    for w in frames.windows(2) {
+        assert!(max_dist(&w[0], &w[1]) < 0.05 * diameter(&b));
+    }
+    assert!(max_dist(&frames[0], &a) < 1e-12 * diameter(&a));
+    assert!(max_dist(&frames[200], &b) < 1e-12 * diameter(&b));
+    println!("axis-track regression: largest rotation change between frames = {worst:.3e}");
+}
+
+/// Random unrelated pairs with the principal axis: wherever the in-betweens keep a clearly
+/// defined axis (anisotropy ≥ 0.05 in every frame), the placement rotation never jumps between
+/// consecutive frames (a 180° flip would jump by π) and the keys come back.
+#[test]
+fn principal_axis_never_flips_on_random_pairs() {
+    let (worst, tested) = (Max::default(), std::cell::Cell::new(0));
+    check(pair(), |p| {
+        let (ra, rb) = (
+            Ring::new(p.a.clone()).unwrap(),
+            Ring::new(p.b.clone()).unwrap(),
+        );
+        let opts = options(Anchor::Centroid, AngleLine::PrincipalAxis);
+        let Ok(blend) = Blend::new(&ra, &rb, &opts) else {
+            return Ok(());
+        };
+        let Some((jump, min_aniso, frames)) = rotation_steps(&blend) else {
+            return Ok(());
+        };
+        if min_aniso < 0.05 {
+            return Ok(()); // near-isotropic in-betweens: the axis itself swings
+        }
+        tested.set(tested.get() + 1);
+        worst.record(jump);
+        prop_assert!(jump < PI / 4.0, "placement rotation jumps by {jump}");
+        prop_assert!(max_dist(&frames[0], &p.a) <= 1e-12 * diameter(&p.a));
+        prop_assert!(max_dist(&frames[200], &p.b) <= 1e-12 * diameter(&p.b));
+        Ok(())
+    });
+    println!(
+        "principal axis on random pairs ({} of the cases anisotropic throughout): \
+         largest rotation change between frames 1/200 apart = {:.3e} rad",
+        tested.get(),
+        worst.get()
+    );
 }

@@ -11,13 +11,21 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
 
 /// A bounded, reproducible proptest configuration: 64 cases, a fixed seed (CI runs the same
-/// cases every time), no regression files written into the source tree.
+/// cases every time), no regression files written into the source tree. For a deeper run set
+/// `PROPTEST_CASES` (and `PROPTEST_RNG_SEED` for other cases), e.g.
+/// `PROPTEST_CASES=5000 PROPTEST_RNG_SEED=7 cargo test -p shapeblend --release`.
 pub fn config() -> Config {
+    let env = Config::default(); // reads PROPTEST_CASES, PROPTEST_RNG_SEED
+    let set = |name: &str| std::env::var_os(name).is_some();
     Config {
-        cases: 64,
-        rng_seed: RngSeed::Fixed(0x5ea7_be11),
+        cases: if set("PROPTEST_CASES") { env.cases } else { 64 },
+        rng_seed: if set("PROPTEST_RNG_SEED") {
+            env.rng_seed
+        } else {
+            RngSeed::Fixed(0x5ea7_be11)
+        },
         failure_persistence: None,
-        ..Config::default()
+        ..env
     }
 }
 
