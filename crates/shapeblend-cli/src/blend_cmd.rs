@@ -128,8 +128,7 @@ pub fn blend_frames(
     let mut frames = Vec::with_capacity(times.len());
     for &t in times {
         let f = blend.at(t).map_err(|e| from_lib(context, e))?;
-        if f
-            .contours
+        if f.contours
             .iter()
             .flat_map(|c| c.points.iter())
             .any(|p| !(p.x.is_finite() && p.y.is_finite()))
@@ -144,7 +143,10 @@ pub fn blend_frames(
 }
 
 /// Build the output options from the flags.
-pub fn output_options(io: &IoArgs, keys: Option<(&[ContourPair], bool)>) -> Result<OutputOptions, Failure> {
+pub fn output_options(
+    io: &IoArgs,
+    keys: Option<(&[ContourPair], bool)>,
+) -> Result<OutputOptions, Failure> {
     let background = Color::parse_css(&io.background)
         .map_err(|e| Failure::usage(format!("--background: {e}")))?;
     if !(io.fps.is_finite() && io.fps > 0.0 && io.fps <= 1000.0) {
@@ -160,8 +162,10 @@ pub fn output_options(io: &IoArgs, keys: Option<(&[ContourPair], bool)>) -> Resu
                 pairs
                     .iter()
                     .filter_map(|p| match (p, first) {
-                        (ContourPair::Matched(a, _), true) | (ContourPair::Shrinks { from: a, .. }, true) => Some(a),
-                        (ContourPair::Matched(_, b), false) | (ContourPair::Grows { to: b, .. }, false) => Some(b),
+                        (ContourPair::Matched(a, _), true)
+                        | (ContourPair::Shrinks { from: a, .. }, true) => Some(a),
+                        (ContourPair::Matched(_, b), false)
+                        | (ContourPair::Grows { to: b, .. }, false) => Some(b),
                         _ => None,
                     })
                     .map(|o| Contour {
@@ -238,14 +242,19 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
             };
             let linear = ShapeBlend::from_pairs_with_open(&pairs, &lin(&options), &lin(&open))
                 .map_err(|e| from_lib(&context, e))?;
-            Some(to_frame_data(&blend_frames(&linear, &times, &context)?, &closed))
+            Some(to_frame_data(
+                &blend_frames(&linear, &times, &context)?,
+                &closed,
+            ))
         }
         None => None,
     };
     let out = cmd.output.as_deref().unwrap_or("-");
     if out == "-" {
         if compare.is_some() {
-            return Err(Failure::usage("--compare draws pictures; give -o with .svg, .gif or .png"));
+            return Err(Failure::usage(
+                "--compare draws pictures; give -o with .svg, .gif or .png",
+            ));
         }
         let json = shapeblend_io::json_io::frames_to_json(&data);
         return write_stdout(json.as_bytes());

@@ -38,7 +38,11 @@ pub fn demo_arm() -> (Vec<kurbo::Point>, Vec<kurbo::Point>) {
         joints: vec![120f64.to_radians()],
     };
     // Data are y-up; pictures are y-down: mirror so the arm swings up on screen.
-    let flip = |v: Vec<kurbo::Point>| v.into_iter().map(|p| kurbo::Point::new(p.x, -p.y)).collect();
+    let flip = |v: Vec<kurbo::Point>| {
+        v.into_iter()
+            .map(|p| kurbo::Point::new(p.x, -p.y))
+            .collect()
+    };
     (flip(arm.outline(&a)), flip(arm.outline(&b)))
 }
 
@@ -55,11 +59,17 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         return Err(Failure::usage("--frames must be between 2 and 1000"));
     }
     std::fs::create_dir_all(&cmd.output).map_err(|e| {
-        Failure::input(format!("{}: cannot create the folder: {e}", cmd.output.display()))
+        Failure::input(format!(
+            "{}: cannot create the folder: {e}",
+            cmd.output.display()
+        ))
     })?;
     let (a, b) = demo_arm();
     let ring = |p| Ring::new(p).map_err(|e| from_lib("built-in arm", e));
-    let pairs = vec![ContourPair::Matched(Outline::Closed(ring(a)?), Outline::Closed(ring(b)?))];
+    let pairs = vec![ContourPair::Matched(
+        Outline::Closed(ring(a)?),
+        Outline::Closed(ring(b)?),
+    )];
     let closed = closed_flags(&pairs);
     let times: Vec<f64> = frame_times(cmd.frames).collect();
     let mut sequences = Vec::new();
@@ -68,8 +78,12 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
             method,
             ..BlendOptions::default()
         };
-        let blend = ShapeBlend::from_pairs(&pairs, &options).map_err(|e| from_lib("built-in arm", e))?;
-        sequences.push(to_frame_data(&blend_frames(&blend, &times, "built-in arm")?, &closed));
+        let blend =
+            ShapeBlend::from_pairs(&pairs, &options).map_err(|e| from_lib("built-in arm", e))?;
+        sequences.push(to_frame_data(
+            &blend_frames(&blend, &times, "built-in arm")?,
+            &closed,
+        ));
     }
     let style = Style {
         fill: Some(shapeblend_io::Paint::Color(Color::rgb(0x4a, 0x7b, 0xd1))),
@@ -105,8 +119,16 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         },
     ];
     let jobs: Vec<(String, Vec<Panel>, OutputOptions)> = vec![
-        (file(&cmd.output, "arm.json")?, vec![intrinsic], base.clone()),
-        (file(&cmd.output, "arm-linear.json")?, vec![linear], base.clone()),
+        (
+            file(&cmd.output, "arm.json")?,
+            vec![intrinsic],
+            base.clone(),
+        ),
+        (
+            file(&cmd.output, "arm-linear.json")?,
+            vec![linear],
+            base.clone(),
+        ),
         (file(&cmd.output, "arm.svg")?, vec![intrinsic], base.clone()),
         (
             file(&cmd.output, "arm-compare.gif")?,

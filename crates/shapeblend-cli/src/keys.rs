@@ -39,7 +39,9 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
             };
             return Err(Failure::input(format!("{spec}: {why}")));
         }
-        Ok(m) if m.is_dir() => return Err(Failure::input(format!("{spec}: is a folder, not a file"))),
+        Ok(m) if m.is_dir() => {
+            return Err(Failure::input(format!("{spec}: is a folder, not a file")))
+        }
         Ok(m) if m.len() > MAX_FILE_BYTES => {
             return Err(Failure::input(format!(
                 "{spec}: the file is larger than {} MiB",
@@ -49,7 +51,8 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
         Ok(m) if m.len() == 0 => return Err(Failure::input(format!("{spec}: the file is empty"))),
         Ok(_) => {}
     }
-    let drawing = shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
+    let drawing =
+        shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
     let total: usize = drawing.contours.iter().map(|c| c.points.len()).sum();
     if total > MAX_VERTICES {
         return Err(Failure::input(format!(

@@ -47,6 +47,17 @@ pub fn write_panels(
     styling: &Styling,
     opts: &OutputOptions,
 ) -> Result<Vec<PathBuf>, Failure> {
+    // A folder output (`dir/`) is created; any other output needs its folder to exist.
+    if !name.ends_with('/') && !name.ends_with(std::path::MAIN_SEPARATOR) {
+        if let Some(dir) = std::path::Path::new(name).parent() {
+            if !dir.as_os_str().is_empty() && !dir.is_dir() {
+                return Err(Failure::input(format!(
+                    "{name}: the folder {} does not exist",
+                    dir.display()
+                )));
+            }
+        }
+    }
     let start = Instant::now();
     let mut bar: Option<ProgressBar> = None;
     let mut progress = |done: usize, total: usize| {

@@ -158,13 +158,7 @@ fn bad_input_exits_1_with_one_line() {
         p,
         &["blend", "a.json", "nan.json"],
         1,
-        "nan.json: contour 0, vertex 2",
-    );
-    assert_fails(
-        p,
-        &["blend", "dup.json", "a.json"],
-        1,
-        "dup.json: contour 0: edge from vertex 1 to vertex 2 has zero length",
+        "nan.json: bad JSON: contour 0, vertex 2: y is a string",
     );
     assert_fails(p, &["blend", "a.json", "line.json"], 1, "collinear");
     assert_fails(
@@ -179,7 +173,7 @@ fn bad_input_exits_1_with_one_line() {
         p,
         &["blend", "a.json", "garbage.json"],
         1,
-        "garbage.json: invalid JSON",
+        "garbage.json: bad JSON",
     );
     assert_fails(
         p,
@@ -200,6 +194,37 @@ fn bad_input_exits_1_with_one_line() {
         1,
         "principal axis",
     );
+}
+
+#[test]
+fn repeated_vertices_are_dropped_with_a_warning() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", SQUARE);
+    write(
+        d.path(),
+        "dup.json",
+        "[[0,0],[2,0],[2,0],[2,2],[0,2],[0,0]]",
+    );
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "dup.json",
+            "--t",
+            "1",
+            "--correspond",
+            "index",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("dup.json: contour 0: dropped 2 repeated vertex(es)"),
+        "{}",
+        stderr(&o)
+    );
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["frames"][0]["contours"][0].as_array().unwrap().len(), 4);
 }
 
 #[test]
@@ -284,9 +309,12 @@ fn demo_writes_json_and_a_sheet() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("arm-sheet.svg"), "{text}");
     let v: Value =
-        serde_json::from_slice(&std::fs::read(d.path().join("out/arm-intrinsic.json")).unwrap())
-            .unwrap();
-    assert_eq!(v["frames"].as_array().unwrap().len(), 9);
-    let svg = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.matches("<path").count() == 18);
+        serde_json::from_slice(&std::fs::read(d.path().join("out/arm.json")).unwrap()).unwrap();
+    assert_eq!(v["frames"].as_array().unwrap().len(), 24);
+    let svg = std::fs::read_to_string(d.path().join("out/arm.svg")).unwrap();
+    assert!(svg.contains("<animate") && svg.contains("repeatCount=\"indefinite\""));
+    let gif = std::fs::read(d.path().join("out/arm-compare.gif")).unwrap();
+    assert!(gif.starts_with(b"GIF89a"));
+    let sheet = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
+    assert!(sheet.contains("<svg"));
 }
