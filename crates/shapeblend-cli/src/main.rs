@@ -27,7 +27,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Blend two keys and write the in-betweens.
-    Blend(blend_cmd::BlendCmd),
+    Blend(Box<blend_cmd::BlendCmd>),
     /// Blend built-in keys and write example outputs into a folder.
     Demo(demo::DemoCmd),
 }
