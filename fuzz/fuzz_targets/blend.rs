@@ -1,10 +1,18 @@
 //! Fuzz the blend: arbitrary rings and options must never panic, and a successful frame must
 //! be finite.
+//!
+//! With the top bit of the first byte clear, one pair of rings goes through [`Blend`]; with it
+//! set, a [`ShapeBlend`] of three contour pairs — a matched pair of rings or of open
+//! polylines, a contour that grows, and one that shrinks — goes through the command line's
+//! path ([`ShapeBlend::from_pairs_with_open`]).
 #![no_main]
 
 use kurbo::Point;
 use libfuzzer_sys::fuzz_target;
-use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, Method, Ring};
+use shapeblend::{
+    Anchor, AngleLine, Blend, BlendOptions, ContourPair, Method, Outline, Polyline, Ring,
+    ShapeBlend,
+};
 
 fn f64s(data: &[u8]) -> impl Iterator<Item = f64> + '_ {
     data.chunks_exact(8).map(|c| {
@@ -12,6 +20,14 @@ fn f64s(data: &[u8]) -> impl Iterator<Item = f64> + '_ {
         b.copy_from_slice(c);
         f64::from_le_bytes(b)
     })
+}
+
+fn finite(points: &[Point]) -> bool {
+    points.iter().all(|p| p.x.is_finite() && p.y.is_finite())
+}
+
+fn size(points: &[Point]) -> f64 {
+    points.iter().map(|p| p.x.abs().max(p.y.abs())).fold(0.0, f64::max)
 }
 
 fuzz_target!(|data: &[u8]| {
@@ -41,19 +57,66 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let pts = |s: &[f64]| s.chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect::<Vec<_>>();
+    let t = values[4 * n];
+    if head[0] & 0x80 != 0 {
+        shape(&options, head[1] & 0x20 != 0, pts(&values[..2 * n]), pts(&values[2 * n..4 * n]), t);
+        return;
+    }
     let (Ok(a), Ok(b)) = (Ring::new(pts(&values[..2 * n])), Ring::new(pts(&values[2 * n..4 * n]))) else {
         return;
     };
     let Ok(blend) = Blend::new(&a, &b, &options) else {
         return;
     };
-    let t = values[4 * n];
     if let Ok(frame) = blend.at(t) {
         // A successful in-between is finite unless the inputs are near overflow; the blend
         // must say so by an error rather than return non-finite points for moderate inputs.
-        let size = a.points().iter().chain(b.points()).map(|p| p.x.abs().max(p.y.abs())).fold(0.0, f64::max);
+        let size = size(a.points()).max(size(b.points()));
         if size < 1e100 && t.abs() <= 1e3 {
-            assert!(frame.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()), "{frame:?}");
+            assert!(finite(&frame.points), "{frame:?}");
         }
     }
 });
+
+/// The multi-contour blend: the matched pair (open or closed), plus the first key's contour
+/// growing from the origin and the second's shrinking to (1, 1).
+fn shape(options: &BlendOptions, open: bool, a: Vec<Point>, b: Vec<Point>, t: f64) {
+    let outline = |p: Vec<Point>| -> Option<Outline> {
+        if open {
+            Polyline::new(p).ok().map(Outline::Open)
+        } else {
+            Ring::new(p).ok().map(Outline::Closed)
+        }
+    };
+    let (Some(oa), Some(ob)) = (outline(a.clone()), outline(b.clone())) else {
+        return;
+    };
+    let pairs = vec![
+        ContourPair::Matched(oa.clone(), ob.clone()),
+        ContourPair::Grows { to: oa, from: Point::ZERO },
+        ContourPair::Shrinks { from: ob, to: Point::new(1.0, 1.0) },
+    ];
+    let open_options = BlendOptions {
+        anchor: match options.anchor {
+            Anchor::Centroid => Anchor::Vertex(0),
+            other => other,
+        },
+        angle_line: match options.angle_line {
+            AngleLine::PrincipalAxis => AngleLine::Edge(0),
+            other => other,
+        },
+        ..*options
+    };
+    let Ok(blend) = ShapeBlend::from_pairs_with_open(&pairs, options, &open_options) else {
+        return;
+    };
+    if let Ok(frame) = blend.at(t) {
+        assert_eq!(frame.contours.len(), 3);
+        let size = size(&a).max(size(&b));
+        if size < 1e100 && t.abs() <= 1e3 {
+            for c in &frame.contours {
+                assert!(finite(&c.points), "{frame:?}");
+            }
+        }
+    }
+}

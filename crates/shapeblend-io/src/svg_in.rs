@@ -38,6 +38,11 @@ use usvg::tiny_skia_path::PathSegment;
 /// scale-free, so a font in 2048 units and an icon in 24 units get the same relative detail.
 pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-3;
 
+/// Most points one SVG file may flatten to (all paths together). A curve whose coordinates are
+/// huge compared with the tolerance (`1e22` in a 24-unit icon) would otherwise flatten to
+/// billions of points and exhaust memory; the reader estimates the count first and refuses.
+pub const MAX_FLATTENED_POINTS: usize = 4_000_000;
+
 /// Reads an SVG file; `id` selects one element (see the module docs). `label` names the file
 /// in errors.
 pub fn read_svg_file(
@@ -94,8 +99,20 @@ pub fn read_svg(
 
     let mut contours = Vec::new();
     let mut styling = Styling::default();
-    for p in paths {
-        let (mut cs, style) = convert_path(p, undo, tolerance);
+    let mut budget = MAX_FLATTENED_POINTS as f64;
+    for (k, p) in paths.into_iter().enumerate() {
+        let (mut cs, style) =
+            convert_path(p, undo, tolerance, &mut budget).map_err(|why| IoError::Invalid {
+                path: label.to_string(),
+                msg: format!(
+                    "path {}: {why}",
+                    if p.id().is_empty() {
+                        format!("#{k} (in document order)")
+                    } else {
+                        format!("\"{}\"", p.id())
+                    }
+                ),
+            })?;
         if cs.is_empty() {
             continue;
         }
@@ -213,14 +230,48 @@ fn paint(p: &usvg::Paint) -> Paint {
     }
 }
 
-/// Converts one usvg path to contours (in absolute coordinates) and its style.
-fn convert_path(p: &usvg::Path, undo: Affine, tolerance: f64) -> (Vec<Contour>, Style) {
+/// An upper estimate of the points [`kurbo::flatten`] makes of `bez` at `tolerance` (uniform
+/// subdivision bounds: a quadratic needs `√(|p0 − 2p1 + p2| / 4 tol)` pieces, a cubic
+/// `√(0.75 max |Δ²| / tol)`); infinite when a coordinate is not finite.
+fn flattened_points(bez: &BezPath, tolerance: f64) -> f64 {
+    let mut n = 0.0;
+    for seg in bez.segments() {
+        n += 1.0
+            + match seg {
+                kurbo::PathSeg::Line(_) => 0.0,
+                kurbo::PathSeg::Quad(q) => {
+                    let dd = (q.p0.to_vec2() - 2.0 * q.p1.to_vec2() + q.p2.to_vec2()).hypot();
+                    (dd / (4.0 * tolerance)).sqrt()
+                }
+                kurbo::PathSeg::Cubic(c) => {
+                    let d1 = (c.p0.to_vec2() - 2.0 * c.p1.to_vec2() + c.p2.to_vec2()).hypot();
+                    let d2 = (c.p1.to_vec2() - 2.0 * c.p2.to_vec2() + c.p3.to_vec2()).hypot();
+                    (0.75 * d1.max(d2) / tolerance).sqrt()
+                }
+            };
+    }
+    if n.is_nan() {
+        f64::INFINITY
+    } else {
+        n
+    }
+}
+
+/// Converts one usvg path to contours (in absolute coordinates) and its style. `Err` (why)
+/// when its transformed coordinates are not finite, or when it would flatten to more points
+/// than are left in `budget` (which is reduced by the estimate otherwise).
+fn convert_path(
+    p: &usvg::Path,
+    undo: Affine,
+    tolerance: f64,
+    budget: &mut f64,
+) -> Result<(Vec<Contour>, Style), String> {
     let mut style = Style {
         fill: None,
         ..Style::default()
     };
     if !p.is_visible() || (p.fill().is_none() && p.stroke().is_none()) {
-        return (Vec::new(), style);
+        return Ok((Vec::new(), style));
     }
     let affine = undo * to_affine(p.abs_transform());
     if let Some(f) = p.fill() {
@@ -250,6 +301,18 @@ fn convert_path(p: &usvg::Path, undo: Affine, tolerance: f64) -> (Vec<Contour>, 
         }
     }
     bez.apply_affine(affine);
+    if !(bez.is_finite() && affine.is_finite()) {
+        return Err(
+            "its coordinates are not finite after its transforms (an absurd transform?)".into(),
+        );
+    }
+    let estimate = flattened_points(&bez, tolerance);
+    if !(estimate <= *budget) {
+        return Err(format!(
+            "it would flatten to more than {MAX_FLATTENED_POINTS} points at tolerance {tolerance:.3e}; its coordinates are huge for the view box (or raise --tolerance)"
+        ));
+    }
+    *budget -= estimate;
 
     let mut contours = Vec::new();
     let mut current: Vec<Point> = Vec::new();
@@ -285,5 +348,5 @@ fn convert_path(p: &usvg::Path, undo: Affine, tolerance: f64) -> (Vec<Contour>, 
     if !current.is_empty() {
         finish(&mut current, false, &mut contours);
     }
-    (contours, style)
+    Ok((contours, style))
 }

@@ -40,7 +40,9 @@ impl Polyline {
         }
         for i in 0..points.len() - 1 {
             let d = points[i + 1] - points[i];
-            if d.x == 0.0 && d.y == 0.0 {
+            // Also an edge so short that its length underflows to 0 (coordinates near 1e-162
+            // and below): lengths and directions of such an edge are meaningless.
+            if d.hypot() == 0.0 {
                 return Err(Error::ZeroLengthEdge {
                     contour,
                     vertex: i,

@@ -54,7 +54,9 @@ impl Ring {
         for i in 0..n {
             let j = (i + 1) % n;
             let d = points[j] - points[i];
-            if d.x == 0.0 && d.y == 0.0 {
+            // Also an edge so short that its length underflows to 0 (coordinates near 1e-162
+            // and below): lengths and directions of such an edge are meaningless.
+            if d.hypot() == 0.0 {
                 return Err(Error::ZeroLengthEdge {
                     contour,
                     vertex: i,

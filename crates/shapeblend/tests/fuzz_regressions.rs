@@ -35,3 +35,56 @@ fn fuzzing_test_case_01() {
             .all(|p| p.x.is_finite() && p.y.is_finite()));
     }
 }
+
+/// Open polylines with subnormal coordinates (edges about 1e-317 long), anchored at vertex 2
+/// and oriented by vertices 2 → 0, blended at a subnormal t: the in-between came out all NaN
+/// without an error. The edge lengths underflowed to 0 (kurbo's `hypot` squares); such edges
+/// are now refused as zero-length when the polyline (or ring) is made.
+#[test]
+fn fuzzing_test_case_03() {
+    use shapeblend::{ContourPair, Outline, Polyline, ShapeBlend};
+    let p = Point::new;
+    let a = Polyline::new(vec![
+        p(2.0722615e-317, 2.0722615e-317),
+        p(0.0, 2.0722615e-317),
+        p(0.0, 0.0),
+    ]);
+    let b = Polyline::new(vec![
+        p(2.074285e-317, 0.0),
+        p(3.4766779039175e-310, -6.827617695772961e-229),
+        p(-6.828527034422786e-229, -6.828527034422786e-229),
+    ]);
+    assert!(
+        matches!(
+            a,
+            Err(shapeblend::Error::ZeroLengthEdge {
+                contour: 0,
+                vertex: 0,
+                next: 1
+            })
+        ),
+        "{a:?}"
+    );
+    let (Ok(a), Ok(b)) = (a, b) else {
+        return;
+    };
+    let options = BlendOptions {
+        anchor: Anchor::Vertex(2),
+        angle_line: AngleLine::Vertices(2, 0),
+        ..BlendOptions::default()
+    };
+    let pairs = [ContourPair::Matched(Outline::Open(a), Outline::Open(b))];
+    if let Ok(blend) = ShapeBlend::from_pairs(&pairs, &options) {
+        for t in [2.121995791e-314, 0.0, 0.5, 1.0] {
+            if let Ok(f) = blend.at(t) {
+                assert!(
+                    f.contours[0]
+                        .points
+                        .iter()
+                        .all(|q| q.x.is_finite() && q.y.is_finite()),
+                    "t = {t}: {f:?}"
+                );
+            }
+        }
+    }
+}
