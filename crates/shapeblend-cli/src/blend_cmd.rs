@@ -43,6 +43,10 @@ pub const MAX_FRAMES: usize = 100_000;
 /// How far `--extrapolate` may go beyond [0, 1].
 pub const MAX_EXTRAPOLATION: f64 = 100.0;
 
+/// Most output points (frames × vertices, × 2 with `--compare`) one run may make: the frames
+/// and their JSON are held in memory, so this caps what a run can take (a few hundred MB).
+pub const MAX_OUTPUT_POINTS: usize = 4_000_000;
+
 fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
     if !cmd.t.is_empty() && cmd.frames.is_some() {
         return Err(Failure::usage("give either --t or --frames, not both"));
@@ -211,13 +215,30 @@ fn pair_len(p: &ContourPair) -> usize {
     }
 }
 
-/// Run `shapeblend blend`.
+/// Run `shapeblend blend`. Warnings (repairs, self-crossing keys, folding in-betweens) are
+/// printed only when the run succeeds, after the output is written; a failure prints its one
+/// line and nothing else.
 pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
+    let mut warnings = Vec::new();
+    run_collecting(cmd, &mut warnings)?;
+    for w in warnings {
+        eprintln!("shapeblend: warning: {w}");
+    }
+    Ok(())
+}
+
+fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Failure> {
     let times = times(cmd)?;
     if let Some(tol) = cmd.io.tolerance {
         if !(tol.is_finite() && tol > 0.0) {
             return Err(Failure::usage("--tolerance must be a positive number"));
         }
+    }
+    // Check the drawing options and the output's name before any work, even when the options
+    // end up unused (JSON output).
+    output_options(&cmd.io, None)?;
+    if let Some(out) = cmd.output.as_deref().filter(|o| *o != "-") {
+        shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;
     }
     let read = ReadOptions {
         tolerance: cmd.io.tolerance,
@@ -226,12 +247,24 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
     let b = read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
     let pairs = pair_by_order(&a, &b)?;
+    let vertices: usize = pairs.iter().map(pair_len).sum();
+    let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
+    let points = vertices.saturating_mul(times.len()).saturating_mul(panels);
+    if points > MAX_OUTPUT_POINTS {
+        return Err(Failure::usage(format!(
+            "{} frame(s) of {vertices} vertices{} make {points} points, more than the limit of {MAX_OUTPUT_POINTS}; ask for fewer frames",
+            times.len(),
+            if panels > 1 { ", twice (--compare)," } else { "" }
+        )));
+    }
+    warnings.extend(a.warnings.iter().cloned());
+    warnings.extend(b.warnings.iter().cloned());
     let options = cmd.blend.options();
     let open = cmd.blend.open_options();
     let blend = ShapeBlend::from_pairs_with_open(&pairs, &options, &open)
         .map_err(|e| from_lib(&context, e))?;
     let frames = blend_frames(&blend, &times, &context)?;
-    report(cmd, &frames);
+    report(cmd, &frames, warnings);
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
     let compare = match cmd.io.compare {
@@ -284,7 +317,7 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
     Ok(())
 }
 
-fn report(cmd: &BlendCmd, frames: &[ShapeFrame]) {
+fn report(cmd: &BlendCmd, frames: &[ShapeFrame], warnings: &mut Vec<String>) {
     for f in frames {
         for (k, c) in f.contours.iter().enumerate() {
             let d = &c.diagnostics;
@@ -295,7 +328,7 @@ fn report(cmd: &BlendCmd, frames: &[ShapeFrame]) {
                 );
             }
             if let Some(w) = d.warning() {
-                eprintln!("shapeblend: warning: t={} contour {k}: {w}", f.t);
+                warnings.push(format!("t={} contour {k}: {w}", f.t));
             }
         }
     }

@@ -2,8 +2,10 @@
 //! into the core's outlines.
 //!
 //! Repairs are reported, never silent: consecutive repeated vertices (and a closing vertex that
-//! repeats the first) are dropped with a warning on standard error. Everything else the core
-//! refuses is an error naming the file, the contour and the vertex.
+//! repeats the first) are dropped with a warning. A ring that crosses itself is blended with a
+//! warning ([`crate::crossing`]). Warnings are collected in [`Key::warnings`] and printed by
+//! the command only when it succeeds, so a failing run prints exactly one line. Everything else
+//! the core refuses is an error naming the file, the contour and the vertex.
 
 use kurbo::Point;
 use shapeblend::{Outline, Polyline, Ring};
@@ -25,6 +27,8 @@ pub struct Key {
     pub drawing: Drawing,
     /// One outline per contour of the drawing, in order.
     pub outlines: Vec<Outline>,
+    /// Repairs made and doubts raised while reading, one line each (without `shapeblend: `).
+    pub warnings: Vec<String>,
 }
 
 /// Read and validate a key (`file.json`, `file.svg[#id]`, `font.ttf#glyph[@axis=value]`).
@@ -60,15 +64,37 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
         )));
     }
     let mut outlines = Vec::with_capacity(drawing.contours.len());
+    let mut warnings = Vec::new();
     for (k, c) in drawing.contours.iter().enumerate() {
         let (points, dropped) = drop_repeats(&c.points, c.closed);
+        let needed = if c.closed { 3 } else { 2 };
+        if dropped > 0 && points.len() < needed {
+            let kind = if c.closed {
+                "a ring"
+            } else {
+                "an open polyline"
+            };
+            return Err(Failure::input(if points.len() <= 1 && c.points.len() > 1 {
+                format!(
+                    "{spec}: contour {k}: all {} vertices are the same point; {kind} needs at least {needed} distinct vertices",
+                    c.points.len()
+                )
+            } else {
+                format!(
+                    "{spec}: contour {k} has {} distinct vertices ({dropped} repeated); {kind} needs at least {needed}",
+                    points.len()
+                )
+            }));
+        }
         if dropped > 0 {
-            eprintln!(
-                "shapeblend: warning: {spec}: contour {k}: dropped {dropped} repeated vertex(es)"
-            );
+            warnings.push(format!(
+                "{spec}: contour {k}: dropped {dropped} repeated vertex(es)"
+            ));
         }
         let outline = if c.closed {
-            Outline::Closed(Ring::with_contour(points, k).map_err(|e| from_lib(spec, e))?)
+            let ring = Ring::with_contour(points, k).map_err(|e| from_lib(spec, e))?;
+            warnings.extend(crate::crossing::warning(spec, k, ring.points()));
+            Outline::Closed(ring)
         } else {
             Outline::Open(Polyline::with_contour(points, k).map_err(|e| from_lib(spec, e))?)
         };
@@ -78,6 +104,7 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
         name: spec.to_string(),
         drawing,
         outlines,
+        warnings,
     })
 }
 

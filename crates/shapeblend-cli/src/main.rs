@@ -6,6 +6,7 @@
 //! nothing is written on failure.
 
 mod blend_cmd;
+mod crossing;
 mod demo;
 mod fail;
 mod keys;

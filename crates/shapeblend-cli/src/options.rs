@@ -145,7 +145,7 @@ pub enum CompareArg {
 pub struct IoArgs {
     /// Curve flattening tolerance in the input's units [default: 1/1000 of the view-box
     /// diagonal].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub tolerance: Option<f64>,
     /// Write a static sheet of all frames instead of an animation (.svg, .png).
     #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "grid")]
@@ -157,7 +157,7 @@ pub struct IoArgs {
     #[arg(long, default_value_t = 480)]
     pub size: u32,
     /// Frames per second of animations.
-    #[arg(long, default_value_t = 24.0)]
+    #[arg(long, default_value_t = 24.0, allow_hyphen_values = true)]
     pub fps: f64,
     /// Background colour (CSS colour, or `none` for transparent).
     #[arg(long, default_value = "white")]

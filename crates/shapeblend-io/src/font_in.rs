@@ -8,7 +8,8 @@
 //! # Coordinates
 //!
 //! Glyph outlines are in font units with y up. They are converted to y-down user units by
-//! `(x, ascender − y)`, so the glyph sits in the view box `0..advance × 0..(ascender − descender)`
+//! `(x, ascender − y)` (the `hhea` ascender of the default instance), so the glyph sits in the
+//! view box `0..advance × 0..(ascender − descender)`
 //! like text on a page, and every writer treats it like an SVG drawing.
 //!
 //! # Flattening with exact correspondence
@@ -277,6 +278,14 @@ pub fn read_glyph(
                 available: "none".into(),
             })?;
     }
+    if face.tables().cmap.is_none() {
+        // ttf-parser skips tables that lie past the end of the data: a truncated font "has" no
+        // glyphs, which would otherwise read as a missing character.
+        return Err(IoError::Font {
+            path: label.to_string(),
+            msg: "it has no character map (cmap table); is the file truncated?".into(),
+        });
+    }
     let missing = || IoError::GlyphMissing {
         path: label.to_string(),
         glyph: describe(sel.ch),
@@ -313,9 +322,18 @@ pub fn read_glyph(
         });
     }
     let eps = tol * 1e-3;
-    let ascender = f64::from(face.ascender());
-    let descender = f64::from(face.descender());
-    let advance = face.glyph_hor_advance(gid).map(f64::from).unwrap_or(upem);
+    // The metrics of the default instance, straight from `hhea` and `hmtx`: the same y flip for
+    // every instance of a variable glyph, and no HVAR/MVAR delta arithmetic, which overflows
+    // in ttf-parser 0.25 on malformed variation stores (fuzz case 05).
+    let hhea = face.tables().hhea;
+    let ascender = f64::from(hhea.ascender);
+    let descender = f64::from(hhea.descender);
+    let advance = face
+        .tables()
+        .hmtx
+        .and_then(|h| h.advance(gid))
+        .map(f64::from)
+        .unwrap_or(upem);
 
     let mut contours = Vec::new();
     for ((rs, rsegs), (ts, tsegs)) in refc.contours.iter().zip(&target.contours) {

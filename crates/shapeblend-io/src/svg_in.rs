@@ -10,7 +10,10 @@
 //! off).
 //!
 //! Every visible path in document order becomes contours, with its absolute transform applied
-//! and its curves flattened with [`kurbo::flatten`] at the tolerance of [`ReadOptions`]:
+//! and its curves flattened at uniform parameter steps, as many as the chord-error bound needs
+//! for the tolerance of [`ReadOptions`] (the same bounds as the font reader; the count is known
+//! before any point is made, so a hostile file cannot ask for billions, see
+//! [`MAX_FLATTENED_POINTS`]):
 //!
 //! * a path with a fill: every subpath is a closed contour (a fill closes open subpaths);
 //! * a path with only a stroke: a subpath with `Z` is a closed contour, one without is an open
@@ -29,7 +32,7 @@ use crate::error::IoError;
 use crate::geom;
 use crate::model::{Color, Contour, Drawing, FillRule, Paint, Shape, Style, Styling};
 use crate::output::ReadOptions;
-use kurbo::{Affine, BezPath, PathEl, Point, Rect};
+use kurbo::{Affine, BezPath, ParamCurve, PathEl, Point, Rect};
 use usvg::tiny_skia_path::PathSegment;
 
 /// The default flattening tolerance relative to the view box: `1e-3` × its diagonal
@@ -40,7 +43,8 @@ pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-3;
 
 /// Most points one SVG file may flatten to (all paths together). A curve whose coordinates are
 /// huge compared with the tolerance (`1e22` in a 24-unit icon) would otherwise flatten to
-/// billions of points and exhaust memory; the reader estimates the count first and refuses.
+/// billions of points and exhaust memory; the reader counts the points before making them and
+/// refuses.
 pub const MAX_FLATTENED_POINTS: usize = 4_000_000;
 
 /// Reads an SVG file; `id` selects one element (see the module docs). `label` names the file
@@ -65,6 +69,10 @@ pub fn read_svg(
     id: Option<&str>,
     opts: &ReadOptions,
 ) -> Result<Drawing, IoError> {
+    check_arcs(data).map_err(|msg| IoError::Invalid {
+        path: label.to_string(),
+        msg,
+    })?;
     let uopts = usvg::Options::default();
     let tree = usvg::Tree::from_data(data, &uopts).map_err(|e| IoError::Svg {
         path: label.to_string(),
@@ -146,6 +154,105 @@ pub fn read_svg(
         styling,
         view_box,
     })
+}
+
+/// Most cubic pieces the arcs (`A`/`a`) of one file's path data may become (each `<use>` may
+/// convert them again, so the count is multiplied by one plus the number of `<use>` elements).
+pub const MAX_ARC_PIECES: f64 = 1_000_000.0;
+
+/// usvg turns every arc of path data into cubics while parsing, as many as the arc's radius
+/// asks for at a fixed tolerance of 0.1 (kurbo's `Arc::append_iter`): an arc to a point at
+/// 1e56 becomes billions of cubics before this reader sees anything. So count them first,
+/// the same way, and refuse absurd path data. Documents that do not parse are left to usvg
+/// (which gives the error).
+fn check_arcs(data: &[u8]) -> Result<(), String> {
+    use svgtypes::PathSegment as S;
+    let unzipped;
+    let bytes = if data.starts_with(&[0x1f, 0x8b]) {
+        match usvg::decompress_svgz(data) {
+            Ok(u) => {
+                unzipped = u;
+                &unzipped[..]
+            }
+            Err(_) => return Ok(()),
+        }
+    } else {
+        data
+    };
+    let Ok(text) = std::str::from_utf8(bytes) else {
+        return Ok(());
+    };
+    let Ok(doc) = usvg::roxmltree::Document::parse(text) else {
+        return Ok(());
+    };
+    let uses = doc
+        .descendants()
+        .filter(|n| n.tag_name().name() == "use")
+        .count() as f64;
+    let mut pieces = 0.0;
+    for d in doc.descendants().filter_map(|n| n.attribute("d")) {
+        let (mut cur, mut start) = (Point::ZERO, Point::ZERO);
+        for seg in svgtypes::PathParser::from(d) {
+            let Ok(seg) = seg else { break };
+            let at = |abs: bool, x: f64, y: f64| {
+                if abs {
+                    Point::new(x, y)
+                } else {
+                    Point::new(cur.x + x, cur.y + y)
+                }
+            };
+            let next = match seg {
+                S::MoveTo { abs, x, y } => {
+                    start = at(abs, x, y);
+                    start
+                }
+                S::LineTo { abs, x, y }
+                | S::CurveTo { abs, x, y, .. }
+                | S::SmoothCurveTo { abs, x, y, .. }
+                | S::Quadratic { abs, x, y, .. }
+                | S::SmoothQuadratic { abs, x, y } => at(abs, x, y),
+                S::HorizontalLineTo { abs, x } => {
+                    Point::new(if abs { x } else { cur.x + x }, cur.y)
+                }
+                S::VerticalLineTo { abs, y } => Point::new(cur.x, if abs { y } else { cur.y + y }),
+                S::ClosePath { .. } => start,
+                S::EllipticalArc {
+                    abs,
+                    rx,
+                    ry,
+                    x_axis_rotation,
+                    large_arc,
+                    sweep,
+                    x,
+                    y,
+                } => {
+                    let to = at(abs, x, y);
+                    let arc = kurbo::Arc::from_svg_arc(&kurbo::SvgArc {
+                        from: cur,
+                        to,
+                        radii: kurbo::Vec2::new(rx, ry),
+                        x_rotation: x_axis_rotation.to_radians(),
+                        large_arc,
+                        sweep,
+                    });
+                    if let Some(arc) = arc {
+                        let scaled = arc.radii.x.max(arc.radii.y) / 0.1;
+                        let per_turn = (1.1163 * scaled).powf(1.0 / 6.0).max(4.0);
+                        pieces += (per_turn * arc.sweep_angle.abs() / std::f64::consts::TAU).ceil();
+                    }
+                    to
+                }
+            };
+            cur = next;
+            let total = pieces * (1.0 + uses);
+            if total.is_nan() || total > MAX_ARC_PIECES {
+                return Err(format!(
+                    "path data with arcs that would become more than {MAX_ARC_PIECES} curve pieces (an arc radius or end point of absurd size?)"
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The root `viewBox` (in the file's user units) and the inverse of the transform usvg applied
@@ -230,31 +337,69 @@ fn paint(p: &usvg::Paint) -> Paint {
     }
 }
 
-/// An upper estimate of the points [`kurbo::flatten`] makes of `bez` at `tolerance` (uniform
-/// subdivision bounds: a quadratic needs `√(|p0 − 2p1 + p2| / 4 tol)` pieces, a cubic
-/// `√(0.75 max |Δ²| / tol)`); infinite when a coordinate is not finite.
-fn flattened_points(bez: &BezPath, tolerance: f64) -> f64 {
-    let mut n = 0.0;
-    for seg in bez.segments() {
-        n += 1.0
-            + match seg {
-                kurbo::PathSeg::Line(_) => 0.0,
-                kurbo::PathSeg::Quad(q) => {
-                    let dd = (q.p0.to_vec2() - 2.0 * q.p1.to_vec2() + q.p2.to_vec2()).hypot();
-                    (dd / (4.0 * tolerance)).sqrt()
-                }
-                kurbo::PathSeg::Cubic(c) => {
-                    let d1 = (c.p0.to_vec2() - 2.0 * c.p1.to_vec2() + c.p2.to_vec2()).hypot();
-                    let d2 = (c.p1.to_vec2() - 2.0 * c.p2.to_vec2() + c.p3.to_vec2()).hypot();
-                    (0.75 * d1.max(d2) / tolerance).sqrt()
-                }
-            };
+/// Number of uniform parameter steps after which the chord error of a curve from `p0` is at
+/// most `tolerance` (the bounds the font reader uses too): a quadratic needs
+/// `√(|p0 − 2p1 + p2| / 4 tol)` pieces, a cubic `√(0.75 max |Δ²| / tol)`. Infinite or NaN when
+/// a coordinate is not finite.
+fn steps(p0: Point, el: PathEl, tolerance: f64) -> f64 {
+    let n = match el {
+        PathEl::QuadTo(p1, p2) => {
+            let dd = (p0.to_vec2() - 2.0 * p1.to_vec2() + p2.to_vec2()).hypot();
+            (dd / (4.0 * tolerance)).sqrt()
+        }
+        PathEl::CurveTo(p1, p2, p3) => {
+            let d1 = (p0.to_vec2() - 2.0 * p1.to_vec2() + p2.to_vec2()).hypot();
+            let d2 = (p1.to_vec2() - 2.0 * p2.to_vec2() + p3.to_vec2()).hypot();
+            (0.75 * d1.max(d2) / tolerance).sqrt()
+        }
+        _ => 1.0,
+    };
+    n.ceil().max(1.0)
+}
+
+/// Flattens `bez` to move-to, line-to and close elements, evaluating each curve at uniform
+/// parameter steps ([`steps`]). Unlike [`kurbo::flatten`] (whose adaptive subdivision can ask
+/// for unbounded work when coordinates are huge compared with the tolerance) the work is known
+/// before it is done: `Err(())` if the points would exceed `budget`, which is reduced otherwise.
+fn flatten_bounded(bez: &BezPath, tolerance: f64, budget: &mut f64) -> Result<Vec<PathEl>, ()> {
+    let mut out = Vec::with_capacity(bez.elements().len());
+    let (mut start, mut last) = (Point::ZERO, Point::ZERO);
+    for &el in bez.elements() {
+        let n = steps(last, el, tolerance);
+        if n.is_nan() || n > *budget {
+            return Err(());
+        }
+        *budget -= n;
+        match el {
+            PathEl::MoveTo(p) => {
+                (start, last) = (p, p);
+                out.push(el);
+            }
+            PathEl::LineTo(p) => {
+                last = p;
+                out.push(el);
+            }
+            PathEl::QuadTo(p1, p2) => {
+                let q = kurbo::QuadBez::new(last, p1, p2);
+                let k = n as usize;
+                out.extend((1..k).map(|i| PathEl::LineTo(q.eval(i as f64 / n))));
+                out.push(PathEl::LineTo(p2));
+                last = p2;
+            }
+            PathEl::CurveTo(p1, p2, p3) => {
+                let c = kurbo::CubicBez::new(last, p1, p2, p3);
+                let k = n as usize;
+                out.extend((1..k).map(|i| PathEl::LineTo(c.eval(i as f64 / n))));
+                out.push(PathEl::LineTo(p3));
+                last = p3;
+            }
+            PathEl::ClosePath => {
+                last = start;
+                out.push(el);
+            }
+        }
     }
-    if n.is_nan() {
-        f64::INFINITY
-    } else {
-        n
-    }
+    Ok(out)
 }
 
 /// Converts one usvg path to contours (in absolute coordinates) and its style. `Err` (why)
@@ -306,13 +451,11 @@ fn convert_path(
             "its coordinates are not finite after its transforms (an absurd transform?)".into(),
         );
     }
-    let estimate = flattened_points(&bez, tolerance);
-    if !(estimate <= *budget) {
-        return Err(format!(
+    let flat = flatten_bounded(&bez, tolerance, budget).map_err(|()| {
+        format!(
             "it would flatten to more than {MAX_FLATTENED_POINTS} points at tolerance {tolerance:.3e}; its coordinates are huge for the view box (or raise --tolerance)"
-        ));
-    }
-    *budget -= estimate;
+        )
+    })?;
 
     let mut contours = Vec::new();
     let mut current: Vec<Point> = Vec::new();
@@ -333,18 +476,20 @@ fn convert_path(
             });
         }
     };
-    kurbo::flatten(bez, tolerance, |el| match el {
-        PathEl::MoveTo(a) => {
-            if !current.is_empty() {
-                finish(&mut current, false, &mut contours);
+    for el in flat {
+        match el {
+            PathEl::MoveTo(a) => {
+                if !current.is_empty() {
+                    finish(&mut current, false, &mut contours);
+                }
+                current.push(a);
             }
-            current.push(a);
+            PathEl::LineTo(a) => current.push(a),
+            PathEl::ClosePath => finish(&mut current, true, &mut contours),
+            // flatten_bounded only emits the three above.
+            PathEl::QuadTo(_, a) | PathEl::CurveTo(_, _, a) => current.push(a),
         }
-        PathEl::LineTo(a) => current.push(a),
-        PathEl::ClosePath => finish(&mut current, true, &mut contours),
-        // flatten only emits the three above.
-        PathEl::QuadTo(_, a) | PathEl::CurveTo(_, _, a) => current.push(a),
-    });
+    }
     if !current.is_empty() {
         finish(&mut current, false, &mut contours);
     }
