@@ -235,12 +235,27 @@ fn check_arcs(data: &[u8]) -> Result<(), String> {
                         large_arc,
                         sweep,
                     });
-                    if let Some(arc) = arc {
-                        let scaled = arc.radii.x.max(arc.radii.y) / 0.1;
-                        let per_turn = (1.1163 * scaled).powf(1.0 / 6.0).max(4.0);
-                        pieces += (per_turn * arc.sweep_angle.abs() / std::f64::consts::TAU).ceil();
+                    match arc {
+                        Some(arc) => {
+                            let scaled = arc.radii.x.max(arc.radii.y) / 0.1;
+                            let per_turn = (1.1163 * scaled).powf(1.0 / 6.0).max(4.0);
+                            let n =
+                                (per_turn * arc.sweep_angle.abs() / std::f64::consts::TAU).ceil();
+                            pieces += n;
+                            // svgtypes continues from where the last cubic ends (which, for
+                            // absurd arcs, is not `to`), or stays put when there is none.
+                            if n >= 1.0 {
+                                let a = arc.start_angle + arc.sweep_angle;
+                                let (u, v) = (arc.radii.x * a.cos(), arc.radii.y * a.sin());
+                                let (s, c) = arc.x_rotation.sin_cos();
+                                arc.center + kurbo::Vec2::new(u * c - v * s, u * s + v * c)
+                            } else {
+                                cur
+                            }
+                        }
+                        // An arc that is no arc is drawn as a line.
+                        None => to,
                     }
-                    to
                 }
             };
             cur = next;

@@ -91,3 +91,19 @@ fn fuzzing_test_case_06() {
         "{e}"
     );
 }
+
+/// Like case 06, but the absurd arc hides behind another: an arc rotated by 6.7e20 degrees
+/// ends (as svgtypes computes it) away from its stated end point, and the next arc, with a
+/// radius of 1.2e81, starts from there and sweeps a half turn of a huge ellipse. The arc count
+/// now follows svgtypes' current point.
+#[test]
+fn fuzzing_test_case_07() {
+    let svg = r#"<svg xlkns="htt000/svg" id="md 24"><path d="M12,20A7,8 0 0,1 4,12A8,8 0666660000000000000000 0 0,1 20,12E80  8,0,1 12,20M12, 0 0,0 1,4A8,8 0 0,1 20,12E8,8 0 0,1 12,20?!M12,2Z" /></svg>"#;
+    let e = read_svg(svg.as_bytes(), "arc.svg", None, &ReadOptions::default())
+        .expect_err("absurd arcs");
+    assert!(
+        e.to_string()
+            .starts_with("arc.svg: path data with arcs that would become more than"),
+        "{e}"
+    );
+}
