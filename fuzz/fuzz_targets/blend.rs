@@ -27,7 +27,10 @@ fn finite(points: &[Point]) -> bool {
 }
 
 fn size(points: &[Point]) -> f64 {
-    points.iter().map(|p| p.x.abs().max(p.y.abs())).fold(0.0, f64::max)
+    points
+        .iter()
+        .map(|p| p.x.abs().max(p.y.abs()))
+        .fold(0.0, f64::max)
 }
 
 fuzz_target!(|data: &[u8]| {
@@ -37,7 +40,11 @@ fuzz_target!(|data: &[u8]| {
     let (head, rest) = data.split_at(4);
     let n = (head[0] as usize % 12) + 1;
     let options = BlendOptions {
-        method: if head[1] & 1 == 0 { Method::Intrinsic } else { Method::Linear },
+        method: if head[1] & 1 == 0 {
+            Method::Intrinsic
+        } else {
+            Method::Linear
+        },
         anchor: match head[1] >> 1 & 3 {
             0 => Anchor::Centroid,
             1 => Anchor::VertexMean,
@@ -56,13 +63,26 @@ fuzz_target!(|data: &[u8]| {
     if values.len() < 4 * n + 1 {
         return;
     }
-    let pts = |s: &[f64]| s.chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect::<Vec<_>>();
+    let pts = |s: &[f64]| {
+        s.chunks_exact(2)
+            .map(|c| Point::new(c[0], c[1]))
+            .collect::<Vec<_>>()
+    };
     let t = values[4 * n];
     if head[0] & 0x80 != 0 {
-        shape(&options, head[1] & 0x20 != 0, pts(&values[..2 * n]), pts(&values[2 * n..4 * n]), t);
+        shape(
+            &options,
+            head[1] & 0x20 != 0,
+            pts(&values[..2 * n]),
+            pts(&values[2 * n..4 * n]),
+            t,
+        );
         return;
     }
-    let (Ok(a), Ok(b)) = (Ring::new(pts(&values[..2 * n])), Ring::new(pts(&values[2 * n..4 * n]))) else {
+    let (Ok(a), Ok(b)) = (
+        Ring::new(pts(&values[..2 * n])),
+        Ring::new(pts(&values[2 * n..4 * n])),
+    ) else {
         return;
     };
     let Ok(blend) = Blend::new(&a, &b, &options) else {
@@ -93,8 +113,14 @@ fn shape(options: &BlendOptions, open: bool, a: Vec<Point>, b: Vec<Point>, t: f6
     };
     let pairs = vec![
         ContourPair::Matched(oa.clone(), ob.clone()),
-        ContourPair::Grows { to: oa, from: Point::ZERO },
-        ContourPair::Shrinks { from: ob, to: Point::new(1.0, 1.0) },
+        ContourPair::Grows {
+            to: oa,
+            from: Point::ZERO,
+        },
+        ContourPair::Shrinks {
+            from: ob,
+            to: Point::new(1.0, 1.0),
+        },
     ];
     let open_options = BlendOptions {
         anchor: match options.anchor {

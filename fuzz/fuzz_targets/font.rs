@@ -15,7 +15,9 @@ use shapeblend_io::ReadOptions;
 
 static INTER: &[u8] = include_bytes!("../../crates/shapeblend-io/tests/data/Inter.var.ttf");
 
-const GLYPHS: &[char] = &['A', 'a', 'g', 'o', 'B', '8', '@', '&', 'Q', 'ß', ' ', '\u{0}'];
+const GLYPHS: &[char] = &[
+    'A', 'a', 'g', 'o', 'B', '8', '@', '&', 'Q', 'ß', ' ', '\u{0}',
+];
 
 fuzz_target!(|data: &[u8]| {
     if data.len() < 4 {
@@ -26,7 +28,10 @@ fuzz_target!(|data: &[u8]| {
     let mut variations = Vec::new();
     match head[2] % 4 {
         0 => {}
-        1 => variations.push(("wght".to_string(), 100.0 + 800.0 * f64::from(head[3]) / 255.0)),
+        1 => variations.push((
+            "wght".to_string(),
+            100.0 + 800.0 * f64::from(head[3]) / 255.0,
+        )),
         2 => variations.push(("opsz".to_string(), 14.0 + 18.0 * f64::from(head[3]) / 255.0)),
         _ => variations.push(("wdth".to_string(), f64::from(head[3]))),
     }
@@ -47,7 +52,10 @@ fuzz_target!(|data: &[u8]| {
     let tolerance = if head[0] & 2 == 0 { None } else { Some(0.5) };
     if let Ok(d) = read_glyph(font, "fuzz.ttf", &sel, &ReadOptions { tolerance }) {
         for c in &d.contours {
-            assert!(c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()), "{c:?}");
+            assert!(
+                c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()),
+                "{c:?}"
+            );
         }
     }
 });

@@ -9,7 +9,10 @@ use shapeblend_io::{svg_in::read_svg, ReadOptions};
 fuzz_target!(|data: &[u8]| {
     if let Ok(d) = read_svg(data, "fuzz.svg", None, &ReadOptions::default()) {
         for c in &d.contours {
-            assert!(c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()), "{c:?}");
+            assert!(
+                c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()),
+                "{c:?}"
+            );
             assert!(c.points.len() >= if c.closed { 3 } else { 2 }, "{c:?}");
         }
     }

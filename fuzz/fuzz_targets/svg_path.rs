@@ -7,7 +7,9 @@ use libfuzzer_sys::fuzz_target;
 use shapeblend_io::{svg_in::read_svg, ReadOptions};
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('"', "&quot;")
 }
 
 fuzz_target!(|text: &str| {
@@ -24,7 +26,10 @@ fuzz_target!(|text: &str| {
     for tolerance in [None, Some(1e-3)] {
         if let Ok(d) = read_svg(doc.as_bytes(), "fuzz.svg", None, &ReadOptions { tolerance }) {
             for c in &d.contours {
-                assert!(c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()), "{c:?}");
+                assert!(
+                    c.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()),
+                    "{c:?}"
+                );
                 assert!(c.points.len() >= if c.closed { 3 } else { 2 }, "{c:?}");
             }
         }

@@ -177,4 +177,38 @@ mod tests {
             }
         );
     }
+
+    /// The sweep finds exactly the pairs an all-pairs check finds, on random polygons (a
+    /// fixed linear congruential generator: the same cases every run).
+    #[test]
+    fn the_sweep_agrees_with_all_pairs() {
+        let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            ((state >> 11) as f64) / ((1u64 << 53) as f64)
+        };
+        for case in 0..300 {
+            let n = 4 + case % 20;
+            // Integer grid coordinates make touching and collinear overlaps common.
+            let pts: Vec<Point> = (0..n)
+                .map(|_| p((next() * 8.0).floor(), (next() * 8.0).floor()))
+                .collect();
+            let mut brute = 0;
+            for i in 0..n {
+                for j in i + 1..n {
+                    if (i + 1) % n == j || (j + 1) % n == i {
+                        continue;
+                    }
+                    let (a, b) = (pts[i], pts[(i + 1) % n]);
+                    let (c, d) = (pts[j], pts[(j + 1) % n]);
+                    if segments_meet(a, b, c, d) {
+                        brute += 1;
+                    }
+                }
+            }
+            assert_eq!(ring_crossings(&pts).count, brute, "case {case}: {pts:?}");
+        }
+    }
 }
