@@ -160,6 +160,11 @@ pub fn read_svg(
 /// convert them again, so the count is multiplied by one plus the number of `<use>` elements).
 pub const MAX_ARC_PIECES: f64 = 1_000_000.0;
 
+/// Most cubic pieces one arc may become. svgtypes hands an arc's cubics out of a buffer from
+/// its front, which costs time quadratic in their number (85 000 pieces took over 10 s), so
+/// one arc is held to far fewer; that still allows radii up to about 4e20 units.
+pub const MAX_PIECES_PER_ARC: f64 = 4096.0;
+
 /// usvg turns every arc of path data into cubics while parsing, as many as the arc's radius
 /// asks for at a fixed tolerance of 0.1 (kurbo's `Arc::append_iter`): an arc to a point at
 /// 1e56 becomes billions of cubics before this reader sees anything. So count them first,
@@ -241,6 +246,11 @@ fn check_arcs(data: &[u8]) -> Result<(), String> {
                             let per_turn = (1.1163 * scaled).powf(1.0 / 6.0).max(4.0);
                             let n =
                                 (per_turn * arc.sweep_angle.abs() / std::f64::consts::TAU).ceil();
+                            if n.is_nan() || n > MAX_PIECES_PER_ARC {
+                                return Err(format!(
+                                    "an arc in the path data would become more than {MAX_PIECES_PER_ARC} curve pieces (an arc radius or end point of absurd size?)"
+                                ));
+                            }
                             pieces += n;
                             // svgtypes continues from where the last cubic ends (which, for
                             // absurd arcs, is not `to`), or stays put when there is none.

@@ -85,10 +85,10 @@ fn fuzzing_test_case_06() {
     let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" Bd="mdi-checkbox-jlank-circle-outline" viewBox="6(0 24 24"><path d="M12,20A8,8 0 0,1 4,12A8,4 0 0,1 12,455555555555555555555555555555555555555555555555555555555A8,8 0 0,1 20,12A8,8 0 0,1 (2,20M12,2A10,97 0 0,0 0,12A10,10 0 0,0 12,22A10,17 0 0,0 22,12,10 A100 0,0 12,2Z" /></svg>"#;
     let e = read_svg(svg.as_bytes(), "arc.svg", None, &ReadOptions::default())
         .expect_err("absurd arcs");
+    let msg = e.to_string();
     assert!(
-        e.to_string()
-            .starts_with("arc.svg: path data with arcs that would become more than"),
-        "{e}"
+        msg.starts_with("arc.svg: ") && msg.contains("would become more than"),
+        "{msg}"
     );
 }
 
@@ -101,9 +101,29 @@ fn fuzzing_test_case_07() {
     let svg = r#"<svg xlkns="htt000/svg" id="md 24"><path d="M12,20A7,8 0 0,1 4,12A8,8 0666660000000000000000 0 0,1 20,12E80  8,0,1 12,20M12, 0 0,0 1,4A8,8 0 0,1 20,12E8,8 0 0,1 12,20?!M12,2Z" /></svg>"#;
     let e = read_svg(svg.as_bytes(), "arc.svg", None, &ReadOptions::default())
         .expect_err("absurd arcs");
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with("arc.svg: ") && msg.contains("would become more than"),
+        "{msg}"
+    );
+}
+
+/// Path data with one arc to x = 4.4e30 (target `svg_path`, which wraps the path data into a
+/// document): about 85 000 cubics, which svgtypes hands out of the front of a buffer at a cost
+/// quadratic in their number — over 10 s. One arc may now become at most 4096 pieces.
+#[test]
+fn fuzzing_test_case_08() {
+    let d = "M040  2A430 20 45 1 0   4444444444444444444444444444444 5";
+    let svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"100\" viewBox=\"0 0 100 100\"><path d=\"{d}\" fill=\"black\"/></svg>"
+    );
+    let start = std::time::Instant::now();
+    let e = read_svg(svg.as_bytes(), "arc.svg", None, &ReadOptions::default())
+        .expect_err("an absurd arc");
     assert!(
         e.to_string()
-            .starts_with("arc.svg: path data with arcs that would become more than"),
+            .starts_with("arc.svg: an arc in the path data would become more than 4096"),
         "{e}"
     );
+    assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
 }
