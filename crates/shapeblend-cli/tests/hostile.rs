@@ -568,6 +568,18 @@ fn svg_huge_coordinates() {
 }
 
 #[test]
+fn svg_absurd_arc() {
+    let d = Dir::new();
+    d.svg("a.svg", "<path d='M1 1 L5 1 L5 4 Z'/>")
+        .svg("arc.svg", "<path d='M1 1 A 2 2 0 1 0 4e30 5 Z'/>");
+    d.refuses(
+        &["blend", "a.svg", "arc.svg"],
+        1,
+        "arc.svg: an arc in the path data would become more than 4096 curve pieces (an arc radius or end point of absurd size?)",
+    );
+}
+
+#[test]
 fn svg_missing_id() {
     let d = Dir::new();
     d.svg("a.svg", "<path id='p' d='M1 1 L5 1 L5 4 Z'/>");

@@ -127,3 +127,18 @@ fn fuzzing_test_case_08() {
     );
     assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
 }
+
+/// Another mutated icon, with arcs to points near 1.5e17 (target `svg`): tens of thousands of
+/// cubics for one arc, handed out by svgtypes in quadratic time (over 15 s). Fixed with case 08.
+#[test]
+fn fuzzing_test_case_09() {
+    let svg = r#"<svg xlkns="htt000/svg" id="md 24"><path d="M12,20A7,8 0 0,1 4,12A8,8 066666000000
+
+
+00000000000000000048914691236517205 0,1 148914691236517205 0,1 11,4A8,8 0 0,1 20,12M80  8,0,1 12,20M12, 0 0,0 1,4A8,8 0 0,1 20,12E8,8-0 0,1 12,20?!M12,2Z" /></svg>"#;
+    let start = std::time::Instant::now();
+    let e = read_svg(svg.as_bytes(), "arc.svg", None, &ReadOptions::default())
+        .expect_err("an absurd arc");
+    assert!(e.to_string().contains("would become more than"), "{e}");
+    assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
+}
