@@ -934,6 +934,17 @@ fn unknown_output_format() {
     );
 }
 
+#[test]
+fn output_pattern_too_wide() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &["blend", "a.json", "a.json", "-o", "f%5000000000d.png"],
+        2,
+        "f%5000000000d.png: unknown format: the frame number's width %5000000000d is more than 20 digits",
+    );
+}
+
 // ---- the catalogue itself ---------------------------------------------------------------
 
 /// Every row of the table in `docs/errors.md` names a test of this file, and every test of

@@ -84,6 +84,9 @@ pub fn read_input(spec: &str, opts: &ReadOptions) -> Result<Drawing, IoError> {
     }
 }
 
+/// The widest zero padding a frame pattern may ask for (`%020d`).
+pub const MAX_PATTERN_WIDTH: usize = 20;
+
 /// What an output name asks for.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum OutputKind {
@@ -117,9 +120,22 @@ impl OutputKind {
             let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
             if let Some(suffix) = rest[digits.len()..].strip_prefix('d') {
                 if !suffix.contains('%') && suffix.to_ascii_lowercase().ends_with(".png") {
+                    // A width beyond a few digits is a typo (and beyond u16 would not format).
+                    let width = match digits.parse::<usize>() {
+                        Ok(w) if w <= MAX_PATTERN_WIDTH => w,
+                        Err(_) if digits.is_empty() => 0,
+                        _ => {
+                            return Err(IoError::Format {
+                                path: name.to_string(),
+                                msg: format!(
+                                    "the frame number's width %{digits}d is more than {MAX_PATTERN_WIDTH} digits"
+                                ),
+                            })
+                        }
+                    };
                     return Ok(OutputKind::Pattern {
                         prefix: name[..i].to_string(),
-                        width: digits.parse().unwrap_or(0),
+                        width,
                         suffix: suffix.to_string(),
                     });
                 }
