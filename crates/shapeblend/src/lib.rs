@@ -55,6 +55,7 @@ mod branches;
 pub mod closure;
 mod error;
 pub mod intrinsic;
+pub mod metrics;
 pub mod placement;
 pub mod ring;
 mod shape;
