@@ -287,58 +287,85 @@ impl Blend {
     /// The in-between at `t`, written into `points` (cleared first), for callers that reuse
     /// buffers.
     pub fn at_into(&self, t: f64, points: &mut Vec<Point>) -> Result<FrameDiagnostics> {
+        self.at_with(t, &mut Scratch::default(), points)
+    }
+
+    /// The in-between at `t`, written into `points` (cleared first), with the working buffers
+    /// of `scratch` reused: after the first call with a blend of the same size, a frame
+    /// allocates nothing. The result is the same as [`Blend::at`]'s, bit for bit.
+    pub fn at_with(
+        &self,
+        t: f64,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Result<FrameDiagnostics> {
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
         points.clear();
         match (&self.placement, self.method) {
-            (Some(placement), Method::Intrinsic) => self.intrinsic_into(t, placement, points),
+            (Some(placement), Method::Intrinsic) => {
+                let spin = placement.frame_spin(t);
+                // Step 1: eq. 3–4/8 (eq. 5 is done with the closure).
+                scratch.dirs.clear();
+                scratch
+                    .dirs
+                    .extend(self.da.iter().zip(&self.db).map(|(a, b)| {
+                        let (s, c) = (a + t * (b - a) + spin).sin_cos();
+                        Vec2::new(c, s)
+                    }));
+                self.close_walk_place(t, placement, scratch, points)
+            }
             _ => {
-                points.extend(
-                    self.a
-                        .points()
-                        .iter()
-                        .zip(self.b.points())
-                        .map(|(p, q)| p.lerp(*q, t)),
-                );
+                self.linear_into(t, points);
                 Ok(FrameDiagnostics::default())
             }
         }
     }
 
-    fn intrinsic_into(
+    fn linear_into(&self, t: f64, points: &mut Vec<Point>) {
+        points.extend(
+            self.a
+                .points()
+                .iter()
+                .zip(self.b.points())
+                .map(|(p, q)| p.lerp(*q, t)),
+        );
+    }
+
+    /// Steps 2–4 of an intrinsic in-between whose unit directions are in `scratch.dirs`.
+    fn close_walk_place(
         &self,
         t: f64,
         placement: &Placement,
+        scratch: &mut Scratch,
         points: &mut Vec<Point>,
     ) -> Result<FrameDiagnostics> {
         let n = self.len();
-        let spin = placement.frame_spin(t);
-        // Step 1: eq. 5 and eq. 3–4/8.
-        let lbar = self.interpolated_lengths(t);
-        let dirs: Vec<Vec2> = self
-            .da
-            .iter()
-            .zip(&self.db)
-            .map(|(a, b)| {
-                let (s, c) = (a + t * (b - a) + spin).sin_cos();
-                Vec2::new(c, s)
-            })
-            .collect();
+        let Scratch {
+            lbar,
+            dirs,
+            lengths,
+        } = scratch;
+        // Eq. 5.
+        lbar.clear();
+        lbar.extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
         // Step 2: eq. 6–17.
-        let mut lengths = vec![0.0; n];
-        let report =
-            self.tweak
-                .close(&lbar, &dirs, &mut lengths)
-                .ok_or(Error::ClosureSingular {
-                    contour: self.contour,
-                    t,
-                })?;
+        lengths.clear();
+        lengths.resize(n, 0.0);
+        let report = self
+            .tweak
+            .close(lbar, dirs, lengths)
+            .ok_or(Error::ClosureSingular {
+                contour: self.contour,
+                t,
+            })?;
         // Step 3: eq. 18.
+        points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
-        for i in 0..n - 1 {
-            p += lengths[i] * dirs[i];
+        for (l, d) in lengths.iter().zip(dirs.iter()).take(n - 1) {
+            p += *l * *d;
             points.push(p);
         }
         // Step 4: section 3.
@@ -352,9 +379,152 @@ impl Blend {
         })
     }
 
+    /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
+    /// [`Sequence`]); the same frames as [`Blend::frames`] to about 10⁻¹⁴ relative, and
+    /// faster.
+    pub fn sequence(&self, count: usize) -> Sequence<'_> {
+        Sequence::new(self, count)
+    }
+
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)` (just `t = 0` when `count` is 1).
     pub fn frames(&self, count: usize) -> impl Iterator<Item = Result<Frame>> + '_ {
         frame_times(count).map(move |t| self.at(t))
+    }
+}
+
+/// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths,
+/// unit edge directions and tweaked lengths.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    lbar: Vec<f64>,
+    dirs: Vec<Vec2>,
+    lengths: Vec<f64>,
+}
+
+/// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
+///
+/// Each step multiplies a unit vector by a unit rotation, adding about one rounding error
+/// (≈ 1.1·10⁻¹⁶ relative) to its direction and modulus; after this many steps the drift is
+/// below 10⁻¹⁴, and the next frame recomputes every direction with `sin_cos`.
+pub const RESYNC_PERIOD: usize = 32;
+
+/// Evenly spaced in-betweens of a [`Blend`], computed incrementally.
+///
+/// The directions of the interpolating frame change linearly with `t`:
+/// `α_i(t) = α̃_Ai + t·ρ_i` with `ρ_i = α̃_Bi − α̃_Ai` (plus the frame spin of extra turns). For
+/// frames a step `Δt` apart, each unit direction is therefore the previous one turned by the
+/// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
+/// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
+/// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
+/// placement are as in [`Blend::at`]. Linear blends gain nothing and are computed directly.
+///
+/// ```
+/// use shapeblend::{Blend, BlendOptions, Ring};
+/// use kurbo::Point;
+/// let a = Ring::new(vec![Point::new(0., 0.), Point::new(4., 0.), Point::new(4., 1.), Point::new(0., 1.)])?;
+/// let b = Ring::new(vec![Point::new(0., 0.), Point::new(0., 4.), Point::new(-1., 4.), Point::new(-1., 0.)])?;
+/// let blend = Blend::new(&a, &b, &BlendOptions::default())?;
+/// for frame in blend.sequence(50) {
+///     let frame = frame?;
+///     let exact = blend.at(frame.t)?;
+///     for (p, q) in frame.points.iter().zip(&exact.points) {
+///         assert!((*p - *q).hypot() < 1e-12);
+///     }
+/// }
+/// # Ok::<(), shapeblend::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Sequence<'a> {
+    blend: &'a Blend,
+    count: usize,
+    next: usize,
+    scratch: Scratch,
+    step: Vec<Vec2>,
+}
+
+impl<'a> Sequence<'a> {
+    fn new(blend: &'a Blend, count: usize) -> Sequence<'a> {
+        let step = match (&blend.placement, blend.method) {
+            (Some(placement), Method::Intrinsic) if count > 2 => {
+                let dt = 1.0 / (count - 1) as f64;
+                let spin = placement.spin_rate();
+                blend
+                    .da
+                    .iter()
+                    .zip(&blend.db)
+                    .map(|(a, b)| {
+                        let (s, c) = (dt * ((b - a) + spin)).sin_cos();
+                        Vec2::new(c, s)
+                    })
+                    .collect()
+            }
+            _ => Vec::new(),
+        };
+        Sequence {
+            blend,
+            count,
+            next: 0,
+            scratch: Scratch::default(),
+            step,
+        }
+    }
+
+    /// The parameter of frame `k`, as [`frame_times`] gives it.
+    fn time(&self, k: usize) -> f64 {
+        if self.count <= 1 {
+            0.0
+        } else if k + 1 == self.count {
+            1.0
+        } else {
+            k as f64 / (self.count - 1) as f64
+        }
+    }
+
+    /// The next frame written into `points` (cleared first): its `t` and diagnostics, or
+    /// `None` after the last frame. Reusing `points` makes a whole sequence allocation-free.
+    pub fn next_into(
+        &mut self,
+        points: &mut Vec<Point>,
+    ) -> Option<Result<(f64, FrameDiagnostics)>> {
+        if self.next >= self.count {
+            return None;
+        }
+        let k = self.next;
+        self.next += 1;
+        let t = self.time(k);
+        let blend = self.blend;
+        let exact = self.step.is_empty() || k % RESYNC_PERIOD == 0 || k + 1 == self.count;
+        let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
+            return Some(blend.at_with(t, &mut self.scratch, points).map(|d| (t, d)));
+        };
+        for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
+            *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
+        }
+        points.clear();
+        Some(
+            blend
+                .close_walk_place(t, placement, &mut self.scratch, points)
+                .map(|d| (t, d)),
+        )
+    }
+}
+
+impl Iterator for Sequence<'_> {
+    type Item = Result<Frame>;
+
+    fn next(&mut self) -> Option<Result<Frame>> {
+        let mut points = Vec::with_capacity(self.blend.len());
+        let r = self.next_into(&mut points)?;
+        Some(r.map(|(t, diagnostics)| Frame {
+            t,
+            points,
+            diagnostics,
+        }))
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.count - self.next.min(self.count);
+        (left, Some(left))
     }
 }
 
@@ -369,4 +539,100 @@ pub fn frame_times(count: usize) -> impl Iterator<Item = f64> {
             k as f64 / (count - 1) as f64
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::articulated::{Cap, Limb, Pose};
+
+    fn arm_blend(options: &BlendOptions, joints: usize) -> Blend {
+        let limb = Limb {
+            cap: Cap::Round(5),
+            pieces: 4,
+            ..Limb::new(vec![2.0; joints + 1], 0.4)
+        };
+        let pa = Pose {
+            base: 0.2,
+            joints: vec![0.1; joints],
+        };
+        let pb = Pose {
+            base: 2.0,
+            joints: vec![0.9; joints],
+        };
+        let a = Ring::new(limb.outline(&pa)).unwrap();
+        let b = Ring::new(limb.outline(&pb)).unwrap();
+        Blend::new(&a, &b, options).unwrap()
+    }
+
+    fn diameter(points: &[Point]) -> f64 {
+        let (mut lo, mut hi) = (points[0], points[0]);
+        for p in points {
+            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+        }
+        (hi - lo).hypot()
+    }
+
+    #[test]
+    fn sequence_matches_independent_frames() {
+        let cases = [
+            BlendOptions::default(),
+            BlendOptions {
+                turns: 2,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                angle_line: AngleLine::Edge(3),
+                anchor: Anchor::Vertex(0),
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                method: Method::Linear,
+                ..BlendOptions::default()
+            },
+        ];
+        for (c, options) in cases.iter().enumerate() {
+            let blend = arm_blend(options, 3);
+            for count in [1, 2, 3, 1000] {
+                let frames: Vec<Frame> = blend.sequence(count).map(|f| f.unwrap()).collect();
+                assert_eq!(frames.len(), count);
+                let times: Vec<f64> = frame_times(count).collect();
+                for (f, &t) in frames.iter().zip(&times) {
+                    assert_eq!(f.t, t);
+                    let exact = blend.at(t).unwrap();
+                    let scale = diameter(&exact.points);
+                    let worst = f
+                        .points
+                        .iter()
+                        .zip(&exact.points)
+                        .map(|(p, q)| (*p - *q).hypot())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        worst <= 1e-12 * scale,
+                        "case {c}, count {count}, t = {t}: {worst:e} vs {scale}"
+                    );
+                    let (d, e) = (f.diagnostics, exact.diagnostics);
+                    assert!((d.rotation - e.rotation).abs() <= 1e-12);
+                    assert!((d.closure_gap - e.closure_gap).abs() <= 1e-12 * scale);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reused_scratch_gives_identical_frames() {
+        let blend = arm_blend(&BlendOptions::default(), 2);
+        let other = arm_blend(&BlendOptions::default(), 5);
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        for t in [0.0, 0.3, 0.77, 1.0, 1.4] {
+            // Interleave a blend of another size so the buffers really are reused.
+            other.at_with(t, &mut scratch, &mut points).unwrap();
+            let d = blend.at_with(t, &mut scratch, &mut points).unwrap();
+            let exact = blend.at(t).unwrap();
+            assert_eq!(points, exact.points);
+            assert_eq!(d, exact.diagnostics);
+        }
+    }
 }

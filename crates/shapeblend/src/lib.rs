@@ -61,7 +61,8 @@ pub mod ring;
 mod shape;
 
 pub use blend::{
-    frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, AXIS_TOLERANCE,
+    frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, Scratch, Sequence,
+    AXIS_TOLERANCE, RESYNC_PERIOD,
 };
 pub use closure::{Closure, EdgeTweak};
 pub use error::{Error, Key, Result};

@@ -197,6 +197,14 @@ impl Placement {
         }
     }
 
+    /// The rate of [`Placement::frame_spin`]: `frame_spin(t) = t · spin_rate()`.
+    pub(crate) fn spin_rate(&self) -> f64 {
+        match self.line {
+            LinePlan::Mean => self.spin,
+            _ => 0.0,
+        }
+    }
+
     /// Rotate and move the in-between `q` (built in the interpolating frame) into place.
     /// Returns the rotation applied, in radians.
     pub(crate) fn place(&self, t: f64, q: &mut [Point]) -> Result<f64> {
