@@ -143,10 +143,43 @@ impl Limb {
     }
 }
 
+/// A pair of poses of one limb with about `n` vertices (at least 20), for timing: three
+/// segments of lengths 3, 2.5 and 2, width 0.6, round caps of 6 points, each side divided into
+/// as many pieces as make up `n`; the limb swings by 90° while its joints bend by 60° and
+/// 100°. Returns the limb and the two poses; the outline has `6·pieces + 14` vertices
+/// (two sides of three segments, two caps of a corner and 6 points each).
+pub fn timing_limb(n: usize) -> (Limb, Pose, Pose) {
+    let pieces = n.saturating_sub(14).div_ceil(6).max(1);
+    let limb = Limb {
+        cap: Cap::Round(6),
+        pieces,
+        ..Limb::new(vec![3.0, 2.5, 2.0], 0.6)
+    };
+    let a = Pose {
+        base: 0.0,
+        joints: vec![0.0, 0.0],
+    };
+    let b = Pose {
+        base: std::f64::consts::FRAC_PI_2,
+        joints: vec![60f64.to_radians(), 100f64.to_radians()],
+    };
+    (limb, a, b)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::ring::Ring;
+
+    #[test]
+    fn timing_limb_has_the_stated_vertex_count() {
+        for n in [0, 20, 230, 10_000, 1_000_000] {
+            let (limb, a, _) = timing_limb(n);
+            let count = limb.outline(&a).len();
+            assert_eq!(count, 6 * limb.pieces + 14);
+            assert!(count >= n && count < n.max(20) + 6, "{n}: {count}");
+        }
+    }
 
     #[test]
     fn outline_is_a_valid_counter_clockwise_ring() {

@@ -351,7 +351,7 @@ impl Blend {
         lbar.clear();
         lbar.extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
         // Step 2: eq. 6–17.
-        lengths.clear();
+        // Every entry is overwritten by the closure.
         lengths.resize(n, 0.0);
         let report = self
             .tweak

@@ -243,7 +243,7 @@ impl Placement {
             Anchor::Vertex(k) => q[k],
             Anchor::Centroid => match moments {
                 Some(m) => m.centroid,
-                None => crate::ring::area_centroid(q),
+                None => area_centroid_only(q),
             },
             Anchor::VertexMean => vertex_mean(q),
         };
@@ -256,6 +256,34 @@ impl Placement {
         }
         Ok(rotation)
     }
+}
+
+/// [`crate::ring::area_centroid`] without the second moments, in one pass without index
+/// arithmetic: the same sums in the same order, so the same centroid bit for bit. Only the
+/// perimeter, which decides whether the area vanishes (`|A| ≤ 10⁻¹⁴·perimeter²`), is summed
+/// with `sqrt(dx² + dy²)` instead of `hypot`, which differs by at most an ulp per edge.
+fn area_centroid_only(points: &[Point]) -> Point {
+    let o = vertex_mean(points);
+    let (mut a2, mut cx, mut cy, mut per) = (0.0, 0.0, 0.0, 0.0);
+    let mut add = |p: Point, q: Point| {
+        let (p, q) = (p - o, q - o);
+        let c = p.cross(q);
+        a2 += c;
+        cx += (p.x + q.x) * c;
+        cy += (p.y + q.y) * c;
+        per += (q - p).hypot2().sqrt();
+    };
+    for w in points.windows(2) {
+        add(w[0], w[1]);
+    }
+    if let (Some(&last), Some(&first)) = (points.last(), points.first()) {
+        add(last, first);
+    }
+    let area = 0.5 * a2;
+    if points.len() < 3 || area.is_nan() || area.abs() <= 1e-14 * per * per {
+        return o;
+    }
+    o + Vec2::new(cx / (6.0 * area), cy / (6.0 * area))
 }
 
 /// The direction `axis + kπ` nearest to `predicted`.

@@ -137,9 +137,13 @@ impl EdgeTweak {
         {
             let s = -0.5 * w * (l1 * d.x + l2 * d.y); // eq. 17
             *out = l + s;
-            let rel = s.abs() / l.abs();
-            if rel > report.max_relative {
-                report.max_relative = rel;
+            // Divide only when the ratio may be a new maximum (a division per edge is a
+            // large part of the cost of a frame).
+            if s.abs() > report.max_relative * l.abs() {
+                let rel = s.abs() / l.abs();
+                if rel > report.max_relative {
+                    report.max_relative = rel;
+                }
             }
             if out.is_nan() || *out <= 0.0 {
                 report.non_positive += 1;
