@@ -4,11 +4,13 @@
 //! the library blends and places, [`output`] writes. Failures print one line on standard
 //! error and exit with 1 (bad input) or 2 (bad usage); nothing is written on failure.
 
+mod bench;
 mod demo;
 mod fail;
 mod keys;
 mod options;
 mod output;
+mod report;
 mod sheet;
 
 use std::path::PathBuf;
@@ -34,6 +36,10 @@ enum Command {
     Blend(BlendCmd),
     /// Blend built-in keys and write example outputs into a folder.
     Demo(demo::DemoCmd),
+    /// Measure every method on two keys: area, lengths, self-intersections, angles.
+    Report(report::ReportCmd),
+    /// Time one frame of each method against the linear floor.
+    Bench(bench::BenchCmd),
 }
 
 #[derive(clap::Args, Debug)]
@@ -158,6 +164,8 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Blend(cmd) => run_blend(cmd),
         Command::Demo(cmd) => demo::run(cmd),
+        Command::Report(cmd) => report::run(cmd),
+        Command::Bench(cmd) => bench::run(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,196 @@
+//! `shapeblend bench`: in-process timing of one frame, against the linear floor.
+//!
+//! Linear vertex paths cost one interpolation per vertex: no blend can be cheaper, so it is the
+//! floor every method is measured against. For each size the keys are the two poses of
+//! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
+//! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
+//! reused buffers ([`shapeblend::Blend::at_with`]) over and over. A batch runs at least 20 ms;
+//! the time reported is the fastest of seven batches divided by the frames of the batch and by
+//! the vertex count (the minimum, because on a shared machine noise only adds time). The
+//! incremental path of [`shapeblend::Blend::sequence`] is timed too, per frame of a
+//! 101-frame sequence, as `edges_sequence_ns_per_vertex`.
+//!
+//! JSON: `{"results": [{"n": …, "linear_ns_per_vertex": …, "edges_ns_per_vertex": …,
+//! "edges_ratio": …, "edges_sequence_ns_per_vertex": …, …}, …]}` (wire and auto appear when
+//! the library has them).
+
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use serde_json::{json, Value};
+use shapeblend::articulated::timing_limb;
+use shapeblend::{Blend, BlendOptions, Closure, Method, Ring, Scratch};
+
+use crate::fail::{from_lib, Failure};
+use crate::output;
+
+/// Options of `shapeblend bench`.
+#[derive(clap::Args, Debug)]
+pub struct BenchCmd {
+    /// Vertex counts, comma-separated (each rounded up to the next size the test limb has).
+    #[arg(long, value_delimiter = ',', default_value = "230,10000,1000000")]
+    sizes: Vec<usize>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Largest vertex count accepted.
+pub const MAX_SIZE: usize = 20_000_000;
+
+/// Methods timed besides the linear floor, with their names.
+pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
+    vec![(
+        "edges",
+        BlendOptions {
+            method: Method::Intrinsic,
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        },
+    )]
+}
+
+/// Seconds per call of `f`: the fastest of seven batches of at least 20 ms each.
+pub fn time_per_call(mut f: impl FnMut()) -> f64 {
+    f();
+    let mut reps = 1usize;
+    loop {
+        let start = Instant::now();
+        for _ in 0..reps {
+            f();
+        }
+        if start.elapsed() >= Duration::from_millis(20) {
+            break;
+        }
+        reps *= 2;
+    }
+    (0..7)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..reps {
+                f();
+            }
+            start.elapsed().as_secs_f64() / reps as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Nanoseconds per vertex of one frame of `blend` at `t = 0.37`.
+pub fn frame_ns_per_vertex(blend: &Blend) -> Result<f64, shapeblend::Error> {
+    let mut scratch = Scratch::default();
+    let mut points = Vec::with_capacity(blend.len());
+    blend.at_with(0.37, &mut scratch, &mut points)?;
+    let s = time_per_call(|| {
+        let _ = black_box(blend.at_with(black_box(0.37), &mut scratch, &mut points));
+    });
+    Ok(1e9 * s / blend.len() as f64)
+}
+
+/// Nanoseconds per vertex per frame of a 101-frame [`Blend::sequence`].
+pub fn sequence_ns_per_vertex(blend: &Blend) -> Result<f64, shapeblend::Error> {
+    const FRAMES: usize = 101;
+    let mut points = Vec::with_capacity(blend.len());
+    let mut first_error = None;
+    let s = time_per_call(|| {
+        let mut seq = blend.sequence(FRAMES);
+        while let Some(r) = seq.next_into(&mut points) {
+            if let Err(e) = r {
+                first_error.get_or_insert(e);
+            }
+            black_box(&points);
+        }
+    });
+    match first_error {
+        Some(e) => Err(e),
+        None => Ok(1e9 * s / (FRAMES * blend.len()) as f64),
+    }
+}
+
+/// Time every method at `n` vertices; returns the JSON row.
+fn bench_size(n: usize) -> Result<Value, Failure> {
+    let (limb, pa, pb) = timing_limb(n);
+    let ctx = "timing limb";
+    let a = Ring::new(limb.outline(&pa)).map_err(|e| from_lib(ctx, e))?;
+    let b = Ring::new(limb.outline(&pb)).map_err(|e| from_lib(ctx, e))?;
+    let linear_opts = BlendOptions {
+        method: Method::Linear,
+        ..BlendOptions::default()
+    };
+    let linear = Blend::new(&a, &b, &linear_opts).map_err(|e| from_lib(ctx, e))?;
+    let floor = frame_ns_per_vertex(&linear).map_err(|e| from_lib(ctx, e))?;
+    let mut row = serde_json::Map::new();
+    row.insert("n".into(), json!(a.len()));
+    row.insert("linear_ns_per_vertex".into(), json!(floor));
+    for (name, options) in timed_methods() {
+        let blend = Blend::new(&a, &b, &options).map_err(|e| from_lib(ctx, e))?;
+        let ns = frame_ns_per_vertex(&blend).map_err(|e| from_lib(ctx, e))?;
+        row.insert(format!("{name}_ns_per_vertex"), json!(ns));
+        row.insert(format!("{name}_ratio"), json!(ns / floor));
+        if name == "edges" {
+            let seq = sequence_ns_per_vertex(&blend).map_err(|e| from_lib(ctx, e))?;
+            row.insert("edges_sequence_ns_per_vertex".into(), json!(seq));
+            row.insert("edges_sequence_ratio".into(), json!(seq / floor));
+        }
+    }
+    Ok(Value::Object(row))
+}
+
+/// Run the benchmark.
+pub fn run(cmd: &BenchCmd) -> Result<(), Failure> {
+    if cmd.sizes.is_empty() {
+        return Err(Failure::usage("--sizes needs at least one vertex count"));
+    }
+    if let Some(&bad) = cmd.sizes.iter().find(|&&n| n == 0 || n > MAX_SIZE) {
+        return Err(Failure::usage(format!(
+            "--sizes: each count must be between 1 and {MAX_SIZE}, got {bad}"
+        )));
+    }
+    let rows = cmd
+        .sizes
+        .iter()
+        .map(|&n| bench_size(n))
+        .collect::<Result<Vec<_>, _>>()?;
+    let text = if cmd.json {
+        let mut s = json!({ "results": rows }).to_string();
+        s.push('\n');
+        s
+    } else {
+        to_text(&rows)
+    };
+    output::write_stdout(text.as_bytes())
+}
+
+fn to_text(rows: &[Value]) -> String {
+    let names: Vec<&str> = timed_methods().iter().map(|(n, _)| *n).collect();
+    let mut s = String::new();
+    let _ = write!(s, "{:>10}  {:>12}", "vertices", "linear ns/v");
+    for n in &names {
+        let _ = write!(s, "  {:>12}  {:>7}", format!("{n} ns/v"), "ratio");
+    }
+    let _ = writeln!(s, "  {:>14}  {:>7}", "sequence ns/v", "ratio");
+    let num = |r: &Value, k: &str| r.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    for r in rows {
+        let _ = write!(
+            s,
+            "{:>10}  {:>12.3}",
+            r.get("n").and_then(Value::as_u64).unwrap_or(0),
+            num(r, "linear_ns_per_vertex")
+        );
+        for n in &names {
+            let _ = write!(
+                s,
+                "  {:>12.3}  {:>7.2}",
+                num(r, &format!("{n}_ns_per_vertex")),
+                num(r, &format!("{n}_ratio"))
+            );
+        }
+        let _ = writeln!(
+            s,
+            "  {:>14.3}  {:>7.2}",
+            num(r, "edges_sequence_ns_per_vertex"),
+            num(r, "edges_sequence_ratio")
+        );
+    }
+    s
+}

@@ -1,0 +1,406 @@
+//! `shapeblend report`: the quality of every method on one pair of keys, side by side.
+//!
+//! For each method ([`methods`]: linear paths, the edge tweak, and further closures as the
+//! library gains them) the keys are blended into `--frames` evenly spaced in-betweens and each
+//! frame is measured with [`shapeblend::metrics`]: signed area, perimeter, largest and mean
+//! relative change of edge lengths against the interpolated lengths of eq. 5, the closure gap
+//! and tweak of the intrinsic methods, and the self-intersections (pairs of crossing or
+//! touching non-adjacent edges of one contour, the first pair named). Over the whole sequence
+//! the report counts the vertices whose turning angle changes non-monotonically (section 4,
+//! tolerance [`shapeblend::metrics::ANGLE_TOL`]). Shapes of several contours add up areas,
+//! perimeters and counts over contours and take the largest changes; crossings between two
+//! different contours are not counted.
+//!
+//! Formats: `json` (`{"methods": {"linear": {"frames": [{"t", "area", "perimeter",
+//! "self_intersections", "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
+//! (a table per method) and `svg` (area and largest length change over `t`, one line per
+//! method).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use kurbo::Point;
+use serde_json::{json, Value};
+use shapeblend::metrics::{non_monotonic_angles, FrameMetrics, ANGLE_TOL};
+use shapeblend::{BlendOptions, Closure, Method, ShapeBlend};
+
+use crate::fail::{from_lib, Failure};
+use crate::keys;
+use crate::options::BlendArgs;
+use crate::output;
+
+/// Output formats of the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// A readable table per method.
+    Text,
+    /// Machine-readable JSON.
+    Json,
+    /// Small charts of area and length change over t.
+    Svg,
+}
+
+/// Options of `shapeblend report`.
+#[derive(clap::Args, Debug)]
+pub struct ReportCmd {
+    /// First key (t = 0), as for `blend`.
+    a: PathBuf,
+    /// Second key (t = 1).
+    b: PathBuf,
+    /// Number of evenly spaced frames, t = k/(N−1).
+    #[arg(long, default_value_t = 11)]
+    frames: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+    /// Placement options (anchor, angle line, turns) apply to every method; --method and
+    /// --closure are ignored, since every method is reported.
+    #[command(flatten)]
+    blend: BlendArgs,
+    /// Output file; `-` or absent for standard output.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+}
+
+/// Largest number of frames of one report.
+pub const MAX_REPORT_FRAMES: usize = 10_000;
+
+/// The methods compared, in order: their names in the report and their options, built on the
+/// placement of `base`.
+pub fn methods(base: &BlendOptions) -> Vec<(&'static str, BlendOptions)> {
+    vec![
+        (
+            "linear",
+            BlendOptions {
+                method: Method::Linear,
+                ..*base
+            },
+        ),
+        (
+            "edges",
+            BlendOptions {
+                method: Method::Intrinsic,
+                closure: Closure::EdgeTweak,
+                ..*base
+            },
+        ),
+    ]
+}
+
+/// The measures of one frame, over all contours.
+#[derive(Clone, Debug, Default)]
+pub struct FrameRow {
+    /// Blend parameter.
+    pub t: f64,
+    /// Sum of signed areas.
+    pub area: f64,
+    /// Sum of perimeters.
+    pub perimeter: f64,
+    /// Largest relative length change.
+    pub max_length_change: f64,
+    /// Mean relative length change over all edges.
+    pub mean_length_change: f64,
+    /// Largest closure gap before the tweak.
+    pub closure_gap: f64,
+    /// Largest relative tweak.
+    pub max_relative_tweak: f64,
+    /// Pairs of crossing non-adjacent edges.
+    pub self_intersections: usize,
+    /// The first such pair: contour and edges.
+    pub first_crossing: Option<(usize, usize, usize)>,
+}
+
+/// The report of one method.
+#[derive(Clone, Debug)]
+pub struct MethodReport {
+    /// Method name.
+    pub name: &'static str,
+    /// One row per frame.
+    pub frames: Vec<FrameRow>,
+    /// Vertices whose turning angle is not monotone over the sequence.
+    pub non_monotonic_angles: usize,
+    /// The first such vertex: contour and vertex.
+    pub first_non_monotonic: Option<(usize, usize)>,
+}
+
+/// Blend `a` into `b` by one method and measure every frame.
+pub fn measure(
+    name: &'static str,
+    a: &[shapeblend::Ring],
+    b: &[shapeblend::Ring],
+    options: &BlendOptions,
+    frames: usize,
+    context: &str,
+) -> Result<MethodReport, Failure> {
+    let blend = ShapeBlend::new(a, b, options).map_err(|e| from_lib(context, e))?;
+    let mut rows: Vec<FrameRow> = shapeblend::frame_times(frames)
+        .map(|t| FrameRow {
+            t,
+            ..FrameRow::default()
+        })
+        .collect();
+    let mut edges_total = 0usize;
+    let mut report = MethodReport {
+        name,
+        frames: Vec::new(),
+        non_monotonic_angles: 0,
+        first_non_monotonic: None,
+    };
+    for (k, contour) in blend.contours().iter().enumerate() {
+        let mut kept: Vec<Vec<Point>> = Vec::with_capacity(frames);
+        for (row, frame) in rows.iter_mut().zip(contour.sequence(frames)) {
+            let frame = frame.map_err(|e| from_lib(context, e))?;
+            if frame
+                .points
+                .iter()
+                .any(|p| !(p.x.is_finite() && p.y.is_finite()))
+            {
+                return Err(Failure::input(format!(
+                    "{context}: the {name} in-between at t = {} is not finite (coordinates too large?)",
+                    frame.t
+                )));
+            }
+            let m = FrameMetrics::measure(&frame.points, &contour.interpolated_lengths(frame.t));
+            let n = frame.points.len();
+            row.area += m.area;
+            row.perimeter += m.perimeter;
+            row.max_length_change = row.max_length_change.max(m.length.max);
+            row.mean_length_change += m.length.mean * n as f64;
+            row.closure_gap = row.closure_gap.max(frame.diagnostics.closure_gap);
+            row.max_relative_tweak = row
+                .max_relative_tweak
+                .max(frame.diagnostics.max_relative_tweak);
+            row.self_intersections += m.crossings.count;
+            if row.first_crossing.is_none() {
+                row.first_crossing = m.crossings.first.map(|(i, j)| (k, i, j));
+            }
+            kept.push(frame.points);
+        }
+        edges_total += contour.len();
+        let refs: Vec<&[Point]> = kept.iter().map(|v| v.as_slice()).collect();
+        let nm = non_monotonic_angles(&refs, ANGLE_TOL);
+        report.non_monotonic_angles += nm.count;
+        if report.first_non_monotonic.is_none() {
+            report.first_non_monotonic = nm.first.map(|v| (k, v));
+        }
+    }
+    for row in &mut rows {
+        row.mean_length_change /= edges_total.max(1) as f64;
+    }
+    report.frames = rows;
+    Ok(report)
+}
+
+/// The report as JSON.
+pub fn to_json(reports: &[MethodReport]) -> Value {
+    let mut methods = serde_json::Map::new();
+    for r in reports {
+        let frames: Vec<Value> = r
+            .frames
+            .iter()
+            .map(|f| {
+                json!({
+                    "t": f.t,
+                    "area": f.area,
+                    "perimeter": f.perimeter,
+                    "self_intersections": f.self_intersections,
+                    "first_crossing": f.first_crossing.map(|(c, i, j)| json!({"contour": c, "edges": [i, j]})),
+                    "max_length_change": f.max_length_change,
+                    "mean_length_change": f.mean_length_change,
+                    "closure_gap": f.closure_gap,
+                    "max_relative_tweak": f.max_relative_tweak,
+                })
+            })
+            .collect();
+        methods.insert(
+            r.name.to_string(),
+            json!({
+                "frames": frames,
+                "non_monotonic_angles": r.non_monotonic_angles,
+                "first_non_monotonic": r.first_non_monotonic.map(|(c, v)| json!({"contour": c, "vertex": v})),
+                "frames_with_self_intersections": r.frames.iter().filter(|f| f.self_intersections > 0).count(),
+            }),
+        );
+    }
+    json!({ "methods": methods, "angle_tolerance": ANGLE_TOL })
+}
+
+/// The report as a text table per method.
+pub fn to_text(reports: &[MethodReport]) -> String {
+    let mut s = String::new();
+    for r in reports {
+        let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
+        let _ = writeln!(
+            s,
+            "{}: {} frame(s) with self-intersections, {} vertex angle(s) non-monotonic{}",
+            r.name,
+            folded,
+            r.non_monotonic_angles,
+            r.first_non_monotonic
+                .map(|(c, v)| format!(" (first: contour {c}, vertex {v})"))
+                .unwrap_or_default()
+        );
+        let _ = writeln!(
+            s,
+            "  {:>6}  {:>12}  {:>12}  {:>10}  {:>10}  {:>10}  {:>10}  {:>7}  first crossing",
+            "t", "area", "perimeter", "max dL/L", "mean dL/L", "gap", "tweak", "crosses"
+        );
+        for f in &r.frames {
+            let _ = writeln!(
+                s,
+                "  {:>6.3}  {:>12.6}  {:>12.6}  {:>10.3e}  {:>10.3e}  {:>10.3e}  {:>10.3e}  {:>7}  {}",
+                f.t,
+                f.area,
+                f.perimeter,
+                f.max_length_change,
+                f.mean_length_change,
+                f.closure_gap,
+                f.max_relative_tweak,
+                f.self_intersections,
+                f.first_crossing
+                    .map(|(c, i, j)| format!("contour {c}: edges {i} and {j}"))
+                    .unwrap_or_else(|| "-".to_string())
+            );
+        }
+        s.push('\n');
+    }
+    s
+}
+
+const COLOURS: [&str; 6] = [
+    "#d1495b", "#2e86ab", "#3b9c4b", "#edae49", "#7d4e9e", "#555555",
+];
+
+fn chart(
+    s: &mut String,
+    x0: f64,
+    title: &str,
+    reports: &[MethodReport],
+    value: impl Fn(&FrameRow) -> f64,
+) {
+    let (w, h, pad) = (320.0, 200.0, 40.0);
+    let values: Vec<f64> = reports
+        .iter()
+        .flat_map(|r| r.frames.iter().map(&value))
+        .filter(|v| v.is_finite())
+        .collect();
+    let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else if lo.is_finite() {
+        (
+            lo - 0.5 * lo.abs().max(1e-12),
+            hi + 0.5 * hi.abs().max(1e-12),
+        )
+    } else {
+        (0.0, 1.0)
+    };
+    let _ = writeln!(
+        s,
+        "<g transform=\"translate({x0},0)\"><text x=\"{pad}\" y=\"20\" font-size=\"13\">{title}</text>\
+         <rect x=\"{pad}\" y=\"30\" width=\"{w}\" height=\"{h}\" fill=\"none\" stroke=\"#999\"/>\
+         <text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{hi:.4}</text>\
+         <text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{lo:.4}</text>\
+         <text x=\"{pad}\" y=\"{}\" font-size=\"10\">t = 0</text>\
+         <text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">t = 1</text>",
+        pad - 3.0,
+        38.0,
+        pad - 3.0,
+        30.0 + h,
+        30.0 + h + 14.0,
+        pad + w,
+        30.0 + h + 14.0
+    );
+    for (k, r) in reports.iter().enumerate() {
+        let pts: Vec<String> = r
+            .frames
+            .iter()
+            .map(|f| {
+                let v = value(f);
+                let v = if v.is_finite() { v } else { hi };
+                let x = pad + w * f.t.clamp(0.0, 1.0);
+                let y = 30.0 + h - h * (v - lo) / (hi - lo);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>",
+            pts.join(" "),
+            COLOURS[k % COLOURS.len()]
+        );
+    }
+    s.push_str("</g>\n");
+}
+
+/// The report as an SVG document: area and largest length change over `t`, one coloured line
+/// per method, with a legend.
+pub fn to_svg(reports: &[MethodReport]) -> String {
+    let mut s = String::from(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"740\" height=\"290\" viewBox=\"0 0 740 290\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+    );
+    chart(&mut s, 0.0, "area", reports, |f| f.area);
+    chart(
+        &mut s,
+        370.0,
+        "largest relative length change",
+        reports,
+        |f| f.max_length_change,
+    );
+    for (k, r) in reports.iter().enumerate() {
+        let x = 40.0 + 150.0 * k as f64;
+        let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
+        let _ = writeln!(
+            s,
+            "<rect x=\"{x}\" y=\"262\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"268\" font-size=\"11\">{} ({} folded)</text>",
+            COLOURS[k % COLOURS.len()],
+            x + 18.0,
+            r.name,
+            folded
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Run the report.
+pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
+    if cmd.frames == 0 || cmd.frames > MAX_REPORT_FRAMES {
+        return Err(Failure::usage(format!(
+            "--frames must be between 1 and {MAX_REPORT_FRAMES}, got {}",
+            cmd.frames
+        )));
+    }
+    let a = keys::read_key(&cmd.a)?;
+    let b = keys::read_key(&cmd.b)?;
+    let context = format!("{}, {}", a.name, b.name);
+    let base = cmd.blend.options();
+    let reports = methods(&base)
+        .into_iter()
+        .map(|(name, options)| {
+            measure(
+                name,
+                &a.contours,
+                &b.contours,
+                &options,
+                cmd.frames,
+                &context,
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let text = match cmd.format {
+        Format::Json => {
+            let mut j = to_json(&reports).to_string();
+            j.push('\n');
+            j
+        }
+        Format::Text => to_text(&reports),
+        Format::Svg => to_svg(&reports),
+    };
+    match cmd.output.as_deref() {
+        None => output::write_stdout(text.as_bytes()),
+        Some(p) if p.as_os_str() == "-" => output::write_stdout(text.as_bytes()),
+        Some(p) => output::write_atomic(p, text.as_bytes()),
+    }
+}

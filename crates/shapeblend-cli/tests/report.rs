@@ -1,0 +1,177 @@
+//! `shapeblend report` and `shapeblend bench` as scripts see them.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+use shapeblend::articulated::{Cap, Limb, Pose};
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("spawn shapeblend")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn ring_json(points: &[kurbo::Point]) -> String {
+    let v: Vec<[f64; 2]> = points.iter().map(|p| [p.x, p.y]).collect();
+    serde_json::to_string(&v).unwrap()
+}
+
+/// The keys of `shapeblend demo` (`demo.rs::demo_arm`): an upper arm and forearm with round
+/// caps that swing up by 90° while the elbow bends by 120°.
+fn write_arm(dir: &Path) {
+    let arm = Limb {
+        cap: Cap::Round(6),
+        pieces: 6,
+        ..Limb::new(vec![3.0, 2.6], 0.7)
+    };
+    let a = arm.outline(&Pose {
+        base: 0.0,
+        joints: vec![0.0],
+    });
+    let b = arm.outline(&Pose {
+        base: std::f64::consts::FRAC_PI_2,
+        joints: vec![120f64.to_radians()],
+    });
+    std::fs::write(dir.join("a.json"), ring_json(&a)).unwrap();
+    std::fs::write(dir.join("b.json"), ring_json(&b)).unwrap();
+}
+
+fn frames(v: &Value, method: &str) -> Vec<Value> {
+    v["methods"][method]["frames"]
+        .as_array()
+        .unwrap_or_else(|| panic!("no frames for {method}"))
+        .clone()
+}
+
+#[test]
+fn report_catches_the_folding_linear_arm() {
+    let d = tempfile::tempdir().unwrap();
+    write_arm(d.path());
+    let o = run(
+        d.path(),
+        &[
+            "report", "a.json", "b.json", "--frames", "21", "--format", "json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let linear = frames(&v, "linear");
+    let edges = frames(&v, "edges");
+    assert_eq!(linear.len(), 21);
+    assert_eq!(edges.len(), 21);
+    let crossings = |f: &Value| f["self_intersections"].as_u64().unwrap();
+    // Linear paths fold the arm somewhere in the middle; the edge tweak never does.
+    let folded: Vec<f64> = linear
+        .iter()
+        .filter(|f| crossings(f) > 0)
+        .map(|f| f["t"].as_f64().unwrap())
+        .collect();
+    assert!(!folded.is_empty(), "linear in-betweens should fold");
+    assert!(folded.iter().all(|&t| t > 0.0 && t < 1.0), "{folded:?}");
+    let first = linear.iter().find(|f| crossings(f) > 0).unwrap();
+    assert_eq!(first["first_crossing"]["contour"].as_u64(), Some(0));
+    assert_eq!(
+        first["first_crossing"]["edges"].as_array().unwrap().len(),
+        2
+    );
+    assert!(edges.iter().all(|f| crossings(f) == 0));
+    // The keys: no fold at t = 0 and t = 1 for either.
+    assert_eq!(crossings(&linear[0]), 0);
+    assert_eq!(crossings(&linear[20]), 0);
+    // The arm is rigid, so its area is that of its two segments and two half-disc caps (as
+    // polygons): linear paths shrink it (the withering arm), the edge tweak keeps it.
+    let area0 = edges[0]["area"].as_f64().unwrap();
+    let arm_area = 0.7 * (3.0 + 2.6); // the segments; the caps add a little more
+    assert!(area0 > arm_area && area0 < arm_area + std::f64::consts::PI * 0.35 * 0.35);
+    for f in &edges {
+        assert!((f["area"].as_f64().unwrap() - area0).abs() < 1e-9 * area0);
+    }
+    let mid = linear[10]["area"].as_f64().unwrap();
+    assert!(mid < 0.5 * area0, "linear mid-frame area {mid} vs {area0}");
+    // Angles: intrinsic angles change linearly in t, so none is non-monotonic.
+    assert_eq!(
+        v["methods"]["edges"]["non_monotonic_angles"].as_u64(),
+        Some(0)
+    );
+    assert!(
+        v["methods"]["linear"]["non_monotonic_angles"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
+    // Length change: zero at the keys; the tweak changes lengths by a few per cent at most.
+    for f in &edges {
+        assert!(f["max_length_change"].as_f64().unwrap() < 0.1);
+    }
+    assert!(linear[10]["max_length_change"].as_f64().unwrap() > 0.3);
+}
+
+#[test]
+fn report_text_and_svg_are_written() {
+    let d = tempfile::tempdir().unwrap();
+    write_arm(d.path());
+    let o = run(d.path(), &["report", "a.json", "b.json", "--frames", "5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.starts_with("linear: "));
+    assert!(text.contains("\nedges: 0 frame(s) with self-intersections"));
+    let o = run(
+        d.path(),
+        &[
+            "report", "a.json", "b.json", "--format", "svg", "-o", "r.svg",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(d.path().join("r.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert_eq!(
+        svg.matches("<polyline").count(),
+        4,
+        "two charts, two methods"
+    );
+}
+
+#[test]
+fn report_failures_are_one_line() {
+    let d = tempfile::tempdir().unwrap();
+    write_arm(d.path());
+    let o = run(d.path(), &["report", "a.json", "missing.json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+    assert!(stderr(&o).contains("missing.json"));
+    let o = run(d.path(), &["report", "a.json", "b.json", "--frames", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).lines().count(), 1);
+    std::fs::write(d.path().join("tri.json"), "[[0,0],[1,0],[0,1]]").unwrap();
+    let o = run(d.path(), &["report", "a.json", "tri.json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("vertices"), "{}", stderr(&o));
+    let o = run(d.path(), &["bench", "--sizes", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn bench_reports_ratios_to_linear() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(d.path(), &["bench", "--sizes", "230,501", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    // The timing limb has 6·pieces + 14 vertices: 230 is one, 501 rounds up to 506.
+    assert_eq!(rows[0]["n"].as_u64(), Some(230));
+    assert_eq!(rows[1]["n"].as_u64(), Some(506));
+    for r in rows {
+        let lin = r["linear_ns_per_vertex"].as_f64().unwrap();
+        let edges = r["edges_ns_per_vertex"].as_f64().unwrap();
+        assert!(lin > 0.0 && edges > 0.0);
+        assert!((r["edges_ratio"].as_f64().unwrap() - edges / lin).abs() < 1e-9 * edges / lin);
+    }
+}
