@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Regenerate the `## Quality` and `## Speed` sections of BENCHMARKS.md (other sections are
+# left as they are): the articulated benchmark table, `shapeblend bench`, and the flubber
+# comparison of scripts/peer-flubber.sh, with the machine they ran on.
+#
+# Usage: scripts/benchmarks.sh   (release builds; takes a few minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(date -u +%Y-%m-%d)"
+{
+  echo "## Quality"
+  echo
+  echo "Articulated limbs (\`crates/shapeblend/examples/quality_table.rs\`): two poses of a chain of"
+  echo "rigid segments; the true in-between at \`t\` is the outline of the pose with interpolated base"
+  echo "direction and joint bends. 21 evenly spaced frames per case. **error**: the largest distance"
+  echo "between corresponding vertices after aligning area centroids (rotation not aligned), in % of"
+  echo "the limb's total segment length, largest over the frames; **area**: largest relative change of"
+  echo "area against the truth at the same \`t\`; **folded**: frames with a self-intersection (exact"
+  echo "predicates); **non-monotonic**: vertices whose turning angle is not monotone over the frames"
+  echo "(tolerance 1e-7 rad)."
+  echo
+  echo "Regenerate: \`scripts/benchmarks.sh\` (this section alone:"
+  echo "\`cargo run --release -p shapeblend --example quality_table\`). Machine: $machine."
+  echo
+  cargo run -q --release -p shapeblend --example quality_table
+  echo
+  echo "Real pairs (MPEG-7 horses, the Kimia figure in \`shared/data\`) have different vertex counts"
+  echo "per drawing and need vertex correspondence, which has not landed on \`main\` yet; they will be"
+  echo "added here when it has."
+  echo
+} >"$work/quality.md"
+{
+  echo "## Speed"
+  echo
+  echo "One frame, in process, into reused buffers (\`shapeblend bench\`): fastest of 7 batches of"
+  echo "≥ 20 ms, per vertex. Keys: \`articulated::timing_limb\` (3 segments, round caps). The ratio is"
+  echo "to the linear floor of the same run; *sequence* is one frame of a 101-frame"
+  echo "\`Blend::sequence\` (directions turned incrementally instead of sin/cos). Machine: $machine."
+  echo
+  echo "Regenerate: \`cargo run --release -p shapeblend-cli -- bench\` (criterion:"
+  echo "\`cargo bench -p shapeblend --bench blend\`)."
+  echo
+  echo '```text'
+  cargo run -q --release -p shapeblend-cli -- bench
+  echo '```'
+  echo
+  echo "### Peer: flubber 0.4.2"
+  echo
+  echo "\`scripts/peer-flubber.sh\` (installs flubber from the npm registry into a temporary folder;"
+  echo "node $(node --version)): frames per second of \`interpolate(a, b, {string: false})\` (points)"
+  echo "and \`interpolate(a, b)\` (SVG path strings) on the same limbs, over t = 0, 0.01, …, 1, and its"
+  echo "error on the articulated cases with the same measure (flubber may relabel the start vertex,"
+  echo "so its frames are compared at the best cyclic shift — in its favour). The JS column of plain"
+  echo "linear paths reproduces shapeblend's linear column, which checks the two measures agree."
+  echo
+  scripts/peer-flubber.sh
+  echo
+} >"$work/speed.md"
+touch BENCHMARKS.md
+node - "$work/quality.md" "$work/speed.md" <<'JS'
+const fs = require("fs");
+const [quality, speed] = process.argv.slice(2).map((p) => fs.readFileSync(p, "utf8"));
+let text = fs.readFileSync("BENCHMARKS.md", "utf8");
+if (!text.trim()) text = "# Benchmarks\n\n";
+for (const [title, body] of [["## Quality", quality], ["## Speed", speed]]) {
+  const start = text.search(new RegExp(`^${title}\\s*$`, "m"));
+  if (start < 0) {
+    text = text.replace(/\n*$/, "\n\n") + body;
+    continue;
+  }
+  const rest = text.slice(start + title.length);
+  const next = rest.search(/^## /m);
+  const end = next < 0 ? text.length : start + title.length + next;
+  text = text.slice(0, start) + body + (next < 0 ? "" : "\n") + text.slice(end).replace(/^\n+/, "");
+}
+fs.writeFileSync("BENCHMARKS.md", text.replace(/\n{3,}/g, "\n\n"));
+JS
+echo "BENCHMARKS.md: ## Quality and ## Speed regenerated"
