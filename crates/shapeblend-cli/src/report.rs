@@ -25,9 +25,11 @@ use shapeblend::metrics::{non_monotonic_angles, FrameMetrics, ANGLE_TOL};
 use shapeblend::{BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
-use crate::keys;
+use crate::keys::{self, Key};
 use crate::options::BlendArgs;
 use crate::output;
+use shapeblend::{Outline, Ring};
+use shapeblend_io::ReadOptions;
 
 /// Output formats of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -43,10 +45,11 @@ pub enum Format {
 /// Options of `shapeblend report`.
 #[derive(clap::Args, Debug)]
 pub struct ReportCmd {
-    /// First key (t = 0), as for `blend`.
-    a: PathBuf,
+    /// First key (t = 0), as for `blend` (`x.json`, `x.svg#id`, `font.ttf#A`, …); closed
+    /// contours only.
+    a: String,
     /// Second key (t = 1).
-    b: PathBuf,
+    b: String,
     /// Number of evenly spaced frames, t = k/(N−1).
     #[arg(long, default_value_t = 11)]
     frames: usize,
@@ -126,8 +129,8 @@ pub struct MethodReport {
 /// Blend `a` into `b` by one method and measure every frame.
 pub fn measure(
     name: &'static str,
-    a: &[shapeblend::Ring],
-    b: &[shapeblend::Ring],
+    a: &[Ring],
+    b: &[Ring],
     options: &BlendOptions,
     frames: usize,
     context: &str,
@@ -146,7 +149,7 @@ pub fn measure(
         non_monotonic_angles: 0,
         first_non_monotonic: None,
     };
-    for (k, contour) in blend.contours().iter().enumerate() {
+    for (k, contour) in blend.contours().enumerate() {
         let mut kept: Vec<Vec<Point>> = Vec::with_capacity(frames);
         for (row, frame) in rows.iter_mut().zip(contour.sequence(frames)) {
             let frame = frame.map_err(|e| from_lib(context, e))?;
@@ -372,22 +375,22 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
             cmd.frames
         )));
     }
-    let a = keys::read_key(&cmd.a)?;
-    let b = keys::read_key(&cmd.b)?;
+    let read = ReadOptions::default();
+    let a = keys::read_key(&cmd.a, &read)?;
+    let b = keys::read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
+    let (ra, rb) = (rings(&a)?, rings(&b)?);
+    if ra.len() != rb.len() {
+        return Err(Failure::input(format!(
+            "{context}: the keys have {} and {} contours; pairing by order needs equal counts",
+            ra.len(),
+            rb.len()
+        )));
+    }
     let base = cmd.blend.options();
     let reports = methods(&base)
         .into_iter()
-        .map(|(name, options)| {
-            measure(
-                name,
-                &a.contours,
-                &b.contours,
-                &options,
-                cmd.frames,
-                &context,
-            )
-        })
+        .map(|(name, options)| measure(name, &ra, &rb, &options, cmd.frames, &context))
         .collect::<Result<Vec<_>, _>>()?;
     let text = match cmd.format {
         Format::Json => {
@@ -401,6 +404,22 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     match cmd.output.as_deref() {
         None => output::write_stdout(text.as_bytes()),
         Some(p) if p.as_os_str() == "-" => output::write_stdout(text.as_bytes()),
-        Some(p) => output::write_atomic(p, text.as_bytes()),
+        Some(p) => shapeblend_io::write_atomic(p, text.as_bytes())
+            .map_err(|e| Failure::input(e.to_string())),
     }
+}
+
+/// The closed contours of a key; an open one is an error (the measures are of rings).
+fn rings(key: &Key) -> Result<Vec<Ring>, Failure> {
+    key.outlines
+        .iter()
+        .enumerate()
+        .map(|(k, o)| match o {
+            Outline::Closed(r) => Ok(r.clone()),
+            Outline::Open(_) => Err(Failure::input(format!(
+                "{}: contour {k} is open; the report measures closed contours only",
+                key.name
+            ))),
+        })
+        .collect()
 }

@@ -23,7 +23,7 @@ use std::f64::consts::TAU;
 use kurbo::{Point, Vec2};
 
 use crate::branches;
-use crate::closure::{Closure, EdgeTweak};
+use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
 use crate::placement::{Anchor, AngleLine, Placement};
@@ -211,7 +211,7 @@ impl Blend {
             Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
             Method::Linear => None,
         };
-        Ok(Blend {
+        let mut blend = Blend {
             contour,
             a: a.clone(),
             b: b.clone(),
@@ -224,7 +224,26 @@ impl Blend {
             placement,
             branch_moves,
             mean_rotation,
-        })
+        };
+        // A principal-axis line follows the axis of the unplaced in-between through the
+        // blend (see `Placement::set_axis_track`): sample it once here.
+        if let Some(placement) = &blend.placement {
+            if placement.wants_axis_track() {
+                let mut q = Vec::with_capacity(blend.len());
+                let samples: Vec<Option<f64>> = crate::placement::axis_track_times()
+                    .map(|t| {
+                        blend
+                            .walk(t, 0.0, &mut q)
+                            .ok()
+                            .and_then(|_| placement.axis_of(&q))
+                    })
+                    .collect();
+                if let Some(p) = blend.placement.as_mut() {
+                    p.set_axis_track(&samples);
+                }
+            }
+        }
+        Ok(blend)
     }
 
     /// Number of vertices.
@@ -305,16 +324,9 @@ impl Blend {
         points.clear();
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
-                let spin = placement.frame_spin(t);
-                // Step 1: eq. 3–4/8 (eq. 5 is done with the closure).
-                scratch.dirs.clear();
-                scratch
-                    .dirs
-                    .extend(self.da.iter().zip(&self.db).map(|(a, b)| {
-                        let (s, c) = (a + t * (b - a) + spin).sin_cos();
-                        Vec2::new(c, s)
-                    }));
-                self.close_walk_place(t, placement, scratch, points)
+                self.fill_directions(t, placement.frame_spin(t), scratch);
+                let report = self.walk_directions(t, scratch, points)?;
+                self.finish(t, placement, &report, points)
             }
             _ => {
                 self.linear_into(t, points);
@@ -333,14 +345,53 @@ impl Blend {
         );
     }
 
-    /// Steps 2–4 of an intrinsic in-between whose unit directions are in `scratch.dirs`.
-    fn close_walk_place(
+    /// Step 1, directions: `scratch.dirs[i] = (cos α_i, sin α_i)` with
+    /// `α_i = α̃_Ai + t·(α̃_Bi − α̃_Ai) + spin` (eq. 3–4/8).
+    fn fill_directions(&self, t: f64, spin: f64, scratch: &mut Scratch) {
+        scratch.dirs.clear();
+        scratch
+            .dirs
+            .extend(self.da.iter().zip(&self.db).map(|(a, b)| {
+                let (s, c) = (a + t * (b - a) + spin).sin_cos();
+                Vec2::new(c, s)
+            }));
+    }
+
+    /// Step 4 and the diagnostics: place the walked in-between (section 3).
+    fn finish(
         &self,
         t: f64,
         placement: &Placement,
+        report: &TweakReport,
+        points: &mut [Point],
+    ) -> Result<FrameDiagnostics> {
+        let rotation = placement.place(t, points)?;
+        Ok(FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            max_relative_tweak: report.max_relative,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            rotation,
+        })
+    }
+
+    /// Steps 1–3: the unplaced in-between at `t` (directions turned by `spin`), starting at
+    /// the origin, written into `points` (cleared first).
+    fn walk(&self, t: f64, spin: f64, points: &mut Vec<Point>) -> Result<TweakReport> {
+        let mut scratch = Scratch::default();
+        self.fill_directions(t, spin, &mut scratch);
+        self.walk_directions(t, &mut scratch, points)
+    }
+
+    /// Steps 1 (lengths, eq. 5), 2 (eq. 6–17) and 3 (eq. 18) with the unit directions already
+    /// in `scratch.dirs`; `points` is cleared first.
+    fn walk_directions(
+        &self,
+        t: f64,
         scratch: &mut Scratch,
         points: &mut Vec<Point>,
-    ) -> Result<FrameDiagnostics> {
+    ) -> Result<TweakReport> {
+        points.clear();
         let n = self.len();
         let Scratch {
             lbar,
@@ -350,8 +401,7 @@ impl Blend {
         // Eq. 5.
         lbar.clear();
         lbar.extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
-        // Step 2: eq. 6–17.
-        // Every entry is overwritten by the closure.
+        // Step 2: eq. 6–17. Every entry of `lengths` is overwritten by the closure.
         lengths.resize(n, 0.0);
         let report = self
             .tweak
@@ -368,15 +418,7 @@ impl Blend {
             p += *l * *d;
             points.push(p);
         }
-        // Step 4: section 3.
-        let rotation = placement.place(t, points)?;
-        Ok(FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            max_relative_tweak: report.max_relative,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            rotation,
-        })
+        Ok(report)
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
@@ -500,10 +542,10 @@ impl<'a> Sequence<'a> {
         for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
             *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
         }
-        points.clear();
         Some(
             blend
-                .close_walk_place(t, placement, &mut self.scratch, points)
+                .walk_directions(t, &mut self.scratch, points)
+                .and_then(|report| blend.finish(t, placement, &report, points))
                 .map(|d| (t, d)),
         )
     }

@@ -16,8 +16,8 @@
 //!
 //! * [`Ring`]: validated closed polygons; [`IntrinsicForm`]: their lengths and angles;
 //! * [`Blend`]: the blend of two compatible rings (same vertex count, vertex `i` travels to
-//!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`ShapeBlend`] for
-//!   several contours;
+//!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`OpenBlend`] for
+//!   open polylines (no closure needed); [`ShapeBlend`] for several contours;
 //! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
 //! * [`articulated`]: limbs of rigid segments whose true in-betweens are known.
 //!
@@ -56,6 +56,7 @@ pub mod closure;
 mod error;
 pub mod intrinsic;
 pub mod metrics;
+mod open;
 pub mod placement;
 pub mod ring;
 mod shape;
@@ -67,6 +68,7 @@ pub use blend::{
 pub use closure::{Closure, EdgeTweak};
 pub use error::{Error, Key, Result};
 pub use intrinsic::IntrinsicForm;
+pub use open::{OpenBlend, Polyline};
 pub use placement::{Anchor, AngleLine};
 pub use ring::Ring;
-pub use shape::{ShapeBlend, ShapeFrame};
+pub use shape::{ContourPair, Outline, ShapeBlend, ShapeFrame};
