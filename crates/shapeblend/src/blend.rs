@@ -346,15 +346,31 @@ impl Blend {
     }
 
     /// Step 1, directions: `scratch.dirs[i] = (cos α_i, sin α_i)` with
-    /// `α_i = α̃_Ai + t·(α̃_Bi − α̃_Ai) + spin` (eq. 3–4/8).
+    /// `α_i = α̃_Ai + t·(α̃_Bi − α̃_Ai) + spin` (eq. 3–4/8), by the branch-free sine and cosine
+    /// of [`crate::trig`] (within a few ulps of `f64::sin_cos`), with `f64::sin_cos` for the
+    /// rare angles beyond its range.
     fn fill_directions(&self, t: f64, spin: f64, scratch: &mut Scratch) {
-        scratch.dirs.clear();
-        scratch
-            .dirs
-            .extend(self.da.iter().zip(&self.db).map(|(a, b)| {
-                let (s, c) = (a + t * (b - a) + spin).sin_cos();
-                Vec2::new(c, s)
-            }));
+        let n = self.da.len();
+        let dirs = &mut scratch.dirs;
+        // Every entry is overwritten below.
+        dirs.resize(n, Vec2::ZERO);
+        let (da, db, dirs) = (&self.da[..n], &self.db[..n], &mut dirs[..n]);
+        let mut far = false;
+        for i in 0..n {
+            let x = da[i] + t * (db[i] - da[i]) + spin;
+            far |= !crate::trig::in_fast_range(x);
+            let (s, c) = crate::trig::sin_cos_reduced(x);
+            dirs[i] = Vec2::new(c, s);
+        }
+        if far {
+            for i in 0..n {
+                let x = da[i] + t * (db[i] - da[i]) + spin;
+                if !crate::trig::in_fast_range(x) {
+                    let (s, c) = x.sin_cos();
+                    dirs[i] = Vec2::new(c, s);
+                }
+            }
+        }
     }
 
     /// Step 4 and the diagnostics: place the walked in-between (section 3).

@@ -60,6 +60,7 @@ mod open;
 pub mod placement;
 pub mod ring;
 mod shape;
+mod trig;
 
 pub use blend::{
     frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, Scratch, Sequence,

@@ -1,0 +1,129 @@
+//! Sine and cosine for the directions of a frame, without a library call per edge.
+//!
+//! Every intrinsic in-between needs `(cos α_i, sin α_i)` for each of its `n` edges (eq. 18),
+//! and the library `sin_cos` (two calls into libm, with branches for every range) was the
+//! largest cost of a frame under callgrind (≈ 45 % of its instructions at 10⁴ vertices). This
+//! is the classical fdlibm method written without branches or calls, so that the compiler can
+//! run it over many edges at once:
+//!
+//! 1. reduce `x = k·π/2 + r`, `|r| ≤ π/4`, with `k` rounded by adding and subtracting
+//!    `1.5·2⁵²` and `π/2` split into three parts (Cody–Waite), exact for `|k| < 2²⁰`;
+//! 2. evaluate fdlibm's minimax polynomials `__kernel_sin` and `__kernel_cos` (degree 13 and
+//!    14, error below one ulp on `|r| ≤ π/4`);
+//! 3. pick and negate by the quadrant `k mod 4`, with bit operations.
+//!
+//! The result differs from `f64::sin_cos` by at most a few units in the last place
+//! ([`tests`] checks 4·10⁻¹⁶ absolute over `|x| ≤ 10⁵`). Arguments beyond [`FAST_LIMIT`]
+//! (or not finite) go through `f64::sin_cos`.
+
+// The constants are fdlibm's, digit for digit as published.
+#![allow(clippy::excessive_precision)]
+
+/// Largest `|x|` reduced by the three-part Cody–Waite split (`|k| < 2²⁰` quarter turns).
+pub(crate) const FAST_LIMIT: f64 = 1.0e6;
+
+const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
+const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11;
+const PIO2_3: f64 = 2.022_266_248_711_166_455_8e-21;
+const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
+const ROUNDER: f64 = 6_755_399_441_055_744.0; // 1.5·2⁵²
+
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// Whether `x` is within the range of [`sin_cos_reduced`] (false for NaN).
+#[inline(always)]
+pub(crate) fn in_fast_range(x: f64) -> bool {
+    x.abs() <= FAST_LIMIT
+}
+
+/// `(sin x, cos x)` for `|x| ≤ FAST_LIMIT`, branch-free (garbage beyond; see [`sin_cos`]).
+#[inline(always)]
+pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
+    let shifted = x * FRAC_2_PI + ROUNDER;
+    let k = shifted - ROUNDER;
+    let q = shifted.to_bits();
+    // r = x − k·π/2, the product of each part with k exact for |k| < 2²⁰.
+    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3 - k * PIO2_3T;
+    let z = r * r;
+    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let c =
+        w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+    // Quadrant k mod 4: (s, c), (c, −s), (−s, −c), (−c, s).
+    let swap = q & 1 == 1;
+    let (sv, cv) = if swap { (c, s) } else { (s, c) };
+    let sin_sign = (q & 2) << 62;
+    let cos_sign = (q.wrapping_add(1) & 2) << 62;
+    (
+        f64::from_bits(sv.to_bits() ^ sin_sign),
+        f64::from_bits(cv.to_bits() ^ cos_sign),
+    )
+}
+
+/// `(sin x, cos x)` to within a few ulps of `f64::sin_cos`.
+#[cfg_attr(not(test), allow(dead_code))]
+#[inline(always)]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    let fast = sin_cos_reduced(x);
+    if in_fast_range(x) {
+        fast
+    } else {
+        x.sin_cos()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agrees_with_the_library_to_a_few_ulps() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut worst = 0.0_f64;
+        for k in 0..200_000 {
+            let span = [1.0, 10.0, 1e3, 1e5][k % 4];
+            let x = span * (2.0 * next() - 1.0);
+            let (s, c) = sin_cos(x);
+            let (es, ec) = x.sin_cos();
+            worst = worst.max((s - es).abs()).max((c - ec).abs());
+        }
+        assert!(worst <= 4e-16, "{worst:e}");
+        // Quadrant boundaries, signs and exact points.
+        for (x, s, c) in [
+            (0.0, 0.0, 1.0),
+            (std::f64::consts::FRAC_PI_2, 1.0, 0.0),
+            (std::f64::consts::PI, 0.0, -1.0),
+            (-std::f64::consts::FRAC_PI_2, -1.0, 0.0),
+            (3.0 * std::f64::consts::FRAC_PI_2, -1.0, 0.0),
+        ] {
+            let (fs, fc) = sin_cos(x);
+            assert!((fs - s).abs() < 1e-15 && (fc - c).abs() < 1e-15, "{x}");
+        }
+        // Beyond the fast range, and non-finite arguments, as the library.
+        for x in [2e6, -3.5e12, f64::NAN, f64::INFINITY] {
+            let (s, c) = sin_cos(x);
+            let (es, ec) = x.sin_cos();
+            assert!(s.to_bits() == es.to_bits() && c.to_bits() == ec.to_bits());
+        }
+    }
+}
