@@ -342,20 +342,11 @@ impl Placement {
 /// perimeter, which only decides whether the area vanishes (`|A| ≤ 10⁻¹⁴·perimeter²`), is
 /// summed with `sqrt(dx² + dy²)` instead of `hypot`.
 fn area_centroid_only(points: &[Point]) -> Point {
-    // One pass for the vertex mean (summed as `vertex_mean` sums) and the bounding box; the
-    // largest offset from the mean is attained at a side of the box (subtraction rounds
-    // monotonically), so it equals the per-vertex maximum exactly.
-    let Some(&first) = points.first() else {
-        return Point::ZERO;
-    };
-    let (mut sum, mut lo, mut hi) = (Vec2::ZERO, first, first);
-    for p in points {
-        sum += p.to_vec2();
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-    }
-    let o = (sum / points.len() as f64).to_point();
-    let largest = (hi.x - o.x).max(o.x - lo.x).max(hi.y - o.y).max(o.y - lo.y);
+    let o = vertex_mean(points);
+    let largest = points
+        .iter()
+        .map(|p| (*p - o).x.abs().max((*p - o).y.abs()))
+        .fold(0.0_f64, f64::max);
     if points.len() < 3 || !(largest > 0.0 && largest.is_finite()) {
         return o;
     }
