@@ -4,9 +4,10 @@
 //! floor every method is measured against. For each size the keys are the two poses of
 //! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
 //! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
-//! reused buffers ([`shapeblend::Blend::at_with`]) over and over. A batch runs at least 20 ms;
-//! the time reported is the fastest of seven batches divided by the frames of the batch and by
-//! the vertex count (the minimum, because on a shared machine noise only adds time). The
+//! reused buffers ([`shapeblend::Blend::at_with`]) over and over. A batch runs at least 2 ms;
+//! batches of all methods are run in turn, 25 rounds, and the time reported is the fastest
+//! batch of each divided by its frames and by the vertex count (the minimum, because on a
+//! shared machine noise only adds time; taking turns puts every method under the same load). The
 //! incremental path of [`shapeblend::Blend::sequence`] is timed too, per frame of a
 //! 101-frame sequence, as `edges_sequence_ns_per_vertex`.
 //!
@@ -51,61 +52,70 @@ pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     )]
 }
 
-/// Seconds per call of `f`: the fastest of seven batches of at least 20 ms each.
-pub fn time_per_call(mut f: impl FnMut()) -> f64 {
-    f();
-    let mut reps = 1usize;
-    loop {
-        let start = Instant::now();
-        for _ in 0..reps {
+/// Seconds per call of each of `fs`: batches of each (sized to run at least [`BATCH_MS`]) are
+/// run in turn, [`ROUNDS`] rounds, and the fastest batch of each counts. Interleaving puts every method
+/// under the same machine load, which matters for the ratios on a shared machine.
+pub fn time_per_call(fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+    let reps: Vec<usize> = fs
+        .iter_mut()
+        .map(|f| {
             f();
-        }
-        if start.elapsed() >= Duration::from_millis(20) {
-            break;
-        }
-        reps *= 2;
-    }
-    (0..7)
-        .map(|_| {
+            let mut reps = 1usize;
+            loop {
+                let start = Instant::now();
+                for _ in 0..reps {
+                    f();
+                }
+                if start.elapsed() >= Duration::from_millis(BATCH_MS) {
+                    return reps;
+                }
+                reps *= 2;
+            }
+        })
+        .collect();
+    let mut best = vec![f64::INFINITY; fs.len()];
+    for _ in 0..ROUNDS {
+        for ((f, &r), b) in fs.iter_mut().zip(&reps).zip(best.iter_mut()) {
             let start = Instant::now();
-            for _ in 0..reps {
+            for _ in 0..r {
                 f();
             }
-            start.elapsed().as_secs_f64() / reps as f64
-        })
-        .fold(f64::INFINITY, f64::min)
+            *b = b.min(start.elapsed().as_secs_f64() / r as f64);
+        }
+    }
+    best
 }
 
-/// Nanoseconds per vertex of one frame of `blend` at `t = 0.37`.
-pub fn frame_ns_per_vertex(blend: &Blend) -> Result<f64, shapeblend::Error> {
+/// A closure computing one frame of `blend` at `t = 0.37` into reused buffers.
+fn frame_fn(blend: &Blend) -> impl FnMut() + '_ {
     let mut scratch = Scratch::default();
     let mut points = Vec::with_capacity(blend.len());
-    blend.at_with(0.37, &mut scratch, &mut points)?;
-    let s = time_per_call(|| {
+    move || {
         let _ = black_box(blend.at_with(black_box(0.37), &mut scratch, &mut points));
-    });
-    Ok(1e9 * s / blend.len() as f64)
-}
-
-/// Nanoseconds per vertex per frame of a 101-frame [`Blend::sequence`].
-pub fn sequence_ns_per_vertex(blend: &Blend) -> Result<f64, shapeblend::Error> {
-    const FRAMES: usize = 101;
-    let mut points = Vec::with_capacity(blend.len());
-    let mut first_error = None;
-    let s = time_per_call(|| {
-        let mut seq = blend.sequence(FRAMES);
-        while let Some(r) = seq.next_into(&mut points) {
-            if let Err(e) = r {
-                first_error.get_or_insert(e);
-            }
-            black_box(&points);
-        }
-    });
-    match first_error {
-        Some(e) => Err(e),
-        None => Ok(1e9 * s / (FRAMES * blend.len()) as f64),
     }
 }
+
+/// A closure computing a whole 101-frame [`Blend::sequence`].
+fn sequence_fn(blend: &Blend) -> impl FnMut() + '_ {
+    let mut points = Vec::with_capacity(blend.len());
+    move || {
+        let mut seq = blend.sequence(SEQUENCE_FRAMES);
+        while let Some(r) = seq.next_into(&mut points) {
+            let _ = black_box(r);
+            black_box(&points);
+        }
+    }
+}
+
+/// Shortest batch, in milliseconds: short enough that some batches run without being
+/// preempted on a loaded machine (a scheduler slice is a few milliseconds).
+const BATCH_MS: u64 = 2;
+
+/// Rounds of batches; the fastest batch of each method counts.
+const ROUNDS: usize = 25;
+
+/// Frames of the timed sequence.
+const SEQUENCE_FRAMES: usize = 101;
 
 /// Time every method at `n` vertices; returns the JSON row.
 fn bench_size(n: usize) -> Result<Value, Failure> {
@@ -118,20 +128,44 @@ fn bench_size(n: usize) -> Result<Value, Failure> {
         ..BlendOptions::default()
     };
     let linear = Blend::new(&a, &b, &linear_opts).map_err(|e| from_lib(ctx, e))?;
-    let floor = frame_ns_per_vertex(&linear).map_err(|e| from_lib(ctx, e))?;
+    let methods = timed_methods()
+        .into_iter()
+        .map(|(name, options)| {
+            let blend = Blend::new(&a, &b, &options).map_err(|e| from_lib(ctx, e))?;
+            // A frame that fails would be timed as its error path: check one first.
+            blend.at(0.37).map_err(|e| from_lib(ctx, e))?;
+            Ok((name, blend))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    let edges = methods.iter().find(|(name, _)| *name == "edges");
+    if let Some((_, e)) = edges {
+        for r in e.sequence(SEQUENCE_FRAMES) {
+            r.map_err(|e| from_lib(ctx, e))?;
+        }
+    }
+    let mut fns: Vec<Box<dyn FnMut() + '_>> = vec![Box::new(frame_fn(&linear))];
+    for (_, blend) in &methods {
+        fns.push(Box::new(frame_fn(blend)));
+    }
+    if let Some((_, e)) = edges {
+        fns.push(Box::new(sequence_fn(e)));
+    }
+    let mut refs: Vec<&mut dyn FnMut()> = fns.iter_mut().map(|f| f.as_mut() as _).collect();
+    let secs = time_per_call(&mut refs);
+    let per_vertex = |s: f64| 1e9 * s / a.len() as f64;
+    let floor = per_vertex(secs[0]);
     let mut row = serde_json::Map::new();
     row.insert("n".into(), json!(a.len()));
     row.insert("linear_ns_per_vertex".into(), json!(floor));
-    for (name, options) in timed_methods() {
-        let blend = Blend::new(&a, &b, &options).map_err(|e| from_lib(ctx, e))?;
-        let ns = frame_ns_per_vertex(&blend).map_err(|e| from_lib(ctx, e))?;
+    for (k, (name, _)) in methods.iter().enumerate() {
+        let ns = per_vertex(secs[k + 1]);
         row.insert(format!("{name}_ns_per_vertex"), json!(ns));
         row.insert(format!("{name}_ratio"), json!(ns / floor));
-        if name == "edges" {
-            let seq = sequence_ns_per_vertex(&blend).map_err(|e| from_lib(ctx, e))?;
-            row.insert("edges_sequence_ns_per_vertex".into(), json!(seq));
-            row.insert("edges_sequence_ratio".into(), json!(seq / floor));
-        }
+    }
+    if edges.is_some() {
+        let seq = per_vertex(secs[methods.len() + 1]) / SEQUENCE_FRAMES as f64;
+        row.insert("edges_sequence_ns_per_vertex".into(), json!(seq));
+        row.insert("edges_sequence_ratio".into(), json!(seq / floor));
     }
     Ok(Value::Object(row))
 }
