@@ -26,7 +26,7 @@ use crate::branches;
 use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
-use crate::placement::{Anchor, AngleLine, Placement};
+use crate::placement::{Anchor, AngleLine, Placement, WalkStats};
 use crate::ring::Ring;
 
 /// How vertices travel between the keys.
@@ -326,7 +326,7 @@ impl Blend {
             (Some(placement), Method::Intrinsic) => {
                 self.fill_directions(t, placement.frame_spin(t), scratch);
                 let report = self.walk_directions(t, scratch, points)?;
-                self.finish(t, placement, &report, points)
+                self.finish(t, placement, &report, &scratch.stats, points)
             }
             _ => {
                 self.linear_into(t, points);
@@ -379,9 +379,10 @@ impl Blend {
         t: f64,
         placement: &Placement,
         report: &TweakReport,
+        stats: &WalkStats,
         points: &mut [Point],
     ) -> Result<FrameDiagnostics> {
-        let rotation = placement.place(t, points)?;
+        let rotation = placement.place(t, points, Some(stats))?;
         Ok(FrameDiagnostics {
             closure_gap: report.gap.hypot(),
             max_relative_tweak: report.max_relative,
@@ -413,6 +414,7 @@ impl Blend {
             lbar,
             dirs,
             lengths,
+            stats,
         } = scratch;
         // Eq. 5.
         lbar.clear();
@@ -426,14 +428,29 @@ impl Blend {
                 contour: self.contour,
                 t,
             })?;
-        // Step 3: eq. 18.
+        // Step 3: eq. 18, with the sum and bounding box of the vertices for the placement.
         points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
+        let (mut sum, mut lo, mut hi) = (Vec2::ZERO + p.to_vec2(), p, p);
         for (l, d) in lengths.iter().zip(dirs.iter()).take(n - 1) {
             p += *l * *d;
             points.push(p);
+            sum += p.to_vec2();
+            if p.x < lo.x {
+                lo.x = p.x;
+            }
+            if p.x > hi.x {
+                hi.x = p.x;
+            }
+            if p.y < lo.y {
+                lo.y = p.y;
+            }
+            if p.y > hi.y {
+                hi.y = p.y;
+            }
         }
+        *stats = WalkStats { sum, lo, hi };
         Ok(report)
     }
 
@@ -457,6 +474,7 @@ pub struct Scratch {
     lbar: Vec<f64>,
     dirs: Vec<Vec2>,
     lengths: Vec<f64>,
+    stats: WalkStats,
 }
 
 /// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
@@ -561,7 +579,7 @@ impl<'a> Sequence<'a> {
         Some(
             blend
                 .walk_directions(t, &mut self.scratch, points)
-                .and_then(|report| blend.finish(t, placement, &report, points))
+                .and_then(|report| blend.finish(t, placement, &report, &self.scratch.stats, points))
                 .map(|d| (t, d)),
         )
     }

@@ -63,6 +63,19 @@ pub enum AngleLine {
     MeanRotation,
 }
 
+/// What the walk of an in-between (eq. 18) learns about its vertices on the way, so that the
+/// placement need not pass over them again: their sum in order (the vertex mean is
+/// `sum / n`, exactly as [`vertex_mean`] computes it) and their bounding box.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct WalkStats {
+    /// `Σ P_i`, summed from `P_0` to `P_{n−1}`.
+    pub(crate) sum: Vec2,
+    /// Smallest coordinates.
+    pub(crate) lo: Point,
+    /// Largest coordinates.
+    pub(crate) hi: Point,
+}
+
 /// Anchor and angle line of one contour, with what depends only on the keys precomputed.
 #[derive(Clone, Debug)]
 pub(crate) struct Placement {
@@ -282,7 +295,8 @@ impl Placement {
 
     /// Rotate and move the in-between `q` (built in the interpolating frame) into place.
     /// Returns the rotation applied, in radians.
-    pub(crate) fn place(&self, t: f64, q: &mut [Point]) -> Result<f64> {
+    /// `stats`, when given, must be those of `q` (see [`WalkStats`]).
+    pub(crate) fn place(&self, t: f64, q: &mut [Point], stats: Option<&WalkStats>) -> Result<f64> {
         let mut moments = None;
         let rotation = match self.line {
             LinePlan::Mean => 0.0,
@@ -319,9 +333,12 @@ impl Placement {
             Anchor::Vertex(k) => q[k],
             Anchor::Centroid => match moments {
                 Some(m) => m.centroid,
-                None => area_centroid_only(q),
+                None => area_centroid_only(q, stats),
             },
-            Anchor::VertexMean => vertex_mean(q),
+            Anchor::VertexMean => match stats {
+                Some(s) if !q.is_empty() => (s.sum / q.len() as f64).to_point(),
+                _ => vertex_mean(q),
+            },
         };
         let target = self.anchor_a.lerp(self.anchor_b, t);
         let map = Affine::translate(target.to_vec2())
@@ -338,39 +355,69 @@ impl Placement {
 /// arithmetic. Like [`crate::ring::area_moments`] it works in units of the largest coordinate
 /// offset from the vertex mean (so huge and tiny shapes do not overflow), but rounded up to a
 /// power of two, so that scaling is an exact multiplication instead of a division per
-/// coordinate; the centroid agrees with `area_centroid` to rounding (≈ 10⁻¹⁶ relative). The
-/// perimeter, which only decides whether the area vanishes (`|A| ≤ 10⁻¹⁴·perimeter²`), is
-/// summed with `sqrt(dx² + dy²)` instead of `hypot`.
-fn area_centroid_only(points: &[Point]) -> Point {
-    let o = vertex_mean(points);
-    let largest = points
-        .iter()
-        .map(|p| (*p - o).x.abs().max((*p - o).y.abs()))
-        .fold(0.0_f64, f64::max);
-    if points.len() < 3 || !(largest > 0.0 && largest.is_finite()) {
+/// coordinate; the centroid agrees with `area_centroid` to rounding (≈ 10⁻¹⁶ relative).
+///
+/// With the walk's `stats` the vertex mean and the largest offset come without a pass of
+/// their own (the largest offset from the mean is attained at a side of the bounding box,
+/// since subtraction rounds monotonically, so it is the same number). The rule "the area
+/// vanishes when `|A| ≤ 10⁻¹⁴·perimeter²`" is decided first against the cheaper bound
+/// `Σ (|Δx| + |Δy|) ≥ perimeter`; only when that bound cannot settle it is the perimeter summed
+/// (with `sqrt(Δx² + Δy²)`), so the decision is the rule's own.
+fn area_centroid_only(points: &[Point], stats: Option<&WalkStats>) -> Point {
+    let n = points.len();
+    let (o, largest) = match stats {
+        Some(s) if n > 0 => {
+            let o = (s.sum / n as f64).to_point();
+            let largest = (s.hi.x - o.x)
+                .abs()
+                .max((o.x - s.lo.x).abs())
+                .max((s.hi.y - o.y).abs())
+                .max((o.y - s.lo.y).abs());
+            (o, largest)
+        }
+        _ => {
+            let o = vertex_mean(points);
+            let largest = points
+                .iter()
+                .map(|p| (*p - o).x.abs().max((*p - o).y.abs()))
+                .fold(0.0_f64, f64::max);
+            (o, largest)
+        }
+    };
+    if n < 3 || !(largest > 0.0 && largest.is_finite()) {
         return o;
     }
     // 2^e ≥ largest, and its reciprocal, both exact (e is far from the exponent limits).
     let e = largest.log2().ceil().clamp(-1000.0, 1000.0) as i32;
     let (scale, inv) = (2f64.powi(e), 2f64.powi(-e));
-    let (mut a2, mut cx, mut cy, mut per) = (0.0, 0.0, 0.0, 0.0);
+    let (mut a2, mut cx, mut cy, mut l1) = (0.0, 0.0, 0.0, 0.0);
     let mut add = |p: Point, q: Point| {
         let (p, q) = ((p - o) * inv, (q - o) * inv);
         let c = p.cross(q);
         a2 += c;
         cx += (p.x + q.x) * c;
         cy += (p.y + q.y) * c;
-        per += (q - p).hypot2().sqrt();
+        l1 += (q.x - p.x).abs() + (q.y - p.y).abs();
     };
     for w in points.windows(2) {
         add(w[0], w[1]);
     }
-    if let (Some(&last), Some(&first)) = (points.last(), points.first()) {
-        add(last, first);
-    }
+    add(points[n - 1], points[0]);
     let area = 0.5 * a2;
-    if area.is_nan() || area.abs() <= 1e-14 * per * per {
+    if area.is_nan() {
         return o;
+    }
+    // l1 ≥ perimeter up to rounding; the margin covers the rounding of both sums.
+    let bound = l1 * (1.0 + 1e-6);
+    if area.abs() <= 1e-14 * bound * bound {
+        let scaled = |p: Point| (p - o) * inv;
+        let mut per = (scaled(points[0]) - scaled(points[n - 1])).hypot2().sqrt();
+        for w in points.windows(2) {
+            per += (scaled(w[1]) - scaled(w[0])).hypot2().sqrt();
+        }
+        if area.abs() <= 1e-14 * per * per {
+            return o;
+        }
     }
     o + Vec2::new(cx / (6.0 * area), cy / (6.0 * area)) * scale
 }
