@@ -410,31 +410,39 @@ impl Blend {
     ) -> Result<TweakReport> {
         points.clear();
         let n = self.len();
-        let Scratch {
-            lbar,
-            dirs,
-            lengths,
-            stats,
-        } = scratch;
+        let Scratch { lbar, dirs, stats } = scratch;
         // Eq. 5.
         lbar.clear();
         lbar.extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
-        // Step 2: eq. 6–17. Every entry of `lengths` is overwritten by the closure.
-        lengths.resize(n, 0.0);
-        let report = self
+        // Step 2: eq. 9–16.
+        let m = self
             .tweak
-            .close(lbar, dirs, lengths)
+            .multipliers(lbar, dirs)
             .ok_or(Error::ClosureSingular {
                 contour: self.contour,
                 t,
             })?;
-        // Step 3: eq. 18, with the sum and bounding box of the vertices for the placement.
+        let mut report = TweakReport {
+            gap: m.gap(),
+            ..TweakReport::default()
+        };
+        // Eq. 17 and step 3, eq. 18, in one pass, with the sum and bounding box of the
+        // vertices for the placement.
         points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
         let (mut sum, mut lo, mut hi) = (Vec2::ZERO + p.to_vec2(), p, p);
-        for (l, d) in lengths.iter().zip(dirs.iter()).take(n - 1) {
-            p += *l * *d;
+        let weights = self.tweak.weights();
+        let (lbar, dirs, weights) = (&lbar[..n], &dirs[..n], &weights[..n]);
+        for i in 0..n {
+            let (l, d) = (lbar[i], dirs[i]);
+            let s = self.tweak.tweak(weights[i], d, &m);
+            let length = l + s;
+            report.track(i, s, l, length);
+            if i + 1 == n {
+                break;
+            }
+            p += length * d;
             points.push(p);
             sum += p.to_vec2();
             if p.x < lo.x {
@@ -467,13 +475,12 @@ impl Blend {
     }
 }
 
-/// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths,
-/// unit edge directions and tweaked lengths.
+/// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths and
+/// unit edge directions.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     lbar: Vec<f64>,
     dirs: Vec<Vec2>,
-    lengths: Vec<f64>,
     stats: WalkStats,
 }
 

@@ -66,6 +66,21 @@ pub struct EdgeTweak {
     inv_max_weight: f64,
 }
 
+/// The solution of eq. 9: the multipliers of eq. 15–16 and the gap they close.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Multipliers {
+    l1: f64,
+    l2: f64,
+    gap: Vec2,
+}
+
+impl Multipliers {
+    /// The closure gap `Σ L̄_i·(cos α_i, sin α_i)`.
+    pub(crate) fn gap(&self) -> Vec2 {
+        self.gap
+    }
+}
+
 /// What one closure did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TweakReport {
@@ -77,6 +92,25 @@ pub struct TweakReport {
     pub non_positive: usize,
     /// The first edge whose tweaked length is not positive.
     pub first_non_positive: Option<usize>,
+}
+
+impl TweakReport {
+    /// Account for edge `i`, tweaked by `s` from `l` to `out`.
+    #[inline(always)]
+    pub(crate) fn track(&mut self, i: usize, s: f64, l: f64, out: f64) {
+        // Divide only when the ratio may be a new maximum (a division per edge is a large
+        // part of the cost of a frame).
+        if s.abs() > self.max_relative * l.abs() {
+            let rel = s.abs() / l.abs();
+            if rel > self.max_relative {
+                self.max_relative = rel;
+            }
+        }
+        if out.is_nan() || out <= 0.0 {
+            self.non_positive += 1;
+            self.first_non_positive.get_or_insert(i);
+        }
+    }
 }
 
 impl EdgeTweak {
@@ -125,6 +159,29 @@ impl EdgeTweak {
     /// writing `L_i = L̄_i + S_i` into `lengths`. Returns `None` when the system of eq. 9 is
     /// singular (all directions parallel).
     pub fn close(&self, lbar: &[f64], dirs: &[Vec2], lengths: &mut [f64]) -> Option<TweakReport> {
+        let m = self.multipliers(lbar, dirs)?;
+        let mut report = TweakReport {
+            gap: m.gap,
+            ..TweakReport::default()
+        };
+        for (i, (((&w, &l), d), out)) in self
+            .weights
+            .iter()
+            .zip(lbar)
+            .zip(dirs)
+            .zip(lengths.iter_mut())
+            .enumerate()
+        {
+            let s = self.tweak(w, *d, &m);
+            *out = l + s;
+            report.track(i, s, l, *out);
+        }
+        Some(report)
+    }
+
+    /// Eq. 9–16: the closure gap and the multipliers `λ₁`, `λ₂`, or `None` when the system is
+    /// singular. [`EdgeTweak::close`] is this, then [`EdgeTweak::tweak`] for every edge.
+    pub(crate) fn multipliers(&self, lbar: &[f64], dirs: &[Vec2]) -> Option<Multipliers> {
         let (mut e, mut f, mut g, mut gap) = (0.0, 0.0, 0.0, Vec2::ZERO);
         let k = self.inv_max_weight;
         for ((&w, &l), d) in self.weights.iter().zip(lbar).zip(dirs) {
@@ -139,36 +196,18 @@ impl EdgeTweak {
         if det.is_nan() || det <= 1e-14 * (e + g) * (e + g) {
             return None;
         }
-        let l1 = (u * g - f * v) / det; // eq. 15
-        let l2 = (e * v - f * u) / det; // eq. 16
-        let mut report = TweakReport {
+        Some(Multipliers {
+            l1: (u * g - f * v) / det, // eq. 15
+            l2: (e * v - f * u) / det, // eq. 16
             gap,
-            ..TweakReport::default()
-        };
-        for (i, (((&w, &l), d), out)) in self
-            .weights
-            .iter()
-            .zip(lbar)
-            .zip(dirs)
-            .zip(lengths.iter_mut())
-            .enumerate()
-        {
-            let s = -0.5 * (w * k) * (l1 * d.x + l2 * d.y); // eq. 17
-            *out = l + s;
-            // Divide only when the ratio may be a new maximum (a division per edge is a
-            // large part of the cost of a frame).
-            if s.abs() > report.max_relative * l.abs() {
-                let rel = s.abs() / l.abs();
-                if rel > report.max_relative {
-                    report.max_relative = rel;
-                }
-            }
-            if out.is_nan() || *out <= 0.0 {
-                report.non_positive += 1;
-                report.first_non_positive.get_or_insert(i);
-            }
-        }
-        Some(report)
+        })
+    }
+
+    /// Eq. 17: the tweak `S_i` of an edge of weight `w` (an entry of
+    /// [`EdgeTweak::weights`]) and direction `d`.
+    #[inline(always)]
+    pub(crate) fn tweak(&self, w: f64, d: Vec2, m: &Multipliers) -> f64 {
+        -0.5 * (w * self.inv_max_weight) * (m.l1 * d.x + m.l2 * d.y)
     }
 }
 
