@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(date -u +%Y-%m-%d)"
+machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(date -u +%Y-%m-%d), load average $(cut -d' ' -f1 /proc/loadavg) at the start (the machine is shared)"
 {
   echo "## Quality"
   echo
@@ -34,17 +34,34 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
 {
   echo "## Speed"
   echo
-  echo "One frame, in process, into reused buffers (\`shapeblend bench\`): fastest of 7 batches of"
-  echo "≥ 20 ms, per vertex. Keys: \`articulated::timing_limb\` (3 segments, round caps). The ratio is"
-  echo "to the linear floor of the same run; *sequence* is one frame of a 101-frame"
-  echo "\`Blend::sequence\` (directions turned incrementally instead of sin/cos). Machine: $machine."
+  echo "One frame at t = 0.37, in process, into reused buffers (\`shapeblend bench\`), per vertex:"
+  echo "batches of ≥ 2 ms of every method in turn, 25 rounds, fastest batch of each. Keys:"
+  echo "\`articulated::timing_limb\` (3 segments, round caps). The ratio is to the linear floor of the"
+  echo "same run; *sequence* is one frame of a 101-frame \`Blend::sequence\` (directions turned"
+  echo "incrementally instead of sine and cosine). Machine: $machine."
   echo
   echo "Regenerate: \`cargo run --release -p shapeblend-cli -- bench\` (criterion:"
   echo "\`cargo bench -p shapeblend --bench blend\`)."
   echo
-  echo '```text'
-  cargo run -q --release -p shapeblend-cli -- bench
-  echo '```'
+  cargo run -q --release -p shapeblend-cli -- bench --json >"$work/bench.json"
+  node - "$work/bench.json" <<'JS'
+const rows = JSON.parse(require("fs").readFileSync(process.argv[2], "utf8")).results;
+const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "–");
+const wire = rows.some((r) => "wire_ns_per_vertex" in r);
+console.log(`| vertices | linear ns/v | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
+console.log(`|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
+for (const r of rows) {
+  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
+}
+const at = (n) => rows.reduce((b, r) => (Math.abs(r.n - n) < Math.abs(b.n - n) ? r : b));
+const small = at(1e4), big = at(1e6), tiny = at(230);
+console.log("");
+console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices — measured ${f(small.edges_ratio, 1)}× ` +
+  `(${f(small.edges_sequence_ratio, 1)}× on the sequence path). Cost linear in n: edges ns/vertex ` +
+  `${f(tiny.edges_ns_per_vertex)} at ${tiny.n}, ${f(small.edges_ns_per_vertex)} at ${small.n}, ` +
+  `${f(big.edges_ns_per_vertex)} at ${big.n} (linear: ${f(tiny.linear_ns_per_vertex)}, ` +
+  `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
+JS
   echo
   echo "### Peer: flubber 0.4.2"
   echo
