@@ -19,9 +19,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use kurbo::Point;
 use serde_json::{json, Value};
-use shapeblend::metrics::{non_monotonic_angles, FrameMetrics, ANGLE_TOL};
+use shapeblend::metrics::{AngleTracker, FrameMetrics, ANGLE_TOL};
 use shapeblend::{BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
@@ -150,7 +149,7 @@ pub fn measure(
         first_non_monotonic: None,
     };
     for (k, contour) in blend.contours().enumerate() {
-        let mut kept: Vec<Vec<Point>> = Vec::with_capacity(frames);
+        let mut angles = AngleTracker::new(ANGLE_TOL);
         for (row, frame) in rows.iter_mut().zip(contour.sequence(frames)) {
             let frame = frame.map_err(|e| from_lib(context, e))?;
             if frame
@@ -177,11 +176,10 @@ pub fn measure(
             if row.first_crossing.is_none() {
                 row.first_crossing = m.crossings.first.map(|(i, j)| (k, i, j));
             }
-            kept.push(frame.points);
+            angles.push(&frame.points);
         }
         edges_total += contour.len();
-        let refs: Vec<&[Point]> = kept.iter().map(|v| v.as_slice()).collect();
-        let nm = non_monotonic_angles(&refs, ANGLE_TOL);
+        let nm = angles.finish();
         report.non_monotonic_angles += nm.count;
         if report.first_non_monotonic.is_none() {
             report.first_non_monotonic = nm.first.map(|v| (k, v));

@@ -261,7 +261,7 @@ pub struct NonMonotonic {
 /// value (so a turn through ±π is not a jump). A sequence counts as monotone when it never
 /// falls more than `tol` below its running maximum, or never rises more than `tol` above its
 /// running minimum; a vertex that does both is counted. Frames with a different vertex count
-/// than the first are ignored.
+/// than the first are ignored. [`AngleTracker`] does the same one frame at a time.
 ///
 /// ```
 /// use kurbo::Point;
@@ -273,37 +273,80 @@ pub struct NonMonotonic {
 /// assert_eq!(non_monotonic_angles(&refs, ANGLE_TOL).count, 3);
 /// ```
 pub fn non_monotonic_angles(frames: &[&[Point]], tol: f64) -> NonMonotonic {
-    let Some(first) = frames.first() else {
-        return NonMonotonic::default();
-    };
-    let n = first.len();
-    let start = turning_angles(first);
-    let mut current = start.clone();
-    let (mut run_max, mut run_min) = (start.clone(), start);
-    let mut fell = vec![false; n];
-    let mut rose = vec![false; n];
-    for frame in frames.iter().skip(1).filter(|f| f.len() == n) {
+    let mut tracker = AngleTracker::new(tol);
+    for f in frames {
+        tracker.push(f);
+    }
+    tracker.finish()
+}
+
+/// [`non_monotonic_angles`] one frame at a time, in memory proportional to the vertex count
+/// (not to the number of frames).
+#[derive(Clone, Debug)]
+pub struct AngleTracker {
+    tol: f64,
+    current: Vec<f64>,
+    run_max: Vec<f64>,
+    run_min: Vec<f64>,
+    fell: Vec<bool>,
+    rose: Vec<bool>,
+    started: bool,
+}
+
+impl AngleTracker {
+    /// A tracker with tolerance `tol` radians (normally [`ANGLE_TOL`]).
+    pub fn new(tol: f64) -> AngleTracker {
+        AngleTracker {
+            tol,
+            current: Vec::new(),
+            run_max: Vec::new(),
+            run_min: Vec::new(),
+            fell: Vec::new(),
+            rose: Vec::new(),
+            started: false,
+        }
+    }
+
+    /// Add the next frame (ignored when its vertex count differs from the first frame's).
+    pub fn push(&mut self, frame: &[Point]) {
+        if !self.started {
+            self.started = true;
+            let start = turning_angles(frame);
+            self.run_max = start.clone();
+            self.run_min = start.clone();
+            self.fell = vec![false; start.len()];
+            self.rose = vec![false; start.len()];
+            self.current = start;
+            return;
+        }
+        if frame.len() != self.current.len() {
+            return;
+        }
         for (i, th) in turning_angles(frame).into_iter().enumerate() {
-            let v = nearest_branch(th, current[i]);
-            current[i] = v;
-            if v < run_max[i] - tol {
-                fell[i] = true;
+            let v = nearest_branch(th, self.current[i]);
+            self.current[i] = v;
+            if v < self.run_max[i] - self.tol {
+                self.fell[i] = true;
             }
-            if v > run_min[i] + tol {
-                rose[i] = true;
+            if v > self.run_min[i] + self.tol {
+                self.rose[i] = true;
             }
-            run_max[i] = run_max[i].max(v);
-            run_min[i] = run_min[i].min(v);
+            self.run_max[i] = self.run_max[i].max(v);
+            self.run_min[i] = self.run_min[i].min(v);
         }
     }
-    let mut out = NonMonotonic::default();
-    for i in 0..n {
-        if fell[i] && rose[i] {
-            out.count += 1;
-            out.first.get_or_insert(i);
+
+    /// The vertices counted so far.
+    pub fn finish(&self) -> NonMonotonic {
+        let mut out = NonMonotonic::default();
+        for (i, (f, r)) in self.fell.iter().zip(&self.rose).enumerate() {
+            if *f && *r {
+                out.count += 1;
+                out.first.get_or_insert(i);
+            }
         }
+        out
     }
-    out
 }
 
 /// Error of an in-between against the true one: the largest distance between corresponding
