@@ -278,6 +278,7 @@ fn chart(
     title: &str,
     reports: &[MethodReport],
     value: impl Fn(&FrameRow) -> f64,
+    mark_folds: bool,
 ) {
     let (w, h, pad) = (320.0, 200.0, 40.0);
     let values: Vec<f64> = reports
@@ -331,6 +332,20 @@ fn chart(
             pts.join(" "),
             COLOURS[k % COLOURS.len()]
         );
+        if mark_folds {
+            // A ring on every frame that self-intersects.
+            for (f, p) in r.frames.iter().zip(&pts) {
+                if f.self_intersections > 0 {
+                    if let Some((x, y)) = p.split_once(',') {
+                        let _ = writeln!(
+                            s,
+                            "<circle cx=\"{x}\" cy=\"{y}\" r=\"3.5\" fill=\"none\" stroke=\"{}\"/>",
+                            COLOURS[k % COLOURS.len()]
+                        );
+                    }
+                }
+            }
+        }
     }
     s.push_str("</g>\n");
 }
@@ -341,20 +356,28 @@ pub fn to_svg(reports: &[MethodReport]) -> String {
     let mut s = String::from(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"740\" height=\"290\" viewBox=\"0 0 740 290\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
     );
-    chart(&mut s, 0.0, "area", reports, |f| f.area);
+    chart(
+        &mut s,
+        0.0,
+        "area (rings: frames that self-intersect)",
+        reports,
+        |f| f.area,
+        true,
+    );
     chart(
         &mut s,
         370.0,
         "largest relative length change",
         reports,
         |f| f.max_length_change,
+        false,
     );
     for (k, r) in reports.iter().enumerate() {
-        let x = 40.0 + 150.0 * k as f64;
+        let x = 40.0 + 210.0 * k as f64;
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
         let _ = writeln!(
             s,
-            "<rect x=\"{x}\" y=\"262\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"268\" font-size=\"11\">{} ({} folded)</text>",
+            "<rect x=\"{x}\" y=\"262\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"268\" font-size=\"11\">{} ({} frames folded)</text>",
             COLOURS[k % COLOURS.len()],
             x + 18.0,
             r.name,
