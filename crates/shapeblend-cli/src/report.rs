@@ -354,7 +354,7 @@ fn chart(
 /// per method, with a legend.
 pub fn to_svg(reports: &[MethodReport]) -> String {
     let mut s = String::from(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"740\" height=\"290\" viewBox=\"0 0 740 290\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"740\" height=\"310\" viewBox=\"0 0 740 310\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
     );
     chart(
         &mut s,
@@ -373,13 +373,14 @@ pub fn to_svg(reports: &[MethodReport]) -> String {
         false,
     );
     for (k, r) in reports.iter().enumerate() {
-        let x = 40.0 + 210.0 * k as f64;
+        let (x, y) = (40.0 + 220.0 * (k % 3) as f64, 262.0 + 16.0 * (k / 3) as f64);
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
         let _ = writeln!(
             s,
-            "<rect x=\"{x}\" y=\"262\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"268\" font-size=\"11\">{} ({} frames folded)</text>",
+            "<rect x=\"{x}\" y=\"{y}\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"{}\" font-size=\"11\">{} ({} frames folded)</text>",
             COLOURS[k % COLOURS.len()],
             x + 18.0,
+            y + 6.0,
             r.name,
             folded
         );
