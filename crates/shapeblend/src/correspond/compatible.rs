@@ -1,0 +1,225 @@
+//! From a least-work path to two compatible rings.
+//!
+//! The work model lets an edge of one key collapse onto a vertex of the other. For blending, the
+//! rings are instead given points *spread along the other key's edges by arc length*: the vertex
+//! pairs that the path leaves by a diagonal step (an edge matched to an edge) and the pinned
+//! pairs are kept as **matches**; between two consecutive matches, the unmatched vertices of
+//! either key are placed on the other key's polyline between the same matches at the same
+//! fraction of arc length. So no two output vertices of a key coincide (unless the input has
+//! repeated points), every original vertex appears exactly once, and a resampled copy of a ring
+//! maps point for point onto the original. A match is a cell *left* by a diagonal step: that is
+//! where the programme compares the two corners (a run of collapsed edges ends there), so corners
+//! matched by the bending work stay matched in the output. The reported work is that of the path (the model of
+//! the notes), not of this spreading.
+
+use kurbo::Point;
+
+use super::costs::Step;
+use super::ring::cumulative_arc;
+
+/// Where an output vertex of one key comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Origin {
+    /// Vertex `k` of the input ring.
+    Vertex(usize),
+    /// A point inserted on the segment from input vertex `from` to input vertex `to` (the next
+    /// vertex kept after simplification, in the traversal order of the output ring), at
+    /// parameter `t` in `(0, 1)`: the point is `from + t·(to − from)`.
+    OnEdge {
+        /// Input index of the segment's first vertex.
+        from: usize,
+        /// Input index of the segment's second vertex.
+        to: usize,
+        /// Parameter along the segment.
+        t: f64,
+    },
+}
+
+/// A closed path on the grid: its first cell (working indices), its steps (returning to the first
+/// cell) and the cell positions (number of steps taken) that must be matches (pins).
+pub(crate) struct CyclicPath {
+    pub(crate) start: (usize, usize),
+    pub(crate) steps: Vec<Step>,
+    pub(crate) forced: Vec<usize>,
+}
+
+/// The compatible rings and the origins of their vertices, with the first output pair's cell.
+pub(crate) struct Compatible {
+    pub(crate) a: Vec<Point>,
+    pub(crate) b: Vec<Point>,
+    pub(crate) origin_a: Vec<Origin>,
+    pub(crate) origin_b: Vec<Origin>,
+}
+
+/// One key's working ring and the input index of each of its vertices.
+pub(crate) struct Working<'a> {
+    pub(crate) ring: &'a [Point],
+    pub(crate) input_index: &'a [usize],
+}
+
+impl Working<'_> {
+    fn origin_vertex(&self, k: usize) -> Origin {
+        Origin::Vertex(self.input_index[k % self.ring.len()])
+    }
+    fn origin_on(&self, k: usize, t: f64) -> Origin {
+        let n = self.ring.len();
+        Origin::OnEdge {
+            from: self.input_index[k % n],
+            to: self.input_index[(k + 1) % n],
+            t,
+        }
+    }
+    fn point_on(&self, k: usize, t: f64) -> Point {
+        let n = self.ring.len();
+        self.ring[k % n].lerp(self.ring[(k + 1) % n], t)
+    }
+}
+
+/// Arc fractions of vertices `first ..= first + count` along a ring, `0` to `1`.
+fn fractions(cum: &[f64], first: usize, count: usize) -> Vec<f64> {
+    let n = cum.len() - 1;
+    let per = cum[n];
+    let arc = |k: usize| (k / n) as f64 * per + cum[k % n];
+    let s0 = arc(first);
+    let total = arc(first + count) - s0;
+    (0..=count)
+        .map(|t| {
+            if total > 0.0 {
+                (arc(first + t) - s0) / total
+            } else {
+                t as f64 / count.max(1) as f64
+            }
+        })
+        .collect()
+}
+
+/// Builds the compatible rings along `path`.
+pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Compatible {
+    let len = path.steps.len();
+    // Cumulative advances on each key at each cell.
+    let mut adv = Vec::with_capacity(len + 1);
+    let (mut da, mut db) = (0usize, 0usize);
+    adv.push((0, 0));
+    for step in &path.steps {
+        let (x, y) = step.delta();
+        da += x;
+        db += y;
+        adv.push((da, db));
+    }
+    let mut forced = vec![false; len];
+    for &k in &path.forced {
+        forced[k % len] = true;
+    }
+    let left_by_diagonal = |k: usize| path.steps[k] == Step::Diagonal;
+    // Candidate matches, then drop the diagonal ones that share a vertex with a pin.
+    let mut matches: Vec<usize> = Vec::new();
+    for k in 0..len {
+        if !(forced[k] || left_by_diagonal(k)) {
+            continue;
+        }
+        if let Some(&top) = matches.last() {
+            let shares = adv[k].0 == adv[top].0 || adv[k].1 == adv[top].1;
+            if shares {
+                if forced[k] && !forced[top] {
+                    matches.pop();
+                } else {
+                    continue;
+                }
+            }
+        }
+        matches.push(k);
+    }
+    // The wrap-around pair (last → first + one lap).
+    while matches.len() > 1 {
+        let (first, last) = (matches[0], matches[matches.len() - 1]);
+        let shares = adv[last].0 == adv[first].0 + da || adv[last].1 == adv[first].1 + db;
+        if !shares {
+            break;
+        }
+        if forced[last] {
+            matches.remove(0);
+        } else {
+            matches.pop();
+        }
+    }
+    if matches.is_empty() {
+        matches.push(0);
+    }
+
+    let (cum_a, cum_b) = (cumulative_arc(a.ring), cumulative_arc(b.ring));
+    let mut out = Compatible {
+        a: Vec::new(),
+        b: Vec::new(),
+        origin_a: Vec::new(),
+        origin_b: Vec::new(),
+    };
+    for (idx, &k1) in matches.iter().enumerate() {
+        let (ia, ib) = (path.start.0 + adv[k1].0, path.start.1 + adv[k1].1);
+        let (dna, dnb) = if idx + 1 < matches.len() {
+            let k2 = matches[idx + 1];
+            (adv[k2].0 - adv[k1].0, adv[k2].1 - adv[k1].1)
+        } else {
+            let k2 = matches[0];
+            (adv[k2].0 + da - adv[k1].0, adv[k2].1 + db - adv[k1].1)
+        };
+        let mut push = |pa: Point, oa: Origin, pb: Point, ob: Origin| {
+            out.a.push(pa);
+            out.origin_a.push(oa);
+            out.b.push(pb);
+            out.origin_b.push(ob);
+        };
+        push(
+            a.ring[ia % a.ring.len()],
+            a.origin_vertex(ia),
+            b.ring[ib % b.ring.len()],
+            b.origin_vertex(ib),
+        );
+        let fa = fractions(&cum_a, ia, dna);
+        let fb = fractions(&cum_b, ib, dnb);
+        let (mut p, mut q) = (1, 1);
+        while p < dna || q < dnb {
+            let x = if p < dna { fa[p] } else { f64::INFINITY };
+            let y = if q < dnb { fb[q] } else { f64::INFINITY };
+            if (x - y).abs() <= 1e-12 {
+                push(
+                    a.ring[(ia + p) % a.ring.len()],
+                    a.origin_vertex(ia + p),
+                    b.ring[(ib + q) % b.ring.len()],
+                    b.origin_vertex(ib + q),
+                );
+                p += 1;
+                q += 1;
+            } else if x < y {
+                // A's vertex p lands on B's edge q−1 → q of this piece.
+                let span = fb[q] - fb[q - 1];
+                let t = if span > 0.0 {
+                    (x - fb[q - 1]) / span
+                } else {
+                    0.5
+                };
+                push(
+                    a.ring[(ia + p) % a.ring.len()],
+                    a.origin_vertex(ia + p),
+                    b.point_on(ib + q - 1, t),
+                    b.origin_on(ib + q - 1, t),
+                );
+                p += 1;
+            } else {
+                let span = fa[p] - fa[p - 1];
+                let t = if span > 0.0 {
+                    (y - fa[p - 1]) / span
+                } else {
+                    0.5
+                };
+                push(
+                    a.point_on(ia + p - 1, t),
+                    a.origin_on(ia + p - 1, t),
+                    b.ring[(ib + q) % b.ring.len()],
+                    b.origin_vertex(ib + q),
+                );
+                q += 1;
+            }
+        }
+    }
+    out
+}

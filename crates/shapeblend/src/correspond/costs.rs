@@ -1,0 +1,118 @@
+//! The work of each step of the dynamic programme, precomputed per vertex of both keys.
+//!
+//! A cell `(i, j)` of the grid pairs vertex `i` of key A with vertex `j` of key B. Leaving a cell
+//! takes one of three steps, and the step pays for what it settles:
+//!
+//! * [`Step::Diagonal`]: edge `i → i+1` of A maps to edge `j → j+1` of B. Stretching work of the
+//!   two lengths; bending work of corner `i` of A becoming corner `j` of B.
+//! * [`Step::AlongA`]: edge `i → i+1` of A collapses onto vertex `j` of B. Stretching work of that
+//!   edge to length zero; corner `i` of A blends to a straight angle (B is "inside an edge").
+//! * [`Step::AlongB`]: the mirror image.
+//!
+//! Each vertex of each key is left exactly once along a path, so every corner is charged exactly
+//! once, at the step that leaves it. Because the bending charge depends only on the step leaving a
+//! cell, the programme needs no per-step state (the notes' "(cell, incoming step)" state is
+//! folded into the cell that the step leaves).
+
+use kurbo::{Point, Vec2};
+
+use super::ring::{edge_lengths, perimeter};
+use super::work::{angle_travel, Corner, LengthUnit, WorkParams};
+
+/// One step on the correspondence grid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Step {
+    /// Both keys advance by one edge.
+    Diagonal,
+    /// Key A advances, key B stays at its vertex.
+    AlongA,
+    /// Key B advances, key A stays at its vertex.
+    AlongB,
+}
+
+impl Step {
+    /// How far the step moves in `(A, B)`.
+    pub(crate) fn delta(self) -> (usize, usize) {
+        match self {
+            Step::Diagonal => (1, 1),
+            Step::AlongA => (1, 0),
+            Step::AlongB => (0, 1),
+        }
+    }
+}
+
+/// Per-vertex data of one key, scaled to the work's length unit.
+struct KeyData {
+    lengths: Vec<f64>,
+    corners: Vec<Corner>,
+    straighten: Vec<f64>,
+}
+
+impl KeyData {
+    fn new(ring: &[Point], scale: f64, params: &WorkParams) -> KeyData {
+        let n = ring.len();
+        let edge = |k: usize| (ring[(k + 1) % n] - ring[k]) * scale;
+        let edges: Vec<Vec2> = (0..n).map(edge).collect();
+        let corners: Vec<Corner> = (0..n)
+            .map(|k| Corner::new(edges[(k + n - 1) % n], edges[k]))
+            .collect();
+        let straighten = corners
+            .iter()
+            .map(|c| params.straighten_work(c.angle))
+            .collect();
+        KeyData {
+            lengths: edge_lengths(ring).iter().map(|l| l * scale).collect(),
+            corners,
+            straighten,
+        }
+    }
+}
+
+/// The step costs of one pair of rings.
+pub(crate) struct StepCosts {
+    params: WorkParams,
+    a: KeyData,
+    b: KeyData,
+}
+
+impl StepCosts {
+    /// Precomputes the per-vertex data of rings `a` and `b` (both valid, same orientation).
+    pub(crate) fn new(a: &[Point], b: &[Point], params: &WorkParams) -> StepCosts {
+        let (sa, sb) = match params.length_unit {
+            LengthUnit::Input => (1.0, 1.0),
+            LengthUnit::MeanEdge => {
+                let target = 0.5 * (a.len() + b.len()) as f64;
+                (target / perimeter(a), target / perimeter(b))
+            }
+        };
+        StepCosts {
+            params: *params,
+            a: KeyData::new(a, sa, params),
+            b: KeyData::new(b, sb, params),
+        }
+    }
+
+    /// Vertex count of key A.
+    pub(crate) fn m(&self) -> usize {
+        self.a.lengths.len()
+    }
+
+    /// Vertex count of key B.
+    pub(crate) fn n(&self) -> usize {
+        self.b.lengths.len()
+    }
+
+    /// The work of `step` leaving cell `(i, j)`, with `i < m` and `j < n`.
+    #[inline]
+    pub(crate) fn step(&self, step: Step, i: usize, j: usize) -> f64 {
+        let p = &self.params;
+        match step {
+            Step::Diagonal => {
+                p.stretch_work(self.a.lengths[i], self.b.lengths[j])
+                    + p.bend_work(angle_travel(&self.a.corners[i], &self.b.corners[j]))
+            }
+            Step::AlongA => p.stretch_work(self.a.lengths[i], 0.0) + self.a.straighten[i],
+            Step::AlongB => p.stretch_work(0.0, self.b.lengths[j]) + self.b.straighten[j],
+        }
+    }
+}

@@ -1,0 +1,238 @@
+//! Choosing the starting pair of two closed rings.
+//!
+//! Every cyclic correspondence passes through row 0 (vertex 0 of A) at some column `s`, so the
+//! closed problem is the least, over `s`, of the open problem from `(0, s)` to `(m, s + n)`.
+//!
+//! * [`StartSearch::Exhaustive`] finds that least over *every* `s` exactly, with Maes'
+//!   divide and conquer (M. Maes, "On a cyclic string-to-string correction problem", IPL 1990):
+//!   least-work paths of different starts can be chosen not to cross, so once the paths of
+//!   starts `lo` and `hi` are known, the path of any start between them lies in the strip between
+//!   them. Bisecting the starts costs `O(m·n·log n)` instead of the `O(m·n²)` of trying each start
+//!   with a full programme — same answer, checked against the literal loop in the tests.
+//! * [`StartSearch::Fast`] (the default) guesses the shift by aligning the rings as curves
+//!   ([`super::guess`]), solves in a band of half-width `w` around the arc-length diagonal of that
+//!   guess, re-centres the band on the path found, and then searches every start within `±r` of
+//!   the best one exactly *within the band* (Maes again, on the narrow strip), moving the window
+//!   while the optimum sits on its edge. Time and memory are `O((m + n)·(w + r))` per programme.
+
+use kurbo::Point;
+
+use super::costs::StepCosts;
+use super::least_work::{least_work_path, region_between, Path, Region};
+use super::ring::{arc_to_position, cumulative_arc};
+
+/// How the starting pair of two closed rings is searched.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum StartSearch {
+    /// A first guess refined in a band: fast, nearly always the least work (see
+    /// `BENCHMARKS.md` for the measured agreement with [`StartSearch::Exhaustive`]).
+    #[default]
+    Fast,
+    /// Every start, each with the full programme (computed exactly in `O(m·n·log n)`): for
+    /// tests and measurements. Pinned pieces are then also solved on their full grids.
+    Exhaustive,
+}
+
+/// The exact least-work path over every start (row 0 is vertex 0 of A).
+pub(crate) fn exhaustive(costs: &StepCosts) -> Option<Path> {
+    let (m, n) = (costs.m(), costs.n());
+    let first = least_work_path(costs, 0, m, 0, n, &Region::full(m, 0, n))?;
+    let last = first.shifted(n);
+    let mut best = first.clone();
+    bisect_starts(costs, 0, n, &first, &last, &mut best);
+    Some(best)
+}
+
+/// Maes' recursion: the best path of every start strictly between `lo` and `hi`, whose paths
+/// `lo_path` and `hi_path` bound the strip.
+fn bisect_starts(
+    costs: &StepCosts,
+    lo: usize,
+    hi: usize,
+    lo_path: &Path,
+    hi_path: &Path,
+    best: &mut Path,
+) {
+    if hi - lo < 2 {
+        return;
+    }
+    let (m, n) = (costs.m(), costs.n());
+    let mid = lo + (hi - lo) / 2;
+    let strip = region_between(lo_path, hi_path, m);
+    if let Some(path) = least_work_path(costs, 0, m, mid, mid + n, &strip) {
+        if path.work < best.work {
+            *best = path.clone();
+        }
+        bisect_starts(costs, lo, mid, lo_path, &path, best);
+        bisect_starts(costs, mid, hi, &path, hi_path, best);
+    }
+}
+
+/// Below this many cell visits (`m·n·log₂n`) the exact search is cheap enough to be the fast one.
+const EXACT_BELOW: f64 = 60_000.0;
+
+/// Half-width of the band, in vertices of B.
+fn band_half_width(m: usize, n: usize) -> usize {
+    (m.max(n) / 32).clamp(8, 64)
+}
+
+/// A band of half-width `w` around the arc-length diagonal from cell `(0, start)` (row 0 is
+/// vertex `row0` of A) to `(rows, start + cols)`: row `r` is centred on the column whose arc
+/// fraction along B's piece equals vertex `r`'s arc fraction along A's piece.
+pub(crate) fn arc_band(
+    a: &[Point],
+    b: &[Point],
+    row0: usize,
+    rows: usize,
+    start: usize,
+    cols: usize,
+    w: usize,
+) -> Region {
+    let (m, n) = (a.len(), b.len());
+    let (cum_a, cum_b) = (cumulative_arc(a), cumulative_arc(b));
+    let (per_a, per_b) = (cum_a[m], cum_b[n]);
+    let arc_a = |k: usize| (k / m) as f64 * per_a + cum_a[k % m];
+    let arc_b = |k: usize| (k / n) as f64 * per_b + cum_b[k % n];
+    let (a0, a1) = (arc_a(row0), arc_a(row0 + rows));
+    let (b0, b1) = (arc_b(start), arc_b(start + cols));
+    let column_of = |r: usize| -> f64 {
+        let f = if a1 > a0 {
+            (arc_a(row0 + r) - a0) / (a1 - a0)
+        } else {
+            r as f64 / rows.max(1) as f64
+        };
+        let s = b0 + f * (b1 - b0);
+        let laps = (s / per_b).floor();
+        let pos = laps * n as f64 + arc_to_position(&cum_b, s - laps * per_b);
+        pos.clamp(start as f64, (start + cols) as f64)
+    };
+    let centres: Vec<f64> = (0..=rows).map(column_of).collect();
+    let mut lo = Vec::with_capacity(rows + 1);
+    let mut hi = Vec::with_capacity(rows + 1);
+    for r in 0..=rows {
+        let next = centres[(r + 1).min(rows)];
+        lo.push((centres[r].floor() as usize).saturating_sub(w));
+        hi.push(next.ceil() as usize + w);
+    }
+    lo[0] = lo[0].min(start);
+    hi[rows] = hi[rows].max(start + cols);
+    Region { lo, hi }.normalized(0)
+}
+
+/// The fast start search (see the module docs).
+pub(crate) fn fast(costs: &StepCosts, a: &[Point], b: &[Point]) -> Option<Path> {
+    let (m, n) = (costs.m(), costs.n());
+    let w = band_half_width(m, n);
+    if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 4 * w >= n {
+        return exhaustive(costs);
+    }
+    let cum_b = cumulative_arc(b);
+    let mut best: Option<Path> = None;
+    for shift in super::guess::candidate_shifts(a, b, 3) {
+        // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
+        let start = (arc_to_position(&cum_b, shift * cum_b[n]).round() as usize) % n + n;
+        let band = arc_band(a, b, 0, m, start, n, w);
+        if let Some(path) = least_work_path(costs, 0, m, start, start + n, &band) {
+            if best.as_ref().is_none_or(|b| path.work < b.work) {
+                best = Some(path);
+            }
+        }
+    }
+    let mut best = best?;
+    // Let the band follow the path.
+    for _ in 0..2 {
+        let band = best.spans(m).normalized(w);
+        match least_work_path(costs, 0, m, best.start, best.start + n, &band) {
+            Some(path) if path.work < best.work => best = path,
+            _ => break,
+        }
+    }
+    // Every start within ±r of the best one, exactly within the band; move while on the edge.
+    let r = (w / 2).max(4);
+    for _ in 0..4 {
+        let s = best.start;
+        if s < r {
+            best = best.shifted(n);
+            continue;
+        }
+        let band = best.spans(m).normalized(w + r);
+        let lo_path = least_work_path(costs, 0, m, s - r, s - r + n, &band)?;
+        let hi_path = least_work_path(costs, 0, m, s + r, s + r + n, &band)?;
+        for p in [&lo_path, &hi_path] {
+            if p.work < best.work {
+                best = p.clone();
+            }
+        }
+        bisect_starts(costs, s - r, s + r, &lo_path, &hi_path, &mut best);
+        if best.start != s - r && best.start != s + r {
+            break;
+        }
+    }
+    Some(best)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::work::WorkParams;
+    use super::*;
+
+    fn wobbly(n: usize, seed: u64, phase: f64) -> Vec<Point> {
+        let mut state = seed;
+        let mut rnd = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let amps: Vec<f64> = (0..4).map(|_| 0.3 * rnd()).collect();
+        (0..n)
+            .map(|k| {
+                let t = (k as f64 + 0.6 * rnd()) / n as f64 * std::f64::consts::TAU + phase;
+                let r = 1.0
+                    + amps
+                        .iter()
+                        .enumerate()
+                        .map(|(h, a)| a * ((h as f64 + 2.0) * t).sin())
+                        .sum::<f64>();
+                Point::new(r * t.cos(), r * t.sin())
+            })
+            .collect()
+    }
+
+    /// The literal O(m·n²) loop: every start with the full programme.
+    fn every_start(costs: &StepCosts) -> f64 {
+        let (m, n) = (costs.m(), costs.n());
+        (0..n)
+            .filter_map(|s| least_work_path(costs, 0, m, s, s + n, &Region::full(m, s, s + n)))
+            .map(|p| p.work)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn divide_and_conquer_equals_every_start() {
+        for seed in 0..12 {
+            let a = wobbly(9 + seed as usize % 7, seed, 0.0);
+            let b = wobbly(12 + seed as usize % 5, seed + 100, 0.4);
+            let costs = StepCosts::new(&a, &b, &WorkParams::default());
+            let exact = exhaustive(&costs).map(|p| p.work);
+            let literal = every_start(&costs);
+            let exact = exact.unwrap_or(f64::NAN);
+            assert!(
+                (exact - literal).abs() <= 1e-9 * literal.max(1.0),
+                "seed {seed}: {exact} vs {literal}"
+            );
+        }
+    }
+
+    #[test]
+    fn band_contains_its_ends_and_is_monotone() {
+        let a = wobbly(50, 1, 0.0);
+        let b = wobbly(80, 2, 0.0);
+        let band = arc_band(&a, &b, 3, 50, 90, 80, 5);
+        assert!(band.lo[0] <= 90 && band.hi[50] >= 170);
+        for r in 1..=50 {
+            assert!(band.lo[r] >= band.lo[r - 1] && band.hi[r] >= band.hi[r - 1]);
+            assert!(band.lo[r] <= band.hi[r - 1] + 1);
+        }
+    }
+}

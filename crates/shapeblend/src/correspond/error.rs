@@ -1,0 +1,137 @@
+//! The errors of vertex correspondence.
+
+use std::fmt;
+
+/// Which of the two keys a message is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Key {
+    /// The first key, `a`: the shape the blend starts from.
+    First,
+    /// The second key, `b`: the shape the blend ends at.
+    Second,
+}
+
+impl fmt::Display for Key {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Key::First => f.write_str("the first key"),
+            Key::Second => f.write_str("the second key"),
+        }
+    }
+}
+
+/// Why a correspondence could not be computed.
+///
+/// Messages are one lower-case line naming the key, vertex or pin concerned; errors about one
+/// contour of a multi-contour shape are wrapped in [`CorrespondError::InContour`].
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CorrespondError {
+    /// A ring has fewer than three vertices.
+    #[error("{key} has {count} vertices; a ring needs at least 3")]
+    TooFewVertices {
+        /// The key concerned.
+        key: Key,
+        /// Its vertex count.
+        count: usize,
+    },
+    /// A vertex has a NaN or infinite coordinate.
+    #[error("{key}: vertex {vertex} has a non-finite coordinate")]
+    NonFinite {
+        /// The key concerned.
+        key: Key,
+        /// The vertex index in the input.
+        vertex: usize,
+    },
+    /// All vertices of a ring coincide.
+    #[error("{key} has zero perimeter (all its vertices coincide)")]
+    ZeroPerimeter {
+        /// The key concerned.
+        key: Key,
+    },
+    /// A pin names a vertex that does not exist.
+    #[error("pin {}:{} is out of range ({key} has {count} vertices)", pin.0, pin.1)]
+    PinOutOfRange {
+        /// The pin as given, `(vertex of a, vertex of b)`.
+        pin: (usize, usize),
+        /// The key whose index is out of range.
+        key: Key,
+        /// That key's vertex count.
+        count: usize,
+    },
+    /// Two pins name the same vertex of one key.
+    #[error("pins {}:{} and {}:{} share vertex {vertex} of {key}", first.0, first.1, second.0, second.1)]
+    PinsShareVertex {
+        /// One pin.
+        first: (usize, usize),
+        /// The other pin.
+        second: (usize, usize),
+        /// The key in which they collide.
+        key: Key,
+        /// The shared vertex index.
+        vertex: usize,
+    },
+    /// The pins are not in the same cyclic order around both keys.
+    #[error(
+        "pins {}:{} and {}:{} are not in the same cyclic order around both keys{}",
+        first.0, first.1, second.0, second.1,
+        if *reversed { " (the second key was reversed to match orientations)" } else { "" }
+    )]
+    PinsOutOfOrder {
+        /// The earlier pin in the order of the first key.
+        first: (usize, usize),
+        /// The pin that follows it around the first key but not around the second.
+        second: (usize, usize),
+        /// Whether the second key had been reversed (which reverses its order).
+        reversed: bool,
+    },
+    /// A work parameter is outside its domain.
+    #[error("work parameter {name} must be {expected}, got {value}")]
+    InvalidParameter {
+        /// The parameter's name in the notes (`k_s`, `c_s`, ...).
+        name: &'static str,
+        /// Its allowed range, in words.
+        expected: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// The simplification tolerance is negative or not finite.
+    #[error("simplification tolerance must be finite and non-negative, got {0}")]
+    InvalidTolerance(f64),
+    /// Index correspondence needs equal vertex counts.
+    #[error(
+        "index correspondence needs equal vertex counts (the first key has {a}, the second {b})"
+    )]
+    CountMismatch {
+        /// Vertex count of the first key.
+        a: usize,
+        /// Vertex count of the second key.
+        b: usize,
+    },
+    /// Contours paired by order have different kinds (an outer contour against a hole).
+    #[error("contour {index}: an outer contour cannot pair with a hole (pairing by order)")]
+    KindMismatch {
+        /// The contour index in both keys.
+        index: usize,
+    },
+    /// The programme found no path; this cannot happen on validated input and would be a bug.
+    #[error("no correspondence path was found (a bug in shapeblend; please report it)")]
+    NoPath,
+    /// An error about one contour of a multi-contour shape.
+    #[error("contour {contour}: {source}")]
+    InContour {
+        /// The contour index (in the first key, or of the pair).
+        contour: usize,
+        /// What went wrong with it.
+        source: Box<CorrespondError>,
+    },
+}
+
+impl CorrespondError {
+    /// Wraps this error with the index of the contour it concerns.
+    pub fn in_contour(self, contour: usize) -> CorrespondError {
+        CorrespondError::InContour {
+            contour,
+            source: Box::new(self),
+        }
+    }
+}

@@ -1,0 +1,98 @@
+//! A first guess of the starting pair: the cyclic shift that best aligns the two rings as curves.
+//!
+//! Both rings are resampled at `K` points evenly spaced in arc length, centred on their mean and
+//! scaled to unit RMS radius. Written as complex numbers `a_k`, `b_k`, the misfit of shift `s`
+//! after the best rotation about the centre is `2 − 2·|Σ_k conj(a_k)·b_(k+s)|` (orthogonal
+//! Procrustes), so the best shifts maximise that modulus. This ignores position, size and
+//! rotation, costs `O(K²)` (independent of the vertex counts beyond resampling), and is usually
+//! within a few vertices of the least-work start; the band and the local search do the rest.
+
+use kurbo::{Point, Vec2};
+
+use super::ring::{cumulative_arc, point_at_arc};
+
+/// Number of arc-length samples per ring.
+const SAMPLES: usize = 256;
+
+fn normalized_samples(ring: &[Point]) -> Vec<Vec2> {
+    let cum = cumulative_arc(ring);
+    let per = cum[ring.len()];
+    let pts: Vec<Vec2> = (0..SAMPLES)
+        .map(|k| point_at_arc(ring, &cum, per * k as f64 / SAMPLES as f64).to_vec2())
+        .collect();
+    let mean = pts.iter().fold(Vec2::ZERO, |s, p| s + *p) / SAMPLES as f64;
+    let rms = (pts.iter().map(|p| (*p - mean).hypot2()).sum::<f64>() / SAMPLES as f64).sqrt();
+    let scale = if rms > 0.0 { 1.0 / rms } else { 1.0 };
+    pts.iter().map(|p| (*p - mean) * scale).collect()
+}
+
+/// Up to `count` candidate shifts as fractions of B's perimeter (A's arc 0 goes to B's arc
+/// `σ·perimeter`), best first: the distinct local optima of the alignment.
+pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<f64> {
+    let sa = normalized_samples(a);
+    let sb = normalized_samples(b);
+    let score: Vec<f64> = (0..SAMPLES)
+        .map(|s| {
+            let (mut re, mut im) = (0.0, 0.0);
+            for k in 0..SAMPLES {
+                let (p, q) = (sa[k], sb[(k + s) % SAMPLES]);
+                re += p.dot(q);
+                im += p.cross(q);
+            }
+            re.hypot(im)
+        })
+        .collect();
+    let mut peaks: Vec<usize> = (0..SAMPLES)
+        .filter(|&s| {
+            let l = score[(s + SAMPLES - 1) % SAMPLES];
+            let r = score[(s + 1) % SAMPLES];
+            score[s] >= l && score[s] >= r
+        })
+        .collect();
+    peaks.sort_by(|x, y| score[*y].total_cmp(&score[*x]));
+    let min_gap = SAMPLES / 16;
+    let mut chosen: Vec<usize> = Vec::new();
+    for s in peaks {
+        let far = chosen.iter().all(|&c| {
+            let d = s.abs_diff(c);
+            d.min(SAMPLES - d) >= min_gap
+        });
+        if far {
+            chosen.push(s);
+            if chosen.len() == count {
+                break;
+            }
+        }
+    }
+    chosen
+        .into_iter()
+        .map(|s| s as f64 / SAMPLES as f64)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recovers_the_shift_of_a_rotated_copy() {
+        // An irregular ring and a rotated, scaled copy starting a quarter of the way round.
+        let a: Vec<Point> = (0..64)
+            .map(|k| {
+                let t = k as f64 / 64.0 * std::f64::consts::TAU;
+                let r = 1.0 + 0.3 * (3.0 * t).sin() + 0.1 * (5.0 * t).cos();
+                Point::new(r * t.cos(), r * t.sin())
+            })
+            .collect();
+        let rot = kurbo::Affine::rotate(0.8) * kurbo::Affine::scale(2.5);
+        let b: Vec<Point> = (0..64).map(|k| rot * a[(k + 16) % 64]).collect();
+        let shifts = candidate_shifts(&a, &b, 3);
+        // A's vertex 0 is B's vertex 48, at 48/64 of B's perimeter (up to the resampling).
+        let cum = cumulative_arc(&b);
+        let expect = cum[48] / cum[64];
+        assert!(
+            (shifts[0] - expect).abs() < 2.0 / SAMPLES as f64,
+            "{shifts:?} vs {expect}"
+        );
+    }
+}

@@ -1,0 +1,234 @@
+//! The least-work dynamic programme over a region of the correspondence grid.
+//!
+//! Rows are the vertices of key A (relative to a first row `row0`, so row `r` is vertex
+//! `(row0 + r) mod m`), columns are the vertices of key B *unrolled*: column `c` is vertex
+//! `c mod n`, so a closed ring's path from `(0, s)` to `(m, s + n)` is an ordinary monotone
+//! staircase. A [`Region`] restricts each row to an interval of columns (a band around a guess,
+//! or the strip between two known paths); the programme visits only those cells, so time and
+//! memory are proportional to the region's area.
+
+use super::costs::{Step, StepCosts};
+
+/// For each row `r` of a grid, the admissible columns `lo[r] ..= hi[r]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Region {
+    pub(crate) lo: Vec<usize>,
+    pub(crate) hi: Vec<usize>,
+}
+
+impl Region {
+    /// Every column `lo ..= hi` in each of `rows + 1` rows.
+    pub(crate) fn full(rows: usize, lo: usize, hi: usize) -> Region {
+        Region {
+            lo: vec![lo; rows + 1],
+            hi: vec![hi; rows + 1],
+        }
+    }
+
+    /// Makes the bounds monotone (non-decreasing) so that the region contains every cell that a
+    /// monotone path between its admissible cells could use, and widens each row by `pad`.
+    pub(crate) fn normalized(mut self, pad: usize) -> Region {
+        let rows = self.lo.len();
+        for r in (0..rows.saturating_sub(1)).rev() {
+            self.lo[r] = self.lo[r].min(self.lo[r + 1]);
+        }
+        for r in 1..rows {
+            self.hi[r] = self.hi[r].max(self.hi[r - 1]);
+        }
+        for r in 0..rows {
+            self.lo[r] = self.lo[r].saturating_sub(pad);
+            self.hi[r] += pad;
+        }
+        self
+    }
+}
+
+/// A least-work path: its first cell's column, its steps, and its total work.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Path {
+    /// Column of the first cell (its row is 0).
+    pub(crate) start: usize,
+    /// The steps in order.
+    pub(crate) steps: Vec<Step>,
+    /// Total work along the path.
+    pub(crate) work: f64,
+}
+
+impl Path {
+    /// The columns the path occupies in each of `rows + 1` rows, as a region.
+    pub(crate) fn spans(&self, rows: usize) -> Region {
+        let mut lo = vec![usize::MAX; rows + 1];
+        let mut hi = vec![0; rows + 1];
+        let (mut r, mut c) = (0, self.start);
+        lo[0] = c;
+        hi[0] = c;
+        for step in &self.steps {
+            let (dr, dc) = step.delta();
+            r += dr;
+            c += dc;
+            lo[r] = lo[r].min(c);
+            hi[r] = hi[r].max(c);
+        }
+        Region { lo, hi }
+    }
+
+    /// The same path moved right by `by` columns.
+    pub(crate) fn shifted(&self, by: usize) -> Path {
+        Path {
+            start: self.start + by,
+            ..self.clone()
+        }
+    }
+}
+
+/// The region between two paths of the same grid: in each row, from the leftmost to the
+/// rightmost column either path uses.
+pub(crate) fn region_between(left: &Path, right: &Path, rows: usize) -> Region {
+    let (l, r) = (left.spans(rows), right.spans(rows));
+    Region {
+        lo: l.lo.iter().zip(&r.lo).map(|(a, b)| *a.min(b)).collect(),
+        hi: l.hi.iter().zip(&r.hi).map(|(a, b)| *a.max(b)).collect(),
+    }
+}
+
+const FROM_START: u8 = 0;
+const FROM_DIAGONAL: u8 = 1;
+const FROM_ALONG_A: u8 = 2;
+const FROM_ALONG_B: u8 = 3;
+const UNREACHED: u8 = 4;
+
+/// The least-work path from `(0, start)` to `(rows, end)` inside `region`, where row `r` is
+/// vertex `(row0 + r) mod m` of A. `None` if the region does not connect the two cells.
+///
+/// Ties prefer the diagonal step, then [`Step::AlongA`], so results are deterministic.
+pub(crate) fn least_work_path(
+    costs: &StepCosts,
+    row0: usize,
+    rows: usize,
+    start: usize,
+    end: usize,
+    region: &Region,
+) -> Option<Path> {
+    let (m, n) = (costs.m(), costs.n());
+    if region.lo[0] > start
+        || region.hi[0] < start
+        || region.lo[rows] > end
+        || region.hi[rows] < end
+    {
+        return None;
+    }
+    let mut offsets = Vec::with_capacity(rows + 2);
+    let mut total = 0;
+    for r in 0..=rows {
+        offsets.push(total);
+        total += region.hi[r] + 1 - region.lo[r];
+    }
+    let mut back = vec![UNREACHED; total];
+    let mut prev: Vec<f64> = Vec::new();
+    let mut cur: Vec<f64> = Vec::new();
+    for r in 0..=rows {
+        let (lo, hi) = (region.lo[r], region.hi[r]);
+        cur.clear();
+        cur.resize(hi + 1 - lo, f64::INFINITY);
+        let row_back = &mut back[offsets[r]..offsets[r] + (hi + 1 - lo)];
+        let prev_range = if r > 0 {
+            Some((region.lo[r - 1], region.hi[r - 1], (row0 + r - 1) % m))
+        } else {
+            None
+        };
+        let a_here = (row0 + r) % m;
+        let mut b_col = lo % n; // B vertex of column `c`
+        for c in lo..=hi {
+            let k = c - lo;
+            let mut best = f64::INFINITY;
+            let mut from = UNREACHED;
+            if r == 0 && c == start {
+                best = 0.0;
+                from = FROM_START;
+            }
+            if let Some((plo, phi, a_prev)) = prev_range {
+                let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
+                if c > plo && c - 1 <= phi {
+                    let w = prev[c - 1 - plo];
+                    if w < best {
+                        let w = w + costs.step(Step::Diagonal, a_prev, b_prev);
+                        if w < best {
+                            best = w;
+                            from = FROM_DIAGONAL;
+                        }
+                    }
+                }
+                if c >= plo && c <= phi {
+                    let w = prev[c - plo];
+                    if w < best {
+                        let w = w + costs.step(Step::AlongA, a_prev, b_col);
+                        if w < best {
+                            best = w;
+                            from = FROM_ALONG_A;
+                        }
+                    }
+                }
+            }
+            if k > 0 {
+                let w = cur[k - 1];
+                if w < best {
+                    let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
+                    let w = w + costs.step(Step::AlongB, a_here, b_prev);
+                    if w < best {
+                        best = w;
+                        from = FROM_ALONG_B;
+                    }
+                }
+            }
+            cur[k] = best;
+            row_back[k] = from;
+            b_col += 1;
+            if b_col == n {
+                b_col = 0;
+            }
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    let work = prev[end - region.lo[rows]];
+    if !work.is_finite() {
+        return None;
+    }
+    // Trace back from the end cell.
+    let mut steps = Vec::with_capacity(rows + end - start);
+    let (mut r, mut c) = (rows, end);
+    loop {
+        match back[offsets[r] + c - region.lo[r]] {
+            FROM_START => break,
+            FROM_DIAGONAL => {
+                steps.push(Step::Diagonal);
+                r -= 1;
+                c -= 1;
+            }
+            FROM_ALONG_A => {
+                steps.push(Step::AlongA);
+                r -= 1;
+            }
+            FROM_ALONG_B => {
+                steps.push(Step::AlongB);
+                c -= 1;
+            }
+            _ => return None,
+        }
+    }
+    steps.reverse();
+    Some(Path { start, steps, work })
+}
+
+/// The total work of `steps` from cell `(row0, start)` (both taken modulo the vertex counts).
+pub(crate) fn path_work(costs: &StepCosts, row0: usize, start: usize, steps: &[Step]) -> f64 {
+    let (m, n) = (costs.m(), costs.n());
+    let (mut i, mut j) = (row0 % m, start % n);
+    let mut work = 0.0;
+    for &step in steps {
+        work += costs.step(step, i, j);
+        let (di, dj) = step.delta();
+        i = (i + di) % m;
+        j = (j + dj) % n;
+    }
+    work
+}

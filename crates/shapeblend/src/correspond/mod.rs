@@ -1,0 +1,353 @@
+//! Vertex correspondence by least work (Sederberg & Greenwood 1992).
+//!
+//! Two key polygons rarely come with matching vertices: icons, glyphs and traced silhouettes have
+//! unrelated vertex counts and start points. This module pairs them up so that the intrinsic
+//! blend (Sederberg, Gao, Wang & Mu 1993) can interpolate them. It is pure computation on plain
+//! closed rings, `&[kurbo::Point]` with the first vertex not repeated.
+//!
+//! # The model
+//!
+//! (Notes: `shared/papers/correspondence-sg92.md`.) Key A is a wire bent and stretched into key
+//! B. A correspondence pairs every vertex of A with a point of B and vice versa, and costs
+//!
+//! * the **stretching work** of each edge, `W_s = k_s·|L1 − L0|^e_s / ((1 − c_s)·min + c_s·max)`,
+//! * the **bending work** of each corner, `W_b = k_b·(Δθ + m_b·Δθ*)^e_b (+ p_b on a fold)`,
+//!
+//! with the constants of [`WorkParams`] (defaults `k_s = 1, e_s = 2, c_s = 0.5, k_b = 1,
+//! e_b = 2, m_b = 10, p_b = 1000`); [`work`](WorkParams) explains `Δθ`, `Δθ*` and folds exactly.
+//!
+//! # The search
+//!
+//! On the grid of (vertex of A, vertex of B) a correspondence of open polylines is a monotone
+//! staircase: a diagonal step maps an edge to an edge, a horizontal or vertical one collapses an
+//! edge of one key onto a vertex of the other. Each step pays for the edge it settles and for the
+//! corner it leaves, so dynamic programming finds the least-work path. Closed rings also need the
+//! starting pair: [`StartSearch::Exhaustive`] tries every start exactly (Maes' divide and conquer,
+//! `O(m·n·log n)`), [`StartSearch::Fast`] refines a shape-alignment guess in a band, in
+//! `O((m + n)·band)`.
+//!
+//! # Around it
+//!
+//! * **Orientation.** If the signed areas of the keys differ in sign, B is reversed before
+//!   matching ([`Correspondence::reversed_b`]).
+//! * **Pins** `(I, J)` split the rings into independent open pieces (see [`CorrespondOptions::pins`]).
+//! * **Simplification** of dense inputs ([`simplify`]) keeps the pinned vertices.
+//! * **Output.** Where the path collapses an edge onto a vertex, the output instead spreads the
+//!   unmatched vertices along the other key's edges in proportion to arc length (see
+//!   [`Origin`] and the note in `compatible.rs`), giving two rings of equal count where vertex `i`
+//!   of [`Correspondence::a`] travels to vertex `i` of [`Correspondence::b`].
+//! * **Several contours** are paired by [`pair_contours`]; contours without a partner grow from
+//!   or shrink to a point ([`collapsed_partner`]).
+//!
+//! ```
+//! use kurbo::Point;
+//! use shapeblend::correspond::{correspond, CorrespondOptions};
+//! let square = [(0., 0.), (2., 0.), (2., 2.), (0., 2.)].map(|(x, y)| Point::new(x, y));
+//! // The same square starting elsewhere, with an extra vertex on one side.
+//! let other = [(2., 0.), (2., 1.), (2., 2.), (0., 2.), (0., 0.)].map(|(x, y)| Point::new(x, y));
+//! let c = correspond(&square, &other, &CorrespondOptions::default()).unwrap();
+//! assert_eq!(c.a.len(), c.b.len());
+//! assert_eq!(c.a.len(), 5);
+//! for (p, q) in c.a.iter().zip(&c.b) {
+//!     assert!(p.distance(*q) < 1e-9);
+//! }
+//! ```
+
+mod compatible;
+mod contours;
+mod costs;
+mod cyclic;
+mod error;
+mod guess;
+mod least_work;
+mod pins;
+mod ring;
+mod simplify;
+mod work;
+
+use kurbo::Point;
+
+pub use compatible::Origin;
+pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPair, PairBy};
+pub use cyclic::StartSearch;
+pub use error::{CorrespondError, Key};
+pub use ring::{centroid, signed_area};
+pub use simplify::simplify;
+pub use work::{angle_travel, AngleTravel, Corner, LengthUnit, WorkParams};
+
+use compatible::{CyclicPath, Working};
+use costs::{Step, StepCosts};
+use least_work::{least_work_path, Region};
+use pins::Pin;
+
+/// Options of [`correspond`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct CorrespondOptions {
+    /// The constants of the work model.
+    pub work: WorkParams,
+    /// Pins `(I, J)`: input vertex `I` of the first key goes to input vertex `J` of the second.
+    /// They must name distinct vertices in the same cyclic order around both keys (after B is
+    /// reversed, if it is); they split the rings into independent open pieces and the pinned
+    /// vertices are vertices of both outputs.
+    pub pins: Vec<(usize, usize)>,
+    /// Simplify both rings with this tolerance (input units) before matching, keeping the pinned
+    /// vertices; the outputs then contain only the kept vertices (and inserted points).
+    pub simplify: Option<f64>,
+    /// How the starting pair of the closed rings is searched (when there are no pins).
+    pub search: StartSearch,
+    /// Reverse the second key when the orientations (signs of the signed areas) differ.
+    /// Default `true`.
+    pub allow_reverse: bool,
+}
+
+impl Default for CorrespondOptions {
+    fn default() -> Self {
+        CorrespondOptions {
+            work: WorkParams::default(),
+            pins: Vec::new(),
+            simplify: None,
+            search: StartSearch::Fast,
+            allow_reverse: true,
+        }
+    }
+}
+
+/// Two compatible rings and how they were obtained.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Correspondence {
+    /// The first key, with inserted points: vertex `i` travels to `b[i]`.
+    pub a: Vec<Point>,
+    /// The second key (reversed if [`reversed_b`](Self::reversed_b)), with inserted points.
+    pub b: Vec<Point>,
+    /// Where each vertex of [`a`](Self::a) comes from, in input indices of the first key.
+    pub origin_a: Vec<Origin>,
+    /// Where each vertex of [`b`](Self::b) comes from, in input indices of the second key.
+    pub origin_b: Vec<Origin>,
+    /// Whether the second key was traversed backwards because the orientations differ.
+    pub reversed_b: bool,
+    /// Total stretching and bending work of the least-work path.
+    pub work: f64,
+    /// The first output pair, as input vertex indices `(of a, of b)`; for a pinned
+    /// correspondence, the first pin in the order of the first key.
+    pub start: (usize, usize),
+}
+
+impl Correspondence {
+    /// The matched pairs `(a[i], b[i])`.
+    pub fn pairs(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
+        self.a.iter().copied().zip(self.b.iter().copied())
+    }
+
+    /// The pairs where both points are input vertices, as input indices `(of a, of b)`.
+    pub fn vertex_pairs(&self) -> Vec<(usize, usize)> {
+        self.origin_a
+            .iter()
+            .zip(&self.origin_b)
+            .filter_map(|pair| match pair {
+                (Origin::Vertex(i), Origin::Vertex(j)) => Some((*i, *j)),
+                _ => None,
+            })
+            .collect()
+    }
+}
+
+/// The least-work correspondence of the closed rings `a` and `b`.
+///
+/// Errors name the problem: fewer than three vertices, a non-finite coordinate, zero perimeter,
+/// a pin out of range, sharing a vertex or out of cyclic order, an invalid constant or
+/// tolerance. The function never panics on any input.
+pub fn correspond(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    ring::validate(a, Key::First)?;
+    ring::validate(b, Key::Second)?;
+    opts.work.validate()?;
+    if let Some(tol) = opts.simplify {
+        if !(tol.is_finite() && tol >= 0.0) {
+            return Err(CorrespondError::InvalidTolerance(tol));
+        }
+    }
+    pins::check_range(&opts.pins, a.len(), b.len())?;
+    let (m0, n0) = (a.len(), b.len());
+    let reversed = opts.allow_reverse && signed_area(a) * signed_area(b) < 0.0;
+    // Working order of B: input index of each working vertex (vertex 0 stays first).
+    let order_b: Vec<usize> = if reversed {
+        (0..n0).map(|k| (n0 - k) % n0).collect()
+    } else {
+        (0..n0).collect()
+    };
+    let b_ordered: Vec<Point> = order_b.iter().map(|&k| b[k]).collect();
+    let pin_b_ordered = |j: usize| if reversed { (n0 - j) % n0 } else { j };
+    let (index_a, index_b): (Vec<usize>, Vec<usize>) = match opts.simplify {
+        Some(tol) => {
+            let keep_a: Vec<usize> = opts.pins.iter().map(|p| p.0).collect();
+            let keep_b: Vec<usize> = opts.pins.iter().map(|p| pin_b_ordered(p.1)).collect();
+            let ka = simplify(a, tol, &keep_a)?;
+            let kb = simplify(&b_ordered, tol, &keep_b)?;
+            (ka, kb.iter().map(|&k| order_b[k]).collect())
+        }
+        None => ((0..m0).collect(), order_b.clone()),
+    };
+    let ring_a: Vec<Point> = index_a.iter().map(|&k| a[k]).collect();
+    let ring_b: Vec<Point> = index_b.iter().map(|&k| b[k]).collect();
+    // Working position of an input vertex (the pinned ones are always kept).
+    let working = |index: &[usize], k: usize, key_order: &dyn Fn(usize) -> usize| {
+        index
+            .binary_search_by_key(&key_order(k), |&x| key_order(x))
+            .unwrap_or(0)
+    };
+    let pins: Vec<Pin> = opts
+        .pins
+        .iter()
+        .map(|&(i, j)| Pin {
+            input: (i, j),
+            a: working(&index_a, i, &|k| k),
+            b: working(&index_b, j, &pin_b_ordered),
+        })
+        .collect();
+    let pins = pins::order(pins, ring_b.len(), reversed)?;
+
+    let costs = StepCosts::new(&ring_a, &ring_b, &opts.work);
+    let (path, work) = if pins.is_empty() {
+        let best = match opts.search {
+            StartSearch::Exhaustive => cyclic::exhaustive(&costs),
+            StartSearch::Fast => {
+                cyclic::fast(&costs, &ring_a, &ring_b).or_else(|| cyclic::exhaustive(&costs))
+            }
+        };
+        let best = best.ok_or(CorrespondError::NoPath)?;
+        let work = best.work;
+        (
+            CyclicPath {
+                start: (0, best.start % ring_b.len()),
+                steps: best.steps,
+                forced: Vec::new(),
+            },
+            work,
+        )
+    } else {
+        pinned_path(&costs, &ring_a, &ring_b, &pins, opts.search)?
+    };
+    let out = compatible::build(
+        &path,
+        &Working {
+            ring: &ring_a,
+            input_index: &index_a,
+        },
+        &Working {
+            ring: &ring_b,
+            input_index: &index_b,
+        },
+    );
+    let start = match (out.origin_a.first(), out.origin_b.first()) {
+        (Some(Origin::Vertex(i)), Some(Origin::Vertex(j))) => (*i, *j),
+        _ => (index_a[path.start.0], index_b[path.start.1]),
+    };
+    Ok(Correspondence {
+        a: out.a,
+        b: out.b,
+        origin_a: out.origin_a,
+        origin_b: out.origin_b,
+        reversed_b: reversed,
+        work,
+        start,
+    })
+}
+
+/// Above this many cells a pinned piece is solved in a band (with [`StartSearch::Fast`]).
+const FULL_PIECE_CELLS: usize = 250_000;
+
+/// The path through every pin: one open programme per piece between consecutive pins.
+fn pinned_path(
+    costs: &StepCosts,
+    ring_a: &[Point],
+    ring_b: &[Point],
+    pins: &[Pin],
+    search: StartSearch,
+) -> Result<(CyclicPath, f64), CorrespondError> {
+    let (m, n) = (ring_a.len(), ring_b.len());
+    let mut steps = Vec::new();
+    let mut forced = Vec::new();
+    let mut work = 0.0;
+    for (x, pin) in pins.iter().enumerate() {
+        let next = pins[(x + 1) % pins.len()];
+        // A single pin makes one piece all the way round.
+        let rows = match (next.a + m - pin.a) % m {
+            0 => m,
+            d => d,
+        };
+        let cols = match (next.b + n - pin.b) % n {
+            0 => n,
+            d => d,
+        };
+        let (start, end) = (pin.b, pin.b + cols);
+        let full = (rows + 1) * (cols + 1) <= FULL_PIECE_CELLS || search == StartSearch::Exhaustive;
+        let piece = if full {
+            least_work_path(
+                costs,
+                pin.a,
+                rows,
+                start,
+                end,
+                &Region::full(rows, start, end),
+            )
+        } else {
+            let w = (rows.max(cols) / 32).clamp(8, 64);
+            let band = cyclic::arc_band(ring_a, ring_b, pin.a, rows, start, cols, w);
+            let mut best = least_work_path(costs, pin.a, rows, start, end, &band);
+            for _ in 0..2 {
+                let Some(prev) = &best else { break };
+                let band = prev.spans(rows).normalized(w);
+                match least_work_path(costs, pin.a, rows, start, end, &band) {
+                    Some(p) if p.work < prev.work => best = Some(p),
+                    _ => break,
+                }
+            }
+            best
+        };
+        let piece = piece.ok_or(CorrespondError::NoPath)?;
+        forced.push(steps.len());
+        work += piece.work;
+        steps.extend(piece.steps);
+    }
+    let first = pins[0];
+    Ok((
+        CyclicPath {
+            start: (first.a, first.b),
+            steps,
+            forced,
+        },
+        work,
+    ))
+}
+
+/// The correspondence of two rings of equal vertex count taken index by index (`--correspond
+/// index`): no search, no reversal; the work is that of the all-diagonal path.
+pub fn correspond_by_index(
+    a: &[Point],
+    b: &[Point],
+    work: &WorkParams,
+) -> Result<Correspondence, CorrespondError> {
+    ring::validate(a, Key::First)?;
+    ring::validate(b, Key::Second)?;
+    work.validate()?;
+    if a.len() != b.len() {
+        return Err(CorrespondError::CountMismatch {
+            a: a.len(),
+            b: b.len(),
+        });
+    }
+    let costs = StepCosts::new(a, b, work);
+    let steps = vec![Step::Diagonal; a.len()];
+    Ok(Correspondence {
+        a: a.to_vec(),
+        b: b.to_vec(),
+        origin_a: (0..a.len()).map(Origin::Vertex).collect(),
+        origin_b: (0..b.len()).map(Origin::Vertex).collect(),
+        reversed_b: false,
+        work: least_work::path_work(&costs, 0, 0, &steps),
+        start: (0, 0),
+    })
+}

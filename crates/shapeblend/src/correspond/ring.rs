@@ -1,0 +1,186 @@
+//! Small geometric helpers on closed rings given as `&[Point]` (first vertex not repeated).
+
+use kurbo::{Point, Vec2};
+
+use super::error::{CorrespondError, Key};
+
+/// Checks that `ring` can be matched: at least three finite vertices, non-zero perimeter.
+pub(crate) fn validate(ring: &[Point], key: Key) -> Result<(), CorrespondError> {
+    if ring.len() < 3 {
+        return Err(CorrespondError::TooFewVertices {
+            key,
+            count: ring.len(),
+        });
+    }
+    if let Some(vertex) = ring
+        .iter()
+        .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+    {
+        return Err(CorrespondError::NonFinite { key, vertex });
+    }
+    if perimeter(ring) <= 0.0 || !perimeter(ring).is_finite() {
+        return Err(CorrespondError::ZeroPerimeter { key });
+    }
+    Ok(())
+}
+
+/// The shoelace signed area. Positive when the ring turns counter-clockwise in
+/// y-up axes (clockwise on a y-down screen such as SVG).
+pub fn signed_area(ring: &[Point]) -> f64 {
+    let n = ring.len();
+    if n < 3 {
+        return 0.0;
+    }
+    let o = ring[0];
+    let mut twice = 0.0;
+    for k in 1..n - 1 {
+        twice += (ring[k] - o).cross(ring[k + 1] - o);
+    }
+    0.5 * twice
+}
+
+/// The perimeter of the closed ring.
+pub(crate) fn perimeter(ring: &[Point]) -> f64 {
+    edge_lengths(ring).iter().sum()
+}
+
+/// Lengths of the edges `k → k+1` (cyclically).
+pub(crate) fn edge_lengths(ring: &[Point]) -> Vec<f64> {
+    let n = ring.len();
+    (0..n)
+        .map(|k| ring[k].distance(ring[(k + 1) % n]))
+        .collect()
+}
+
+/// Arc length from vertex 0 to each vertex, plus the perimeter as a last entry (`n + 1` values).
+pub(crate) fn cumulative_arc(ring: &[Point]) -> Vec<f64> {
+    let mut cum = Vec::with_capacity(ring.len() + 1);
+    let mut s = 0.0;
+    cum.push(0.0);
+    for len in edge_lengths(ring) {
+        s += len;
+        cum.push(s);
+    }
+    cum
+}
+
+/// Fractional vertex position of arc length `s` (in `[0, perimeter]`): `k + t` means the point
+/// at parameter `t` on edge `k`.
+pub(crate) fn arc_to_position(cum: &[f64], s: f64) -> f64 {
+    let n = cum.len() - 1;
+    // First index with cum[k] > s, minus one.
+    let k = cum.partition_point(|&c| c <= s).clamp(1, n) - 1;
+    let len = cum[k + 1] - cum[k];
+    let t = if len > 0.0 {
+        ((s - cum[k]) / len).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    k as f64 + t
+}
+
+/// The point at arc length `s` along the ring from vertex 0.
+pub(crate) fn point_at_arc(ring: &[Point], cum: &[f64], s: f64) -> Point {
+    let n = ring.len();
+    let pos = arc_to_position(cum, s.clamp(0.0, cum[n]));
+    let k = (pos.floor() as usize).min(n - 1);
+    ring[k].lerp(ring[(k + 1) % n], pos - k as f64)
+}
+
+/// The area centroid of the ring (the vertex mean if its area is zero).
+pub fn centroid(ring: &[Point]) -> Point {
+    let n = ring.len();
+    if n == 0 {
+        return Point::ORIGIN;
+    }
+    let o = ring[0];
+    let mut twice_area = 0.0;
+    let mut acc = Vec2::ZERO;
+    for k in 1..n.saturating_sub(1) {
+        let (p, q) = (ring[k] - o, ring[k + 1] - o);
+        let w = p.cross(q);
+        twice_area += w;
+        acc += (p + q) * w;
+    }
+    if twice_area.abs() > 1e-12 * bbox_diagonal_sq(ring) {
+        o + acc / (3.0 * twice_area)
+    } else {
+        let mean = ring.iter().fold(Vec2::ZERO, |s, p| s + p.to_vec2()) / n as f64;
+        mean.to_point()
+    }
+}
+
+fn bbox_diagonal_sq(ring: &[Point]) -> f64 {
+    let (mut lo, mut hi) = (ring[0], ring[0]);
+    for p in ring {
+        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    (hi - lo).hypot2()
+}
+
+/// Whether `p` lies inside the ring (even-odd rule).
+pub(crate) fn contains(ring: &[Point], p: Point) -> bool {
+    let n = ring.len();
+    let mut inside = false;
+    for k in 0..n {
+        let (a, b) = (ring[k], ring[(k + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) {
+            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+            if x > p.x {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Vec<Point> {
+        vec![
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 0.0),
+            Point::new(2.0, 2.0),
+            Point::new(0.0, 2.0),
+        ]
+    }
+
+    #[test]
+    fn square_area_centroid_and_arc() {
+        let sq = square();
+        assert_eq!(signed_area(&sq), 4.0);
+        assert_eq!(centroid(&sq), Point::new(1.0, 1.0));
+        let cum = cumulative_arc(&sq);
+        assert_eq!(cum, vec![0.0, 2.0, 4.0, 6.0, 8.0]);
+        assert_eq!(arc_to_position(&cum, 3.0), 1.5);
+        assert_eq!(point_at_arc(&sq, &cum, 7.0), Point::new(0.0, 1.0));
+        assert!(contains(&sq, Point::new(0.5, 1.5)));
+        assert!(!contains(&sq, Point::new(2.5, 1.5)));
+    }
+
+    #[test]
+    fn validation_names_the_problem() {
+        let two = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
+        assert!(matches!(
+            validate(&two, Key::First),
+            Err(CorrespondError::TooFewVertices { count: 2, .. })
+        ));
+        let mut bad = square();
+        bad[2].y = f64::NAN;
+        assert!(matches!(
+            validate(&bad, Key::Second),
+            Err(CorrespondError::NonFinite {
+                vertex: 2,
+                key: Key::Second
+            })
+        ));
+        let flat = [Point::new(1.0, 1.0); 3];
+        assert!(matches!(
+            validate(&flat, Key::First),
+            Err(CorrespondError::ZeroPerimeter { .. })
+        ));
+    }
+}
