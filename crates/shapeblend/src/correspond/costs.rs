@@ -13,6 +13,12 @@
 //! once, at the step that leaves it. Because the bending charge depends only on the step leaving a
 //! cell, the programme needs no per-step state (the notes' "(cell, incoming step)" state is
 //! folded into the cell that the step leaves).
+//!
+//! The bending analysis of the notes follows the edge vectors along a *linear* blend, which is
+//! not invariant under rotating one key: a copy turned by 120° would look like it folds. So B's
+//! edge vectors are first turned by the rotation that best aligns B onto A (from
+//! [`super::guess`]); lengths are scaled by the [`LengthUnit`]. The work is then invariant under
+//! similarity transforms of either key.
 
 use kurbo::{Point, Vec2};
 
@@ -49,9 +55,13 @@ struct KeyData {
 }
 
 impl KeyData {
-    fn new(ring: &[Point], scale: f64, params: &WorkParams) -> KeyData {
+    fn new(ring: &[Point], scale: f64, rotation: f64, params: &WorkParams) -> KeyData {
         let n = ring.len();
-        let edge = |k: usize| (ring[(k + 1) % n] - ring[k]) * scale;
+        let (sin, cos) = rotation.sin_cos();
+        let edge = |k: usize| {
+            let e = (ring[(k + 1) % n] - ring[k]) * scale;
+            Vec2::new(cos * e.x - sin * e.y, sin * e.x + cos * e.y)
+        };
         let edges: Vec<Vec2> = (0..n).map(edge).collect();
         let corners: Vec<Corner> = (0..n)
             .map(|k| Corner::new(edges[(k + n - 1) % n], edges[k]))
@@ -76,8 +86,9 @@ pub(crate) struct StepCosts {
 }
 
 impl StepCosts {
-    /// Precomputes the per-vertex data of rings `a` and `b` (both valid, same orientation).
-    pub(crate) fn new(a: &[Point], b: &[Point], params: &WorkParams) -> StepCosts {
+    /// Precomputes the per-vertex data of rings `a` and `b` (both valid, same orientation),
+    /// with B turned by `rotation_b` radians.
+    pub(crate) fn new(a: &[Point], b: &[Point], rotation_b: f64, params: &WorkParams) -> StepCosts {
         let (sa, sb) = match params.length_unit {
             LengthUnit::Input => (1.0, 1.0),
             LengthUnit::MeanEdge => {
@@ -87,8 +98,8 @@ impl StepCosts {
         };
         StepCosts {
             params: *params,
-            a: KeyData::new(a, sa, params),
-            b: KeyData::new(b, sb, params),
+            a: KeyData::new(a, sa, 0.0, params),
+            b: KeyData::new(b, sb, rotation_b, params),
         }
     }
 

@@ -120,7 +120,12 @@ pub(crate) fn arc_band(
 }
 
 /// The fast start search (see the module docs).
-pub(crate) fn fast(costs: &StepCosts, a: &[Point], b: &[Point]) -> Option<Path> {
+pub(crate) fn fast(
+    costs: &StepCosts,
+    a: &[Point],
+    b: &[Point],
+    guesses: &[super::guess::Alignment],
+) -> Option<Path> {
     let (m, n) = (costs.m(), costs.n());
     let w = band_half_width(m, n);
     if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 4 * w >= n {
@@ -128,9 +133,9 @@ pub(crate) fn fast(costs: &StepCosts, a: &[Point], b: &[Point]) -> Option<Path> 
     }
     let cum_b = cumulative_arc(b);
     let mut best: Option<Path> = None;
-    for shift in super::guess::candidate_shifts(a, b, 3) {
+    for guess in guesses {
         // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
-        let start = (arc_to_position(&cum_b, shift * cum_b[n]).round() as usize) % n + n;
+        let start = (arc_to_position(&cum_b, guess.shift * cum_b[n]).round() as usize) % n + n;
         let band = arc_band(a, b, 0, m, start, n, w);
         if let Some(path) = least_work_path(costs, 0, m, start, start + n, &band) {
             if best.as_ref().is_none_or(|b| path.work < b.work) {
@@ -213,7 +218,7 @@ mod tests {
         for seed in 0..12 {
             let a = wobbly(9 + seed as usize % 7, seed, 0.0);
             let b = wobbly(12 + seed as usize % 5, seed + 100, 0.4);
-            let costs = StepCosts::new(&a, &b, &WorkParams::default());
+            let costs = StepCosts::new(&a, &b, 0.0, &WorkParams::default());
             let exact = exhaustive(&costs).map(|p| p.work);
             let literal = every_start(&costs);
             let exact = exact.unwrap_or(f64::NAN);

@@ -6,6 +6,8 @@
 //! Procrustes), so the best shifts maximise that modulus. This ignores position, size and
 //! rotation, costs `O(K²)` (independent of the vertex counts beyond resampling), and is usually
 //! within a few vertices of the least-work start; the band and the local search do the rest.
+//! The rotation of the best shift also serves to turn B onto A before the bending work is
+//! evaluated (see [`super::costs`]).
 
 use kurbo::{Point, Vec2};
 
@@ -26,12 +28,20 @@ fn normalized_samples(ring: &[Point]) -> Vec<Vec2> {
     pts.iter().map(|p| (*p - mean) * scale).collect()
 }
 
-/// Up to `count` candidate shifts as fractions of B's perimeter (A's arc 0 goes to B's arc
-/// `σ·perimeter`), best first: the distinct local optima of the alignment.
-pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<f64> {
+/// A candidate alignment of B onto A.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Alignment {
+    /// A's arc 0 goes to B's arc `shift · perimeter`.
+    pub(crate) shift: f64,
+    /// B is A turned by this angle (radians) about the centres, for this shift.
+    pub(crate) rotation: f64,
+}
+
+/// Up to `count` candidate alignments, best first: the distinct local optima over the shifts.
+pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Alignment> {
     let sa = normalized_samples(a);
     let sb = normalized_samples(b);
-    let score: Vec<f64> = (0..SAMPLES)
+    let sums: Vec<(f64, f64)> = (0..SAMPLES)
         .map(|s| {
             let (mut re, mut im) = (0.0, 0.0);
             for k in 0..SAMPLES {
@@ -39,9 +49,10 @@ pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<f6
                 re += p.dot(q);
                 im += p.cross(q);
             }
-            re.hypot(im)
+            (re, im)
         })
         .collect();
+    let score: Vec<f64> = sums.iter().map(|(re, im)| re.hypot(*im)).collect();
     let mut peaks: Vec<usize> = (0..SAMPLES)
         .filter(|&s| {
             let l = score[(s + SAMPLES - 1) % SAMPLES];
@@ -66,8 +77,20 @@ pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<f6
     }
     chosen
         .into_iter()
-        .map(|s| s as f64 / SAMPLES as f64)
+        .map(|s| Alignment {
+            shift: s as f64 / SAMPLES as f64,
+            rotation: sums[s].1.atan2(sums[s].0),
+        })
         .collect()
+}
+
+/// The rotation of B onto A when vertex 0 goes to vertex 0 (index correspondence).
+pub(crate) fn rotation_at_zero_shift(a: &[Point], b: &[Point]) -> f64 {
+    let (sa, sb) = (normalized_samples(a), normalized_samples(b));
+    let (re, im) = sa.iter().zip(&sb).fold((0.0, 0.0), |(re, im), (p, q)| {
+        (re + p.dot(*q), im + p.cross(*q))
+    });
+    im.atan2(re)
 }
 
 #[cfg(test)]
@@ -91,8 +114,12 @@ mod tests {
         let cum = cumulative_arc(&b);
         let expect = cum[48] / cum[64];
         assert!(
-            (shifts[0] - expect).abs() < 2.0 / SAMPLES as f64,
+            (shifts[0].shift - expect).abs() < 2.0 / SAMPLES as f64,
             "{shifts:?} vs {expect}"
         );
+        assert!((shifts[0].rotation - 0.8).abs() < 0.05, "{shifts:?}");
+        // Index alignment of the unshifted copy.
+        let c: Vec<Point> = a.iter().map(|p| rot * *p).collect();
+        assert!((rotation_at_zero_shift(&a, &c) - 0.8).abs() < 1e-9);
     }
 }

@@ -14,7 +14,8 @@
 //! * the **bending work** of each corner, `W_b = k_b·(Δθ + m_b·Δθ*)^e_b (+ p_b on a fold)`,
 //!
 //! with the constants of [`WorkParams`] (defaults `k_s = 1, e_s = 2, c_s = 0.5, k_b = 1,
-//! e_b = 2, m_b = 10, p_b = 1000`); [`work`](WorkParams) explains `Δθ`, `Δθ*` and folds exactly.
+//! e_b = 2, m_b = 10, p_b = 1000`, lengths in mean-edge units, angles in degrees);
+//! [`angle_travel`] explains how `Δθ`, `Δθ*` and folds are computed exactly.
 //!
 //! # The search
 //!
@@ -42,10 +43,10 @@
 //! ```
 //! use kurbo::Point;
 //! use shapeblend::correspond::{correspond, CorrespondOptions};
-//! let square = [(0., 0.), (2., 0.), (2., 2.), (0., 2.)].map(|(x, y)| Point::new(x, y));
-//! // The same square starting elsewhere, with an extra vertex on one side.
-//! let other = [(2., 0.), (2., 1.), (2., 2.), (0., 2.), (0., 0.)].map(|(x, y)| Point::new(x, y));
-//! let c = correspond(&square, &other, &CorrespondOptions::default()).unwrap();
+//! let quad = [(0., 0.), (3., 0.), (3., 2.), (0., 1.)].map(|(x, y)| Point::new(x, y));
+//! // The same quadrilateral starting elsewhere, with an extra vertex on one side.
+//! let other = [(3., 0.), (3., 1.), (3., 2.), (0., 1.), (0., 0.)].map(|(x, y)| Point::new(x, y));
+//! let c = correspond(&quad, &other, &CorrespondOptions::default()).unwrap();
 //! assert_eq!(c.a.len(), c.b.len());
 //! assert_eq!(c.a.len(), 5);
 //! for (p, q) in c.a.iter().zip(&c.b) {
@@ -73,7 +74,7 @@ pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use ring::{centroid, signed_area};
 pub use simplify::simplify;
-pub use work::{angle_travel, AngleTravel, Corner, LengthUnit, WorkParams};
+pub use work::{angle_travel, AngleTravel, AngleUnit, Corner, LengthUnit, WorkParams};
 
 use compatible::{CyclicPath, Working};
 use costs::{Step, StepCosts};
@@ -209,13 +210,15 @@ pub fn correspond(
         .collect();
     let pins = pins::order(pins, ring_b.len(), reversed)?;
 
-    let costs = StepCosts::new(&ring_a, &ring_b, &opts.work);
+    let guesses = guess::candidate_shifts(&ring_a, &ring_b, 3);
+    // B is turned onto A by the best alignment's rotation before bending is measured.
+    let rotation = guesses.first().map_or(0.0, |g| -g.rotation);
+    let costs = StepCosts::new(&ring_a, &ring_b, rotation, &opts.work);
     let (path, work) = if pins.is_empty() {
         let best = match opts.search {
             StartSearch::Exhaustive => cyclic::exhaustive(&costs),
-            StartSearch::Fast => {
-                cyclic::fast(&costs, &ring_a, &ring_b).or_else(|| cyclic::exhaustive(&costs))
-            }
+            StartSearch::Fast => cyclic::fast(&costs, &ring_a, &ring_b, &guesses)
+                .or_else(|| cyclic::exhaustive(&costs)),
         };
         let best = best.ok_or(CorrespondError::NoPath)?;
         let work = best.work;
@@ -339,7 +342,8 @@ pub fn correspond_by_index(
             b: b.len(),
         });
     }
-    let costs = StepCosts::new(a, b, work);
+    let rotation = -guess::rotation_at_zero_shift(a, b);
+    let costs = StepCosts::new(a, b, rotation, work);
     let steps = vec![Step::Diagonal; a.len()];
     Ok(Correspondence {
         a: a.to_vec(),

@@ -46,6 +46,20 @@ pub enum LengthUnit {
     Input,
 }
 
+/// The unit of the angles in the bending work.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AngleUnit {
+    /// Degrees (the default). The notes give no unit; in degrees the published constants are
+    /// balanced: the fold penalty `p_b = 1000` equals the work of a 31.6° mismatch, and a 30°
+    /// corner mismatch (900) outweighs collapsing a mean-length edge (2), so corners match
+    /// corners, while on densely sampled smooth outlines (turns of a degree or less) stretching
+    /// decides and points spread by arc length.
+    #[default]
+    Degrees,
+    /// Radians: bending then weighs about 3300 times less and `p_b` forbids folds outright.
+    Radians,
+}
+
 /// The constants of the work model, with the published defaults of the notes.
 ///
 /// ```
@@ -73,6 +87,8 @@ pub struct WorkParams {
     pub p_b: f64,
     /// How lengths are measured. Default [`LengthUnit::MeanEdge`].
     pub length_unit: LengthUnit,
+    /// The unit of `Δθ` and `Δθ*`. Default [`AngleUnit::Degrees`].
+    pub angle_unit: AngleUnit,
 }
 
 impl Default for WorkParams {
@@ -86,6 +102,7 @@ impl Default for WorkParams {
             m_b: 10.0,
             p_b: 1000.0,
             length_unit: LengthUnit::MeanEdge,
+            angle_unit: AngleUnit::Degrees,
         }
     }
 }
@@ -140,10 +157,28 @@ impl WorkParams {
         self.k_s * pow(diff, self.e_s) / denom
     }
 
-    /// The bending work `W_b` of a turn whose angle travels as described by `travel`.
+    /// Radians to the configured angle unit.
+    #[inline]
+    fn angle_scale(&self) -> f64 {
+        match self.angle_unit {
+            AngleUnit::Degrees => 180.0 / PI,
+            AngleUnit::Radians => 1.0,
+        }
+    }
+
+    /// The bending work `W_b` of a turn whose angle travels as described by `travel` (radians,
+    /// converted to [`angle_unit`](Self::angle_unit)).
+    ///
+    /// ```
+    /// use shapeblend::correspond::{AngleTravel, WorkParams};
+    /// let p = WorkParams::default();
+    /// let ten_degrees = AngleTravel { net: 10f64.to_radians(), excess: 0.0, folds: false };
+    /// assert!((p.bend_work(ten_degrees) - 100.0).abs() < 1e-9);
+    /// ```
     #[inline]
     pub fn bend_work(&self, travel: AngleTravel) -> f64 {
-        let base = self.k_b * pow(travel.net + self.m_b * travel.excess, self.e_b);
+        let scale = self.angle_scale();
+        let base = self.k_b * pow((travel.net + self.m_b * travel.excess) * scale, self.e_b);
         if travel.folds {
             base + self.p_b
         } else {
@@ -152,10 +187,12 @@ impl WorkParams {
     }
 
     /// The bending work of a corner of turning angle `angle` that blends to (or from) a straight
-    /// angle: `k_b · |angle|^e_b`. Used where one key's vertex maps into the other key's edge.
+    /// angle: `k_b · |angle|^e_b` (`angle` in radians, converted to
+    /// [`angle_unit`](Self::angle_unit)). Used where one key's vertex maps into the other key's
+    /// edge.
     #[inline]
     pub fn straighten_work(&self, angle: f64) -> f64 {
-        self.k_b * pow(angle.abs(), self.e_b)
+        self.k_b * pow(angle.abs() * self.angle_scale(), self.e_b)
     }
 }
 
@@ -332,7 +369,7 @@ pub fn angle_travel(a: &Corner, b: &Corner) -> AngleTravel {
         return AngleTravel {
             net: net.abs(),
             excess: 0.0,
-            folds: end > PI || end < -PI,
+            folds: !(-PI..=PI).contains(&end),
         };
     }
     let mut ts = [0.0; 4];

@@ -1,0 +1,441 @@
+//! Integration tests of `shapeblend::correspond` on synthetic and real rings.
+
+use std::time::{Duration, Instant};
+
+use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
+use proptest::prelude::*;
+use shapeblend::correspond::{
+    correspond, signed_area, CorrespondError, CorrespondOptions, Correspondence, Origin,
+    StartSearch,
+};
+
+// ---------- data ----------
+
+fn data_path(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The first contour of a silhouette JSON file.
+fn silhouette(name: &str) -> Vec<Point> {
+    let text = std::fs::read_to_string(data_path(name)).expect("test data file");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    json["contours"][0]
+        .as_array()
+        .expect("a contour")
+        .iter()
+        .map(|p| Point::new(p[0].as_f64().expect("x"), p[1].as_f64().expect("y")))
+        .collect()
+}
+
+/// The largest subpath of an MDI icon, flattened.
+fn icon_outer(name: &str) -> Vec<Point> {
+    let text = std::fs::read_to_string(data_path(name)).expect("test data file");
+    let d = text.split(" d=\"").nth(1).and_then(|s| s.split('"').next());
+    let path = BezPath::from_svg(d.expect("a path")).expect("valid path data");
+    let mut rings: Vec<Vec<Point>> = Vec::new();
+    kurbo::flatten(&path, 0.02, |el| match el {
+        PathEl::MoveTo(p) => rings.push(vec![p]),
+        PathEl::LineTo(p) => {
+            if let Some(r) = rings.last_mut() {
+                if r.last() != Some(&p) {
+                    r.push(p);
+                }
+            }
+        }
+        _ => {}
+    });
+    for r in &mut rings {
+        if r.len() > 1 && r.first() == r.last() {
+            r.pop();
+        }
+    }
+    rings
+        .into_iter()
+        .max_by(|a, b| signed_area(a).abs().total_cmp(&signed_area(b).abs()))
+        .expect("a subpath")
+}
+
+fn perimeter(ring: &[Point]) -> f64 {
+    (0..ring.len())
+        .map(|k| ring[k].distance(ring[(k + 1) % ring.len()]))
+        .sum()
+}
+
+/// A random star-shaped ring: smooth random radius function plus noise, jittered angles.
+fn random_ring(n: usize, seed: u64) -> Vec<Point> {
+    let mut state = seed.wrapping_mul(0x9E3779B97F4A7C15) ^ 0x5DEECE66D;
+    let mut rnd = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let harmonics: Vec<(f64, f64)> = (0..5)
+        .map(|_| (0.25 * rnd(), std::f64::consts::TAU * rnd()))
+        .collect();
+    (0..n)
+        .map(|k| {
+            let t = (k as f64 + 0.5 * rnd()) / n as f64 * std::f64::consts::TAU;
+            let mut r = 1.0 + 0.03 * rnd();
+            for (h, (amp, phase)) in harmonics.iter().enumerate() {
+                r += amp * ((h as f64 + 2.0) * t + phase).sin() / (h as f64 + 1.0);
+            }
+            Point::new(r * t.cos(), r * t.sin())
+        })
+        .collect()
+}
+
+fn check_compatible(c: &Correspondence) {
+    assert_eq!(c.a.len(), c.b.len());
+    assert_eq!(c.a.len(), c.origin_a.len());
+    assert_eq!(c.b.len(), c.origin_b.len());
+    assert!(c.work.is_finite() && c.work >= 0.0);
+    for (p, q) in c.pairs() {
+        assert!(p.x.is_finite() && p.y.is_finite() && q.x.is_finite() && q.y.is_finite());
+    }
+}
+
+/// Each input vertex of a key appears exactly once among the origins.
+fn check_every_vertex_once(origins: &[Origin], count: usize) {
+    let mut seen = vec![0; count];
+    for o in origins {
+        if let Origin::Vertex(k) = o {
+            seen[*k] += 1;
+        }
+    }
+    assert!(seen.iter().all(|&s| s == 1), "{seen:?}");
+}
+
+// ---------- a ring against a transformed copy of itself ----------
+
+/// `ring` resampled (an extra point on every third edge, at a varying parameter), cyclically
+/// shifted by `shift`, traversed backwards, then moved by `similarity`.
+fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec<Point> {
+    let n = ring.len();
+    let mut resampled = Vec::new();
+    for k in 0..n {
+        resampled.push(ring[k]);
+        if k % 3 == 0 {
+            let t = 0.3 + 0.4 * ((k * 7) % 10) as f64 / 10.0;
+            resampled.push(ring[k].lerp(ring[(k + 1) % n], t));
+        }
+    }
+    let len = resampled.len();
+    let mut out: Vec<Point> = (0..len)
+        .map(|k| similarity * resampled[(k + shift) % len])
+        .collect();
+    out.reverse();
+    out
+}
+
+fn assert_recovers_similarity(ring: &[Point], shift: usize, search: StartSearch) {
+    let similarity =
+        Affine::translate(Vec2::new(40.0, -7.0)) * Affine::rotate(2.2) * Affine::scale(3.5);
+    let copy = transformed_copy(ring, shift, similarity);
+    let opts = CorrespondOptions {
+        search,
+        ..CorrespondOptions::default()
+    };
+    let c = correspond(ring, &copy, &opts).expect("valid rings");
+    check_compatible(&c);
+    assert!(c.reversed_b, "the copy runs the other way round");
+    check_every_vertex_once(&c.origin_a, ring.len());
+    check_every_vertex_once(&c.origin_b, copy.len());
+    let undo = similarity.inverse();
+    let tol = 0.005 * perimeter(ring);
+    for (k, (p, q)) in c.pairs().enumerate() {
+        let d = p.distance(undo * q);
+        assert!(d <= tol, "pair {k}: {p:?} vs {:?} ({d} > {tol})", undo * q);
+    }
+}
+
+#[test]
+fn resampled_shifted_reversed_similar_copy_maps_onto_the_original() {
+    for (seed, n) in [(1, 12), (2, 30), (3, 80), (4, 200)] {
+        let ring = random_ring(n, seed);
+        assert_recovers_similarity(&ring, n / 3, StartSearch::Fast);
+    }
+    assert_recovers_similarity(&random_ring(40, 9), 17, StartSearch::Exhaustive);
+}
+
+#[test]
+fn real_silhouettes_map_onto_their_transformed_copies() {
+    assert_recovers_similarity(&silhouette("figure-01.json"), 20, StartSearch::Fast);
+    assert_recovers_similarity(&silhouette("horse-01.json"), 101, StartSearch::Fast);
+    assert_recovers_similarity(&icon_outer("walk.svg"), 5, StartSearch::Fast);
+}
+
+// ---------- pins ----------
+
+#[test]
+fn pins_are_honoured() {
+    let a = silhouette("horse-01.json");
+    let b = silhouette("horse-02.json");
+    let opts = CorrespondOptions::default();
+    let free = correspond(&a, &b, &opts).expect("valid rings");
+    // Pin three vertices away from where the free correspondence sends them.
+    let n = b.len();
+    let pins = vec![(0, 7), (80, n / 3 + 11), (170, 2 * n / 3 - 5)];
+    let pinned = correspond(
+        &a,
+        &b,
+        &CorrespondOptions {
+            pins: pins.clone(),
+            ..opts.clone()
+        },
+    )
+    .expect("consistent pins");
+    check_compatible(&pinned);
+    check_every_vertex_once(&pinned.origin_a, a.len());
+    check_every_vertex_once(&pinned.origin_b, b.len());
+    let pairs = pinned.vertex_pairs();
+    for pin in &pins {
+        assert!(pairs.contains(pin), "pin {pin:?} missing");
+    }
+    assert!(pinned.work >= free.work - 1e-9 * free.work);
+    assert_eq!(pinned.start, pins[0]);
+}
+
+#[test]
+fn a_single_pin_fixes_the_start() {
+    let a = random_ring(30, 5);
+    let b = random_ring(36, 6);
+    let c = correspond(
+        &a,
+        &b,
+        &CorrespondOptions {
+            pins: vec![(4, 20)],
+            ..CorrespondOptions::default()
+        },
+    )
+    .expect("valid");
+    assert!(c.vertex_pairs().contains(&(4, 20)));
+    check_every_vertex_once(&c.origin_a, 30);
+}
+
+#[test]
+fn pins_survive_simplification() {
+    let a = silhouette("horse-02.json");
+    let b = silhouette("horse-03.json");
+    let opts = CorrespondOptions {
+        pins: vec![(3, 9), (250, 100)],
+        simplify: Some(2.0),
+        ..CorrespondOptions::default()
+    };
+    let c = correspond(&a, &b, &opts).expect("valid");
+    check_compatible(&c);
+    assert!(c.a.len() < a.len());
+    let pairs = c.vertex_pairs();
+    assert!(
+        pairs.contains(&(3, 9)) && pairs.contains(&(250, 100)),
+        "{pairs:?}"
+    );
+}
+
+#[test]
+fn inconsistent_and_out_of_range_pins_are_errors() {
+    let a = random_ring(20, 1);
+    let b = random_ring(25, 2);
+    let with = |pins: Vec<(usize, usize)>| {
+        correspond(
+            &a,
+            &b,
+            &CorrespondOptions {
+                pins,
+                ..CorrespondOptions::default()
+            },
+        )
+    };
+    assert!(matches!(
+        with(vec![(1, 3), (5, 12), (9, 8)]),
+        Err(CorrespondError::PinsOutOfOrder {
+            first: (5, 12),
+            second: (9, 8),
+            ..
+        })
+    ));
+    assert_eq!(
+        with(vec![(3, 25)]).unwrap_err().to_string(),
+        "pin 3:25 is out of range (the second key has 25 vertices)"
+    );
+    assert_eq!(
+        with(vec![(20, 0)]).unwrap_err().to_string(),
+        "pin 20:0 is out of range (the first key has 20 vertices)"
+    );
+    assert!(matches!(
+        with(vec![(1, 3), (1, 4)]),
+        Err(CorrespondError::PinsShareVertex { .. })
+    ));
+}
+
+// ---------- real pairs ----------
+
+fn run_real(a: &[Point], b: &[Point]) -> (Correspondence, Duration) {
+    let t = Instant::now();
+    let c = correspond(a, b, &CorrespondOptions::default()).expect("valid rings");
+    let took = t.elapsed();
+    check_compatible(&c);
+    check_every_vertex_once(&c.origin_a, a.len());
+    check_every_vertex_once(&c.origin_b, b.len());
+    (c, took)
+}
+
+#[test]
+fn real_pairs_run_quickly() {
+    let pairs = [
+        ("horse-01.json", "horse-02.json"),
+        ("horse-03.json", "horse-04.json"),
+        ("figure-01.json", "figure-02.json"),
+        ("figure-03.json", "figure-05.json"),
+    ];
+    for (x, y) in pairs {
+        let (a, b) = (silhouette(x), silhouette(y));
+        let (c, took) = run_real(&a, &b);
+        println!(
+            "{x} ({}) vs {y} ({}): {} pairs, work {:.3}, {took:?}",
+            a.len(),
+            b.len(),
+            c.a.len(),
+            c.work
+        );
+        // Debug build on a shared 2-core machine: generous, but far below a second in practice.
+        assert!(took < Duration::from_secs(2), "{x} vs {y} took {took:?}");
+    }
+    let (walk, run) = (icon_outer("walk.svg"), icon_outer("run.svg"));
+    let (c, took) = run_real(&walk, &run);
+    println!(
+        "walk ({}) vs run ({}): {} pairs, work {:.3}, {took:?}",
+        walk.len(),
+        run.len(),
+        c.a.len(),
+        c.work
+    );
+    assert!(took < Duration::from_secs(2));
+}
+
+// ---------- bad input ----------
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let tri = vec![Point::new(0., 0.), Point::new(1., 0.), Point::new(0., 1.)];
+    let opts = CorrespondOptions::default();
+    let msg = |a: &[Point], b: &[Point], o: &CorrespondOptions| {
+        correspond(a, b, o).unwrap_err().to_string()
+    };
+    assert_eq!(
+        msg(&[], &tri, &opts),
+        "the first key has 0 vertices; a ring needs at least 3"
+    );
+    assert_eq!(
+        msg(&tri, &tri[..2], &opts),
+        "the second key has 2 vertices; a ring needs at least 3"
+    );
+    let mut nan = tri.clone();
+    nan[1].x = f64::NAN;
+    assert_eq!(
+        msg(&nan, &tri, &opts),
+        "the first key: vertex 1 has a non-finite coordinate"
+    );
+    let mut inf = tri.clone();
+    inf[2].y = f64::INFINITY;
+    assert_eq!(
+        msg(&tri, &inf, &opts),
+        "the second key: vertex 2 has a non-finite coordinate"
+    );
+    let dot = vec![Point::new(3., 3.); 4];
+    assert_eq!(
+        msg(&tri, &dot, &opts),
+        "the second key has zero perimeter (all its vertices coincide)"
+    );
+    let bad_tol = CorrespondOptions {
+        simplify: Some(-1.0),
+        ..opts.clone()
+    };
+    assert_eq!(
+        msg(&tri, &tri, &bad_tol),
+        "simplification tolerance must be finite and non-negative, got -1"
+    );
+    let mut bad_work = opts.clone();
+    bad_work.work.e_b = 0.5;
+    assert_eq!(
+        msg(&tri, &tri, &bad_work),
+        "work parameter e_b must be finite and ≥ 1, got 0.5"
+    );
+}
+
+#[test]
+fn degenerate_but_valid_rings_do_not_panic() {
+    // Repeated points, collinear rings, a spike.
+    let repeated = vec![
+        Point::new(0., 0.),
+        Point::new(0., 0.),
+        Point::new(1., 0.),
+        Point::new(1., 1.),
+        Point::new(1., 1.),
+    ];
+    let line = vec![Point::new(0., 0.), Point::new(1., 0.), Point::new(2., 0.)];
+    let spike = vec![
+        Point::new(0., 0.),
+        Point::new(5., 0.),
+        Point::new(0., 0.1),
+        Point::new(0., 1.),
+    ];
+    for a in [&repeated, &line, &spike] {
+        for b in [&repeated, &line, &spike] {
+            for search in [StartSearch::Fast, StartSearch::Exhaustive] {
+                let c = correspond(
+                    a,
+                    b,
+                    &CorrespondOptions {
+                        search,
+                        ..CorrespondOptions::default()
+                    },
+                )
+                .expect("valid");
+                check_compatible(&c);
+            }
+        }
+    }
+}
+
+fn arb_point() -> impl Strategy<Value = Point> {
+    let coord = prop_oneof![
+        8 => -100.0..100.0f64,
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(0.0),
+    ];
+    (coord.clone(), coord).prop_map(|(x, y)| Point::new(x, y))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn arbitrary_input_never_panics(
+        a in prop::collection::vec(arb_point(), 0..12),
+        b in prop::collection::vec(arb_point(), 0..12),
+        pins in prop::collection::vec((0usize..14, 0usize..14), 0..4),
+        tol in prop::option::of(-1.0..5.0f64),
+    ) {
+        let opts = CorrespondOptions { pins, simplify: tol, ..CorrespondOptions::default() };
+        if let Ok(c) = correspond(&a, &b, &opts) {
+            check_compatible(&c);
+        }
+    }
+
+    #[test]
+    fn shifted_copies_recover_the_shift(seed in 0u64..1_000_000, n in 3usize..160, shift in 0usize..1000) {
+        let a = random_ring(n, seed);
+        let s = shift % n;
+        let b: Vec<Point> = (0..n).map(|k| a[(k + s) % n]).collect();
+        let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid");
+        prop_assert_eq!(c.a.len(), n);
+        prop_assert!(!c.reversed_b);
+        prop_assert!(c.work.abs() < 1e-9, "work {}", c.work);
+        let mut pairs = c.vertex_pairs();
+        pairs.sort_unstable();
+        let expect: Vec<(usize, usize)> = (0..n).map(|i| (i, (i + n - s) % n)).collect();
+        prop_assert_eq!(pairs, expect);
+    }
+}
