@@ -439,3 +439,80 @@ proptest! {
         prop_assert_eq!(pairs, expect);
     }
 }
+
+// ---------- fast vs exhaustive start search ----------
+
+/// Runs both searches and returns `(same, total)`: how many pairs the fast search gives the same
+/// least work as the exhaustive one (within 1e-9 relative).
+fn agreement(pairs: &[(Vec<Point>, Vec<Point>)]) -> (usize, usize) {
+    let mut same = 0;
+    for (k, (a, b)) in pairs.iter().enumerate() {
+        let fast = correspond(a, b, &CorrespondOptions::default()).expect("valid");
+        let exact = correspond(
+            a,
+            b,
+            &CorrespondOptions {
+                search: StartSearch::Exhaustive,
+                ..CorrespondOptions::default()
+            },
+        )
+        .expect("valid");
+        assert!(
+            fast.work >= exact.work * (1.0 - 1e-9),
+            "pair {k}: the exhaustive search must be optimal ({} < {})",
+            fast.work,
+            exact.work
+        );
+        if fast.work <= exact.work * (1.0 + 1e-9) {
+            same += 1;
+        } else {
+            println!(
+                "pair {k} ({}×{}): fast {} vs exhaustive {} (+{:.3}%)",
+                a.len(),
+                b.len(),
+                fast.work,
+                exact.work,
+                100.0 * (fast.work / exact.work - 1.0)
+            );
+        }
+    }
+    (same, pairs.len())
+}
+
+/// The test set of the agreement figure in BENCHMARKS.md: 50 pairs of unrelated random rings of
+/// 100–250 vertices (large enough that the fast search really is the banded one), and real pairs.
+fn agreement_set() -> (Vec<(Vec<Point>, Vec<Point>)>, Vec<(Vec<Point>, Vec<Point>)>) {
+    let random = (0..50u64)
+        .map(|k| {
+            let m = 100 + (k as usize * 37) % 151;
+            let n = 100 + (k as usize * 71 + 13) % 151;
+            (random_ring(m, 1000 + k), random_ring(n, 2000 + k))
+        })
+        .collect();
+    let real = [
+        ("horse-01.json", "horse-02.json"),
+        ("horse-02.json", "horse-03.json"),
+        ("horse-03.json", "horse-04.json"),
+        ("horse-01.json", "horse-04.json"),
+        ("figure-01.json", "figure-02.json"),
+        ("figure-03.json", "figure-05.json"),
+    ]
+    .iter()
+    .map(|(x, y)| (silhouette(x), silhouette(y)))
+    .collect();
+    (random, real)
+}
+
+#[test]
+fn fast_search_agrees_with_exhaustive_search() {
+    let (random, real) = agreement_set();
+    let (same_random, n_random) = agreement(&random);
+    let (same_real, n_real) = agreement(&real);
+    println!("agreement: random {same_random}/{n_random}, real {same_real}/{n_real}");
+    // Floors below the figures measured for BENCHMARKS.md.
+    assert!(same_random >= FLOOR_RANDOM, "{same_random}/{n_random}");
+    assert!(same_real >= FLOOR_REAL, "{same_real}/{n_real}");
+}
+
+const FLOOR_RANDOM: usize = 46;
+const FLOOR_REAL: usize = 5;

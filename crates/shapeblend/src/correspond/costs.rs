@@ -81,6 +81,7 @@ impl KeyData {
 /// The step costs of one pair of rings.
 pub(crate) struct StepCosts {
     params: WorkParams,
+    rotation_b: f64,
     a: KeyData,
     b: KeyData,
 }
@@ -98,9 +99,15 @@ impl StepCosts {
         };
         StepCosts {
             params: *params,
+            rotation_b,
             a: KeyData::new(a, sa, 0.0, params),
             b: KeyData::new(b, sb, rotation_b, params),
         }
+    }
+
+    /// The costs of other rings (subsampled ones) with the same constants and rotation.
+    pub(crate) fn for_rings(&self, a: &[Point], b: &[Point]) -> StepCosts {
+        StepCosts::new(a, b, self.rotation_b, &self.params)
     }
 
     /// Vertex count of key A.

@@ -14,11 +14,13 @@
 //!   guess, re-centres the band on the path found, and then searches every start within `±r` of
 //!   the best one exactly *within the band* (Maes again, on the narrow strip), moving the window
 //!   while the optimum sits on its edge. Time and memory are `O((m + n)·(w + r))` per programme.
+//!   Above 1500 vertices the first guess comes instead from the same search on rings subsampled
+//!   to about 500 vertices (coarse to fine), whose path, mapped back, centres the band.
 
 use kurbo::Point;
 
 use super::costs::StepCosts;
-use super::least_work::{least_work_path, region_between, Path, Region};
+use super::least_work::{least_work_path, region_between, DiagonalCache, Path, Region};
 use super::ring::{arc_to_position, cumulative_arc};
 
 /// How the starting pair of two closed rings is searched.
@@ -36,10 +38,15 @@ pub enum StartSearch {
 /// The exact least-work path over every start (row 0 is vertex 0 of A).
 pub(crate) fn exhaustive(costs: &StepCosts) -> Option<Path> {
     let (m, n) = (costs.m(), costs.n());
-    let first = least_work_path(costs, 0, m, 0, n, &Region::full(m, 0, n))?;
+    let mut cache = if m * n <= DENSE_CACHE_CELLS {
+        DiagonalCache::dense(costs)
+    } else {
+        DiagonalCache::None
+    };
+    let first = least_work_path(costs, &mut cache, 0, m, 0, n, &Region::full(m, 0, n))?;
     let last = first.shifted(n);
     let mut best = first.clone();
-    bisect_starts(costs, 0, n, &first, &last, &mut best);
+    bisect_starts(costs, &mut cache, 0, n, &first, &last, &mut best);
     Some(best)
 }
 
@@ -47,6 +54,7 @@ pub(crate) fn exhaustive(costs: &StepCosts) -> Option<Path> {
 /// `lo_path` and `hi_path` bound the strip.
 fn bisect_starts(
     costs: &StepCosts,
+    cache: &mut DiagonalCache,
     lo: usize,
     hi: usize,
     lo_path: &Path,
@@ -59,21 +67,24 @@ fn bisect_starts(
     let (m, n) = (costs.m(), costs.n());
     let mid = lo + (hi - lo) / 2;
     let strip = region_between(lo_path, hi_path, m);
-    if let Some(path) = least_work_path(costs, 0, m, mid, mid + n, &strip) {
+    if let Some(path) = least_work_path(costs, cache, 0, m, mid, mid + n, &strip) {
         if path.work < best.work {
             *best = path.clone();
         }
-        bisect_starts(costs, lo, mid, lo_path, &path, best);
-        bisect_starts(costs, mid, hi, &path, hi_path, best);
+        bisect_starts(costs, cache, lo, mid, lo_path, &path, best);
+        bisect_starts(costs, cache, mid, hi, &path, hi_path, best);
     }
 }
+
+/// Up to this many cells the exact search caches every diagonal cost (8 bytes each).
+const DENSE_CACHE_CELLS: usize = 4_000_000;
 
 /// Below this many cell visits (`m·n·log₂n`) the exact search is cheap enough to be the fast one.
 const EXACT_BELOW: f64 = 60_000.0;
 
 /// Half-width of the band, in vertices of B.
 fn band_half_width(m: usize, n: usize) -> usize {
-    (m.max(n) / 32).clamp(8, 64)
+    (m.max(n) / 32).clamp(16, 64)
 }
 
 /// A band of half-width `w` around the arc-length diagonal from cell `(0, start)` (row 0 is
@@ -119,6 +130,60 @@ pub(crate) fn arc_band(
     Region { lo, hi }.normalized(0)
 }
 
+/// Above this many vertices the fast search first solves subsampled rings.
+const COARSE_ABOVE: usize = 1500;
+
+/// Vertex count of the subsampled rings of the coarse level.
+const COARSE_SIZE: usize = 500;
+
+/// Coarse to fine: the fast search on every `k`-th vertex of both rings, then the least-work
+/// path of the full rings in a band of half-width `w` around the coarse path mapped back.
+fn coarse_guess(
+    costs: &StepCosts,
+    a: &[Point],
+    b: &[Point],
+    guesses: &[super::guess::Alignment],
+    w: usize,
+) -> Option<Path> {
+    let (m, n) = (a.len(), b.len());
+    let (ka, kb) = (m.div_ceil(COARSE_SIZE), n.div_ceil(COARSE_SIZE));
+    let sub_a: Vec<Point> = a.iter().step_by(ka).copied().collect();
+    let sub_b: Vec<Point> = b.iter().step_by(kb).copied().collect();
+    let (mc, nc) = (sub_a.len(), sub_b.len());
+    let coarse = fast(&costs.for_rings(&sub_a, &sub_b), &sub_a, &sub_b, guesses)?;
+    // Coarse row r is fine row r·ka (row mc is m); coarse column c is fine vertex
+    // (c mod nc)·kb on lap c div nc.
+    let fine_row = |r: usize| if r >= mc { m } else { r * ka };
+    let fine_col = |c: usize| (c / nc) * n + (c % nc) * kb;
+    let mut lo = vec![usize::MAX; m + 1];
+    let mut hi = vec![0; m + 1];
+    let (mut r, mut c) = (0, coarse.start);
+    let start = fine_col(coarse.start) + n;
+    let mut mark = |r1: usize, c1: usize, r2: usize, c2: usize| {
+        for row in fine_row(r1)..=fine_row(r2) {
+            lo[row] = lo[row].min(fine_col(c1) + n);
+            hi[row] = hi[row].max(fine_col(c2) + n);
+        }
+    };
+    mark(0, c, 0, c);
+    for step in &coarse.steps {
+        let (dr, dc) = step.delta();
+        mark(r, c, r + dr, c + dc);
+        r += dr;
+        c += dc;
+    }
+    let band = Region { lo, hi }.normalized(w);
+    least_work_path(
+        costs,
+        &mut DiagonalCache::None,
+        0,
+        m,
+        start,
+        start + n,
+        &band,
+    )
+}
+
 /// The fast start search (see the module docs).
 pub(crate) fn fast(
     costs: &StepCosts,
@@ -128,32 +193,38 @@ pub(crate) fn fast(
 ) -> Option<Path> {
     let (m, n) = (costs.m(), costs.n());
     let w = band_half_width(m, n);
-    if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 4 * w >= n {
+    if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 2 * w >= n {
         return exhaustive(costs);
     }
+    let (mut best, candidates) = if m.max(n) > COARSE_ABOVE {
+        (coarse_guess(costs, a, b, guesses, w), &[][..])
+    } else {
+        (None, guesses)
+    };
     let cum_b = cumulative_arc(b);
-    let mut best: Option<Path> = None;
-    for guess in guesses {
+    for guess in candidates {
         // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
         let start = (arc_to_position(&cum_b, guess.shift * cum_b[n]).round() as usize) % n + n;
-        let band = arc_band(a, b, 0, m, start, n, w);
-        if let Some(path) = least_work_path(costs, 0, m, start, start + n, &band) {
+        let band = arc_band(a, b, 0, m, start, n, w / 2);
+        if let Some(path) = least_work_path(
+            costs,
+            &mut DiagonalCache::None,
+            0,
+            m,
+            start,
+            start + n,
+            &band,
+        ) {
             if best.as_ref().is_none_or(|b| path.work < b.work) {
                 best = Some(path);
             }
         }
     }
     let mut best = best?;
-    // Let the band follow the path.
-    for _ in 0..2 {
-        let band = best.spans(m).normalized(w);
-        match least_work_path(costs, 0, m, best.start, best.start + n, &band) {
-            Some(path) if path.work < best.work => best = path,
-            _ => break,
-        }
-    }
+    let r = w / 2;
+    // Every later programme stays near this path: remember its diagonal costs.
+    let mut cache = DiagonalCache::band(best.spans(m).normalized(w + r));
     // Every start within ±r of the best one, exactly within the band; move while on the edge.
-    let r = (w / 2).max(4);
     for _ in 0..4 {
         let s = best.start;
         if s < r {
@@ -161,14 +232,22 @@ pub(crate) fn fast(
             continue;
         }
         let band = best.spans(m).normalized(w + r);
-        let lo_path = least_work_path(costs, 0, m, s - r, s - r + n, &band)?;
-        let hi_path = least_work_path(costs, 0, m, s + r, s + r + n, &band)?;
+        let lo_path = least_work_path(costs, &mut cache, 0, m, s - r, s - r + n, &band)?;
+        let hi_path = least_work_path(costs, &mut cache, 0, m, s + r, s + r + n, &band)?;
         for p in [&lo_path, &hi_path] {
             if p.work < best.work {
                 best = p.clone();
             }
         }
-        bisect_starts(costs, s - r, s + r, &lo_path, &hi_path, &mut best);
+        bisect_starts(
+            costs,
+            &mut cache,
+            s - r,
+            s + r,
+            &lo_path,
+            &hi_path,
+            &mut best,
+        );
         if best.start != s - r && best.start != s + r {
             break;
         }
@@ -208,7 +287,10 @@ mod tests {
     fn every_start(costs: &StepCosts) -> f64 {
         let (m, n) = (costs.m(), costs.n());
         (0..n)
-            .filter_map(|s| least_work_path(costs, 0, m, s, s + n, &Region::full(m, s, s + n)))
+            .filter_map(|s| {
+                let full = Region::full(m, s, s + n);
+                least_work_path(costs, &mut DiagonalCache::None, 0, m, s, s + n, &full)
+            })
             .map(|p| p.work)
             .fold(f64::INFINITY, f64::min)
     }

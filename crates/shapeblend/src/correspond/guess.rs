@@ -13,6 +13,9 @@ use kurbo::{Point, Vec2};
 
 use super::ring::{cumulative_arc, point_at_arc};
 
+/// Other candidates must score at least this fraction of the best one (near-symmetric shapes).
+const CLOSE_SCORE: f64 = 0.9;
+
 /// Number of arc-length samples per ring.
 const SAMPLES: usize = 256;
 
@@ -37,7 +40,8 @@ pub(crate) struct Alignment {
     pub(crate) rotation: f64,
 }
 
-/// Up to `count` candidate alignments, best first: the distinct local optima over the shifts.
+/// Up to `count` candidate alignments, best first: the distinct local optima over the shifts
+/// that score within [`CLOSE_SCORE`] of the best.
 pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Alignment> {
     let sa = normalized_samples(a);
     let sb = normalized_samples(b);
@@ -68,7 +72,10 @@ pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Al
             let d = s.abs_diff(c);
             d.min(SAMPLES - d) >= min_gap
         });
-        if far {
+        let good = chosen
+            .first()
+            .is_none_or(|&c0| score[s] >= CLOSE_SCORE * score[c0]);
+        if far && good {
             chosen.push(s);
             if chosen.len() == count {
                 break;

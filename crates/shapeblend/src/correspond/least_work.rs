@@ -91,6 +91,72 @@ pub(crate) fn region_between(left: &Path, right: &Path, rows: usize) -> Region {
     }
 }
 
+/// Diagonal-step costs remembered across the many programmes of one start search: each is
+/// computed on first use (`NaN` marks "not yet").
+pub(crate) enum DiagonalCache {
+    /// Nothing cached: compute every step.
+    None,
+    /// Every pair `(i, j)` of vertices, row-major.
+    Dense { n: usize, values: Vec<f64> },
+    /// The cells of a region of a grid whose row 0 is vertex 0 of A (unrolled columns).
+    Band {
+        region: Region,
+        offsets: Vec<usize>,
+        values: Vec<f64>,
+    },
+}
+
+impl DiagonalCache {
+    /// Room for every diagonal step of the grid.
+    pub(crate) fn dense(costs: &StepCosts) -> DiagonalCache {
+        let (m, n) = (costs.m(), costs.n());
+        DiagonalCache::Dense {
+            n,
+            values: vec![f64::NAN; m * n],
+        }
+    }
+
+    /// Room for the diagonal steps leaving the cells of `region` (row 0 = vertex 0 of A).
+    pub(crate) fn band(region: Region) -> DiagonalCache {
+        let mut offsets = Vec::with_capacity(region.lo.len());
+        let mut total = 0;
+        for r in 0..region.lo.len() {
+            offsets.push(total);
+            total += region.hi[r] + 1 - region.lo[r];
+        }
+        DiagonalCache::Band {
+            region,
+            offsets,
+            values: vec![f64::NAN; total],
+        }
+    }
+
+    /// The diagonal cost leaving cell `(r, c)` of vertices `(i, j)`.
+    #[inline]
+    fn get(&mut self, costs: &StepCosts, r: usize, c: usize, i: usize, j: usize) -> f64 {
+        let slot = match self {
+            DiagonalCache::None => None,
+            DiagonalCache::Dense { n, values } => values.get_mut(i * *n + j),
+            DiagonalCache::Band {
+                region,
+                offsets,
+                values,
+            } => match region.lo.get(r) {
+                Some(&lo) if c >= lo && c <= region.hi[r] => values.get_mut(offsets[r] + c - lo),
+                _ => None,
+            },
+        };
+        match slot {
+            Some(v) if !v.is_nan() => *v,
+            Some(v) => {
+                *v = costs.step(Step::Diagonal, i, j);
+                *v
+            }
+            None => costs.step(Step::Diagonal, i, j),
+        }
+    }
+}
+
 const FROM_START: u8 = 0;
 const FROM_DIAGONAL: u8 = 1;
 const FROM_ALONG_A: u8 = 2;
@@ -100,9 +166,11 @@ const UNREACHED: u8 = 4;
 /// The least-work path from `(0, start)` to `(rows, end)` inside `region`, where row `r` is
 /// vertex `(row0 + r) mod m` of A. `None` if the region does not connect the two cells.
 ///
-/// Ties prefer the diagonal step, then [`Step::AlongA`], so results are deterministic.
+/// Ties prefer the diagonal step, then [`Step::AlongA`], so results are deterministic. `cache`
+/// must have been built for the same `row0` (or be [`DiagonalCache::None`]).
 pub(crate) fn least_work_path(
     costs: &StepCosts,
+    cache: &mut DiagonalCache,
     row0: usize,
     rows: usize,
     start: usize,
@@ -151,7 +219,7 @@ pub(crate) fn least_work_path(
                 if c > plo && c - 1 <= phi {
                     let w = prev[c - 1 - plo];
                     if w < best {
-                        let w = w + costs.step(Step::Diagonal, a_prev, b_prev);
+                        let w = w + cache.get(costs, r - 1, c - 1, a_prev, b_prev);
                         if w < best {
                             best = w;
                             from = FROM_DIAGONAL;

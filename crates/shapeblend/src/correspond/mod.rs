@@ -78,7 +78,7 @@ pub use work::{angle_travel, AngleTravel, AngleUnit, Corner, LengthUnit, WorkPar
 
 use compatible::{CyclicPath, Working};
 use costs::{Step, StepCosts};
-use least_work::{least_work_path, Region};
+use least_work::{least_work_path, DiagonalCache, Region};
 use pins::Pin;
 
 /// Options of [`correspond`].
@@ -288,22 +288,25 @@ fn pinned_path(
         let (start, end) = (pin.b, pin.b + cols);
         let full = (rows + 1) * (cols + 1) <= FULL_PIECE_CELLS || search == StartSearch::Exhaustive;
         let piece = if full {
+            let region = Region::full(rows, start, end);
             least_work_path(
                 costs,
+                &mut DiagonalCache::None,
                 pin.a,
                 rows,
                 start,
                 end,
-                &Region::full(rows, start, end),
+                &region,
             )
         } else {
             let w = (rows.max(cols) / 32).clamp(8, 64);
             let band = cyclic::arc_band(ring_a, ring_b, pin.a, rows, start, cols, w);
-            let mut best = least_work_path(costs, pin.a, rows, start, end, &band);
+            let mut cache = DiagonalCache::None;
+            let mut best = least_work_path(costs, &mut cache, pin.a, rows, start, end, &band);
             for _ in 0..2 {
                 let Some(prev) = &best else { break };
                 let band = prev.spans(rows).normalized(w);
-                match least_work_path(costs, pin.a, rows, start, end, &band) {
+                match least_work_path(costs, &mut cache, pin.a, rows, start, end, &band) {
                     Some(p) if p.work < prev.work => best = Some(p),
                     _ => break,
                 }

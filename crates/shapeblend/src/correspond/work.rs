@@ -256,6 +256,34 @@ fn wrap(a: f64) -> f64 {
     }
 }
 
+/// `atan2(y, x)` to within about 1e-5 radians, several times faster than the library's: the
+/// sweeps of the non-monotonic case need many of them and not their last digits.
+#[inline]
+fn fast_atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let (lo, hi) = if ax < ay { (ax, ay) } else { (ay, ax) };
+    if hi == 0.0 {
+        return 0.0;
+    }
+    let a = lo / hi;
+    let s = a * a;
+    // Minimax polynomial for atan on [0, 1] (Abramowitz & Stegun 4.4.49, |error| ≤ 1e-5).
+    let mut r = a
+        * (0.999_866_0
+            + s * (-0.330_299_5 + s * (0.180_141_0 + s * (-0.085_133_0 + s * 0.020_835_1))));
+    if ay > ax {
+        r = std::f64::consts::FRAC_PI_2 - r;
+    }
+    if x < 0.0 {
+        r = PI - r;
+    }
+    if y < 0.0 {
+        -r
+    } else {
+        r
+    }
+}
+
 /// Whether the origin lies in the closed triangle `p0 p1 p2`.
 #[inline]
 fn origin_in_triangle(p0: Vec2, p1: Vec2, p2: Vec2) -> bool {
@@ -264,6 +292,10 @@ fn origin_in_triangle(p0: Vec2, p1: Vec2, p2: Vec2) -> bool {
     let d2 = p2.cross(p0);
     let has_neg = d0 < 0.0 || d1 < 0.0 || d2 < 0.0;
     let has_pos = d0 > 0.0 || d1 > 0.0 || d2 > 0.0;
+    if !has_neg && !has_pos {
+        // All three on one line through the origin: inside only if they surround it.
+        return p0.dot(p1) <= 0.0 || p1.dot(p2) <= 0.0 || p0.dot(p2) <= 0.0;
+    }
     !(has_neg && has_pos)
 }
 
@@ -289,12 +321,30 @@ impl Quad {
         let q2 = self.eval(t1);
         let q1 = q0 + self.deriv(t0) * (0.5 * (t1 - t0));
         if depth == 0 || !origin_in_triangle(q0, q1, q2) {
-            q0.cross(q2).atan2(q0.dot(q2))
+            fast_atan2(q0.cross(q2), q0.dot(q2))
         } else {
             let tm = 0.5 * (t0 + t1);
             self.sweep(t0, tm, depth - 1) + self.sweep(tm, t1, depth - 1)
         }
     }
+}
+
+/// Whether `a·t² + b·t + c` may change sign in (0, 1) — a cheap test without square roots;
+/// `false` guarantees that it does not.
+#[inline]
+fn may_change_sign_in_unit(a: f64, b: f64, c: f64) -> bool {
+    let (g0, g1) = (c, a + b + c);
+    if g0 == 0.0 || g1 == 0.0 || (g0 < 0.0) != (g1 < 0.0) {
+        return true;
+    }
+    if a != 0.0 {
+        let t = -b / (2.0 * a);
+        if t > 0.0 && t < 1.0 {
+            let gm = c - b * b / (4.0 * a);
+            return gm == 0.0 || (gm < 0.0) != (g0 < 0.0);
+        }
+    }
+    false
 }
 
 /// Roots in the open interval (0, 1) of `a·t² + b·t + c`, ascending.
@@ -357,19 +407,41 @@ pub fn angle_travel(a: &Corner, b: &Corner) -> AngleTravel {
         c: p0,
     };
     // The polar angle turns where P × P' = −(a×b)·t² + 2(c×a)·t + c×b changes sign.
-    let (roots, n_roots) = roots_in_unit(
+    let (ga, gb, gc) = (
         -quad.a.cross(quad.b),
         2.0 * quad.c.cross(quad.a),
         quad.c.cross(quad.b),
     );
-    if n_roots == 0 && !origin_in_triangle(p0, p1, p2) {
-        // Monotone and sweeping less than π: the net change is the wrapped difference.
-        let net = wrap(b.angle - a.angle);
-        let end = a.angle + net;
+    let (roots, n_roots) = if may_change_sign_in_unit(ga, gb, gc) {
+        roots_in_unit(ga, gb, gc)
+    } else {
+        ([0.0; 2], 0)
+    };
+    if !origin_in_triangle(p0, p1, p2) {
+        // The curve stays in a triangle that misses the origin, so its polar angle spans less
+        // than π and each monotone piece's sweep is the angle between its end points (measured
+        // point to point, so that tiny sweeps keep a tiny relative error).
+        let mut phi = a.angle;
+        let (mut net, mut total, mut lo, mut hi) = (0.0, 0.0, a.angle, a.angle);
+        let mut q_prev = p0;
+        let ends = roots[..n_roots].iter().map(|&t| quad.eval(t)).chain([p2]);
+        for q in ends {
+            let sweep = if n_roots == 0 {
+                wrap(b.angle - a.angle)
+            } else {
+                fast_atan2(q_prev.cross(q), q_prev.dot(q))
+            };
+            q_prev = q;
+            phi += sweep;
+            net += sweep;
+            total += sweep.abs();
+            lo = lo.min(phi);
+            hi = hi.max(phi);
+        }
         return AngleTravel {
             net: net.abs(),
-            excess: 0.0,
-            folds: !(-PI..=PI).contains(&end),
+            excess: 0.5 * (total - net.abs()).max(0.0),
+            folds: hi > PI || lo < -PI,
         };
     }
     let mut ts = [0.0; 4];
@@ -395,6 +467,16 @@ pub fn angle_travel(a: &Corner, b: &Corner) -> AngleTravel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_atan2_is_close() {
+        for k in 0..10_000 {
+            let t = k as f64 / 10_000.0 * std::f64::consts::TAU - PI;
+            let (y, x) = (3.0 * t.sin(), 3.0 * t.cos());
+            assert!((fast_atan2(y, x) - y.atan2(x)).abs() < 2e-5, "{t}");
+        }
+        assert_eq!(fast_atan2(0.0, 0.0), 0.0);
+    }
 
     fn corner_from_angle(angle: f64) -> Corner {
         Corner::new(Vec2::new(1.0, 0.0), Vec2::new(angle.cos(), angle.sin()))
