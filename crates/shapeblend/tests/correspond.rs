@@ -442,9 +442,11 @@ proptest! {
 
 // ---------- fast vs exhaustive start search ----------
 
+type RingPair = (Vec<Point>, Vec<Point>);
+
 /// Runs both searches and returns `(same, total)`: how many pairs the fast search gives the same
 /// least work as the exhaustive one (within 1e-9 relative).
-fn agreement(pairs: &[(Vec<Point>, Vec<Point>)]) -> (usize, usize) {
+fn agreement(pairs: &[RingPair]) -> (usize, usize) {
     let mut same = 0;
     for (k, (a, b)) in pairs.iter().enumerate() {
         let fast = correspond(a, b, &CorrespondOptions::default()).expect("valid");
@@ -481,7 +483,7 @@ fn agreement(pairs: &[(Vec<Point>, Vec<Point>)]) -> (usize, usize) {
 
 /// The test set of the agreement figure in BENCHMARKS.md: 50 pairs of unrelated random rings of
 /// 100–250 vertices (large enough that the fast search really is the banded one), and real pairs.
-fn agreement_set() -> (Vec<(Vec<Point>, Vec<Point>)>, Vec<(Vec<Point>, Vec<Point>)>) {
+fn agreement_set() -> (Vec<RingPair>, Vec<RingPair>) {
     let random = (0..50u64)
         .map(|k| {
             let m = 100 + (k as usize * 37) % 151;
