@@ -82,9 +82,15 @@ const DENSE_CACHE_CELLS: usize = 4_000_000;
 /// Below this many cell visits (`m·n·log₂n`) the exact search is cheap enough to be the fast one.
 const EXACT_BELOW: f64 = 60_000.0;
 
-/// Half-width of the band, in vertices of B.
+/// Half-width of the band, in vertices (columns) of B: 16 to 64 vertices of the ring with fewer
+/// vertices, so that the band spans the same share of the perimeter in both directions.
 fn band_half_width(m: usize, n: usize) -> usize {
-    (m.max(n) / 32).clamp(16, 64)
+    let w = (m.max(n) / 32).clamp(16, 64);
+    if n > m {
+        (w * n).div_ceil(m)
+    } else {
+        w
+    }
 }
 
 /// A band of half-width `w` around the arc-length diagonal from cell `(0, start)` (row 0 is

@@ -3,7 +3,11 @@
 //! Both rings are resampled at `K` points evenly spaced in arc length, centred on their mean and
 //! scaled to unit RMS radius. Written as complex numbers `a_k`, `b_k`, the misfit of shift `s`
 //! after the best rotation about the centre is `2 − 2·|Σ_k conj(a_k)·b_(k+s)|` (orthogonal
-//! Procrustes), so the best shifts maximise that modulus. This ignores position, size and
+//! Procrustes), so the best shifts maximise that modulus. But nearly round contours (a font's
+//! counters) fit about equally well at every shift once rotation is free; so when the best fit
+//! *without* rotation, `max_s Re Σ conj(a_k)·b_(k+s)`, is within 0.1% of the best free fit, the
+//! keys are taken as upright: the unrotated fit's best shifts come first among the candidates
+//! and B is not turned before bending is measured. This ignores position, size and
 //! rotation, costs `O(K²)` (independent of the vertex counts beyond resampling), and is usually
 //! within a few vertices of the least-work start; the band and the local search do the rest.
 //! The rotation of the best shift also serves to turn B onto A before the bending work is
@@ -15,6 +19,10 @@ use super::ring::{cumulative_arc, point_at_arc};
 
 /// Other candidates must score at least this fraction of the best one (near-symmetric shapes).
 const CLOSE_SCORE: f64 = 0.9;
+
+/// Keys count as upright (not rotated) when the best unrotated fit reaches this fraction of the
+/// best fit with free rotation.
+const UPRIGHT_FIT: f64 = 0.999;
 
 /// Number of arc-length samples per ring.
 const SAMPLES: usize = 256;
@@ -41,7 +49,8 @@ pub(crate) struct Alignment {
 }
 
 /// Up to `count` candidate alignments, best first: the distinct local optima over the shifts
-/// that score within [`CLOSE_SCORE`] of the best.
+/// that score within [`CLOSE_SCORE`] of the best — for upright keys first those of the
+/// unrotated fit, then those of the free one.
 pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Alignment> {
     let sa = normalized_samples(a);
     let sb = normalized_samples(b);
@@ -56,7 +65,34 @@ pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Al
             (re, im)
         })
         .collect();
-    let score: Vec<f64> = sums.iter().map(|(re, im)| re.hypot(*im)).collect();
+    // Fit of each shift with the best rotation, and without rotating.
+    let free: Vec<f64> = sums.iter().map(|(re, im)| re.hypot(*im)).collect();
+    let fixed: Vec<f64> = sums.iter().map(|(re, _)| *re).collect();
+    let best = |v: &[f64]| v.iter().copied().fold(f64::MIN, f64::max);
+    let upright = best(&fixed) >= UPRIGHT_FIT * best(&free);
+    let mut chosen: Vec<usize> = Vec::new();
+    if upright {
+        chosen = local_optima(&fixed, count.div_ceil(2), &[]);
+    }
+    let more = local_optima(&free, count - chosen.len().min(count), &chosen);
+    chosen.extend(more);
+    chosen.truncate(count);
+    chosen
+        .into_iter()
+        .map(|s| Alignment {
+            shift: s as f64 / SAMPLES as f64,
+            rotation: if upright {
+                0.0
+            } else {
+                sums[s].1.atan2(sums[s].0)
+            },
+        })
+        .collect()
+}
+
+/// Up to `count` distinct local maxima of the cyclic `score`, best first, at least `SAMPLES/16`
+/// apart from each other and from `taken`, each within [`CLOSE_SCORE`] of the best.
+fn local_optima(score: &[f64], count: usize, taken: &[usize]) -> Vec<usize> {
     let mut peaks: Vec<usize> = (0..SAMPLES)
         .filter(|&s| {
             let l = score[(s + SAMPLES - 1) % SAMPLES];
@@ -65,30 +101,22 @@ pub(crate) fn candidate_shifts(a: &[Point], b: &[Point], count: usize) -> Vec<Al
         })
         .collect();
     peaks.sort_by(|x, y| score[*y].total_cmp(&score[*x]));
+    let top = peaks.first().map_or(0.0, |&s| score[s]);
     let min_gap = SAMPLES / 16;
     let mut chosen: Vec<usize> = Vec::new();
     for s in peaks {
-        let far = chosen.iter().all(|&c| {
+        if chosen.len() >= count || score[s] < CLOSE_SCORE * top {
+            break;
+        }
+        let far = taken.iter().chain(&chosen).all(|&c| {
             let d = s.abs_diff(c);
             d.min(SAMPLES - d) >= min_gap
         });
-        let good = chosen
-            .first()
-            .is_none_or(|&c0| score[s] >= CLOSE_SCORE * score[c0]);
-        if far && good {
+        if far {
             chosen.push(s);
-            if chosen.len() == count {
-                break;
-            }
         }
     }
     chosen
-        .into_iter()
-        .map(|s| Alignment {
-            shift: s as f64 / SAMPLES as f64,
-            rotation: sums[s].1.atan2(sums[s].0),
-        })
-        .collect()
 }
 
 /// The rotation of B onto A when vertex 0 goes to vertex 0 (index correspondence).

@@ -32,7 +32,7 @@
 //! * **Orientation.** If the signed areas of the keys differ in sign, B is reversed before
 //!   matching ([`Correspondence::reversed_b`]).
 //! * **Pins** `(I, J)` split the rings into independent open pieces (see [`CorrespondOptions::pins`]).
-//! * **Simplification** of dense inputs ([`simplify`]) keeps the pinned vertices.
+//! * **Simplification** of dense inputs ([`simplify()`]) keeps the pinned vertices.
 //! * **Output.** Where the path collapses an edge onto a vertex, the output instead spreads the
 //!   unmatched vertices along the other key's edges in proportion to arc length (see
 //!   [`Origin`] and the note in `compatible.rs`), giving two rings of equal count where vertex `i`
