@@ -79,6 +79,9 @@ fn bisect_starts(
 /// Up to this many cells the exact search caches every diagonal cost (8 bytes each).
 const DENSE_CACHE_CELLS: usize = 4_000_000;
 
+/// Up to this many cells the fast search caches every diagonal cost.
+const DENSE_IN_FAST_CELLS: usize = 1 << 18;
+
 /// Below this many cell visits (`m·n·log₂n`) the exact search is cheap enough to be the fast one.
 const EXACT_BELOW: f64 = 60_000.0;
 
@@ -207,20 +210,19 @@ pub(crate) fn fast(
     } else {
         (None, guesses)
     };
+    // Small grids remember every diagonal cost from the start (at most 2 MB); larger ones only
+    // those of the band around the first path (memory O((m + n)·band)).
+    let mut cache = if m * n <= DENSE_IN_FAST_CELLS {
+        DiagonalCache::dense(costs)
+    } else {
+        DiagonalCache::None
+    };
     let cum_b = cumulative_arc(b);
     for guess in candidates {
         // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
         let start = (arc_to_position(&cum_b, guess.shift * cum_b[n]).round() as usize) % n + n;
         let band = arc_band(a, b, 0, m, start, n, w / 2);
-        if let Some(path) = least_work_path(
-            costs,
-            &mut DiagonalCache::None,
-            0,
-            m,
-            start,
-            start + n,
-            &band,
-        ) {
+        if let Some(path) = least_work_path(costs, &mut cache, 0, m, start, start + n, &band) {
             if best.as_ref().is_none_or(|b| path.work < b.work) {
                 best = Some(path);
             }
@@ -229,7 +231,9 @@ pub(crate) fn fast(
     let mut best = best?;
     let r = w / 2;
     // Every later programme stays near this path: remember its diagonal costs.
-    let mut cache = DiagonalCache::band(best.spans(m).normalized(w + r));
+    if matches!(cache, DiagonalCache::None) {
+        cache = DiagonalCache::band(best.spans(m).normalized(w + r));
+    }
     // Every start within ±r of the best one, exactly within the band; move while on the edge.
     for _ in 0..4 {
         let s = best.start;
