@@ -518,3 +518,77 @@ fn fast_search_agrees_with_exhaustive_search() {
 
 const FLOOR_RANDOM: usize = 46;
 const FLOOR_REAL: usize = 5;
+
+// ---------- the work itself ----------
+
+#[test]
+fn work_of_a_split_edge_follows_the_formulas() {
+    // A square of side 2 against the same square with its first side split in half. The least
+    // work maps every corner to its copy: edge 0 of A (length L) to the first half (L/2),
+    // the second half collapsing onto A's vertex 1; no corner changes.
+    let a: Vec<Point> = [(0., 0.), (2., 0.), (2., 2.), (0., 2.)]
+        .iter()
+        .map(|&(x, y)| Point::new(x, y))
+        .collect();
+    let b: Vec<Point> = [(0., 0.), (1., 0.), (2., 0.), (2., 2.), (0., 2.)]
+        .iter()
+        .map(|&(x, y)| Point::new(x, y))
+        .collect();
+    // Mean-edge units: both perimeters 8 become (4 + 5) / 2 = 4.5, so L = 2 · 4.5 / 8.
+    let l = 2.0 * 4.5 / 8.0;
+    let stretch = |l0: f64, l1: f64| (l1 - l0).powi(2) / (0.5 * l0.min(l1) + 0.5 * l0.max(l1));
+    let expected = stretch(l, l / 2.0) + stretch(l / 2.0, 0.0);
+    for search in [StartSearch::Fast, StartSearch::Exhaustive] {
+        let c = correspond(
+            &a,
+            &b,
+            &CorrespondOptions {
+                search,
+                ..CorrespondOptions::default()
+            },
+        )
+        .expect("valid");
+        assert!((c.work - expected).abs() < 1e-9, "{} vs {expected}", c.work);
+        assert_eq!(c.a.len(), 5);
+    }
+}
+
+#[test]
+fn large_pinned_pieces_are_solved_in_a_band() {
+    // One pin on rings of 700 vertices: a single 700 × 700 piece, above the full-grid limit.
+    let a = random_ring(700, 77);
+    let b: Vec<Point> = (0..700).map(|k| a[(k + 250) % 700]).collect();
+    let c = correspond(
+        &a,
+        &b,
+        &CorrespondOptions {
+            pins: vec![(10, 460)],
+            ..CorrespondOptions::default()
+        },
+    )
+    .expect("valid");
+    assert!(c.work.abs() < 1e-9, "work {}", c.work);
+    let mut pairs = c.vertex_pairs();
+    pairs.sort_unstable();
+    let expect: Vec<(usize, usize)> = (0..700).map(|i| (i, (i + 450) % 700)).collect();
+    assert_eq!(pairs, expect);
+}
+
+#[test]
+fn index_correspondence_needs_equal_counts() {
+    use shapeblend::correspond::{correspond_by_index, WorkParams};
+    let a = random_ring(10, 3);
+    let b = random_ring(11, 4);
+    assert_eq!(
+        correspond_by_index(&a, &b, &WorkParams::default())
+            .unwrap_err()
+            .to_string(),
+        "index correspondence needs equal vertex counts (the first key has 10, the second 11)"
+    );
+    let c = correspond_by_index(&a, &a, &WorkParams::default()).expect("equal counts");
+    assert_eq!(c.work, 0.0);
+    assert_eq!(
+        c.vertex_pairs(),
+        (0..10).map(|i| (i, i)).collect::<Vec<_>>()
+    );
+}

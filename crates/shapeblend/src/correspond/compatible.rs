@@ -174,6 +174,10 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
             b.ring[ib % b.ring.len()],
             b.origin_vertex(ib),
         );
+        if dna == 0 || dnb == 0 {
+            // Cannot happen (consecutive matches advance on both keys); never index past the end.
+            continue;
+        }
         let fa = fractions(&cum_a, ia, dna);
         let fb = fractions(&cum_b, ib, dnb);
         let (mut p, mut q) = (1, 1);
@@ -222,4 +226,71 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(v: &[(f64, f64)]) -> Vec<Point> {
+        v.iter().map(|&(x, y)| Point::new(x, y)).collect()
+    }
+
+    #[test]
+    fn unmatched_vertices_spread_by_arc_length() {
+        // A: a square. B: the same square with one extra vertex a quarter along its first side
+        // and another at three quarters. Path: A's edge 0 maps to B's edges 0..3 (one diagonal,
+        // two collapses), the other edges diagonally.
+        let a = pts(&[(0., 0.), (4., 0.), (4., 4.), (0., 4.)]);
+        let b = pts(&[(0., 0.), (1., 0.), (3., 0.), (4., 0.), (4., 4.), (0., 4.)]);
+        let steps = vec![
+            Step::Diagonal,
+            Step::AlongB,
+            Step::AlongB,
+            Step::Diagonal,
+            Step::Diagonal,
+            Step::Diagonal,
+        ];
+        let path = CyclicPath {
+            start: (0, 0),
+            steps,
+            forced: Vec::new(),
+        };
+        let (ia, ib) = ([0, 1, 2, 3], [0, 1, 2, 3, 4, 5]);
+        let out = build(
+            &path,
+            &Working {
+                ring: &a,
+                input_index: &ia,
+            },
+            &Working {
+                ring: &b,
+                input_index: &ib,
+            },
+        );
+        // Matches are the cells left diagonally: (0,0), (1,3), (2,4), (3,5).
+        assert_eq!(out.a.len(), 6);
+        assert_eq!(
+            out.a,
+            pts(&[(0., 0.), (1., 0.), (3., 0.), (4., 0.), (4., 4.), (0., 4.)])
+        );
+        assert_eq!(out.b, b);
+        assert_eq!(
+            out.origin_a[1],
+            Origin::OnEdge {
+                from: 0,
+                to: 1,
+                t: 0.25
+            }
+        );
+        assert_eq!(
+            out.origin_a[2],
+            Origin::OnEdge {
+                from: 0,
+                to: 1,
+                t: 0.75
+            }
+        );
+        assert_eq!(out.origin_b[3], Origin::Vertex(3));
+    }
 }

@@ -300,3 +300,67 @@ pub(crate) fn path_work(costs: &StepCosts, row0: usize, start: usize, steps: &[S
     }
     work
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::work::WorkParams;
+    use super::*;
+    use kurbo::Point;
+
+    fn ring(n: usize, wobble: f64) -> Vec<Point> {
+        (0..n)
+            .map(|k| {
+                let t = k as f64 / n as f64 * std::f64::consts::TAU;
+                let r = 1.0 + wobble * (3.0 * t).sin() + 0.1 * (7.0 * t).cos();
+                Point::new(r * t.cos(), r * t.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn cached_and_uncached_programmes_agree() {
+        let (a, b) = (ring(23, 0.2), ring(31, 0.35));
+        let costs = StepCosts::new(&a, &b, 0.0, &WorkParams::default());
+        let full = Region::full(23, 5, 5 + 31);
+        let plain = least_work_path(&costs, &mut DiagonalCache::None, 0, 23, 5, 36, &full);
+        let mut dense = DiagonalCache::dense(&costs);
+        let cached = least_work_path(&costs, &mut dense, 0, 23, 5, 36, &full);
+        let mut band = DiagonalCache::band(Region::full(23, 0, 40));
+        let banded = least_work_path(&costs, &mut band, 0, 23, 5, 36, &full);
+        assert!(plain.is_some());
+        assert_eq!(plain, cached);
+        assert_eq!(plain, banded);
+        // And the reported work is the sum of the step costs.
+        let p = plain.unwrap_or_else(|| unreachable!());
+        assert!((path_work(&costs, 0, 5, &p.steps) - p.work).abs() < 1e-9 * p.work);
+    }
+
+    #[test]
+    fn identical_rings_take_the_diagonal_for_free() {
+        let a = ring(17, 0.3);
+        let costs = StepCosts::new(&a, &a, 0.0, &WorkParams::default());
+        let p = least_work_path(
+            &costs,
+            &mut DiagonalCache::None,
+            0,
+            17,
+            0,
+            17,
+            &Region::full(17, 0, 17),
+        );
+        let p = p.unwrap_or_else(|| unreachable!());
+        assert_eq!(p.work, 0.0);
+        assert!(p.steps.iter().all(|s| *s == Step::Diagonal));
+    }
+
+    #[test]
+    fn a_disconnected_region_has_no_path() {
+        let a = ring(5, 0.1);
+        let costs = StepCosts::new(&a, &a, 0.0, &WorkParams::default());
+        let region = Region {
+            lo: vec![0, 0, 4, 4, 4, 4],
+            hi: vec![1, 1, 5, 5, 5, 5],
+        };
+        assert!(least_work_path(&costs, &mut DiagonalCache::None, 0, 5, 0, 5, &region).is_none());
+    }
+}
