@@ -40,6 +40,51 @@
 //! * **Several contours** are paired by [`pair_contours`]; contours without a partner grow from
 //!   or shrink to a point ([`collapsed_partner`]).
 //!
+//! # Files
+//!
+//! | file | what |
+//! |---|---|
+//! | `work.rs` | [`WorkParams`], `W_s`, `W_b` and the exact angle analysis ([`angle_travel`]) |
+//! | `costs.rs` | the work of each grid step, precomputed per vertex |
+//! | `least_work.rs` | the dynamic programme over a banded region of the grid |
+//! | `guess.rs` | first guess of the shift (arc-length Procrustes alignment) |
+//! | `cyclic.rs` | the start search ([`StartSearch`]): exact (Maes) and fast (band, coarse to fine) |
+//! | `pins.rs` | pin validation and order |
+//! | `compatible.rs` | from the path to two rings of equal count ([`Origin`]) |
+//! | `simplify.rs` | Douglas–Peucker on closed rings ([`simplify()`]) |
+//! | `contours.rs` | pairing several contours ([`pair_contours`], [`collapsed_partner`]) |
+//!
+//! # Wiring the command line
+//!
+//! * `--correspond least-work` (and `auto`): [`correspond`] with [`CorrespondOptions`];
+//!   `--correspond index`: [`correspond_by_index`] (equal counts, else
+//!   [`CorrespondError::CountMismatch`]).
+//! * `--pin I:J` (repeatable): push `(I, J)` onto [`CorrespondOptions::pins`]. With several
+//!   contours the indices are per contour pair; wrap errors with
+//!   [`CorrespondError::in_contour`].
+//! * `--pair-by area|order`: [`PairBy`] for [`pair_contours`]; then `correspond` each
+//!   [`ContourPair::Matched`] pair, and for [`ContourPair::GrowsFrom`] /
+//!   [`ContourPair::ShrinksTo`] build [`collapsed_partner`] and blend it *linearly* (a ring of zero
+//!   size cannot go through the intrinsic blend).
+//! * `--simplify TOL`: [`CorrespondOptions::simplify`].
+//! * `--export-matched DIR`: write [`Correspondence::a`] and [`Correspondence::b`] (same count,
+//!   same command structure).
+//! * `--show-correspondence FILE.svg`: draw both keys and a line for each of
+//!   [`Correspondence::pairs`]; [`Correspondence::origin_a`]/[`origin_b`](Correspondence::origin_b)
+//!   tell input vertices from inserted points.
+//!
+//! # Limits
+//!
+//! * The fast search is not always the least work: on the test set it agrees with the exhaustive
+//!   one on 51 of 56 pairs, and is within a few percent otherwise (`BENCHMARKS.md`).
+//! * Near-symmetric shapes have several nearly equal correspondences; which one wins can flip
+//!   with small changes of the input. Pin one vertex to decide.
+//! * Bending is measured on the linear blend of edge vectors after turning B onto A, as in the
+//!   notes; the intrinsic blend of the project interpolates angles instead, so a fold the model
+//!   penalises may not occur in the intrinsic blend and vice versa.
+//!
+//! # Example
+//!
 //! ```
 //! use kurbo::Point;
 //! use shapeblend::correspond::{correspond, CorrespondOptions};

@@ -1,0 +1,67 @@
+//! The benchmark's workload without criterion, for CPU-time measurements on a shared machine:
+//! `N` repetitions of the least-work correspondence of horse-01 and horse-02 resampled to `SIZE`
+//! vertices (the same rings as `benches/correspond.rs`).
+//!
+//! Run: `perf stat -e task-clock target/release/examples/correspond_timing SIZE N`
+//! (after `cargo build --release -p shapeblend --example correspond_timing`).
+
+use kurbo::Point;
+use shapeblend::correspond::{correspond, CorrespondOptions};
+
+fn silhouette(name: &str) -> Vec<Point> {
+    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).expect("test data");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    json["contours"][0]
+        .as_array()
+        .expect("contour")
+        .iter()
+        .map(|p| Point::new(p[0].as_f64().unwrap_or(0.0), p[1].as_f64().unwrap_or(0.0)))
+        .collect()
+}
+
+/// `n` points along the ring, evenly spaced in arc length but jittered by up to a third of a
+/// spacing (so the vertices of the two keys never line up by construction).
+fn resample(ring: &[Point], n: usize, seed: u64) -> Vec<Point> {
+    let m = ring.len();
+    let mut cum = vec![0.0];
+    for k in 0..m {
+        let l = ring[k].distance(ring[(k + 1) % m]);
+        cum.push(cum[k] + l);
+    }
+    let per = cum[m];
+    let mut state = seed;
+    (0..n)
+        .map(|k| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let jitter = ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) / 1.5;
+            let s = (k as f64 + jitter) / n as f64 * per;
+            let s = s.rem_euclid(per);
+            let e = cum.partition_point(|&c| c <= s).clamp(1, m) - 1;
+            let t = (s - cum[e]) / (cum[e + 1] - cum[e]).max(f64::MIN_POSITIVE);
+            ring[e].lerp(ring[(e + 1) % m], t)
+        })
+        .collect()
+}
+
+fn main() {
+    let (h1, h2) = (silhouette("horse-01.json"), silhouette("horse-02.json"));
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000);
+    let reps: usize = std::env::args()
+        .nth(2)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1);
+    let a = resample(&h1, n, 1);
+    let b = resample(&h2, n, 2);
+    let opts = CorrespondOptions::default();
+    let mut w = 0.0;
+    for _ in 0..reps {
+        w = correspond(&a, &b, &opts).map_or(f64::NAN, |c| c.work);
+    }
+    println!("{n}: work {w}");
+}
