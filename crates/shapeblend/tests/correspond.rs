@@ -29,6 +29,14 @@ fn silhouette(name: &str) -> Vec<Point> {
 
 /// The largest subpath of an MDI icon, flattened.
 fn icon_outer(name: &str) -> Vec<Point> {
+    icon_contours(name)
+        .into_iter()
+        .max_by(|a, b| signed_area(a).abs().total_cmp(&signed_area(b).abs()))
+        .expect("a subpath")
+}
+
+/// Every subpath of an MDI icon, flattened.
+fn icon_contours(name: &str) -> Vec<Vec<Point>> {
     let text = std::fs::read_to_string(data_path(name)).expect("test data file");
     let d = text.split(" d=\"").nth(1).and_then(|s| s.split('"').next());
     let path = BezPath::from_svg(d.expect("a path")).expect("valid path data");
@@ -50,9 +58,6 @@ fn icon_outer(name: &str) -> Vec<Point> {
         }
     }
     rings
-        .into_iter()
-        .max_by(|a, b| signed_area(a).abs().total_cmp(&signed_area(b).abs()))
-        .expect("a subpath")
 }
 
 fn perimeter(ring: &[Point]) -> f64 {
@@ -591,4 +596,43 @@ fn index_correspondence_needs_equal_counts() {
         c.vertex_pairs(),
         (0..10).map(|i| (i, i)).collect::<Vec<_>>()
     );
+}
+
+#[test]
+fn whole_icons_pair_head_with_head_and_body_with_body() {
+    use shapeblend::correspond::{correspond_contours, ContourMatch, PairBy};
+    // walk: body then head; run: head then body.
+    let walk = icon_contours("walk.svg");
+    let run = icon_contours("run.svg");
+    assert_eq!((walk.len(), run.len()), (2, 2));
+    let area = |c: &[Point]| signed_area(c).abs();
+    let (walk_head, run_head) = (
+        if area(&walk[0]) < area(&walk[1]) {
+            0
+        } else {
+            1
+        },
+        if area(&run[0]) < area(&run[1]) { 0 } else { 1 },
+    );
+    let matches = correspond_contours(
+        &walk,
+        &run,
+        PairBy::AreaAndPosition,
+        &CorrespondOptions::default(),
+    )
+    .expect("valid icons");
+    assert_eq!(matches.len(), 2);
+    for m in &matches {
+        match m {
+            ContourMatch::Matched {
+                a,
+                b,
+                correspondence,
+            } => {
+                assert_eq!(*a == walk_head, *b == run_head, "head pairs with head");
+                check_compatible(correspondence);
+            }
+            other => panic!("unexpected {other:?}"),
+        }
+    }
 }

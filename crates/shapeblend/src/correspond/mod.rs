@@ -53,6 +53,7 @@
 //! | `compatible.rs` | from the path to two rings of equal count ([`Origin`]) |
 //! | `simplify.rs` | Douglas–Peucker on closed rings ([`simplify()`]) |
 //! | `contours.rs` | pairing several contours ([`pair_contours`], [`collapsed_partner`]) |
+//! | `shapes.rs` | pairing and matching whole shapes ([`correspond_contours`]) |
 //!
 //! # Wiring the command line
 //!
@@ -62,6 +63,7 @@
 //! * `--pin I:J` (repeatable): push `(I, J)` onto [`CorrespondOptions::pins`]. With several
 //!   contours the indices are per contour pair; wrap errors with
 //!   [`CorrespondError::in_contour`].
+//! * Several contours: [`correspond_contours`] does all of the following in one call.
 //! * `--pair-by area|order`: [`PairBy`] for [`pair_contours`]; then `correspond` each
 //!   [`ContourPair::Matched`] pair, and for [`ContourPair::GrowsFrom`] /
 //!   [`ContourPair::ShrinksTo`] build [`collapsed_partner`] and blend it *linearly* (a ring of zero
@@ -108,6 +110,7 @@ mod guess;
 mod least_work;
 mod pins;
 mod ring;
+mod shapes;
 mod simplify;
 mod work;
 
@@ -118,6 +121,7 @@ pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPa
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use ring::{centroid, signed_area};
+pub use shapes::{correspond_contours, ContourMatch};
 pub use simplify::simplify;
 pub use work::{angle_travel, AngleTravel, AngleUnit, Corner, LengthUnit, WorkParams};
 
