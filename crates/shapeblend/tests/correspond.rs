@@ -636,3 +636,45 @@ fn whole_icons_pair_head_with_head_and_body_with_body() {
         }
     }
 }
+
+#[test]
+fn pins_and_simplification_on_a_reversed_key() {
+    let a = random_ring(60, 21);
+    let similarity = Affine::rotate(-0.7) * Affine::scale(0.5);
+    let copy = transformed_copy(&a, 7, similarity);
+    let image = |k: usize| {
+        let target = similarity * a[k];
+        (0..copy.len())
+            .min_by(|&x, &y| {
+                copy[x]
+                    .distance(target)
+                    .total_cmp(&copy[y].distance(target))
+            })
+            .expect("non-empty")
+    };
+    let pins = vec![(0, image(0)), (30, image(30))];
+    let opts = CorrespondOptions {
+        pins: pins.clone(),
+        // Tiny tolerance: drops exactly the collinear points the resampling inserted.
+        simplify: Some(1e-9),
+        ..CorrespondOptions::default()
+    };
+    let c = correspond(&a, &copy, &opts).expect("consistent pins");
+    assert!(c.reversed_b);
+    assert_eq!(c.a.len(), 60);
+    let pairs = c.vertex_pairs();
+    assert!(pins.iter().all(|p| pairs.contains(p)), "{pairs:?}");
+    let undo = similarity.inverse();
+    for (p, q) in c.pairs() {
+        assert!(p.distance(undo * q) < 1e-6);
+    }
+    // The same pins in the other cyclic order around the reversed key are refused.
+    let crossed = CorrespondOptions {
+        pins: vec![(0, image(0)), (20, image(40)), (40, image(20))],
+        ..CorrespondOptions::default()
+    };
+    assert!(matches!(
+        correspond(&a, &copy, &crossed),
+        Err(CorrespondError::PinsOutOfOrder { reversed: true, .. })
+    ));
+}

@@ -30,8 +30,9 @@ pub enum StartSearch {
     /// `BENCHMARKS.md` for the measured agreement with [`StartSearch::Exhaustive`]).
     #[default]
     Fast,
-    /// Every start, each with the full programme (computed exactly in `O(m·n·log n)`): for
-    /// tests and measurements. Pinned pieces are then also solved on their full grids.
+    /// Every start, each with the full programme (computed exactly in `O(m·n·log n)` time and
+    /// `O(m·n)` memory): for tests and measurements. Pinned pieces are then also solved on their
+    /// full grids.
     Exhaustive,
 }
 
