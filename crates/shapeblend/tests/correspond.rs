@@ -430,6 +430,36 @@ proptest! {
     }
 
     #[test]
+    fn consistent_pins_are_always_honoured(
+        seed in 0u64..1_000_000,
+        m in 4usize..70,
+        n in 4usize..70,
+        picks in prop::collection::vec((0usize..1000, 0usize..1000), 1..5),
+        offset in 0usize..1000,
+    ) {
+        let a = random_ring(m, seed);
+        let b = random_ring(n, seed + 1);
+        // Distinct, sorted indices on each key, paired in order with a cyclic offset on b.
+        let mut ia: Vec<usize> = picks.iter().map(|p| p.0 % m).collect();
+        let mut ib: Vec<usize> = picks.iter().map(|p| p.1 % n).collect();
+        ia.sort_unstable();
+        ia.dedup();
+        ib.sort_unstable();
+        ib.dedup();
+        let k = ia.len().min(ib.len());
+        let pins: Vec<(usize, usize)> = (0..k).map(|x| (ia[x], ib[(x + offset) % k])).collect();
+        let opts = CorrespondOptions { pins: pins.clone(), ..CorrespondOptions::default() };
+        let c = correspond(&a, &b, &opts).expect("consistent pins");
+        check_compatible(&c);
+        check_every_vertex_once(&c.origin_a, m);
+        check_every_vertex_once(&c.origin_b, n);
+        let pairs = c.vertex_pairs();
+        for pin in &pins {
+            prop_assert!(pairs.contains(pin), "pin {:?} missing", pin);
+        }
+    }
+
+    #[test]
     fn shifted_copies_recover_the_shift(seed in 0u64..1_000_000, n in 3usize..160, shift in 0usize..1000) {
         let a = random_ring(n, seed);
         let s = shift % n;
