@@ -10,12 +10,14 @@
 //!   them. Bisecting the starts costs `O(m·n·log n)` instead of the `O(m·n²)` of trying each start
 //!   with a full programme — same answer, checked against the literal loop in the tests.
 //! * [`StartSearch::Fast`] (the default) guesses the shift by aligning the rings as curves
-//!   ([`super::guess`]), solves in a band of half-width `w` around the arc-length diagonal of that
-//!   guess, re-centres the band on the path found, and then searches every start within `±r` of
-//!   the best one exactly *within the band* (Maes again, on the narrow strip), moving the window
-//!   while the optimum sits on its edge. Time and memory are `O((m + n)·(w + r))` per programme.
-//!   Above 1500 vertices the first guess comes instead from the same search on rings subsampled
-//!   to about 500 vertices (coarse to fine), whose path, mapped back, centres the band.
+//!   ([`super::guess`], up to three candidate shifts), solves each in a band of half-width `w/2`
+//!   around the arc-length diagonal of that guess, and then, in a band of half-width `w + r`
+//!   around the best path, searches every start within `±r = ±w/2` of its start exactly (Maes
+//!   again, on the narrow strip), moving the window while the optimum sits on its edge. `w` is
+//!   16 to 64 vertices of the ring with fewer vertices. Time and memory are `O((m + n)·(w + r))`
+//!   per programme; diagonal costs are remembered across the programmes. Above 1500 vertices the
+//!   first path comes instead from the same search on rings subsampled to about 500 vertices
+//!   (coarse to fine), mapped back and widened by `w`.
 
 use kurbo::Point;
 
