@@ -430,6 +430,23 @@ proptest! {
     }
 
     #[test]
+    fn tangled_large_rings_never_panic(
+        a in prop::collection::vec((-50.0..50.0f64, -50.0..50.0f64), 90..400),
+        b in prop::collection::vec((-50.0..50.0f64, -50.0..50.0f64), 90..400),
+        repeat in 0usize..90,
+    ) {
+        // Random point clouds (self-intersecting rings), with a run of repeated points.
+        let mut a: Vec<Point> = a.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+        let b: Vec<Point> = b.into_iter().map(|(x, y)| Point::new(x, y)).collect();
+        let p = a[repeat];
+        a.splice(repeat..repeat, [p, p, p]);
+        let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid");
+        check_compatible(&c);
+        check_every_vertex_once(&c.origin_a, a.len());
+        check_every_vertex_once(&c.origin_b, b.len());
+    }
+
+    #[test]
     fn consistent_pins_are_always_honoured(
         seed in 0u64..1_000_000,
         m in 4usize..70,

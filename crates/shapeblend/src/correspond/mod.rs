@@ -31,6 +31,8 @@
 //!
 //! * **Orientation.** If the signed areas of the keys differ in sign, B is reversed before
 //!   matching ([`Correspondence::reversed_b`]).
+//! * **Rotation.** Bending is measured after turning B onto A by the rotation of the best first
+//!   guess (none when the keys are upright), so a rotated copy matches like an unrotated one.
 //! * **Pins** `(I, J)` split the rings into independent open pieces (see [`CorrespondOptions::pins`]).
 //! * **Simplification** of dense inputs ([`simplify()`]) keeps the pinned vertices.
 //! * **Output.** Where the path collapses an edge onto a vertex, the output instead spreads the
