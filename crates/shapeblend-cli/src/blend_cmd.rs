@@ -4,7 +4,7 @@ use shapeblend::{frame_times, ContourPair, Method, Outline, ShapeBlend, ShapeFra
 use shapeblend_io::{Color, Contour, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout};
 
 use crate::fail::{from_lib, Failure};
-use crate::keys::{read_key, Key};
+use crate::keys::read_key;
 use crate::options::{BlendArgs, IoArgs, SheetArg};
 use crate::output::{to_frame_data, write_panels, write_stdout};
 
@@ -28,6 +28,13 @@ pub struct BlendCmd {
     pub blend: BlendArgs,
     #[command(flatten)]
     pub io: IoArgs,
+    /// Write the two matched keys into this folder: `a.json`, `b.json` and `a.svg`, `b.svg`
+    /// (paths with one command structure, ready for CSS, SMIL or vector drawables).
+    #[arg(long = "export-matched")]
+    pub export_matched: Option<std::path::PathBuf>,
+    /// Draw both keys with a line between every matched pair of points into this SVG file.
+    #[arg(long = "show-correspondence")]
+    pub show_correspondence: Option<String>,
     /// Print per-frame diagnostics on standard error.
     #[arg(long, short)]
     pub verbose: bool,
@@ -77,25 +84,6 @@ fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
         return Err(Failure::usage(format!("at most {MAX_FRAMES} frames")));
     }
     Ok(cmd.t.clone())
-}
-
-/// Contours paired by order: contour k of the first key travels to contour k of the second.
-fn pair_by_order(a: &Key, b: &Key) -> Result<Vec<ContourPair>, Failure> {
-    if a.outlines.len() != b.outlines.len() {
-        return Err(Failure::input(format!(
-            "{}, {}: the keys have {} and {} contours; pairing by order needs equal counts",
-            a.name,
-            b.name,
-            a.outlines.len(),
-            b.outlines.len()
-        )));
-    }
-    Ok(a.outlines
-        .iter()
-        .cloned()
-        .zip(b.outlines.iter().cloned())
-        .map(|(x, y)| ContourPair::Matched(x, y))
-        .collect())
 }
 
 /// Whether each pair's contour is closed (for writing).
@@ -225,7 +213,17 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
     let a = read_key(&cmd.a, &read)?;
     let b = read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let pairs = pair_by_order(&a, &b)?;
+    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
+    for note in &matched.notes {
+        eprintln!("shapeblend: note: {note}");
+    }
+    let pairs = matched.pairs;
+    if let Some(dir) = &cmd.export_matched {
+        crate::exports::export_matched(dir, &pairs, &matched.styling)?;
+    }
+    if let Some(file) = &cmd.show_correspondence {
+        crate::exports::show_correspondence(file, &pairs)?;
+    }
     let options = cmd.blend.options();
     let open = cmd.blend.open_options();
     let blend = ShapeBlend::from_pairs_with_open(&pairs, &options, &open)
@@ -274,7 +272,7 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
             frames: c,
         });
     }
-    let styling = a.drawing.styling.for_contours(&data[0].contours);
+    let styling = matched.styling.for_contours(&data[0].contours);
     let written = write_panels(out, &panels, &styling, &opts)?;
     if cmd.verbose {
         for w in written {

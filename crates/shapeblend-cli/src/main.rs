@@ -7,8 +7,10 @@
 
 mod blend_cmd;
 mod demo;
+mod exports;
 mod fail;
 mod keys;
+mod matching;
 mod options;
 mod output;
 

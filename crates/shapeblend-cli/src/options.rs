@@ -22,8 +22,21 @@ pub enum ClosureArg {
 /// How vertices of the two keys are matched.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum CorrespondArg {
+    /// Least work (the default).
+    Auto,
+    /// Least stretching and bending work (Sederberg & Greenwood 1992).
+    LeastWork,
     /// Vertex i travels to vertex i (equal counts needed).
     Index,
+}
+
+/// How contours of the two keys are paired.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PairByArg {
+    /// By area and position (holes with holes).
+    Area,
+    /// Contour k with contour k.
+    Order,
 }
 
 /// Options of a blend, as flags.
@@ -46,8 +59,29 @@ pub struct BlendArgs {
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub turns: i32,
     /// Vertex correspondence.
-    #[arg(long, value_enum, default_value = "index")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub correspond: CorrespondArg,
+    /// Pin vertex I of the first key to vertex J of the second (repeatable; single-contour
+    /// keys).
+    #[arg(long = "pin", value_parser = parse_pin)]
+    pub pins: Vec<(usize, usize)>,
+    /// How contours are paired.
+    #[arg(long = "pair-by", value_enum, default_value = "area")]
+    pub pair_by: PairByArg,
+    /// Simplify both keys with this tolerance (input units) before matching.
+    #[arg(long)]
+    pub simplify: Option<f64>,
+}
+
+/// `I:J`.
+pub fn parse_pin(s: &str) -> Result<(usize, usize), String> {
+    let (i, j) = s.split_once(':').ok_or_else(|| {
+        format!("'{s}': a pin is I:J (vertex I of the first key to vertex J of the second)")
+    })?;
+    Ok((
+        index(i, "a pin's first vertex")?,
+        index(j, "a pin's second vertex")?,
+    ))
 }
 
 impl BlendArgs {

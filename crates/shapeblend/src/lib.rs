@@ -53,6 +53,7 @@ pub mod articulated;
 mod blend;
 mod branches;
 pub mod closure;
+pub mod correspond;
 mod error;
 pub mod intrinsic;
 mod open;

@@ -1,0 +1,165 @@
+//! Exports of the *correspond* step: the matched keys, and a picture of the correspondence.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use kurbo::{Point, Rect};
+use shapeblend::{ContourPair, Outline};
+use shapeblend_io::{Contour, FrameData, Styling};
+
+use crate::fail::Failure;
+
+/// The two sides of every pair: (first key, second key), a grown contour's first key collapsed
+/// to its point (and a shrunk one's second key), so both have one command structure.
+fn sides(pairs: &[ContourPair]) -> (Vec<Contour>, Vec<Contour>) {
+    let contour = |o: &Outline| Contour {
+        points: o.points().to_vec(),
+        closed: matches!(o, Outline::Closed(_)),
+    };
+    let collapsed = |o: &Outline, p: Point| Contour {
+        points: vec![p; o.points().len()],
+        closed: matches!(o, Outline::Closed(_)),
+    };
+    pairs
+        .iter()
+        .map(|pair| match pair {
+            ContourPair::Matched(a, b) => (contour(a), contour(b)),
+            ContourPair::Grows { to, from } => (collapsed(to, *from), contour(to)),
+            ContourPair::Shrinks { from, to } => (contour(from), collapsed(from, *to)),
+        })
+        .unzip()
+}
+
+fn path_data(contours: &[Contour]) -> String {
+    let mut d = String::new();
+    for c in contours {
+        for (i, p) in c.points.iter().enumerate() {
+            let _ = write!(d, "{}{} {} ", if i == 0 { "M" } else { "L" }, p.x, p.y);
+        }
+        if c.closed {
+            d.push_str("Z ");
+        }
+    }
+    d.trim_end().to_string()
+}
+
+fn view_of(contours: &[&[Contour]]) -> Rect {
+    let mut r: Option<Rect> = None;
+    for p in contours
+        .iter()
+        .flat_map(|cs| cs.iter())
+        .flat_map(|c| c.points.iter())
+    {
+        r = Some(r.map_or(Rect::from_points(*p, *p), |r| r.union_pt(*p)));
+    }
+    let r = r.unwrap_or(Rect::new(0.0, 0.0, 1.0, 1.0));
+    let m = 0.05 * r.width().max(r.height()).max(1e-9);
+    r.inflate(m, m)
+}
+
+fn svg_doc(view: Rect, body: &str) -> String {
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\">\n{body}</svg>\n",
+        view.x0,
+        view.y0,
+        view.width(),
+        view.height()
+    )
+}
+
+fn folder_file(dir: &Path, name: &str) -> Result<String, Failure> {
+    dir.join(name)
+        .to_str()
+        .map(str::to_string)
+        .ok_or_else(|| Failure::usage(format!("{}: the folder name is not UTF-8", dir.display())))
+}
+
+fn put(name: &str, text: &str) -> Result<(), Failure> {
+    shapeblend_io::write_atomic(Path::new(name), text.as_bytes())
+        .map_err(|e| Failure::input(e.to_string()))
+}
+
+/// `--export-matched DIR`: `a.json`, `b.json` (`{"contours": …}`, the blend's own input
+/// format) and `a.svg`, `b.svg`: one `<path>` per contour, the same `M … L … Z` structure in
+/// both files, so CSS, SMIL or Android vector drawables can animate between them.
+pub fn export_matched(dir: &Path, pairs: &[ContourPair], styling: &Styling) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Failure::input(format!("{}: cannot create the folder: {e}", dir.display())))?;
+    let (a, b) = sides(pairs);
+    let view = view_of(&[&a, &b]);
+    for (name, contours) in [("a", &a), ("b", &b)] {
+        let frame = [FrameData {
+            t: 0.0,
+            contours: contours.clone(),
+        }];
+        let json = shapeblend_io::json_io::frames_to_json(&frame);
+        // The frames document holds one frame; export it as a key file.
+        let value: serde_json::Value = serde_json::from_str(&json)
+            .map_err(|e| Failure::input(format!("internal JSON error: {e}")))?;
+        let key = serde_json::json!({
+            "contours": value["frames"][0]["contours"],
+            "closed": value["frames"][0]["closed"],
+        });
+        put(
+            &folder_file(dir, &format!("{name}.json"))?,
+            &format!("{key}\n"),
+        )?;
+        let mut body = String::new();
+        for (k, c) in contours.iter().enumerate() {
+            let fill = match styling.shape_of.get(k).and_then(|&s| styling.shapes.get(s)) {
+                Some(shape) if c.closed => shape
+                    .style
+                    .fill
+                    .map(|p| p.color().to_hex())
+                    .unwrap_or_else(|| "none".into()),
+                _ => "none".into(),
+            };
+            let stroke = if c.closed { "none" } else { "black" };
+            let _ = writeln!(
+                body,
+                "<path id=\"contour-{k}\" d=\"{}\" fill=\"{fill}\" stroke=\"{stroke}\"/>",
+                path_data(std::slice::from_ref(c))
+            );
+        }
+        put(
+            &folder_file(dir, &format!("{name}.svg"))?,
+            &svg_doc(view, &body),
+        )?;
+    }
+    Ok(())
+}
+
+/// `--show-correspondence FILE.svg`: the first key in blue, the second in orange, and a thin
+/// grey line from every point of the first to its partner in the second.
+pub fn show_correspondence(file: &str, pairs: &[ContourPair]) -> Result<(), Failure> {
+    let (a, b) = sides(pairs);
+    let view = view_of(&[&a, &b]);
+    let w = 0.004 * view.width().max(view.height());
+    let mut body = String::new();
+    for (ca, cb) in a.iter().zip(&b) {
+        for (p, q) in ca.points.iter().zip(&cb.points) {
+            let _ = writeln!(
+                body,
+                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#999\" stroke-width=\"{}\"/>",
+                p.x, p.y, q.x, q.y, 0.5 * w
+            );
+        }
+    }
+    for (contours, colour) in [(&a, "#1f77b4"), (&b, "#ff7f0e")] {
+        let _ = writeln!(
+            body,
+            "<path d=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{w}\"/>",
+            path_data(contours)
+        );
+        for c in contours.iter() {
+            for p in &c.points {
+                let _ = writeln!(
+                    body,
+                    "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{colour}\"/>",
+                    p.x, p.y, w
+                );
+            }
+        }
+    }
+    put(file, &svg_doc(view, &body))
+}

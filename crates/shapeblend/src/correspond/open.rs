@@ -1,0 +1,58 @@
+//! Correspondence of open polylines by arc length.
+//!
+//! Strokes have fixed ends (first point to first point, last to last), so no start search is
+//! needed. Both polylines are parametrised by normalised arc length `s ∈ [0, 1]`; each gets a
+//! point at every parameter where either has a vertex, so both keep all their own vertices and
+//! vertex `i` of one travels to vertex `i` of the other.
+
+use kurbo::Point;
+
+/// Normalised arc-length parameters of the vertices of `p` (`None` for zero total length).
+fn parameters(p: &[Point]) -> Option<Vec<f64>> {
+    let mut s = Vec::with_capacity(p.len());
+    let mut acc = 0.0;
+    s.push(0.0);
+    for w in p.windows(2) {
+        acc += (w[1] - w[0]).hypot();
+        s.push(acc);
+    }
+    if !(acc > 0.0 && acc.is_finite()) {
+        return None;
+    }
+    s.iter_mut().for_each(|x| *x /= acc);
+    Some(s)
+}
+
+fn point_at(p: &[Point], s: &[f64], u: f64) -> Point {
+    let k = s.partition_point(|&x| x <= u).clamp(1, p.len() - 1);
+    let (s0, s1) = (s[k - 1], s[k]);
+    let f = if s1 > s0 { (u - s0) / (s1 - s0) } else { 0.0 };
+    p[k - 1].lerp(p[k], f.clamp(0.0, 1.0))
+}
+
+/// Two compatible open polylines made from `a` and `b` (each with at least two points) by
+/// inserting points at the other's arc-length parameters. Parameters closer than `1e-9` merge.
+/// Returns `None` when either has zero length.
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::correspond::correspond_open;
+/// let a = [Point::new(0., 0.), Point::new(2., 0.)];
+/// let b = [Point::new(0., 0.), Point::new(1., 0.), Point::new(1., 3.)];
+/// let (pa, pb) = correspond_open(&a, &b).unwrap();
+/// assert_eq!(pa.len(), 3);
+/// assert_eq!(pb, b.to_vec());
+/// assert!((pa[1] - Point::new(0.5, 0.)).hypot() < 1e-12);
+/// ```
+pub fn correspond_open(a: &[Point], b: &[Point]) -> Option<(Vec<Point>, Vec<Point>)> {
+    if a.len() < 2 || b.len() < 2 {
+        return None;
+    }
+    let (sa, sb) = (parameters(a)?, parameters(b)?);
+    let mut all: Vec<f64> = sa.iter().chain(&sb).copied().collect();
+    all.sort_by(f64::total_cmp);
+    all.dedup_by(|x, y| (*x - *y).abs() < 1e-9);
+    let pa = all.iter().map(|&u| point_at(a, &sa, u)).collect();
+    let pb = all.iter().map(|&u| point_at(b, &sb, u)).collect();
+    Some((pa, pb))
+}
