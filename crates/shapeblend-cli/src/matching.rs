@@ -123,7 +123,8 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             .collect()
     };
     let (ca, cb) = (closed(a), closed(b));
-    if !args.pins.is_empty() && !(a.outlines.len() == 1 && b.outlines.len() == 1) {
+    let single = a.outlines.len() == 1 && b.outlines.len() == 1;
+    if !args.pins.is_empty() && !single {
         return Err(Failure::usage(
             "--pin needs keys of one contour each (pin vertices name that contour)",
         ));
