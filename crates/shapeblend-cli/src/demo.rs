@@ -155,5 +155,78 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
             println!("wrote {}", path.display());
         }
     }
+    icons(cmd, &times)?;
+    println!("the icons are Material Design Icons (Pictogrammers Free License), see https://pictogrammers.com");
+    Ok(())
+}
+
+const WALK: &[u8] = include_bytes!("../assets/mdi/walk.svg");
+const RUN: &[u8] = include_bytes!("../assets/mdi/run.svg");
+
+/// The real icon pair: MDI `walk` into `run`, matched by least work.
+fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
+    let read = |bytes: &[u8], name: &str| -> Result<crate::keys::Key, Failure> {
+        let d = shapeblend_io::svg_in::read_svg(bytes, name, None, &Default::default())
+            .map_err(|e| Failure::input(e.to_string()))?;
+        crate::keys::key_from_drawing(name, d)
+    };
+    let (a, b) = (read(WALK, "walk.svg")?, read(RUN, "run.svg")?);
+    let args = crate::options::BlendArgs {
+        method: crate::options::MethodArg::Intrinsic,
+        closure: crate::options::ClosureArg::Edges,
+        anchor: None,
+        angle_line: None,
+        turns: 0,
+        correspond: crate::options::CorrespondArg::Auto,
+        pins: Vec::new(),
+        pair_by: crate::options::PairByArg::Area,
+        simplify: None,
+    };
+    let matched = crate::matching::match_keys(&a, &b, &args)?;
+    let closed = closed_flags(&matched.pairs);
+    let mut sequences = Vec::new();
+    for (method, open) in [(args.options(), args.open_options())] {
+        for m in [Method::Intrinsic, Method::Linear] {
+            let (o, p) = (
+                BlendOptions {
+                    method: m,
+                    ..method
+                },
+                BlendOptions { method: m, ..open },
+            );
+            let blend = ShapeBlend::from_pairs_with_open(&matched.pairs, &o, &p)
+                .map_err(|e| from_lib("walk.svg, run.svg", e))?;
+            sequences.push(to_frame_data(
+                &blend_frames(&blend, times, "walk.svg, run.svg")?,
+                &closed,
+            ));
+        }
+    }
+    let styling = matched.styling.for_contours(&sequences[0][0].contours);
+    let intrinsic = Panel {
+        label: Some("intrinsic"),
+        frames: &sequences[0],
+    };
+    let linear = Panel {
+        label: Some("linear"),
+        frames: &sequences[1],
+    };
+    let base = OutputOptions::default();
+    for (name, panels, opts) in [
+        ("walk-run.gif", vec![intrinsic], base.clone()),
+        ("walk-run.svg", vec![intrinsic], base.clone()),
+        (
+            "walk-run-compare.svg",
+            vec![intrinsic, linear],
+            OutputOptions {
+                sheet: Some(SheetLayout::Grid { columns: Some(8) }),
+                ..base.clone()
+            },
+        ),
+    ] {
+        for path in write_panels(&file(&cmd.output, name)?, &panels, &styling, &opts)? {
+            println!("wrote {}", path.display());
+        }
+    }
     Ok(())
 }

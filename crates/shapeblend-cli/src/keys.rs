@@ -53,6 +53,11 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
     }
     let drawing =
         shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
+    key_from_drawing(spec, drawing)
+}
+
+/// Check a drawing read elsewhere (e.g. embedded bytes) and turn it into a key.
+pub fn key_from_drawing(spec: &str, drawing: Drawing) -> Result<Key, Failure> {
     let total: usize = drawing.contours.iter().map(|c| c.points.len()).sum();
     if total > MAX_VERTICES {
         return Err(Failure::input(format!(

@@ -383,6 +383,15 @@ fn demo_writes_json_and_a_sheet() {
     assert!(svg.contains("<animate") && svg.contains("repeatCount=\"indefinite\""));
     let gif = std::fs::read(d.path().join("out/arm-compare.gif")).unwrap();
     assert!(gif.starts_with(b"GIF89a"));
+    for name in ["walk-run.gif", "walk-run.svg", "walk-run-compare.svg"] {
+        assert!(text.contains(name), "{text}");
+        assert!(
+            std::fs::metadata(d.path().join("out").join(name))
+                .unwrap()
+                .len()
+                > 1000
+        );
+    }
     let sheet = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
     assert!(sheet.contains("<svg"));
 }
