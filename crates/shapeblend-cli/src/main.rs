@@ -8,8 +8,10 @@
 mod bench;
 mod blend_cmd;
 mod demo;
+mod exports;
 mod fail;
 mod keys;
+mod matching;
 mod options;
 mod output;
 mod report;

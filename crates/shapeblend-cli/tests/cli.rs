@@ -163,12 +163,22 @@ fn bad_input_exits_1_with_one_line() {
     assert_fails(p, &["blend", "a.json", "line.json"], 1, "collinear");
     assert_fails(
         p,
-        &["blend", "a.json", "cw.json"],
+        &["blend", "a.json", "cw.json", "--correspond", "index"],
         1,
         "opposite orientation",
     );
-    assert_fails(p, &["blend", "a.json", "five.json"], 1, "4 and 5 vertices");
-    assert_fails(p, &["blend", "a.json", "pair.json"], 1, "1 and 2 contours");
+    assert_fails(
+        p,
+        &["blend", "a.json", "five.json", "--correspond", "index"],
+        1,
+        "contour 0: the keys have 4 and 5 vertices; --correspond index needs equal counts",
+    );
+    assert_fails(
+        p,
+        &["blend", "a.json", "pair.json", "--correspond", "index"],
+        1,
+        "1 and 2 contours",
+    );
     assert_fails(
         p,
         &["blend", "a.json", "garbage.json"],
@@ -193,6 +203,64 @@ fn bad_input_exits_1_with_one_line() {
         &["blend", "a.json", "a.json", "--angle-line", "principal"],
         1,
         "principal axis",
+    );
+}
+
+#[test]
+fn least_work_matches_different_counts_and_orientations() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", SQUARE);
+    write(d.path(), "cw.json", "[[0,0],[0,2],[1,2.5],[2,2],[2,0]]");
+    let o = run(d.path(), &["blend", "a.json", "cw.json", "--frames", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("note: contour 0 of cw.json runs the other way; it was reversed"),
+        "{}",
+        stderr(&o)
+    );
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let n0 = v["frames"][0]["contours"][0].as_array().unwrap().len();
+    let n2 = v["frames"][2]["contours"][0].as_array().unwrap().len();
+    assert!(n0 >= 5 && n0 == n2, "{n0} {n2}");
+    // A pin is honoured: vertex 0 of the square goes to vertex 3 of the other key (2, 2).
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "cw.json",
+            "--t",
+            "1",
+            "--pin",
+            "0:3",
+            "--export-matched",
+            "m",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let a: Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("m/a.json")).unwrap()).unwrap();
+    let b: Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("m/b.json")).unwrap()).unwrap();
+    let (ca, cb) = (
+        a["contours"][0].as_array().unwrap(),
+        b["contours"][0].as_array().unwrap(),
+    );
+    assert_eq!(ca.len(), cb.len());
+    let k = ca.iter().position(|p| p[0] == 0.0 && p[1] == 0.0).unwrap();
+    assert_eq!(
+        (cb[k][0].as_f64(), cb[k][1].as_f64()),
+        (Some(2.0), Some(2.0))
+    );
+    let svg = std::fs::read_to_string(d.path().join("m/a.svg")).unwrap();
+    let svg_b = std::fs::read_to_string(d.path().join("m/b.svg")).unwrap();
+    let commands = |s: &str| s.chars().filter(|c| "MLZ".contains(*c)).count();
+    assert_eq!(commands(&svg), commands(&svg_b));
+    assert_fails(
+        d.path(),
+        &["blend", "a.json", "cw.json", "--pin", "0:9"],
+        1,
+        "pin",
     );
 }
 
@@ -315,6 +383,15 @@ fn demo_writes_json_and_a_sheet() {
     assert!(svg.contains("<animate") && svg.contains("repeatCount=\"indefinite\""));
     let gif = std::fs::read(d.path().join("out/arm-compare.gif")).unwrap();
     assert!(gif.starts_with(b"GIF89a"));
+    for name in ["walk-run.gif", "walk-run.svg", "walk-run-compare.svg"] {
+        assert!(text.contains(name), "{text}");
+        assert!(
+            std::fs::metadata(d.path().join("out").join(name))
+                .unwrap()
+                .len()
+                > 1000
+        );
+    }
     let sheet = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
     assert!(sheet.contains("<svg"));
 }
