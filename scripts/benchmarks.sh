@@ -24,11 +24,16 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
   echo "Regenerate: \`scripts/benchmarks.sh\` (this section alone:"
   echo "\`cargo run --release -p shapeblend --example quality_table\`). Machine: $machine."
   echo
-  cargo run -q --release -p shapeblend --example quality_table
+  cargo run -q --release -p shapeblend --example quality_table >"$work/tables.md"
+  sed -n '1,/^$/p' "$work/tables.md"
+  echo "Real pairs (second table): MPEG-7 horses and the Kimia human figure (copies in"
+  echo "\`crates/shapeblend/tests/data\`), matched by least-work correspondence (\`shapeblend::correspond\`,"
+  echo "default options), 21 frames. There is no true in-between, so: **folded** frames, largest"
+  echo "**area** change from the interpolated area \`(1 − t)·A_A + t·A_B\` (in %), largest relative"
+  echo "**length change** against eq. 5 (in %), and **non-monotonic** angles. Without a truth"
+  echo "these say where a method is in trouble, not which in-between is right."
   echo
-  echo "Real pairs (MPEG-7 horses, the Kimia figure in \`shared/data\`) have different vertex counts"
-  echo "per drawing and need vertex correspondence, which has not landed on \`main\` yet; they will be"
-  echo "added here when it has."
+  sed -n '/^$/,$p' "$work/tables.md" | sed '1d'
   echo
 } >"$work/quality.md"
 {

@@ -15,7 +15,14 @@
 //!   method's fault);
 //! * **non-monotonic**: vertices whose turning angle is not monotone over the sequence.
 //!
-//! `cargo run --release -p shapeblend --example quality_table` prints the markdown table of
+//! A second table blends real pairs — MPEG-7 horses and the Kimia human figure, copies in
+//! `crates/shapeblend/tests/data` — after least-work vertex correspondence
+//! ([`shapeblend::correspond`], default options). They have no true in-between, so it gives
+//! what needs none: frames that fold, the largest change of area from the interpolated area
+//! `(1 − t)·A_A + t·A_B`, the largest relative length change against eq. 5, and the vertices
+//! with non-monotonic angles.
+//!
+//! `cargo run --release -p shapeblend --example quality_table` prints the markdown tables of
 //! `BENCHMARKS.md`; with `--export FILE` it also writes the cases (keys and true frames) as
 //! JSON for `scripts/peer-flubber.sh`, and with `--export-timing DIR` the timing keys of
 //! [`shapeblend::articulated::timing_limb`] at 230 and 10⁴ vertices.
@@ -181,6 +188,112 @@ fn truth_folded(case: &Case) -> usize {
         .count()
 }
 
+/// The real pairs: first contours of two silhouettes of `crates/shapeblend/tests/data`.
+const REAL_PAIRS: [(&str, &str); 5] = [
+    ("horse-01", "horse-02"),
+    ("horse-02", "horse-03"),
+    ("horse-03", "horse-04"),
+    ("figure-01", "figure-02"),
+    ("figure-03", "figure-05"),
+];
+
+fn silhouette(name: &str) -> Result<Vec<Point>, String> {
+    let path = format!("{}/tests/data/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
+    json["contours"][0]
+        .as_array()
+        .ok_or_else(|| format!("{path}: no contour"))?
+        .iter()
+        .map(|p| match (p[0].as_f64(), p[1].as_f64()) {
+            (Some(x), Some(y)) => Ok(Point::new(x, y)),
+            _ => Err(format!("{path}: a point is not [x, y]")),
+        })
+        .collect()
+}
+
+/// Scores of one method on a real pair (no truth): folded frames, largest relative area
+/// change from the interpolated area, largest relative length change, non-monotonic angles.
+fn real_score(a: &Ring, b: &Ring, options: &BlendOptions) -> Result<Score, shapeblend::Error> {
+    let blend = Blend::new(a, b, options)?;
+    let (area_a, area_b) = (a.signed_area(), b.signed_area());
+    let mut s = Score::default();
+    let mut tracker = metrics::AngleTracker::new(ANGLE_TOL);
+    for frame in blend.sequence(FRAMES) {
+        let frame = frame?;
+        let m = metrics::FrameMetrics::measure(&frame.points, &blend.interpolated_lengths(frame.t));
+        let expected = area_a + frame.t * (area_b - area_a);
+        s.area = s.area.max((m.area - expected).abs() / expected.abs());
+        s.error = s.error.max(m.length.max);
+        if m.crossings.count > 0 {
+            s.folded += 1;
+        }
+        tracker.push(&frame.points);
+    }
+    s.non_monotonic = tracker.finish().count;
+    Ok(s)
+}
+
+fn real_table(names: &[&str], methods: &[(&str, BlendOptions)]) -> String {
+    let mut out = String::new();
+    let _ = write!(out, "| pair | vertices after correspondence |");
+    for name in names {
+        let _ = write!(out, " {name} folded |");
+    }
+    for name in names {
+        let _ = write!(out, " {name} area % |");
+    }
+    for name in names {
+        let _ = write!(out, " {name} max length change % |");
+    }
+    for name in names {
+        let _ = write!(out, " {name} non-monotonic |");
+    }
+    out.push('\n');
+    let _ = writeln!(out, "|{}", "---|".repeat(2 + 4 * names.len()));
+    for (ka, kb) in REAL_PAIRS {
+        let row = (|| -> Result<String, String> {
+            let (pa, pb) = (silhouette(ka)?, silhouette(kb)?);
+            let c = shapeblend::correspond::correspond(
+                &pa,
+                &pb,
+                &shapeblend::correspond::CorrespondOptions::default(),
+            )
+            .map_err(|e| e.to_string())?;
+            let a = Ring::new(c.a.clone()).map_err(|e| e.to_string())?;
+            let b = Ring::new(c.b.clone()).map_err(|e| e.to_string())?;
+            let mut scores = Vec::new();
+            for (_, options) in methods {
+                scores.push(real_score(&a, &b, options).map_err(|e| e.to_string())?);
+            }
+            let mut r = format!("| {ka} → {kb} | {} |", a.len());
+            for s in &scores {
+                let _ = write!(r, " {}/{FRAMES} |", s.folded);
+            }
+            for s in &scores {
+                let _ = write!(r, " {:.3} |", 100.0 * s.area);
+            }
+            for s in &scores {
+                let _ = write!(r, " {:.2} |", 100.0 * s.error);
+            }
+            for s in &scores {
+                let _ = write!(r, " {} |", s.non_monotonic);
+            }
+            Ok(r)
+        })();
+        match row {
+            Ok(r) => {
+                let _ = writeln!(out, "{r}");
+            }
+            Err(e) => {
+                let _ = writeln!(out, "| {ka} → {kb} | failed: {e} |");
+            }
+        }
+    }
+    out
+}
+
 fn points_json(p: &[Point]) -> String {
     let items: Vec<String> = p.iter().map(|q| format!("[{:?},{:?}]", q.x, q.y)).collect();
     format!("[{}]", items.join(","))
@@ -297,4 +410,6 @@ fn main() {
         out.push('\n');
     }
     print!("{out}");
+    println!();
+    print!("{}", real_table(&names, &methods));
 }
