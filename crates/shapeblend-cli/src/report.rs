@@ -24,10 +24,10 @@ use shapeblend::metrics::{AngleTracker, FrameMetrics, ANGLE_TOL};
 use shapeblend::{BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
-use crate::keys::{self, Key};
+use crate::keys;
 use crate::options::BlendArgs;
 use crate::output;
-use shapeblend::{Outline, Ring};
+use shapeblend::{ContourPair, Outline, Ring};
 use shapeblend_io::ReadOptions;
 
 /// Output formats of the report.
@@ -401,14 +401,11 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     let a = keys::read_key(&cmd.a, &read)?;
     let b = keys::read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let (ra, rb) = (rings(&a)?, rings(&b)?);
-    if ra.len() != rb.len() {
-        return Err(Failure::input(format!(
-            "{context}: the keys have {} and {} contours; pairing by order needs equal counts",
-            ra.len(),
-            rb.len()
-        )));
+    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
+    for note in &matched.notes {
+        eprintln!("shapeblend: note: {note}");
     }
+    let (ra, rb) = rings(&matched.pairs, &context)?;
     let base = cmd.blend.options();
     let reports = methods(&base)
         .into_iter()
@@ -431,17 +428,25 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     }
 }
 
-/// The closed contours of a key; an open one is an error (the measures are of rings).
-fn rings(key: &Key) -> Result<Vec<Ring>, Failure> {
-    key.outlines
-        .iter()
-        .enumerate()
-        .map(|(k, o)| match o {
-            Outline::Closed(r) => Ok(r.clone()),
-            Outline::Open(_) => Err(Failure::input(format!(
-                "{}: contour {k} is open; the report measures closed contours only",
-                key.name
-            ))),
-        })
-        .collect()
+/// The matched closed contours of both keys. The measures are of rings: open polylines and
+/// contours that grow from or shrink to a point are left out, with a note on standard error.
+fn rings(pairs: &[ContourPair], context: &str) -> Result<(Vec<Ring>, Vec<Ring>), Failure> {
+    let (mut ra, mut rb) = (Vec::new(), Vec::new());
+    for (k, p) in pairs.iter().enumerate() {
+        match p {
+            ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
+                ra.push(a.clone());
+                rb.push(b.clone());
+            }
+            _ => eprintln!(
+                "shapeblend: note: {context}: contour {k} is open or has no partner; the report measures matched closed contours only"
+            ),
+        }
+    }
+    if ra.is_empty() {
+        return Err(Failure::input(format!(
+            "{context}: no matched closed contours to measure"
+        )));
+    }
+    Ok((ra, rb))
 }

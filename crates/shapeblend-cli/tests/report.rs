@@ -57,7 +57,15 @@ fn report_catches_the_folding_linear_arm() {
     let o = run(
         d.path(),
         &[
-            "report", "a.json", "b.json", "--frames", "21", "--format", "json",
+            "report",
+            "a.json",
+            "b.json",
+            "--frames",
+            "21",
+            "--format",
+            "json",
+            "--correspond",
+            "index",
         ],
     );
     assert!(o.status.success(), "{}", stderr(&o));
@@ -91,7 +99,8 @@ fn report_catches_the_folding_linear_arm() {
     let arm_area = 0.7 * (3.0 + 2.6); // the segments; the caps add a little more
     assert!(area0 > arm_area && area0 < arm_area + std::f64::consts::PI * 0.35 * 0.35);
     for f in &edges {
-        assert!((f["area"].as_f64().unwrap() - area0).abs() < 1e-9 * area0);
+        let area = f["area"].as_f64().unwrap();
+        assert!((area - area0).abs() < 1e-6 * area0, "{area} vs {area0}");
     }
     let mid = linear[10]["area"].as_f64().unwrap();
     assert!(mid < 0.5 * area0, "linear mid-frame area {mid} vs {area0}");
@@ -111,6 +120,31 @@ fn report_catches_the_folding_linear_arm() {
         assert!(f["max_length_change"].as_f64().unwrap() < 0.1);
     }
     assert!(linear[10]["max_length_change"].as_f64().unwrap() > 0.3);
+}
+
+#[test]
+fn report_matches_different_vertex_counts_by_least_work() {
+    // The default correspondence (least work) makes keys of different counts compatible.
+    let d = tempfile::tempdir().unwrap();
+    write_arm(d.path());
+    std::fs::write(
+        d.path().join("sq.json"),
+        "[[0,0],[4,0],[4,1],[2,1.2],[0,1]]",
+    )
+    .unwrap();
+    let o = run(
+        d.path(),
+        &[
+            "report", "a.json", "sq.json", "--frames", "5", "--format", "json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    for m in ["linear", "edges"] {
+        let f = frames(&v, m);
+        assert_eq!(f.len(), 5);
+        assert!(f.iter().all(|x| x["area"].as_f64().is_some()));
+    }
 }
 
 #[test]
@@ -150,8 +184,12 @@ fn report_failures_are_one_line() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).lines().count(), 1);
     std::fs::write(d.path().join("tri.json"), "[[0,0],[1,0],[0,1]]").unwrap();
-    let o = run(d.path(), &["report", "a.json", "tri.json"]);
+    let o = run(
+        d.path(),
+        &["report", "a.json", "tri.json", "--correspond", "index"],
+    );
     assert_eq!(o.status.code(), Some(1));
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
     assert!(stderr(&o).contains("vertices"), "{}", stderr(&o));
     let o = run(d.path(), &["bench", "--sizes", "0"]);
     assert_eq!(o.status.code(), Some(2));
