@@ -91,6 +91,27 @@ impl Limb {
         (joints, dirs)
     }
 
+    /// Whether the outline of `pose` is a simple ring: every joint bends by less than 150°
+    /// and every segment's inner side keeps at least 5 % of its length after the miters at
+    /// both ends (`L_k − h·(|tan(β_{k−1}/2)| + |tan(β_k/2)|) ≥ 0.05·L_k`).
+    pub fn is_valid(&self, pose: &Pose) -> bool {
+        let h = 0.5 * self.width;
+        let m = self.segments.len();
+        let miter = |j: Option<&f64>| j.map_or(0.0, |b| (0.5 * b).tan().abs());
+        let joints_ok =
+            pose.joints.len() + 1 == m && pose.joints.iter().all(|b| b.abs() < 150f64.to_radians());
+        joints_ok
+            && (0..m).all(|k| {
+                let before = if k > 0 {
+                    miter(pose.joints.get(k - 1))
+                } else {
+                    0.0
+                };
+                let after = miter(pose.joints.get(k));
+                self.segments[k] - h * (before + after) >= 0.05 * self.segments[k]
+            })
+    }
+
     /// The outline of the limb in `pose` (counter-clockwise, y-up).
     pub fn outline(&self, pose: &Pose) -> Vec<Point> {
         let (joints, dirs) = self.skeleton(pose);
@@ -141,6 +162,176 @@ impl Limb {
             }
         }
     }
+}
+
+/// One case of the articulated benchmark: a limb in two poses.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BenchmarkCase {
+    /// Short name, e.g. `arm2-flat`.
+    pub name: &'static str,
+    /// The limb.
+    pub limb: Limb,
+    /// First key pose.
+    pub a: Pose,
+    /// Second key pose.
+    pub b: Pose,
+}
+
+/// Blend parameters at which the benchmark measures the error.
+pub const BENCHMARK_TIMES: [f64; 5] = [0.1, 0.25, 0.5, 0.75, 0.9];
+
+impl BenchmarkCase {
+    /// Outline of the first key.
+    pub fn key_a(&self) -> Vec<Point> {
+        self.limb.outline(&self.a)
+    }
+
+    /// Outline of the second key.
+    pub fn key_b(&self) -> Vec<Point> {
+        self.limb.outline(&self.b)
+    }
+
+    /// The true in-between at `t`: the outline of the interpolated pose.
+    pub fn truth(&self, t: f64) -> Vec<Point> {
+        self.limb.outline(&self.a.lerp(&self.b, t))
+    }
+
+    /// Total length of the limb's skeleton, the scale of [`Self::error`].
+    pub fn scale(&self) -> f64 {
+        self.limb.segments.iter().sum()
+    }
+
+    /// The error of an in-between `points` at `t`: the largest distance between a vertex and
+    /// its true position after moving both outlines' area centroids to the origin (no
+    /// rotation is removed: orientation is part of the blend), divided by [`Self::scale`].
+    pub fn error(&self, points: &[Point], t: f64) -> f64 {
+        let truth = self.truth(t);
+        shape_error(points, &truth) / self.scale()
+    }
+}
+
+/// Largest vertex distance between two outlines with the same vertex count after moving both
+/// area centroids to the origin.
+pub fn shape_error(points: &[Point], truth: &[Point]) -> f64 {
+    let c = crate::ring::area_centroid(points);
+    let ct = crate::ring::area_centroid(truth);
+    points
+        .iter()
+        .zip(truth)
+        .map(|(p, q)| ((*p - c) - (*q - ct)).hypot())
+        .fold(0.0, f64::max)
+}
+
+/// The articulated benchmark: limbs with 1 to 8 joints, thin and wide, flat and round caps,
+/// one or several pieces per side, small and large bends (up to 150°), bends that reverse,
+/// and the over-stretch cases where the edge tweak changes lengths by more than half.
+///
+/// Every case's outline is a simple counter-clockwise ring in both poses (the inner side of
+/// every joint keeps a positive length), so the true in-between is well defined.
+pub fn benchmark_cases() -> Vec<BenchmarkCase> {
+    use std::f64::consts::FRAC_PI_2;
+    let deg = |d: f64| d.to_radians();
+    let limb = |segments: Vec<f64>, width: f64, cap: Cap, pieces: usize| Limb {
+        origin: Point::ZERO,
+        segments,
+        width,
+        cap,
+        pieces,
+    };
+    let pose = |base: f64, joints: Vec<f64>| Pose { base, joints };
+    vec![
+        BenchmarkCase {
+            name: "arm2-flat",
+            limb: limb(vec![3.0, 2.5], 0.6, Cap::Flat, 1),
+            a: pose(0.0, vec![0.0]),
+            b: pose(FRAC_PI_2, vec![deg(120.0)]),
+        },
+        BenchmarkCase {
+            name: "arm2-round",
+            limb: limb(vec![3.0, 2.5], 0.6, Cap::Round(6), 4),
+            a: pose(0.0, vec![deg(10.0)]),
+            b: pose(deg(60.0), vec![deg(110.0)]),
+        },
+        BenchmarkCase {
+            name: "arm2-wide-150",
+            limb: limb(vec![2.0, 2.0], 0.8, Cap::Round(4), 2),
+            a: pose(0.0, vec![0.0]),
+            b: pose(deg(30.0), vec![deg(150.0)]),
+        },
+        BenchmarkCase {
+            name: "arm2-reverse",
+            limb: limb(vec![3.0, 3.0], 0.5, Cap::Flat, 3),
+            a: pose(0.0, vec![deg(-100.0)]),
+            b: pose(deg(-20.0), vec![deg(100.0)]),
+        },
+        BenchmarkCase {
+            name: "leg3",
+            limb: limb(vec![2.0, 2.0, 0.8], 0.5, Cap::Round(3), 2),
+            a: pose(deg(-90.0), vec![deg(10.0), deg(-10.0)]),
+            b: pose(deg(-60.0), vec![deg(80.0), deg(-70.0)]),
+        },
+        BenchmarkCase {
+            name: "finger4-curl",
+            limb: limb(vec![1.2, 1.0, 0.8, 0.6], 0.4, Cap::Round(5), 2),
+            a: pose(0.0, vec![0.0, 0.0, 0.0]),
+            b: pose(0.0, vec![deg(70.0), deg(80.0), deg(60.0)]),
+        },
+        BenchmarkCase {
+            name: "snake6-wave",
+            limb: limb(vec![1.0; 6], 0.3, Cap::Round(4), 2),
+            a: pose(
+                0.0,
+                vec![deg(35.0), deg(-35.0), deg(35.0), deg(-35.0), deg(35.0)],
+            ),
+            b: pose(
+                0.0,
+                vec![deg(-35.0), deg(35.0), deg(-35.0), deg(35.0), deg(-35.0)],
+            ),
+        },
+        BenchmarkCase {
+            name: "coil9",
+            limb: limb(vec![1.0; 9], 0.25, Cap::Flat, 1),
+            a: pose(0.0, vec![0.0; 8]),
+            b: pose(0.0, vec![deg(40.0); 8]),
+        },
+        BenchmarkCase {
+            name: "zigzag3-wide",
+            limb: limb(vec![2.0, 1.5, 2.0], 1.0, Cap::Flat, 1),
+            a: pose(0.0, vec![0.0, 0.0]),
+            b: pose(0.0, vec![deg(100.0), deg(-100.0)]),
+        },
+        // Over-stretch cases, found by a random search over limbs (rounded): the edge tweak
+        // pushes some length well outside the range of its key lengths.
+        BenchmarkCase {
+            name: "stretch3-a",
+            limb: limb(vec![0.596, 2.122, 1.757], 0.731, Cap::Round(1), 2),
+            a: pose(0.0, vec![-1.699, -1.337]),
+            b: pose(-1.244, vec![-0.710, -1.978]),
+        },
+        BenchmarkCase {
+            name: "stretch3-b",
+            limb: limb(vec![1.912, 1.772, 1.438], 1.492, Cap::Flat, 1),
+            a: pose(0.0, vec![-1.782, -1.069]),
+            b: pose(0.969, vec![-0.835, -1.971]),
+        },
+        BenchmarkCase {
+            name: "stretch4-c",
+            limb: limb(vec![2.254, 1.112, 1.545, 1.166], 1.129, Cap::Round(3), 1),
+            a: pose(0.0, vec![0.599, -1.908, -0.570]),
+            b: pose(-0.184, vec![-0.601, -0.968, -1.808]),
+        },
+        BenchmarkCase {
+            name: "stretch6-d",
+            limb: limb(
+                vec![2.223, 1.213, 2.126, 2.280, 0.771, 1.198],
+                0.799,
+                Cap::Round(2),
+                2,
+            ),
+            a: pose(0.0, vec![0.461, 1.649, 0.168, 1.433, 0.741]),
+            b: pose(0.345, vec![-1.061, 0.019, 1.719, -0.282, 0.911]),
+        },
+    ]
 }
 
 #[cfg(test)]

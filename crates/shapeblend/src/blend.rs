@@ -10,7 +10,8 @@
 //!    `α_i = (1 − t)·α̃_Ai + t·α̃_Bi`, which is eq. 3 for `α_0` and eq. 4 with eq. 8 for the rest
 //!    (interpolating the cumulative sums equals summing the interpolated angles, and does not
 //!    accumulate rounding);
-//! 2. close the polygon ([`EdgeTweak`], eq. 6–17);
+//! 2. close the polygon ([`BlendOptions::closure`]: the [`EdgeTweak`], eq. 6–17, the
+//!    [`Wire`], section 2.2, or the automatic choice between them, [`crate::closure::auto`]);
 //! 3. walk the edges, `P_{i+1} = P_i + L_i·(cos α_i, sin α_i)` (eq. 18);
 //! 4. place it by its anchor and angle line.
 //!
@@ -23,7 +24,11 @@ use std::f64::consts::TAU;
 use kurbo::{Point, Vec2};
 
 use crate::branches;
-use crate::closure::{Closure, EdgeTweak};
+use crate::closure::auto::{self, AutoChoice};
+use crate::closure::{
+    Closure, Constraint, EdgeTweak, Wire, WireFailure, WireSettings, AUTO_THRESHOLD,
+    DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
+};
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
 use crate::placement::{Anchor, AngleLine, Placement};
@@ -43,12 +48,29 @@ pub enum Method {
 pub const AXIS_TOLERANCE: f64 = 1e-6;
 
 /// Options of a blend.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct BlendOptions {
     /// Intrinsic or linear.
     pub method: Method,
-    /// How intrinsic in-betweens are closed.
+    /// How intrinsic in-betweens are closed (default [`Closure::Auto`]). Extra constraints
+    /// ([`keep_area`](Self::keep_area), [`distances`](Self::distances)) imply the wire,
+    /// whatever is asked for here.
     pub closure: Closure,
+    /// The wire's bending weight: a turn of `δ` at the softest vertex costs like a change
+    /// of `bend_weight · P̄/2π · δ` in the softest edge (see [`Wire`]); `f64::INFINITY`
+    /// makes angles rigid. Must be positive.
+    pub bend_weight: f64,
+    /// [`Closure::Auto`] uses the wire when some edge-tweaked length leaves the range of its
+    /// key lengths by more than this fraction of itself (or is not positive); see
+    /// [`crate::closure::auto`]. Must not be negative.
+    pub auto_threshold: f64,
+    /// Make each in-between's signed area `(1 − t)·area(A) + t·area(B)` (implies the wire).
+    pub keep_area: bool,
+    /// Pairs of vertices `(I, J)` whose distance in each in-between is
+    /// `(1 − t)·|P_AI − P_AJ| + t·|P_BI − P_BJ|` (section 4; implies the wire).
+    pub distances: Vec<(usize, usize)>,
+    /// Most Newton steps of the wire per in-between.
+    pub wire_max_iterations: usize,
     /// Anchor point (section 3).
     pub anchor: Anchor,
     /// Angle line (section 3).
@@ -64,7 +86,12 @@ impl Default for BlendOptions {
     fn default() -> Self {
         BlendOptions {
             method: Method::Intrinsic,
-            closure: Closure::EdgeTweak,
+            closure: Closure::Auto,
+            bend_weight: DEFAULT_BEND_WEIGHT,
+            auto_threshold: AUTO_THRESHOLD,
+            keep_area: false,
+            distances: Vec::new(),
+            wire_max_iterations: MAX_ITERATIONS,
             anchor: Anchor::Centroid,
             angle_line: AngleLine::MeanRotation,
             turns: 0,
@@ -76,11 +103,24 @@ impl Default for BlendOptions {
 /// What happened while computing one in-between.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameDiagnostics {
-    /// Length of the closure gap before the tweak, `|Σ L̄_i·(cos α_i, sin α_i)|`.
+    /// Length of the closure gap before closing, `|Σ L̄_i·(cos α_i, sin α_i)|`.
     pub closure_gap: f64,
-    /// Largest relative tweak `max |S_i| / L̄_i`.
+    /// The closure that produced the frame (`None` for linear blends); never
+    /// [`Closure::Auto`]: auto reports its choice.
+    pub closure: Option<Closure>,
+    /// Newton steps of the wire (0 for the edge tweak, which is closed-form).
+    pub iterations: usize,
+    /// Largest relative length change `max |L_i − L̄_i| / L̄_i` (for the edge tweak,
+    /// `max |S_i| / L̄_i`).
     pub max_relative_tweak: f64,
-    /// Number of edges whose tweaked length is not positive (the in-between folds there).
+    /// Largest length change `max |L_i − L̄_i|`.
+    pub max_length_change: f64,
+    /// Largest turning-angle change made by the wire, radians (0 for the edge tweak).
+    pub max_angle_change: f64,
+    /// [`Closure::Auto`] chose the wire but it did not converge, so the frame is the edge
+    /// tweak's.
+    pub wire_failed: bool,
+    /// Number of edges whose closed length is not positive (the in-between folds there).
     pub non_positive_edges: usize,
     /// The first such edge.
     pub first_non_positive_edge: Option<usize>,
@@ -89,14 +129,26 @@ pub struct FrameDiagnostics {
 }
 
 impl FrameDiagnostics {
-    /// A one-line warning when a tweaked length is not positive.
+    /// A one-line warning when a closed length is not positive, or when auto wanted the
+    /// wire and could not have it.
     pub fn warning(&self) -> Option<String> {
-        self.first_non_positive_edge.map(|e| {
+        let fold = self.first_non_positive_edge.map(|e| {
             format!(
                 "{} tweaked edge length(s) are not positive (first: edge {e}); the in-between folds there",
                 self.non_positive_edges
             )
-        })
+        });
+        match (fold, self.wire_failed) {
+            (Some(f), true) => Some(format!(
+                "{f}; the wire closure did not converge, so the edge tweak was kept"
+            )),
+            (Some(f), false) => Some(f),
+            (None, true) => Some(
+                "the edge tweak changes lengths too much, but the wire closure did not converge; the edge tweak was kept"
+                    .to_string(),
+            ),
+            (None, false) => None,
+        }
     }
 }
 
@@ -136,6 +188,12 @@ pub struct Blend {
     da: Vec<f64>,
     db: Vec<f64>,
     tweak: EdgeTweak,
+    wire: Option<Wire>,
+    closure: Closure,
+    auto: Option<(AutoChoice, f64)>,
+    settings: WireSettings,
+    area: Option<(f64, f64)>,
+    distances: Vec<(usize, usize, f64, f64)>,
     placement: Option<Placement>,
     branch_moves: usize,
     mean_rotation: f64,
@@ -207,6 +265,55 @@ impl Blend {
         let la = fa.lengths().to_vec();
         let lb = fb.lengths().to_vec();
         let tweak = EdgeTweak::new(&la, &lb);
+        if !(options.bend_weight > 0.0) {
+            return Err(Error::InvalidOption(format!(
+                "bend weight {} is not positive",
+                options.bend_weight
+            )));
+        }
+        if !(options.auto_threshold >= 0.0) {
+            return Err(Error::InvalidOption(format!(
+                "auto threshold {} is negative or not a number",
+                options.auto_threshold
+            )));
+        }
+        let n = a.len();
+        let mut distances = Vec::with_capacity(options.distances.len());
+        for &(i, j) in &options.distances {
+            for k in [i, j] {
+                if k >= n {
+                    return Err(Error::IndexOutOfRange {
+                        contour,
+                        what: "distance vertex",
+                        index: k,
+                        len: n,
+                    });
+                }
+            }
+            if i == j {
+                return Err(Error::InvalidOption(format!(
+                    "contour {contour}: a distance needs two different vertices, got {i} and {j}"
+                )));
+            }
+            let d = |r: &Ring| (r.points()[j] - r.points()[i]).hypot();
+            distances.push((i, j, d(a), d(b)));
+        }
+        let area = options
+            .keep_area
+            .then(|| (fa.signed_area(), fb.signed_area()));
+        let wants_wire =
+            options.closure != Closure::EdgeTweak || area.is_some() || !distances.is_empty();
+        let wire = if wants_wire && options.method == Method::Intrinsic {
+            let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+            Wire::new(&la, &lb, &rotation, options.bend_weight)
+        } else {
+            None
+        };
+        let auto = (options.closure == Closure::Auto
+            && options.method == Method::Intrinsic
+            && area.is_none()
+            && distances.is_empty())
+        .then(|| auto_probe(&tweak, &la, &lb, &da, &db, options.auto_threshold));
         let placement = match options.method {
             Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
             Method::Linear => None,
@@ -221,10 +328,38 @@ impl Blend {
             da,
             db,
             tweak,
+            wire,
+            closure: options.closure,
+            auto,
+            settings: WireSettings {
+                max_iterations: options.wire_max_iterations,
+            },
+            area,
+            distances,
             placement,
             branch_moves,
             mean_rotation,
         })
+    }
+
+    /// What [`Closure::Auto`] decided for this blend, and the largest excess it measured
+    /// at [`AUTO_PROBES`](crate::closure::auto::AUTO_PROBES); `None` when auto was not asked
+    /// for (or extra constraints imply the wire).
+    pub fn auto_choice(&self) -> Option<(AutoChoice, f64)> {
+        self.auto
+    }
+
+    /// The closure every frame of this blend uses first: constraints imply the wire, auto
+    /// resolves to its choice.
+    pub fn effective_closure(&self) -> Closure {
+        if self.area.is_some() || !self.distances.is_empty() {
+            return Closure::Wire;
+        }
+        match (self.closure, self.auto) {
+            (Closure::Auto, Some((AutoChoice::UseWire, _))) => Closure::Wire,
+            (Closure::Auto, _) => Closure::EdgeTweak,
+            (c, _) => c,
+        }
     }
 
     /// Number of vertices.
@@ -325,37 +460,166 @@ impl Blend {
                 Vec2::new(c, s)
             })
             .collect();
-        // Step 2: eq. 6–17.
+        // Step 2: close (eq. 6–17 or section 2.2).
         let mut lengths = vec![0.0; n];
-        let report =
-            self.tweak
-                .close(&lbar, &dirs, &mut lengths)
-                .ok_or(Error::ClosureSingular {
-                    contour: self.contour,
-                    t,
-                })?;
+        let mut diag = FrameDiagnostics::default();
+        let extra = self.constraints_at(t);
+        let mut wire_dirs = None;
+        let effective = self.effective_closure();
+        if self.closure != Closure::Auto && effective == Closure::Wire {
+            wire_dirs =
+                Some(self.close_by_wire(t, &lbar, &dirs, &extra, &mut lengths, &mut diag)?);
+        } else {
+            if effective == Closure::Wire {
+                // Auto chose the wire; keep the edge tweak only if the wire fails.
+                match self.close_by_wire(t, &lbar, &dirs, &extra, &mut lengths, &mut diag) {
+                    Ok(d) => wire_dirs = Some(d),
+                    Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) => {
+                        diag.wire_failed = true;
+                    }
+                    Err(e) => return Err(e),
+                }
+            }
+            if wire_dirs.is_none() {
+                let report =
+                    self.tweak
+                        .close(&lbar, &dirs, &mut lengths)
+                        .ok_or(Error::ClosureSingular {
+                            contour: self.contour,
+                            t,
+                        })?;
+                diag.closure = Some(Closure::EdgeTweak);
+                diag.iterations = 0;
+                diag.closure_gap = report.gap.hypot();
+                diag.max_relative_tweak = report.max_relative;
+                diag.max_length_change = lengths
+                    .iter()
+                    .zip(&lbar)
+                    .map(|(l, b)| (l - b).abs())
+                    .fold(0.0, f64::max);
+                diag.max_angle_change = 0.0;
+                diag.non_positive_edges = report.non_positive;
+                diag.first_non_positive_edge = report.first_non_positive;
+            }
+        }
+        let walk = wire_dirs.as_deref().unwrap_or(&dirs);
         // Step 3: eq. 18.
         let mut p = Point::ZERO;
         points.push(p);
         for i in 0..n - 1 {
-            p += lengths[i] * dirs[i];
+            p += lengths[i] * walk[i];
             points.push(p);
         }
         // Step 4: section 3.
-        let rotation = placement.place(t, points)?;
-        Ok(FrameDiagnostics {
+        diag.rotation = placement.place(t, points)?;
+        Ok(diag)
+    }
+
+    /// The extra constraints at `t`: area and distances interpolated between the keys.
+    fn constraints_at(&self, t: f64) -> Vec<Constraint> {
+        let lerp = |a: f64, b: f64| a + t * (b - a);
+        self.area
+            .iter()
+            .map(|&(a, b)| Constraint::Area { target: lerp(a, b) })
+            .chain(
+                self.distances
+                    .iter()
+                    .map(|&(i, j, a, b)| Constraint::Distance {
+                        i,
+                        j,
+                        target: lerp(a, b),
+                    }),
+            )
+            .collect()
+    }
+
+    /// Close by the wire; returns the closed polygon's directions.
+    fn close_by_wire(
+        &self,
+        t: f64,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        extra: &[Constraint],
+        lengths: &mut [f64],
+        diag: &mut FrameDiagnostics,
+    ) -> Result<Vec<Vec2>> {
+        let contour = self.contour;
+        let wire = self.wire.as_ref().ok_or_else(|| {
+            Error::InvalidOption(format!(
+                "contour {contour}: the wire closure was not prepared"
+            ))
+        })?;
+        let mut out = vec![Vec2::ZERO; dirs.len()];
+        let report = wire
+            .close(lbar, dirs, extra, &self.settings, lengths, &mut out)
+            .map_err(|f| match f {
+                WireFailure::NotConverged {
+                    iterations,
+                    residual,
+                } => Error::WireNotConverged {
+                    contour,
+                    t,
+                    iterations,
+                    residual,
+                },
+                WireFailure::Singular { .. } => Error::WireSingular { contour, t },
+                WireFailure::BadConstraint { index } => Error::InvalidOption(format!(
+                    "contour {contour}: constraint {index} names a missing or repeated vertex"
+                )),
+                WireFailure::Mismatch => Error::InvalidOption(format!(
+                    "contour {contour}: the wire's inputs have mismatched lengths"
+                )),
+            })?;
+        *diag = FrameDiagnostics {
             closure_gap: report.gap.hypot(),
+            closure: Some(Closure::Wire),
+            iterations: report.iterations,
             max_relative_tweak: report.max_relative,
+            max_length_change: report.max_length_change,
+            max_angle_change: report.max_angle_change,
             non_positive_edges: report.non_positive,
             first_non_positive_edge: report.first_non_positive,
-            rotation,
-        })
+            ..FrameDiagnostics::default()
+        };
+        Ok(out)
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)` (just `t = 0` when `count` is 1).
     pub fn frames(&self, count: usize) -> impl Iterator<Item = Result<Frame>> + '_ {
         frame_times(count).map(move |t| self.at(t))
     }
+}
+
+/// Auto's decision for a blend: the largest excess of the edge tweak over the probe times.
+fn auto_probe(
+    tweak: &EdgeTweak,
+    la: &[f64],
+    lb: &[f64],
+    da: &[f64],
+    db: &[f64],
+    threshold: f64,
+) -> (AutoChoice, f64) {
+    let n = la.len();
+    let mut worst = 0.0_f64;
+    let mut lengths = vec![0.0; n];
+    for &t in &auto::AUTO_PROBES {
+        let lbar: Vec<f64> = la.iter().zip(lb).map(|(a, b)| a + t * (b - a)).collect();
+        // A rotation of all directions does not change the tweak, so the frame spin is
+        // left out.
+        let dirs: Vec<Vec2> = da
+            .iter()
+            .zip(db)
+            .map(|(a, b)| Vec2::from_angle(a + t * (b - a)))
+            .collect();
+        match tweak.close(&lbar, &dirs, &mut lengths) {
+            Some(report) if report.non_positive == 0 => {
+                worst = worst.max(auto::excess(la, lb, &lbar, &lengths));
+            }
+            // Folded or singular: the edge tweak cannot be trusted here.
+            _ => worst = f64::INFINITY,
+        }
+    }
+    (auto::choose(worst, 0, threshold), worst)
 }
 
 /// `count` evenly spaced parameters `t = k/(count − 1)`, `k = 0 … count − 1`.

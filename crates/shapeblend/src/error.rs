@@ -146,6 +146,27 @@ pub enum Error {
         /// Blend parameter.
         t: f64,
     },
+    /// The wire closure (section 2.2) did not converge in the allowed number of steps.
+    #[error("contour {contour}: the wire closure at t = {t} did not converge in {iterations} steps (residual {residual:.3e} × tolerance); try the edge tweak or a larger bend weight")]
+    WireNotConverged {
+        /// Contour index.
+        contour: usize,
+        /// Blend parameter.
+        t: f64,
+        /// Newton steps taken.
+        iterations: usize,
+        /// Largest residual divided by its tolerance.
+        residual: f64,
+    },
+    /// The wire's constraint system is singular: its constraints are dependent or cannot be
+    /// met by the compliant edges and vertices.
+    #[error("contour {contour}: the wire closure at t = {t} has a singular constraint system (dependent or unreachable constraints)")]
+    WireSingular {
+        /// Contour index.
+        contour: usize,
+        /// Blend parameter.
+        t: f64,
+    },
     /// The blend parameter is not a finite number.
     #[error("t = {0} is not a finite number")]
     NonFiniteT(f64),

@@ -1,21 +1,37 @@
 //! Closing the interpolated polygon.
 //!
 //! Interpolating lengths and angles (eq. 4–5) gives a polygon that in general does not close:
-//! the edge vectors `L_i·(cos α_i, sin α_i)` do not sum to zero. Section 2 offers two repairs:
+//! the edge vectors `L_i·(cos α_i, sin α_i)` do not sum to zero. Section 2 offers two repairs,
+//! and we add a policy that chooses between them:
 //!
 //! * [`EdgeTweak`] (section 2.1): keep the angles, change the lengths by the least weighted
 //!   amount, in closed form by Lagrange multipliers (eq. 6–17);
-//! * a wire model (section 2.2) that also bends the angles (see the issue tracker).
+//! * [`Wire`] (section 2.2): change lengths *and* turning angles, each with a stiffness from
+//!   the keys, by a Newton iteration whose linear system is `k × k` (`k` = 2 closure rows, one
+//!   turning row and one per extra [`Constraint`]: area, distances);
+//! * [`Closure::Auto`] ([`auto`]): the edge tweak, unless it changes some length too much, in
+//!   which case the wire.
 
+pub mod auto;
 mod edge_tweak;
+mod wire;
 
+pub use auto::{AutoChoice, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};
 pub use edge_tweak::{EdgeTweak, TweakReport, RIGID_TOL, TOL_FRACTION};
+pub use wire::{
+    Constraint, Wire, WireFailure, WireReport, WireSettings, ANGLE_RIGID_TOL, EXTRA_TOL, GAP_TOL,
+    MAX_HALVINGS, MAX_ITERATIONS, PIVOT_TOL, STEP_TOL,
+};
 
 /// Which closure to use for intrinsic in-betweens.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Closure {
     /// Change edge lengths only (section 2.1, eq. 6–17).
-    #[default]
     EdgeTweak,
+    /// The wire model: change lengths and turning angles (section 2.2, [`Wire`]).
+    Wire,
+    /// The edge tweak, switching to the wire when the tweak is excessive ([`auto`]).
+    #[default]
+    Auto,
 }

@@ -1,0 +1,91 @@
+//! The automatic choice between the edge tweak and the wire (section 2.2: "some simple
+//! examples can be found where the edge lengths may change more than is desirable … This can
+//! be detected by checking the values of `S_i`").
+//!
+//! [`Closure::Auto`](super::Closure::Auto) decides once per blend (so that consecutive frames
+//! do not jump between two closures). At the probe times [`AUTO_PROBES`] it closes with the
+//! [`EdgeTweak`](super::EdgeTweak) (cheap, closed form) and measures how far each tweaked
+//! length `L_i = L̄_i + S_i` leaves the range spanned by the keys:
+//!
+//! ```text
+//! excess_i = max(0, L_i − max(L_Ai, L_Bi), min(L_Ai, L_Bi) − L_i) / L̄_i
+//! ```
+//!
+//! The tweak is *excessive* when some `excess_i` exceeds [`AUTO_THRESHOLD`] or some tweaked
+//! length is not positive; then every frame is closed by the [`Wire`](super::Wire), with
+//! bending weight [`DEFAULT_BEND_WEIGHT`] unless the options say otherwise. If the wire does
+//! not converge for a frame, that frame keeps the edge tweak's answer and its diagnostics
+//! say so.
+//!
+//! # Why the excess and not `|S_i| / L̄_i`
+//!
+//! Both values were measured on random articulated limbs (and the benchmark of
+//! [`crate::articulated::benchmark_cases`]). A length that the truth changes a lot — the inner
+//! side of a sharply bending joint — gets a large relative tweak, and there the edge tweak is
+//! right: for a limb with one joint it reproduces the true in-between to rounding error,
+//! with `|S_i| / L̄_i` up to 0.66. Switching on `|S_i| / L̄_i > 0.5` sent such limbs to the wire
+//! and made them up to 10⁷ times worse. A length of a rigid-segment limb moves monotonically
+//! between its key values as the joint angle does, so a closed length *outside* the keys'
+//! range is the sign that the edge tweak is forcing the closure. On 60 000 random limbs,
+//! switching at an excess above 0.1 chose the wire 12 times and the wire was better every
+//! time (by up to 3.6×); at 0.05 it lost once (by 9 %). A tweaked length that is not positive
+//! always has a large excess.
+
+/// Largest excess `excess_i` (see the module documentation) that auto accepts.
+pub const AUTO_THRESHOLD: f64 = 0.1;
+
+/// Default `bend_weight` of the wire (see [`Wire`](super::Wire)): on the random limbs above,
+/// 1 never lost to the edge tweak where auto switches; 0.5 and 0.3 lost on some, 2 and 3 won
+/// less.
+pub const DEFAULT_BEND_WEIGHT: f64 = 1.0;
+
+/// Blend parameters at which auto probes the edge tweak.
+pub const AUTO_PROBES: [f64; 3] = [0.25, 0.5, 0.75];
+
+/// What the policy decided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AutoChoice {
+    /// The tweak is acceptable.
+    KeepEdgeTweak,
+    /// The tweak is excessive: use the wire.
+    UseWire,
+}
+
+/// Largest `excess_i` of closed lengths `lengths` against key lengths `la`, `lb` and
+/// interpolated lengths `lbar` (all of one length; infinite for a non-positive `lbar`).
+///
+/// ```
+/// use shapeblend::closure::auto::excess;
+/// // Keys 1 and 2, interpolated 1.5; a tweaked 2.3 leaves the range by 0.3 = 0.2 × 1.5.
+/// assert!((excess(&[1.0], &[2.0], &[1.5], &[2.3]) - 0.2).abs() < 1e-12);
+/// assert_eq!(excess(&[1.0], &[2.0], &[1.5], &[1.9]), 0.0);
+/// ```
+pub fn excess(la: &[f64], lb: &[f64], lbar: &[f64], lengths: &[f64]) -> f64 {
+    let mut worst = 0.0_f64;
+    for (((&a, &b), &m), &l) in la.iter().zip(lb).zip(lbar).zip(lengths) {
+        let out = (l - a.max(b)).max(a.min(b) - l).max(0.0);
+        let e = if m > 0.0 { out / m } else { f64::INFINITY };
+        if e.is_nan() || e > worst {
+            worst = if e.is_nan() { f64::INFINITY } else { e };
+        }
+    }
+    worst
+}
+
+/// The policy: [`AutoChoice::UseWire`] when `excess` exceeds `threshold` (or is not a
+/// number) or some tweaked length is not positive.
+///
+/// ```
+/// use shapeblend::closure::auto::choose;
+/// use shapeblend::closure::AutoChoice;
+/// assert_eq!(choose(0.05, 0, 0.1), AutoChoice::KeepEdgeTweak);
+/// assert_eq!(choose(0.2, 0, 0.1), AutoChoice::UseWire);
+/// assert_eq!(choose(0.0, 1, 0.1), AutoChoice::UseWire);
+/// ```
+pub fn choose(excess: f64, non_positive: usize, threshold: f64) -> AutoChoice {
+    if non_positive > 0 || !(excess <= threshold) {
+        AutoChoice::UseWire
+    } else {
+        AutoChoice::KeepEdgeTweak
+    }
+}

@@ -1,0 +1,760 @@
+//! The wire model (section 2.2): close the polygon by changing lengths *and* turning angles.
+//!
+//! The paper treats the unclosed interpolated polygon "as a piece of wire which can possibly
+//! stretch, but which can only bend at polygon vertices", with stiffness inversely
+//! proportional to how much each edge length and each vertex angle changes between the keys,
+//! and takes "the unique equilibrium shape" when the two ends are forced to meet. The formulas
+//! are in a thesis we do not have; this module is our design.
+//!
+//! # Variables
+//!
+//! Starting from the interpolated polygon (lengths `L̄_i`, eq. 5, directions `α_i`, eq. 3–4/8)
+//! the wire changes every edge length by `s_i` and every turning angle by `δ_i`
+//! (`i = 0 … n−1`; `δ_0` is the turn at vertex 0 from edge `n−1` to edge 0):
+//!
+//! ```text
+//! ℓ_i = L̄_i + s_i,    φ_i = δ_1 + … + δ_i  (φ_0 = 0),    e_i = (cos(α_i + φ_i), sin(α_i + φ_i)),
+//! v_i = ℓ_i e_i,       P_0 = 0,  P_{i+1} = P_i + v_i                                    (eq. 18)
+//! ```
+//!
+//! so changing `δ_j` rotates edges `j … n−1` rigidly about `P_j`. Every vertex is treated
+//! alike, vertex 0 included: the turns must still add up to the keys' total turning,
+//! `Σ δ_i = 0` (one constraint row), so the result does not depend on which vertex is
+//! labelled 0. (Without that row, a bend at vertex 0 would be free and the wire would close
+//! the gap by swinging whole limbs about it.)
+//!
+//! # Stiffness and the objective
+//!
+//! Compliances (inverse stiffnesses) come from the keys, like eq. 7:
+//!
+//! * edges: `σ_Li = L_ABi = max(|L_Ai − L_Bi|, L_tol)` — exactly the edge tweak's weights,
+//!   with its rigid-motion rule ([`super::RIGID_TOL`]);
+//! * vertices: `σ_θi = max(|θ_Ai − θ_Bi|, θ_tol)` with `θ_tol = TOL_FRACTION · max_i |θ_Ai − θ_Bi|`;
+//!   when every `|θ_Ai − θ_Bi| ≤ ANGLE_RIGID_TOL` all `σ_θi` are equal.
+//!
+//! Each family is normalised by its largest member, so that the softest edge and the softest
+//! vertex have compliance 1, and the two families are made comparable by one length,
+//!
+//! ```text
+//! λ_bend = bend_weight · P̄ / (2π)          (P̄: mean perimeter of the keys)
+//! ```
+//!
+//! A turn of `δ` at the softest vertex costs as much as a change of `λ_bend·δ` in the softest
+//! edge's length. `P̄/2π` is the radius of a circle with the shape's perimeter: a turn `δ` at
+//! a vertex moves the far side of the shape by about that radius times `δ`, so with
+//! `bend_weight = 1` bending and stretching are charged by the displacement they cause.
+//! (A mean edge length would make the balance depend on how finely the outline is sampled;
+//! the perimeter does not.) The objective, in squared length units, is
+//!
+//! ```text
+//! f(s, δ) = Σ_i s_i² / c_Li  +  Σ_i δ_i² / c_θi,
+//! c_Li = (σ_Li / max σ_L)²,   c_θi = (σ_θi / max σ_θ)² / λ_bend²
+//! ```
+//!
+//! minimised subject to the constraint rows `g(s, δ) = 0`:
+//!
+//! * closure, 2 rows: `Σ ℓ_i e_i = 0`;
+//! * turning, 1 row: `Σ δ_i = 0` (absent when `bend_weight = ∞`: then `δ ≡ 0`);
+//! * optional extra rows ([`Constraint`]): signed area `½ Σ P_i × P_{i+1} = A*` and distances
+//!   `|P_J − P_I| = d*` (section 4's "distance between specified pairs of non-adjacent polygon
+//!   vertices").
+//!
+//! `bend_weight = ∞` (rigid angles) makes every `c_θi` zero and the problem is the edge
+//! tweak's (section 2.1, eq. 6–17) exactly: the same weights, the same constraint.
+//!
+//! # The Newton step
+//!
+//! With `x = (s, δ)`, the diagonal compliance `W = diag(c_L, c_θ)` and the `k × (2n)` Jacobian
+//! `J` of the `k` constraint rows, the Lagrangian is `Φ = xᵀW⁻¹x + 2νᵀg(x)` (the factor 2 only
+//! scales `ν`). Each iteration linearises the constraints at the current `x` and solves the
+//! quadratic problem `min xₙᵀW⁻¹xₙ` s.t. `g(x) + J(xₙ − x) = 0` exactly (Gauss–Newton /
+//! sequential quadratic programming without the constraints' curvature in the Hessian):
+//!
+//! ```text
+//! xₙ = −W Jᵀ ν,    (J W Jᵀ) ν = g(x) − J x        — a k × k system, k = 3 + extra rows
+//! ```
+//!
+//! which is eq. 9–17 again when `δ ≡ 0` (then `k = 2`, `J W Jᵀ` is eq. 10–12, `−W Jᵀ ν` is
+//! eq. 17). A fixed point satisfies `W⁻¹x + Jᵀν = 0` and `g = 0`: the exact first-order
+//! conditions of the wire problem. The Jacobian columns are cheap:
+//!
+//! ```text
+//! ∂(Σ v_i)/∂s_i = e_i,     ∂(Σ v_i)/∂δ_j = perp(Σ_{i≥j} v_i) = perp(P_n − P_j)   (j ≥ 1)
+//! ∂A/∂s_i = ½ (P_i + P_{i+1} − P_n) × e_i,   ∂A/∂δ_j = Σ_{i≥j} ½ (P_i + P_{i+1} − P_n)·v_i
+//! ∂|P_J − P_I|/∂s_i = u·e_i,   ∂|P_J − P_I|/∂δ_j = Σ_{i≥j} v_i × u   (I ≤ i < J, u the unit chord)
+//! ```
+//!
+//! — suffix sums, so one backward pass builds `J W Jᵀ` and `J x` in `O(n k²)`, a second one
+//! applies `xₙ = −W Jᵀ ν`, and a forward pass (one `sin_cos` per rotated edge) evaluates `g`.
+//! The `k × k` system is solved by Cholesky after symmetric diagonal scaling; a pivot below
+//! [`PIVOT_TOL`] is reported as [`WireFailure::Singular`] (for instance, contradictory
+//! distances). When a step increases the largest scaled residual it is halved (at most
+//! [`MAX_HALVINGS`] times).
+//!
+//! Convergence: the closure gap `|Σ ℓ_i e_i| ≤ GAP_TOL · Σ L̄_i`, each extra row within
+//! [`EXTRA_TOL`] of its target (relative), and the last step moved no vertex by more than
+//! [`STEP_TOL`] `· Σ L̄_i` (so the result is the equilibrium, not just some closed polygon).
+//! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`].
+//!
+//! # Frame
+//!
+//! The wire's bends turn the edges; a turn that is the same for all edges is a rigid rotation
+//! that neither the objective nor the constraints see. We fix it so that the length-weighted
+//! mean direction change `Σ L̄_i φ_i / Σ L̄_i` is zero: the in-between keeps the orientation of
+//! the interpolating frame, which is what [`crate::AngleLine::MeanRotation`] places by
+//! (other angle lines measure the closed in-between itself and are unaffected).
+
+use std::f64::consts::TAU;
+
+use kurbo::{Point, Vec2};
+
+use super::edge_tweak::{EdgeTweak, TOL_FRACTION};
+
+/// Closure tolerance: the gap must be at most this times the in-between's perimeter.
+pub const GAP_TOL: f64 = 1e-12;
+
+/// Relative tolerance of the extra rows (area, distances).
+pub const EXTRA_TOL: f64 = 1e-11;
+
+/// The last step must move no vertex by more than this times the perimeter.
+pub const STEP_TOL: f64 = 1e-10;
+
+/// Turning-angle differences between the keys up to this (radians) count as zero.
+pub const ANGLE_RIGID_TOL: f64 = 1e-12;
+
+/// Default bound on the number of Newton steps.
+pub const MAX_ITERATIONS: usize = 60;
+
+/// Most step halvings per Newton step.
+pub const MAX_HALVINGS: usize = 30;
+
+/// Smallest pivot (relative, after diagonal scaling) of the `k × k` system.
+pub const PIVOT_TOL: f64 = 1e-13;
+
+/// An extra equality constraint on the closed in-between.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Constraint {
+    /// Signed area (shoelace, counter-clockwise positive) equal to `target`.
+    Area {
+        /// Required signed area.
+        target: f64,
+    },
+    /// `|P_j − P_i| = target`.
+    Distance {
+        /// First vertex.
+        i: usize,
+        /// Second vertex.
+        j: usize,
+        /// Required distance.
+        target: f64,
+    },
+}
+
+/// Settings of one wire solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WireSettings {
+    /// Most Newton steps before [`WireFailure::NotConverged`].
+    pub max_iterations: usize,
+}
+
+impl Default for WireSettings {
+    fn default() -> Self {
+        WireSettings {
+            max_iterations: MAX_ITERATIONS,
+        }
+    }
+}
+
+/// What one wire solve did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WireReport {
+    /// Closure gap of the interpolated polygon, `Σ L̄_i e_i`, before closing.
+    pub gap: Vec2,
+    /// Newton steps taken.
+    pub iterations: usize,
+    /// Largest `|ℓ_i − L̄_i|`.
+    pub max_length_change: f64,
+    /// Largest `|ℓ_i − L̄_i| / L̄_i`.
+    pub max_relative: f64,
+    /// Largest `|δ_i|`, radians.
+    pub max_angle_change: f64,
+    /// Number of lengths `ℓ_i` that are not positive.
+    pub non_positive: usize,
+    /// The first such edge.
+    pub first_non_positive: Option<usize>,
+    /// Final closure gap divided by the perimeter `Σ L̄_i`.
+    pub relative_gap: f64,
+}
+
+/// Why a wire solve failed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WireFailure {
+    /// The residuals or the step did not fall below their tolerances.
+    NotConverged {
+        /// Steps taken.
+        iterations: usize,
+        /// Largest residual divided by its tolerance (1 would pass).
+        residual: f64,
+    },
+    /// The `k × k` system is singular: the constraints are dependent or cannot be met by
+    /// the compliant edges and vertices.
+    Singular {
+        /// The step at which it happened (0-based).
+        iteration: usize,
+    },
+    /// A distance constraint names a vertex that does not exist, or the same vertex twice.
+    BadConstraint {
+        /// Position of the constraint in the list.
+        index: usize,
+    },
+    /// The inputs have mismatched lengths.
+    Mismatch,
+}
+
+/// The wire closure of one pair of keys: compliances of edges and vertices, computed once.
+///
+/// ```
+/// use shapeblend::closure::{Wire, WireSettings};
+/// use kurbo::Vec2;
+/// // A unit square (keys: square and a 1 × 2 rectangle) whose last edge was turned.
+/// let (la, lb) = ([1.0, 1.0, 1.0, 1.0], [1.0, 2.0, 1.0, 2.0]);
+/// let rot = [0.0, 0.0, 0.0, 0.3]; // key B turns edge 3 by 0.3 rad
+/// let wire = Wire::new(&la, &lb, &rot, 1.0).unwrap();
+/// let (t, a) = (0.5, std::f64::consts::FRAC_PI_2);
+/// let dirs: Vec<Vec2> = (0..4).map(|i| Vec2::from_angle(a * i as f64 + t * rot[i])).collect();
+/// let lbar = [1.0, 1.5, 1.0, 1.5];
+/// let (mut l, mut d) = (vec![0.0; 4], vec![Vec2::ZERO; 4]);
+/// let report = wire.close(&lbar, &dirs, &[], &WireSettings::default(), &mut l, &mut d).unwrap();
+/// let gap: Vec2 = l.iter().zip(&d).map(|(l, d)| *l * *d).fold(Vec2::ZERO, |s, v| s + v);
+/// assert!(gap.hypot() < 1e-12 * 5.0);
+/// assert!(report.max_angle_change > 0.0);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Wire {
+    length_compliance: Vec<f64>,
+    angle_compliance: Vec<f64>,
+    bend_length: f64,
+}
+
+/// Unit vector `d` turned by `phi`.
+#[inline]
+fn turn(d: Vec2, phi: f64) -> Vec2 {
+    if phi == 0.0 {
+        return d;
+    }
+    let (s, c) = phi.sin_cos();
+    Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+}
+
+/// Rows of the constraint system for one solve.
+struct Rows<'a> {
+    turning: bool,
+    extra: &'a [Constraint],
+    k: usize,
+}
+
+impl Rows<'_> {
+    fn turning_row(&self) -> usize {
+        2
+    }
+    fn first_extra(&self) -> usize {
+        if self.turning {
+            3
+        } else {
+            2
+        }
+    }
+}
+
+/// Work buffers of one solve.
+struct State {
+    s: Vec<f64>,
+    delta: Vec<f64>,
+    phi: Vec<f64>,
+    e: Vec<Vec2>,
+    v: Vec<Vec2>,
+    p: Vec<Point>,
+}
+
+impl Wire {
+    /// Compliances from the key lengths `la`, `lb` and the per-edge rotations
+    /// `rotation_i = α̃_Bi − α̃_Ai` (so `θ_Bi − θ_Ai = rotation_i − rotation_{i−1}`, cyclically),
+    /// with `bend_weight > 0` (`f64::INFINITY` for rigid angles). `None` when the slices
+    /// differ in length, are empty, or `bend_weight` is not positive.
+    pub fn new(la: &[f64], lb: &[f64], rotation: &[f64], bend_weight: f64) -> Option<Wire> {
+        let n = la.len();
+        if n == 0 || lb.len() != n || rotation.len() != n || !(bend_weight > 0.0) {
+            return None;
+        }
+        let tweak = EdgeTweak::new(la, lb);
+        let wmax = tweak.weights().iter().copied().fold(0.0_f64, f64::max);
+        let length_compliance = if wmax > 0.0 {
+            tweak.weights().iter().map(|w| w / wmax).collect()
+        } else {
+            vec![1.0; n]
+        };
+        let perimeter = 0.5 * (la.iter().sum::<f64>() + lb.iter().sum::<f64>());
+        let bend_length = bend_weight * perimeter / TAU;
+        let dtheta: Vec<f64> = (0..n)
+            .map(|i| (rotation[i] - rotation[(i + n - 1) % n]).abs())
+            .collect();
+        let max_d = dtheta.iter().copied().fold(0.0_f64, f64::max);
+        let angle_compliance = if bend_length.is_infinite() {
+            vec![0.0; n]
+        } else if max_d <= ANGLE_RIGID_TOL {
+            vec![1.0 / (bend_length * bend_length); n]
+        } else {
+            let tol = TOL_FRACTION * max_d;
+            dtheta
+                .iter()
+                .map(|d| {
+                    let r = d.max(tol) / max_d;
+                    r * r / (bend_length * bend_length)
+                })
+                .collect()
+        };
+        Some(Wire {
+            length_compliance,
+            angle_compliance,
+            bend_length,
+        })
+    }
+
+    /// Compliances `c_Li` of the edges (dimensionless, largest 1).
+    pub fn length_compliance(&self) -> &[f64] {
+        &self.length_compliance
+    }
+
+    /// Compliances `c_θi` of the vertices (per squared length; zero for rigid angles).
+    pub fn angle_compliance(&self) -> &[f64] {
+        &self.angle_compliance
+    }
+
+    /// The length `λ_bend = bend_weight · P̄/2π` that makes turns comparable to stretches.
+    pub fn bend_length(&self) -> f64 {
+        self.bend_length
+    }
+
+    /// Close the polygon with interpolated lengths `lbar` and unit directions `dirs` (the
+    /// interpolating frame), subject also to `extra`. Writes the closed polygon's lengths
+    /// `ℓ_i` into `lengths` and its unit directions into `out_dirs`; walking them (eq. 18)
+    /// gives the in-between.
+    pub fn close(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        extra: &[Constraint],
+        settings: &WireSettings,
+        lengths: &mut [f64],
+        out_dirs: &mut [Vec2],
+    ) -> Result<WireReport, WireFailure> {
+        let n = self.length_compliance.len();
+        if lbar.len() != n || dirs.len() != n || lengths.len() != n || out_dirs.len() != n {
+            return Err(WireFailure::Mismatch);
+        }
+        for (index, c) in extra.iter().enumerate() {
+            if let Constraint::Distance { i, j, target } = *c {
+                if i >= n || j >= n || i == j || !target.is_finite() {
+                    return Err(WireFailure::BadConstraint { index });
+                }
+            } else if let Constraint::Area { target } = *c {
+                if !target.is_finite() {
+                    return Err(WireFailure::BadConstraint { index });
+                }
+            }
+        }
+        let turning = self.angle_compliance.iter().any(|&c| c > 0.0);
+        let rows = Rows {
+            turning,
+            extra,
+            k: 2 + usize::from(turning) + extra.len(),
+        };
+        let perimeter: f64 = lbar.iter().map(|l| l.abs()).sum();
+        let mut st = State {
+            s: vec![0.0; n],
+            delta: vec![0.0; n],
+            phi: vec![0.0; n],
+            e: vec![Vec2::ZERO; n],
+            v: vec![Vec2::ZERO; n],
+            p: vec![Point::ZERO; n + 1],
+        };
+        let tols = self.tolerances(&rows, perimeter);
+        let mut resid = vec![0.0; rows.k];
+        self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+        let gap0 = st.p[n].to_vec2();
+        let mut merit = merit_of(&resid, &tols);
+        let mut old_s = vec![0.0; n];
+        let mut old_d = vec![0.0; n];
+        let mut iterations = 0;
+        let mut last_step = f64::INFINITY;
+        let step_tol = STEP_TOL * perimeter;
+        // Converged when the residuals pass and, unless the interpolated polygon already
+        // closes, the last step was negligible.
+        let done = |merit: f64, step: f64, it: usize| merit <= 1.0 && (it == 0 || step <= step_tol);
+        while !done(merit, last_step, iterations) {
+            if iterations >= settings.max_iterations {
+                return Err(WireFailure::NotConverged {
+                    iterations,
+                    residual: merit.max(if last_step.is_finite() {
+                        last_step / step_tol
+                    } else {
+                        f64::INFINITY
+                    }),
+                });
+            }
+            let chords = Self::chords(&rows, &st).ok_or(WireFailure::Singular {
+                iteration: iterations,
+            })?;
+            let nu = self.newton_multipliers(&rows, &st, &chords, &resid).ok_or(
+                WireFailure::Singular {
+                    iteration: iterations,
+                },
+            )?;
+            old_s.copy_from_slice(&st.s);
+            old_d.copy_from_slice(&st.delta);
+            self.apply(&rows, &mut st, &chords, &nu);
+            iterations += 1;
+            let mut halvings = 0;
+            loop {
+                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+                let m = merit_of(&resid, &tols);
+                if m <= merit.max(1.0) || halvings >= MAX_HALVINGS {
+                    if !m.is_finite() {
+                        return Err(WireFailure::NotConverged {
+                            iterations,
+                            residual: m,
+                        });
+                    }
+                    merit = m;
+                    break;
+                }
+                // The step made things worse: halve it, x ← x_old + (x − x_old)/2.
+                halvings += 1;
+                for i in 0..n {
+                    st.s[i] = old_s[i] + 0.5 * (st.s[i] - old_s[i]);
+                    st.delta[i] = old_d[i] + 0.5 * (st.delta[i] - old_d[i]);
+                }
+            }
+            last_step = step_size(&st, &old_s, &old_d, perimeter);
+        }
+        // Fix the free rotation: Σ L̄_i φ_i = 0.
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..n {
+            num += lbar[i] * st.phi[i];
+            den += lbar[i];
+        }
+        let psi = if den != 0.0 { -num / den } else { 0.0 };
+        let (sp, cp) = psi.sin_cos();
+        let mut report = WireReport {
+            gap: gap0,
+            iterations,
+            relative_gap: st.p[n].to_vec2().hypot() / perimeter,
+            ..WireReport::default()
+        };
+        for i in 0..n {
+            let e = st.e[i];
+            out_dirs[i] = Vec2::new(cp * e.x - sp * e.y, sp * e.x + cp * e.y);
+            let l = lbar[i] + st.s[i];
+            lengths[i] = l;
+            let ds = st.s[i].abs();
+            report.max_length_change = report.max_length_change.max(ds);
+            report.max_relative = report.max_relative.max(ds / lbar[i].abs());
+            report.max_angle_change = report.max_angle_change.max(st.delta[i].abs());
+            if l.is_nan() || l <= 0.0 {
+                report.non_positive += 1;
+                report.first_non_positive.get_or_insert(i);
+            }
+        }
+        Ok(report)
+    }
+
+    /// Tolerance of each row (closure rows share the gap tolerance).
+    fn tolerances(&self, rows: &Rows<'_>, perimeter: f64) -> Vec<f64> {
+        let mut tols = vec![GAP_TOL * perimeter; rows.k];
+        if rows.turning {
+            tols[rows.turning_row()] = GAP_TOL;
+        }
+        for (r, c) in rows.extra.iter().enumerate() {
+            tols[rows.first_extra() + r] = match *c {
+                Constraint::Area { target } => {
+                    EXTRA_TOL * target.abs().max(1e-6 * perimeter * perimeter)
+                }
+                Constraint::Distance { target, .. } => {
+                    EXTRA_TOL * target.abs().max(1e-6 * perimeter)
+                }
+            };
+        }
+        tols
+    }
+
+    /// Forward pass: directions, edge vectors, vertices and the residuals of all rows.
+    fn evaluate(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        rows: &Rows<'_>,
+        st: &mut State,
+        resid: &mut [f64],
+    ) {
+        let n = lbar.len();
+        let mut phi = 0.0;
+        let mut p = Point::ZERO;
+        let mut twice_area = 0.0;
+        let mut turn_sum = 0.0;
+        st.p[0] = p;
+        for i in 0..n {
+            if i > 0 {
+                phi += st.delta[i];
+            }
+            turn_sum += st.delta[i];
+            st.phi[i] = phi;
+            let e = turn(dirs[i], phi);
+            let v = (lbar[i] + st.s[i]) * e;
+            st.e[i] = e;
+            st.v[i] = v;
+            twice_area += p.to_vec2().cross(v);
+            p += v;
+            st.p[i + 1] = p;
+        }
+        resid[0] = p.x;
+        resid[1] = p.y;
+        if rows.turning {
+            resid[rows.turning_row()] = turn_sum;
+        }
+        for (r, c) in rows.extra.iter().enumerate() {
+            resid[rows.first_extra() + r] = match *c {
+                Constraint::Area { target } => 0.5 * twice_area - target,
+                Constraint::Distance { i, j, target } => (st.p[j] - st.p[i]).hypot() - target,
+            };
+        }
+    }
+
+    /// Per-edge Jacobian entries of edge `i`: `js[a] = ∂g_a/∂s_i` and the summands
+    /// `q[a]` whose suffix sums are `∂g_a/∂δ_j`.
+    #[inline]
+    fn edge_terms(
+        rows: &Rows<'_>,
+        st: &State,
+        chords: &[Vec2],
+        i: usize,
+        js: &mut [f64],
+        q: &mut [f64],
+    ) {
+        let n = st.e.len();
+        let (e, v) = (st.e[i], st.v[i]);
+        js[0] = e.x;
+        js[1] = e.y;
+        q[0] = -v.y;
+        q[1] = v.x;
+        if rows.turning {
+            js[2] = 0.0;
+            q[2] = 0.0;
+        }
+        let first = rows.first_extra();
+        for (r, c) in rows.extra.iter().enumerate() {
+            let (a, b) = match *c {
+                Constraint::Area { .. } => {
+                    let w = (st.p[i].to_vec2() + st.p[i + 1].to_vec2()) - st.p[n].to_vec2();
+                    (0.5 * w.cross(e), 0.5 * w.dot(v))
+                }
+                Constraint::Distance { i: a, j: b, .. } => {
+                    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+                    if i >= lo && i < hi {
+                        // Chord from P_lo to P_hi; the sign of the distance's gradient
+                        // follows the chord, whichever order the pair was given in.
+                        let u = chords[r];
+                        (u.dot(e), v.cross(u))
+                    } else {
+                        (0.0, 0.0)
+                    }
+                }
+            };
+            js[first + r] = a;
+            q[first + r] = b;
+        }
+    }
+
+    /// Unit chords `(P_hi − P_lo)/|…|` of the distance rows (zero for area rows); `None`
+    /// when a chord has zero length (its direction, and so the gradient, is undefined).
+    fn chords(rows: &Rows<'_>, st: &State) -> Option<Vec<Vec2>> {
+        rows.extra
+            .iter()
+            .map(|c| match *c {
+                Constraint::Area { .. } => Some(Vec2::ZERO),
+                Constraint::Distance { i, j, .. } => {
+                    let (lo, hi) = if i < j { (i, j) } else { (j, i) };
+                    let d = st.p[hi] - st.p[lo];
+                    let len = d.hypot();
+                    (len > 0.0).then(|| d / len)
+                }
+            })
+            .collect()
+    }
+
+    /// Build `J W Jᵀ` and `g − J x`, and solve for `ν`.
+    fn newton_multipliers(
+        &self,
+        rows: &Rows<'_>,
+        st: &State,
+        chords: &[Vec2],
+        resid: &[f64],
+    ) -> Option<Vec<f64>> {
+        let n = st.e.len();
+        let k = rows.k;
+        let mut m = vec![0.0; k * k];
+        let mut jx = vec![0.0; k];
+        let mut js = vec![0.0; k];
+        let mut q = vec![0.0; k];
+        let mut suffix = vec![0.0; k];
+        let mut jt = vec![0.0; k];
+        for i in (0..n).rev() {
+            Self::edge_terms(rows, st, chords, i, &mut js, &mut q);
+            for a in 0..k {
+                suffix[a] += q[a];
+            }
+            let (cl, ct) = (self.length_compliance[i], self.angle_compliance[i]);
+            let s = st.s[i];
+            for a in 0..k {
+                jx[a] += js[a] * s;
+            }
+            if cl != 0.0 {
+                for a in 0..k {
+                    let x = cl * js[a];
+                    for b in a..k {
+                        m[a * k + b] += x * js[b];
+                    }
+                }
+            }
+            if rows.turning {
+                // ∂g/∂δ_i: suffix sums for i ≥ 1; δ_0 only enters the turning row.
+                for a in 0..k {
+                    jt[a] = if i > 0 { suffix[a] } else { 0.0 };
+                }
+                jt[rows.turning_row()] = 1.0;
+                let d = st.delta[i];
+                for a in 0..k {
+                    jx[a] += jt[a] * d;
+                }
+                if ct != 0.0 {
+                    for a in 0..k {
+                        let x = ct * jt[a];
+                        for b in a..k {
+                            m[a * k + b] += x * jt[b];
+                        }
+                    }
+                }
+            }
+        }
+        for a in 0..k {
+            for b in 0..a {
+                m[a * k + b] = m[b * k + a];
+            }
+        }
+        let rhs: Vec<f64> = (0..k).map(|a| jx[a] - resid[a]).collect();
+        solve_spd(&mut m, rhs, k)
+    }
+
+    /// `x ← W Jᵀ ν` (the sign convention of [`Self::newton_multipliers`]).
+    fn apply(&self, rows: &Rows<'_>, st: &mut State, chords: &[Vec2], nu: &[f64]) {
+        let n = st.e.len();
+        let k = rows.k;
+        let mut js = vec![0.0; k];
+        let mut q = vec![0.0; k];
+        let mut suffix = 0.0; // Σ_{i≥j} Σ_a ν_a q_a,i
+        let mut new_s = vec![0.0; n];
+        let mut new_d = vec![0.0; n];
+        for i in (0..n).rev() {
+            Self::edge_terms(rows, st, chords, i, &mut js, &mut q);
+            let (mut gs, mut gq) = (0.0, 0.0);
+            for a in 0..k {
+                gs += nu[a] * js[a];
+                gq += nu[a] * q[a];
+            }
+            suffix += gq;
+            new_s[i] = self.length_compliance[i] * gs;
+            if rows.turning {
+                let g = if i > 0 { suffix } else { 0.0 } + nu[rows.turning_row()];
+                new_d[i] = self.angle_compliance[i] * g;
+            }
+        }
+        st.s = new_s;
+        st.delta = new_d;
+    }
+}
+
+/// A bound on how far any vertex moved in a step: `Σ|Δs_i| + (P/2)·Σ|Δδ_j|` (a turn `Δδ_j`
+/// moves a vertex by `|Δδ_j|` times its distance from `P_j`, at most half the perimeter).
+fn step_size(st: &State, old_s: &[f64], old_d: &[f64], perimeter: f64) -> f64 {
+    let ds: f64 = st.s.iter().zip(old_s).map(|(a, b)| (a - b).abs()).sum();
+    let dd: f64 = st.delta.iter().zip(old_d).map(|(a, b)| (a - b).abs()).sum();
+    ds + 0.5 * perimeter * dd
+}
+
+/// Largest residual relative to its tolerance; the two closure rows count as one vector.
+fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
+    let mut m = resid[0].hypot(resid[1]) / tols[0];
+    for a in 2..resid.len() {
+        m = m.max(resid[a].abs() / tols[a]);
+    }
+    if m.is_nan() {
+        f64::INFINITY
+    } else {
+        m
+    }
+}
+
+/// Solve the symmetric positive semi-definite `k × k` system `m x = rhs` by Cholesky after
+/// scaling to a unit diagonal. `None` when a pivot is below [`PIVOT_TOL`].
+fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
+    let mut scale = vec![0.0; k];
+    for a in 0..k {
+        let d = m[a * k + a];
+        if !(d > 0.0) || !d.is_finite() {
+            return None;
+        }
+        scale[a] = 1.0 / d.sqrt();
+    }
+    for a in 0..k {
+        for b in 0..k {
+            m[a * k + b] *= scale[a] * scale[b];
+        }
+        rhs[a] *= scale[a];
+    }
+    // Cholesky: m = L Lᵀ, L stored in the lower triangle.
+    for j in 0..k {
+        let mut d = m[j * k + j];
+        for p in 0..j {
+            d -= m[j * k + p] * m[j * k + p];
+        }
+        if !(d > PIVOT_TOL) {
+            return None;
+        }
+        let d = d.sqrt();
+        m[j * k + j] = d;
+        for i in j + 1..k {
+            let mut x = m[i * k + j];
+            for p in 0..j {
+                x -= m[i * k + p] * m[j * k + p];
+            }
+            m[i * k + j] = x / d;
+        }
+    }
+    for i in 0..k {
+        let mut x = rhs[i];
+        for p in 0..i {
+            x -= m[i * k + p] * rhs[p];
+        }
+        rhs[i] = x / m[i * k + i];
+    }
+    for i in (0..k).rev() {
+        let mut x = rhs[i];
+        for p in i + 1..k {
+            x -= m[p * k + i] * rhs[p];
+        }
+        rhs[i] = x / m[i * k + i];
+    }
+    for a in 0..k {
+        rhs[a] *= scale[a];
+    }
+    Some(rhs)
+}
