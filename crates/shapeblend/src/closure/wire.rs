@@ -236,14 +236,63 @@ pub struct Wire {
     bend_length: f64,
 }
 
+/// `(sin x, cos x)`; by Taylor polynomials for `|x| ≤ 0.5` (the first omitted terms are below
+/// 5·10⁻¹⁷ relative), which is where the wire's turns almost always are, else by the library.
+#[inline]
+fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > 0.5 {
+        return x.sin_cos();
+    }
+    let z = x * x;
+    // sin x = x (1 − z/3! + z²/5! − … − z⁶/13!), cos x = 1 − z/2! + … + z⁷/14!.
+    let s = x
+        * (1.0
+            + z * (-1.0 / 6.0
+                + z * (1.0 / 120.0
+                    + z * (-1.0 / 5040.0
+                        + z * (1.0 / 362_880.0
+                            + z * (-1.0 / 39_916_800.0 + z * (1.0 / 6_227_020_800.0)))))));
+    let c = 1.0
+        + z * (-0.5
+            + z * (1.0 / 24.0
+                + z * (-1.0 / 720.0
+                    + z * (1.0 / 40_320.0
+                        + z * (-1.0 / 3_628_800.0
+                            + z * (1.0 / 479_001_600.0 + z * (-1.0 / 87_178_291_200.0)))))));
+    (s, c)
+}
+
 /// Unit vector `d` turned by `phi`.
 #[inline]
 fn turn(d: Vec2, phi: f64) -> Vec2 {
     if phi == 0.0 {
         return d;
     }
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+}
+
+/// Sums gathered by a forward pass, from which the `k × k` system of the closure and
+/// turning rows is assembled without another pass (used when there are no extra rows).
+/// With `u_j = P_n − P_j`, `Σ_{j≥1} c_θj u_j u_jᵀ = S0·P_nP_nᵀ − P_n S1ᵀ − S1 P_nᵀ + S2`.
+#[derive(Clone, Copy, Debug, Default)]
+struct Moments {
+    /// `Σ c_Li e_i e_iᵀ` (xx, xy, yy).
+    ee: [f64; 3],
+    /// `Σ e_i s_i`.
+    es: Vec2,
+    /// `Σ_{j≥1} c_θj`.
+    s0: f64,
+    /// `Σ_{j≥1} c_θj P_j`.
+    s1: Vec2,
+    /// `Σ_{j≥1} c_θj P_j P_jᵀ` (xx, xy, yy).
+    s2: [f64; 3],
+    /// `Σ_j c_θj` (with `j = 0`).
+    ct: f64,
+    /// `Σ_{j≥1} δ_j`.
+    d0: f64,
+    /// `Σ_{j≥1} δ_j P_j`.
+    d1: Vec2,
 }
 
 /// Rows of the constraint system for one solve.
@@ -274,6 +323,7 @@ struct State {
     e: Vec<Vec2>,
     v: Vec<Vec2>,
     p: Vec<Point>,
+    mom: Moments,
 }
 
 impl Wire {
@@ -375,9 +425,16 @@ impl Wire {
             delta: vec![0.0; n],
             phi: vec![0.0; n],
             e: vec![Vec2::ZERO; n],
-            v: vec![Vec2::ZERO; n],
+            // Edge vectors are kept only for the general path (extra rows).
+            v: if extra.is_empty() {
+                Vec::new()
+            } else {
+                vec![Vec2::ZERO; n]
+            },
             p: vec![Point::ZERO; n + 1],
+            mom: Moments::default(),
         };
+        let fast = extra.is_empty();
         let tols = self.tolerances(&rows, perimeter);
         let mut resid = vec![0.0; rows.k];
         self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
@@ -402,21 +459,29 @@ impl Wire {
                     }),
                 });
             }
-            let chords = Self::chords(&rows, &st).ok_or(WireFailure::Singular {
+            let singular = WireFailure::Singular {
                 iteration: iterations,
-            })?;
-            let nu = self.newton_multipliers(&rows, &st, &chords, &resid).ok_or(
-                WireFailure::Singular {
-                    iteration: iterations,
-                },
-            )?;
-            old_s.copy_from_slice(&st.s);
-            old_d.copy_from_slice(&st.delta);
-            self.apply(&rows, &mut st, &chords, &nu);
+            };
+            // The current x moves to old_s/old_d (for halving and the step size); the step
+            // overwrites every entry of st.s/st.delta.
+            if fast {
+                let nu = self.fast_multipliers(&rows, &st, &resid).ok_or(singular)?;
+                std::mem::swap(&mut st.s, &mut old_s);
+                std::mem::swap(&mut st.delta, &mut old_d);
+                self.fast_step(lbar, dirs, &rows, &mut st, &nu, &mut resid);
+            } else {
+                let chords = Self::chords(&rows, &st).ok_or(singular)?;
+                let nu = self
+                    .newton_multipliers(&rows, &st, &chords, &resid)
+                    .ok_or(singular)?;
+                std::mem::swap(&mut st.s, &mut old_s);
+                std::mem::swap(&mut st.delta, &mut old_d);
+                self.apply(&rows, &mut st, &chords, &nu);
+                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+            }
             iterations += 1;
             let mut halvings = 0;
             loop {
-                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
                 let m = merit_of(&resid, &tols);
                 if m <= merit.max(1.0) || halvings >= MAX_HALVINGS {
                     if !m.is_finite() {
@@ -434,6 +499,7 @@ impl Wire {
                     st.s[i] = old_s[i] + 0.5 * (st.s[i] - old_s[i]);
                     st.delta[i] = old_d[i] + 0.5 * (st.delta[i] - old_d[i]);
                 }
+                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
             }
             last_step = step_size(&st, &old_s, &old_d, perimeter);
         }
@@ -466,6 +532,119 @@ impl Wire {
             }
         }
         Ok(report)
+    }
+
+    /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`) to the moments.
+    #[inline]
+    fn gather(&self, mom: &mut Moments, i: usize, p: Point, e: Vec2, s: f64, d: f64) {
+        let cl = self.length_compliance[i];
+        let ct = self.angle_compliance[i];
+        mom.ee[0] += cl * e.x * e.x;
+        mom.ee[1] += cl * e.x * e.y;
+        mom.ee[2] += cl * e.y * e.y;
+        mom.es += s * e;
+        mom.ct += ct;
+        if i > 0 {
+            let q = p.to_vec2();
+            mom.s0 += ct;
+            mom.s1 += ct * q;
+            mom.s2[0] += ct * q.x * q.x;
+            mom.s2[1] += ct * q.x * q.y;
+            mom.s2[2] += ct * q.y * q.y;
+            mom.d0 += d;
+            mom.d1 += d * q;
+        }
+    }
+
+    /// `ν` of the closure (and turning) rows from the moments of the last forward pass.
+    fn fast_multipliers(&self, rows: &Rows<'_>, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
+        let m = &st.mom;
+        let a = st.p[st.p.len() - 1].to_vec2();
+        let k = rows.k;
+        let mut mat = vec![0.0; k * k];
+        // Σ c_θ u uᵀ with u_j = a − P_j; perp(u) perp(u)ᵀ = [[u_y², −u_x u_y], [−u_x u_y, u_x²]].
+        let uxx = m.s0 * a.x * a.x - 2.0 * a.x * m.s1.x + m.s2[0];
+        let uxy = m.s0 * a.x * a.y - a.x * m.s1.y - a.y * m.s1.x + m.s2[1];
+        let uyy = m.s0 * a.y * a.y - 2.0 * a.y * m.s1.y + m.s2[2];
+        mat[0] = m.ee[0] + uyy;
+        mat[1] = m.ee[1] - uxy;
+        mat[k] = mat[1];
+        mat[k + 1] = m.ee[2] + uxx;
+        let jd = m.d0 * a - m.d1; // Σ_{j≥1} δ_j (a − P_j)
+        let mut jx = vec![m.es.x - jd.y, m.es.y + jd.x];
+        if rows.turning {
+            let t = rows.turning_row();
+            let c = m.s0 * a - m.s1; // Σ_{j≥1} c_θj (a − P_j)
+            mat[t] = -c.y;
+            mat[k + t] = c.x;
+            mat[t * k] = -c.y;
+            mat[t * k + 1] = c.x;
+            mat[t * k + t] = m.ct;
+            jx.push(resid[t]); // J_turn · x = Σ δ_j, which is the turning residual itself
+        }
+        let rhs: Vec<f64> = (0..k).map(|r| jx[r] - resid[r]).collect();
+        solve_spd(&mut mat, rhs, k)
+    }
+
+    /// One step without extra rows, fused with the next forward pass: for each `i`, the new
+    /// `s_i = c_Li ν_c·e_i` and `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)` from the old
+    /// direction and vertex, then the new direction, edge and vertex.
+    fn fast_step(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        rows: &Rows<'_>,
+        st: &mut State,
+        nu: &[f64],
+        resid: &mut [f64],
+    ) {
+        let n = lbar.len();
+        let a = st.p[n].to_vec2();
+        let nc = Vec2::new(nu[0], nu[1]);
+        let nt = if rows.turning {
+            nu[rows.turning_row()]
+        } else {
+            0.0
+        };
+        let mut phi = 0.0;
+        let mut p = Point::ZERO;
+        let mut turn_sum = 0.0;
+        let mut mom = Moments::default();
+        // st.p[i] is overwritten with the new vertex one step ahead of its old value's use.
+        let mut old_p = Vec2::ZERO;
+        for i in 0..n {
+            let old_e = st.e[i];
+            let old_next = st.p[i + 1].to_vec2();
+            let s = self.length_compliance[i] * nc.dot(old_e);
+            let g = if i > 0 {
+                let u = a - old_p;
+                nc.dot(Vec2::new(-u.y, u.x))
+            } else {
+                0.0
+            };
+            let d = self.angle_compliance[i] * (g + nt);
+            st.s[i] = s;
+            st.delta[i] = d;
+            if i > 0 {
+                phi += d;
+            }
+            turn_sum += d;
+            st.phi[i] = phi;
+            let e = turn(dirs[i], phi);
+            let v = (lbar[i] + s) * e;
+            st.e[i] = e;
+            self.gather(&mut mom, i, p, e, s, d);
+            p += v;
+            st.p[i + 1] = p;
+            old_p = old_next;
+        }
+        st.p[0] = Point::ZERO;
+        st.mom = mom;
+        resid[0] = p.x;
+        resid[1] = p.y;
+        if rows.turning {
+            resid[rows.turning_row()] = turn_sum;
+        }
     }
 
     /// Tolerance of each row (closure rows share the gap tolerance).
@@ -501,21 +680,27 @@ impl Wire {
         let mut p = Point::ZERO;
         let mut twice_area = 0.0;
         let mut turn_sum = 0.0;
+        let mut mom = Moments::default();
         st.p[0] = p;
         for i in 0..n {
+            let d = st.delta[i];
             if i > 0 {
-                phi += st.delta[i];
+                phi += d;
             }
-            turn_sum += st.delta[i];
+            turn_sum += d;
             st.phi[i] = phi;
             let e = turn(dirs[i], phi);
             let v = (lbar[i] + st.s[i]) * e;
             st.e[i] = e;
-            st.v[i] = v;
+            if let Some(slot) = st.v.get_mut(i) {
+                *slot = v;
+            }
+            self.gather(&mut mom, i, p, e, st.s[i], d);
             twice_area += p.to_vec2().cross(v);
             p += v;
             st.p[i + 1] = p;
         }
+        st.mom = mom;
         resid[0] = p.x;
         resid[1] = p.y;
         if rows.turning {
