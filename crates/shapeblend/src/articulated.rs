@@ -91,15 +91,18 @@ impl Limb {
         (joints, dirs)
     }
 
-    /// Whether the outline of `pose` is a simple ring: every joint bends by less than 150°
+    /// Whether the outline of `pose` is a simple ring: every joint bends by at most 150°
     /// and every segment's inner side keeps at least 5 % of its length after the miters at
     /// both ends (`L_k − h·(|tan(β_{k−1}/2)| + |tan(β_k/2)|) ≥ 0.05·L_k`).
     pub fn is_valid(&self, pose: &Pose) -> bool {
         let h = 0.5 * self.width;
         let m = self.segments.len();
         let miter = |j: Option<&f64>| j.map_or(0.0, |b| (0.5 * b).tan().abs());
-        let joints_ok =
-            pose.joints.len() + 1 == m && pose.joints.iter().all(|b| b.abs() < 150f64.to_radians());
+        let joints_ok = pose.joints.len() + 1 == m
+            && pose
+                .joints
+                .iter()
+                .all(|b| b.abs() <= 150f64.to_radians() + 1e-12);
         joints_ok
             && (0..m).all(|k| {
                 let before = if k > 0 {

@@ -466,7 +466,10 @@ impl Blend {
         let extra = self.constraints_at(t);
         let mut wire_dirs = None;
         let effective = self.effective_closure();
-        if self.closure != Closure::Auto && effective == Closure::Wire {
+        // Only auto's own choice of the wire may fall back to the edge tweak; an explicit
+        // request, and the constraints, report the wire's failure.
+        let auto_wire = matches!(self.auto, Some((AutoChoice::UseWire, _)));
+        if effective == Closure::Wire && !auto_wire {
             wire_dirs =
                 Some(self.close_by_wire(t, &lbar, &dirs, &extra, &mut lengths, &mut diag)?);
         } else {

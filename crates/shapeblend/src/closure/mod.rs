@@ -14,6 +14,7 @@
 
 pub mod auto;
 mod edge_tweak;
+mod newton;
 mod wire;
 
 pub use auto::{AutoChoice, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};

@@ -109,6 +109,7 @@ use std::f64::consts::TAU;
 use kurbo::{Point, Vec2};
 
 use super::edge_tweak::{EdgeTweak, TOL_FRACTION};
+use super::newton;
 
 /// Closure tolerance: the gap must be at most this times the in-between's perimeter.
 pub const GAP_TOL: f64 = 1e-12;
@@ -124,6 +125,10 @@ pub const ANGLE_RIGID_TOL: f64 = 1e-12;
 
 /// Default bound on the number of Newton steps.
 pub const MAX_ITERATIONS: usize = 60;
+
+/// Gauss–Newton steps (cheap, linearly convergent) before switching to Newton steps with
+/// the closure's curvature (quadratically convergent), when there are no extra rows.
+pub const GN_STEPS: usize = 5;
 
 /// Most step halvings per Newton step.
 pub const MAX_HALVINGS: usize = 30;
@@ -264,7 +269,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 
 /// Unit vector `d` turned by `phi`.
 #[inline]
-fn turn(d: Vec2, phi: f64) -> Vec2 {
+pub(crate) fn turn(d: Vec2, phi: f64) -> Vec2 {
     if phi == 0.0 {
         return d;
     }
@@ -295,23 +300,16 @@ struct Moments {
     d1: Vec2,
 }
 
-/// Rows of the constraint system for one solve.
-struct Rows<'a> {
+/// Rows of the Gauss–Newton system without extra rows: closure (2) and, unless the angles
+/// are rigid, turning (1).
+struct Rows {
     turning: bool,
-    extra: &'a [Constraint],
     k: usize,
 }
 
-impl Rows<'_> {
+impl Rows {
     fn turning_row(&self) -> usize {
         2
-    }
-    fn first_extra(&self) -> usize {
-        if self.turning {
-            3
-        } else {
-            2
-        }
     }
 }
 
@@ -321,7 +319,6 @@ struct State {
     delta: Vec<f64>,
     phi: Vec<f64>,
     e: Vec<Vec2>,
-    v: Vec<Vec2>,
     p: Vec<Point>,
     mom: Moments,
 }
@@ -414,75 +411,151 @@ impl Wire {
             }
         }
         let turning = self.angle_compliance.iter().any(|&c| c > 0.0);
-        let rows = Rows {
-            turning,
-            extra,
-            k: 2 + usize::from(turning) + extra.len(),
-        };
         let perimeter: f64 = lbar.iter().map(|l| l.abs()).sum();
-        let mut st = State {
-            s: vec![0.0; n],
-            delta: vec![0.0; n],
-            phi: vec![0.0; n],
-            e: vec![Vec2::ZERO; n],
-            // Edge vectors are kept only for the general path (extra rows).
-            v: if extra.is_empty() {
-                Vec::new()
-            } else {
-                vec![Vec2::ZERO; n]
-            },
-            p: vec![Point::ZERO; n + 1],
-            mom: Moments::default(),
+        let step_tol = STEP_TOL * perimeter;
+        // (lengths changes, direction changes φ, unit directions) of the solution, and the
+        // gap and steps taken.
+        let (s, phi, e, gap0, iterations) = if extra.is_empty() {
+            let rows = Rows {
+                turning,
+                k: 2 + usize::from(turning),
+            };
+            let tols = tolerances(extra, turning, perimeter);
+            let mut st = State {
+                s: vec![0.0; n],
+                delta: vec![0.0; n],
+                phi: vec![0.0; n],
+                e: vec![Vec2::ZERO; n],
+                p: vec![Point::ZERO; n + 1],
+                mom: Moments::default(),
+            };
+            let mut resid = vec![0.0; rows.k];
+            self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+            let gap0 = st.p[n].to_vec2();
+            let budget = settings.max_iterations.min(GN_STEPS);
+            match self.gauss_newton(
+                lbar, dirs, &rows, &tols, step_tol, budget, &mut st, &mut resid,
+            )? {
+                Some(iterations) => (st.s, st.phi, st.e, gap0, iterations),
+                None if budget >= settings.max_iterations => {
+                    return Err(WireFailure::NotConverged {
+                        iterations: budget,
+                        residual: merit_of(&resid, &tols),
+                    })
+                }
+                None => {
+                    // Slow: continue from here with Newton steps that include the curvature.
+                    let tols = tolerances(extra, false, perimeter);
+                    let pr = newton::Problem {
+                        lbar,
+                        dirs,
+                        extra,
+                        cl: &self.length_compliance,
+                        ct: &self.angle_compliance,
+                        tols: &tols,
+                        perimeter,
+                        step_tol,
+                        max_iterations: settings.max_iterations,
+                    };
+                    let mut it = newton::Iterate::new(n, 2);
+                    it.s = st.s;
+                    it.phi = st.phi;
+                    it.evaluate(&pr);
+                    let iterations = newton::solve(&pr, &mut it, budget)?;
+                    (it.s, it.phi, it.e, gap0, iterations)
+                }
+            }
+        } else {
+            let tols = tolerances(extra, false, perimeter);
+            let pr = newton::Problem {
+                lbar,
+                dirs,
+                extra,
+                cl: &self.length_compliance,
+                ct: &self.angle_compliance,
+                tols: &tols,
+                perimeter,
+                step_tol,
+                max_iterations: settings.max_iterations,
+            };
+            let mut it = newton::Iterate::new(n, 2 + extra.len());
+            it.evaluate(&pr);
+            let gap0 = it.p[n].to_vec2();
+            let iterations = newton::solve(&pr, &mut it, 0)?;
+            (it.s, it.phi, it.e, gap0, iterations)
         };
-        let fast = extra.is_empty();
-        let tols = self.tolerances(&rows, perimeter);
-        let mut resid = vec![0.0; rows.k];
-        self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
-        let gap0 = st.p[n].to_vec2();
-        let mut merit = merit_of(&resid, &tols);
+        // Fix the free rotation: Σ L̄_i φ_i = 0.
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..n {
+            num += lbar[i] * phi[i];
+            den += lbar[i];
+        }
+        let psi = if den != 0.0 { -num / den } else { 0.0 };
+        let (sp, cp) = psi.sin_cos();
+        let mut report = WireReport {
+            gap: gap0,
+            iterations,
+            ..WireReport::default()
+        };
+        let mut closed = Vec2::ZERO;
+        for i in 0..n {
+            let d = e[i];
+            out_dirs[i] = Vec2::new(cp * d.x - sp * d.y, sp * d.x + cp * d.y);
+            let l = lbar[i] + s[i];
+            lengths[i] = l;
+            closed += l * d;
+            let ds = s[i].abs();
+            report.max_length_change = report.max_length_change.max(ds);
+            report.max_relative = report.max_relative.max(ds / lbar[i].abs());
+            let turn = phi[i] - phi[(i + n - 1) % n];
+            report.max_angle_change = report.max_angle_change.max(turn.abs());
+            if l.is_nan() || l <= 0.0 {
+                report.non_positive += 1;
+                report.first_non_positive.get_or_insert(i);
+            }
+        }
+        report.relative_gap = closed.hypot() / perimeter;
+        Ok(report)
+    }
+
+    /// At most `budget` Gauss–Newton steps without extra rows (see the module documentation);
+    /// `Some(steps)` when converged, `None` when the budget ran out first.
+    #[allow(clippy::too_many_arguments)]
+    fn gauss_newton(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        rows: &Rows,
+        tols: &[f64],
+        step_tol: f64,
+        budget: usize,
+        st: &mut State,
+        resid: &mut [f64],
+    ) -> Result<Option<usize>, WireFailure> {
+        let n = lbar.len();
+        let perimeter = step_tol / STEP_TOL;
+        let mut merit = merit_of(resid, tols);
         let mut old_s = vec![0.0; n];
         let mut old_d = vec![0.0; n];
         let mut iterations = 0;
         let mut last_step = f64::INFINITY;
-        let step_tol = STEP_TOL * perimeter;
-        // Converged when the residuals pass and, unless the interpolated polygon already
-        // closes, the last step was negligible.
-        let done = |merit: f64, step: f64, it: usize| merit <= 1.0 && (it == 0 || step <= step_tol);
-        while !done(merit, last_step, iterations) {
-            if iterations >= settings.max_iterations {
-                return Err(WireFailure::NotConverged {
-                    iterations,
-                    residual: merit.max(if last_step.is_finite() {
-                        last_step / step_tol
-                    } else {
-                        f64::INFINITY
-                    }),
-                });
+        while !(merit <= 1.0 && (iterations == 0 || last_step <= step_tol)) {
+            if iterations >= budget {
+                return Ok(None);
             }
             let singular = WireFailure::Singular {
                 iteration: iterations,
             };
             // The current x moves to old_s/old_d (for halving and the step size); the step
             // overwrites every entry of st.s/st.delta.
-            if fast {
-                let nu = self.fast_multipliers(&rows, &st, &resid).ok_or(singular)?;
-                std::mem::swap(&mut st.s, &mut old_s);
-                std::mem::swap(&mut st.delta, &mut old_d);
-                self.fast_step(lbar, dirs, &rows, &mut st, &nu, &mut resid);
-            } else {
-                let chords = Self::chords(&rows, &st).ok_or(singular)?;
-                let nu = self
-                    .newton_multipliers(&rows, &st, &chords, &resid)
-                    .ok_or(singular)?;
-                std::mem::swap(&mut st.s, &mut old_s);
-                std::mem::swap(&mut st.delta, &mut old_d);
-                self.apply(&rows, &mut st, &chords, &nu);
-                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
-            }
+            let nu = self.fast_multipliers(rows, st, resid).ok_or(singular)?;
+            std::mem::swap(&mut st.s, &mut old_s);
+            std::mem::swap(&mut st.delta, &mut old_d);
+            self.fast_step(lbar, dirs, rows, st, &nu, resid);
             iterations += 1;
             let mut halvings = 0;
             loop {
-                let m = merit_of(&resid, &tols);
+                let m = merit_of(resid, tols);
                 if m <= merit.max(1.0) || halvings >= MAX_HALVINGS {
                     if !m.is_finite() {
                         return Err(WireFailure::NotConverged {
@@ -499,39 +572,11 @@ impl Wire {
                     st.s[i] = old_s[i] + 0.5 * (st.s[i] - old_s[i]);
                     st.delta[i] = old_d[i] + 0.5 * (st.delta[i] - old_d[i]);
                 }
-                self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+                self.evaluate(lbar, dirs, rows, st, resid);
             }
-            last_step = step_size(&st, &old_s, &old_d, perimeter);
+            last_step = step_size(st, &old_s, &old_d, perimeter);
         }
-        // Fix the free rotation: Σ L̄_i φ_i = 0.
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..n {
-            num += lbar[i] * st.phi[i];
-            den += lbar[i];
-        }
-        let psi = if den != 0.0 { -num / den } else { 0.0 };
-        let (sp, cp) = psi.sin_cos();
-        let mut report = WireReport {
-            gap: gap0,
-            iterations,
-            relative_gap: st.p[n].to_vec2().hypot() / perimeter,
-            ..WireReport::default()
-        };
-        for i in 0..n {
-            let e = st.e[i];
-            out_dirs[i] = Vec2::new(cp * e.x - sp * e.y, sp * e.x + cp * e.y);
-            let l = lbar[i] + st.s[i];
-            lengths[i] = l;
-            let ds = st.s[i].abs();
-            report.max_length_change = report.max_length_change.max(ds);
-            report.max_relative = report.max_relative.max(ds / lbar[i].abs());
-            report.max_angle_change = report.max_angle_change.max(st.delta[i].abs());
-            if l.is_nan() || l <= 0.0 {
-                report.non_positive += 1;
-                report.first_non_positive.get_or_insert(i);
-            }
-        }
-        Ok(report)
+        Ok(Some(iterations))
     }
 
     /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`) to the moments.
@@ -557,7 +602,7 @@ impl Wire {
     }
 
     /// `ν` of the closure (and turning) rows from the moments of the last forward pass.
-    fn fast_multipliers(&self, rows: &Rows<'_>, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
+    fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
         let m = &st.mom;
         let a = st.p[st.p.len() - 1].to_vec2();
         let k = rows.k;
@@ -593,7 +638,7 @@ impl Wire {
         &self,
         lbar: &[f64],
         dirs: &[Vec2],
-        rows: &Rows<'_>,
+        rows: &Rows,
         st: &mut State,
         nu: &[f64],
         resid: &mut [f64],
@@ -647,38 +692,18 @@ impl Wire {
         }
     }
 
-    /// Tolerance of each row (closure rows share the gap tolerance).
-    fn tolerances(&self, rows: &Rows<'_>, perimeter: f64) -> Vec<f64> {
-        let mut tols = vec![GAP_TOL * perimeter; rows.k];
-        if rows.turning {
-            tols[rows.turning_row()] = GAP_TOL;
-        }
-        for (r, c) in rows.extra.iter().enumerate() {
-            tols[rows.first_extra() + r] = match *c {
-                Constraint::Area { target } => {
-                    EXTRA_TOL * target.abs().max(1e-6 * perimeter * perimeter)
-                }
-                Constraint::Distance { target, .. } => {
-                    EXTRA_TOL * target.abs().max(1e-6 * perimeter)
-                }
-            };
-        }
-        tols
-    }
-
     /// Forward pass: directions, edge vectors, vertices and the residuals of all rows.
     fn evaluate(
         &self,
         lbar: &[f64],
         dirs: &[Vec2],
-        rows: &Rows<'_>,
+        rows: &Rows,
         st: &mut State,
         resid: &mut [f64],
     ) {
         let n = lbar.len();
         let mut phi = 0.0;
         let mut p = Point::ZERO;
-        let mut twice_area = 0.0;
         let mut turn_sum = 0.0;
         let mut mom = Moments::default();
         st.p[0] = p;
@@ -692,11 +717,7 @@ impl Wire {
             let e = turn(dirs[i], phi);
             let v = (lbar[i] + st.s[i]) * e;
             st.e[i] = e;
-            if let Some(slot) = st.v.get_mut(i) {
-                *slot = v;
-            }
             self.gather(&mut mom, i, p, e, st.s[i], d);
-            twice_area += p.to_vec2().cross(v);
             p += v;
             st.p[i + 1] = p;
         }
@@ -706,164 +727,6 @@ impl Wire {
         if rows.turning {
             resid[rows.turning_row()] = turn_sum;
         }
-        for (r, c) in rows.extra.iter().enumerate() {
-            resid[rows.first_extra() + r] = match *c {
-                Constraint::Area { target } => 0.5 * twice_area - target,
-                Constraint::Distance { i, j, target } => (st.p[j] - st.p[i]).hypot() - target,
-            };
-        }
-    }
-
-    /// Per-edge Jacobian entries of edge `i`: `js[a] = ∂g_a/∂s_i` and the summands
-    /// `q[a]` whose suffix sums are `∂g_a/∂δ_j`.
-    #[inline]
-    fn edge_terms(
-        rows: &Rows<'_>,
-        st: &State,
-        chords: &[Vec2],
-        i: usize,
-        js: &mut [f64],
-        q: &mut [f64],
-    ) {
-        let n = st.e.len();
-        let (e, v) = (st.e[i], st.v[i]);
-        js[0] = e.x;
-        js[1] = e.y;
-        q[0] = -v.y;
-        q[1] = v.x;
-        if rows.turning {
-            js[2] = 0.0;
-            q[2] = 0.0;
-        }
-        let first = rows.first_extra();
-        for (r, c) in rows.extra.iter().enumerate() {
-            let (a, b) = match *c {
-                Constraint::Area { .. } => {
-                    let w = (st.p[i].to_vec2() + st.p[i + 1].to_vec2()) - st.p[n].to_vec2();
-                    (0.5 * w.cross(e), 0.5 * w.dot(v))
-                }
-                Constraint::Distance { i: a, j: b, .. } => {
-                    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-                    if i >= lo && i < hi {
-                        // Chord from P_lo to P_hi; the sign of the distance's gradient
-                        // follows the chord, whichever order the pair was given in.
-                        let u = chords[r];
-                        (u.dot(e), v.cross(u))
-                    } else {
-                        (0.0, 0.0)
-                    }
-                }
-            };
-            js[first + r] = a;
-            q[first + r] = b;
-        }
-    }
-
-    /// Unit chords `(P_hi − P_lo)/|…|` of the distance rows (zero for area rows); `None`
-    /// when a chord has zero length (its direction, and so the gradient, is undefined).
-    fn chords(rows: &Rows<'_>, st: &State) -> Option<Vec<Vec2>> {
-        rows.extra
-            .iter()
-            .map(|c| match *c {
-                Constraint::Area { .. } => Some(Vec2::ZERO),
-                Constraint::Distance { i, j, .. } => {
-                    let (lo, hi) = if i < j { (i, j) } else { (j, i) };
-                    let d = st.p[hi] - st.p[lo];
-                    let len = d.hypot();
-                    (len > 0.0).then(|| d / len)
-                }
-            })
-            .collect()
-    }
-
-    /// Build `J W Jᵀ` and `g − J x`, and solve for `ν`.
-    fn newton_multipliers(
-        &self,
-        rows: &Rows<'_>,
-        st: &State,
-        chords: &[Vec2],
-        resid: &[f64],
-    ) -> Option<Vec<f64>> {
-        let n = st.e.len();
-        let k = rows.k;
-        let mut m = vec![0.0; k * k];
-        let mut jx = vec![0.0; k];
-        let mut js = vec![0.0; k];
-        let mut q = vec![0.0; k];
-        let mut suffix = vec![0.0; k];
-        let mut jt = vec![0.0; k];
-        for i in (0..n).rev() {
-            Self::edge_terms(rows, st, chords, i, &mut js, &mut q);
-            for a in 0..k {
-                suffix[a] += q[a];
-            }
-            let (cl, ct) = (self.length_compliance[i], self.angle_compliance[i]);
-            let s = st.s[i];
-            for a in 0..k {
-                jx[a] += js[a] * s;
-            }
-            if cl != 0.0 {
-                for a in 0..k {
-                    let x = cl * js[a];
-                    for b in a..k {
-                        m[a * k + b] += x * js[b];
-                    }
-                }
-            }
-            if rows.turning {
-                // ∂g/∂δ_i: suffix sums for i ≥ 1; δ_0 only enters the turning row.
-                for a in 0..k {
-                    jt[a] = if i > 0 { suffix[a] } else { 0.0 };
-                }
-                jt[rows.turning_row()] = 1.0;
-                let d = st.delta[i];
-                for a in 0..k {
-                    jx[a] += jt[a] * d;
-                }
-                if ct != 0.0 {
-                    for a in 0..k {
-                        let x = ct * jt[a];
-                        for b in a..k {
-                            m[a * k + b] += x * jt[b];
-                        }
-                    }
-                }
-            }
-        }
-        for a in 0..k {
-            for b in 0..a {
-                m[a * k + b] = m[b * k + a];
-            }
-        }
-        let rhs: Vec<f64> = (0..k).map(|a| jx[a] - resid[a]).collect();
-        solve_spd(&mut m, rhs, k)
-    }
-
-    /// `x ← W Jᵀ ν` (the sign convention of [`Self::newton_multipliers`]).
-    fn apply(&self, rows: &Rows<'_>, st: &mut State, chords: &[Vec2], nu: &[f64]) {
-        let n = st.e.len();
-        let k = rows.k;
-        let mut js = vec![0.0; k];
-        let mut q = vec![0.0; k];
-        let mut suffix = 0.0; // Σ_{i≥j} Σ_a ν_a q_a,i
-        let mut new_s = vec![0.0; n];
-        let mut new_d = vec![0.0; n];
-        for i in (0..n).rev() {
-            Self::edge_terms(rows, st, chords, i, &mut js, &mut q);
-            let (mut gs, mut gq) = (0.0, 0.0);
-            for a in 0..k {
-                gs += nu[a] * js[a];
-                gq += nu[a] * q[a];
-            }
-            suffix += gq;
-            new_s[i] = self.length_compliance[i] * gs;
-            if rows.turning {
-                let g = if i > 0 { suffix } else { 0.0 } + nu[rows.turning_row()];
-                new_d[i] = self.angle_compliance[i] * g;
-            }
-        }
-        st.s = new_s;
-        st.delta = new_d;
     }
 }
 
@@ -875,8 +738,26 @@ fn step_size(st: &State, old_s: &[f64], old_d: &[f64], perimeter: f64) -> f64 {
     ds + 0.5 * perimeter * dd
 }
 
+/// Tolerance of each row: closure rows (2), then the turning row if `turning`, then
+/// `extra`.
+fn tolerances(extra: &[Constraint], turning: bool, perimeter: f64) -> Vec<f64> {
+    let mut tols = vec![GAP_TOL * perimeter; 2];
+    if turning {
+        tols.push(GAP_TOL);
+    }
+    for c in extra {
+        tols.push(match *c {
+            Constraint::Area { target } => {
+                EXTRA_TOL * target.abs().max(1e-6 * perimeter * perimeter)
+            }
+            Constraint::Distance { target, .. } => EXTRA_TOL * target.abs().max(1e-6 * perimeter),
+        });
+    }
+    tols
+}
+
 /// Largest residual relative to its tolerance; the two closure rows count as one vector.
-fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
+pub(crate) fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
     let mut m = resid[0].hypot(resid[1]) / tols[0];
     for a in 2..resid.len() {
         m = m.max(resid[a].abs() / tols[a]);
@@ -890,7 +771,7 @@ fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
 
 /// Solve the symmetric positive semi-definite `k × k` system `m x = rhs` by Cholesky after
 /// scaling to a unit diagonal. `None` when a pivot is below [`PIVOT_TOL`].
-fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
+pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
     let mut scale = vec![0.0; k];
     for a in 0..k {
         let d = m[a * k + a];
