@@ -265,13 +265,13 @@ impl Blend {
         let la = fa.lengths().to_vec();
         let lb = fb.lengths().to_vec();
         let tweak = EdgeTweak::new(&la, &lb);
-        if !(options.bend_weight > 0.0) {
+        if options.bend_weight.is_nan() || options.bend_weight <= 0.0 {
             return Err(Error::InvalidOption(format!(
                 "bend weight {} is not positive",
                 options.bend_weight
             )));
         }
-        if !(options.auto_threshold >= 0.0) {
+        if options.auto_threshold.is_nan() || options.auto_threshold < 0.0 {
             return Err(Error::InvalidOption(format!(
                 "auto threshold {} is negative or not a number",
                 options.auto_threshold

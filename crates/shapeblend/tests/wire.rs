@@ -119,6 +119,7 @@ fn wrap(a: f64) -> f64 {
 
 /// The wire objective `Σ s²/c_L + Σ δ²/c_θ` of a closed polygon, with the turn changes
 /// measured from the directions.
+#[allow(clippy::needless_range_loop)]
 fn objective(wire: &Wire, p: &Problem, lengths: &[f64], out: &[Vec2]) -> f64 {
     let n = lengths.len();
     let change = |i: usize| wrap(out[i].angle() - p.dirs[i].angle());

@@ -83,7 +83,7 @@ pub fn excess(la: &[f64], lb: &[f64], lbar: &[f64], lengths: &[f64]) -> f64 {
 /// assert_eq!(choose(0.0, 1, 0.1), AutoChoice::UseWire);
 /// ```
 pub fn choose(excess: f64, non_positive: usize, threshold: f64) -> AutoChoice {
-    if non_positive > 0 || !(excess <= threshold) {
+    if non_positive > 0 || excess.is_nan() || excess > threshold {
         AutoChoice::UseWire
     } else {
         AutoChoice::KeepEdgeTweak

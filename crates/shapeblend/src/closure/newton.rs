@@ -110,7 +110,7 @@ impl Tridiagonal {
             }
             let scale =
                 if j > 0 { off[j - 1].abs() } else { 0.0 } + off.get(j).map_or(0.0, |o| o.abs());
-            if !(diag[j] > PIVOT_TOL * scale) || !diag[j].is_finite() {
+            if diag[j].is_nan() || diag[j] <= PIVOT_TOL * scale || !diag[j].is_finite() {
                 return None;
             }
         }
@@ -122,8 +122,8 @@ impl Tridiagonal {
         for j in 1..m {
             r[j] -= self.l[j] * r[j - 1];
         }
-        for j in 0..m {
-            r[j] /= self.d[j];
+        for (x, d) in r.iter_mut().zip(&self.d) {
+            *x /= d;
         }
         for j in (0..m.saturating_sub(1)).rev() {
             r[j] -= self.l[j + 1] * r[j + 1];
@@ -156,8 +156,8 @@ impl Hessian<'_> {
                 }
             }
             None => {
-                for i in 0..n {
-                    rs[i] *= 0.5 * self.cl[i];
+                for (x, c) in rs.iter_mut().zip(self.cl) {
+                    *x *= 0.5 * c;
                 }
                 rp.iter_mut().for_each(|x| *x = 0.0);
             }
@@ -365,10 +365,8 @@ pub(crate) fn solve(
             if curved {
                 // The curved step made things worse: take the plain one from the old point.
                 curved = false;
-                for i in 0..n {
-                    it.s[i] = old_s[i];
-                    it.phi[i] = old_p[i];
-                }
+                it.s.copy_from_slice(&old_s);
+                it.phi.copy_from_slice(&old_p);
                 it.evaluate(pr);
                 (ds, dp, nu_new) = step(pr, it, None).ok_or(singular)?;
                 continue;

@@ -66,35 +66,53 @@
 //!
 //! With `x = (s, δ)`, the diagonal compliance `W = diag(c_L, c_θ)` and the `k × (2n)` Jacobian
 //! `J` of the `k` constraint rows, the Lagrangian is `Φ = xᵀW⁻¹x + 2νᵀg(x)` (the factor 2 only
-//! scales `ν`). Each iteration linearises the constraints at the current `x` and solves the
-//! quadratic problem `min xₙᵀW⁻¹xₙ` s.t. `g(x) + J(xₙ − x) = 0` exactly (Gauss–Newton /
-//! sequential quadratic programming without the constraints' curvature in the Hessian):
+//! scales `ν`). A Gauss–Newton step (sequential quadratic programming without the constraints'
+//! curvature) linearises the constraints at the current `x` and solves the quadratic problem
+//! `min xₙᵀW⁻¹xₙ` s.t. `g(x) + J(xₙ − x) = 0` exactly:
 //!
 //! ```text
-//! xₙ = −W Jᵀ ν,    (J W Jᵀ) ν = g(x) − J x        — a k × k system, k = 3 + extra rows
+//! xₙ = W Jᵀ ν,    (J W Jᵀ) ν = J x − g(x)        — a k × k system
 //! ```
 //!
-//! which is eq. 9–17 again when `δ ≡ 0` (then `k = 2`, `J W Jᵀ` is eq. 10–12, `−W Jᵀ ν` is
-//! eq. 17). A fixed point satisfies `W⁻¹x + Jᵀν = 0` and `g = 0`: the exact first-order
-//! conditions of the wire problem. The Jacobian columns are cheap:
+//! which is eq. 9–17 again when `δ ≡ 0` (then `k = 2`, `J W Jᵀ` is eq. 10–12 and `xₙ` is
+//! eq. 17 with `ν = −λ/2`). A fixed point satisfies `W⁻¹x = Jᵀν` and `g = 0`: the exact
+//! first-order conditions of the wire problem. The Jacobian columns are cheap:
 //!
 //! ```text
 //! ∂(Σ v_i)/∂s_i = e_i,     ∂(Σ v_i)/∂δ_j = perp(Σ_{i≥j} v_i) = perp(P_n − P_j)   (j ≥ 1)
-//! ∂A/∂s_i = ½ (P_i + P_{i+1} − P_n) × e_i,   ∂A/∂δ_j = Σ_{i≥j} ½ (P_i + P_{i+1} − P_n)·v_i
-//! ∂|P_J − P_I|/∂s_i = u·e_i,   ∂|P_J − P_I|/∂δ_j = Σ_{i≥j} v_i × u   (I ≤ i < J, u the unit chord)
+//! ∂(Σ δ_i)/∂δ_j = 1
 //! ```
 //!
-//! — suffix sums, so one backward pass builds `J W Jᵀ` and `J x` in `O(n k²)`, a second one
-//! applies `xₙ = −W Jᵀ ν`, and a forward pass (one `sin_cos` per rotated edge) evaluates `g`.
-//! The `k × k` system is solved by Cholesky after symmetric diagonal scaling; a pivot below
+//! so, with the closure and turning rows only (`k = 3`, or 2 for rigid angles), the entries
+//! of `J W Jᵀ` and `J x` are moments such as `Σ c_θj (P_n − P_j)(P_n − P_j)ᵀ`, expanded into
+//! sums over `P_j` that the forward pass gathers while it evaluates `g` (one `sin_cos` per
+//! rotated edge), and the update `s_i = c_Li ν_c·e_i`, `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)`
+//! is fused into the next forward pass: one `O(n)` pass per step.
+//!
+//! Gauss–Newton converges only linearly (the neglected curvature `ν·∇²g` sets the rate).
+//! After [`GN_STEPS`] steps, and from the start when there are extra rows, the solver
+//! switches to Newton steps that include the closure's curvature. In *direction* variables
+//! (`φ_i`, the change of edge `i`'s direction, `δ_i = φ_i − φ_{i−1}`) the closure is separable,
+//! so its curvature is block diagonal and the Hessian of the Lagrangian is block tridiagonal:
+//! each step factors one tridiagonal matrix and solves it `k + 1` times, `O(n k)`; the
+//! multipliers again come from a `k × k` system. The area and distance rows contribute their
+//! gradients (`∂A/∂v_i = ½ perp(P_i + P_{i+1} − P_n)`, `∂|P_J − P_I|/∂v_i = u` for
+//! `I ≤ i < J`, `u` the unit chord) but not their curvature, which is dense. See the `newton`
+//! module for the formulas.
+//!
+//! `k × k` systems are solved by Cholesky after symmetric diagonal scaling; a pivot below
 //! [`PIVOT_TOL`] is reported as [`WireFailure::Singular`] (for instance, contradictory
 //! distances). When a step increases the largest scaled residual it is halved (at most
-//! [`MAX_HALVINGS`] times).
+//! [`MAX_HALVINGS`] times); a curved Newton step that does so, or whose Hessian is not
+//! positive definite, is replaced by the plain one.
 //!
 //! Convergence: the closure gap `|Σ ℓ_i e_i| ≤ GAP_TOL · Σ L̄_i`, each extra row within
 //! [`EXTRA_TOL`] of its target (relative), and the last step moved no vertex by more than
 //! [`STEP_TOL`] `· Σ L̄_i` (so the result is the equilibrium, not just some closed polygon).
-//! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`].
+//! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`]. Heavily constrained,
+//! nearly rigid shapes (a six-vertex arm asked to keep its area and three distances) can end
+//! there: the constraints then fight the stiff edges, the multipliers grow to 10⁶ and the
+//! residual stalls above the tolerance.
 //!
 //! # Frame
 //!
@@ -330,7 +348,12 @@ impl Wire {
     /// differ in length, are empty, or `bend_weight` is not positive.
     pub fn new(la: &[f64], lb: &[f64], rotation: &[f64], bend_weight: f64) -> Option<Wire> {
         let n = la.len();
-        if n == 0 || lb.len() != n || rotation.len() != n || !(bend_weight > 0.0) {
+        if n == 0
+            || lb.len() != n
+            || rotation.len() != n
+            || bend_weight.is_nan()
+            || bend_weight <= 0.0
+        {
             return None;
         }
         let tweak = EdgeTweak::new(la, lb);
@@ -775,7 +798,7 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
     let mut scale = vec![0.0; k];
     for a in 0..k {
         let d = m[a * k + a];
-        if !(d > 0.0) || !d.is_finite() {
+        if d.is_nan() || d <= 0.0 || !d.is_finite() {
             return None;
         }
         scale[a] = 1.0 / d.sqrt();
@@ -792,7 +815,7 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
         for p in 0..j {
             d -= m[j * k + p] * m[j * k + p];
         }
-        if !(d > PIVOT_TOL) {
+        if d.is_nan() || d <= PIVOT_TOL {
             return None;
         }
         let d = d.sqrt();
