@@ -8,8 +8,11 @@
 //! rotating arm withers and kinks appear. The intrinsic method instead interpolates how the
 //! outline is *drawn* — edge lengths and turning angles, like turtle graphics (eq. 1–5) — then
 //! closes the resulting polygon with the least weighted change of edge lengths ([`EdgeTweak`],
-//! eq. 6–17), walks its edges (eq. 18), and places it by an anchor point path and an angle
-//! line (section 3, [`Anchor`], [`AngleLine`]).
+//! eq. 6–17) or, where that would stretch edges too much, of lengths and angles together
+//! ([`Wire`], section 2.2; [`Closure::Auto`] chooses), optionally keeping the area and chosen
+//! vertex distances ([`BlendOptions::keep_area`], [`BlendOptions::distances`], section 4),
+//! walks its edges (eq. 18), and places it by an anchor point path and an angle line
+//! (section 3, [`Anchor`], [`AngleLine`]).
 //!
 //! The data flow is *read → correspond → blend → place → write*; this crate holds the pure
 //! computation (no I/O):
@@ -19,7 +22,8 @@
 //!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`ShapeBlend`] for
 //!   several contours;
 //! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
-//! * [`articulated`]: limbs of rigid segments whose true in-betweens are known.
+//! * [`articulated`]: limbs of rigid segments whose true in-betweens are known, and the
+//!   benchmark built from them ([`articulated::benchmark_cases`]).
 //!
 //! ```
 //! use shapeblend::{Blend, BlendOptions, Method, Ring};
@@ -45,7 +49,9 @@
 //! ```
 //!
 //! Tolerances are stated where they are used: [`ring::COLLINEAR_TOL`],
-//! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`].
+//! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`], the
+//! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`], [`closure::STEP_TOL`] and
+//! [`closure::PIVOT_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
 
 #![warn(missing_docs)]
 
@@ -62,7 +68,7 @@ mod shape;
 pub use blend::{
     frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, AXIS_TOLERANCE,
 };
-pub use closure::{Closure, EdgeTweak};
+pub use closure::{Closure, Constraint, EdgeTweak, Wire};
 pub use error::{Error, Key, Result};
 pub use intrinsic::IntrinsicForm;
 pub use placement::{Anchor, AngleLine};

@@ -574,7 +574,7 @@ impl Wire {
             let nu = self.fast_multipliers(rows, st, resid).ok_or(singular)?;
             std::mem::swap(&mut st.s, &mut old_s);
             std::mem::swap(&mut st.delta, &mut old_d);
-            self.fast_step(lbar, dirs, rows, st, &nu, resid);
+            let moved = self.fast_step(lbar, dirs, rows, st, &nu, resid, (&old_s, &old_d));
             iterations += 1;
             let mut halvings = 0;
             loop {
@@ -597,7 +597,11 @@ impl Wire {
                 }
                 self.evaluate(lbar, dirs, rows, st, resid);
             }
-            last_step = step_size(st, &old_s, &old_d, perimeter);
+            last_step = if halvings == 0 {
+                moved.0 + 0.5 * perimeter * moved.1
+            } else {
+                step_size(st, &old_s, &old_d, perimeter)
+            };
         }
         Ok(Some(iterations))
     }
@@ -657,6 +661,9 @@ impl Wire {
     /// One step without extra rows, fused with the next forward pass: for each `i`, the new
     /// `s_i = c_Li ν_c·e_i` and `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)` from the old
     /// direction and vertex, then the new direction, edge and vertex.
+    ///
+    /// Returns `(Σ|s_i − old_s_i|, Σ|δ_i − old_δ_i|)` for the step size.
+    #[allow(clippy::too_many_arguments)]
     fn fast_step(
         &self,
         lbar: &[f64],
@@ -665,7 +672,9 @@ impl Wire {
         st: &mut State,
         nu: &[f64],
         resid: &mut [f64],
-    ) {
+        old: (&[f64], &[f64]),
+    ) -> (f64, f64) {
+        let (mut moved_s, mut moved_d) = (0.0, 0.0);
         let n = lbar.len();
         let a = st.p[n].to_vec2();
         let nc = Vec2::new(nu[0], nu[1]);
@@ -693,6 +702,8 @@ impl Wire {
             let d = self.angle_compliance[i] * (g + nt);
             st.s[i] = s;
             st.delta[i] = d;
+            moved_s += (s - old.0[i]).abs();
+            moved_d += (d - old.1[i]).abs();
             if i > 0 {
                 phi += d;
             }
@@ -713,6 +724,7 @@ impl Wire {
         if rows.turning {
             resid[rows.turning_row()] = turn_sum;
         }
+        (moved_s, moved_d)
     }
 
     /// Forward pass: directions, edge vectors, vertices and the residuals of all rows.
