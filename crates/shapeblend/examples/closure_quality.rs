@@ -1,58 +1,64 @@
-//! Error against the true in-between for the edge tweak, the wire and auto on the
-//! articulated benchmark (`cargo run -p shapeblend --release --example closure_quality`).
+//! The error against the true in-between of the edge tweak, the wire and auto on the
+//! articulated benchmark, as a Markdown table:
+//!
+//! `cargo run -p shapeblend --release --example closure_quality [bend_weight]`
+//!
+//! The error of a case is the worst over [`BENCHMARK_TIMES`] of [`BenchmarkCase::error`]: the
+//! largest vertex distance from the true in-between after matching area centroids, divided
+//! by the limb's skeleton length.
+
 use shapeblend::articulated::{benchmark_cases, BENCHMARK_TIMES};
+use shapeblend::closure::{AutoChoice, DEFAULT_BEND_WEIGHT};
 use shapeblend::{Blend, BlendOptions, Closure, Ring};
 
 fn main() -> Result<(), shapeblend::Error> {
-    let bw: f64 = std::env::args()
+    let bend_weight: f64 = std::env::args()
         .nth(1)
         .and_then(|s| s.parse().ok())
-        .unwrap_or(shapeblend::closure::DEFAULT_BEND_WEIGHT);
-    println!("bend_weight = {bw}");
+        .unwrap_or(DEFAULT_BEND_WEIGHT);
+    println!("bend weight {bend_weight}\n");
     println!(
-        "{:<16} {:>4} {:>10} {:>10} {:>10} {:>8} {:>6} {:>9}",
-        "case", "n", "edges", "wire", "auto", "tweak", "iters", "auto=wire"
+        "| case | joints | vertices | edges | wire | auto | auto's choice (excess) | wire steps |"
     );
+    println!("|---|---:|---:|---:|---:|---:|---|---:|");
     for case in benchmark_cases() {
         let a = Ring::new(case.key_a())?;
         let b = Ring::new(case.key_b())?;
-        let mut row = Vec::new();
-        let mut tweak: f64 = 0.0;
-        let mut iters = 0;
-        let mut wired = 0;
+        let mut errors = Vec::new();
+        let mut steps = 0;
+        let mut choice = String::new();
         for closure in [Closure::EdgeTweak, Closure::Wire, Closure::Auto] {
-            let opts = BlendOptions {
+            let options = BlendOptions {
                 closure,
-                bend_weight: bw,
-                ..Default::default()
+                bend_weight,
+                ..BlendOptions::default()
             };
-            let blend = Blend::new(&a, &b, &opts)?;
+            let blend = Blend::new(&a, &b, &options)?;
+            if let Some((c, excess)) = blend.auto_choice() {
+                let name = match c {
+                    AutoChoice::KeepEdgeTweak => "edges",
+                    AutoChoice::UseWire => "wire",
+                };
+                choice = format!("{name} ({excess:.3})");
+            }
             let mut worst: f64 = 0.0;
             for &t in &BENCHMARK_TIMES {
-                let f = blend.at(t)?;
-                worst = worst.max(case.error(&f.points, t));
-                if closure == Closure::EdgeTweak {
-                    tweak = tweak.max(f.diagnostics.max_relative_tweak);
-                }
+                let frame = blend.at(t)?;
+                worst = worst.max(case.error(&frame.points, t));
                 if closure == Closure::Wire {
-                    iters = iters.max(f.diagnostics.iterations);
-                }
-                if closure == Closure::Auto && f.diagnostics.closure == Some(Closure::Wire) {
-                    wired += 1;
+                    steps = steps.max(frame.diagnostics.iterations);
                 }
             }
-            row.push(worst);
+            errors.push(worst);
         }
         println!(
-            "{:<16} {:>4} {:>10.3e} {:>10.3e} {:>10.3e} {:>8.3} {:>6} {:>9}",
+            "| {} | {} | {} | {:.2e} | {:.2e} | {:.2e} | {choice} | {steps} |",
             case.name,
+            case.a.joints.len(),
             a.len(),
-            row[0],
-            row[1],
-            row[2],
-            tweak,
-            iters,
-            wired
+            errors[0],
+            errors[1],
+            errors[2]
         );
     }
     Ok(())

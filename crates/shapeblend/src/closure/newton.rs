@@ -27,7 +27,9 @@
 
 use kurbo::{Point, Vec2};
 
-use super::wire::{merit_of, solve_spd, turn, Constraint, WireFailure, MAX_HALVINGS, PIVOT_TOL};
+use super::wire::{
+    merit_of, remaining, solve_spd, turn, Constraint, WireFailure, MAX_HALVINGS, PIVOT_TOL,
+};
 
 /// Problem data of one solve.
 pub(crate) struct Problem<'a> {
@@ -324,9 +326,10 @@ pub(crate) fn solve(
     let mut merit = merit_of(&it.resid, pr.tols);
     let mut iterations = first_iteration;
     let mut last_step = f64::INFINITY;
+    let mut prev_step = f64::INFINITY;
     let mut nu: Option<Vec<f64>> = None;
     let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
-    while !(merit <= 1.0 && (iterations == 0 || last_step <= pr.step_tol)) {
+    while !(merit <= 1.0 && (iterations == 0 || remaining(last_step, prev_step) <= pr.step_tol)) {
         if iterations >= pr.max_iterations {
             return Err(WireFailure::NotConverged {
                 iterations,
@@ -380,6 +383,7 @@ pub(crate) fn solve(
             halvings += 1;
             tau *= 0.5;
         }
+        prev_step = last_step;
         last_step = step_size(pr, &ds, &dp, tau);
         nu = Some(nu_new);
     }

@@ -107,8 +107,11 @@
 //! positive definite, is replaced by the plain one.
 //!
 //! Convergence: the closure gap `|Σ ℓ_i e_i| ≤ GAP_TOL · Σ L̄_i`, each extra row within
-//! [`EXTRA_TOL`] of its target (relative), and the last step moved no vertex by more than
-//! [`STEP_TOL`] `· Σ L̄_i` (so the result is the equilibrium, not just some closed polygon).
+//! [`EXTRA_TOL`] of its target (relative), and the vertices are within [`STEP_TOL`] `· Σ L̄_i`
+//! of the equilibrium (so the result is the equilibrium, not just some closed polygon). That
+//! distance is estimated from the last two steps: a step bounds how far any vertex moved
+//! (`Σ|Δs_i| + ½ Σ L̄ · Σ|Δδ_i|`), and with the observed contraction `ρ` (the ratio of the
+//! last two step bounds) the rest of the way is at most `step · ρ/(1 − ρ)`.
 //! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`]. Heavily constrained,
 //! nearly rigid shapes (a six-vertex arm asked to keep its area and three distances) can end
 //! there: the constraints then fight the stiff edges, the multipliers grow to 10⁶ and the
@@ -135,7 +138,8 @@ pub const GAP_TOL: f64 = 1e-12;
 /// Relative tolerance of the extra rows (area, distances).
 pub const EXTRA_TOL: f64 = 1e-11;
 
-/// The last step must move no vertex by more than this times the perimeter.
+/// The estimated distance of the vertices from the equilibrium must be at most this times
+/// the perimeter.
 pub const STEP_TOL: f64 = 1e-10;
 
 /// Turning-angle differences between the keys up to this (radians) count as zero.
@@ -562,7 +566,8 @@ impl Wire {
         let mut old_d = vec![0.0; n];
         let mut iterations = 0;
         let mut last_step = f64::INFINITY;
-        while !(merit <= 1.0 && (iterations == 0 || last_step <= step_tol)) {
+        let mut prev_step = f64::INFINITY;
+        while !(merit <= 1.0 && (iterations == 0 || remaining(last_step, prev_step) <= step_tol)) {
             if iterations >= budget {
                 return Ok(None);
             }
@@ -597,6 +602,7 @@ impl Wire {
                 }
                 self.evaluate(lbar, dirs, rows, st, resid);
             }
+            prev_step = last_step;
             last_step = if halvings == 0 {
                 moved.0 + 0.5 * perimeter * moved.1
             } else {
@@ -771,6 +777,23 @@ fn step_size(st: &State, old_s: &[f64], old_d: &[f64], perimeter: f64) -> f64 {
     let ds: f64 = st.s.iter().zip(old_s).map(|(a, b)| (a - b).abs()).sum();
     let dd: f64 = st.delta.iter().zip(old_d).map(|(a, b)| (a - b).abs()).sum();
     ds + 0.5 * perimeter * dd
+}
+
+/// Estimated distance from the current iterate to the fixed point after steps of sizes
+/// `prev` then `last`: `last·ρ/(1 − ρ)` with the observed contraction `ρ = last/prev`
+/// (`last` itself after a single step; infinite when the steps do not shrink).
+pub(crate) fn remaining(last: f64, prev: f64) -> f64 {
+    if !prev.is_finite() {
+        return last;
+    }
+    let rho = last / prev;
+    if rho < 1.0 {
+        last * rho / (1.0 - rho)
+    } else if last == 0.0 {
+        0.0
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Tolerance of each row: closure rows (2), then the turning row if `turning`, then
