@@ -336,12 +336,13 @@ impl Rows {
 }
 
 /// Work buffers of one solve.
+/// Gauss–Newton state: the iterate, its directions, its end point `P_n` (the gap) and the
+/// moments of its forward pass.
 struct State {
     s: Vec<f64>,
     delta: Vec<f64>,
-    phi: Vec<f64>,
     e: Vec<Vec2>,
-    p: Vec<Point>,
+    pn: Point,
     mom: Moments,
 }
 
@@ -451,19 +452,18 @@ impl Wire {
             let mut st = State {
                 s: vec![0.0; n],
                 delta: vec![0.0; n],
-                phi: vec![0.0; n],
                 e: vec![Vec2::ZERO; n],
-                p: vec![Point::ZERO; n + 1],
+                pn: Point::ZERO,
                 mom: Moments::default(),
             };
             let mut resid = vec![0.0; rows.k];
             self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
-            let gap0 = st.p[n].to_vec2();
+            let gap0 = st.pn.to_vec2();
             let budget = settings.max_iterations.min(GN_STEPS);
             match self.gauss_newton(
                 lbar, dirs, &rows, &tols, step_tol, budget, &mut st, &mut resid,
             )? {
-                Some(iterations) => (st.s, st.phi, st.e, gap0, iterations),
+                Some(iterations) => (st.s, directions_of(&st.delta), st.e, gap0, iterations),
                 None if budget >= settings.max_iterations => {
                     return Err(WireFailure::NotConverged {
                         iterations: budget,
@@ -486,7 +486,7 @@ impl Wire {
                     };
                     let mut it = newton::Iterate::new(n, 2);
                     it.s = st.s;
-                    it.phi = st.phi;
+                    it.phi = directions_of(&st.delta);
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
                     (it.s, it.phi, it.e, gap0, iterations)
@@ -637,7 +637,7 @@ impl Wire {
     /// `ν` of the closure (and turning) rows from the moments of the last forward pass.
     fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
         let m = &st.mom;
-        let a = st.p[st.p.len() - 1].to_vec2();
+        let a = st.pn.to_vec2();
         let k = rows.k;
         let mut mat = vec![0.0; k * k];
         // Σ c_θ u uᵀ with u_j = a − P_j; perp(u) perp(u)ᵀ = [[u_y², −u_x u_y], [−u_x u_y, u_x²]].
@@ -682,7 +682,7 @@ impl Wire {
     ) -> (f64, f64) {
         let (mut moved_s, mut moved_d) = (0.0, 0.0);
         let n = lbar.len();
-        let a = st.p[n].to_vec2();
+        let a = st.pn.to_vec2();
         let nc = Vec2::new(nu[0], nu[1]);
         let nt = if rows.turning {
             nu[rows.turning_row()]
@@ -693,11 +693,11 @@ impl Wire {
         let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
         let mut mom = Moments::default();
-        // st.p[i] is overwritten with the new vertex one step ahead of its old value's use.
+        // The old vertices are not stored: they are summed again from the old lengths and
+        // directions, in the same order, so they are the same numbers.
         let mut old_p = Vec2::ZERO;
         for i in 0..n {
             let old_e = st.e[i];
-            let old_next = st.p[i + 1].to_vec2();
             let s = self.length_compliance[i] * nc.dot(old_e);
             let g = if i > 0 {
                 let u = a - old_p;
@@ -714,16 +714,14 @@ impl Wire {
                 phi += d;
             }
             turn_sum += d;
-            st.phi[i] = phi;
             let e = turn(dirs[i], phi);
             let v = (lbar[i] + s) * e;
             st.e[i] = e;
             self.gather(&mut mom, i, p, e, s, d);
             p += v;
-            st.p[i + 1] = p;
-            old_p = old_next;
+            old_p += (lbar[i] + old.0[i]) * old_e;
         }
-        st.p[0] = Point::ZERO;
+        st.pn = p;
         st.mom = mom;
         resid[0] = p.x;
         resid[1] = p.y;
@@ -747,21 +745,19 @@ impl Wire {
         let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
         let mut mom = Moments::default();
-        st.p[0] = p;
         for i in 0..n {
             let d = st.delta[i];
             if i > 0 {
                 phi += d;
             }
             turn_sum += d;
-            st.phi[i] = phi;
             let e = turn(dirs[i], phi);
             let v = (lbar[i] + st.s[i]) * e;
             st.e[i] = e;
             self.gather(&mut mom, i, p, e, st.s[i], d);
             p += v;
-            st.p[i + 1] = p;
         }
+        st.pn = p;
         st.mom = mom;
         resid[0] = p.x;
         resid[1] = p.y;
@@ -769,6 +765,21 @@ impl Wire {
             resid[rows.turning_row()] = turn_sum;
         }
     }
+}
+
+/// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes.
+fn directions_of(delta: &[f64]) -> Vec<f64> {
+    let mut phi = 0.0;
+    delta
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            if i > 0 {
+                phi += d;
+            }
+            phi
+        })
+        .collect()
 }
 
 /// A bound on how far any vertex moved in a step: `Σ|Δs_i| + (P/2)·Σ|Δδ_j|` (a turn `Δδ_j`
