@@ -236,7 +236,7 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
         Some(_) => {
             let lin = |o: &shapeblend::BlendOptions| shapeblend::BlendOptions {
                 method: Method::Linear,
-                ..*o
+                ..o.clone()
             };
             let linear = ShapeBlend::from_pairs_with_open(&pairs, &lin(&options), &lin(&open))
                 .map_err(|e| from_lib(&context, e))?;
@@ -287,9 +287,21 @@ fn report(cmd: &BlendCmd, frames: &[ShapeFrame]) {
         for (k, c) in f.contours.iter().enumerate() {
             let d = &c.diagnostics;
             if cmd.verbose {
+                let closure = match d.closure {
+                    Some(shapeblend::Closure::Wire) => "wire",
+                    Some(_) => "edges",
+                    None => "none",
+                };
                 eprintln!(
-                    "t={:.6} contour {k}: closure gap {:.3e}, max relative tweak {:.3e}, rotation {:.6} rad",
-                    f.t, d.closure_gap, d.max_relative_tweak, d.rotation
+                    "t={:.6} contour {k}: closure {closure} ({} iterations{}), gap before {:.3e}, max relative length change {:.3e}, max length change {:.3e}, max angle change {:.3e} rad, rotation {:.6} rad",
+                    f.t,
+                    d.iterations,
+                    if d.wire_failed { ", wire failed" } else { "" },
+                    d.closure_gap,
+                    d.max_relative_tweak,
+                    d.max_length_change,
+                    d.max_angle_change,
+                    d.rotation
                 );
             }
             if let Some(w) = d.warning() {

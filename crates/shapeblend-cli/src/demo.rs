@@ -173,7 +173,10 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
     let (a, b) = (read(WALK, "walk.svg")?, read(RUN, "run.svg")?);
     let args = crate::options::BlendArgs {
         method: crate::options::MethodArg::Intrinsic,
-        closure: crate::options::ClosureArg::Edges,
+        closure: crate::options::ClosureArg::Auto,
+        bend_weight: None,
+        keep_area: false,
+        distances: Vec::new(),
         anchor: None,
         angle_line: None,
         turns: 0,
@@ -190,9 +193,12 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
             let (o, p) = (
                 BlendOptions {
                     method: m,
-                    ..method
+                    ..method.clone()
                 },
-                BlendOptions { method: m, ..open },
+                BlendOptions {
+                    method: m,
+                    ..open.clone()
+                },
             );
             let blend = ShapeBlend::from_pairs_with_open(&matched.pairs, &o, &p)
                 .map_err(|e| from_lib("walk.svg, run.svg", e))?;
