@@ -67,7 +67,8 @@ pub struct BlendOptions {
     /// Make each in-between's signed area `(1 − t)·area(A) + t·area(B)` (implies the wire).
     pub keep_area: bool,
     /// Pairs of vertices `(I, J)` whose distance in each in-between is
-    /// `(1 − t)·|P_AI − P_AJ| + t·|P_BI − P_BJ|` (section 4; implies the wire).
+    /// `(1 − t)·|P_AI − P_AJ| + t·|P_BI − P_BJ|` (section 4; implies the wire). In a
+    /// [`ShapeBlend`](crate::ShapeBlend) the pairs apply to every contour.
     pub distances: Vec<(usize, usize)>,
     /// Most Newton steps of the wire per in-between.
     pub wire_max_iterations: usize,
