@@ -24,7 +24,7 @@
 //! of [`crate::articulated::benchmark_cases`]. A length that the truth changes a lot — the
 //! inner side of a sharply bending joint — gets a large relative tweak, and there the edge
 //! tweak is right: for a limb with one joint it reproduces the true in-between to rounding
-//! error, with `|S_i| / L̄_i` up to 0.6. Switching on `|S_i| / L̄_i > 0.5` sent 55 limbs to the
+//! error, with `|S_i| / L̄_i` up to 0.66. Switching on `|S_i| / L̄_i > 0.5` sent 55 limbs to the
 //! wire, 36 of them got worse, up to 6·10⁷ times. A side of a rigid-segment limb moves
 //! monotonically between its key lengths as the joint angle does, so a closed length
 //! *outside* the keys' range is the sign that the edge tweak is forcing the closure.
