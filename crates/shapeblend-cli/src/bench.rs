@@ -42,14 +42,15 @@ pub const MAX_SIZE: usize = 20_000_000;
 
 /// Methods timed besides the linear floor, with their names.
 pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
-    vec![(
-        "edges",
-        BlendOptions {
-            method: Method::Intrinsic,
-            closure: Closure::EdgeTweak,
-            ..BlendOptions::default()
-        },
-    )]
+    let with = |closure: Closure| BlendOptions {
+        method: Method::Intrinsic,
+        closure,
+        ..BlendOptions::default()
+    };
+    vec![
+        ("edges", with(Closure::EdgeTweak)),
+        ("wire", with(Closure::Wire)),
+    ]
 }
 
 /// Seconds per call of each of `fs`: batches of each (sized to run at least [`BATCH_MS`]) are

@@ -17,6 +17,10 @@ pub enum MethodArg {
 pub enum ClosureArg {
     /// Change edge lengths only (section 2.1).
     Edges,
+    /// Stretch and bend like a wire (section 2.2).
+    Wire,
+    /// The edge tweak, or the wire where the tweak changes lengths too much (the default).
+    Auto,
 }
 
 /// How vertices of the two keys are matched.
@@ -46,8 +50,18 @@ pub struct BlendArgs {
     #[arg(long, value_enum, default_value = "intrinsic")]
     pub method: MethodArg,
     /// Closure of intrinsic in-betweens.
-    #[arg(long, value_enum, default_value = "edges")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub closure: ClosureArg,
+    /// The wire's bending weight (larger: angles stiffer) [default: shapeblend's
+    /// DEFAULT_BEND_WEIGHT].
+    #[arg(long = "bend-weight")]
+    pub bend_weight: Option<f64>,
+    /// Keep each in-between's area at the interpolated area of the keys (uses the wire).
+    #[arg(long = "keep-area")]
+    pub keep_area: bool,
+    /// Keep the distance between vertices I and J interpolated (repeatable; uses the wire).
+    #[arg(long = "distance", value_parser = parse_pair)]
+    pub distances: Vec<(usize, usize)>,
     /// Anchor point: vertex:K, centroid or mean [default: centroid; vertex:0 for open paths].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
@@ -71,6 +85,14 @@ pub struct BlendArgs {
     /// Simplify both keys with this tolerance (input units) before matching.
     #[arg(long)]
     pub simplify: Option<f64>,
+}
+
+/// `I,J`.
+pub fn parse_pair(s: &str) -> Result<(usize, usize), String> {
+    let (i, j) = s
+        .split_once(',')
+        .ok_or_else(|| format!("'{s}': use I,J (two vertex indices)"))?;
+    Ok((index(i, "a vertex")?, index(j, "a vertex")?))
 }
 
 /// `I:J`.
@@ -104,7 +126,14 @@ impl BlendArgs {
             },
             closure: match self.closure {
                 ClosureArg::Edges => Closure::EdgeTweak,
+                ClosureArg::Wire => Closure::Wire,
+                ClosureArg::Auto => Closure::Auto,
             },
+            bend_weight: self
+                .bend_weight
+                .unwrap_or(shapeblend::closure::DEFAULT_BEND_WEIGHT),
+            keep_area: self.keep_area,
+            distances: self.distances.clone(),
             anchor: self.anchor.unwrap_or(anchor),
             angle_line: self.angle_line.unwrap_or(angle_line),
             turns: self.turns,

@@ -67,26 +67,38 @@ pub struct ReportCmd {
 /// Largest number of frames of one report.
 pub const MAX_REPORT_FRAMES: usize = 10_000;
 
-/// The methods compared, in order: their names in the report and their options, built on the
-/// placement of `base`.
+/// The methods compared, in order: their names in the report and their options, built on
+/// `base` (placement, wire settings, constraints). `edges` is the edge tweak alone, so it
+/// drops the area and distance constraints (which imply the wire); `wire` and `auto` keep them.
 pub fn methods(base: &BlendOptions) -> Vec<(&'static str, BlendOptions)> {
+    let with = |method: Method, closure: Closure| BlendOptions {
+        method,
+        closure,
+        ..base.clone()
+    };
     vec![
-        (
-            "linear",
-            BlendOptions {
-                method: Method::Linear,
-                ..*base
-            },
-        ),
+        ("linear", with(Method::Linear, base.closure)),
         (
             "edges",
             BlendOptions {
-                method: Method::Intrinsic,
-                closure: Closure::EdgeTweak,
-                ..*base
+                keep_area: false,
+                distances: Vec::new(),
+                ..with(Method::Intrinsic, Closure::EdgeTweak)
             },
         ),
+        ("wire", with(Method::Intrinsic, Closure::Wire)),
+        ("auto", with(Method::Intrinsic, Closure::Auto)),
     ]
+}
+
+/// The name of a closure in the report.
+fn closure_name(c: Closure) -> &'static str {
+    match c {
+        Closure::EdgeTweak => "edges",
+        Closure::Wire => "wire",
+        Closure::Auto => "auto",
+        _ => "other",
+    }
 }
 
 /// The measures of one frame, over all contours.
@@ -110,6 +122,10 @@ pub struct FrameRow {
     pub self_intersections: usize,
     /// The first such pair: contour and edges.
     pub first_crossing: Option<(usize, usize, usize)>,
+    /// The closure that produced the frame (of its first contour; `None` for linear paths).
+    pub closure: Option<&'static str>,
+    /// Largest number of wire iterations over the contours.
+    pub wire_iterations: usize,
 }
 
 /// The report of one method.
@@ -173,6 +189,10 @@ pub fn measure(
                 .max_relative_tweak
                 .max(frame.diagnostics.max_relative_tweak);
             row.self_intersections += m.crossings.count;
+            if row.closure.is_none() {
+                row.closure = frame.diagnostics.closure.map(closure_name);
+            }
+            row.wire_iterations = row.wire_iterations.max(frame.diagnostics.iterations);
             if row.first_crossing.is_none() {
                 row.first_crossing = m.crossings.first.map(|(i, j)| (k, i, j));
             }
@@ -210,6 +230,8 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                     "mean_length_change": f.mean_length_change,
                     "closure_gap": f.closure_gap,
                     "max_relative_tweak": f.max_relative_tweak,
+                    "closure": f.closure,
+                    "wire_iterations": f.wire_iterations,
                 })
             })
             .collect();

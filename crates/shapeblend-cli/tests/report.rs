@@ -90,6 +90,12 @@ fn report_catches_the_folding_linear_arm() {
         2
     );
     assert!(edges.iter().all(|f| crossings(f) == 0));
+    // The wire closure (section 2.2) and the automatic choice keep the arm unfolded too.
+    for m in ["wire", "auto"] {
+        let f = frames(&v, m);
+        assert_eq!(f.len(), 21);
+        assert!(f.iter().all(|f| crossings(f) == 0), "{m} folds");
+    }
     // The keys: no fold at t = 0 and t = 1 for either.
     assert_eq!(crossings(&linear[0]), 0);
     assert_eq!(crossings(&linear[20]), 0);
@@ -167,8 +173,8 @@ fn report_text_and_svg_are_written() {
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     assert_eq!(
         svg.matches("<polyline").count(),
-        4,
-        "two charts, two methods"
+        8,
+        "two charts, four methods"
     );
 }
 

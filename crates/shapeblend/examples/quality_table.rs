@@ -139,6 +139,20 @@ fn methods() -> Vec<(&'static str, BlendOptions)> {
                 ..BlendOptions::default()
             },
         ),
+        (
+            "wire",
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
+        ),
+        (
+            "auto",
+            BlendOptions {
+                closure: Closure::Auto,
+                ..BlendOptions::default()
+            },
+        ),
     ]
 }
 

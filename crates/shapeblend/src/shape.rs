@@ -56,8 +56,8 @@ pub enum ContourPair {
 
 #[derive(Clone, Debug)]
 enum Part {
-    Closed(Blend),
-    Open(OpenBlend),
+    Closed(Box<Blend>),
+    Open(Box<OpenBlend>),
     Scale {
         points: Vec<Point>,
         centre: Point,
@@ -117,10 +117,10 @@ impl ShapeBlend {
             .map(|(k, pair)| {
                 Ok(match pair {
                     ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
-                        Part::Closed(Blend::for_contour(a, b, options, k)?)
+                        Part::Closed(Box::new(Blend::for_contour(a, b, options, k)?))
                     }
                     ContourPair::Matched(Outline::Open(a), Outline::Open(b)) => {
-                        Part::Open(OpenBlend::new(a, b, open, k)?)
+                        Part::Open(Box::new(OpenBlend::new(a, b, open, k)?))
                     }
                     ContourPair::Matched(..) => {
                         return Err(Error::ClosedOpenMismatch { contour: k })
@@ -144,7 +144,7 @@ impl ShapeBlend {
     /// The blends of the matched closed contours.
     pub fn contours(&self) -> impl Iterator<Item = &Blend> {
         self.parts.iter().filter_map(|p| match p {
-            Part::Closed(b) => Some(b),
+            Part::Closed(b) => Some(b.as_ref()),
             _ => None,
         })
     }

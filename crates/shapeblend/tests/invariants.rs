@@ -19,7 +19,7 @@ use std::f64::consts::PI;
 use common::*;
 use kurbo::{Affine, Point, Vec2};
 use proptest::prelude::*;
-use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, EdgeTweak, Method, Ring};
+use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, Closure, EdgeTweak, Method, Ring};
 
 /// A random pair of compatible keys: two independent star-shaped rings with the same vertex
 /// count, plus indices for vertex/edge anchors and angle lines and a blend parameter.
@@ -63,10 +63,13 @@ fn pair() -> impl Strategy<Value = Pair> {
         })
 }
 
+/// These invariants are those of the edge tweak (section 2.1); the wire and the automatic
+/// choice have their own tests (`tests/wire.rs`).
 fn options(anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
     BlendOptions {
         anchor,
         angle_line,
+        closure: Closure::EdgeTweak,
         ..BlendOptions::default()
     }
 }
