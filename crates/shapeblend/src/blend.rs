@@ -988,6 +988,14 @@ mod tests {
                 method: Method::Linear,
                 ..BlendOptions::default()
             },
+            BlendOptions {
+                closure: Closure::EdgeTweak,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
         ];
         for (c, options) in cases.iter().enumerate() {
             let blend = arm_blend(options, 3);
