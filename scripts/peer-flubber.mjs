@@ -121,19 +121,20 @@ if (!benchPath) {
     lines.push(`| ${r.n} | ${f(r.points_ns_per_vertex)} (${f(r.points_fps, 0)}) | ${f(r.string_ns_per_vertex)} (${f(r.string_fps, 0)}) | ${f(s.linear_ns_per_vertex, 2)} | ${f(e, 2)} (${f(1e9 / (e * r.n), 0)}) | ${f(s.edges_sequence_ns_per_vertex, 2)} | ${f(r.points_ns_per_vertex / e)}× | ${f(r.string_ns_per_vertex / e)}× |`);
   }
   const big = out.timing[out.timing.length - 1];
-  const own = bench.find((b) => b.n === big.n) || {};
+  const ownBench = bench.find((b) => b.n === big.n) || {};
   lines.push("");
   lines.push(`Goal ≥ 10× faster per vertex than flubber, at ${big.n} vertices: ` +
-    `${f(big.points_ns_per_vertex / own.edges_ns_per_vertex)}× against its points and ` +
-    `${f(big.string_ns_per_vertex / own.edges_ns_per_vertex)}× against its strings in this run ` +
+    `${f(big.points_ns_per_vertex / ownBench.edges_ns_per_vertex)}× against its points and ` +
+    `${f(big.string_ns_per_vertex / ownBench.edges_ns_per_vertex)}× against its strings in this run ` +
     `(against the figures measured earlier on this machine, 45 and 430 ns/vertex: ` +
-    `${f(45 / own.edges_ns_per_vertex)}× and ${f(430 / own.edges_ns_per_vertex)}×).`);
+    `${f(45 / ownBench.edges_ns_per_vertex)}× and ${f(430 / ownBench.edges_ns_per_vertex)}×).`);
   lines.push("");
-  lines.push("| case | flubber error % | linear paths (same measure, in JS) % | shapeblend linear % | shapeblend edges % |");
-  lines.push("|---|---|---|---|---|");
+  const own = out.cases.length ? Object.keys(out.cases[0].shapeblend || {}) : [];
+  lines.push(`| case | flubber error % | linear paths (same measure, in JS) % |${own.map((m) => ` shapeblend ${m} % |`).join("")}`);
+  lines.push(`|---|---|---|${own.map(() => "---|").join("")}`);
   for (const c of out.cases) {
-    const own = c.shapeblend || {};
-    lines.push(`| ${c.name} | ${f(100 * c.error, 3)} | ${f(100 * c.linear_check, 3)} | ${f(100 * own.linear, 3)} | ${f(100 * own.edges, 3)} |`);
+    const mine = c.shapeblend || {};
+    lines.push(`| ${c.name} | ${f(100 * c.error, 3)} | ${f(100 * c.linear_check, 3)} |${own.map((m) => ` ${f(100 * mine[m], 3)} |`).join("")}`);
   }
   console.log(lines.join("\n"));
 }
