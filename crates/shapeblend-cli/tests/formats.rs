@@ -1,0 +1,211 @@
+//! Real files through the whole command line: SVG icons, font glyphs and open strokes in;
+//! GIF, animated PNG and JSON out.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
+}
+
+fn here(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    let o = bin().current_dir(dir).args(args).output().expect("spawn");
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+fn walk() -> String {
+    here("assets/mdi/walk.svg").display().to_string()
+}
+
+fn run_icon() -> String {
+    here("assets/mdi/run.svg").display().to_string()
+}
+
+fn inter() -> String {
+    here("../shapeblend-io/tests/data/Inter.var.ttf")
+        .display()
+        .to_string()
+}
+
+fn frames(o: &Output) -> Vec<Value> {
+    let v: Value = serde_json::from_slice(&o.stdout).expect("JSON frames");
+    v["frames"].as_array().expect("frames").clone()
+}
+
+fn contour_points(c: &Value) -> Vec<(f64, f64)> {
+    c.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn walk_to_run_gif_has_every_frame_and_loops() {
+    let d = tempfile::tempdir().unwrap();
+    run(
+        d.path(),
+        &[
+            "blend",
+            &walk(),
+            &run_icon(),
+            "--frames",
+            "24",
+            "-o",
+            "walk.gif",
+        ],
+    );
+    let file = std::fs::File::open(d.path().join("walk.gif")).unwrap();
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts.read_info(file).unwrap();
+    let mut n = 0;
+    while dec.read_next_frame().unwrap().is_some() {
+        n += 1;
+    }
+    assert_eq!(n, 24);
+    assert_eq!(dec.repeat(), gif::Repeat::Infinite);
+}
+
+#[test]
+fn multi_contour_icons_blend_every_contour() {
+    let d = tempfile::tempdir().unwrap();
+    let o = run(d.path(), &["blend", &walk(), &run_icon(), "--frames", "5"]);
+    let fs = frames(&o);
+    assert_eq!(fs.len(), 5);
+    // walk and run have two contours each (head and body): both blend.
+    let read = |p: &str| shapeblend_io::read_input(p, &Default::default()).unwrap();
+    let (a, b) = (read(&walk()), read(&run_icon()));
+    assert_eq!((a.contours.len(), b.contours.len()), (2, 2));
+    for f in &fs {
+        let cs = f["contours"].as_array().unwrap();
+        assert_eq!(cs.len(), 2);
+        for c in cs {
+            assert!(contour_points(c)
+                .iter()
+                .all(|(x, y)| x.is_finite() && y.is_finite()));
+        }
+    }
+    // t = 1 is the second key: every vertex of the run icon is a vertex of some frame contour.
+    let last: Vec<(f64, f64)> = fs[4]["contours"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(contour_points)
+        .collect();
+    for p in b.contours.iter().flat_map(|c| c.points.iter()) {
+        let near = last
+            .iter()
+            .map(|q| (q.0 - p.x).hypot(q.1 - p.y))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            near < 1e-9,
+            "vertex {p:?} of run.svg is {near} from the last frame"
+        );
+    }
+}
+
+#[test]
+fn inter_glyph_weights_blend_with_exact_correspondence() {
+    let d = tempfile::tempdir().unwrap();
+    let (a, b) = (
+        format!("{}#g@wght=100", inter()),
+        format!("{}#g@wght=900", inter()),
+    );
+    let o = run(
+        d.path(),
+        &["blend", &a, &b, "--frames", "3", "--correspond", "index"],
+    );
+    let fs = frames(&o);
+    let read = |p: &str| shapeblend_io::read_input(p, &Default::default()).unwrap();
+    let (ka, kb) = (read(&a), read(&b));
+    assert_eq!(ka.contours.len(), kb.contours.len());
+    for (f, key) in [(&fs[0], &ka), (&fs[2], &kb)] {
+        let cs = f["contours"].as_array().unwrap();
+        assert_eq!(cs.len(), key.contours.len());
+        for (c, k) in cs.iter().zip(&key.contours) {
+            let pts = contour_points(c);
+            assert_eq!(pts.len(), k.points.len());
+            let size = 1000.0; // the em square
+            for (p, q) in pts.iter().zip(&k.points) {
+                assert!((p.0 - q.x).hypot(p.1 - q.y) < 1e-9 * size, "{p:?} vs {q:?}");
+            }
+        }
+    }
+    // The least-work default also blends the glyphs.
+    run(d.path(), &["blend", &a, &b, "--frames", "3", "-o", "g.svg"]);
+    let svg = std::fs::read_to_string(d.path().join("g.svg")).unwrap();
+    assert!(svg.contains("<animate") && svg.contains("indefinite"));
+}
+
+#[test]
+fn animated_png_has_every_frame_and_loops() {
+    let d = tempfile::tempdir().unwrap();
+    run(
+        d.path(),
+        &[
+            "blend",
+            &walk(),
+            &run_icon(),
+            "--frames",
+            "7",
+            "--size",
+            "96",
+            "-o",
+            "w.png",
+        ],
+    );
+    let dec = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(d.path().join("w.png")).unwrap(),
+    ));
+    let reader = dec.read_info().unwrap();
+    let ac = reader.info().animation_control.expect("an animated PNG");
+    assert_eq!(ac.num_frames, 7);
+    assert_eq!(ac.num_plays, 0, "loops forever");
+}
+
+#[test]
+fn open_strokes_stay_open_and_reproduce_both_keys() {
+    let d = tempfile::tempdir().unwrap();
+    let svg = |pts: &str| {
+        format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\"><path d=\"M{pts}\" fill=\"none\" stroke=\"black\"/></svg>"
+        )
+    };
+    std::fs::write(d.path().join("a.svg"), svg("10 10 L50 10 L50 50")).unwrap();
+    std::fs::write(d.path().join("b.svg"), svg("10 10 L40 40 L10 70 L20 90")).unwrap();
+    let o = run(d.path(), &["blend", "a.svg", "b.svg", "--frames", "3"]);
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let fs = v["frames"].as_array().unwrap();
+    for f in fs {
+        assert_eq!(f["closed"][0], Value::Bool(false));
+    }
+    let first = contour_points(&fs[0]["contours"][0]);
+    let last = contour_points(&fs[2]["contours"][0]);
+    assert_eq!(first.len(), last.len());
+    // Both keys' own vertices are on the matched polylines at t = 0 and t = 1.
+    for (pts, key) in [
+        (&first, vec![(10., 10.), (50., 10.), (50., 50.)]),
+        (&last, vec![(10., 10.), (40., 40.), (10., 70.), (20., 90.)]),
+    ] {
+        for k in key {
+            let near = pts
+                .iter()
+                .map(|p| (p.0 - k.0).hypot(p.1 - k.1))
+                .fold(f64::INFINITY, f64::min);
+            assert!(near < 1e-9, "{k:?}: {near}");
+        }
+        assert!((pts[0].0 - 10.0).abs() < 1e-9 && (pts[0].1 - 10.0).abs() < 1e-9);
+    }
+}
