@@ -7,6 +7,7 @@
 
 mod bench;
 mod blend_cmd;
+mod crossing;
 mod demo;
 mod exports;
 mod fail;
