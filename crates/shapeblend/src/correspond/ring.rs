@@ -1,6 +1,6 @@
 //! Small geometric helpers on closed rings given as `&[Point]` (first vertex not repeated).
 
-use kurbo::{Point, Vec2};
+use kurbo::Point;
 
 use super::error::{CorrespondError, Key};
 
@@ -27,16 +27,7 @@ pub(crate) fn validate(ring: &[Point], key: Key) -> Result<(), CorrespondError> 
 /// The shoelace signed area. Positive when the ring turns counter-clockwise in
 /// y-up axes (clockwise on a y-down screen such as SVG).
 pub fn signed_area(ring: &[Point]) -> f64 {
-    let n = ring.len();
-    if n < 3 {
-        return 0.0;
-    }
-    let o = ring[0];
-    let mut twice = 0.0;
-    for k in 1..n - 1 {
-        twice += (ring[k] - o).cross(ring[k + 1] - o);
-    }
-    0.5 * twice
+    crate::ring::signed_area(ring)
 }
 
 /// The perimeter of the closed ring.
@@ -89,34 +80,7 @@ pub(crate) fn point_at_arc(ring: &[Point], cum: &[f64], s: f64) -> Point {
 
 /// The area centroid of the ring (the vertex mean if its area is zero).
 pub fn centroid(ring: &[Point]) -> Point {
-    let n = ring.len();
-    if n == 0 {
-        return Point::ORIGIN;
-    }
-    let o = ring[0];
-    let mut twice_area = 0.0;
-    let mut acc = Vec2::ZERO;
-    for k in 1..n.saturating_sub(1) {
-        let (p, q) = (ring[k] - o, ring[k + 1] - o);
-        let w = p.cross(q);
-        twice_area += w;
-        acc += (p + q) * w;
-    }
-    if twice_area.abs() > 1e-12 * bbox_diagonal_sq(ring) {
-        o + acc / (3.0 * twice_area)
-    } else {
-        let mean = ring.iter().fold(Vec2::ZERO, |s, p| s + p.to_vec2()) / n as f64;
-        mean.to_point()
-    }
-}
-
-fn bbox_diagonal_sq(ring: &[Point]) -> f64 {
-    let (mut lo, mut hi) = (ring[0], ring[0]);
-    for p in ring {
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-    }
-    (hi - lo).hypot2()
+    crate::ring::area_centroid(ring)
 }
 
 /// Whether `p` lies inside the ring (even-odd rule).
