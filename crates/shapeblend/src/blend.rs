@@ -1040,4 +1040,48 @@ mod tests {
             assert_eq!(d, exact.diagnostics);
         }
     }
+
+    #[test]
+    fn fused_edge_tweak_reports_what_the_closure_reports() {
+        // The frame's diagnostics against `EdgeTweak::close` on the interpolated lengths and
+        // directions (computed here with `f64::sin_cos`), and its edges against the closed
+        // lengths.
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = arm_blend(&options, 3);
+        let (fa, fb) = (
+            IntrinsicForm::new(blend.key_a()),
+            IntrinsicForm::new(blend.key_b()),
+        );
+        let tweak = EdgeTweak::new(fa.lengths(), fb.lengths());
+        for t in [0.0, 0.2, 0.5, 0.9, 1.0] {
+            let frame = blend.at(t).unwrap();
+            let lbar = blend.interpolated_lengths(t);
+            let dirs: Vec<Vec2> = blend
+                .interpolated_directions(t)
+                .iter()
+                .map(|a| Vec2::new(a.cos(), a.sin()))
+                .collect();
+            let mut lengths = vec![0.0; lbar.len()];
+            let r = tweak.close(&lbar, &dirs, &mut lengths).unwrap();
+            let d = frame.diagnostics;
+            assert_eq!(d.closure, Some(Closure::EdgeTweak));
+            assert!((d.closure_gap - r.gap.hypot()).abs() < 1e-12);
+            assert!((d.max_relative_tweak - r.max_relative).abs() < 1e-12);
+            let change = lengths
+                .iter()
+                .zip(&lbar)
+                .map(|(l, b)| (l - b).abs())
+                .fold(0.0, f64::max);
+            assert!((d.max_length_change - change).abs() < 1e-12);
+            assert_eq!(d.non_positive_edges, r.non_positive);
+            let n = frame.points.len();
+            for (i, l) in lengths.iter().enumerate() {
+                let e = (frame.points[(i + 1) % n] - frame.points[i]).hypot();
+                assert!((e - l).abs() < 1e-12, "t = {t}, edge {i}: {e} vs {l}");
+            }
+        }
+    }
 }
