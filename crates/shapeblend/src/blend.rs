@@ -642,7 +642,11 @@ impl Blend {
             let s = self.tweak.tweak(weights[i], d, &m);
             let length = l + s;
             report.track(i, s, l, length);
-            max_change = max_change.max((length - l).abs());
+            // As `f64::max` folds it (NaN ignored), without its NaN handling per edge.
+            let change = (length - l).abs();
+            if change > max_change {
+                max_change = change;
+            }
             if i + 1 == n {
                 break;
             }
