@@ -23,7 +23,7 @@
 use kurbo::{Point, Vec2};
 
 use super::ring::{edge_lengths, perimeter};
-use super::work::{angle_travel, Corner, LengthUnit, WorkParams};
+use super::work::{Corner, LengthUnit, WorkParams};
 
 /// One step on the correspondence grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,7 +127,7 @@ impl StepCosts {
         match step {
             Step::Diagonal => {
                 p.stretch_work(self.a.lengths[i], self.b.lengths[j])
-                    + p.bend_work(angle_travel(&self.a.corners[i], &self.b.corners[j]))
+                    + p.corner_work(&self.a.corners[i], &self.b.corners[j])
             }
             Step::AlongA => p.stretch_work(self.a.lengths[i], 0.0) + self.a.straighten[i],
             Step::AlongB => p.stretch_work(0.0, self.b.lengths[j]) + self.b.straighten[j],

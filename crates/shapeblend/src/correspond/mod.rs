@@ -15,7 +15,8 @@
 //!
 //! with the constants of [`WorkParams`] (defaults `k_s = 1, e_s = 2, c_s = 0.5, k_b = 1,
 //! e_b = 2, m_b = 10, p_b = 1000`, lengths in mean-edge units, angles in degrees);
-//! [`angle_travel`] explains how `Δθ`, `Δθ*` and folds are computed exactly.
+//! [`angle_travel`] explains how `Δθ`, `Δθ*` and folds are computed exactly, and
+//! [`BendMeasure`] offers measuring them as the intrinsic blend moves a corner instead.
 //!
 //! # The search
 //!
@@ -86,6 +87,14 @@
 //! * Bending is measured on the linear blend of edge vectors after turning B onto A, as in the
 //!   notes; the intrinsic blend of the project interpolates angles instead, so a fold the model
 //!   penalises may not occur in the intrinsic blend and vice versa.
+//! * **Articulated shapes** (limbs whose parts turn by different amounts) are matched badly by
+//!   the defaults: on the limb benchmark 50.7% of the vertices find their true partner, and the
+//!   least work found is below the true correspondence's, so no search can help. Measuring
+//!   bending as the intrinsic blend does ([`BendMeasure::TurningAngle`]) in
+//!   [`AngleUnit::Radians`] recovers most limbs (the CLI's demo arm exactly), plus one pin for
+//!   limbs that are symmetric end to end; it is not the default because the fast search then
+//!   agrees less often with the exhaustive one on unrelated shapes. Figures and diagnosis:
+//!   `correspond/LIMBS.md`.
 //!
 //! # Example
 //!
@@ -127,7 +136,7 @@ pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
 pub use shapes::{correspond_contours, ContourMatch};
 pub use simplify::simplify;
-pub use work::{angle_travel, AngleTravel, AngleUnit, Corner, LengthUnit, WorkParams};
+pub use work::{angle_travel, AngleTravel, AngleUnit, BendMeasure, Corner, LengthUnit, WorkParams};
 
 use compatible::{CyclicPath, Working};
 use costs::{Step, StepCosts};

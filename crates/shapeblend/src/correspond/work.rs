@@ -60,6 +60,28 @@ pub enum AngleUnit {
     Radians,
 }
 
+/// How the change of a corner's angle is measured in the bending work.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BendMeasure {
+    /// As in the notes: follow the turning angle while the two edge vectors at the corner are
+    /// blended *linearly* (after turning B onto A by one global rotation), giving `Δθ`, `Δθ*`
+    /// and folds exactly ([`angle_travel`]). This is the default.
+    ///
+    /// On shapes whose parts turn by different amounts (an articulated limb: the upper arm swings
+    /// by 90°, the forearm by 210°) no single rotation suits every corner, and a joint that
+    /// really bends by 120° may be charged for 240° of travel, excursions and folds that the
+    /// intrinsic blend never shows (see `correspond/LIMBS.md`).
+    #[default]
+    LinearBlend,
+    /// As the intrinsic blend moves a corner: its turning angle is interpolated directly, so
+    /// `Δθ = |θ_b − θ_a|` (both in `(−π, π]`), `Δθ* = 0` and there is no fold. Invariant under
+    /// rotating either key, with no global rotation involved. Together with
+    /// [`AngleUnit::Radians`] it recovers the known correspondence of most articulated limbs
+    /// (`examples/limb_correspondence.rs`), but the fast start search agrees less often with the
+    /// exhaustive one on unrelated shapes, whose work then has many nearly equal minima.
+    TurningAngle,
+}
+
 /// The constants of the work model, with the published defaults of the notes.
 ///
 /// ```
@@ -89,6 +111,8 @@ pub struct WorkParams {
     pub length_unit: LengthUnit,
     /// The unit of `Δθ` and `Δθ*`. Default [`AngleUnit::Degrees`].
     pub angle_unit: AngleUnit,
+    /// How `Δθ` and `Δθ*` are measured. Default [`BendMeasure::LinearBlend`].
+    pub bend_measure: BendMeasure,
 }
 
 impl Default for WorkParams {
@@ -103,6 +127,7 @@ impl Default for WorkParams {
             p_b: 1000.0,
             length_unit: LengthUnit::MeanEdge,
             angle_unit: AngleUnit::Degrees,
+            bend_measure: BendMeasure::LinearBlend,
         }
     }
 }
@@ -183,6 +208,32 @@ impl WorkParams {
             base + self.p_b
         } else {
             base
+        }
+    }
+
+    /// The bending work of corner `a` of the first key becoming corner `b` of the second,
+    /// measured as [`bend_measure`](Self::bend_measure) says.
+    ///
+    /// ```
+    /// use kurbo::Vec2;
+    /// use shapeblend::correspond::{BendMeasure, Corner, WorkParams};
+    /// let x = Vec2::new(1.0, 0.0);
+    /// // A corner turning 60° left whose second key is turned by 170°.
+    /// let a = Corner::new(x, Vec2::from_angle(60f64.to_radians()));
+    /// let turn = |v: Vec2| Vec2::from_angle(v.angle() + 170f64.to_radians());
+    /// let b = Corner::new(turn(a.u), turn(a.v));
+    /// let p = WorkParams { bend_measure: BendMeasure::TurningAngle, ..WorkParams::default() };
+    /// assert!(p.corner_work(&a, &b) < 1e-9);
+    /// ```
+    #[inline]
+    pub fn corner_work(&self, a: &Corner, b: &Corner) -> f64 {
+        match self.bend_measure {
+            BendMeasure::LinearBlend => self.bend_work(angle_travel(a, b)),
+            BendMeasure::TurningAngle => self.bend_work(AngleTravel {
+                net: (b.angle - a.angle).abs(),
+                excess: 0.0,
+                folds: false,
+            }),
         }
     }
 

@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+pub mod limbs;
+
 use std::cell::Cell;
 use std::f64::consts::{PI, TAU};
 

@@ -1,0 +1,84 @@
+//! The least-work correspondence on articulated limbs, whose true correspondence is known
+//! (`tests/common/limbs.rs`; the full table: `examples/limb_correspondence.rs`). The floors are
+//! below the figures measured on 2026-12-13 (in `correspond/LIMBS.md`), not derived from the
+//! code.
+
+mod common;
+
+use common::limbs::{limb_cases, measure, measure_pinned, Quality};
+use shapeblend::correspond::{AngleUnit, BendMeasure, CorrespondOptions, WorkParams};
+
+fn turning_radians() -> CorrespondOptions {
+    CorrespondOptions {
+        work: WorkParams {
+            angle_unit: AngleUnit::Radians,
+            bend_measure: BendMeasure::TurningAngle,
+            ..WorkParams::default()
+        },
+        ..CorrespondOptions::default()
+    }
+}
+
+/// `(name, quality)` of every limb case, with A's `pinned` vertices pinned to their partners.
+fn table(opts: &CorrespondOptions, pinned: &[usize]) -> Vec<(&'static str, Quality)> {
+    limb_cases()
+        .iter()
+        .map(|case| {
+            let q = measure_pinned(case, opts, pinned).expect("limb outlines are valid rings");
+            (case.name, q)
+        })
+        .collect()
+}
+
+fn mean_matched(rows: &[(&str, Quality)]) -> f64 {
+    rows.iter().map(|(_, q)| q.matched).sum::<f64>() / rows.len() as f64
+}
+
+#[test]
+fn default_work_floor_on_limbs() {
+    // Measured: mean 50.7%; the linear-blend bending in degrees pairs joints with cap corners.
+    let rows = table(&CorrespondOptions::default(), &[]);
+    let mean = mean_matched(&rows);
+    assert!(mean >= 0.50, "mean matched {:.1}%", 100.0 * mean);
+}
+
+#[test]
+fn turning_angle_in_radians_recovers_the_demo_arm() {
+    let case = limb_cases()
+        .into_iter()
+        .find(|c| c.name == "demo-arm")
+        .expect("the demo arm is a limb case");
+    let q = measure(&case, &turning_radians()).expect("valid rings");
+    // Measured: 100% matched, blend error 0.000 (true correspondence 0.000).
+    assert_eq!(q.matched, 1.0, "{q:?}");
+    assert!(q.error <= 0.005, "{q:?}");
+    let linear = measure(&case, &CorrespondOptions::default()).expect("valid rings");
+    // Measured: 0% matched, error 0.886 with the defaults.
+    assert!(linear.error > 0.5, "{linear:?}");
+}
+
+#[test]
+fn turning_angle_in_radians_floor_on_limbs() {
+    let rows = table(&turning_radians(), &[]);
+    for (name, q) in &rows {
+        // The search finds at least the truth's work: what is left is the model's choice
+        // (symmetric limbs whose mirrored or reversed matching costs as little).
+        assert!(q.work <= q.true_work * (1.0 + 1e-9), "{name}: {q:?}");
+    }
+    // Measured: mean 69.6%; 100% on 10 of the 15 cases.
+    let mean = mean_matched(&rows);
+    assert!(mean >= 0.69, "mean matched {:.1}%", 100.0 * mean);
+    let full = rows.iter().filter(|(_, q)| q.matched == 1.0).count();
+    assert!(full >= 10, "{full} cases fully matched");
+}
+
+#[test]
+fn one_pin_settles_the_symmetric_limbs() {
+    // Measured: mean 96.2%, worst 43% (stretch6-d), every other case 100%.
+    let rows = table(&turning_radians(), &[0]);
+    let mean = mean_matched(&rows);
+    assert!(mean >= 0.96, "mean matched {:.1}%", 100.0 * mean);
+    for (name, q) in &rows {
+        assert!(q.matched >= 0.4, "{name}: {q:?}");
+    }
+}
