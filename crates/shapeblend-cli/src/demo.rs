@@ -183,6 +183,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         correspond: crate::options::CorrespondArg::Auto,
         pins: Vec::new(),
         pair_by: crate::options::PairByArg::Area,
+        work: crate::options::WorkArg::Shapes,
         simplify: None,
     };
     let matched = crate::matching::match_keys(&a, &b, &args)?;

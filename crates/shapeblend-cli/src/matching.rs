@@ -11,15 +11,15 @@
 
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, correspond_contours, correspond_open, ContourMatch, CorrespondOptions, PairBy,
-    WorkParams,
+    correspond, correspond_contours, correspond_open, AngleUnit, BendMeasure, ContourMatch,
+    CorrespondOptions, PairBy, WorkParams,
 };
 use shapeblend::{ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
 
 use crate::fail::{from_lib, Failure};
 use crate::keys::Key;
-use crate::options::{BlendArgs, CorrespondArg, PairByArg};
+use crate::options::{BlendArgs, CorrespondArg, PairByArg, WorkArg};
 
 /// The matched keys: one pair per output contour, with the styling of each.
 pub struct Matched {
@@ -108,8 +108,16 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         }
         return Ok(m);
     }
+    let work = match args.work {
+        WorkArg::Shapes => WorkParams::default(),
+        WorkArg::Limbs => WorkParams {
+            angle_unit: AngleUnit::Radians,
+            bend_measure: BendMeasure::TurningAngle,
+            ..WorkParams::default()
+        },
+    };
     let options = CorrespondOptions {
-        work: WorkParams::default(),
+        work,
         pins: args.pins.clone(),
         simplify: args.simplify,
         ..CorrespondOptions::default()

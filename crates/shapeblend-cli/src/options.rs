@@ -34,6 +34,17 @@ pub enum CorrespondArg {
     Index,
 }
 
+/// Which work model the least-work correspondence uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum WorkArg {
+    /// The notes' model: bending measured along a linear blend of the corner's edges, in
+    /// degrees (the default; best on general shapes).
+    Shapes,
+    /// Bending measured as the change of turning angle, in radians: for articulated limbs
+    /// whose parts turn by different amounts (see `correspond/LIMBS.md`).
+    Limbs,
+}
+
 /// How contours of the two keys are paired.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum PairByArg {
@@ -82,6 +93,9 @@ pub struct BlendArgs {
     /// How contours are paired.
     #[arg(long = "pair-by", value_enum, default_value = "area")]
     pub pair_by: PairByArg,
+    /// Work model of the least-work correspondence.
+    #[arg(long = "work", value_enum, default_value = "shapes")]
+    pub work: WorkArg,
     /// Simplify both keys with this tolerance (input units) before matching.
     #[arg(long)]
     pub simplify: Option<f64>,

@@ -209,3 +209,57 @@ fn open_strokes_stay_open_and_reproduce_both_keys() {
         assert!((pts[0].0 - 10.0).abs() < 1e-9 && (pts[0].1 - 10.0).abs() < 1e-9);
     }
 }
+
+/// The demo arm (upper arm swings 90°, elbow bends 120°) with its second key's start shifted:
+/// `--work limbs` recovers the true correspondence, so the area stays that of the rigid limb;
+/// the default model (tuned for general shapes) does not (see `correspond/LIMBS.md`).
+#[test]
+fn limbs_work_model_recovers_an_articulated_arm() {
+    use shapeblend::articulated::{Cap, Limb, Pose};
+    let arm = Limb {
+        cap: Cap::Round(6),
+        pieces: 6,
+        ..Limb::new(vec![3.0, 2.6], 0.7)
+    };
+    let a = arm.outline(&Pose {
+        base: 0.0,
+        joints: vec![0.0],
+    });
+    let mut b = arm.outline(&Pose {
+        base: std::f64::consts::FRAC_PI_2,
+        joints: vec![120f64.to_radians()],
+    });
+    let shift = b.len() / 3;
+    b.rotate_left(shift);
+    let json = |p: &[kurbo::Point]| {
+        serde_json::to_string(&p.iter().map(|q| [q.x, q.y]).collect::<Vec<_>>()).unwrap()
+    };
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("a.json"), json(&a)).unwrap();
+    std::fs::write(d.path().join("b.json"), json(&b)).unwrap();
+    let area = |c: &Value| {
+        let p = contour_points(c);
+        let n = p.len();
+        0.5 * (0..n)
+            .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
+            .sum::<f64>()
+    };
+    let key_area =
+        area(&serde_json::to_value(a.iter().map(|q| [q.x, q.y]).collect::<Vec<_>>()).unwrap());
+    let o = run(
+        d.path(),
+        &[
+            "blend", "a.json", "b.json", "--frames", "5", "--work", "limbs",
+        ],
+    );
+    for f in frames(&o) {
+        let c = &f["contours"][0];
+        assert_eq!(c.as_array().unwrap().len(), a.len());
+        assert!(
+            (area(c) - key_area).abs() < 1e-6 * key_area.abs(),
+            "t={}: {} vs {key_area}",
+            f["t"],
+            area(c)
+        );
+    }
+}
