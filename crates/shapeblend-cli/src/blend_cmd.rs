@@ -4,7 +4,7 @@ use shapeblend::{frame_times, ContourPair, Method, Outline, ShapeBlend, ShapeFra
 use shapeblend_io::{Color, Contour, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout};
 
 use crate::fail::{from_lib, Failure};
-use crate::keys::{read_key, Key};
+use crate::keys::read_key;
 use crate::options::{BlendArgs, IoArgs, SheetArg};
 use crate::output::{to_frame_data, write_panels, write_stdout};
 
@@ -28,6 +28,13 @@ pub struct BlendCmd {
     pub blend: BlendArgs,
     #[command(flatten)]
     pub io: IoArgs,
+    /// Write the two matched keys into this folder: `a.json`, `b.json` and `a.svg`, `b.svg`
+    /// (paths with one command structure, ready for CSS, SMIL or vector drawables).
+    #[arg(long = "export-matched")]
+    pub export_matched: Option<std::path::PathBuf>,
+    /// Draw both keys with a line between every matched pair of points into this SVG file.
+    #[arg(long = "show-correspondence")]
+    pub show_correspondence: Option<String>,
     /// Print per-frame diagnostics on standard error.
     #[arg(long, short)]
     pub verbose: bool,
@@ -81,25 +88,6 @@ fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
         return Err(Failure::usage(format!("at most {MAX_FRAMES} frames")));
     }
     Ok(cmd.t.clone())
-}
-
-/// Contours paired by order: contour k of the first key travels to contour k of the second.
-fn pair_by_order(a: &Key, b: &Key) -> Result<Vec<ContourPair>, Failure> {
-    if a.outlines.len() != b.outlines.len() {
-        return Err(Failure::input(format!(
-            "{}, {}: the keys have {} and {} contours; pairing by order needs equal counts",
-            a.name,
-            b.name,
-            a.outlines.len(),
-            b.outlines.len()
-        )));
-    }
-    Ok(a.outlines
-        .iter()
-        .cloned()
-        .zip(b.outlines.iter().cloned())
-        .map(|(x, y)| ContourPair::Matched(x, y))
-        .collect())
 }
 
 /// Whether each pair's contour is closed (for writing).
@@ -222,7 +210,11 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
     let mut warnings = Vec::new();
     run_collecting(cmd, &mut warnings)?;
     for w in warnings {
-        eprintln!("shapeblend: warning: {w}");
+        if w.starts_with("note: ") {
+            eprintln!("shapeblend: {w}");
+        } else {
+            eprintln!("shapeblend: warning: {w}");
+        }
     }
     Ok(())
 }
@@ -246,7 +238,8 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let a = read_key(&cmd.a, &read)?;
     let b = read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let pairs = pair_by_order(&a, &b)?;
+    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
+    let pairs = matched.pairs;
     let vertices: usize = pairs.iter().map(pair_len).sum();
     let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
     let points = vertices.saturating_mul(times.len()).saturating_mul(panels);
@@ -259,6 +252,13 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     }
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(b.warnings.iter().cloned());
+    warnings.extend(matched.notes.iter().map(|n| format!("note: {n}")));
+    if let Some(dir) = &cmd.export_matched {
+        crate::exports::export_matched(dir, &pairs, &matched.styling)?;
+    }
+    if let Some(file) = &cmd.show_correspondence {
+        crate::exports::show_correspondence(file, &pairs)?;
+    }
     let options = cmd.blend.options();
     let open = cmd.blend.open_options();
     let blend = ShapeBlend::from_pairs_with_open(&pairs, &options, &open)
@@ -271,7 +271,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         Some(_) => {
             let lin = |o: &shapeblend::BlendOptions| shapeblend::BlendOptions {
                 method: Method::Linear,
-                ..*o
+                ..o.clone()
             };
             let linear = ShapeBlend::from_pairs_with_open(&pairs, &lin(&options), &lin(&open))
                 .map_err(|e| from_lib(&context, e))?;
@@ -307,7 +307,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
             frames: c,
         });
     }
-    let styling = a.drawing.styling.for_contours(&data[0].contours);
+    let styling = matched.styling.for_contours(&data[0].contours);
     let written = write_panels(out, &panels, &styling, &opts)?;
     if cmd.verbose {
         for w in written {
@@ -322,9 +322,21 @@ fn report(cmd: &BlendCmd, frames: &[ShapeFrame], warnings: &mut Vec<String>) {
         for (k, c) in f.contours.iter().enumerate() {
             let d = &c.diagnostics;
             if cmd.verbose {
+                let closure = match d.closure {
+                    Some(shapeblend::Closure::Wire) => "wire",
+                    Some(_) => "edges",
+                    None => "none",
+                };
                 eprintln!(
-                    "t={:.6} contour {k}: closure gap {:.3e}, max relative tweak {:.3e}, rotation {:.6} rad",
-                    f.t, d.closure_gap, d.max_relative_tweak, d.rotation
+                    "t={:.6} contour {k}: closure {closure} ({} iterations{}), gap before {:.3e}, max relative length change {:.3e}, max length change {:.3e}, max angle change {:.3e} rad, rotation {:.6} rad",
+                    f.t,
+                    d.iterations,
+                    if d.wire_failed { ", wire failed" } else { "" },
+                    d.closure_gap,
+                    d.max_relative_tweak,
+                    d.max_length_change,
+                    d.max_angle_change,
+                    d.rotation
                 );
             }
             if let Some(w) = d.warning() {

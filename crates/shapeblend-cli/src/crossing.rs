@@ -7,8 +7,11 @@
 //! of edges all spanning the same x-range) are cut off after [`MAX_PAIR_TESTS`] tests, and the
 //! count is then a lower bound.
 //!
-//! (The core's quality metrics may grow a self-intersection counter; this one stays small and
-//! private to the command line.)
+//! The core's `shapeblend::metrics::self_intersections` (written at the same time, for
+//! in-betweens) decides pairs exactly, but its grid of mean-edge-length cells has no bound on
+//! the work: a key with thousands of tiny edges in one cell and one long edge gives a quadratic
+//! candidate list. Keys come from untrusted files, so the command line keeps this capped sweep;
+//! both find the same pairs on ordinary rings (see the tests).
 
 use kurbo::Point;
 
@@ -208,7 +211,15 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(ring_crossings(&pts).count, brute, "case {case}: {pts:?}");
+            let ours = ring_crossings(&pts);
+            assert_eq!(ours.count, brute, "case {case}: {pts:?}");
+            // And with the core's exact metric.
+            let core = shapeblend::metrics::self_intersections(&pts);
+            assert_eq!(
+                (ours.count, ours.first),
+                (core.count, core.first),
+                "case {case}"
+            );
         }
     }
 }

@@ -5,13 +5,17 @@
 //! Failures print one line on standard error and exit with 1 (bad input) or 2 (bad usage);
 //! nothing is written on failure.
 
+mod bench;
 mod blend_cmd;
 mod crossing;
 mod demo;
+mod exports;
 mod fail;
 mod keys;
+mod matching;
 mod options;
 mod output;
+mod report;
 
 use std::process::ExitCode;
 
@@ -31,6 +35,10 @@ enum Command {
     Blend(Box<blend_cmd::BlendCmd>),
     /// Blend built-in keys and write example outputs into a folder.
     Demo(demo::DemoCmd),
+    /// Measure every method on two keys: area, lengths, self-intersections, angles.
+    Report(report::ReportCmd),
+    /// Time one frame of each method against the linear floor.
+    Bench(bench::BenchCmd),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +53,8 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Blend(cmd) => blend_cmd::run(cmd),
         Command::Demo(cmd) => demo::run(cmd),
+        Command::Report(cmd) => report::run(cmd),
+        Command::Bench(cmd) => bench::run(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -17,13 +17,41 @@ pub enum MethodArg {
 pub enum ClosureArg {
     /// Change edge lengths only (section 2.1).
     Edges,
+    /// Stretch and bend like a wire (section 2.2).
+    Wire,
+    /// The edge tweak, or the wire where the tweak changes lengths too much (the default).
+    Auto,
 }
 
 /// How vertices of the two keys are matched.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum CorrespondArg {
+    /// Least work (the default).
+    Auto,
+    /// Least stretching and bending work (Sederberg & Greenwood 1992).
+    LeastWork,
     /// Vertex i travels to vertex i (equal counts needed).
     Index,
+}
+
+/// Which work model the least-work correspondence uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum WorkArg {
+    /// The notes' model: bending measured along a linear blend of the corner's edges, in
+    /// degrees (the default; best on general shapes).
+    Shapes,
+    /// Bending measured as the change of turning angle, in radians: for articulated limbs
+    /// whose parts turn by different amounts (see `correspond/LIMBS.md`).
+    Limbs,
+}
+
+/// How contours of the two keys are paired.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PairByArg {
+    /// By area and position (holes with holes).
+    Area,
+    /// Contour k with contour k.
+    Order,
 }
 
 /// Options of a blend, as flags.
@@ -33,8 +61,18 @@ pub struct BlendArgs {
     #[arg(long, value_enum, default_value = "intrinsic")]
     pub method: MethodArg,
     /// Closure of intrinsic in-betweens.
-    #[arg(long, value_enum, default_value = "edges")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub closure: ClosureArg,
+    /// The wire's bending weight (larger: angles stiffer) [default: shapeblend's
+    /// DEFAULT_BEND_WEIGHT].
+    #[arg(long = "bend-weight")]
+    pub bend_weight: Option<f64>,
+    /// Keep each in-between's area at the interpolated area of the keys (uses the wire).
+    #[arg(long = "keep-area")]
+    pub keep_area: bool,
+    /// Keep the distance between vertices I and J interpolated (repeatable; uses the wire).
+    #[arg(long = "distance", value_parser = parse_pair)]
+    pub distances: Vec<(usize, usize)>,
     /// Anchor point: vertex:K, centroid or mean [default: centroid; vertex:0 for open paths].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
@@ -46,8 +84,40 @@ pub struct BlendArgs {
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub turns: i32,
     /// Vertex correspondence.
-    #[arg(long, value_enum, default_value = "index")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub correspond: CorrespondArg,
+    /// Pin vertex I of the first key to vertex J of the second (repeatable; single-contour
+    /// keys).
+    #[arg(long = "pin", value_parser = parse_pin)]
+    pub pins: Vec<(usize, usize)>,
+    /// How contours are paired.
+    #[arg(long = "pair-by", value_enum, default_value = "area")]
+    pub pair_by: PairByArg,
+    /// Work model of the least-work correspondence.
+    #[arg(long = "work", value_enum, default_value = "shapes")]
+    pub work: WorkArg,
+    /// Simplify both keys with this tolerance (input units) before matching.
+    #[arg(long)]
+    pub simplify: Option<f64>,
+}
+
+/// `I,J`.
+pub fn parse_pair(s: &str) -> Result<(usize, usize), String> {
+    let (i, j) = s
+        .split_once(',')
+        .ok_or_else(|| format!("'{s}': use I,J (two vertex indices)"))?;
+    Ok((index(i, "a vertex")?, index(j, "a vertex")?))
+}
+
+/// `I:J`.
+pub fn parse_pin(s: &str) -> Result<(usize, usize), String> {
+    let (i, j) = s.split_once(':').ok_or_else(|| {
+        format!("'{s}': a pin is I:J (vertex I of the first key to vertex J of the second)")
+    })?;
+    Ok((
+        index(i, "a pin's first vertex")?,
+        index(j, "a pin's second vertex")?,
+    ))
 }
 
 impl BlendArgs {
@@ -70,7 +140,14 @@ impl BlendArgs {
             },
             closure: match self.closure {
                 ClosureArg::Edges => Closure::EdgeTweak,
+                ClosureArg::Wire => Closure::Wire,
+                ClosureArg::Auto => Closure::Auto,
             },
+            bend_weight: self
+                .bend_weight
+                .unwrap_or(shapeblend::closure::DEFAULT_BEND_WEIGHT),
+            keep_area: self.keep_area,
+            distances: self.distances.clone(),
             anchor: self.anchor.unwrap_or(anchor),
             angle_line: self.angle_line.unwrap_or(angle_line),
             turns: self.turns,

@@ -374,7 +374,7 @@ fn opposite_orientation() {
     d.file("a.json", SQUARE)
         .file("cw.json", "[[0,0],[0,2],[2,2],[2,0]]");
     d.refuses(
-        &["blend", "a.json", "cw.json"],
+        &["blend", "a.json", "cw.json", "--correspond", "index"],
         1,
         "a.json, cw.json: contour 0: the keys have opposite orientation (signed areas 4.000000e0 and -4.000000e0); reverse one of them",
     );
@@ -388,7 +388,7 @@ fn vertex_count_mismatch() {
     d.refuses(
         &["blend", "a.json", "five.json", "--correspond", "index"],
         1,
-        "a.json, five.json: contour 0: the keys have 4 and 5 vertices; vertex correspondence by index needs equal counts",
+        "a.json, five.json: contour 0: the keys have 4 and 5 vertices; --correspond index needs equal counts",
     );
 }
 
@@ -402,7 +402,7 @@ fn contour_count_mismatch() {
     d.refuses(
         &["blend", "a.json", "two.json", "--correspond", "index"],
         1,
-        "a.json, two.json: the keys have 1 and 2 contours; pairing by order needs equal counts",
+        "a.json, two.json: the keys have 1 and 2 contours; --correspond index needs equal counts",
     );
 }
 
@@ -414,7 +414,7 @@ fn closed_open_mismatch() {
         format!("{{\"contours\": [{SQUARE}], \"closed\": [false]}}"),
     );
     d.refuses(
-        &["blend", "a.json", "open.json"],
+        &["blend", "a.json", "open.json", "--correspond", "index"],
         1,
         "a.json, open.json: contour 0 is closed in one key and open in the other",
     );

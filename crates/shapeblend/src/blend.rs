@@ -10,7 +10,8 @@
 //!    `α_i = (1 − t)·α̃_Ai + t·α̃_Bi`, which is eq. 3 for `α_0` and eq. 4 with eq. 8 for the rest
 //!    (interpolating the cumulative sums equals summing the interpolated angles, and does not
 //!    accumulate rounding);
-//! 2. close the polygon ([`EdgeTweak`], eq. 6–17);
+//! 2. close the polygon ([`BlendOptions::closure`]: the [`EdgeTweak`], eq. 6–17, the
+//!    [`Wire`], section 2.2, or the automatic choice between them, [`crate::closure::auto`]);
 //! 3. walk the edges, `P_{i+1} = P_i + L_i·(cos α_i, sin α_i)` (eq. 18);
 //! 4. place it by its anchor and angle line.
 //!
@@ -23,10 +24,14 @@ use std::f64::consts::TAU;
 use kurbo::{Point, Vec2};
 
 use crate::branches;
-use crate::closure::{Closure, EdgeTweak, TweakReport};
+use crate::closure::auto::{self, AutoChoice};
+use crate::closure::{
+    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireSettings, AUTO_THRESHOLD,
+    DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
+};
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
-use crate::placement::{Anchor, AngleLine, Placement};
+use crate::placement::{Anchor, AngleLine, Placement, WalkStats};
 use crate::ring::Ring;
 
 /// How vertices travel between the keys.
@@ -43,12 +48,30 @@ pub enum Method {
 pub const AXIS_TOLERANCE: f64 = 1e-6;
 
 /// Options of a blend.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct BlendOptions {
     /// Intrinsic or linear.
     pub method: Method,
-    /// How intrinsic in-betweens are closed.
+    /// How intrinsic in-betweens are closed (default [`Closure::Auto`]). Extra constraints
+    /// ([`keep_area`](Self::keep_area), [`distances`](Self::distances)) imply the wire,
+    /// whatever is asked for here.
     pub closure: Closure,
+    /// The wire's bending weight: a turn of `δ` at the softest vertex costs like a change
+    /// of `bend_weight · P̄/2π · δ` in the softest edge (see [`Wire`]); `f64::INFINITY`
+    /// makes angles rigid. Must be positive.
+    pub bend_weight: f64,
+    /// [`Closure::Auto`] uses the wire when some edge-tweaked length leaves the range of its
+    /// key lengths by more than this fraction of itself (or is not positive); see
+    /// [`crate::closure::auto`]. Must not be negative.
+    pub auto_threshold: f64,
+    /// Make each in-between's signed area `(1 − t)·area(A) + t·area(B)` (implies the wire).
+    pub keep_area: bool,
+    /// Pairs of vertices `(I, J)` whose distance in each in-between is
+    /// `(1 − t)·|P_AI − P_AJ| + t·|P_BI − P_BJ|` (section 4; implies the wire). In a
+    /// [`ShapeBlend`](crate::ShapeBlend) the pairs apply to every contour.
+    pub distances: Vec<(usize, usize)>,
+    /// Most Newton steps of the wire per in-between.
+    pub wire_max_iterations: usize,
     /// Anchor point (section 3).
     pub anchor: Anchor,
     /// Angle line (section 3).
@@ -64,7 +87,12 @@ impl Default for BlendOptions {
     fn default() -> Self {
         BlendOptions {
             method: Method::Intrinsic,
-            closure: Closure::EdgeTweak,
+            closure: Closure::Auto,
+            bend_weight: DEFAULT_BEND_WEIGHT,
+            auto_threshold: AUTO_THRESHOLD,
+            keep_area: false,
+            distances: Vec::new(),
+            wire_max_iterations: MAX_ITERATIONS,
             anchor: Anchor::Centroid,
             angle_line: AngleLine::MeanRotation,
             turns: 0,
@@ -76,11 +104,24 @@ impl Default for BlendOptions {
 /// What happened while computing one in-between.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameDiagnostics {
-    /// Length of the closure gap before the tweak, `|Σ L̄_i·(cos α_i, sin α_i)|`.
+    /// Length of the closure gap before closing, `|Σ L̄_i·(cos α_i, sin α_i)|`.
     pub closure_gap: f64,
-    /// Largest relative tweak `max |S_i| / L̄_i`.
+    /// The closure that produced the frame (`None` for linear blends); never
+    /// [`Closure::Auto`]: auto reports its choice.
+    pub closure: Option<Closure>,
+    /// Newton steps of the wire (0 for the edge tweak, which is closed-form).
+    pub iterations: usize,
+    /// Largest relative length change `max |L_i − L̄_i| / L̄_i` (for the edge tweak,
+    /// `max |S_i| / L̄_i`).
     pub max_relative_tweak: f64,
-    /// Number of edges whose tweaked length is not positive (the in-between folds there).
+    /// Largest length change `max |L_i − L̄_i|`.
+    pub max_length_change: f64,
+    /// Largest turning-angle change made by the wire, radians (0 for the edge tweak).
+    pub max_angle_change: f64,
+    /// [`Closure::Auto`] chose the wire but it did not converge, so the frame is the edge
+    /// tweak's.
+    pub wire_failed: bool,
+    /// Number of edges whose closed length is not positive (the in-between folds there).
     pub non_positive_edges: usize,
     /// The first such edge.
     pub first_non_positive_edge: Option<usize>,
@@ -89,14 +130,26 @@ pub struct FrameDiagnostics {
 }
 
 impl FrameDiagnostics {
-    /// A one-line warning when a tweaked length is not positive.
+    /// A one-line warning when a closed length is not positive, or when auto wanted the
+    /// wire and could not have it.
     pub fn warning(&self) -> Option<String> {
-        self.first_non_positive_edge.map(|e| {
+        let fold = self.first_non_positive_edge.map(|e| {
             format!(
                 "{} tweaked edge length(s) are not positive (first: edge {e}); the in-between folds there",
                 self.non_positive_edges
             )
-        })
+        });
+        match (fold, self.wire_failed) {
+            (Some(f), true) => Some(format!(
+                "{f}; the wire closure did not converge, so the edge tweak was kept"
+            )),
+            (Some(f), false) => Some(f),
+            (None, true) => Some(
+                "the edge tweak changes lengths too much, but the wire closure did not converge; the edge tweak was kept"
+                    .to_string(),
+            ),
+            (None, false) => None,
+        }
     }
 }
 
@@ -136,6 +189,12 @@ pub struct Blend {
     da: Vec<f64>,
     db: Vec<f64>,
     tweak: EdgeTweak,
+    wire: Option<Wire>,
+    closure: Closure,
+    auto: Option<(AutoChoice, f64)>,
+    settings: WireSettings,
+    area: Option<(f64, f64)>,
+    distances: Vec<(usize, usize, f64, f64)>,
     placement: Option<Placement>,
     branch_moves: usize,
     mean_rotation: f64,
@@ -207,6 +266,55 @@ impl Blend {
         let la = fa.lengths().to_vec();
         let lb = fb.lengths().to_vec();
         let tweak = EdgeTweak::new(&la, &lb);
+        if options.bend_weight.is_nan() || options.bend_weight <= 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "bend weight {} is not positive",
+                options.bend_weight
+            )));
+        }
+        if options.auto_threshold.is_nan() || options.auto_threshold < 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "auto threshold {} is negative or not a number",
+                options.auto_threshold
+            )));
+        }
+        let n = a.len();
+        let mut distances = Vec::with_capacity(options.distances.len());
+        for &(i, j) in &options.distances {
+            for k in [i, j] {
+                if k >= n {
+                    return Err(Error::IndexOutOfRange {
+                        contour,
+                        what: "distance vertex",
+                        index: k,
+                        len: n,
+                    });
+                }
+            }
+            if i == j {
+                return Err(Error::InvalidOption(format!(
+                    "contour {contour}: a distance needs two different vertices, got {i} and {j}"
+                )));
+            }
+            let d = |r: &Ring| (r.points()[j] - r.points()[i]).hypot();
+            distances.push((i, j, d(a), d(b)));
+        }
+        let area = options
+            .keep_area
+            .then(|| (fa.signed_area(), fb.signed_area()));
+        let wants_wire =
+            options.closure != Closure::EdgeTweak || area.is_some() || !distances.is_empty();
+        let wire = if wants_wire && options.method == Method::Intrinsic {
+            let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+            Wire::new(&la, &lb, &rotation, options.bend_weight)
+        } else {
+            None
+        };
+        let auto = (options.closure == Closure::Auto
+            && options.method == Method::Intrinsic
+            && area.is_none()
+            && distances.is_empty())
+        .then(|| auto_probe(&tweak, &la, &lb, &da, &db, options.auto_threshold));
         let placement = match options.method {
             Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
             Method::Linear => None,
@@ -221,6 +329,14 @@ impl Blend {
             da,
             db,
             tweak,
+            wire,
+            closure: options.closure,
+            auto,
+            settings: WireSettings {
+                max_iterations: options.wire_max_iterations,
+            },
+            area,
+            distances,
             placement,
             branch_moves,
             mean_rotation,
@@ -244,6 +360,26 @@ impl Blend {
             }
         }
         Ok(blend)
+    }
+
+    /// What [`Closure::Auto`] decided for this blend, and the largest excess it measured
+    /// at [`AUTO_PROBES`](crate::closure::auto::AUTO_PROBES); `None` when auto was not asked
+    /// for (or extra constraints imply the wire).
+    pub fn auto_choice(&self) -> Option<(AutoChoice, f64)> {
+        self.auto
+    }
+
+    /// The closure every frame of this blend uses first: constraints imply the wire, auto
+    /// resolves to its choice.
+    pub fn effective_closure(&self) -> Closure {
+        if self.area.is_some() || !self.distances.is_empty() {
+            return Closure::Wire;
+        }
+        match (self.closure, self.auto) {
+            (Closure::Auto, Some((AutoChoice::UseWire, _))) => Closure::Wire,
+            (Closure::Auto, _) => Closure::EdgeTweak,
+            (c, _) => c,
+        }
     }
 
     /// Number of vertices.
@@ -306,12 +442,27 @@ impl Blend {
     /// The in-between at `t`, written into `points` (cleared first), for callers that reuse
     /// buffers.
     pub fn at_into(&self, t: f64, points: &mut Vec<Point>) -> Result<FrameDiagnostics> {
+        self.at_with(t, &mut Scratch::default(), points)
+    }
+
+    /// The in-between at `t`, written into `points` (cleared first), with the working buffers
+    /// of `scratch` reused: after the first call with a blend of the same size, an
+    /// edge-tweak frame allocates nothing. The result is the same as [`Blend::at`]'s.
+    pub fn at_with(
+        &self,
+        t: f64,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Result<FrameDiagnostics> {
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
         points.clear();
         match (&self.placement, self.method) {
-            (Some(placement), Method::Intrinsic) => self.intrinsic_into(t, placement, points),
+            (Some(placement), Method::Intrinsic) => {
+                self.fill_directions(t, placement.frame_spin(t), scratch);
+                self.close_walk_place(t, placement, scratch, points)
+            }
             _ => {
                 points.extend(
                     self.a
@@ -325,62 +476,456 @@ impl Blend {
         }
     }
 
-    fn intrinsic_into(
+    /// Steps 2–4 with the unit directions already in `scratch.dirs`.
+    fn close_walk_place(
         &self,
         t: f64,
         placement: &Placement,
+        scratch: &mut Scratch,
         points: &mut Vec<Point>,
     ) -> Result<FrameDiagnostics> {
-        let report = self.walk(t, placement.frame_spin(t), points)?;
+        let mut diag = self.walk_directions(t, scratch, points)?;
         // Step 4: section 3.
-        let rotation = placement.place(t, points)?;
-        Ok(FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            max_relative_tweak: report.max_relative,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            rotation,
-        })
+        diag.rotation = placement.place(t, points, scratch.stats.as_ref())?;
+        Ok(diag)
+    }
+
+    /// Step 1, directions: `scratch.dirs[i] = (cos α_i, sin α_i)` with
+    /// `α_i = α̃_Ai + t·(α̃_Bi − α̃_Ai) + spin` (eq. 3–4/8), by the branch-free sine and cosine
+    /// of [`crate::trig`] (within a few ulps of `f64::sin_cos`), with `f64::sin_cos` for the
+    /// rare angles beyond its range.
+    fn fill_directions(&self, t: f64, spin: f64, scratch: &mut Scratch) {
+        let n = self.da.len();
+        let dirs = &mut scratch.dirs;
+        // Every entry is overwritten below.
+        dirs.resize(n, Vec2::ZERO);
+        let (da, db, dirs) = (&self.da[..n], &self.db[..n], &mut dirs[..n]);
+        let mut far = false;
+        for i in 0..n {
+            let x = da[i] + t * (db[i] - da[i]) + spin;
+            far |= !crate::trig::in_fast_range(x);
+            let (s, c) = crate::trig::sin_cos_reduced(x);
+            dirs[i] = Vec2::new(c, s);
+        }
+        if far {
+            for i in 0..n {
+                let x = da[i] + t * (db[i] - da[i]) + spin;
+                if !crate::trig::in_fast_range(x) {
+                    let (s, c) = x.sin_cos();
+                    dirs[i] = Vec2::new(c, s);
+                }
+            }
+        }
     }
 
     /// Steps 1–3: the unplaced in-between at `t` (directions turned by `spin`), starting at
     /// the origin, written into `points` (cleared first).
-    fn walk(&self, t: f64, spin: f64, points: &mut Vec<Point>) -> Result<TweakReport> {
+    fn walk(&self, t: f64, spin: f64, points: &mut Vec<Point>) -> Result<FrameDiagnostics> {
+        let mut scratch = Scratch::default();
+        self.fill_directions(t, spin, &mut scratch);
+        self.walk_directions(t, &mut scratch, points)
+    }
+
+    /// Steps 1 (lengths, eq. 5), 2 (close: eq. 6–17 or section 2.2) and 3 (eq. 18) with the
+    /// unit directions already in `scratch.dirs`; `points` is cleared first. The edge tweak
+    /// takes a fused path (eq. 17 and the walk in one pass, recording the vertex sum and
+    /// bounding box for the placement in `scratch.stats`); the wire is as in section 2.2.
+    fn walk_directions(
+        &self,
+        t: f64,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Result<FrameDiagnostics> {
         points.clear();
+        scratch.stats = None;
         let n = self.len();
-        // Step 1: eq. 5 and eq. 3–4/8.
-        let lbar = self.interpolated_lengths(t);
-        let dirs: Vec<Vec2> = self
-            .da
-            .iter()
-            .zip(&self.db)
-            .map(|(a, b)| {
-                let (s, c) = (a + t * (b - a) + spin).sin_cos();
-                Vec2::new(c, s)
-            })
-            .collect();
-        // Step 2: eq. 6–17.
-        let mut lengths = vec![0.0; n];
-        let report =
-            self.tweak
-                .close(&lbar, &dirs, &mut lengths)
-                .ok_or(Error::ClosureSingular {
-                    contour: self.contour,
-                    t,
-                })?;
+        // Eq. 5.
+        scratch.lbar.clear();
+        scratch
+            .lbar
+            .extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
+        if self.effective_closure() == Closure::EdgeTweak {
+            return self.tweak_and_walk(t, scratch, points);
+        }
+        let Scratch {
+            lbar,
+            dirs,
+            lengths,
+            ..
+        } = scratch;
+        // Step 2: close (section 2.2, or eq. 6–17 when auto's wire fails).
+        lengths.resize(n, 0.0);
+        let mut diag = FrameDiagnostics::default();
+        let extra = self.constraints_at(t);
+        let mut wire_dirs = None;
+        let effective = self.effective_closure();
+        // Only auto's own choice of the wire may fall back to the edge tweak; an explicit
+        // request, and the constraints, report the wire's failure.
+        let auto_wire = matches!(self.auto, Some((AutoChoice::UseWire, _)));
+        if effective == Closure::Wire && !auto_wire {
+            wire_dirs = Some(self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag)?);
+        } else {
+            if effective == Closure::Wire {
+                // Auto chose the wire; keep the edge tweak only if the wire fails.
+                match self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag) {
+                    Ok(d) => wire_dirs = Some(d),
+                    Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) => {
+                        diag.wire_failed = true;
+                    }
+                    Err(e) => return Err(e),
+                }
+            }
+            if wire_dirs.is_none() {
+                let report =
+                    self.tweak
+                        .close(lbar, dirs, lengths)
+                        .ok_or(Error::ClosureSingular {
+                            contour: self.contour,
+                            t,
+                        })?;
+                diag.closure = Some(Closure::EdgeTweak);
+                diag.iterations = 0;
+                diag.closure_gap = report.gap.hypot();
+                diag.max_relative_tweak = report.max_relative;
+                diag.max_length_change = lengths
+                    .iter()
+                    .zip(lbar.iter())
+                    .map(|(l, b)| (l - b).abs())
+                    .fold(0.0, f64::max);
+                diag.max_angle_change = 0.0;
+                diag.non_positive_edges = report.non_positive;
+                diag.first_non_positive_edge = report.first_non_positive;
+            }
+        }
+        let walk = wire_dirs.as_deref().unwrap_or(dirs);
         // Step 3: eq. 18.
+        points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
         for i in 0..n - 1 {
-            p += lengths[i] * dirs[i];
+            p += lengths[i] * walk[i];
             points.push(p);
         }
-        Ok(report)
+        Ok(diag)
+    }
+
+    /// The edge tweak (eq. 9–17) and the walk (eq. 18) in one pass over the edges, with the
+    /// diagnostics of [`EdgeTweak::close`] and the vertex sum and bounding box in
+    /// `scratch.stats`.
+    fn tweak_and_walk(
+        &self,
+        t: f64,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Result<FrameDiagnostics> {
+        let n = self.len();
+        let (lbar, dirs) = (&scratch.lbar[..n], &scratch.dirs[..n]);
+        let m = self
+            .tweak
+            .multipliers(lbar, dirs)
+            .ok_or(Error::ClosureSingular {
+                contour: self.contour,
+                t,
+            })?;
+        let mut report = TweakReport {
+            gap: m.gap(),
+            ..TweakReport::default()
+        };
+        let mut max_change = 0.0_f64;
+        points.reserve(n);
+        let mut p = Point::ZERO;
+        points.push(p);
+        let (mut sum, mut lo, mut hi) = (Vec2::ZERO + p.to_vec2(), p, p);
+        let weights = &self.tweak.weights()[..n];
+        for i in 0..n {
+            let (l, d) = (lbar[i], dirs[i]);
+            let s = self.tweak.tweak(weights[i], d, &m);
+            let length = l + s;
+            report.track(i, s, l, length);
+            // As `f64::max` folds it (NaN ignored), without its NaN handling per edge.
+            let change = (length - l).abs();
+            if change > max_change {
+                max_change = change;
+            }
+            if i + 1 == n {
+                break;
+            }
+            p += length * d;
+            points.push(p);
+            sum += p.to_vec2();
+            if p.x < lo.x {
+                lo.x = p.x;
+            }
+            if p.x > hi.x {
+                hi.x = p.x;
+            }
+            if p.y < lo.y {
+                lo.y = p.y;
+            }
+            if p.y > hi.y {
+                hi.y = p.y;
+            }
+        }
+        scratch.stats = Some(WalkStats { sum, lo, hi });
+        Ok(FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            closure: Some(Closure::EdgeTweak),
+            iterations: 0,
+            max_relative_tweak: report.max_relative,
+            max_length_change: max_change,
+            max_angle_change: 0.0,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            ..FrameDiagnostics::default()
+        })
+    }
+
+    /// The extra constraints at `t`: area and distances interpolated between the keys.
+    fn constraints_at(&self, t: f64) -> Vec<Constraint> {
+        let lerp = |a: f64, b: f64| a + t * (b - a);
+        self.area
+            .iter()
+            .map(|&(a, b)| Constraint::Area { target: lerp(a, b) })
+            .chain(
+                self.distances
+                    .iter()
+                    .map(|&(i, j, a, b)| Constraint::Distance {
+                        i,
+                        j,
+                        target: lerp(a, b),
+                    }),
+            )
+            .collect()
+    }
+
+    /// Close by the wire; returns the closed polygon's directions.
+    fn close_by_wire(
+        &self,
+        t: f64,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        extra: &[Constraint],
+        lengths: &mut [f64],
+        diag: &mut FrameDiagnostics,
+    ) -> Result<Vec<Vec2>> {
+        let contour = self.contour;
+        let wire = self.wire.as_ref().ok_or_else(|| {
+            Error::InvalidOption(format!(
+                "contour {contour}: the wire closure was not prepared"
+            ))
+        })?;
+        let mut out = vec![Vec2::ZERO; dirs.len()];
+        let report = wire
+            .close(lbar, dirs, extra, &self.settings, lengths, &mut out)
+            .map_err(|f| match f {
+                WireFailure::NotConverged {
+                    iterations,
+                    residual,
+                } => Error::WireNotConverged {
+                    contour,
+                    t,
+                    iterations,
+                    residual,
+                },
+                WireFailure::Singular { .. } => Error::WireSingular { contour, t },
+                WireFailure::BadConstraint { index } => Error::InvalidOption(format!(
+                    "contour {contour}: constraint {index} names a missing or repeated vertex"
+                )),
+                WireFailure::Mismatch => Error::InvalidOption(format!(
+                    "contour {contour}: the wire's inputs have mismatched lengths"
+                )),
+            })?;
+        *diag = FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            closure: Some(Closure::Wire),
+            iterations: report.iterations,
+            max_relative_tweak: report.max_relative,
+            max_length_change: report.max_length_change,
+            max_angle_change: report.max_angle_change,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            ..FrameDiagnostics::default()
+        };
+        Ok(out)
+    }
+
+    /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
+    /// [`Sequence`]); the same frames as [`Blend::frames`] to about 10⁻¹⁴ relative.
+    pub fn sequence(&self, count: usize) -> Sequence<'_> {
+        Sequence::new(self, count)
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)` (just `t = 0` when `count` is 1).
     pub fn frames(&self, count: usize) -> impl Iterator<Item = Result<Frame>> + '_ {
         frame_times(count).map(move |t| self.at(t))
+    }
+}
+
+/// Auto's decision for a blend: the largest excess of the edge tweak over the probe times.
+fn auto_probe(
+    tweak: &EdgeTweak,
+    la: &[f64],
+    lb: &[f64],
+    da: &[f64],
+    db: &[f64],
+    threshold: f64,
+) -> (AutoChoice, f64) {
+    let n = la.len();
+    let mut worst = 0.0_f64;
+    let mut lengths = vec![0.0; n];
+    for &t in &auto::AUTO_PROBES {
+        let lbar: Vec<f64> = la.iter().zip(lb).map(|(a, b)| a + t * (b - a)).collect();
+        // A rotation of all directions does not change the tweak, so the frame spin is
+        // left out.
+        let dirs: Vec<Vec2> = da
+            .iter()
+            .zip(db)
+            .map(|(a, b)| Vec2::from_angle(a + t * (b - a)))
+            .collect();
+        match tweak.close(&lbar, &dirs, &mut lengths) {
+            Some(report) if report.non_positive == 0 => {
+                worst = worst.max(auto::excess(la, lb, &lbar, &lengths));
+            }
+            // Folded or singular: the edge tweak cannot be trusted here.
+            _ => worst = f64::INFINITY,
+        }
+    }
+    (auto::choose(worst, 0, threshold), worst)
+}
+
+/// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths, unit
+/// edge directions, closed lengths (for the wire) and what the walk learnt for the placement.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    lbar: Vec<f64>,
+    dirs: Vec<Vec2>,
+    lengths: Vec<f64>,
+    stats: Option<WalkStats>,
+}
+
+/// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
+///
+/// Each step multiplies a unit vector by a unit rotation, adding about one rounding error
+/// (≈ 1.1·10⁻¹⁶ relative) to its direction and modulus; after this many steps the drift is
+/// below 10⁻¹⁴, and the next frame recomputes every direction with `sin_cos`.
+pub const RESYNC_PERIOD: usize = 32;
+
+/// Evenly spaced in-betweens of a [`Blend`], computed incrementally.
+///
+/// The directions of the interpolating frame change linearly with `t`:
+/// `α_i(t) = α̃_Ai + t·ρ_i` with `ρ_i = α̃_Bi − α̃_Ai` (plus the frame spin of extra turns). For
+/// frames a step `Δt` apart, each unit direction is therefore the previous one turned by the
+/// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
+/// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
+/// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
+/// placement are as in [`Blend::at`]. Linear blends gain nothing and are computed directly.
+///
+/// ```
+/// use shapeblend::{Blend, BlendOptions, Ring};
+/// use kurbo::Point;
+/// let a = Ring::new(vec![Point::new(0., 0.), Point::new(4., 0.), Point::new(4., 1.), Point::new(0., 1.)])?;
+/// let b = Ring::new(vec![Point::new(0., 0.), Point::new(0., 4.), Point::new(-1., 4.), Point::new(-1., 0.)])?;
+/// let blend = Blend::new(&a, &b, &BlendOptions::default())?;
+/// for frame in blend.sequence(50) {
+///     let frame = frame?;
+///     let exact = blend.at(frame.t)?;
+///     for (p, q) in frame.points.iter().zip(&exact.points) {
+///         assert!((*p - *q).hypot() < 1e-12);
+///     }
+/// }
+/// # Ok::<(), shapeblend::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Sequence<'a> {
+    blend: &'a Blend,
+    count: usize,
+    next: usize,
+    scratch: Scratch,
+    step: Vec<Vec2>,
+}
+
+impl<'a> Sequence<'a> {
+    fn new(blend: &'a Blend, count: usize) -> Sequence<'a> {
+        let step = match (&blend.placement, blend.method) {
+            (Some(placement), Method::Intrinsic) if count > 2 => {
+                let dt = 1.0 / (count - 1) as f64;
+                let spin = placement.spin_rate();
+                blend
+                    .da
+                    .iter()
+                    .zip(&blend.db)
+                    .map(|(a, b)| {
+                        let (s, c) = (dt * ((b - a) + spin)).sin_cos();
+                        Vec2::new(c, s)
+                    })
+                    .collect()
+            }
+            _ => Vec::new(),
+        };
+        Sequence {
+            blend,
+            count,
+            next: 0,
+            scratch: Scratch::default(),
+            step,
+        }
+    }
+
+    /// The parameter of frame `k`, as [`frame_times`] gives it.
+    fn time(&self, k: usize) -> f64 {
+        if self.count <= 1 {
+            0.0
+        } else if k + 1 == self.count {
+            1.0
+        } else {
+            k as f64 / (self.count - 1) as f64
+        }
+    }
+
+    /// The next frame written into `points` (cleared first): its `t` and diagnostics, or
+    /// `None` after the last frame. Reusing `points` makes a whole sequence allocation-free.
+    pub fn next_into(
+        &mut self,
+        points: &mut Vec<Point>,
+    ) -> Option<Result<(f64, FrameDiagnostics)>> {
+        if self.next >= self.count {
+            return None;
+        }
+        let k = self.next;
+        self.next += 1;
+        let t = self.time(k);
+        let blend = self.blend;
+        let exact = self.step.is_empty() || k % RESYNC_PERIOD == 0 || k + 1 == self.count;
+        let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
+            return Some(blend.at_with(t, &mut self.scratch, points).map(|d| (t, d)));
+        };
+        for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
+            *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
+        }
+        Some(
+            blend
+                .close_walk_place(t, placement, &mut self.scratch, points)
+                .map(|d| (t, d)),
+        )
+    }
+}
+
+impl Iterator for Sequence<'_> {
+    type Item = Result<Frame>;
+
+    fn next(&mut self) -> Option<Result<Frame>> {
+        let mut points = Vec::with_capacity(self.blend.len());
+        let r = self.next_into(&mut points)?;
+        Some(r.map(|(t, diagnostics)| Frame {
+            t,
+            points,
+            diagnostics,
+        }))
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.count - self.next.min(self.count);
+        (left, Some(left))
     }
 }
 
@@ -395,4 +940,152 @@ pub fn frame_times(count: usize) -> impl Iterator<Item = f64> {
             k as f64 / (count - 1) as f64
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::articulated::{Cap, Limb, Pose};
+
+    fn arm_blend(options: &BlendOptions, joints: usize) -> Blend {
+        let limb = Limb {
+            cap: Cap::Round(5),
+            pieces: 4,
+            ..Limb::new(vec![2.0; joints + 1], 0.4)
+        };
+        let pa = Pose {
+            base: 0.2,
+            joints: vec![0.1; joints],
+        };
+        let pb = Pose {
+            base: 2.0,
+            joints: vec![0.9; joints],
+        };
+        let a = Ring::new(limb.outline(&pa)).unwrap();
+        let b = Ring::new(limb.outline(&pb)).unwrap();
+        Blend::new(&a, &b, options).unwrap()
+    }
+
+    fn diameter(points: &[Point]) -> f64 {
+        let (mut lo, mut hi) = (points[0], points[0]);
+        for p in points {
+            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+        }
+        (hi - lo).hypot()
+    }
+
+    #[test]
+    fn sequence_matches_independent_frames() {
+        let cases = [
+            BlendOptions::default(),
+            BlendOptions {
+                turns: 2,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                angle_line: AngleLine::Edge(3),
+                anchor: Anchor::Vertex(0),
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                method: Method::Linear,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::EdgeTweak,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
+        ];
+        for (c, options) in cases.iter().enumerate() {
+            let blend = arm_blend(options, 3);
+            for count in [1, 2, 3, 1000] {
+                let frames: Vec<Frame> = blend.sequence(count).map(|f| f.unwrap()).collect();
+                assert_eq!(frames.len(), count);
+                let times: Vec<f64> = frame_times(count).collect();
+                for (f, &t) in frames.iter().zip(&times) {
+                    assert_eq!(f.t, t);
+                    let exact = blend.at(t).unwrap();
+                    let scale = diameter(&exact.points);
+                    let worst = f
+                        .points
+                        .iter()
+                        .zip(&exact.points)
+                        .map(|(p, q)| (*p - *q).hypot())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        worst <= 1e-12 * scale,
+                        "case {c}, count {count}, t = {t}: {worst:e} vs {scale}"
+                    );
+                    let (d, e) = (f.diagnostics, exact.diagnostics);
+                    assert!((d.rotation - e.rotation).abs() <= 1e-12);
+                    assert!((d.closure_gap - e.closure_gap).abs() <= 1e-12 * scale);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reused_scratch_gives_identical_frames() {
+        let blend = arm_blend(&BlendOptions::default(), 2);
+        let other = arm_blend(&BlendOptions::default(), 5);
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        for t in [0.0, 0.3, 0.77, 1.0, 1.4] {
+            // Interleave a blend of another size so the buffers really are reused.
+            other.at_with(t, &mut scratch, &mut points).unwrap();
+            let d = blend.at_with(t, &mut scratch, &mut points).unwrap();
+            let exact = blend.at(t).unwrap();
+            assert_eq!(points, exact.points);
+            assert_eq!(d, exact.diagnostics);
+        }
+    }
+
+    #[test]
+    fn fused_edge_tweak_reports_what_the_closure_reports() {
+        // The frame's diagnostics against `EdgeTweak::close` on the interpolated lengths and
+        // directions (computed here with `f64::sin_cos`), and its edges against the closed
+        // lengths.
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = arm_blend(&options, 3);
+        let (fa, fb) = (
+            IntrinsicForm::new(blend.key_a()),
+            IntrinsicForm::new(blend.key_b()),
+        );
+        let tweak = EdgeTweak::new(fa.lengths(), fb.lengths());
+        for t in [0.0, 0.2, 0.5, 0.9, 1.0] {
+            let frame = blend.at(t).unwrap();
+            let lbar = blend.interpolated_lengths(t);
+            let dirs: Vec<Vec2> = blend
+                .interpolated_directions(t)
+                .iter()
+                .map(|a| Vec2::new(a.cos(), a.sin()))
+                .collect();
+            let mut lengths = vec![0.0; lbar.len()];
+            let r = tweak.close(&lbar, &dirs, &mut lengths).unwrap();
+            let d = frame.diagnostics;
+            assert_eq!(d.closure, Some(Closure::EdgeTweak));
+            assert!((d.closure_gap - r.gap.hypot()).abs() < 1e-12);
+            assert!((d.max_relative_tweak - r.max_relative).abs() < 1e-12);
+            let change = lengths
+                .iter()
+                .zip(&lbar)
+                .map(|(l, b)| (l - b).abs())
+                .fold(0.0, f64::max);
+            assert!((d.max_length_change - change).abs() < 1e-12);
+            assert_eq!(d.non_positive_edges, r.non_positive);
+            let n = frame.points.len();
+            for (i, l) in lengths.iter().enumerate() {
+                let e = (frame.points[(i + 1) % n] - frame.points[i]).hypot();
+                assert!((e - l).abs() < 1e-12, "t = {t}, edge {i}: {e} vs {l}");
+            }
+        }
+    }
 }

@@ -1,0 +1,231 @@
+//! `shapeblend bench`: in-process timing of one frame, against the linear floor.
+//!
+//! Linear vertex paths cost one interpolation per vertex: no blend can be cheaper, so it is the
+//! floor every method is measured against. For each size the keys are the two poses of
+//! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
+//! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
+//! reused buffers ([`shapeblend::Blend::at_with`]) over and over. A batch runs at least 2 ms;
+//! batches of all methods are run in turn, 25 rounds, and the time reported is the fastest
+//! batch of each divided by its frames and by the vertex count (the minimum, because on a
+//! shared machine noise only adds time; taking turns puts every method under the same load). The
+//! incremental path of [`shapeblend::Blend::sequence`] is timed too, per frame of a
+//! 101-frame sequence, as `edges_sequence_ns_per_vertex`.
+//!
+//! JSON: `{"results": [{"n": …, "linear_ns_per_vertex": …, "edges_ns_per_vertex": …,
+//! "edges_ratio": …, "edges_sequence_ns_per_vertex": …, …}, …]}` (wire and auto appear when
+//! the library has them).
+
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use serde_json::{json, Value};
+use shapeblend::articulated::timing_limb;
+use shapeblend::{Blend, BlendOptions, Closure, Method, Ring, Scratch};
+
+use crate::fail::{from_lib, Failure};
+use crate::output;
+
+/// Options of `shapeblend bench`.
+#[derive(clap::Args, Debug)]
+pub struct BenchCmd {
+    /// Vertex counts, comma-separated (each rounded up to the next size the test limb has).
+    #[arg(long, value_delimiter = ',', default_value = "230,10000,1000000")]
+    sizes: Vec<usize>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Largest vertex count accepted.
+pub const MAX_SIZE: usize = 20_000_000;
+
+/// Methods timed besides the linear floor, with their names.
+pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
+    let with = |closure: Closure| BlendOptions {
+        method: Method::Intrinsic,
+        closure,
+        ..BlendOptions::default()
+    };
+    vec![
+        ("edges", with(Closure::EdgeTweak)),
+        ("wire", with(Closure::Wire)),
+    ]
+}
+
+/// Seconds per call of each of `fs`: batches of each (sized to run at least [`BATCH_MS`]) are
+/// run in turn, [`ROUNDS`] rounds, and the fastest batch of each counts. Interleaving puts every method
+/// under the same machine load, which matters for the ratios on a shared machine.
+pub fn time_per_call(fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+    let reps: Vec<usize> = fs
+        .iter_mut()
+        .map(|f| {
+            f();
+            let mut reps = 1usize;
+            loop {
+                let start = Instant::now();
+                for _ in 0..reps {
+                    f();
+                }
+                if start.elapsed() >= Duration::from_millis(BATCH_MS) {
+                    return reps;
+                }
+                reps *= 2;
+            }
+        })
+        .collect();
+    let mut best = vec![f64::INFINITY; fs.len()];
+    for _ in 0..ROUNDS {
+        for ((f, &r), b) in fs.iter_mut().zip(&reps).zip(best.iter_mut()) {
+            let start = Instant::now();
+            for _ in 0..r {
+                f();
+            }
+            *b = b.min(start.elapsed().as_secs_f64() / r as f64);
+        }
+    }
+    best
+}
+
+/// A closure computing one frame of `blend` at `t = 0.37` into reused buffers.
+fn frame_fn(blend: &Blend) -> impl FnMut() + '_ {
+    let mut scratch = Scratch::default();
+    let mut points = Vec::with_capacity(blend.len());
+    move || {
+        let _ = black_box(blend.at_with(black_box(0.37), &mut scratch, &mut points));
+    }
+}
+
+/// A closure computing a whole 101-frame [`Blend::sequence`].
+fn sequence_fn(blend: &Blend) -> impl FnMut() + '_ {
+    let mut points = Vec::with_capacity(blend.len());
+    move || {
+        let mut seq = blend.sequence(SEQUENCE_FRAMES);
+        while let Some(r) = seq.next_into(&mut points) {
+            let _ = black_box(r);
+            black_box(&points);
+        }
+    }
+}
+
+/// Shortest batch, in milliseconds: short enough that some batches run without being
+/// preempted on a loaded machine (a scheduler slice is a few milliseconds).
+const BATCH_MS: u64 = 2;
+
+/// Rounds of batches; the fastest batch of each method counts.
+const ROUNDS: usize = 25;
+
+/// Frames of the timed sequence.
+const SEQUENCE_FRAMES: usize = 101;
+
+/// Time every method at `n` vertices; returns the JSON row.
+fn bench_size(n: usize) -> Result<Value, Failure> {
+    let (limb, pa, pb) = timing_limb(n);
+    let ctx = "timing limb";
+    let a = Ring::new(limb.outline(&pa)).map_err(|e| from_lib(ctx, e))?;
+    let b = Ring::new(limb.outline(&pb)).map_err(|e| from_lib(ctx, e))?;
+    let linear_opts = BlendOptions {
+        method: Method::Linear,
+        ..BlendOptions::default()
+    };
+    let linear = Blend::new(&a, &b, &linear_opts).map_err(|e| from_lib(ctx, e))?;
+    let methods = timed_methods()
+        .into_iter()
+        .map(|(name, options)| {
+            let blend = Blend::new(&a, &b, &options).map_err(|e| from_lib(ctx, e))?;
+            // A frame that fails would be timed as its error path: check one first.
+            blend.at(0.37).map_err(|e| from_lib(ctx, e))?;
+            Ok((name, blend))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    let edges = methods.iter().find(|(name, _)| *name == "edges");
+    if let Some((_, e)) = edges {
+        for r in e.sequence(SEQUENCE_FRAMES) {
+            r.map_err(|e| from_lib(ctx, e))?;
+        }
+    }
+    let mut fns: Vec<Box<dyn FnMut() + '_>> = vec![Box::new(frame_fn(&linear))];
+    for (_, blend) in &methods {
+        fns.push(Box::new(frame_fn(blend)));
+    }
+    if let Some((_, e)) = edges {
+        fns.push(Box::new(sequence_fn(e)));
+    }
+    let mut refs: Vec<&mut dyn FnMut()> = fns.iter_mut().map(|f| f.as_mut() as _).collect();
+    let secs = time_per_call(&mut refs);
+    let per_vertex = |s: f64| 1e9 * s / a.len() as f64;
+    let floor = per_vertex(secs[0]);
+    let mut row = serde_json::Map::new();
+    row.insert("n".into(), json!(a.len()));
+    row.insert("linear_ns_per_vertex".into(), json!(floor));
+    for (k, (name, _)) in methods.iter().enumerate() {
+        let ns = per_vertex(secs[k + 1]);
+        row.insert(format!("{name}_ns_per_vertex"), json!(ns));
+        row.insert(format!("{name}_ratio"), json!(ns / floor));
+    }
+    if edges.is_some() {
+        let seq = per_vertex(secs[methods.len() + 1]) / SEQUENCE_FRAMES as f64;
+        row.insert("edges_sequence_ns_per_vertex".into(), json!(seq));
+        row.insert("edges_sequence_ratio".into(), json!(seq / floor));
+    }
+    Ok(Value::Object(row))
+}
+
+/// Run the benchmark.
+pub fn run(cmd: &BenchCmd) -> Result<(), Failure> {
+    if cmd.sizes.is_empty() {
+        return Err(Failure::usage("--sizes needs at least one vertex count"));
+    }
+    if let Some(&bad) = cmd.sizes.iter().find(|&&n| n == 0 || n > MAX_SIZE) {
+        return Err(Failure::usage(format!(
+            "--sizes: each count must be between 1 and {MAX_SIZE}, got {bad}"
+        )));
+    }
+    let rows = cmd
+        .sizes
+        .iter()
+        .map(|&n| bench_size(n))
+        .collect::<Result<Vec<_>, _>>()?;
+    let text = if cmd.json {
+        let mut s = json!({ "results": rows }).to_string();
+        s.push('\n');
+        s
+    } else {
+        to_text(&rows)
+    };
+    output::write_stdout(text.as_bytes())
+}
+
+fn to_text(rows: &[Value]) -> String {
+    let names: Vec<&str> = timed_methods().iter().map(|(n, _)| *n).collect();
+    let mut s = String::new();
+    let _ = write!(s, "{:>10}  {:>12}", "vertices", "linear ns/v");
+    for n in &names {
+        let _ = write!(s, "  {:>12}  {:>7}", format!("{n} ns/v"), "ratio");
+    }
+    let _ = writeln!(s, "  {:>14}  {:>7}", "sequence ns/v", "ratio");
+    let num = |r: &Value, k: &str| r.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    for r in rows {
+        let _ = write!(
+            s,
+            "{:>10}  {:>12.3}",
+            r.get("n").and_then(Value::as_u64).unwrap_or(0),
+            num(r, "linear_ns_per_vertex")
+        );
+        for n in &names {
+            let _ = write!(
+                s,
+                "  {:>12.3}  {:>7.2}",
+                num(r, &format!("{n}_ns_per_vertex")),
+                num(r, &format!("{n}_ratio"))
+            );
+        }
+        let _ = writeln!(
+            s,
+            "  {:>14.3}  {:>7.2}",
+            num(r, "edges_sequence_ns_per_vertex"),
+            num(r, "edges_sequence_ratio")
+        );
+    }
+    s
+}

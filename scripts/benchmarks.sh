@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Regenerate the `## Quality` and `## Speed` sections of BENCHMARKS.md (other sections are
+# left as they are): the articulated benchmark table, `shapeblend bench`, and the flubber
+# comparison of scripts/peer-flubber.sh, with the machine they ran on.
+#
+# Usage: scripts/benchmarks.sh   (release builds; takes a few minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(date -u +%Y-%m-%d), load average $(cut -d' ' -f1 /proc/loadavg) at the start (the machine is shared)"
+{
+  echo "## Quality"
+  echo
+  echo "Articulated limbs (\`crates/shapeblend/examples/quality_table.rs\`): two poses of a chain of"
+  echo "rigid segments; the true in-between at \`t\` is the outline of the pose with interpolated base"
+  echo "direction and joint bends. 21 evenly spaced frames per case. **error**: the largest distance"
+  echo "between corresponding vertices after aligning area centroids (rotation not aligned), in % of"
+  echo "the limb's total segment length, largest over the frames; **area**: largest relative change of"
+  echo "area against the truth at the same \`t\`; **folded**: frames with a self-intersection (exact"
+  echo "predicates); **non-monotonic**: vertices whose turning angle is not monotone over the frames"
+  echo "(tolerance 1e-7 rad)."
+  echo
+  echo "Regenerate: \`scripts/benchmarks.sh\` (this section alone:"
+  echo "\`cargo run --release -p shapeblend --example quality_table\`). Machine: $machine."
+  echo
+  cargo run -q --release -p shapeblend --example quality_table >"$work/tables.md"
+  sed -n '1,/^$/p' "$work/tables.md"
+  echo "Real pairs (second table): MPEG-7 horses and the Kimia human figure (copies in"
+  echo "\`crates/shapeblend/tests/data\`), matched by least-work correspondence (\`shapeblend::correspond\`,"
+  echo "default options), 21 frames. There is no true in-between, so: **folded** frames, largest"
+  echo "**area** change from the interpolated area \`(1 − t)·A_A + t·A_B\` (in %), largest relative"
+  echo "**length change** against eq. 5 (in %), and **non-monotonic** angles. Without a truth"
+  echo "these say where a method is in trouble, not which in-between is right."
+  echo
+  sed -n '/^$/,$p' "$work/tables.md" | sed '1d'
+  echo
+} >"$work/quality.md"
+{
+  echo "## Speed"
+  echo
+  echo "One frame at t = 0.37, in process, into reused buffers (\`shapeblend bench\`), per vertex:"
+  echo "batches of ≥ 2 ms of every method in turn, 25 rounds, fastest batch of each. Keys:"
+  echo "\`articulated::timing_limb\` (3 segments, round caps). The ratio is to the linear floor of the"
+  echo "same run; *sequence* is one frame of a 101-frame \`Blend::sequence\` (directions turned"
+  echo "incrementally instead of sine and cosine). Machine: $machine."
+  echo
+  echo "Regenerate: \`cargo run --release -p shapeblend-cli -- bench\` (criterion:"
+  echo "\`cargo bench -p shapeblend --bench blend\`)."
+  echo
+  cargo run -q --release -p shapeblend-cli -- bench --json >"$work/bench.json"
+  node - "$work/bench.json" <<'JS'
+const rows = JSON.parse(require("fs").readFileSync(process.argv[2], "utf8")).results;
+const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "–");
+const wire = rows.some((r) => "wire_ns_per_vertex" in r);
+console.log(`| vertices | linear ns/v | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
+console.log(`|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
+for (const r of rows) {
+  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
+}
+const at = (n) => rows.reduce((b, r) => (Math.abs(r.n - n) < Math.abs(b.n - n) ? r : b));
+const small = at(1e4), big = at(1e6), tiny = at(230);
+console.log("");
+console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices — measured ${f(small.edges_ratio, 1)}× ` +
+  `(${f(small.edges_sequence_ratio, 1)}× on the sequence path). Cost linear in n: edges ns/vertex ` +
+  `${f(tiny.edges_ns_per_vertex)} at ${tiny.n}, ${f(small.edges_ns_per_vertex)} at ${small.n}, ` +
+  `${f(big.edges_ns_per_vertex)} at ${big.n} (linear: ${f(tiny.linear_ns_per_vertex)}, ` +
+  `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
+JS
+  echo
+  echo "### Peer: flubber 0.4.2"
+  echo
+  echo "\`scripts/peer-flubber.sh\` (installs flubber from the npm registry into a temporary folder;"
+  echo "node $(node --version)): frames per second of \`interpolate(a, b, {string: false})\` (points)"
+  echo "and \`interpolate(a, b)\` (SVG path strings) on the same limbs, over t = 0, 0.01, …, 1, and its"
+  echo "error on the articulated cases with the same measure (flubber may relabel the start vertex,"
+  echo "so its frames are compared at the best cyclic shift — in its favour). The JS column of plain"
+  echo "linear paths reproduces shapeblend's linear column, which checks the two measures agree."
+  echo
+  scripts/peer-flubber.sh
+  echo
+} >"$work/speed.md"
+touch BENCHMARKS.md
+node - "$work/quality.md" "$work/speed.md" <<'JS'
+const fs = require("fs");
+const [quality, speed] = process.argv.slice(2).map((p) => fs.readFileSync(p, "utf8"));
+let text = fs.readFileSync("BENCHMARKS.md", "utf8");
+if (!text.trim()) text = "# Benchmarks\n\n";
+for (const [title, body] of [["## Quality", quality], ["## Speed", speed]]) {
+  const start = text.search(new RegExp(`^${title}\\s*$`, "m"));
+  if (start < 0) {
+    text = text.replace(/\n*$/, "\n\n") + body;
+    continue;
+  }
+  const rest = text.slice(start + title.length);
+  const next = rest.search(/^## /m);
+  const end = next < 0 ? text.length : start + title.length + next;
+  text = text.slice(0, start) + body + (next < 0 ? "" : "\n") + text.slice(end).replace(/^\n+/, "");
+}
+fs.writeFileSync("BENCHMARKS.md", text.replace(/\n{3,}/g, "\n\n"));
+JS
+echo "BENCHMARKS.md: ## Quality and ## Speed regenerated"
