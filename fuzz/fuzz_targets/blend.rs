@@ -1,16 +1,16 @@
 //! Fuzz the blend: arbitrary rings and options must never panic, and a successful frame must
 //! be finite.
 //!
-//! With the top bit of the first byte clear, one pair of rings goes through [`Blend`]; with it
-//! set, a [`ShapeBlend`] of three contour pairs — a matched pair of rings or of open
-//! polylines, a contour that grows, and one that shrinks — goes through the command line's
-//! path ([`ShapeBlend::from_pairs_with_open`]).
+//! Bits 4–5 of the first byte choose the closure (edge tweak, wire, auto). With its top bit
+//! clear, one pair of rings goes through [`Blend`]; with it set, a [`ShapeBlend`] of three
+//! contour pairs — a matched pair of rings or of open polylines, a contour that grows, and one
+//! that shrinks — goes through the command line's path ([`ShapeBlend::from_pairs_with_open`]).
 #![no_main]
 
 use kurbo::Point;
 use libfuzzer_sys::fuzz_target;
 use shapeblend::{
-    Anchor, AngleLine, Blend, BlendOptions, ContourPair, Method, Outline, Polyline, Ring,
+    Anchor, AngleLine, Blend, BlendOptions, Closure, ContourPair, Method, Outline, Polyline, Ring,
     ShapeBlend,
 };
 
@@ -57,6 +57,11 @@ fuzz_target!(|data: &[u8]| {
             _ => AngleLine::Vertices(head[2] as usize % (n + 1), head[3] as usize % (n + 1)),
         },
         turns: (head[3] as i32 % 5) - 2,
+        closure: match head[0] >> 4 & 3 {
+            0 => Closure::EdgeTweak,
+            1 => Closure::Wire,
+            _ => Closure::Auto,
+        },
         ..BlendOptions::default()
     };
     let values: Vec<f64> = f64s(rest).collect();
@@ -131,7 +136,7 @@ fn shape(options: &BlendOptions, open: bool, a: Vec<Point>, b: Vec<Point>, t: f6
             AngleLine::PrincipalAxis => AngleLine::Edge(0),
             other => other,
         },
-        ..*options
+        ..options.clone()
     };
     let Ok(blend) = ShapeBlend::from_pairs_with_open(&pairs, options, &open_options) else {
         return;
