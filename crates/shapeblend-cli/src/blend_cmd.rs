@@ -54,6 +54,10 @@ pub const MAX_EXTRAPOLATION: f64 = 100.0;
 /// and their JSON are held in memory, so this caps what a run can take (a few hundred MB).
 pub const MAX_OUTPUT_POINTS: usize = 4_000_000;
 
+/// Most pixels one raster output may render, over all its frames (about 4 000 frames at the
+/// default 480 × 480, or 15 frames at 16 384 × 16 384).
+pub const MAX_RASTER_PIXELS: f64 = 4.0e9;
+
 fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
     if !cmd.t.is_empty() && cmd.frames.is_some() {
         return Err(Failure::usage("give either --t or --frames, not both"));
@@ -230,7 +234,24 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     // end up unused (JSON output).
     output_options(&cmd.io, None)?;
     if let Some(out) = cmd.output.as_deref().filter(|o| *o != "-") {
-        shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;
+        let kind =
+            shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;
+        let raster = !matches!(
+            kind,
+            shapeblend_io::OutputKind::Svg | shapeblend_io::OutputKind::Json
+        );
+        let frames = if cmd.io.sheet.is_some() {
+            1
+        } else {
+            times.len()
+        } as f64;
+        let pixels = frames * f64::from(cmd.io.size) * f64::from(cmd.io.size);
+        if raster && pixels > MAX_RASTER_PIXELS {
+            return Err(Failure::usage(format!(
+                "{frames} frame(s) of {0}×{0} pixels is more than the limit of {MAX_RASTER_PIXELS:e} pixels; ask for fewer frames or a smaller --size",
+                cmd.io.size
+            )));
+        }
     }
     let read = ReadOptions {
         tolerance: cmd.io.tolerance,

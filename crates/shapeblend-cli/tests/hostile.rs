@@ -620,6 +620,17 @@ fn too_many_vertices() {
 }
 
 #[test]
+fn too_many_output_pixels() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &["blend", "a.json", "a.json", "--frames", "100", "--size", "16384", "-o", "x.gif"],
+        2,
+        "100 frame(s) of 16384×16384 pixels is more than the limit of 4e9 pixels; ask for fewer frames or a smaller --size",
+    );
+}
+
+#[test]
 fn too_many_output_points() {
     let d = Dir::new();
     d.svg("c.svg", "<circle cx='5' cy='5' r='4'/>");
