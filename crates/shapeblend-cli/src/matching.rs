@@ -21,6 +21,10 @@ use crate::fail::{from_lib, Failure};
 use crate::keys::Key;
 use crate::options::{BlendArgs, CorrespondArg, PairByArg, WorkArg};
 
+/// Most vertices of one contour that least-work matching takes without `--simplify` (its cost
+/// grows with the size: about 0.5 s at 10⁴ × 10⁴ here).
+pub const MAX_MATCH_VERTICES: usize = 100_000;
+
 /// The matched keys: one pair per output contour, with the styling of each.
 pub struct Matched {
     /// Contour pairs ready for the blend.
@@ -131,6 +135,17 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             .collect()
     };
     let (ca, cb) = (closed(a), closed(b));
+    if args.simplify.is_none() {
+        for (key, list) in [(a, &ca), (b, &cb)] {
+            if let Some((k, p)) = list.iter().find(|(_, p)| p.len() > MAX_MATCH_VERTICES) {
+                return Err(Failure::usage(format!(
+                    "{}: contour {k} has {} vertices, more than least-work matching takes ({MAX_MATCH_VERTICES}); add --simplify TOL or use --correspond index",
+                    key.name,
+                    p.len()
+                )));
+            }
+        }
+    }
     let single = a.outlines.len() == 1 && b.outlines.len() == 1;
     if !args.pins.is_empty() && !single {
         return Err(Failure::usage(

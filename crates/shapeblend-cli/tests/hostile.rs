@@ -620,6 +620,23 @@ fn too_many_vertices() {
 }
 
 #[test]
+fn too_many_vertices_to_match() {
+    let d = Dir::new();
+    let ring: Vec<String> = (0..100_001)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 100_001.0;
+            format!("[{},{}]", 100.0 * a.cos(), 100.0 * a.sin())
+        })
+        .collect();
+    d.file("big.json", format!("[{}]", ring.join(",")));
+    d.refuses(
+        &["blend", "big.json", "big.json", "--t", "0.5"],
+        2,
+        "big.json: contour 0 has 100001 vertices, more than least-work matching takes (100000); add --simplify TOL or use --correspond index",
+    );
+}
+
+#[test]
 fn too_many_output_pixels() {
     let d = Dir::new();
     d.file("a.json", SQUARE);
