@@ -26,8 +26,8 @@ use kurbo::{Point, Vec2};
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
 use crate::closure::{
-    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireSettings, AUTO_THRESHOLD,
-    DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
+    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
+    AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
 };
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
@@ -551,31 +551,35 @@ impl Blend {
             lbar,
             dirs,
             lengths,
-            ..
+            wire_dirs,
+            wire,
+            stats,
         } = scratch;
         // Step 2: close (section 2.2, or eq. 6–17 when auto's wire fails).
         lengths.resize(n, 0.0);
         let mut diag = FrameDiagnostics::default();
         let extra = self.constraints_at(t);
-        let mut wire_dirs = None;
+        let mut wired = false;
         let effective = self.effective_closure();
         // Only auto's own choice of the wire may fall back to the edge tweak; an explicit
         // request, and the constraints, report the wire's failure.
         let auto_wire = matches!(self.auto, Some((AutoChoice::UseWire, _)));
         if effective == Closure::Wire && !auto_wire {
-            wire_dirs = Some(self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag)?);
+            self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)?;
+            wired = true;
         } else {
             if effective == Closure::Wire {
                 // Auto chose the wire; keep the edge tweak only if the wire fails.
-                match self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag) {
-                    Ok(d) => wire_dirs = Some(d),
+                match self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)
+                {
+                    Ok(()) => wired = true,
                     Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) => {
                         diag.wire_failed = true;
                     }
                     Err(e) => return Err(e),
                 }
             }
-            if wire_dirs.is_none() {
+            if !wired {
                 let report =
                     self.tweak
                         .close(lbar, dirs, lengths)
@@ -597,15 +601,24 @@ impl Blend {
                 diag.first_non_positive_edge = report.first_non_positive;
             }
         }
-        let walk = wire_dirs.as_deref().unwrap_or(dirs);
-        // Step 3: eq. 18.
+        let walk = if wired { &wire_dirs[..n] } else { &dirs[..n] };
+        // Step 3: eq. 18, recording the vertex sum and bounding box for the placement as
+        // the fused edge-tweak walk does.
+        let lengths = &lengths[..n];
         points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
+        let (mut sum, mut lo, mut hi) = (Vec2::ZERO + p.to_vec2(), p, p);
         for i in 0..n - 1 {
             p += lengths[i] * walk[i];
             points.push(p);
+            sum += p.to_vec2();
+            lo.x = if p.x < lo.x { p.x } else { lo.x };
+            hi.x = if p.x > hi.x { p.x } else { hi.x };
+            lo.y = if p.y < lo.y { p.y } else { lo.y };
+            hi.y = if p.y > hi.y { p.y } else { hi.y };
         }
+        *stats = Some(WalkStats { sum, lo, hi });
         Ok(diag)
     }
 
@@ -698,7 +711,9 @@ impl Blend {
             .collect()
     }
 
-    /// Close by the wire; returns the closed polygon's directions.
+    /// Close by the wire, writing the closed polygon's lengths into `lengths` and its
+    /// directions into `out` (both resized to the vertex count).
+    #[allow(clippy::too_many_arguments)]
     fn close_by_wire(
         &self,
         t: f64,
@@ -706,17 +721,20 @@ impl Blend {
         dirs: &[Vec2],
         extra: &[Constraint],
         lengths: &mut [f64],
+        out: &mut Vec<Vec2>,
+        scratch: &mut WireScratch,
         diag: &mut FrameDiagnostics,
-    ) -> Result<Vec<Vec2>> {
+    ) -> Result<()> {
         let contour = self.contour;
         let wire = self.wire.as_ref().ok_or_else(|| {
             Error::InvalidOption(format!(
                 "contour {contour}: the wire closure was not prepared"
             ))
         })?;
-        let mut out = vec![Vec2::ZERO; dirs.len()];
+        // Every entry is overwritten by a successful solve.
+        out.resize(dirs.len(), Vec2::ZERO);
         let report = wire
-            .close(lbar, dirs, extra, &self.settings, lengths, &mut out)
+            .close_with(lbar, dirs, extra, &self.settings, lengths, out, scratch)
             .map_err(|f| match f {
                 WireFailure::NotConverged {
                     iterations,
@@ -746,7 +764,7 @@ impl Blend {
             first_non_positive_edge: report.first_non_positive,
             ..FrameDiagnostics::default()
         };
-        Ok(out)
+        Ok(())
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
@@ -794,12 +812,15 @@ fn auto_probe(
 }
 
 /// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths, unit
-/// edge directions, closed lengths (for the wire) and what the walk learnt for the placement.
+/// edge directions, closed lengths and directions and the solver's buffers (for the wire) and
+/// what the walk learnt for the placement.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     lbar: Vec<f64>,
     dirs: Vec<Vec2>,
     lengths: Vec<f64>,
+    wire_dirs: Vec<Vec2>,
+    wire: WireScratch,
     stats: Option<WalkStats>,
 }
 

@@ -335,7 +335,6 @@ impl Rows {
     }
 }
 
-/// Work buffers of one solve.
 /// Gauss–Newton state: the iterate, its directions, its end point `P_n` (the gap) and the
 /// moments of its forward pass.
 struct State {
@@ -344,6 +343,20 @@ struct State {
     e: Vec<Vec2>,
     pn: Point,
     mom: Moments,
+}
+
+/// Reusable working buffers of [`Wire::close_with`]: the Gauss–Newton iterate, the previous
+/// one and the direction changes, kept between frames so that a frame closed by
+/// Gauss–Newton steps allocates nothing once they have grown to the vertex count. The
+/// contents carry nothing from one solve to the next.
+#[derive(Clone, Debug, Default)]
+pub struct WireScratch {
+    s: Vec<f64>,
+    delta: Vec<f64>,
+    e: Vec<Vec2>,
+    old_s: Vec<f64>,
+    old_d: Vec<f64>,
+    phi: Vec<f64>,
 }
 
 impl Wire {
@@ -423,6 +436,25 @@ impl Wire {
         lengths: &mut [f64],
         out_dirs: &mut [Vec2],
     ) -> Result<WireReport, WireFailure> {
+        let mut scratch = WireScratch::default();
+        self.close_with(lbar, dirs, extra, settings, lengths, out_dirs, &mut scratch)
+    }
+
+    /// [`Wire::close`] with reusable working buffers: the same result, without allocating
+    /// per frame once `scratch` has grown to the vertex count (the Gauss–Newton path; the
+    /// curved Newton steps, taken with extra rows or when Gauss–Newton is slow, still
+    /// allocate).
+    #[allow(clippy::too_many_arguments)]
+    pub fn close_with(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        extra: &[Constraint],
+        settings: &WireSettings,
+        lengths: &mut [f64],
+        out_dirs: &mut [Vec2],
+        scratch: &mut WireScratch,
+    ) -> Result<WireReport, WireFailure> {
         let n = self.length_compliance.len();
         if lbar.len() != n || dirs.len() != n || lengths.len() != n || out_dirs.len() != n {
             return Err(WireFailure::Mismatch);
@@ -441,35 +473,56 @@ impl Wire {
         let turning = self.angle_compliance.iter().any(|&c| c > 0.0);
         let perimeter: f64 = lbar.iter().map(|l| l.abs()).sum();
         let step_tol = STEP_TOL * perimeter;
-        // (lengths changes, direction changes φ, unit directions) of the solution, and the
-        // gap and steps taken.
-        let (s, phi, e, gap0, iterations) = if extra.is_empty() {
+        if extra.is_empty() {
             let rows = Rows {
                 turning,
                 k: 2 + usize::from(turning),
             };
             let tols = tolerances(extra, turning, perimeter);
+            // The buffers of `scratch`, sized to `n`: the iterate starts at zero, the rest is
+            // overwritten before it is read.
             let mut st = State {
-                s: vec![0.0; n],
-                delta: vec![0.0; n],
-                e: vec![Vec2::ZERO; n],
+                s: std::mem::take(&mut scratch.s),
+                delta: std::mem::take(&mut scratch.delta),
+                e: std::mem::take(&mut scratch.e),
                 pn: Point::ZERO,
                 mom: Moments::default(),
             };
-            let mut resid = vec![0.0; rows.k];
-            self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+            st.s.clear();
+            st.s.resize(n, 0.0);
+            st.delta.clear();
+            st.delta.resize(n, 0.0);
+            st.e.resize(n, Vec2::ZERO);
+            let mut old = (
+                std::mem::take(&mut scratch.old_s),
+                std::mem::take(&mut scratch.old_d),
+            );
+            old.0.resize(n, 0.0);
+            old.1.resize(n, 0.0);
+            let mut resid = [0.0; 3];
+            let resid = &mut resid[..rows.k];
+            self.evaluate(lbar, dirs, &rows, &mut st, resid);
             let gap0 = st.pn.to_vec2();
             let budget = settings.max_iterations.min(GN_STEPS);
-            match self.gauss_newton(
-                lbar, dirs, &rows, &tols, step_tol, budget, &mut st, &mut resid,
-            )? {
-                Some(iterations) => (st.s, directions_of(&st.delta), st.e, gap0, iterations),
-                None if budget >= settings.max_iterations => {
-                    return Err(WireFailure::NotConverged {
-                        iterations: budget,
-                        residual: merit_of(&resid, &tols),
-                    })
+            let done = self.gauss_newton(
+                lbar, dirs, &rows, &tols, step_tol, budget, &mut st, resid, &mut old,
+            )?;
+            (scratch.old_s, scratch.old_d) = old;
+            match done {
+                Some(iterations) => {
+                    let mut phi = std::mem::take(&mut scratch.phi);
+                    directions_into(&st.delta, &mut phi);
+                    let report = finish(
+                        lbar, &st.s, &phi, &st.e, gap0, iterations, perimeter, lengths, out_dirs,
+                    );
+                    scratch.phi = phi;
+                    (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
+                    Ok(report)
                 }
+                None if budget >= settings.max_iterations => Err(WireFailure::NotConverged {
+                    iterations: budget,
+                    residual: merit_of(resid, &tols),
+                }),
                 None => {
                     // Slow: continue from here with Newton steps that include the curvature.
                     let tols = tolerances(extra, false, perimeter);
@@ -485,11 +538,15 @@ impl Wire {
                         max_iterations: settings.max_iterations,
                     };
                     let mut it = newton::Iterate::new(n, 2);
-                    it.s = st.s;
-                    it.phi = directions_of(&st.delta);
+                    it.s.copy_from_slice(&st.s);
+                    directions_into(&st.delta, &mut it.phi);
+                    (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
-                    (it.s, it.phi, it.e, gap0, iterations)
+                    Ok(finish(
+                        lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths,
+                        out_dirs,
+                    ))
                 }
             }
         } else {
@@ -509,40 +566,10 @@ impl Wire {
             it.evaluate(&pr);
             let gap0 = it.p[n].to_vec2();
             let iterations = newton::solve(&pr, &mut it, 0)?;
-            (it.s, it.phi, it.e, gap0, iterations)
-        };
-        // Fix the free rotation: Σ L̄_i φ_i = 0.
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..n {
-            num += lbar[i] * phi[i];
-            den += lbar[i];
+            Ok(finish(
+                lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
+            ))
         }
-        let psi = if den != 0.0 { -num / den } else { 0.0 };
-        let (sp, cp) = psi.sin_cos();
-        let mut report = WireReport {
-            gap: gap0,
-            iterations,
-            ..WireReport::default()
-        };
-        let mut closed = Vec2::ZERO;
-        for i in 0..n {
-            let d = e[i];
-            out_dirs[i] = Vec2::new(cp * d.x - sp * d.y, sp * d.x + cp * d.y);
-            let l = lbar[i] + s[i];
-            lengths[i] = l;
-            closed += l * d;
-            let ds = s[i].abs();
-            report.max_length_change = report.max_length_change.max(ds);
-            report.max_relative = report.max_relative.max(ds / lbar[i].abs());
-            let turn = phi[i] - phi[(i + n - 1) % n];
-            report.max_angle_change = report.max_angle_change.max(turn.abs());
-            if l.is_nan() || l <= 0.0 {
-                report.non_positive += 1;
-                report.first_non_positive.get_or_insert(i);
-            }
-        }
-        report.relative_gap = closed.hypot() / perimeter;
-        Ok(report)
     }
 
     /// At most `budget` Gauss–Newton steps without extra rows (see the module documentation);
@@ -558,12 +585,12 @@ impl Wire {
         budget: usize,
         st: &mut State,
         resid: &mut [f64],
+        old: &mut (Vec<f64>, Vec<f64>),
     ) -> Result<Option<usize>, WireFailure> {
         let n = lbar.len();
         let perimeter = step_tol / STEP_TOL;
         let mut merit = merit_of(resid, tols);
-        let mut old_s = vec![0.0; n];
-        let mut old_d = vec![0.0; n];
+        let (old_s, old_d) = (&mut old.0, &mut old.1);
         let mut iterations = 0;
         let mut last_step = f64::INFINITY;
         let mut prev_step = f64::INFINITY;
@@ -577,9 +604,9 @@ impl Wire {
             // The current x moves to old_s/old_d (for halving and the step size); the step
             // overwrites every entry of st.s/st.delta.
             let nu = self.fast_multipliers(rows, st, resid).ok_or(singular)?;
-            std::mem::swap(&mut st.s, &mut old_s);
-            std::mem::swap(&mut st.delta, &mut old_d);
-            let moved = self.fast_step(lbar, dirs, rows, st, &nu, resid, (&old_s, &old_d));
+            std::mem::swap(&mut st.s, old_s);
+            std::mem::swap(&mut st.delta, old_d);
+            let moved = self.fast_step(lbar, dirs, rows, st, &nu, resid, (old_s, old_d));
             iterations += 1;
             let mut halvings = 0;
             loop {
@@ -606,17 +633,17 @@ impl Wire {
             last_step = if halvings == 0 {
                 moved.0 + 0.5 * perimeter * moved.1
             } else {
-                step_size(st, &old_s, &old_d, perimeter)
+                step_size(st, old_s, old_d, perimeter)
             };
         }
         Ok(Some(iterations))
     }
 
-    /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`) to the moments.
+    /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`, compliances
+    /// `cl`, `ct`) to the moments.
+    #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn gather(&self, mom: &mut Moments, i: usize, p: Point, e: Vec2, s: f64, d: f64) {
-        let cl = self.length_compliance[i];
-        let ct = self.angle_compliance[i];
+    fn gather(mom: &mut Moments, i: usize, p: Point, e: Vec2, s: f64, d: f64, cl: f64, ct: f64) {
         mom.ee[0] += cl * e.x * e.x;
         mom.ee[1] += cl * e.x * e.y;
         mom.ee[2] += cl * e.y * e.y;
@@ -682,6 +709,14 @@ impl Wire {
     ) -> (f64, f64) {
         let (mut moved_s, mut moved_d) = (0.0, 0.0);
         let n = lbar.len();
+        // Every slice has length n (checked once here rather than per edge).
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let (old_s, old_d) = (&old.0[..n], &old.1[..n]);
+        let (st_s, st_d, st_e) = (&mut st.s[..n], &mut st.delta[..n], &mut st.e[..n]);
         let a = st.pn.to_vec2();
         let nc = Vec2::new(nu[0], nu[1]);
         let nt = if rows.turning {
@@ -697,29 +732,29 @@ impl Wire {
         // directions, in the same order, so they are the same numbers.
         let mut old_p = Vec2::ZERO;
         for i in 0..n {
-            let old_e = st.e[i];
-            let s = self.length_compliance[i] * nc.dot(old_e);
+            let old_e = st_e[i];
+            let s = cl[i] * nc.dot(old_e);
             let g = if i > 0 {
                 let u = a - old_p;
                 nc.dot(Vec2::new(-u.y, u.x))
             } else {
                 0.0
             };
-            let d = self.angle_compliance[i] * (g + nt);
-            st.s[i] = s;
-            st.delta[i] = d;
-            moved_s += (s - old.0[i]).abs();
-            moved_d += (d - old.1[i]).abs();
+            let d = ct[i] * (g + nt);
+            st_s[i] = s;
+            st_d[i] = d;
+            moved_s += (s - old_s[i]).abs();
+            moved_d += (d - old_d[i]).abs();
             if i > 0 {
                 phi += d;
             }
             turn_sum += d;
             let e = turn(dirs[i], phi);
             let v = (lbar[i] + s) * e;
-            st.e[i] = e;
-            self.gather(&mut mom, i, p, e, s, d);
+            st_e[i] = e;
+            Self::gather(&mut mom, i, p, e, s, d, cl[i], ct[i]);
             p += v;
-            old_p += (lbar[i] + old.0[i]) * old_e;
+            old_p += (lbar[i] + old_s[i]) * old_e;
         }
         st.pn = p;
         st.mom = mom;
@@ -741,20 +776,26 @@ impl Wire {
         resid: &mut [f64],
     ) {
         let n = lbar.len();
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let (s, delta, es) = (&st.s[..n], &st.delta[..n], &mut st.e[..n]);
         let mut phi = 0.0;
         let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
         let mut mom = Moments::default();
         for i in 0..n {
-            let d = st.delta[i];
+            let d = delta[i];
             if i > 0 {
                 phi += d;
             }
             turn_sum += d;
             let e = turn(dirs[i], phi);
-            let v = (lbar[i] + st.s[i]) * e;
-            st.e[i] = e;
-            self.gather(&mut mom, i, p, e, st.s[i], d);
+            let v = (lbar[i] + s[i]) * e;
+            es[i] = e;
+            Self::gather(&mut mom, i, p, e, s[i], d, cl[i], ct[i]);
             p += v;
         }
         st.pn = p;
@@ -767,19 +808,76 @@ impl Wire {
     }
 }
 
-/// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes.
-fn directions_of(delta: &[f64]) -> Vec<f64> {
-    let mut phi = 0.0;
-    delta
-        .iter()
-        .enumerate()
-        .map(|(i, d)| {
-            if i > 0 {
-                phi += d;
-            }
-            phi
-        })
-        .collect()
+/// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes, into `phi`
+/// (resized to match).
+fn directions_into(delta: &[f64], phi: &mut Vec<f64>) {
+    phi.clear();
+    let mut acc = 0.0;
+    phi.extend(delta.iter().enumerate().map(|(i, d)| {
+        if i > 0 {
+            acc += d;
+        }
+        acc
+    }));
+}
+
+/// The closed polygon from the solution — length changes `s`, direction changes `phi` and
+/// unit directions `e` — with the free rotation fixed (`Σ L̄_i φ_i = 0`, see the module
+/// documentation): its lengths into `lengths`, its directions into `out_dirs`, and the report.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    lbar: &[f64],
+    s: &[f64],
+    phi: &[f64],
+    e: &[Vec2],
+    gap0: Vec2,
+    iterations: usize,
+    perimeter: f64,
+    lengths: &mut [f64],
+    out_dirs: &mut [Vec2],
+) -> WireReport {
+    let n = lbar.len();
+    let (s, phi, e, lengths, out_dirs) = (
+        &s[..n],
+        &phi[..n],
+        &e[..n],
+        &mut lengths[..n],
+        &mut out_dirs[..n],
+    );
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..n {
+        num += lbar[i] * phi[i];
+        den += lbar[i];
+    }
+    let psi = if den != 0.0 { -num / den } else { 0.0 };
+    let (sp, cp) = psi.sin_cos();
+    let mut report = WireReport {
+        gap: gap0,
+        iterations,
+        ..WireReport::default()
+    };
+    let mut closed = Vec2::ZERO;
+    // φ of the previous edge, cyclically (edge n − 1 before edge 0).
+    let mut prev_phi = phi[n - 1];
+    for i in 0..n {
+        let d = e[i];
+        out_dirs[i] = Vec2::new(cp * d.x - sp * d.y, sp * d.x + cp * d.y);
+        let l = lbar[i] + s[i];
+        lengths[i] = l;
+        closed += l * d;
+        let ds = s[i].abs();
+        report.max_length_change = report.max_length_change.max(ds);
+        report.max_relative = report.max_relative.max(ds / lbar[i].abs());
+        let turn = phi[i] - prev_phi;
+        prev_phi = phi[i];
+        report.max_angle_change = report.max_angle_change.max(turn.abs());
+        if l.is_nan() || l <= 0.0 {
+            report.non_positive += 1;
+            report.first_non_positive.get_or_insert(i);
+        }
+    }
+    report.relative_gap = closed.hypot() / perimeter;
+    report
 }
 
 /// A bound on how far any vertex moved in a step: `Σ|Δs_i| + (P/2)·Σ|Δδ_j|` (a turn `Δδ_j`
