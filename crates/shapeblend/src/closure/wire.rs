@@ -501,7 +501,7 @@ impl Wire {
             old.1.resize(n, 0.0);
             let mut resid = [0.0; 3];
             let resid = &mut resid[..rows.k];
-            self.evaluate(lbar, dirs, &rows, &mut st, resid);
+            self.evaluate_start(lbar, dirs, &rows, &mut st, resid);
             let gap0 = st.pn.to_vec2();
             let budget = settings.max_iterations.min(GN_STEPS);
             let done = self.gauss_newton(
@@ -544,8 +544,7 @@ impl Wire {
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
                     Ok(finish(
-                        lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths,
-                        out_dirs,
+                        lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
                     ))
                 }
             }
@@ -662,11 +661,12 @@ impl Wire {
     }
 
     /// `ν` of the closure (and turning) rows from the moments of the last forward pass.
-    fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
+    fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<[f64; 3]> {
         let m = &st.mom;
         let a = st.pn.to_vec2();
         let k = rows.k;
-        let mut mat = vec![0.0; k * k];
+        let mut mat = [0.0; 9];
+        let mat = &mut mat[..k * k];
         // Σ c_θ u uᵀ with u_j = a − P_j; perp(u) perp(u)ᵀ = [[u_y², −u_x u_y], [−u_x u_y, u_x²]].
         let uxx = m.s0 * a.x * a.x - 2.0 * a.x * m.s1.x + m.s2[0];
         let uxy = m.s0 * a.x * a.y - a.x * m.s1.y - a.y * m.s1.x + m.s2[1];
@@ -676,7 +676,7 @@ impl Wire {
         mat[k] = mat[1];
         mat[k + 1] = m.ee[2] + uxx;
         let jd = m.d0 * a - m.d1; // Σ_{j≥1} δ_j (a − P_j)
-        let mut jx = vec![m.es.x - jd.y, m.es.y + jd.x];
+        let mut jx = [m.es.x - jd.y, m.es.y + jd.x, 0.0];
         if rows.turning {
             let t = rows.turning_row();
             let c = m.s0 * a - m.s1; // Σ_{j≥1} c_θj (a − P_j)
@@ -685,10 +685,13 @@ impl Wire {
             mat[t * k] = -c.y;
             mat[t * k + 1] = c.x;
             mat[t * k + t] = m.ct;
-            jx.push(resid[t]); // J_turn · x = Σ δ_j, which is the turning residual itself
+            jx[t] = resid[t]; // J_turn · x = Σ δ_j, which is the turning residual itself
         }
-        let rhs: Vec<f64> = (0..k).map(|r| jx[r] - resid[r]).collect();
-        solve_spd(&mut mat, rhs, k)
+        let mut rhs = [0.0; 3];
+        for r in 0..k {
+            rhs[r] = jx[r] - resid[r];
+        }
+        solve_spd_in_place(mat, &mut rhs[..k], k).then_some(rhs)
     }
 
     /// One step without extra rows, fused with the next forward pass: for each `i`, the new
@@ -764,6 +767,54 @@ impl Wire {
             resid[rows.turning_row()] = turn_sum;
         }
         (moved_s, moved_d)
+    }
+
+    /// [`Wire::evaluate`] at the start, `s = δ = 0` (the entries of `st.s` and `st.delta`
+    /// are not read): the directions are `dirs` and the edges `L̄_i·dirs_i`, and the sums of
+    /// `s` and `δ` in the moments and the turning residual are zero, so only the rest is
+    /// summed. The same numbers as `evaluate` with zero `s` and `δ`.
+    fn evaluate_start(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        rows: &Rows,
+        st: &mut State,
+        resid: &mut [f64],
+    ) {
+        let n = lbar.len();
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let es = &mut st.e[..n];
+        let mut p = Point::ZERO;
+        let mut mom = Moments::default();
+        for i in 0..n {
+            let e = dirs[i];
+            es[i] = e;
+            let (cl, ct) = (cl[i], ct[i]);
+            mom.ee[0] += cl * e.x * e.x;
+            mom.ee[1] += cl * e.x * e.y;
+            mom.ee[2] += cl * e.y * e.y;
+            mom.ct += ct;
+            if i > 0 {
+                let q = p.to_vec2();
+                mom.s0 += ct;
+                mom.s1 += ct * q;
+                mom.s2[0] += ct * q.x * q.x;
+                mom.s2[1] += ct * q.x * q.y;
+                mom.s2[2] += ct * q.y * q.y;
+            }
+            p += lbar[i] * e;
+        }
+        st.pn = p;
+        st.mom = mom;
+        resid[0] = p.x;
+        resid[1] = p.y;
+        if rows.turning {
+            resid[rows.turning_row()] = 0.0;
+        }
     }
 
     /// Forward pass: directions, edge vectors, vertices and the residuals of all rows.
@@ -865,12 +916,21 @@ fn finish(
         let l = lbar[i] + s[i];
         lengths[i] = l;
         closed += l * d;
+        // The maxima as `f64::max` folds them from zero (a NaN never wins), without its NaN
+        // handling per edge.
         let ds = s[i].abs();
-        report.max_length_change = report.max_length_change.max(ds);
-        report.max_relative = report.max_relative.max(ds / lbar[i].abs());
-        let turn = phi[i] - prev_phi;
+        if ds > report.max_length_change {
+            report.max_length_change = ds;
+        }
+        let rel = ds / lbar[i].abs();
+        if rel > report.max_relative {
+            report.max_relative = rel;
+        }
+        let turn = (phi[i] - prev_phi).abs();
         prev_phi = phi[i];
-        report.max_angle_change = report.max_angle_change.max(turn.abs());
+        if turn > report.max_angle_change {
+            report.max_angle_change = turn;
+        }
         if l.is_nan() || l <= 0.0 {
             report.non_positive += 1;
             report.first_non_positive.get_or_insert(i);
@@ -939,11 +999,24 @@ pub(crate) fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
 /// Solve the symmetric positive semi-definite `k × k` system `m x = rhs` by Cholesky after
 /// scaling to a unit diagonal. `None` when a pivot is below [`PIVOT_TOL`].
 pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
-    let mut scale = vec![0.0; k];
+    solve_spd_in_place(m, &mut rhs, k).then_some(rhs)
+}
+
+/// [`solve_spd`] with the solution written over `rhs`; `false` when a pivot is below
+/// [`PIVOT_TOL`]. Allocates nothing for `k ≤ 8`.
+pub(crate) fn solve_spd_in_place(m: &mut [f64], rhs: &mut [f64], k: usize) -> bool {
+    let mut small = [0.0; 8];
+    let mut large = Vec::new();
+    let scale: &mut [f64] = if k <= small.len() {
+        &mut small[..k]
+    } else {
+        large.resize(k, 0.0);
+        &mut large
+    };
     for a in 0..k {
         let d = m[a * k + a];
         if d.is_nan() || d <= 0.0 || !d.is_finite() {
-            return None;
+            return false;
         }
         scale[a] = 1.0 / d.sqrt();
     }
@@ -960,7 +1033,7 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
             d -= m[j * k + p] * m[j * k + p];
         }
         if d.is_nan() || d <= PIVOT_TOL {
-            return None;
+            return false;
         }
         let d = d.sqrt();
         m[j * k + j] = d;
@@ -989,5 +1062,5 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
     for a in 0..k {
         rhs[a] *= scale[a];
     }
-    Some(rhs)
+    true
 }
