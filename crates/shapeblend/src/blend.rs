@@ -1067,6 +1067,95 @@ mod tests {
     }
 
     #[test]
+    fn wire_frames_with_reused_buffers_match_a_plain_reference() {
+        // The optimised wire frame (`at_with`, buffers reused across blends of other sizes)
+        // against a straightforward one: directions by `f64::sin_cos`, `Wire::close` with
+        // fresh buffers, a plain walk and the placement without walk statistics.
+        let cases = [
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                bend_weight: 0.05,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                keep_area: true,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                distances: vec![(0, 7)],
+                ..BlendOptions::default()
+            },
+        ];
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        let mut compared = 0;
+        for (c, options) in cases.iter().enumerate() {
+            for joints in [1, 3, 6] {
+                let blend = arm_blend(options, joints);
+                let other = arm_blend(options, joints + 2);
+                let wire = blend.wire.as_ref().unwrap();
+                let placement = blend.placement.as_ref().unwrap();
+                for t in [0.0, 0.15, 0.37, 0.5, 0.8, 1.0, 1.2] {
+                    let Ok(d) = blend.at_with(t, &mut scratch, &mut points) else {
+                        assert!(blend.at(t).is_err(), "case {c}, t = {t}");
+                        continue;
+                    };
+                    let lbar = blend.interpolated_lengths(t);
+                    let dirs: Vec<Vec2> = blend
+                        .interpolated_directions(t)
+                        .iter()
+                        .map(|a| Vec2::new(a.cos(), a.sin()))
+                        .collect();
+                    let n = lbar.len();
+                    let (mut lengths, mut out) = (vec![0.0; n], vec![Vec2::ZERO; n]);
+                    let extra = blend.constraints_at(t);
+                    let r = wire
+                        .close(
+                            &lbar,
+                            &dirs,
+                            &extra,
+                            &blend.settings,
+                            &mut lengths,
+                            &mut out,
+                        )
+                        .unwrap();
+                    let mut q = vec![Point::ZERO];
+                    for i in 0..n - 1 {
+                        let p = q[i] + lengths[i] * out[i];
+                        q.push(p);
+                    }
+                    let rotation = placement.place(t, &mut q, None).unwrap();
+                    let scale = diameter(&q);
+                    let worst = points
+                        .iter()
+                        .zip(&q)
+                        .map(|(p, q)| (*p - *q).hypot())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        worst <= 1e-13 * scale,
+                        "case {c}, {joints} joints, t = {t}: {worst:e} vs {scale}"
+                    );
+                    assert_eq!(d.iterations, r.iterations);
+                    assert!((d.rotation - rotation).abs() <= 1e-13);
+                    assert!((d.max_angle_change - r.max_angle_change).abs() <= 1e-13);
+                    assert!((d.max_length_change - r.max_length_change).abs() <= 1e-13 * scale);
+                    assert_eq!(d.non_positive_edges, r.non_positive);
+                    compared += 1;
+                    // Let a blend of another size use the buffers in between.
+                    let _ = other.at_with(t, &mut scratch, &mut points);
+                }
+            }
+        }
+        assert!(compared >= 70, "{compared} frames compared");
+    }
+
+    #[test]
     fn fused_edge_tweak_reports_what_the_closure_reports() {
         // The frame's diagnostics against `EdgeTweak::close` on the interpolated lengths and
         // directions (computed here with `f64::sin_cos`), and its edges against the closed
