@@ -270,6 +270,13 @@ fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > 0.5 {
         return x.sin_cos();
     }
+    taylor_sin_cos(x)
+}
+
+/// The Taylor polynomials of [`sin_cos`], for `|x| ≤ 0.5` (garbage far beyond), without a
+/// branch so that a loop over many edges can run them side by side.
+#[inline(always)]
+fn taylor_sin_cos(x: f64) -> (f64, f64) {
     let z = x * x;
     // sin x = x (1 − z/3! + z²/5! − … − z⁶/13!), cos x = 1 − z/2! + … + z⁷/14!.
     let s = x
@@ -297,6 +304,30 @@ pub(crate) fn turn(d: Vec2, phi: f64) -> Vec2 {
     }
     let (s, c) = sin_cos(phi);
     Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+}
+
+/// `out[i] = turn(dirs[i], phi[i])` for every edge, the same numbers, in a loop without
+/// branches (the polynomials of [`sin_cos`] for all, then the library for the rare
+/// `|φ_i| > 0.5`).
+fn turn_all(dirs: &[Vec2], phi: &[f64], out: &mut [Vec2]) {
+    let n = dirs.len();
+    let (phi, out) = (&phi[..n], &mut out[..n]);
+    let mut far = false;
+    for i in 0..n {
+        let x = phi[i];
+        far |= x.abs() > 0.5;
+        let (s, c) = taylor_sin_cos(x);
+        let d = dirs[i];
+        let r = Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y);
+        out[i] = if x == 0.0 { d } else { r };
+    }
+    if far {
+        for i in 0..n {
+            if phi[i].abs() > 0.5 {
+                out[i] = turn(dirs[i], phi[i]);
+            }
+        }
+    }
 }
 
 /// Sums gathered by a forward pass, from which the `k × k` system of the closure and
@@ -341,6 +372,8 @@ struct State {
     s: Vec<f64>,
     delta: Vec<f64>,
     e: Vec<Vec2>,
+    /// Direction changes `φ_i` of the last step (written and read within it).
+    phi: Vec<f64>,
     pn: Point,
     mom: Moments,
 }
@@ -357,6 +390,7 @@ pub struct WireScratch {
     old_s: Vec<f64>,
     old_d: Vec<f64>,
     phi: Vec<f64>,
+    step_phi: Vec<f64>,
 }
 
 impl Wire {
@@ -485,6 +519,7 @@ impl Wire {
                 s: std::mem::take(&mut scratch.s),
                 delta: std::mem::take(&mut scratch.delta),
                 e: std::mem::take(&mut scratch.e),
+                phi: std::mem::take(&mut scratch.step_phi),
                 pn: Point::ZERO,
                 mom: Moments::default(),
             };
@@ -493,6 +528,7 @@ impl Wire {
             st.delta.clear();
             st.delta.resize(n, 0.0);
             st.e.resize(n, Vec2::ZERO);
+            st.phi.resize(n, 0.0);
             let mut old = (
                 std::mem::take(&mut scratch.old_s),
                 std::mem::take(&mut scratch.old_d),
@@ -517,6 +553,7 @@ impl Wire {
                     );
                     scratch.phi = phi;
                     (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
+                    scratch.step_phi = st.phi;
                     Ok(report)
                 }
                 None if budget >= settings.max_iterations => Err(WireFailure::NotConverged {
@@ -541,6 +578,7 @@ impl Wire {
                     it.s.copy_from_slice(&st.s);
                     directions_into(&st.delta, &mut it.phi);
                     (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
+                    scratch.step_phi = st.phi;
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
                     Ok(finish(
@@ -727,10 +765,10 @@ impl Wire {
         } else {
             0.0
         };
+        let phis = &mut st.phi[..n];
         let mut phi = 0.0;
-        let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
-        let mut mom = Moments::default();
+        // 1. The step and the new direction changes, from the old directions and vertices.
         // The old vertices are not stored: they are summed again from the old lengths and
         // directions, in the same order, so they are the same numbers.
         let mut old_p = Vec2::ZERO;
@@ -752,12 +790,18 @@ impl Wire {
                 phi += d;
             }
             turn_sum += d;
-            let e = turn(dirs[i], phi);
-            let v = (lbar[i] + s) * e;
-            st_e[i] = e;
-            Self::gather(&mut mom, i, p, e, s, d, cl[i], ct[i]);
-            p += v;
+            phis[i] = phi;
             old_p += (lbar[i] + old_s[i]) * old_e;
+        }
+        // 2. The new directions, independent edge by edge.
+        turn_all(dirs, phis, st_e);
+        // 3. The new vertices and the moments, in order.
+        let mut p = Point::ZERO;
+        let mut mom = Moments::default();
+        for i in 0..n {
+            let (e, s) = (st_e[i], st_s[i]);
+            Self::gather(&mut mom, i, p, e, s, st_d[i], cl[i], ct[i]);
+            p += (lbar[i] + s) * e;
         }
         st.pn = p;
         st.mom = mom;
