@@ -1096,8 +1096,17 @@ mod tests {
         let mut points = Vec::new();
         let mut compared = 0;
         for (c, options) in cases.iter().enumerate() {
-            for joints in [1, 3, 6] {
-                let blend = arm_blend(options, joints);
+            // Joint counts of the small arms; 0 is the bench's timing limb at about 10³
+            // vertices, which the Gauss–Newton step takes in several blocks.
+            for joints in [1, 3, 6, 0] {
+                let blend = if joints == 0 {
+                    let (limb, pa, pb) = crate::articulated::timing_limb(1000);
+                    let a = Ring::new(limb.outline(&pa)).unwrap();
+                    let b = Ring::new(limb.outline(&pb)).unwrap();
+                    Blend::new(&a, &b, options).unwrap()
+                } else {
+                    arm_blend(options, joints)
+                };
                 let other = arm_blend(options, joints + 2);
                 let wire = blend.wire.as_ref().unwrap();
                 let placement = blend.placement.as_ref().unwrap();
@@ -1152,7 +1161,7 @@ mod tests {
                 }
             }
         }
-        assert!(compared >= 70, "{compared} frames compared");
+        assert!(compared >= 95, "{compared} frames compared");
     }
 
     #[test]

@@ -152,6 +152,9 @@ pub const MAX_ITERATIONS: usize = 60;
 /// the closure's curvature (quadratically convergent), when there are no extra rows.
 pub const GN_STEPS: usize = 5;
 
+/// Edges per block of the Gauss–Newton step's passes (see `Wire::fast_step`).
+const STEP_BLOCK: usize = 256;
+
 /// Most step halvings per Newton step.
 pub const MAX_HALVINGS: usize = 30;
 
@@ -372,8 +375,6 @@ struct State {
     s: Vec<f64>,
     delta: Vec<f64>,
     e: Vec<Vec2>,
-    /// Direction changes `φ_i` of the last step (written and read within it).
-    phi: Vec<f64>,
     pn: Point,
     mom: Moments,
 }
@@ -390,7 +391,6 @@ pub struct WireScratch {
     old_s: Vec<f64>,
     old_d: Vec<f64>,
     phi: Vec<f64>,
-    step_phi: Vec<f64>,
 }
 
 impl Wire {
@@ -519,7 +519,6 @@ impl Wire {
                 s: std::mem::take(&mut scratch.s),
                 delta: std::mem::take(&mut scratch.delta),
                 e: std::mem::take(&mut scratch.e),
-                phi: std::mem::take(&mut scratch.step_phi),
                 pn: Point::ZERO,
                 mom: Moments::default(),
             };
@@ -528,7 +527,6 @@ impl Wire {
             st.delta.clear();
             st.delta.resize(n, 0.0);
             st.e.resize(n, Vec2::ZERO);
-            st.phi.resize(n, 0.0);
             let mut old = (
                 std::mem::take(&mut scratch.old_s),
                 std::mem::take(&mut scratch.old_d),
@@ -553,7 +551,6 @@ impl Wire {
                     );
                     scratch.phi = phi;
                     (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
-                    scratch.step_phi = st.phi;
                     Ok(report)
                 }
                 None if budget >= settings.max_iterations => Err(WireFailure::NotConverged {
@@ -578,7 +575,6 @@ impl Wire {
                     it.s.copy_from_slice(&st.s);
                     directions_into(&st.delta, &mut it.phi);
                     (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
-                    scratch.step_phi = st.phi;
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
                     Ok(finish(
@@ -765,43 +761,74 @@ impl Wire {
         } else {
             0.0
         };
-        let phis = &mut st.phi[..n];
         let mut phi = 0.0;
         let mut turn_sum = 0.0;
-        // 1. The step and the new direction changes, from the old directions and vertices.
         // The old vertices are not stored: they are summed again from the old lengths and
         // directions, in the same order, so they are the same numbers.
         let mut old_p = Vec2::ZERO;
-        for i in 0..n {
-            let old_e = st_e[i];
-            let s = cl[i] * nc.dot(old_e);
-            let g = if i > 0 {
-                let u = a - old_p;
-                nc.dot(Vec2::new(-u.y, u.x))
-            } else {
-                0.0
-            };
-            let d = ct[i] * (g + nt);
-            st_s[i] = s;
-            st_d[i] = d;
-            moved_s += (s - old_s[i]).abs();
-            moved_d += (d - old_d[i]).abs();
-            if i > 0 {
-                phi += d;
-            }
-            turn_sum += d;
-            phis[i] = phi;
-            old_p += (lbar[i] + old_s[i]) * old_e;
-        }
-        // 2. The new directions, independent edge by edge.
-        turn_all(dirs, phis, st_e);
-        // 3. The new vertices and the moments, in order.
         let mut p = Point::ZERO;
         let mut mom = Moments::default();
-        for i in 0..n {
-            let (e, s) = (st_e[i], st_s[i]);
-            Self::gather(&mut mom, i, p, e, s, st_d[i], cl[i], ct[i]);
-            p += (lbar[i] + s) * e;
+        // Three passes over each block of edges, in order (so every sum is the one a single
+        // pass would make); a block stays in the first-level cache between them.
+        let mut phis = [0.0; STEP_BLOCK];
+        let mut start = 0;
+        while start < n {
+            let m = STEP_BLOCK.min(n - start);
+            let r = start..start + m;
+            let (phis, dirs, lbar, cl, ct) = (
+                &mut phis[..m],
+                &dirs[r.clone()],
+                &lbar[r.clone()],
+                &cl[r.clone()],
+                &ct[r.clone()],
+            );
+            let (old_s, old_d) = (&old_s[r.clone()], &old_d[r.clone()]);
+            let (st_s, st_d, st_e) = (
+                &mut st_s[r.clone()],
+                &mut st_d[r.clone()],
+                &mut st_e[r.clone()],
+            );
+            // 1. The step and the new direction changes, from the old directions and
+            // vertices.
+            for j in 0..m {
+                let vertex = start + j > 0;
+                let old_e = st_e[j];
+                let s = cl[j] * nc.dot(old_e);
+                let g = if vertex {
+                    let u = a - old_p;
+                    nc.dot(Vec2::new(-u.y, u.x))
+                } else {
+                    0.0
+                };
+                let d = ct[j] * (g + nt);
+                st_s[j] = s;
+                st_d[j] = d;
+                moved_s += (s - old_s[j]).abs();
+                moved_d += (d - old_d[j]).abs();
+                if vertex {
+                    phi += d;
+                }
+                turn_sum += d;
+                phis[j] = phi;
+                old_p += (lbar[j] + old_s[j]) * old_e;
+            }
+            // 2. The new directions, independent edge by edge.
+            turn_all(dirs, phis, st_e);
+            // 3. The new vertices and the moments (vertex 0 first, alone, so that the loop
+            // over the rest has no test for it).
+            let (mut q, mut bm) = (p, mom);
+            let first = usize::from(start == 0);
+            if first == 1 {
+                Self::gather(&mut bm, 0, q, st_e[0], st_s[0], st_d[0], cl[0], ct[0]);
+                q += (lbar[0] + st_s[0]) * st_e[0];
+            }
+            for j in first..m {
+                let (e, s) = (st_e[j], st_s[j]);
+                Self::gather(&mut bm, 1, q, e, s, st_d[j], cl[j], ct[j]);
+                q += (lbar[j] + s) * e;
+            }
+            (p, mom) = (q, bm);
+            start += m;
         }
         st.pn = p;
         st.mom = mom;
