@@ -87,7 +87,9 @@
 //! of `J W Jᵀ` and `J x` are moments such as `Σ c_θj (P_n − P_j)(P_n − P_j)ᵀ`, expanded into
 //! sums over `P_j` that the forward pass gathers while it evaluates `g` (one `sin_cos` per
 //! rotated edge), and the update `s_i = c_Li ν_c·e_i`, `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)`
-//! is fused into the next forward pass: one `O(n)` pass per step.
+//! is fused into the next forward pass: one `O(n)` sweep per step (three passes over each block
+//! of [`STEP_BLOCK`] edges — update and direction changes, the turns in a loop without
+//! branches, then vertices and moments — in edge order, so the sums are those of one pass).
 //!
 //! Gauss–Newton converges only linearly (the neglected curvature `ν·∇²g` sets the rate).
 //! After [`GN_STEPS`] steps, and from the start when there are extra rows, the solver
@@ -152,7 +154,8 @@ pub const MAX_ITERATIONS: usize = 60;
 /// the closure's curvature (quadratically convergent), when there are no extra rows.
 pub const GN_STEPS: usize = 5;
 
-/// Edges per block of the Gauss–Newton step's passes (see `Wire::fast_step`).
+/// Edges per block of the Gauss–Newton step's passes: small enough that a block's data stay in
+/// the first-level cache between them.
 const STEP_BLOCK: usize = 256;
 
 /// Most step halvings per Newton step.
@@ -730,7 +733,8 @@ impl Wire {
 
     /// One step without extra rows, fused with the next forward pass: for each `i`, the new
     /// `s_i = c_Li ν_c·e_i` and `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)` from the old
-    /// direction and vertex, then the new direction, edge and vertex.
+    /// direction and vertex, then the new direction, edge and vertex (block by block, see the
+    /// module documentation).
     ///
     /// Returns `(Σ|s_i − old_s_i|, Σ|δ_i − old_δ_i|)` for the step size.
     #[allow(clippy::too_many_arguments)]
