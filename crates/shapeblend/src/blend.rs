@@ -26,8 +26,8 @@ use kurbo::{Point, Vec2};
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
 use crate::closure::{
-    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireSettings, AUTO_THRESHOLD,
-    DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
+    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
+    AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
 };
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
@@ -551,31 +551,35 @@ impl Blend {
             lbar,
             dirs,
             lengths,
-            ..
+            wire_dirs,
+            wire,
+            stats,
         } = scratch;
         // Step 2: close (section 2.2, or eq. 6–17 when auto's wire fails).
         lengths.resize(n, 0.0);
         let mut diag = FrameDiagnostics::default();
         let extra = self.constraints_at(t);
-        let mut wire_dirs = None;
+        let mut wired = false;
         let effective = self.effective_closure();
         // Only auto's own choice of the wire may fall back to the edge tweak; an explicit
         // request, and the constraints, report the wire's failure.
         let auto_wire = matches!(self.auto, Some((AutoChoice::UseWire, _)));
         if effective == Closure::Wire && !auto_wire {
-            wire_dirs = Some(self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag)?);
+            self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)?;
+            wired = true;
         } else {
             if effective == Closure::Wire {
                 // Auto chose the wire; keep the edge tweak only if the wire fails.
-                match self.close_by_wire(t, lbar, dirs, &extra, lengths, &mut diag) {
-                    Ok(d) => wire_dirs = Some(d),
+                match self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)
+                {
+                    Ok(()) => wired = true,
                     Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) => {
                         diag.wire_failed = true;
                     }
                     Err(e) => return Err(e),
                 }
             }
-            if wire_dirs.is_none() {
+            if !wired {
                 let report =
                     self.tweak
                         .close(lbar, dirs, lengths)
@@ -597,15 +601,24 @@ impl Blend {
                 diag.first_non_positive_edge = report.first_non_positive;
             }
         }
-        let walk = wire_dirs.as_deref().unwrap_or(dirs);
-        // Step 3: eq. 18.
+        let walk = if wired { &wire_dirs[..n] } else { &dirs[..n] };
+        // Step 3: eq. 18, recording the vertex sum and bounding box for the placement as
+        // the fused edge-tweak walk does.
+        let lengths = &lengths[..n];
         points.reserve(n);
         let mut p = Point::ZERO;
         points.push(p);
+        let (mut sum, mut lo, mut hi) = (Vec2::ZERO + p.to_vec2(), p, p);
         for i in 0..n - 1 {
             p += lengths[i] * walk[i];
             points.push(p);
+            sum += p.to_vec2();
+            lo.x = if p.x < lo.x { p.x } else { lo.x };
+            hi.x = if p.x > hi.x { p.x } else { hi.x };
+            lo.y = if p.y < lo.y { p.y } else { lo.y };
+            hi.y = if p.y > hi.y { p.y } else { hi.y };
         }
+        *stats = Some(WalkStats { sum, lo, hi });
         Ok(diag)
     }
 
@@ -698,7 +711,9 @@ impl Blend {
             .collect()
     }
 
-    /// Close by the wire; returns the closed polygon's directions.
+    /// Close by the wire, writing the closed polygon's lengths into `lengths` and its
+    /// directions into `out` (both resized to the vertex count).
+    #[allow(clippy::too_many_arguments)]
     fn close_by_wire(
         &self,
         t: f64,
@@ -706,17 +721,20 @@ impl Blend {
         dirs: &[Vec2],
         extra: &[Constraint],
         lengths: &mut [f64],
+        out: &mut Vec<Vec2>,
+        scratch: &mut WireScratch,
         diag: &mut FrameDiagnostics,
-    ) -> Result<Vec<Vec2>> {
+    ) -> Result<()> {
         let contour = self.contour;
         let wire = self.wire.as_ref().ok_or_else(|| {
             Error::InvalidOption(format!(
                 "contour {contour}: the wire closure was not prepared"
             ))
         })?;
-        let mut out = vec![Vec2::ZERO; dirs.len()];
+        // Every entry is overwritten by a successful solve.
+        out.resize(dirs.len(), Vec2::ZERO);
         let report = wire
-            .close(lbar, dirs, extra, &self.settings, lengths, &mut out)
+            .close_with(lbar, dirs, extra, &self.settings, lengths, out, scratch)
             .map_err(|f| match f {
                 WireFailure::NotConverged {
                     iterations,
@@ -746,7 +764,7 @@ impl Blend {
             first_non_positive_edge: report.first_non_positive,
             ..FrameDiagnostics::default()
         };
-        Ok(out)
+        Ok(())
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
@@ -794,12 +812,15 @@ fn auto_probe(
 }
 
 /// Reusable working buffers of [`Blend::at_with`] and [`Sequence`]: interpolated lengths, unit
-/// edge directions, closed lengths (for the wire) and what the walk learnt for the placement.
+/// edge directions, closed lengths and directions and the solver's buffers (for the wire) and
+/// what the walk learnt for the placement.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     lbar: Vec<f64>,
     dirs: Vec<Vec2>,
     lengths: Vec<f64>,
+    wire_dirs: Vec<Vec2>,
+    wire: WireScratch,
     stats: Option<WalkStats>,
 }
 
@@ -1043,6 +1064,104 @@ mod tests {
             assert_eq!(points, exact.points);
             assert_eq!(d, exact.diagnostics);
         }
+    }
+
+    #[test]
+    fn wire_frames_with_reused_buffers_match_a_plain_reference() {
+        // The optimised wire frame (`at_with`, buffers reused across blends of other sizes)
+        // against a straightforward one: directions by `f64::sin_cos`, `Wire::close` with
+        // fresh buffers, a plain walk and the placement without walk statistics.
+        let cases = [
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                bend_weight: 0.05,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                keep_area: true,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                distances: vec![(0, 7)],
+                ..BlendOptions::default()
+            },
+        ];
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        let mut compared = 0;
+        for (c, options) in cases.iter().enumerate() {
+            // Joint counts of the small arms; 0 is the bench's timing limb at about 10³
+            // vertices, which the Gauss–Newton step takes in several blocks.
+            for joints in [1, 3, 6, 0] {
+                let blend = if joints == 0 {
+                    let (limb, pa, pb) = crate::articulated::timing_limb(1000);
+                    let a = Ring::new(limb.outline(&pa)).unwrap();
+                    let b = Ring::new(limb.outline(&pb)).unwrap();
+                    Blend::new(&a, &b, options).unwrap()
+                } else {
+                    arm_blend(options, joints)
+                };
+                let other = arm_blend(options, joints + 2);
+                let wire = blend.wire.as_ref().unwrap();
+                let placement = blend.placement.as_ref().unwrap();
+                for t in [0.0, 0.15, 0.37, 0.5, 0.8, 1.0, 1.2] {
+                    let Ok(d) = blend.at_with(t, &mut scratch, &mut points) else {
+                        assert!(blend.at(t).is_err(), "case {c}, t = {t}");
+                        continue;
+                    };
+                    let lbar = blend.interpolated_lengths(t);
+                    let dirs: Vec<Vec2> = blend
+                        .interpolated_directions(t)
+                        .iter()
+                        .map(|a| Vec2::new(a.cos(), a.sin()))
+                        .collect();
+                    let n = lbar.len();
+                    let (mut lengths, mut out) = (vec![0.0; n], vec![Vec2::ZERO; n]);
+                    let extra = blend.constraints_at(t);
+                    let r = wire
+                        .close(
+                            &lbar,
+                            &dirs,
+                            &extra,
+                            &blend.settings,
+                            &mut lengths,
+                            &mut out,
+                        )
+                        .unwrap();
+                    let mut q = vec![Point::ZERO];
+                    for i in 0..n - 1 {
+                        let p = q[i] + lengths[i] * out[i];
+                        q.push(p);
+                    }
+                    let rotation = placement.place(t, &mut q, None).unwrap();
+                    let scale = diameter(&q);
+                    let worst = points
+                        .iter()
+                        .zip(&q)
+                        .map(|(p, q)| (*p - *q).hypot())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        worst <= 1e-13 * scale,
+                        "case {c}, {joints} joints, t = {t}: {worst:e} vs {scale}"
+                    );
+                    assert_eq!(d.iterations, r.iterations);
+                    assert!((d.rotation - rotation).abs() <= 1e-13);
+                    assert!((d.max_angle_change - r.max_angle_change).abs() <= 1e-13);
+                    assert!((d.max_length_change - r.max_length_change).abs() <= 1e-13 * scale);
+                    assert_eq!(d.non_positive_edges, r.non_positive);
+                    compared += 1;
+                    // Let a blend of another size use the buffers in between.
+                    let _ = other.at_with(t, &mut scratch, &mut points);
+                }
+            }
+        }
+        assert!(compared >= 95, "{compared} frames compared");
     }
 
     #[test]

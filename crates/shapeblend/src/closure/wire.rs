@@ -87,7 +87,9 @@
 //! of `J W Jᵀ` and `J x` are moments such as `Σ c_θj (P_n − P_j)(P_n − P_j)ᵀ`, expanded into
 //! sums over `P_j` that the forward pass gathers while it evaluates `g` (one `sin_cos` per
 //! rotated edge), and the update `s_i = c_Li ν_c·e_i`, `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)`
-//! is fused into the next forward pass: one `O(n)` pass per step.
+//! is fused into the next forward pass: one `O(n)` sweep per step (three passes over each block
+//! of [`STEP_BLOCK`] edges — update and direction changes, the turns in a loop without
+//! branches, then vertices and moments — in edge order, so the sums are those of one pass).
 //!
 //! Gauss–Newton converges only linearly (the neglected curvature `ν·∇²g` sets the rate).
 //! After [`GN_STEPS`] steps, and from the start when there are extra rows, the solver
@@ -151,6 +153,10 @@ pub const MAX_ITERATIONS: usize = 60;
 /// Gauss–Newton steps (cheap, linearly convergent) before switching to Newton steps with
 /// the closure's curvature (quadratically convergent), when there are no extra rows.
 pub const GN_STEPS: usize = 5;
+
+/// Edges per block of the Gauss–Newton step's passes: small enough that a block's data stay in
+/// the first-level cache between them.
+const STEP_BLOCK: usize = 256;
 
 /// Most step halvings per Newton step.
 pub const MAX_HALVINGS: usize = 30;
@@ -270,6 +276,13 @@ fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > 0.5 {
         return x.sin_cos();
     }
+    taylor_sin_cos(x)
+}
+
+/// The Taylor polynomials of [`sin_cos`], for `|x| ≤ 0.5` (garbage far beyond), without a
+/// branch so that a loop over many edges can run them side by side.
+#[inline(always)]
+fn taylor_sin_cos(x: f64) -> (f64, f64) {
     let z = x * x;
     // sin x = x (1 − z/3! + z²/5! − … − z⁶/13!), cos x = 1 − z/2! + … + z⁷/14!.
     let s = x
@@ -297,6 +310,30 @@ pub(crate) fn turn(d: Vec2, phi: f64) -> Vec2 {
     }
     let (s, c) = sin_cos(phi);
     Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+}
+
+/// `out[i] = turn(dirs[i], phi[i])` for every edge, the same numbers, in a loop without
+/// branches (the polynomials of [`sin_cos`] for all, then the library for the rare
+/// `|φ_i| > 0.5`).
+fn turn_all(dirs: &[Vec2], phi: &[f64], out: &mut [Vec2]) {
+    let n = dirs.len();
+    let (phi, out) = (&phi[..n], &mut out[..n]);
+    let mut far = false;
+    for i in 0..n {
+        let x = phi[i];
+        far |= x.abs() > 0.5;
+        let (s, c) = taylor_sin_cos(x);
+        let d = dirs[i];
+        let r = Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y);
+        out[i] = if x == 0.0 { d } else { r };
+    }
+    if far {
+        for i in 0..n {
+            if phi[i].abs() > 0.5 {
+                out[i] = turn(dirs[i], phi[i]);
+            }
+        }
+    }
 }
 
 /// Sums gathered by a forward pass, from which the `k × k` system of the closure and
@@ -335,7 +372,6 @@ impl Rows {
     }
 }
 
-/// Work buffers of one solve.
 /// Gauss–Newton state: the iterate, its directions, its end point `P_n` (the gap) and the
 /// moments of its forward pass.
 struct State {
@@ -344,6 +380,20 @@ struct State {
     e: Vec<Vec2>,
     pn: Point,
     mom: Moments,
+}
+
+/// Reusable working buffers of [`Wire::close_with`]: the Gauss–Newton iterate, the previous
+/// one and the direction changes, kept between frames so that a frame closed by
+/// Gauss–Newton steps allocates nothing once they have grown to the vertex count. The
+/// contents carry nothing from one solve to the next.
+#[derive(Clone, Debug, Default)]
+pub struct WireScratch {
+    s: Vec<f64>,
+    delta: Vec<f64>,
+    e: Vec<Vec2>,
+    old_s: Vec<f64>,
+    old_d: Vec<f64>,
+    phi: Vec<f64>,
 }
 
 impl Wire {
@@ -423,6 +473,25 @@ impl Wire {
         lengths: &mut [f64],
         out_dirs: &mut [Vec2],
     ) -> Result<WireReport, WireFailure> {
+        let mut scratch = WireScratch::default();
+        self.close_with(lbar, dirs, extra, settings, lengths, out_dirs, &mut scratch)
+    }
+
+    /// [`Wire::close`] with reusable working buffers: the same result, without allocating
+    /// per frame once `scratch` has grown to the vertex count (the Gauss–Newton path; the
+    /// curved Newton steps, taken with extra rows or when Gauss–Newton is slow, still
+    /// allocate).
+    #[allow(clippy::too_many_arguments)]
+    pub fn close_with(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        extra: &[Constraint],
+        settings: &WireSettings,
+        lengths: &mut [f64],
+        out_dirs: &mut [Vec2],
+        scratch: &mut WireScratch,
+    ) -> Result<WireReport, WireFailure> {
         let n = self.length_compliance.len();
         if lbar.len() != n || dirs.len() != n || lengths.len() != n || out_dirs.len() != n {
             return Err(WireFailure::Mismatch);
@@ -441,35 +510,56 @@ impl Wire {
         let turning = self.angle_compliance.iter().any(|&c| c > 0.0);
         let perimeter: f64 = lbar.iter().map(|l| l.abs()).sum();
         let step_tol = STEP_TOL * perimeter;
-        // (lengths changes, direction changes φ, unit directions) of the solution, and the
-        // gap and steps taken.
-        let (s, phi, e, gap0, iterations) = if extra.is_empty() {
+        if extra.is_empty() {
             let rows = Rows {
                 turning,
                 k: 2 + usize::from(turning),
             };
             let tols = tolerances(extra, turning, perimeter);
+            // The buffers of `scratch`, sized to `n`: the iterate starts at zero, the rest is
+            // overwritten before it is read.
             let mut st = State {
-                s: vec![0.0; n],
-                delta: vec![0.0; n],
-                e: vec![Vec2::ZERO; n],
+                s: std::mem::take(&mut scratch.s),
+                delta: std::mem::take(&mut scratch.delta),
+                e: std::mem::take(&mut scratch.e),
                 pn: Point::ZERO,
                 mom: Moments::default(),
             };
-            let mut resid = vec![0.0; rows.k];
-            self.evaluate(lbar, dirs, &rows, &mut st, &mut resid);
+            st.s.clear();
+            st.s.resize(n, 0.0);
+            st.delta.clear();
+            st.delta.resize(n, 0.0);
+            st.e.resize(n, Vec2::ZERO);
+            let mut old = (
+                std::mem::take(&mut scratch.old_s),
+                std::mem::take(&mut scratch.old_d),
+            );
+            old.0.resize(n, 0.0);
+            old.1.resize(n, 0.0);
+            let mut resid = [0.0; 3];
+            let resid = &mut resid[..rows.k];
+            self.evaluate_start(lbar, dirs, &rows, &mut st, resid);
             let gap0 = st.pn.to_vec2();
             let budget = settings.max_iterations.min(GN_STEPS);
-            match self.gauss_newton(
-                lbar, dirs, &rows, &tols, step_tol, budget, &mut st, &mut resid,
-            )? {
-                Some(iterations) => (st.s, directions_of(&st.delta), st.e, gap0, iterations),
-                None if budget >= settings.max_iterations => {
-                    return Err(WireFailure::NotConverged {
-                        iterations: budget,
-                        residual: merit_of(&resid, &tols),
-                    })
+            let done = self.gauss_newton(
+                lbar, dirs, &rows, &tols, step_tol, budget, &mut st, resid, &mut old,
+            )?;
+            (scratch.old_s, scratch.old_d) = old;
+            match done {
+                Some(iterations) => {
+                    let mut phi = std::mem::take(&mut scratch.phi);
+                    directions_into(&st.delta, &mut phi);
+                    let report = finish(
+                        lbar, &st.s, &phi, &st.e, gap0, iterations, perimeter, lengths, out_dirs,
+                    );
+                    scratch.phi = phi;
+                    (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
+                    Ok(report)
                 }
+                None if budget >= settings.max_iterations => Err(WireFailure::NotConverged {
+                    iterations: budget,
+                    residual: merit_of(resid, &tols),
+                }),
                 None => {
                     // Slow: continue from here with Newton steps that include the curvature.
                     let tols = tolerances(extra, false, perimeter);
@@ -485,11 +575,14 @@ impl Wire {
                         max_iterations: settings.max_iterations,
                     };
                     let mut it = newton::Iterate::new(n, 2);
-                    it.s = st.s;
-                    it.phi = directions_of(&st.delta);
+                    it.s.copy_from_slice(&st.s);
+                    directions_into(&st.delta, &mut it.phi);
+                    (scratch.s, scratch.delta, scratch.e) = (st.s, st.delta, st.e);
                     it.evaluate(&pr);
                     let iterations = newton::solve(&pr, &mut it, budget)?;
-                    (it.s, it.phi, it.e, gap0, iterations)
+                    Ok(finish(
+                        lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
+                    ))
                 }
             }
         } else {
@@ -509,40 +602,10 @@ impl Wire {
             it.evaluate(&pr);
             let gap0 = it.p[n].to_vec2();
             let iterations = newton::solve(&pr, &mut it, 0)?;
-            (it.s, it.phi, it.e, gap0, iterations)
-        };
-        // Fix the free rotation: Σ L̄_i φ_i = 0.
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..n {
-            num += lbar[i] * phi[i];
-            den += lbar[i];
+            Ok(finish(
+                lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
+            ))
         }
-        let psi = if den != 0.0 { -num / den } else { 0.0 };
-        let (sp, cp) = psi.sin_cos();
-        let mut report = WireReport {
-            gap: gap0,
-            iterations,
-            ..WireReport::default()
-        };
-        let mut closed = Vec2::ZERO;
-        for i in 0..n {
-            let d = e[i];
-            out_dirs[i] = Vec2::new(cp * d.x - sp * d.y, sp * d.x + cp * d.y);
-            let l = lbar[i] + s[i];
-            lengths[i] = l;
-            closed += l * d;
-            let ds = s[i].abs();
-            report.max_length_change = report.max_length_change.max(ds);
-            report.max_relative = report.max_relative.max(ds / lbar[i].abs());
-            let turn = phi[i] - phi[(i + n - 1) % n];
-            report.max_angle_change = report.max_angle_change.max(turn.abs());
-            if l.is_nan() || l <= 0.0 {
-                report.non_positive += 1;
-                report.first_non_positive.get_or_insert(i);
-            }
-        }
-        report.relative_gap = closed.hypot() / perimeter;
-        Ok(report)
     }
 
     /// At most `budget` Gauss–Newton steps without extra rows (see the module documentation);
@@ -558,12 +621,12 @@ impl Wire {
         budget: usize,
         st: &mut State,
         resid: &mut [f64],
+        old: &mut (Vec<f64>, Vec<f64>),
     ) -> Result<Option<usize>, WireFailure> {
         let n = lbar.len();
         let perimeter = step_tol / STEP_TOL;
         let mut merit = merit_of(resid, tols);
-        let mut old_s = vec![0.0; n];
-        let mut old_d = vec![0.0; n];
+        let (old_s, old_d) = (&mut old.0, &mut old.1);
         let mut iterations = 0;
         let mut last_step = f64::INFINITY;
         let mut prev_step = f64::INFINITY;
@@ -577,9 +640,9 @@ impl Wire {
             // The current x moves to old_s/old_d (for halving and the step size); the step
             // overwrites every entry of st.s/st.delta.
             let nu = self.fast_multipliers(rows, st, resid).ok_or(singular)?;
-            std::mem::swap(&mut st.s, &mut old_s);
-            std::mem::swap(&mut st.delta, &mut old_d);
-            let moved = self.fast_step(lbar, dirs, rows, st, &nu, resid, (&old_s, &old_d));
+            std::mem::swap(&mut st.s, old_s);
+            std::mem::swap(&mut st.delta, old_d);
+            let moved = self.fast_step(lbar, dirs, rows, st, &nu, resid, (old_s, old_d));
             iterations += 1;
             let mut halvings = 0;
             loop {
@@ -606,17 +669,17 @@ impl Wire {
             last_step = if halvings == 0 {
                 moved.0 + 0.5 * perimeter * moved.1
             } else {
-                step_size(st, &old_s, &old_d, perimeter)
+                step_size(st, old_s, old_d, perimeter)
             };
         }
         Ok(Some(iterations))
     }
 
-    /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`) to the moments.
+    /// Add edge/vertex `i` (vertex `P_i = p`, direction `e`, changes `s`, `d`, compliances
+    /// `cl`, `ct`) to the moments.
+    #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn gather(&self, mom: &mut Moments, i: usize, p: Point, e: Vec2, s: f64, d: f64) {
-        let cl = self.length_compliance[i];
-        let ct = self.angle_compliance[i];
+    fn gather(mom: &mut Moments, i: usize, p: Point, e: Vec2, s: f64, d: f64, cl: f64, ct: f64) {
         mom.ee[0] += cl * e.x * e.x;
         mom.ee[1] += cl * e.x * e.y;
         mom.ee[2] += cl * e.y * e.y;
@@ -635,11 +698,12 @@ impl Wire {
     }
 
     /// `ν` of the closure (and turning) rows from the moments of the last forward pass.
-    fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<Vec<f64>> {
+    fn fast_multipliers(&self, rows: &Rows, st: &State, resid: &[f64]) -> Option<[f64; 3]> {
         let m = &st.mom;
         let a = st.pn.to_vec2();
         let k = rows.k;
-        let mut mat = vec![0.0; k * k];
+        let mut mat = [0.0; 9];
+        let mat = &mut mat[..k * k];
         // Σ c_θ u uᵀ with u_j = a − P_j; perp(u) perp(u)ᵀ = [[u_y², −u_x u_y], [−u_x u_y, u_x²]].
         let uxx = m.s0 * a.x * a.x - 2.0 * a.x * m.s1.x + m.s2[0];
         let uxy = m.s0 * a.x * a.y - a.x * m.s1.y - a.y * m.s1.x + m.s2[1];
@@ -649,7 +713,7 @@ impl Wire {
         mat[k] = mat[1];
         mat[k + 1] = m.ee[2] + uxx;
         let jd = m.d0 * a - m.d1; // Σ_{j≥1} δ_j (a − P_j)
-        let mut jx = vec![m.es.x - jd.y, m.es.y + jd.x];
+        let mut jx = [m.es.x - jd.y, m.es.y + jd.x, 0.0];
         if rows.turning {
             let t = rows.turning_row();
             let c = m.s0 * a - m.s1; // Σ_{j≥1} c_θj (a − P_j)
@@ -658,15 +722,19 @@ impl Wire {
             mat[t * k] = -c.y;
             mat[t * k + 1] = c.x;
             mat[t * k + t] = m.ct;
-            jx.push(resid[t]); // J_turn · x = Σ δ_j, which is the turning residual itself
+            jx[t] = resid[t]; // J_turn · x = Σ δ_j, which is the turning residual itself
         }
-        let rhs: Vec<f64> = (0..k).map(|r| jx[r] - resid[r]).collect();
-        solve_spd(&mut mat, rhs, k)
+        let mut rhs = [0.0; 3];
+        for r in 0..k {
+            rhs[r] = jx[r] - resid[r];
+        }
+        solve_spd_in_place(mat, &mut rhs[..k], k).then_some(rhs)
     }
 
     /// One step without extra rows, fused with the next forward pass: for each `i`, the new
     /// `s_i = c_Li ν_c·e_i` and `δ_i = c_θi (ν_c·perp(P_n − P_i) + ν_t)` from the old
-    /// direction and vertex, then the new direction, edge and vertex.
+    /// direction and vertex, then the new direction, edge and vertex (block by block, see the
+    /// module documentation).
     ///
     /// Returns `(Σ|s_i − old_s_i|, Σ|δ_i − old_δ_i|)` for the step size.
     #[allow(clippy::too_many_arguments)]
@@ -682,6 +750,14 @@ impl Wire {
     ) -> (f64, f64) {
         let (mut moved_s, mut moved_d) = (0.0, 0.0);
         let n = lbar.len();
+        // Every slice has length n (checked once here rather than per edge).
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let (old_s, old_d) = (&old.0[..n], &old.1[..n]);
+        let (st_s, st_d, st_e) = (&mut st.s[..n], &mut st.delta[..n], &mut st.e[..n]);
         let a = st.pn.to_vec2();
         let nc = Vec2::new(nu[0], nu[1]);
         let nt = if rows.turning {
@@ -690,36 +766,73 @@ impl Wire {
             0.0
         };
         let mut phi = 0.0;
-        let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
-        let mut mom = Moments::default();
         // The old vertices are not stored: they are summed again from the old lengths and
         // directions, in the same order, so they are the same numbers.
         let mut old_p = Vec2::ZERO;
-        for i in 0..n {
-            let old_e = st.e[i];
-            let s = self.length_compliance[i] * nc.dot(old_e);
-            let g = if i > 0 {
-                let u = a - old_p;
-                nc.dot(Vec2::new(-u.y, u.x))
-            } else {
-                0.0
-            };
-            let d = self.angle_compliance[i] * (g + nt);
-            st.s[i] = s;
-            st.delta[i] = d;
-            moved_s += (s - old.0[i]).abs();
-            moved_d += (d - old.1[i]).abs();
-            if i > 0 {
-                phi += d;
+        let mut p = Point::ZERO;
+        let mut mom = Moments::default();
+        // Three passes over each block of edges, in order (so every sum is the one a single
+        // pass would make); a block stays in the first-level cache between them.
+        let mut phis = [0.0; STEP_BLOCK];
+        let mut start = 0;
+        while start < n {
+            let m = STEP_BLOCK.min(n - start);
+            let r = start..start + m;
+            let (phis, dirs, lbar, cl, ct) = (
+                &mut phis[..m],
+                &dirs[r.clone()],
+                &lbar[r.clone()],
+                &cl[r.clone()],
+                &ct[r.clone()],
+            );
+            let (old_s, old_d) = (&old_s[r.clone()], &old_d[r.clone()]);
+            let (st_s, st_d, st_e) = (
+                &mut st_s[r.clone()],
+                &mut st_d[r.clone()],
+                &mut st_e[r.clone()],
+            );
+            // 1. The step and the new direction changes, from the old directions and
+            // vertices.
+            for j in 0..m {
+                let vertex = start + j > 0;
+                let old_e = st_e[j];
+                let s = cl[j] * nc.dot(old_e);
+                let g = if vertex {
+                    let u = a - old_p;
+                    nc.dot(Vec2::new(-u.y, u.x))
+                } else {
+                    0.0
+                };
+                let d = ct[j] * (g + nt);
+                st_s[j] = s;
+                st_d[j] = d;
+                moved_s += (s - old_s[j]).abs();
+                moved_d += (d - old_d[j]).abs();
+                if vertex {
+                    phi += d;
+                }
+                turn_sum += d;
+                phis[j] = phi;
+                old_p += (lbar[j] + old_s[j]) * old_e;
             }
-            turn_sum += d;
-            let e = turn(dirs[i], phi);
-            let v = (lbar[i] + s) * e;
-            st.e[i] = e;
-            self.gather(&mut mom, i, p, e, s, d);
-            p += v;
-            old_p += (lbar[i] + old.0[i]) * old_e;
+            // 2. The new directions, independent edge by edge.
+            turn_all(dirs, phis, st_e);
+            // 3. The new vertices and the moments (vertex 0 first, alone, so that the loop
+            // over the rest has no test for it).
+            let (mut q, mut bm) = (p, mom);
+            let first = usize::from(start == 0);
+            if first == 1 {
+                Self::gather(&mut bm, 0, q, st_e[0], st_s[0], st_d[0], cl[0], ct[0]);
+                q += (lbar[0] + st_s[0]) * st_e[0];
+            }
+            for j in first..m {
+                let (e, s) = (st_e[j], st_s[j]);
+                Self::gather(&mut bm, 1, q, e, s, st_d[j], cl[j], ct[j]);
+                q += (lbar[j] + s) * e;
+            }
+            (p, mom) = (q, bm);
+            start += m;
         }
         st.pn = p;
         st.mom = mom;
@@ -729,6 +842,54 @@ impl Wire {
             resid[rows.turning_row()] = turn_sum;
         }
         (moved_s, moved_d)
+    }
+
+    /// [`Wire::evaluate`] at the start, `s = δ = 0` (the entries of `st.s` and `st.delta`
+    /// are not read): the directions are `dirs` and the edges `L̄_i·dirs_i`, and the sums of
+    /// `s` and `δ` in the moments and the turning residual are zero, so only the rest is
+    /// summed. The same numbers as `evaluate` with zero `s` and `δ`.
+    fn evaluate_start(
+        &self,
+        lbar: &[f64],
+        dirs: &[Vec2],
+        rows: &Rows,
+        st: &mut State,
+        resid: &mut [f64],
+    ) {
+        let n = lbar.len();
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let es = &mut st.e[..n];
+        let mut p = Point::ZERO;
+        let mut mom = Moments::default();
+        for i in 0..n {
+            let e = dirs[i];
+            es[i] = e;
+            let (cl, ct) = (cl[i], ct[i]);
+            mom.ee[0] += cl * e.x * e.x;
+            mom.ee[1] += cl * e.x * e.y;
+            mom.ee[2] += cl * e.y * e.y;
+            mom.ct += ct;
+            if i > 0 {
+                let q = p.to_vec2();
+                mom.s0 += ct;
+                mom.s1 += ct * q;
+                mom.s2[0] += ct * q.x * q.x;
+                mom.s2[1] += ct * q.x * q.y;
+                mom.s2[2] += ct * q.y * q.y;
+            }
+            p += lbar[i] * e;
+        }
+        st.pn = p;
+        st.mom = mom;
+        resid[0] = p.x;
+        resid[1] = p.y;
+        if rows.turning {
+            resid[rows.turning_row()] = 0.0;
+        }
     }
 
     /// Forward pass: directions, edge vectors, vertices and the residuals of all rows.
@@ -741,20 +902,26 @@ impl Wire {
         resid: &mut [f64],
     ) {
         let n = lbar.len();
+        let (dirs, cl, ct) = (
+            &dirs[..n],
+            &self.length_compliance[..n],
+            &self.angle_compliance[..n],
+        );
+        let (s, delta, es) = (&st.s[..n], &st.delta[..n], &mut st.e[..n]);
         let mut phi = 0.0;
         let mut p = Point::ZERO;
         let mut turn_sum = 0.0;
         let mut mom = Moments::default();
         for i in 0..n {
-            let d = st.delta[i];
+            let d = delta[i];
             if i > 0 {
                 phi += d;
             }
             turn_sum += d;
             let e = turn(dirs[i], phi);
-            let v = (lbar[i] + st.s[i]) * e;
-            st.e[i] = e;
-            self.gather(&mut mom, i, p, e, st.s[i], d);
+            let v = (lbar[i] + s[i]) * e;
+            es[i] = e;
+            Self::gather(&mut mom, i, p, e, s[i], d, cl[i], ct[i]);
             p += v;
         }
         st.pn = p;
@@ -767,19 +934,85 @@ impl Wire {
     }
 }
 
-/// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes.
-fn directions_of(delta: &[f64]) -> Vec<f64> {
-    let mut phi = 0.0;
-    delta
-        .iter()
-        .enumerate()
-        .map(|(i, d)| {
-            if i > 0 {
-                phi += d;
-            }
-            phi
-        })
-        .collect()
+/// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes, into `phi`
+/// (resized to match).
+fn directions_into(delta: &[f64], phi: &mut Vec<f64>) {
+    phi.clear();
+    let mut acc = 0.0;
+    phi.extend(delta.iter().enumerate().map(|(i, d)| {
+        if i > 0 {
+            acc += d;
+        }
+        acc
+    }));
+}
+
+/// The closed polygon from the solution — length changes `s`, direction changes `phi` and
+/// unit directions `e` — with the free rotation fixed (`Σ L̄_i φ_i = 0`, see the module
+/// documentation): its lengths into `lengths`, its directions into `out_dirs`, and the report.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    lbar: &[f64],
+    s: &[f64],
+    phi: &[f64],
+    e: &[Vec2],
+    gap0: Vec2,
+    iterations: usize,
+    perimeter: f64,
+    lengths: &mut [f64],
+    out_dirs: &mut [Vec2],
+) -> WireReport {
+    let n = lbar.len();
+    let (s, phi, e, lengths, out_dirs) = (
+        &s[..n],
+        &phi[..n],
+        &e[..n],
+        &mut lengths[..n],
+        &mut out_dirs[..n],
+    );
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..n {
+        num += lbar[i] * phi[i];
+        den += lbar[i];
+    }
+    let psi = if den != 0.0 { -num / den } else { 0.0 };
+    let (sp, cp) = psi.sin_cos();
+    let mut report = WireReport {
+        gap: gap0,
+        iterations,
+        ..WireReport::default()
+    };
+    let mut closed = Vec2::ZERO;
+    // φ of the previous edge, cyclically (edge n − 1 before edge 0).
+    let mut prev_phi = phi[n - 1];
+    for i in 0..n {
+        let d = e[i];
+        out_dirs[i] = Vec2::new(cp * d.x - sp * d.y, sp * d.x + cp * d.y);
+        let l = lbar[i] + s[i];
+        lengths[i] = l;
+        closed += l * d;
+        // The maxima as `f64::max` folds them from zero (a NaN never wins), without its NaN
+        // handling per edge.
+        let ds = s[i].abs();
+        if ds > report.max_length_change {
+            report.max_length_change = ds;
+        }
+        let rel = ds / lbar[i].abs();
+        if rel > report.max_relative {
+            report.max_relative = rel;
+        }
+        let turn = (phi[i] - prev_phi).abs();
+        prev_phi = phi[i];
+        if turn > report.max_angle_change {
+            report.max_angle_change = turn;
+        }
+        if l.is_nan() || l <= 0.0 {
+            report.non_positive += 1;
+            report.first_non_positive.get_or_insert(i);
+        }
+    }
+    report.relative_gap = closed.hypot() / perimeter;
+    report
 }
 
 /// A bound on how far any vertex moved in a step: `Σ|Δs_i| + (P/2)·Σ|Δδ_j|` (a turn `Δδ_j`
@@ -841,11 +1074,24 @@ pub(crate) fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
 /// Solve the symmetric positive semi-definite `k × k` system `m x = rhs` by Cholesky after
 /// scaling to a unit diagonal. `None` when a pivot is below [`PIVOT_TOL`].
 pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
-    let mut scale = vec![0.0; k];
+    solve_spd_in_place(m, &mut rhs, k).then_some(rhs)
+}
+
+/// [`solve_spd`] with the solution written over `rhs`; `false` when a pivot is below
+/// [`PIVOT_TOL`]. Allocates nothing for `k ≤ 8`.
+pub(crate) fn solve_spd_in_place(m: &mut [f64], rhs: &mut [f64], k: usize) -> bool {
+    let mut small = [0.0; 8];
+    let mut large = Vec::new();
+    let scale: &mut [f64] = if k <= small.len() {
+        &mut small[..k]
+    } else {
+        large.resize(k, 0.0);
+        &mut large
+    };
     for a in 0..k {
         let d = m[a * k + a];
         if d.is_nan() || d <= 0.0 || !d.is_finite() {
-            return None;
+            return false;
         }
         scale[a] = 1.0 / d.sqrt();
     }
@@ -862,7 +1108,7 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
             d -= m[j * k + p] * m[j * k + p];
         }
         if d.is_nan() || d <= PIVOT_TOL {
-            return None;
+            return false;
         }
         let d = d.sqrt();
         m[j * k + j] = d;
@@ -891,5 +1137,5 @@ pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Ve
     for a in 0..k {
         rhs[a] *= scale[a];
     }
-    Some(rhs)
+    true
 }
