@@ -1,7 +1,9 @@
 //! `shapeblend blend`: read two keys, match their contours, blend, write.
 
-use shapeblend::{frame_times, ContourPair, Method, Outline, ShapeBlend, ShapeFrame};
-use shapeblend_io::{Color, Contour, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout};
+use shapeblend::{frame_times, BlendOptions, ContourPair, Method, Outline, ShapeBlend, ShapeFrame};
+use shapeblend_io::{
+    Color, Contour, FrameData, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout,
+};
 
 use crate::fail::{from_lib, Failure};
 use crate::keys::read_key;
@@ -136,6 +138,27 @@ pub fn blend_frames(
         frames.push(f);
     }
     Ok(frames)
+}
+
+/// The frames of `pairs` blended by `method` with the other settings of `options` (for rings,
+/// for open polylines), as the formats crate's frames.
+pub fn method_frames(
+    pairs: &[ContourPair],
+    options: (&BlendOptions, &BlendOptions),
+    method: Method,
+    times: &[f64],
+    context: &str,
+) -> Result<Vec<FrameData>, Failure> {
+    let with = |o: &BlendOptions| BlendOptions {
+        method,
+        ..o.clone()
+    };
+    let blend = ShapeBlend::from_pairs_with_open(pairs, &with(options.0), &with(options.1))
+        .map_err(|e| from_lib(context, e))?;
+    Ok(to_frame_data(
+        &blend_frames(&blend, times, context)?,
+        &closed_flags(pairs),
+    ))
 }
 
 /// Build the output options from the flags.
@@ -289,18 +312,13 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
     let compare = match cmd.io.compare {
-        Some(_) => {
-            let lin = |o: &shapeblend::BlendOptions| shapeblend::BlendOptions {
-                method: Method::Linear,
-                ..o.clone()
-            };
-            let linear = ShapeBlend::from_pairs_with_open(&pairs, &lin(&options), &lin(&open))
-                .map_err(|e| from_lib(&context, e))?;
-            Some(to_frame_data(
-                &blend_frames(&linear, &times, &context)?,
-                &closed,
-            ))
-        }
+        Some(_) => Some(method_frames(
+            &pairs,
+            (&options, &open),
+            Method::Linear,
+            &times,
+            &context,
+        )?),
         None => None,
     };
     let out = cmd.output.as_deref().unwrap_or("-");

@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use shapeblend::articulated::{Cap, Limb, Pose};
-use shapeblend::{frame_times, BlendOptions, ContourPair, Method, Outline, Ring, ShapeBlend};
+use shapeblend::{frame_times, BlendOptions, ContourPair, Method, Outline, Ring};
 use shapeblend_io::{Color, OutputOptions, Overlays, Panel, SheetLayout, Style, Styling};
 
-use crate::blend_cmd::{blend_frames, closed_flags};
+use crate::blend_cmd::method_frames;
 use crate::fail::{from_lib, Failure};
-use crate::output::{to_frame_data, write_panels};
+use crate::output::write_panels;
 
 /// Options of the demo.
 #[derive(clap::Args, Debug)]
@@ -70,21 +70,12 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         Outline::Closed(ring(a)?),
         Outline::Closed(ring(b)?),
     )];
-    let closed = closed_flags(&pairs);
     let times: Vec<f64> = frame_times(cmd.frames).collect();
-    let mut sequences = Vec::new();
-    for method in [Method::Intrinsic, Method::Linear] {
-        let options = BlendOptions {
-            method,
-            ..BlendOptions::default()
-        };
-        let blend =
-            ShapeBlend::from_pairs(&pairs, &options).map_err(|e| from_lib("built-in arm", e))?;
-        sequences.push(to_frame_data(
-            &blend_frames(&blend, &times, "built-in arm")?,
-            &closed,
-        ));
-    }
+    let options = BlendOptions::default();
+    let sequences = [Method::Intrinsic, Method::Linear]
+        .into_iter()
+        .map(|m| method_frames(&pairs, (&options, &options), m, &times, "built-in arm"))
+        .collect::<Result<Vec<_>, _>>()?;
     let style = Style {
         fill: Some(shapeblend_io::Paint::Color(Color::rgb(0x4a, 0x7b, 0xd1))),
         ..Style::default()
@@ -187,28 +178,19 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         simplify: None,
     };
     let matched = crate::matching::match_keys(&a, &b, &args)?;
-    let closed = closed_flags(&matched.pairs);
-    let mut sequences = Vec::new();
-    for (method, open) in [(args.options(), args.open_options())] {
-        for m in [Method::Intrinsic, Method::Linear] {
-            let (o, p) = (
-                BlendOptions {
-                    method: m,
-                    ..method.clone()
-                },
-                BlendOptions {
-                    method: m,
-                    ..open.clone()
-                },
-            );
-            let blend = ShapeBlend::from_pairs_with_open(&matched.pairs, &o, &p)
-                .map_err(|e| from_lib("walk.svg, run.svg", e))?;
-            sequences.push(to_frame_data(
-                &blend_frames(&blend, times, "walk.svg, run.svg")?,
-                &closed,
-            ));
-        }
-    }
+    let (options, open) = (args.options(), args.open_options());
+    let sequences = [Method::Intrinsic, Method::Linear]
+        .into_iter()
+        .map(|m| {
+            method_frames(
+                &matched.pairs,
+                (&options, &open),
+                m,
+                times,
+                "walk.svg, run.svg",
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let styling = matched.styling.for_contours(&sequences[0][0].contours);
     let intrinsic = Panel {
         label: Some("intrinsic"),
