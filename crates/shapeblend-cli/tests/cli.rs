@@ -395,3 +395,48 @@ fn demo_writes_json_and_a_sheet() {
     let sheet = std::fs::read_to_string(d.path().join("out/arm-sheet.svg")).unwrap();
     assert!(sheet.contains("<svg"));
 }
+
+/// Keys are read with full `f64` precision: a linear frame at t = 0 gives back every input
+/// coordinate bit for bit (serde_json's default float parser can be off by one unit in the
+/// last place; the workspace enables its `float_roundtrip` feature).
+#[test]
+fn json_coordinates_round_trip_exactly() {
+    let d = tempfile::tempdir().unwrap();
+    let pts: [[f64; 2]; 4] = [
+        [13.841956752798708, 9.531445877296578],
+        [-0.0012345678901234567, 9.072709398911623],
+        [98765.43210987654, -7.000000000000001e-5],
+        [3.3e-7, 123456789.12345679],
+    ];
+    let text = serde_json::to_string(&pts.to_vec()).unwrap();
+    write(d.path(), "a.json", &text);
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--t",
+            "0",
+            "--method",
+            "linear",
+            "--correspond",
+            "index",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let got = v["frames"][0]["contours"][0].as_array().unwrap();
+    for (p, q) in got.iter().zip(&pts) {
+        assert_eq!(
+            p[0].as_f64().unwrap().to_bits(),
+            q[0].to_bits(),
+            "{p:?} vs {q:?}"
+        );
+        assert_eq!(
+            p[1].as_f64().unwrap().to_bits(),
+            q[1].to_bits(),
+            "{p:?} vs {q:?}"
+        );
+    }
+}
