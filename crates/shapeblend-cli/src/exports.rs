@@ -5,7 +5,7 @@ use std::path::Path;
 
 use kurbo::{Point, Rect};
 use shapeblend::{ContourPair, Outline};
-use shapeblend_io::{Contour, FrameData, Styling};
+use shapeblend_io::{Contour, Styling};
 
 use crate::fail::Failure;
 
@@ -88,17 +88,12 @@ pub fn export_matched(dir: &Path, pairs: &[ContourPair], styling: &Styling) -> R
     let (a, b) = sides(pairs);
     let view = view_of(&[&a, &b]);
     for (name, contours) in [("a", &a), ("b", &b)] {
-        let frame = [FrameData {
-            t: 0.0,
-            contours: contours.clone(),
-        }];
-        let json = shapeblend_io::json_io::frames_to_json(&frame);
-        // The frames document holds one frame; export it as a key file.
-        let value: serde_json::Value = serde_json::from_str(&json)
-            .map_err(|e| Failure::input(format!("internal JSON error: {e}")))?;
         let key = serde_json::json!({
-            "contours": value["frames"][0]["contours"],
-            "closed": value["frames"][0]["closed"],
+            "contours": contours
+                .iter()
+                .map(|c| c.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>())
+                .collect::<Vec<_>>(),
+            "closed": contours.iter().map(|c| c.closed).collect::<Vec<_>>(),
         });
         put(
             &folder_file(dir, &format!("{name}.json"))?,
