@@ -25,6 +25,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
+use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneTweak};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
     AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
@@ -189,6 +190,8 @@ pub struct Blend {
     da: Vec<f64>,
     db: Vec<f64>,
     tweak: EdgeTweak,
+    /// The edge tweak's data dealt into SIMD lanes, when frames are edge-tweak frames.
+    lanes: Option<LaneTweak>,
     wire: Option<Wire>,
     closure: Closure,
     auto: Option<(AutoChoice, f64)>,
@@ -329,6 +332,7 @@ impl Blend {
             da,
             db,
             tweak,
+            lanes: None,
             wire,
             closure: options.closure,
             auto,
@@ -341,6 +345,9 @@ impl Blend {
             branch_moves,
             mean_rotation,
         };
+        if blend.method == Method::Intrinsic && blend.effective_closure() == Closure::EdgeTweak {
+            blend.lanes = LaneTweak::new(&blend.la, &blend.lb, &blend.da, &blend.db, &blend.tweak);
+        }
         // A principal-axis line follows the axis of the unplaced in-between through the
         // blend (see `Placement::set_axis_track`): sample it once here.
         if let Some(placement) = &blend.placement {
@@ -460,6 +467,11 @@ impl Blend {
         points.clear();
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
+                if let Some(lanes) = &self.lanes {
+                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, points) {
+                        return r;
+                    }
+                }
                 self.fill_directions(t, placement.frame_spin(t), scratch);
                 self.close_walk_place(t, placement, scratch, points)
             }
@@ -474,6 +486,53 @@ impl Blend {
                 Ok(FrameDiagnostics::default())
             }
         }
+    }
+
+    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]); `None` when some
+    /// direction is beyond the range of its sine and cosine (the plain path then computes it).
+    fn lane_frame(
+        &self,
+        lanes: &LaneTweak,
+        t: f64,
+        placement: &Placement,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Option<Result<FrameDiagnostics>> {
+        let outcome = lanes.frame(
+            t,
+            placement.frame_spin(t),
+            &mut scratch.lanes,
+            points,
+            |sums, scale, vertex| placement.translation_from_sums(t, sums, scale, vertex),
+        );
+        let report = match outcome {
+            LaneOutcome::OutOfRange => return None,
+            LaneOutcome::Singular => {
+                return Some(Err(Error::ClosureSingular {
+                    contour: self.contour,
+                    t,
+                }))
+            }
+            LaneOutcome::Done(report) => report,
+        };
+        let mut diag = FrameDiagnostics {
+            closure_gap: report.gap.hypot(),
+            closure: Some(Closure::EdgeTweak),
+            iterations: 0,
+            max_relative_tweak: report.max_relative,
+            max_length_change: report.max_change,
+            max_angle_change: 0.0,
+            non_positive_edges: report.non_positive,
+            first_non_positive_edge: report.first_non_positive,
+            ..FrameDiagnostics::default()
+        };
+        if !report.placed {
+            match placement.place(t, points, None) {
+                Ok(rotation) => diag.rotation = rotation,
+                Err(e) => return Some(Err(e)),
+            }
+        }
+        Some(Ok(diag))
     }
 
     /// Steps 2–4 with the unit directions already in `scratch.dirs`.
@@ -554,6 +613,7 @@ impl Blend {
             wire_dirs,
             wire,
             stats,
+            ..
         } = scratch;
         // Step 2: close (section 2.2, or eq. 6–17 when auto's wire fails).
         lengths.resize(n, 0.0);
@@ -822,6 +882,7 @@ pub struct Scratch {
     wire_dirs: Vec<Vec2>,
     wire: WireScratch,
     stats: Option<WalkStats>,
+    lanes: LaneScratch,
 }
 
 /// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
@@ -868,6 +929,8 @@ pub struct Sequence<'a> {
 impl<'a> Sequence<'a> {
     fn new(blend: &'a Blend, count: usize) -> Sequence<'a> {
         let step = match (&blend.placement, blend.method) {
+            // The lane kernel's sine and cosine cost less than the incremental path's walk.
+            _ if blend.lanes.is_some() => Vec::new(),
             (Some(placement), Method::Intrinsic) if count > 2 => {
                 let dt = 1.0 / (count - 1) as f64;
                 let spin = placement.spin_rate();
@@ -916,7 +979,7 @@ impl<'a> Sequence<'a> {
         self.next += 1;
         let t = self.time(k);
         let blend = self.blend;
-        let exact = self.step.is_empty() || k % RESYNC_PERIOD == 0 || k + 1 == self.count;
+        let exact = self.step.is_empty() || k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count;
         let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
             return Some(blend.at_with(t, &mut self.scratch, points).map(|d| (t, d)));
         };
@@ -1206,5 +1269,142 @@ mod tests {
                 assert!((e - l).abs() < 1e-12, "t = {t}, edge {i}: {e} vs {l}");
             }
         }
+    }
+
+    /// A star-shaped ring of `n` vertices: radius `1 + a·sin(2θ + φ) + 0.1·sin 5θ` (an
+    /// elongated shape, so its principal axis is defined), scaled by `size`.
+    fn star(n: usize, a: f64, phi: f64, size: f64) -> Ring {
+        Ring::new(
+            (0..n)
+                .map(|i| {
+                    let th = TAU * i as f64 / n as f64;
+                    let r = size * (1.0 + a * (2.0 * th + phi).sin() + 0.1 * (5.0 * th).sin());
+                    Point::new(r * th.cos() + 0.3 * size, r * th.sin() - 0.1 * size)
+                })
+                .collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn lane_kernel_matches_the_plain_path() {
+        // Every lane layout (n < 8 with empty lanes, n = 8m exactly, one pad, seven pads),
+        // every anchor and angle line, interpolation and extrapolation, huge and tiny shapes:
+        // the lane kernel's frame and diagnostics against steps 1–4 done plainly.
+        let placements = [
+            (Anchor::Centroid, AngleLine::MeanRotation),
+            (Anchor::VertexMean, AngleLine::MeanRotation),
+            (Anchor::Vertex(2), AngleLine::MeanRotation),
+            (Anchor::Centroid, AngleLine::Edge(1)),
+            (Anchor::Vertex(0), AngleLine::PrincipalAxis),
+        ];
+        let mut compared = 0;
+        for n in [3, 4, 5, 7, 8, 9, 15, 16, 17, 56, 57, 63, 64, 65, 200, 1001] {
+            for size in [1.0, 1e-150, 3e150] {
+                let (a, b) = (star(n, 0.3, 0.0, size), star(n, 0.2, 1.3, 1.7 * size));
+                for &(anchor, angle_line) in &placements {
+                    let options = BlendOptions {
+                        closure: Closure::EdgeTweak,
+                        anchor,
+                        angle_line,
+                        ..BlendOptions::default()
+                    };
+                    let blend = Blend::new(&a, &b, &options).unwrap();
+                    assert!(blend.lanes.is_some());
+                    let placement = blend.placement.as_ref().unwrap();
+                    for t in [-0.6, 0.0, 0.3, 0.5, 1.0, 1.8] {
+                        let mut scratch = Scratch::default();
+                        let mut lane_points = Vec::new();
+                        let lane = blend.at_with(t, &mut scratch, &mut lane_points);
+                        let mut plain_points = Vec::new();
+                        blend.fill_directions(t, placement.frame_spin(t), &mut scratch);
+                        let plain =
+                            blend.close_walk_place(t, placement, &mut scratch, &mut plain_points);
+                        let (lane, plain) = match (lane, plain) {
+                            (Ok(l), Ok(p)) => (l, p),
+                            (Err(l), Err(p)) => {
+                                assert_eq!(l.to_string(), p.to_string());
+                                continue;
+                            }
+                            (l, p) => panic!("n = {n}, t = {t}: {l:?} vs {p:?}"),
+                        };
+                        let d = diameter(&plain_points);
+                        for (p, q) in lane_points.iter().zip(&plain_points) {
+                            assert!(
+                                (*p - *q).hypot() <= 1e-12 * d,
+                                "n = {n}, size {size}, {anchor:?}, {angle_line:?}, t = {t}: {p:?} vs {q:?}"
+                            );
+                        }
+                        assert_eq!(lane_points.len(), plain_points.len());
+                        let close = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-9 * scale;
+                        assert!(close(lane.closure_gap, plain.closure_gap, d));
+                        assert!(close(lane.max_length_change, plain.max_length_change, d));
+                        assert!(close(
+                            lane.max_relative_tweak,
+                            plain.max_relative_tweak,
+                            1.0
+                        ));
+                        assert!(close(lane.rotation, plain.rotation, 1.0));
+                        assert_eq!(lane.non_positive_edges, plain.non_positive_edges);
+                        assert_eq!(lane.first_non_positive_edge, plain.first_non_positive_edge);
+                        assert_eq!(lane.closure, plain.closure);
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert!(compared > 1300, "{compared}");
+    }
+
+    #[test]
+    fn lane_kernel_counts_folded_edges_like_the_plain_path() {
+        // Far extrapolation folds edges: the count and the first folded edge agree.
+        let (a, b) = (star(61, 0.3, 0.0, 1.0), star(61, 0.45, 2.0, 0.5));
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = Blend::new(&a, &b, &options).unwrap();
+        let placement = blend.placement.as_ref().unwrap();
+        let mut folded = 0;
+        for t in [2.0, 3.0, 5.0, -2.0, -4.0] {
+            let mut scratch = Scratch::default();
+            let mut points = Vec::new();
+            let lane = blend.at_with(t, &mut scratch, &mut points).unwrap();
+            blend.fill_directions(t, placement.frame_spin(t), &mut scratch);
+            let plain = blend
+                .close_walk_place(t, placement, &mut scratch, &mut points)
+                .unwrap();
+            assert_eq!(lane.non_positive_edges, plain.non_positive_edges, "t = {t}");
+            assert_eq!(lane.first_non_positive_edge, plain.first_non_positive_edge);
+            folded += lane.non_positive_edges;
+        }
+        assert!(folded > 0, "no folded edge: the test does not test");
+    }
+
+    #[test]
+    fn directions_beyond_the_fast_range_take_the_plain_path() {
+        // |α| > 10⁶ at t = 10⁶: the lane kernel declines and the plain path computes it.
+        let (a, b) = (star(20, 0.3, 0.0, 1.0), star(20, 0.2, 1.3, 1.0));
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            turns: 1,
+            ..BlendOptions::default()
+        };
+        let blend = Blend::new(&a, &b, &options).unwrap();
+        let lanes = blend.lanes.as_ref().unwrap();
+        let placement = blend.placement.as_ref().unwrap();
+        let t = 1e6;
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        assert!(blend
+            .lane_frame(lanes, t, placement, &mut scratch, &mut points)
+            .is_none());
+        let frame = blend.at(t).unwrap();
+        assert_eq!(frame.points.len(), 20);
+        assert!(frame
+            .points
+            .iter()
+            .all(|p| p.x.is_finite() && p.y.is_finite()));
     }
 }

@@ -33,9 +33,10 @@ use std::f64::consts::{PI, TAU};
 use kurbo::{Affine, Point, Vec2};
 
 use crate::blend::BlendOptions;
+use crate::closure::lanes::WalkSums;
 use crate::error::{Error, Key, Result};
 use crate::intrinsic::{nearest_branch, wrap_angle};
-use crate::ring::{area_moments, vertex_mean, AreaMoments, Ring};
+use crate::ring::{area_moments, vertex_mean, AreaMoments, Ring, DEGENERATE_AREA};
 
 /// The point whose path fixes translation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -293,6 +294,41 @@ impl Placement {
         }
     }
 
+    /// The translation that places an in-between walked from the origin, read off the sums
+    /// of its walk (stored units, times `scale`), when the angle line turns no vertex
+    /// (`mean`, whose rotation is in the frame spin); `None` for other lines, which need
+    /// [`Placement::place`]. The anchor rules are those of `place`: the area centroid falls
+    /// back to the vertex mean when `|A| ≤ 10⁻¹⁴·perimeter²`.
+    pub(crate) fn translation_from_sums(
+        &self,
+        t: f64,
+        sums: &WalkSums,
+        scale: f64,
+        vertex: &dyn Fn(usize) -> Point,
+    ) -> Option<Vec2> {
+        if !matches!(self.line, LinePlan::Mean) || sums.n == 0 {
+            return None;
+        }
+        let mean = (sums.vertex_sum / sums.n as f64).to_point();
+        let own = match self.anchor {
+            Anchor::Vertex(k) => vertex(k),
+            Anchor::VertexMean => (mean.to_vec2() * scale).to_point(),
+            Anchor::Centroid => {
+                let area = 0.5 * sums.area2;
+                let flat = sums.n < 3
+                    || area.is_nan()
+                    || area.abs() <= DEGENERATE_AREA * sums.perimeter * sums.perimeter;
+                let c = if flat {
+                    mean
+                } else {
+                    (sums.moment / (3.0 * sums.area2)).to_point()
+                };
+                (c.to_vec2() * scale).to_point()
+            }
+        };
+        Some(self.anchor_a.lerp(self.anchor_b, t) - own)
+    }
+
     /// Rotate and move the in-between `q` (built in the interpolating frame) into place.
     /// Returns the rotation applied, in radians.
     /// `stats`, when given, must be those of `q` (see [`WalkStats`]).
@@ -409,13 +445,13 @@ fn area_centroid_only(points: &[Point], stats: Option<&WalkStats>) -> Point {
     }
     // l1 ≥ perimeter up to rounding; the margin covers the rounding of both sums.
     let bound = l1 * (1.0 + 1e-6);
-    if area.abs() <= 1e-14 * bound * bound {
+    if area.abs() <= DEGENERATE_AREA * bound * bound {
         let scaled = |p: Point| (p - o) * inv;
         let mut per = (scaled(points[0]) - scaled(points[n - 1])).hypot2().sqrt();
         for w in points.windows(2) {
             per += (scaled(w[1]) - scaled(w[0])).hypot2().sqrt();
         }
-        if area.abs() <= 1e-14 * per * per {
+        if area.abs() <= DEGENERATE_AREA * per * per {
             return o;
         }
     }

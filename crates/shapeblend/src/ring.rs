@@ -216,6 +216,10 @@ impl AreaMoments {
     }
 }
 
+/// A polygon whose signed area is at most this fraction of its perimeter squared counts as
+/// flat: it has no centroid or moments.
+pub const DEGENERATE_AREA: f64 = 1e-14;
+
 /// Area, centroid and central second moments (Green's theorem over the edges).
 ///
 /// Returns `None` when the signed area is zero relative to the size of the polygon
@@ -251,7 +255,7 @@ pub fn area_moments(points: &[Point]) -> Option<AreaMoments> {
         per += (q - p).hypot();
     }
     let area = 0.5 * a2;
-    if area.is_nan() || area.abs() <= 1e-14 * per * per {
+    if area.is_nan() || area.abs() <= DEGENERATE_AREA * per * per {
         return None;
     }
     let c = Vec2::new(cx / (6.0 * area), cy / (6.0 * area));

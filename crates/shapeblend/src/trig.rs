@@ -74,6 +74,44 @@ pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
     )
 }
 
+/// [`sin_cos_reduced`] with fused multiply-adds (`a·b + c` rounded once): the same method,
+/// about half the instructions where the target has FMA. Only for code compiled for such
+/// targets (the lane kernel of [`crate::closure::lanes`] selects it at run time): elsewhere
+/// `mul_add` is a correctly rounded library call — the same result, much slower. Its error is
+/// that of `sin_cos_reduced` (the tests check both against the library).
+#[inline(always)]
+pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
+    let shifted = x.mul_add(FRAC_2_PI, ROUNDER);
+    let k = shifted - ROUNDER;
+    let q = shifted.to_bits();
+    // r = x − k·π/2 in three parts (Cody–Waite), each product exact for |k| < 2²⁰.
+    let r = (-k).mul_add(
+        PIO2_3T,
+        (-k).mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x))),
+    );
+    let z = r * r;
+    let ps = z.mul_add(
+        z.mul_add(z.mul_add(z.mul_add(z.mul_add(S6, S5), S4), S3), S2),
+        S1,
+    );
+    let s = (r * z).mul_add(ps, r);
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let pc = z.mul_add(
+        z.mul_add(z.mul_add(z.mul_add(z.mul_add(C6, C5), C4), C3), C2),
+        C1,
+    );
+    let c = w + (z * z).mul_add(pc, (1.0 - w) - hz);
+    let swap = q & 1 == 1;
+    let (sv, cv) = if swap { (c, s) } else { (s, c) };
+    let sin_sign = (q & 2) << 62;
+    let cos_sign = (q.wrapping_add(1) & 2) << 62;
+    (
+        f64::from_bits(sv.to_bits() ^ sin_sign),
+        f64::from_bits(cv.to_bits() ^ cos_sign),
+    )
+}
+
 /// `(sin x, cos x)` to within a few ulps of `f64::sin_cos`.
 #[cfg_attr(not(test), allow(dead_code))]
 #[inline(always)]
@@ -105,6 +143,8 @@ mod tests {
             let x = span * (2.0 * next() - 1.0);
             let (s, c) = sin_cos(x);
             let (es, ec) = x.sin_cos();
+            worst = worst.max((s - es).abs()).max((c - ec).abs());
+            let (s, c) = sin_cos_fused(x);
             worst = worst.max((s - es).abs()).max((c - ec).abs());
         }
         assert!(worst <= 4e-16, "{worst:e}");

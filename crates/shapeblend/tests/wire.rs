@@ -552,7 +552,16 @@ fn non_convergence_is_an_error() {
         .expect("compatible")
         .at(0.5)
         .expect("closes");
-    assert_eq!(f.points, e.points);
+    // The same frame, to rounding: an explicit edge tweak takes the lane kernel, auto's
+    // fallback the plain path, whose sums round in another order.
+    let size = e
+        .points
+        .iter()
+        .map(|p| p.to_vec2().hypot())
+        .fold(0.0, f64::max);
+    for (p, q) in f.points.iter().zip(&e.points) {
+        assert!((*p - *q).hypot() <= 1e-13 * size, "{p:?} vs {q:?}");
+    }
 }
 
 #[test]

@@ -75,9 +75,30 @@ pub(crate) struct Multipliers {
 }
 
 impl Multipliers {
+    /// Eq. 13–16 from the sums of eq. 10–12 (with the scaled weights) and the gap
+    /// `Σ L̄_i·(cos α_i, sin α_i)`, or `None` when the system is singular
+    /// (`EG − F² ≤ 10⁻¹⁴·(E + G)²`).
+    pub(crate) fn solve(e: f64, f: f64, g: f64, gap: Vec2) -> Option<Multipliers> {
+        let (u, v) = (2.0 * gap.x, 2.0 * gap.y); // eq. 13–14
+        let det = e * g - f * f;
+        if det.is_nan() || det <= 1e-14 * (e + g) * (e + g) {
+            return None;
+        }
+        Some(Multipliers {
+            l1: (u * g - f * v) / det, // eq. 15
+            l2: (e * v - f * u) / det, // eq. 16
+            gap,
+        })
+    }
+
     /// The closure gap `Σ L̄_i·(cos α_i, sin α_i)`.
     pub(crate) fn gap(&self) -> Vec2 {
         self.gap
+    }
+
+    /// `(λ₁, λ₂)` of eq. 15–16.
+    pub(crate) fn lambdas(&self) -> (f64, f64) {
+        (self.l1, self.l2)
     }
 }
 
@@ -191,16 +212,14 @@ impl EdgeTweak {
             g += w * d.y * d.y; // eq. 12
             gap += l * *d;
         }
-        let (u, v) = (2.0 * gap.x, 2.0 * gap.y); // eq. 13–14
-        let det = e * g - f * f;
-        if det.is_nan() || det <= 1e-14 * (e + g) * (e + g) {
-            return None;
-        }
-        Some(Multipliers {
-            l1: (u * g - f * v) / det, // eq. 15
-            l2: (e * v - f * u) / det, // eq. 16
-            gap,
-        })
+        Multipliers::solve(e, f, g, gap)
+    }
+
+    /// The weights divided by their largest (see `inv_max_weight`): the `w_i` of
+    /// [`EdgeTweak::tweak`] as it uses them.
+    pub(crate) fn scaled_weights(&self) -> impl Iterator<Item = f64> + '_ {
+        let k = self.inv_max_weight;
+        self.weights.iter().map(move |w| w * k)
     }
 
     /// Eq. 17: the tweak `S_i` of an edge of weight `w` (an entry of

@@ -14,6 +14,7 @@
 
 pub mod auto;
 mod edge_tweak;
+pub(crate) mod lanes;
 mod newton;
 mod wire;
 

@@ -1,0 +1,489 @@
+//! The edge-tweak frame in eight lanes: eq. 3–5, 9–18 and the placement in three passes
+//! that the compiler runs eight edges at a time.
+//!
+//! A frame of the edge tweak is a few sums and a walk. The sums of eq. 10–14 can be split
+//! any way; the walk `P_{i+1} = P_i + L_i·d_i` (eq. 18) is a prefix sum, one long chain of
+//! dependent additions. Both split the same way: deal the `n` edges into [`LANES`] lanes of
+//! `m = ⌈n/8⌉` consecutive edges (lane `j` holds edges `j·m … j·m + m − 1`; the last lanes
+//! are padded with edges of length and weight zero) and store them row by row, so that row
+//! `k` holds edge `k` of every lane. A row is one SIMD vector (AVX-512) or two (AVX2), and
+//! each lane's walk is a chain of its own.
+//!
+//! 1. **Directions, lengths and sums.** For every edge `α_i = α̃_Ai + t·ρ_i + spin`
+//!    (eq. 3–4 with eq. 8), `d_i = (cos α_i, sin α_i)` by the branch-free sine and cosine of
+//!    [`crate::trig`], `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
+//!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
+//!    `Σ L̄_i·d_i` (half of eq. 13–14).
+//! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
+//!    Eq. 17 is linear in the direction, so the closed edges of lane `j` sum to
+//!    `Σ L̄_i·d_i − ½·(λ₁E_j + λ₂F_j, λ₁F_j + λ₂G_j)` without another pass: lane `j` starts
+//!    where the lanes before it end, lane 0 at the origin.
+//! 3. **Walk.** Each lane applies eq. 17 and walks (eq. 18) from its start, summing the
+//!    area moments `Σ P_i × P_{i+1}` and `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area
+//!    centroid), the perimeter `Σ |L_i|`, the vertex sum and the diagnostics.
+//! 4. **Place and write.** When the angle line turns no vertex (`mean`: its rotation is
+//!    already in the spin, section 3) the anchor follows from the sums, and the last pass
+//!    writes the vertices in order, moved into place. Other angle lines take the vertices
+//!    unplaced, and [`crate::placement`] places them as after the plain walk.
+//!
+//! Lengths are stored divided by a power of two near the keys' perimeter, so that the
+//! moments (cubic in the size) neither overflow for huge shapes nor underflow for tiny
+//! ones; the last pass multiplies back, exactly.
+//!
+//! The passes are compiled for AVX-512, for AVX2 with FMA and for the baseline of the
+//! target, and the best the processor has is chosen at run time (the `multiversion`
+//! crate). With FMA the products and sums are fused ([`crate::trig::sin_cos_fused`]), so a
+//! frame differs from the baseline's in the last bits (tests bound the difference from the
+//! plain path at 10⁻¹³ of the size); lanes are summed in a fixed order, so on one machine a
+//! frame is reproducible.
+
+use kurbo::{Point, Vec2};
+use multiversion::multiversion;
+use multiversion::target::target_cfg_f;
+
+use super::edge_tweak::{EdgeTweak, Multipliers};
+use crate::trig;
+
+/// Edges processed side by side: eight `f64`, one AVX-512 register.
+pub(crate) const LANES: usize = 8;
+
+/// The keys' data of a blend dealt into lanes (see the [module docs](self)).
+#[derive(Clone, Debug)]
+pub(crate) struct LaneTweak {
+    n: usize,
+    /// Edges per lane.
+    m: usize,
+    /// The power of two the stored lengths are divided by.
+    scale: f64,
+    /// `α̃_Ai`, row by row.
+    da: Vec<f64>,
+    /// `ρ_i = α̃_Bi − α̃_Ai`.
+    rot: Vec<f64>,
+    /// `L_Ai / scale`.
+    la: Vec<f64>,
+    /// `(L_Bi − L_Ai) / scale`.
+    dl: Vec<f64>,
+    /// Scaled weights `L_ABi² / max L_AB²` (eq. 7).
+    w: Vec<f64>,
+}
+
+/// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
+/// lanes with pads.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LaneScratch {
+    c: Vec<f64>,
+    s: Vec<f64>,
+    /// The vertices of the lanes that hold pads (the last ones), `m` per lane.
+    tail: Vec<Point>,
+}
+
+/// What the walk of a frame summed, in stored (scaled) units.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct WalkSums {
+    /// `Σ P_i × P_{i+1}` (twice the signed area).
+    pub(crate) area2: f64,
+    /// `Σ (P_i + P_{i+1})·(P_i × P_{i+1})`, both coordinates (6·area·centroid).
+    pub(crate) moment: Vec2,
+    /// `Σ |L_i|`.
+    pub(crate) perimeter: f64,
+    /// `Σ P_i` over the `n` vertices.
+    pub(crate) vertex_sum: Vec2,
+    /// The vertex count `n`.
+    pub(crate) n: usize,
+}
+
+/// The outcome of [`LaneTweak::frame`]'s walk, before writing.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LaneReport {
+    /// `Σ L̄_i·d_i`, real units.
+    pub(crate) gap: Vec2,
+    /// `max |S_i| / |L̄_i|`.
+    pub(crate) max_relative: f64,
+    /// `max |S_i|`, real units.
+    pub(crate) max_change: f64,
+    /// Edges whose closed length is not positive (or not a number).
+    pub(crate) non_positive: usize,
+    /// The first of them.
+    pub(crate) first_non_positive: Option<usize>,
+    /// Whether the vertices were placed (else they start at the origin).
+    pub(crate) placed: bool,
+}
+
+/// How [`LaneTweak::frame`] ended.
+pub(crate) enum LaneOutcome {
+    /// Some direction is beyond the range of the fast sine and cosine: use the plain path.
+    OutOfRange,
+    /// Eq. 9 is singular.
+    Singular,
+    /// The frame is written.
+    Done(LaneReport),
+}
+
+impl LaneTweak {
+    /// Deal the keys' lengths `la`, `lb`, unwrapped directions `da`, `db` and the weights of
+    /// `tweak` into lanes; `None` for an empty ring or lengths that are not finite.
+    pub(crate) fn new(
+        la: &[f64],
+        lb: &[f64],
+        da: &[f64],
+        db: &[f64],
+        tweak: &EdgeTweak,
+    ) -> Option<LaneTweak> {
+        let n = la.len();
+        let perimeter = 0.5 * la.iter().chain(lb).map(|l| l.abs()).sum::<f64>();
+        if n == 0 || !(perimeter > 0.0 && perimeter.is_finite()) {
+            return None;
+        }
+        let m = n.div_ceil(LANES);
+        let e = perimeter.log2().round().clamp(-1000.0, 1000.0) as i32;
+        let (scale, inv) = (2f64.powi(e), 2f64.powi(-e));
+        let mut plan = LaneTweak {
+            n,
+            m,
+            scale,
+            da: vec![0.0; m * LANES],
+            rot: vec![0.0; m * LANES],
+            la: vec![0.0; m * LANES],
+            dl: vec![0.0; m * LANES],
+            w: vec![0.0; m * LANES],
+        };
+        for (i, w) in tweak.scaled_weights().enumerate().take(n) {
+            let r = (i % m) * LANES + i / m;
+            plan.da[r] = da[i];
+            plan.rot[r] = db[i] - da[i];
+            plan.la[r] = la[i] * inv;
+            plan.dl[r] = (lb[i] - la[i]) * inv;
+            plan.w[r] = w;
+        }
+        Some(plan)
+    }
+
+    /// The edge-tweak in-between at `t` with directions turned by `spin`, written into
+    /// `points` (resized to the vertex count): placed by `translate` when it gives the
+    /// translation from the walk's sums (the vertices are then `P_i + translation`),
+    /// otherwise unplaced, starting at the origin.
+    pub(crate) fn frame(
+        &self,
+        t: f64,
+        spin: f64,
+        scratch: &mut LaneScratch,
+        points: &mut Vec<Point>,
+        translate: impl FnOnce(&WalkSums, f64, &dyn Fn(usize) -> Point) -> Option<Vec2>,
+    ) -> LaneOutcome {
+        let len = self.m * LANES;
+        scratch.c.resize(len, 0.0);
+        scratch.s.resize(len, 0.0);
+        // Step 1.
+        let sums = directions_and_sums(
+            &self.da,
+            &self.rot,
+            &self.la,
+            &self.dl,
+            &self.w,
+            t,
+            spin,
+            &mut scratch.c,
+            &mut scratch.s,
+        );
+        if sums.far {
+            return LaneOutcome::OutOfRange;
+        }
+        // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
+        let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
+        let gap = Vec2::new(total(&sums.gx), total(&sums.gy));
+        let Some(multipliers) =
+            Multipliers::solve(total(&sums.e), total(&sums.f), total(&sums.g), gap)
+        else {
+            return LaneOutcome::Singular;
+        };
+        let (l1, l2) = multipliers.lambdas();
+        let (mut sx, mut sy) = ([0.0; LANES], [0.0; LANES]);
+        for j in 1..LANES {
+            // Eq. 17 summed over lane j − 1.
+            let (e, f, g) = (sums.e[j - 1], sums.f[j - 1], sums.g[j - 1]);
+            sx[j] = sx[j - 1] + sums.gx[j - 1] - 0.5 * (l1 * e + l2 * f);
+            sy[j] = sy[j - 1] + sums.gy[j - 1] - 0.5 * (l1 * f + l2 * g);
+        }
+        // Step 3, into `points` for the lanes without pads, into `tail` for the others
+        // (every entry of both is overwritten).
+        let m = self.m;
+        let full = self.n / m;
+        if points.len() != self.n {
+            points.clear();
+            points.resize(self.n, Point::ZERO);
+        }
+        scratch.tail.resize((LANES - full) * m, Point::ZERO);
+        let mut lanes_out = points[..full * m]
+            .chunks_exact_mut(m)
+            .chain(scratch.tail.chunks_exact_mut(m));
+        let out: [&mut [Point]; LANES] =
+            std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
+        let lanes = walk(
+            &self.la,
+            &self.dl,
+            &self.w,
+            &scratch.c,
+            &scratch.s,
+            t,
+            (l1, l2),
+            (sx, sy),
+            out,
+        );
+        let valid = self.n - full * m;
+        points[full * m..].copy_from_slice(&scratch.tail[..valid]);
+        // The pads sit where their lane ends.
+        let mut vertex_sum = Vec2::new(total(&lanes.sum_x), total(&lanes.sum_y));
+        for j in 0..LANES {
+            let pads = (self.m * (j + 1)).saturating_sub(self.n.max(self.m * j)) as f64;
+            vertex_sum -= pads * Vec2::new(lanes.end_x[j], lanes.end_y[j]);
+        }
+        let walk_sums = WalkSums {
+            area2: total(&lanes.area2),
+            moment: Vec2::new(total(&lanes.moment_x), total(&lanes.moment_y)),
+            perimeter: total(&lanes.perimeter),
+            vertex_sum,
+            n: self.n,
+        };
+        let mut max_relative = 0.0_f64;
+        for j in 0..LANES {
+            let r = lanes.rel_num[j] / lanes.rel_den[j];
+            if r > max_relative {
+                max_relative = r;
+            }
+        }
+        // Every pad has length exactly zero, so it is counted once.
+        let pads = self.m * LANES - self.n;
+        let non_positive = (lanes.non_positive.iter().sum::<f64>() as usize).saturating_sub(pads);
+        let first_non_positive = (non_positive > 0)
+            .then(|| self.first_non_positive(scratch, t, l1, l2))
+            .flatten();
+        // Step 4.
+        let scale = self.scale;
+        let unplaced: &[Point] = points;
+        let vertex = |i: usize| (unplaced[i].to_vec2() * scale).to_point();
+        let shift = translate(&walk_sums, scale, &vertex);
+        scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
+        LaneOutcome::Done(LaneReport {
+            gap: gap * scale,
+            max_relative,
+            max_change: lanes.max_change.iter().copied().fold(0.0, f64::max) * scale,
+            non_positive,
+            first_non_positive,
+            placed: shift.is_some(),
+        })
+    }
+
+    /// The first edge, in ring order, whose closed length is not positive (rare: a scan).
+    fn first_non_positive(&self, scratch: &LaneScratch, t: f64, l1: f64, l2: f64) -> Option<usize> {
+        (0..self.n).find(|&i| {
+            let r = (i % self.m) * LANES + i / self.m;
+            let lbar = self.la[r] + t * self.dl[r];
+            let s = -0.5 * self.w[r] * (l1 * scratch.c[r] + l2 * scratch.s[r]);
+            let length = lbar + s;
+            length.is_nan() || length <= 0.0
+        })
+    }
+}
+
+/// `a·b + c`, fused when the target has FMA.
+#[inline(always)]
+fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
+/// Per-lane sums of step 1.
+struct DirectionSums {
+    e: [f64; LANES],
+    f: [f64; LANES],
+    g: [f64; LANES],
+    gx: [f64; LANES],
+    gy: [f64; LANES],
+    far: bool,
+}
+
+/// Step 1 over all rows: directions into `c`, `s`; per-lane sums of eq. 10–14.
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+    "x86_64+avx2+fma+avx",
+    "aarch64+neon"
+))]
+#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+fn directions_and_sums(
+    da: &[f64],
+    rot: &[f64],
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    t: f64,
+    spin: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+) -> DirectionSums {
+    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    let (da, _) = da.as_chunks::<LANES>();
+    let (rot, _) = rot.as_chunks::<LANES>();
+    let (la, _) = la.as_chunks::<LANES>();
+    let (dl, _) = dl.as_chunks::<LANES>();
+    let (w, _) = w.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks_mut::<LANES>();
+    let (s, _) = s.as_chunks_mut::<LANES>();
+    let zero = [0.0_f64; LANES];
+    let (mut e, mut f, mut g, mut gx, mut gy, mut far) = (zero, zero, zero, zero, zero, zero);
+    let rows = da.iter().zip(rot).zip(la).zip(dl).zip(w);
+    for (((((da, rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+        for j in 0..LANES {
+            // Eq. 3–4 with eq. 8, and eq. 5.
+            let x = madd::<FMA>(t, rot[j], da[j]) + spin;
+            let (sn, cs) = if FMA {
+                trig::sin_cos_fused(x)
+            } else {
+                trig::sin_cos_reduced(x)
+            };
+            let lbar = madd::<FMA>(t, dl[j], la[j]);
+            c[j] = cs;
+            s[j] = sn;
+            let (wc, ws) = (w[j] * cs, w[j] * sn);
+            e[j] = madd::<FMA>(wc, cs, e[j]); // eq. 10
+            f[j] = madd::<FMA>(wc, sn, f[j]); // eq. 11
+            g[j] = madd::<FMA>(ws, sn, g[j]); // eq. 12
+            gx[j] = madd::<FMA>(lbar, cs, gx[j]); // eq. 13–14, halved
+            gy[j] = madd::<FMA>(lbar, sn, gy[j]);
+            far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
+        }
+    }
+    DirectionSums {
+        e,
+        f,
+        g,
+        gx,
+        gy,
+        far: far.iter().any(|&f| f != 0.0),
+    }
+}
+
+/// Per-lane sums of step 3.
+struct LaneWalk {
+    area2: [f64; LANES],
+    moment_x: [f64; LANES],
+    moment_y: [f64; LANES],
+    perimeter: [f64; LANES],
+    sum_x: [f64; LANES],
+    sum_y: [f64; LANES],
+    /// The largest `|S_i| / |L̄_i|` as a fraction, so that no edge divides.
+    rel_num: [f64; LANES],
+    rel_den: [f64; LANES],
+    max_change: [f64; LANES],
+    non_positive: [f64; LANES],
+    end_x: [f64; LANES],
+    end_y: [f64; LANES],
+}
+
+/// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `q`.
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+    "x86_64+avx2+fma+avx",
+    "aarch64+neon"
+))]
+#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+fn walk(
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    c: &[f64],
+    s: &[f64],
+    t: f64,
+    lambdas: (f64, f64),
+    start: ([f64; LANES], [f64; LANES]),
+    out: [&mut [Point]; LANES],
+) -> LaneWalk {
+    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    let (la, _) = la.as_chunks::<LANES>();
+    let (dl, _) = dl.as_chunks::<LANES>();
+    let (w, _) = w.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks::<LANES>();
+    let (s, _) = s.as_chunks::<LANES>();
+    let m = la.len();
+    // One entry per row in every buffer (checked once here, so that the loop below needs no
+    // bounds checks; not reached otherwise).
+    let [o0, o1, o2, o3, o4, o5, o6, o7] = out;
+    for len in [dl.len(), w.len(), c.len(), s.len()] {
+        assert_eq!(len, m);
+    }
+    assert!(o0.len() == m && o1.len() == m && o2.len() == m && o3.len() == m);
+    assert!(o4.len() == m && o5.len() == m && o6.len() == m && o7.len() == m);
+    let (l1, l2) = lambdas;
+    let (mut px, mut py) = start;
+    // Plain local arrays (not fields of the result), which the compiler keeps in registers.
+    let zero = [0.0; LANES];
+    let (mut area2, mut moment_x, mut moment_y, mut perimeter) = (zero, zero, zero, zero);
+    let (mut sum_x, mut sum_y, mut rel_num, mut rel_den) = (zero, zero, zero, [1.0; LANES]);
+    let (mut max_change, mut non_positive) = (zero, zero);
+    for k in 0..m {
+        let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &c[k], &s[k]);
+        for (o, j) in [
+            &mut *o0, &mut *o1, &mut *o2, &mut *o3, &mut *o4, &mut *o5, &mut *o6, &mut *o7,
+        ]
+        .into_iter()
+        .zip(0..LANES)
+        {
+            o[k] = Point::new(px[j], py[j]);
+        }
+        for j in 0..LANES {
+            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
+            let tweak = -0.5 * w[j] * madd::<FMA>(l1, c[j], l2 * s[j]); // eq. 17
+            let length = lbar + tweak;
+            let (x, y) = (px[j], py[j]);
+            // Eq. 18.
+            let (nx, ny) = (madd::<FMA>(length, c[j], x), madd::<FMA>(length, s[j], y));
+            let cross = x * ny - y * nx;
+            area2[j] += cross;
+            moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
+            moment_y[j] = madd::<FMA>(y + ny, cross, moment_y[j]);
+            perimeter[j] += length.abs();
+            sum_x[j] += x;
+            sum_y[j] += y;
+            let (a, l) = (tweak.abs(), lbar.abs());
+            let larger = a * rel_den[j] > rel_num[j] * l;
+            rel_num[j] = if larger { a } else { rel_num[j] };
+            rel_den[j] = if larger { l } else { rel_den[j] };
+            max_change[j] = if a > max_change[j] { a } else { max_change[j] };
+            non_positive[j] += if length > 0.0 { 0.0 } else { 1.0 };
+            px[j] = nx;
+            py[j] = ny;
+        }
+    }
+    LaneWalk {
+        area2,
+        moment_x,
+        moment_y,
+        perimeter,
+        sum_x,
+        sum_y,
+        rel_num,
+        rel_den,
+        max_change,
+        non_positive,
+        end_x: px,
+        end_y: py,
+    }
+}
+
+/// Step 4: `p ← p·scale + shift` for every vertex.
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+    "x86_64+avx2+fma+avx",
+    "aarch64+neon"
+))]
+fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) {
+    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    for p in points {
+        *p = Point::new(
+            madd::<FMA>(p.x, scale, shift.x),
+            madd::<FMA>(p.y, scale, shift.y),
+        );
+    }
+}
