@@ -4,7 +4,8 @@
 //! `i` of the second, [`Blend::new`] precomputes everything that depends only on the keys:
 //! lengths `L_Ai`, `L_Bi` (eq. 2), unwrapped directions `α̃_Ai`, `α̃_Bi` (eq. 8, with the turning
 //! branches reconciled), the edge-tweak weights (eq. 7) and the placement (section 3). Then
-//! [`Blend::at`] computes one in-between in a few passes over the vertices:
+//! [`Blend::at`] computes one in-between in a few passes over the vertices (for the edge
+//! tweak fused into three passes, eight edges at a time: see `closure/lanes.rs`):
 //!
 //! 1. interpolate `L̄_i = (1 − t)·L_Ai + t·L_Bi` (eq. 5) and the directions
 //!    `α_i = (1 − t)·α̃_Ai + t·α̃_Bi`, which is eq. 3 for `α_0` and eq. 4 with eq. 8 for the rest
@@ -900,7 +901,10 @@ pub const RESYNC_PERIOD: usize = 32;
 /// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
 /// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
 /// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
-/// placement are as in [`Blend::at`]. Linear blends gain nothing and are computed directly.
+/// placement are as in [`Blend::at`]. Linear blends gain nothing and are computed directly;
+/// so are edge-tweak blends, whose eight-lane kernel computes sines and cosines in the pass
+/// that sums eq. 10–14 for less than the incremental path's separate passes cost
+/// (`shapeblend bench` measures both).
 ///
 /// ```
 /// use shapeblend::{Blend, BlendOptions, Ring};
