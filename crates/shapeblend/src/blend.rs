@@ -346,8 +346,16 @@ impl Blend {
             branch_moves,
             mean_rotation,
         };
-        if blend.method == Method::Intrinsic && blend.effective_closure() == Closure::EdgeTweak {
-            blend.lanes = LaneTweak::new(&blend.la, &blend.lb, &blend.da, &blend.db, &blend.tweak);
+        if let (Some(placement), Method::Intrinsic) = (&blend.placement, blend.method) {
+            if blend.effective_closure() == Closure::EdgeTweak {
+                blend.lanes = LaneTweak::new(
+                    &blend.la,
+                    &blend.lb,
+                    (&blend.da, &blend.db),
+                    &blend.tweak,
+                    placement.spin_rate(),
+                );
+            }
         }
         // A principal-axis line follows the axis of the unplaced in-between through the
         // blend (see `Placement::set_axis_track`): sample it once here.
@@ -465,18 +473,21 @@ impl Blend {
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
-        points.clear();
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
+                // (The lane kernel overwrites `points` in place when it has the right length,
+                // which saves clearing and refilling it.)
                 if let Some(lanes) = &self.lanes {
                     if let Some(r) = self.lane_frame(lanes, t, placement, scratch, points) {
                         return r;
                     }
                 }
+                points.clear();
                 self.fill_directions(t, placement.frame_spin(t), scratch);
                 self.close_walk_place(t, placement, scratch, points)
             }
             _ => {
+                points.clear();
                 points.extend(
                     self.a
                         .points()
@@ -499,20 +510,17 @@ impl Blend {
         scratch: &mut Scratch,
         points: &mut Vec<Point>,
     ) -> Option<Result<FrameDiagnostics>> {
-        let outcome = lanes.frame(
-            t,
-            placement.frame_spin(t),
-            &mut scratch.lanes,
-            points,
-            |sums, scale, vertex| placement.translation_from_sums(t, sums, scale, vertex),
-        );
+        let outcome = lanes.frame(t, &mut scratch.lanes, points, |sums| {
+            placement.translation_from_sums(t, sums)
+        });
         let report = match outcome {
             LaneOutcome::OutOfRange => return None,
             LaneOutcome::Singular => {
+                points.clear();
                 return Some(Err(Error::ClosureSingular {
                     contour: self.contour,
                     t,
-                }))
+                }));
             }
             LaneOutcome::Done(report) => report,
         };

@@ -295,36 +295,18 @@ impl Placement {
     }
 
     /// The translation that places an in-between walked from the origin, read off the sums
-    /// of its walk (stored units, times `scale`), when the angle line turns no vertex
-    /// (`mean`, whose rotation is in the frame spin); `None` for other lines, which need
-    /// [`Placement::place`]. The anchor rules are those of `place`: the area centroid falls
-    /// back to the vertex mean when `|A| ≤ 10⁻¹⁴·perimeter²`.
-    pub(crate) fn translation_from_sums(
-        &self,
-        t: f64,
-        sums: &WalkSums,
-        scale: f64,
-        vertex: &dyn Fn(usize) -> Point,
-    ) -> Option<Vec2> {
-        if !matches!(self.line, LinePlan::Mean) || sums.n == 0 {
+    /// of its walk, when the angle line turns no vertex (`mean`, whose rotation is in the
+    /// frame spin); `None` for other lines, which need [`Placement::place`]. The anchor rules
+    /// are those of `place`: the area centroid falls back to the vertex mean for a flat
+    /// polygon.
+    pub(crate) fn translation_from_sums(&self, t: f64, sums: &WalkSums) -> Option<Vec2> {
+        if !matches!(self.line, LinePlan::Mean) {
             return None;
         }
-        let mean = (sums.vertex_sum / sums.n as f64).to_point();
         let own = match self.anchor {
-            Anchor::Vertex(k) => vertex(k),
-            Anchor::VertexMean => (mean.to_vec2() * scale).to_point(),
-            Anchor::Centroid => {
-                let area = 0.5 * sums.area2;
-                let flat = sums.n < 3
-                    || area.is_nan()
-                    || area.abs() <= DEGENERATE_AREA * sums.perimeter * sums.perimeter;
-                let c = if flat {
-                    mean
-                } else {
-                    (sums.moment / (3.0 * sums.area2)).to_point()
-                };
-                (c.to_vec2() * scale).to_point()
-            }
+            Anchor::Vertex(k) => sums.vertex(k),
+            Anchor::VertexMean => sums.vertex_mean(),
+            Anchor::Centroid => sums.centroid().unwrap_or_else(|| sums.vertex_mean()),
         };
         Some(self.anchor_a.lerp(self.anchor_b, t) - own)
     }

@@ -27,6 +27,10 @@ const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
 const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11;
 const PIO2_3: f64 = 2.022_266_248_711_166_455_8e-21;
 const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
+/// `π/2` rounded to double, and the rest `π/2 − PIO2_HI` rounded (the two-part split of
+/// [`sin_cos_fused`]).
+const PIO2_HI: f64 = std::f64::consts::FRAC_PI_2;
+const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
 const ROUNDER: f64 = 6_755_399_441_055_744.0; // 1.5·2⁵²
 
 const S1: f64 = -1.666_666_666_666_663_243_48e-1;
@@ -74,34 +78,33 @@ pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
     )
 }
 
-/// [`sin_cos_reduced`] with fused multiply-adds (`a·b + c` rounded once): the same method,
-/// about half the instructions where the target has FMA. Only for code compiled for such
-/// targets (the lane kernel of [`crate::closure::lanes`] selects it at run time): elsewhere
-/// `mul_add` is a correctly rounded library call — the same result, much slower. Its error is
-/// that of `sin_cos_reduced` (the tests check both against the library).
+/// [`sin_cos_reduced`] with fused multiply-adds (`a·b + c` rounded once), about two thirds
+/// of its instructions where the target has FMA. Only for code compiled for such targets
+/// (the lane kernel of [`crate::closure::lanes`] selects it at run time): elsewhere
+/// `mul_add` is a correctly rounded library call, the same result much slower.
+///
+/// Two simplifications that FMA makes safe: the reduction `r = x − k·π/2` needs two parts of
+/// `π/2` instead of four (the first product is exact inside the FMA, and the second part's
+/// own error, `|k|·7·10⁻³³`, is far below the tolerance), and the cosine is a plain Horner
+/// polynomial in `z = r²` (fdlibm's extra-precision step for `1 − z/2` is dropped, at a
+/// cost of at most one ulp). The tests check it against the library like the others.
 #[inline(always)]
 pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
     let shifted = x.mul_add(FRAC_2_PI, ROUNDER);
     let k = shifted - ROUNDER;
     let q = shifted.to_bits();
-    // r = x − k·π/2 in three parts (Cody–Waite), each product exact for |k| < 2²⁰.
-    let r = (-k).mul_add(
-        PIO2_3T,
-        (-k).mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x))),
-    );
+    let r = (-k).mul_add(PIO2_LO, (-k).mul_add(PIO2_HI, x));
     let z = r * r;
     let ps = z.mul_add(
         z.mul_add(z.mul_add(z.mul_add(z.mul_add(S6, S5), S4), S3), S2),
         S1,
     );
     let s = (r * z).mul_add(ps, r);
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
     let pc = z.mul_add(
         z.mul_add(z.mul_add(z.mul_add(z.mul_add(C6, C5), C4), C3), C2),
         C1,
     );
-    let c = w + (z * z).mul_add(pc, (1.0 - w) - hz);
+    let c = z.mul_add(z.mul_add(pc, -0.5), 1.0);
     let swap = q & 1 == 1;
     let (sv, cv) = if swap { (c, s) } else { (s, c) };
     let sin_sign = (q & 2) << 62;

@@ -9,8 +9,8 @@
 //! `k` holds edge `k` of every lane. A row is one SIMD vector (AVX-512) or two (AVX2), and
 //! each lane's walk is a chain of its own.
 //!
-//! 1. **Directions, lengths and sums.** For every edge `α_i = α̃_Ai + t·ρ_i + spin`
-//!    (eq. 3–4 with eq. 8), `d_i = (cos α_i, sin α_i)` by the branch-free sine and cosine of
+//! 1. **Directions, lengths and sums.** For every edge `α_i = α̃_Ai + t·(ρ_i + σ)`
+//!    (eq. 3–4 with eq. 8; `σ` is the frame spin rate of the placement, folded into `ρ_i`), `d_i = (cos α_i, sin α_i)` by the branch-free sine and cosine of
 //!    [`crate::trig`], `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
 //!    `Σ L̄_i·d_i` (half of eq. 13–14).
@@ -18,13 +18,14 @@
 //!    Eq. 17 is linear in the direction, so the closed edges of lane `j` sum to
 //!    `Σ L̄_i·d_i − ½·(λ₁E_j + λ₂F_j, λ₁F_j + λ₂G_j)` without another pass: lane `j` starts
 //!    where the lanes before it end, lane 0 at the origin.
-//! 3. **Walk.** Each lane applies eq. 17 and walks (eq. 18) from its start, summing the
-//!    area moments `Σ P_i × P_{i+1}` and `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area
-//!    centroid), the perimeter `Σ |L_i|`, the vertex sum and the diagnostics.
-//! 4. **Place and write.** When the angle line turns no vertex (`mean`: its rotation is
-//!    already in the spin, section 3) the anchor follows from the sums, and the last pass
-//!    writes the vertices in order, moved into place. Other angle lines take the vertices
-//!    unplaced, and [`crate::placement`] places them as after the plain walk.
+//! 3. **Walk.** Each lane applies eq. 17 and walks (eq. 18) from its start, writing the
+//!    vertices in ring order and summing the area moments `Σ P_i × P_{i+1}` and
+//!    `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area centroid), the perimeter `Σ |L_i|`
+//!    and the diagnostics.
+//! 4. **Place.** When the angle line turns no vertex (`mean`: its rotation is already in
+//!    the spin, section 3) the anchor follows from the sums, and a last pass moves the
+//!    vertices into place. Other angle lines take the vertices unplaced, and
+//!    [`crate::placement`] places them as after the plain walk.
 //!
 //! Lengths are stored divided by a power of two near the keys' perimeter, so that the
 //! moments (cubic in the size) neither overflow for huge shapes nor underflow for tiny
@@ -42,6 +43,7 @@ use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
 
 use super::edge_tweak::{EdgeTweak, Multipliers};
+use crate::ring::DEGENERATE_AREA;
 use crate::trig;
 
 /// Edges processed side by side: eight `f64`, one AVX-512 register.
@@ -57,7 +59,7 @@ pub(crate) struct LaneTweak {
     scale: f64,
     /// `α̃_Ai`, row by row.
     da: Vec<f64>,
-    /// `ρ_i = α̃_Bi − α̃_Ai`.
+    /// `ρ_i + σ = α̃_Bi − α̃_Ai + σ`.
     rot: Vec<f64>,
     /// `L_Ai / scale`.
     la: Vec<f64>,
@@ -77,19 +79,45 @@ pub(crate) struct LaneScratch {
     tail: Vec<Point>,
 }
 
-/// What the walk of a frame summed, in stored (scaled) units.
+/// What the walk of a frame summed, and the unplaced vertices, for the placement.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct WalkSums {
-    /// `Σ P_i × P_{i+1}` (twice the signed area).
-    pub(crate) area2: f64,
-    /// `Σ (P_i + P_{i+1})·(P_i × P_{i+1})`, both coordinates (6·area·centroid).
-    pub(crate) moment: Vec2,
-    /// `Σ |L_i|`.
-    pub(crate) perimeter: f64,
-    /// `Σ P_i` over the `n` vertices.
-    pub(crate) vertex_sum: Vec2,
-    /// The vertex count `n`.
-    pub(crate) n: usize,
+pub(crate) struct WalkSums<'a> {
+    /// `Σ P_i × P_{i+1}` (twice the signed area), stored units.
+    area2: f64,
+    /// `Σ (P_i + P_{i+1})·(P_i × P_{i+1})`, both coordinates (6·area·centroid), stored units.
+    moment: Vec2,
+    /// `Σ |L_i|`, stored units.
+    perimeter: f64,
+    /// The vertices, stored units, `P_0` at the origin.
+    unplaced: &'a [Point],
+    /// The stored units' size in real units.
+    scale: f64,
+}
+
+impl WalkSums<'_> {
+    /// Vertex `k` (which must exist).
+    pub(crate) fn vertex(&self, k: usize) -> Point {
+        (self.unplaced[k].to_vec2() * self.scale).to_point()
+    }
+
+    /// The mean of the vertices (a pass over them, summed in order).
+    pub(crate) fn vertex_mean(&self) -> Point {
+        let sum = self
+            .unplaced
+            .iter()
+            .fold(Vec2::ZERO, |s, p| s + p.to_vec2());
+        (sum * (self.scale / self.unplaced.len().max(1) as f64)).to_point()
+    }
+
+    /// The area centroid, or `None` for a flat polygon (`|A| ≤ 10⁻¹⁴·perimeter²`, the rule
+    /// of [`crate::ring::DEGENERATE_AREA`]).
+    pub(crate) fn centroid(&self) -> Option<Point> {
+        let area = 0.5 * self.area2;
+        let flat = self.unplaced.len() < 3
+            || area.is_nan()
+            || area.abs() <= DEGENERATE_AREA * self.perimeter * self.perimeter;
+        (!flat).then(|| (self.moment * (self.scale / (3.0 * self.area2))).to_point())
+    }
 }
 
 /// The outcome of [`LaneTweak::frame`]'s walk, before writing.
@@ -120,14 +148,15 @@ pub(crate) enum LaneOutcome {
 }
 
 impl LaneTweak {
-    /// Deal the keys' lengths `la`, `lb`, unwrapped directions `da`, `db` and the weights of
-    /// `tweak` into lanes; `None` for an empty ring or lengths that are not finite.
+    /// Deal the keys' lengths `la`, `lb`, unwrapped directions `da`, `db`, the weights of
+    /// `tweak` and the frame spin rate `spin_rate` (the frame at `t` is turned by
+    /// `t·spin_rate`) into lanes; `None` for an empty ring or lengths that are not finite.
     pub(crate) fn new(
         la: &[f64],
         lb: &[f64],
-        da: &[f64],
-        db: &[f64],
+        (da, db): (&[f64], &[f64]),
         tweak: &EdgeTweak,
+        spin_rate: f64,
     ) -> Option<LaneTweak> {
         let n = la.len();
         let perimeter = 0.5 * la.iter().chain(lb).map(|l| l.abs()).sum::<f64>();
@@ -150,7 +179,7 @@ impl LaneTweak {
         for (i, w) in tweak.scaled_weights().enumerate().take(n) {
             let r = (i % m) * LANES + i / m;
             plan.da[r] = da[i];
-            plan.rot[r] = db[i] - da[i];
+            plan.rot[r] = (db[i] - da[i]) + spin_rate;
             plan.la[r] = la[i] * inv;
             plan.dl[r] = (lb[i] - la[i]) * inv;
             plan.w[r] = w;
@@ -158,17 +187,16 @@ impl LaneTweak {
         Some(plan)
     }
 
-    /// The edge-tweak in-between at `t` with directions turned by `spin`, written into
-    /// `points` (resized to the vertex count): placed by `translate` when it gives the
-    /// translation from the walk's sums (the vertices are then `P_i + translation`),
-    /// otherwise unplaced, starting at the origin.
+    /// The edge-tweak in-between at `t`, written into `points` (resized to the vertex
+    /// count): placed by `translate` when it gives the translation from the walk's sums
+    /// (the vertices are then `P_i + translation`), otherwise unplaced, starting at the
+    /// origin.
     pub(crate) fn frame(
         &self,
         t: f64,
-        spin: f64,
         scratch: &mut LaneScratch,
         points: &mut Vec<Point>,
-        translate: impl FnOnce(&WalkSums, f64, &dyn Fn(usize) -> Point) -> Option<Vec2>,
+        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
     ) -> LaneOutcome {
         let len = self.m * LANES;
         scratch.c.resize(len, 0.0);
@@ -181,7 +209,6 @@ impl LaneTweak {
             &self.dl,
             &self.w,
             t,
-            spin,
             &mut scratch.c,
             &mut scratch.s,
         );
@@ -196,13 +223,15 @@ impl LaneTweak {
         else {
             return LaneOutcome::Singular;
         };
+        // Eq. 17 is S_i = w_i·(μ₁ cos α_i + μ₂ sin α_i) with μ = −λ/2.
         let (l1, l2) = multipliers.lambdas();
+        let mu = (-0.5 * l1, -0.5 * l2);
         let (mut sx, mut sy) = ([0.0; LANES], [0.0; LANES]);
         for j in 1..LANES {
             // Eq. 17 summed over lane j − 1.
             let (e, f, g) = (sums.e[j - 1], sums.f[j - 1], sums.g[j - 1]);
-            sx[j] = sx[j - 1] + sums.gx[j - 1] - 0.5 * (l1 * e + l2 * f);
-            sy[j] = sy[j - 1] + sums.gy[j - 1] - 0.5 * (l1 * f + l2 * g);
+            sx[j] = sx[j - 1] + sums.gx[j - 1] + (mu.0 * e + mu.1 * f);
+            sy[j] = sy[j - 1] + sums.gy[j - 1] + (mu.0 * f + mu.1 * g);
         }
         // Step 3, into `points` for the lanes without pads, into `tail` for the others
         // (every entry of both is overwritten).
@@ -225,25 +254,12 @@ impl LaneTweak {
             &scratch.c,
             &scratch.s,
             t,
-            (l1, l2),
+            mu,
             (sx, sy),
             out,
         );
         let valid = self.n - full * m;
         points[full * m..].copy_from_slice(&scratch.tail[..valid]);
-        // The pads sit where their lane ends.
-        let mut vertex_sum = Vec2::new(total(&lanes.sum_x), total(&lanes.sum_y));
-        for j in 0..LANES {
-            let pads = (self.m * (j + 1)).saturating_sub(self.n.max(self.m * j)) as f64;
-            vertex_sum -= pads * Vec2::new(lanes.end_x[j], lanes.end_y[j]);
-        }
-        let walk_sums = WalkSums {
-            area2: total(&lanes.area2),
-            moment: Vec2::new(total(&lanes.moment_x), total(&lanes.moment_y)),
-            perimeter: total(&lanes.perimeter),
-            vertex_sum,
-            n: self.n,
-        };
         let mut max_relative = 0.0_f64;
         for j in 0..LANES {
             let r = lanes.rel_num[j] / lanes.rel_den[j];
@@ -255,13 +271,18 @@ impl LaneTweak {
         let pads = self.m * LANES - self.n;
         let non_positive = (lanes.non_positive.iter().sum::<f64>() as usize).saturating_sub(pads);
         let first_non_positive = (non_positive > 0)
-            .then(|| self.first_non_positive(scratch, t, l1, l2))
+            .then(|| self.first_non_positive(scratch, t, mu))
             .flatten();
         // Step 4.
         let scale = self.scale;
-        let unplaced: &[Point] = points;
-        let vertex = |i: usize| (unplaced[i].to_vec2() * scale).to_point();
-        let shift = translate(&walk_sums, scale, &vertex);
+        let sums = WalkSums {
+            area2: total(&lanes.area2),
+            moment: Vec2::new(total(&lanes.moment_x), total(&lanes.moment_y)),
+            perimeter: total(&lanes.perimeter),
+            unplaced: points,
+            scale,
+        };
+        let shift = translate(&sums);
         scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
         LaneOutcome::Done(LaneReport {
             gap: gap * scale,
@@ -274,11 +295,11 @@ impl LaneTweak {
     }
 
     /// The first edge, in ring order, whose closed length is not positive (rare: a scan).
-    fn first_non_positive(&self, scratch: &LaneScratch, t: f64, l1: f64, l2: f64) -> Option<usize> {
+    fn first_non_positive(&self, scratch: &LaneScratch, t: f64, mu: (f64, f64)) -> Option<usize> {
         (0..self.n).find(|&i| {
             let r = (i % self.m) * LANES + i / self.m;
             let lbar = self.la[r] + t * self.dl[r];
-            let s = -0.5 * self.w[r] * (l1 * scratch.c[r] + l2 * scratch.s[r]);
+            let s = self.w[r] * (mu.0 * scratch.c[r] + mu.1 * scratch.s[r]);
             let length = lbar + s;
             length.is_nan() || length <= 0.0
         })
@@ -319,7 +340,6 @@ fn directions_and_sums(
     dl: &[f64],
     w: &[f64],
     t: f64,
-    spin: f64,
     c: &mut [f64],
     s: &mut [f64],
 ) -> DirectionSums {
@@ -337,7 +357,7 @@ fn directions_and_sums(
     for (((((da, rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
             // Eq. 3–4 with eq. 8, and eq. 5.
-            let x = madd::<FMA>(t, rot[j], da[j]) + spin;
+            let x = madd::<FMA>(t, rot[j], da[j]);
             let (sn, cs) = if FMA {
                 trig::sin_cos_fused(x)
             } else {
@@ -371,15 +391,11 @@ struct LaneWalk {
     moment_x: [f64; LANES],
     moment_y: [f64; LANES],
     perimeter: [f64; LANES],
-    sum_x: [f64; LANES],
-    sum_y: [f64; LANES],
     /// The largest `|S_i| / |L̄_i|` as a fraction, so that no edge divides.
     rel_num: [f64; LANES],
     rel_den: [f64; LANES],
     max_change: [f64; LANES],
     non_positive: [f64; LANES],
-    end_x: [f64; LANES],
-    end_y: [f64; LANES],
 }
 
 /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `q`.
@@ -396,7 +412,7 @@ fn walk(
     c: &[f64],
     s: &[f64],
     t: f64,
-    lambdas: (f64, f64),
+    mu: (f64, f64),
     start: ([f64; LANES], [f64; LANES]),
     out: [&mut [Point]; LANES],
 ) -> LaneWalk {
@@ -415,12 +431,12 @@ fn walk(
     }
     assert!(o0.len() == m && o1.len() == m && o2.len() == m && o3.len() == m);
     assert!(o4.len() == m && o5.len() == m && o6.len() == m && o7.len() == m);
-    let (l1, l2) = lambdas;
+    let (mu1, mu2) = mu;
     let (mut px, mut py) = start;
     // Plain local arrays (not fields of the result), which the compiler keeps in registers.
     let zero = [0.0; LANES];
     let (mut area2, mut moment_x, mut moment_y, mut perimeter) = (zero, zero, zero, zero);
-    let (mut sum_x, mut sum_y, mut rel_num, mut rel_den) = (zero, zero, zero, [1.0; LANES]);
+    let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
     let (mut max_change, mut non_positive) = (zero, zero);
     for k in 0..m {
         let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &c[k], &s[k]);
@@ -434,7 +450,7 @@ fn walk(
         }
         for j in 0..LANES {
             let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
-            let tweak = -0.5 * w[j] * madd::<FMA>(l1, c[j], l2 * s[j]); // eq. 17
+            let tweak = w[j] * madd::<FMA>(mu1, c[j], mu2 * s[j]); // eq. 17
             let length = lbar + tweak;
             let (x, y) = (px[j], py[j]);
             // Eq. 18.
@@ -444,8 +460,6 @@ fn walk(
             moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
             moment_y[j] = madd::<FMA>(y + ny, cross, moment_y[j]);
             perimeter[j] += length.abs();
-            sum_x[j] += x;
-            sum_y[j] += y;
             let (a, l) = (tweak.abs(), lbar.abs());
             let larger = a * rel_den[j] > rel_num[j] * l;
             rel_num[j] = if larger { a } else { rel_num[j] };
@@ -461,14 +475,10 @@ fn walk(
         moment_x,
         moment_y,
         perimeter,
-        sum_x,
-        sum_y,
         rel_num,
         rel_den,
         max_change,
         non_positive,
-        end_x: px,
-        end_y: py,
     }
 }
 
