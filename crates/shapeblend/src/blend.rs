@@ -26,7 +26,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
-use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneTweak};
+use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
     AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
@@ -513,6 +513,34 @@ impl Blend {
         let outcome = lanes.frame(t, &mut scratch.lanes, points, |sums| {
             placement.translation_from_sums(t, sums)
         });
+        self.lane_diagnostics(outcome, t, placement, points)
+    }
+
+    /// [`Blend::lane_frame`] from the previous frame of a sequence, its directions turned by
+    /// `steps`; `None` when `scratch` holds no such frame.
+    fn lane_frame_stepped(
+        &self,
+        lanes: &LaneTweak,
+        steps: &LaneSteps,
+        t: f64,
+        placement: &Placement,
+        scratch: &mut Scratch,
+        points: &mut Vec<Point>,
+    ) -> Option<Result<FrameDiagnostics>> {
+        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, |sums| {
+            placement.translation_from_sums(t, sums)
+        })?;
+        self.lane_diagnostics(outcome, t, placement, points)
+    }
+
+    /// The diagnostics of a lane-kernel frame, placing it first when the kernel could not.
+    fn lane_diagnostics(
+        &self,
+        outcome: LaneOutcome,
+        t: f64,
+        placement: &Placement,
+        points: &mut Vec<Point>,
+    ) -> Option<Result<FrameDiagnostics>> {
         let report = match outcome {
             LaneOutcome::OutOfRange => return None,
             LaneOutcome::Singular => {
@@ -909,10 +937,9 @@ pub const RESYNC_PERIOD: usize = 32;
 /// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
 /// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
 /// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
-/// placement are as in [`Blend::at`]. Linear blends gain nothing and are computed directly;
-/// so are edge-tweak blends, whose eight-lane kernel computes sines and cosines in the pass
-/// that sums eq. 10–14 for less than the incremental path's separate passes cost
-/// (`shapeblend bench` measures both).
+/// placement are as in [`Blend::at`] (for edge-tweak blends, the eight-lane kernel turns its
+/// stored directions in the pass that sums eq. 10–14). Linear blends gain nothing and are
+/// computed directly.
 ///
 /// ```
 /// use shapeblend::{Blend, BlendOptions, Ring};
@@ -936,12 +963,18 @@ pub struct Sequence<'a> {
     next: usize,
     scratch: Scratch,
     step: Vec<Vec2>,
+    /// The same steps for the lane kernel (edge-tweak blends).
+    lane_steps: Option<LaneSteps>,
 }
 
 impl<'a> Sequence<'a> {
     fn new(blend: &'a Blend, count: usize) -> Sequence<'a> {
+        let lane_steps = blend
+            .lanes
+            .as_ref()
+            .filter(|_| count > 2)
+            .map(|lanes| lanes.steps(1.0 / (count - 1) as f64));
         let step = match (&blend.placement, blend.method) {
-            // The lane kernel's sine and cosine cost less than the incremental path's walk.
             _ if blend.lanes.is_some() => Vec::new(),
             (Some(placement), Method::Intrinsic) if count > 2 => {
                 let dt = 1.0 / (count - 1) as f64;
@@ -964,6 +997,7 @@ impl<'a> Sequence<'a> {
             next: 0,
             scratch: Scratch::default(),
             step,
+            lane_steps,
         }
     }
 
@@ -991,7 +1025,16 @@ impl<'a> Sequence<'a> {
         self.next += 1;
         let t = self.time(k);
         let blend = self.blend;
-        let exact = self.step.is_empty() || k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count;
+        let resync = k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count;
+        if let (Some(steps), Some(lanes), Some(placement), false) =
+            (&self.lane_steps, &blend.lanes, &blend.placement, resync)
+        {
+            let scratch = &mut self.scratch;
+            if let Some(r) = blend.lane_frame_stepped(lanes, steps, t, placement, scratch, points) {
+                return Some(r.map(|d| (t, d)));
+            }
+        }
+        let exact = self.step.is_empty() || resync;
         let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
             return Some(blend.at_with(t, &mut self.scratch, points).map(|d| (t, d)));
         };
@@ -1418,5 +1461,47 @@ mod tests {
             .points
             .iter()
             .all(|p| p.x.is_finite() && p.y.is_finite()));
+    }
+
+    #[test]
+    fn edge_tweak_sequences_turn_the_previous_frames_directions() {
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = arm_blend(&options, 3);
+        let (lanes, placement) = (
+            blend.lanes.as_ref().unwrap(),
+            blend.placement.as_ref().unwrap(),
+        );
+        let steps = lanes.steps(0.01);
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        // No previous frame, or one at the wrong t: refused.
+        assert!(blend
+            .lane_frame_stepped(lanes, &steps, 0.31, placement, &mut scratch, &mut points)
+            .is_none());
+        blend.at_with(0.3, &mut scratch, &mut points).unwrap();
+        assert!(blend
+            .lane_frame_stepped(lanes, &steps, 0.5, placement, &mut scratch, &mut points)
+            .is_none());
+        // Thirty steps from t = 0.3, each against an independent frame.
+        for k in 1..=30 {
+            let t = 0.3 + 0.01 * k as f64;
+            let d = blend
+                .lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut points)
+                .expect("the previous frame is in the scratch")
+                .unwrap();
+            let exact = blend.at(t).unwrap();
+            let size = diameter(&exact.points);
+            for (p, q) in points.iter().zip(&exact.points) {
+                assert!(
+                    (*p - *q).hypot() <= 1e-13 * size,
+                    "step {k}: {p:?} vs {q:?}"
+                );
+            }
+            assert!((d.closure_gap - exact.diagnostics.closure_gap).abs() <= 1e-12 * size);
+            assert_eq!(d.non_positive_edges, exact.diagnostics.non_positive_edges);
+        }
     }
 }

@@ -77,6 +77,16 @@ pub(crate) struct LaneScratch {
     s: Vec<f64>,
     /// The vertices of the lanes that hold pads (the last ones), `m` per lane.
     tail: Vec<Point>,
+    /// The `t` of the directions in `c` and `s`, when they are those of a frame.
+    directions_at: Option<f64>,
+}
+
+/// Per-edge unit rotations for a sequence of frames `dt` apart, row by row.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LaneSteps {
+    dt: f64,
+    c: Vec<f64>,
+    s: Vec<f64>,
 }
 
 /// What the walk of a frame summed, and the unplaced vertices, for the placement.
@@ -201,6 +211,7 @@ impl LaneTweak {
         let len = self.m * LANES;
         scratch.c.resize(len, 0.0);
         scratch.s.resize(len, 0.0);
+        scratch.directions_at = None;
         // Step 1.
         let sums = directions_and_sums(
             &self.da,
@@ -215,6 +226,61 @@ impl LaneTweak {
         if sums.far {
             return LaneOutcome::OutOfRange;
         }
+        scratch.directions_at = Some(t);
+        self.finish(t, &sums, scratch, points, translate)
+    }
+
+    /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
+    /// of `t`, for [`LaneTweak::frame_stepped`] (computed with `f64::sin_cos`).
+    pub(crate) fn steps(&self, dt: f64) -> LaneSteps {
+        let (s, c) = self.rot.iter().map(|r| (dt * r).sin_cos()).unzip();
+        LaneSteps { dt, c, s }
+    }
+
+    /// [`LaneTweak::frame`] at `t` from the directions of the previous frame of a sequence
+    /// (at `t − steps.dt`, left in `scratch` by the last call), each turned by its step: a
+    /// complex multiplication per edge instead of a sine and a cosine (each step adds about
+    /// one rounding error to a direction; [`crate::Sequence`] recomputes them every
+    /// [`crate::RESYNC_PERIOD`] frames). `None` when `scratch` holds no directions at
+    /// `t − steps.dt` (within 10⁻⁹).
+    pub(crate) fn frame_stepped(
+        &self,
+        t: f64,
+        steps: &LaneSteps,
+        scratch: &mut LaneScratch,
+        points: &mut Vec<Point>,
+        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+    ) -> Option<LaneOutcome> {
+        let previous = scratch.directions_at?;
+        let len = self.m * LANES;
+        if (previous + steps.dt - t).abs() > 1e-9 || scratch.c.len() != len || steps.c.len() != len
+        {
+            return None;
+        }
+        scratch.directions_at = None;
+        let sums = turned_directions_and_sums(
+            &steps.c,
+            &steps.s,
+            &self.la,
+            &self.dl,
+            &self.w,
+            t,
+            &mut scratch.c,
+            &mut scratch.s,
+        );
+        scratch.directions_at = Some(t);
+        Some(self.finish(t, &sums, scratch, points, translate))
+    }
+
+    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`.
+    fn finish(
+        &self,
+        t: f64,
+        sums: &DirectionSums,
+        scratch: &mut LaneScratch,
+        points: &mut Vec<Point>,
+        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+    ) -> LaneOutcome {
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
         let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
         let gap = Vec2::new(total(&sums.gx), total(&sums.gy));
@@ -382,6 +448,62 @@ fn directions_and_sums(
         gx,
         gy,
         far: far.iter().any(|&f| f != 0.0),
+    }
+}
+
+/// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then the
+/// sums of [`directions_and_sums`].
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+    "x86_64+avx2+fma+avx",
+    "aarch64+neon"
+))]
+#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+fn turned_directions_and_sums(
+    sc: &[f64],
+    ss: &[f64],
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    t: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+) -> DirectionSums {
+    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    let (sc, _) = sc.as_chunks::<LANES>();
+    let (ss, _) = ss.as_chunks::<LANES>();
+    let (la, _) = la.as_chunks::<LANES>();
+    let (dl, _) = dl.as_chunks::<LANES>();
+    let (w, _) = w.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks_mut::<LANES>();
+    let (s, _) = s.as_chunks_mut::<LANES>();
+    let zero = [0.0_f64; LANES];
+    let (mut e, mut f, mut g, mut gx, mut gy) = (zero, zero, zero, zero, zero);
+    let rows = sc.iter().zip(ss).zip(la).zip(dl).zip(w);
+    for (((((sc, ss), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+        for j in 0..LANES {
+            // (c + i·s)·(sc + i·ss).
+            let (c0, s0) = (c[j], s[j]);
+            let cs = madd::<FMA>(c0, sc[j], -(s0 * ss[j]));
+            let sn = madd::<FMA>(c0, ss[j], s0 * sc[j]);
+            let lbar = madd::<FMA>(t, dl[j], la[j]);
+            c[j] = cs;
+            s[j] = sn;
+            let (wc, ws) = (w[j] * cs, w[j] * sn);
+            e[j] = madd::<FMA>(wc, cs, e[j]); // eq. 10
+            f[j] = madd::<FMA>(wc, sn, f[j]); // eq. 11
+            g[j] = madd::<FMA>(ws, sn, g[j]); // eq. 12
+            gx[j] = madd::<FMA>(lbar, cs, gx[j]); // eq. 13–14, halved
+            gy[j] = madd::<FMA>(lbar, sn, gy[j]);
+        }
+    }
+    DirectionSums {
+        e,
+        f,
+        g,
+        gx,
+        gy,
+        far: false,
     }
 }
 
