@@ -47,6 +47,21 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-7;
 const C5: f64 = 2.087_572_321_298_174_827_90e-9;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
+/// `(sin x, cos x)` from `s = sin r`, `c = cos r` where `x = k·π/2 + r` and `q` holds `k` in
+/// its low bits (two's complement): quadrant `k mod 4` gives `(s, c)`, `(c, −s)`, `(−s, −c)`,
+/// `(−c, s)`, picked and negated with bit operations.
+#[inline(always)]
+fn by_quadrant(q: u64, s: f64, c: f64) -> (f64, f64) {
+    let swap = q & 1 == 1;
+    let (sv, cv) = if swap { (c, s) } else { (s, c) };
+    let sin_sign = (q & 2) << 62;
+    let cos_sign = (q.wrapping_add(1) & 2) << 62;
+    (
+        f64::from_bits(sv.to_bits() ^ sin_sign),
+        f64::from_bits(cv.to_bits() ^ cos_sign),
+    )
+}
+
 /// Whether `x` is within the range of [`sin_cos_reduced`] (false for NaN).
 #[inline(always)]
 pub(crate) fn in_fast_range(x: f64) -> bool {
@@ -67,15 +82,7 @@ pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
     let w = 1.0 - hz;
     let c =
         w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-    // Quadrant k mod 4: (s, c), (c, −s), (−s, −c), (−c, s).
-    let swap = q & 1 == 1;
-    let (sv, cv) = if swap { (c, s) } else { (s, c) };
-    let sin_sign = (q & 2) << 62;
-    let cos_sign = (q.wrapping_add(1) & 2) << 62;
-    (
-        f64::from_bits(sv.to_bits() ^ sin_sign),
-        f64::from_bits(cv.to_bits() ^ cos_sign),
-    )
+    by_quadrant(q, s, c)
 }
 
 /// [`sin_cos_reduced`] with fused multiply-adds (`a·b + c` rounded once), about two thirds
@@ -105,14 +112,7 @@ pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
         C1,
     );
     let c = z.mul_add(z.mul_add(pc, -0.5), 1.0);
-    let swap = q & 1 == 1;
-    let (sv, cv) = if swap { (c, s) } else { (s, c) };
-    let sin_sign = (q & 2) << 62;
-    let cos_sign = (q.wrapping_add(1) & 2) << 62;
-    (
-        f64::from_bits(sv.to_bits() ^ sin_sign),
-        f64::from_bits(cv.to_bits() ^ cos_sign),
-    )
+    by_quadrant(q, s, c)
 }
 
 /// `(sin x, cos x)` to within a few ulps of `f64::sin_cos`.

@@ -392,6 +392,31 @@ struct DirectionSums {
     far: bool,
 }
 
+impl DirectionSums {
+    fn new() -> DirectionSums {
+        let zero = [0.0; LANES];
+        DirectionSums {
+            e: zero,
+            f: zero,
+            g: zero,
+            gx: zero,
+            gy: zero,
+            far: false,
+        }
+    }
+
+    /// Add edge `j` of a row: weight `w`, interpolated length `lbar`, direction `(c, s)`.
+    #[inline(always)]
+    fn add<const FMA: bool>(&mut self, j: usize, w: f64, lbar: f64, c: f64, s: f64) {
+        let (wc, ws) = (w * c, w * s);
+        self.e[j] = madd::<FMA>(wc, c, self.e[j]); // eq. 10
+        self.f[j] = madd::<FMA>(wc, s, self.f[j]); // eq. 11
+        self.g[j] = madd::<FMA>(ws, s, self.g[j]); // eq. 12
+        self.gx[j] = madd::<FMA>(lbar, c, self.gx[j]); // eq. 13–14, halved
+        self.gy[j] = madd::<FMA>(lbar, s, self.gy[j]);
+    }
+}
+
 /// Step 1 over all rows: directions into `c`, `s`; per-lane sums of eq. 10–14.
 #[multiversion(targets(
     "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
@@ -417,8 +442,8 @@ fn directions_and_sums(
     let (w, _) = w.as_chunks::<LANES>();
     let (c, _) = c.as_chunks_mut::<LANES>();
     let (s, _) = s.as_chunks_mut::<LANES>();
-    let zero = [0.0_f64; LANES];
-    let (mut e, mut f, mut g, mut gx, mut gy, mut far) = (zero, zero, zero, zero, zero, zero);
+    let mut sums = DirectionSums::new();
+    let mut far = [0.0_f64; LANES];
     let rows = da.iter().zip(rot).zip(la).zip(dl).zip(w);
     for (((((da, rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
@@ -432,23 +457,12 @@ fn directions_and_sums(
             let lbar = madd::<FMA>(t, dl[j], la[j]);
             c[j] = cs;
             s[j] = sn;
-            let (wc, ws) = (w[j] * cs, w[j] * sn);
-            e[j] = madd::<FMA>(wc, cs, e[j]); // eq. 10
-            f[j] = madd::<FMA>(wc, sn, f[j]); // eq. 11
-            g[j] = madd::<FMA>(ws, sn, g[j]); // eq. 12
-            gx[j] = madd::<FMA>(lbar, cs, gx[j]); // eq. 13–14, halved
-            gy[j] = madd::<FMA>(lbar, sn, gy[j]);
+            sums.add::<FMA>(j, w[j], lbar, cs, sn);
             far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
         }
     }
-    DirectionSums {
-        e,
-        f,
-        g,
-        gx,
-        gy,
-        far: far.iter().any(|&f| f != 0.0),
-    }
+    sums.far = far.iter().any(|&f| f != 0.0);
+    sums
 }
 
 /// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then the
@@ -477,8 +491,7 @@ fn turned_directions_and_sums(
     let (w, _) = w.as_chunks::<LANES>();
     let (c, _) = c.as_chunks_mut::<LANES>();
     let (s, _) = s.as_chunks_mut::<LANES>();
-    let zero = [0.0_f64; LANES];
-    let (mut e, mut f, mut g, mut gx, mut gy) = (zero, zero, zero, zero, zero);
+    let mut sums = DirectionSums::new();
     let rows = sc.iter().zip(ss).zip(la).zip(dl).zip(w);
     for (((((sc, ss), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
@@ -489,22 +502,10 @@ fn turned_directions_and_sums(
             let lbar = madd::<FMA>(t, dl[j], la[j]);
             c[j] = cs;
             s[j] = sn;
-            let (wc, ws) = (w[j] * cs, w[j] * sn);
-            e[j] = madd::<FMA>(wc, cs, e[j]); // eq. 10
-            f[j] = madd::<FMA>(wc, sn, f[j]); // eq. 11
-            g[j] = madd::<FMA>(ws, sn, g[j]); // eq. 12
-            gx[j] = madd::<FMA>(lbar, cs, gx[j]); // eq. 13–14, halved
-            gy[j] = madd::<FMA>(lbar, sn, gy[j]);
+            sums.add::<FMA>(j, w[j], lbar, cs, sn);
         }
     }
-    DirectionSums {
-        e,
-        f,
-        g,
-        gx,
-        gy,
-        far: false,
-    }
+    sums
 }
 
 /// Per-lane sums of step 3.
