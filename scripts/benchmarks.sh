@@ -72,6 +72,26 @@ console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices —
   `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
 JS
   echo
+  echo "The floor is sensitive to the other tenants of this machine (a lerp frame at 10^4 vertices"
+  echo "is bound by cache bandwidth; the edge tweak mostly by arithmetic), so the ratio at 10^4"
+  echo "moves with the load: five more runs of \`shapeblend bench --sizes 10000\`, a minute apart"
+  echo "— linear ns/v, edges ns/v, edges ÷ linear, sequence ÷ linear:"
+  echo
+  for k in 1 2 3 4 5; do
+    [ "$k" = 1 ] || sleep 60
+    cargo run -q --release -p shapeblend-cli -- bench --sizes 10000 --json
+  done | node -e '
+const lines = require("fs").readFileSync(0, "utf8").trim().split("\n");
+const rows = lines.map((l) => JSON.parse(l).results[0]);
+for (const r of rows) {
+  console.log(`- ${r.linear_ns_per_vertex.toFixed(2)}, ${r.edges_ns_per_vertex.toFixed(2)}, ` +
+    `${r.edges_ratio.toFixed(1)}×, ${r.edges_sequence_ratio.toFixed(1)}×`);
+}
+const worst = Math.max(...rows.map((r) => r.edges_ratio));
+console.log("");
+console.log(`The goal is judged on the quietest floor: ${worst.toFixed(1)}× at worst over these runs.`);
+'
+  echo
   echo "Where the rest of the time goes (by count of what each pass reads and writes, and"
   echo "\`objdump -d\` of the AVX-512 loops): a linear frame moves 48 bytes per vertex (two key"
   echo "points in, one out) and does almost no arithmetic. An edge-tweak frame needs the closure's"
