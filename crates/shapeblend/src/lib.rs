@@ -25,6 +25,12 @@
 //! * [`articulated`]: limbs of rigid segments whose true in-betweens are known, and the
 //!   benchmark built from them ([`articulated::benchmark_cases`]).
 //!
+//! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
+//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (about 2 ns
+//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, five times a linear
+//! frame). Frames are reproducible on one machine; between processors with and without FMA
+//! they differ in the last bits (well below 10⁻¹² of the shape's size).
+//!
 //! ```
 //! use shapeblend::{Blend, BlendOptions, Method, Ring};
 //! use shapeblend::articulated::{Limb, Pose};
