@@ -435,6 +435,22 @@ fn directions_and_sums(
     s: &mut [f64],
 ) -> DirectionSums {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    directions_and_sums_body::<FMA>(da, rot, la, dl, w, t, c, s)
+}
+
+/// The body of [`directions_and_sums`], with or without fused multiply-adds.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn directions_and_sums_body<const FMA: bool>(
+    da: &[f64],
+    rot: &[f64],
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    t: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+) -> DirectionSums {
     let (da, _) = da.as_chunks::<LANES>();
     let (rot, _) = rot.as_chunks::<LANES>();
     let (la, _) = la.as_chunks::<LANES>();
@@ -484,6 +500,22 @@ fn turned_directions_and_sums(
     s: &mut [f64],
 ) -> DirectionSums {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    turned_directions_and_sums_body::<FMA>(sc, ss, la, dl, w, t, c, s)
+}
+
+/// The body of [`turned_directions_and_sums`], with or without fused multiply-adds.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn turned_directions_and_sums_body<const FMA: bool>(
+    sc: &[f64],
+    ss: &[f64],
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    t: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+) -> DirectionSums {
     let (sc, _) = sc.as_chunks::<LANES>();
     let (ss, _) = ss.as_chunks::<LANES>();
     let (la, _) = la.as_chunks::<LANES>();
@@ -540,6 +572,23 @@ fn walk(
     out: [&mut [Point]; LANES],
 ) -> LaneWalk {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    walk_body::<FMA>(la, dl, w, c, s, t, mu, start, out)
+}
+
+/// The body of [`walk`], with or without fused multiply-adds.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn walk_body<const FMA: bool>(
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    c: &[f64],
+    s: &[f64],
+    t: f64,
+    mu: (f64, f64),
+    start: ([f64; LANES], [f64; LANES]),
+    out: [&mut [Point]; LANES],
+) -> LaneWalk {
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
     let (w, _) = w.as_chunks::<LANES>();
@@ -613,10 +662,119 @@ fn walk(
 ))]
 fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    scale_and_shift_body::<FMA>(points, scale, shift)
+}
+
+/// The body of [`scale_and_shift`], with or without fused multiply-adds.
+#[inline(always)]
+fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift: Vec2) {
     for p in points {
         *p = Point::new(
             madd::<FMA>(p.x, scale, shift.x),
             madd::<FMA>(p.y, scale, shift.y),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The timing limb's keys at about `n` vertices, dealt into lanes.
+    fn plan(n: usize) -> LaneTweak {
+        let (limb, pa, pb) = crate::articulated::timing_limb(n);
+        let a = crate::Ring::new(limb.outline(&pa)).unwrap();
+        let b = crate::Ring::new(limb.outline(&pb)).unwrap();
+        let (fa, fb) = (crate::IntrinsicForm::new(&a), crate::IntrinsicForm::new(&b));
+        let tweak = EdgeTweak::new(fa.lengths(), fb.lengths());
+        let dirs = (fa.directions(), fb.directions());
+        LaneTweak::new(fa.lengths(), fb.lengths(), dirs, &tweak, 0.3).unwrap()
+    }
+
+    fn worst(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn fused_and_plain_arithmetic_agree() {
+        // The dispatcher runs one instantiation on a given machine; here both run (the fused
+        // one through the library's correctly rounded `mul_add` where the target has no FMA).
+        let p = plan(1000);
+        let len = p.m * LANES;
+        let mut dirs = [
+            vec![0.0; len],
+            vec![0.0; len],
+            vec![0.0; len],
+            vec![0.0; len],
+        ];
+        let [c0, s0, c1, s1] = &mut dirs;
+        let (pa, fu) = (&p.da, &p.rot);
+        let plain = directions_and_sums_body::<false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c0, s0);
+        let fused = directions_and_sums_body::<true>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c1, s1);
+        assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
+        for (x, y) in [
+            (plain.e, fused.e),
+            (plain.gx, fused.gx),
+            (plain.gy, fused.gy),
+        ] {
+            assert!(worst(&x, &y) <= 1e-12, "{x:?} vs {y:?}");
+        }
+        let steps = p.steps(0.01);
+        let plain = turned_directions_and_sums_body::<false>(
+            &steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c0, s0,
+        );
+        let fused = turned_directions_and_sums_body::<true>(
+            &steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c1, s1,
+        );
+        assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
+        assert!(worst(&plain.f, &fused.f) <= 1e-12 && worst(&plain.g, &fused.g) <= 1e-12);
+        // The walk, each lane from the origin.
+        let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
+        let [v0, v1] = &mut vertices;
+        fn lanes(v: &mut [Point], m: usize) -> [&mut [Point]; LANES] {
+            let mut it = v.chunks_exact_mut(m);
+            std::array::from_fn(|_| it.next().unwrap())
+        }
+        let start = ([0.0; LANES], [0.0; LANES]);
+        let mu = (0.01, -0.02);
+        let plain = walk_body::<false>(&p.la, &p.dl, &p.w, c0, s0, 0.38, mu, start, lanes(v0, p.m));
+        let fused = walk_body::<true>(&p.la, &p.dl, &p.w, c0, s0, 0.38, mu, start, lanes(v1, p.m));
+        let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
+        assert!(far.fold(0.0, f64::max) <= 1e-13);
+        assert!(worst(&plain.area2, &fused.area2) <= 1e-13);
+        assert!(worst(&plain.perimeter, &fused.perimeter) <= 1e-13);
+        assert_eq!(plain.non_positive, fused.non_positive);
+        // The last pass.
+        scale_and_shift_body::<false>(v0, 4.0, Vec2::new(1.0, -2.0));
+        scale_and_shift_body::<true>(v1, 4.0, Vec2::new(1.0, -2.0));
+        let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
+        assert!(far.fold(0.0, f64::max) <= 1e-12);
+    }
+
+    #[test]
+    fn dispatched_kernels_match_their_bodies() {
+        // Whatever the processor, the dispatched pass computes what one of the two
+        // instantiations computes (to the last bit: same operations, same order).
+        let p = plan(500);
+        let len = p.m * LANES;
+        let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
+        let d = directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c, &mut s);
+        let matches = [false, true].map(|fma| {
+            let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
+            let b = if fma {
+                directions_and_sums_body::<true>(
+                    &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
+                )
+            } else {
+                directions_and_sums_body::<false>(
+                    &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
+                )
+            };
+            c == c2 && s == s2 && d.e == b.e && d.gx == b.gx
+        });
+        assert!(matches.iter().any(|&m| m), "{matches:?}");
     }
 }
