@@ -17,6 +17,9 @@
 //!   come from a sparse uniform grid whose cell is the mean edge length, so the cost is about
 //!   linear in the number of vertices for outlines of even edge lengths (10⁵ vertices take
 //!   milliseconds). A folded in-between has at least one such pair; a simple polygon has none.
+//!   [`self_intersections_capped`] bounds the work for untrusted input (and says when it
+//!   stopped short); [`crossings_between`] counts the pairs of edges of two polygons (two
+//!   contours of one shape) that meet, on the same grid.
 //! * **Non-monotonic angles** ([`non_monotonic_angles`]): over a sequence of frames, the number
 //!   of vertices whose turning angle first rises and later falls (or the reverse) by more than
 //!   [`ANGLE_TOL`]. Intrinsic in-betweens interpolate the angles linearly, so they are monotone
@@ -92,21 +95,40 @@ pub fn length_change(points: &[Point], expected: &[f64]) -> LengthChange {
     out
 }
 
-/// Self-intersections of a closed polygon.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Edge pairs of closed polygons that share a point: the result of [`self_intersections`],
+/// [`self_intersections_capped`] and [`crossings_between`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Crossings {
-    /// Number of unordered pairs of non-adjacent edges that share at least one point.
+    /// Number of unordered pairs of edges that share at least one point (for one polygon:
+    /// pairs of non-adjacent edges).
     pub count: usize,
-    /// The first such pair `(i, j)`, `i < j`, in lexicographic order (edge `i` runs from
-    /// `P_i` to `P_{i+1 mod n}`).
+    /// The first such pair `(i, j)` in lexicographic order (edge `i` runs from `P_i` to
+    /// `P_{i+1 mod n}`). For one polygon `i < j`; for [`crossings_between`] `i` is an edge of
+    /// the first polygon and `j` one of the second.
     pub first: Option<(usize, usize)>,
+    /// Whether every pair was decided. `false` when [`self_intersections_capped`] reached its
+    /// cap — `count` is then a lower bound, and `first` is the first pair found so far — or
+    /// when a coordinate is not finite (nothing is decided: `count` is 0).
+    pub complete: bool,
+}
+
+impl Default for Crossings {
+    /// No pairs, and nothing left undecided (the result for fewer than four vertices).
+    fn default() -> Crossings {
+        Crossings {
+            count: 0,
+            first: None,
+            complete: true,
+        }
+    }
 }
 
 fn coord(p: Point) -> Coord<f64> {
     Coord { x: p.x, y: p.y }
 }
 
-/// Whether the closed segments `ab` and `cd` share a point, decided exactly.
+/// Whether the closed segments `ab` and `cd` share a point (crossing, touching or overlapping),
+/// decided exactly.
 pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
     let d1 = orient2d(coord(a), coord(b), coord(c));
     let d2 = orient2d(coord(a), coord(b), coord(d));
@@ -132,10 +154,11 @@ pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
 ///
 /// Edges `i` and `j` are adjacent when they share a vertex (`j = i ± 1 mod n`); those pairs
 /// are not tested. Candidate pairs are the edges that pass through a common cell of a sparse
-/// grid (cell size: the mean edge length; each edge is entered into every cell its segment
-/// passes through, with the row range widened by 10⁻⁹ of a cell so that rounding cannot drop a
-/// cell); each candidate is then decided exactly by [`segments_intersect`]. Non-finite
-/// coordinates are not supported (the blend never produces them).
+/// uniform grid whose cell is the mean edge length (see [`self_intersections_capped`]); each
+/// candidate is then decided exactly by [`segments_intersect`]. The work has no bound: many
+/// tiny edges in one cell cost the square of their number, so untrusted input wants
+/// [`self_intersections_capped`]. A non-finite coordinate gives `count` 0 and `complete`
+/// false.
 ///
 /// ```
 /// use kurbo::Point;
@@ -143,94 +166,275 @@ pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
 /// // A bow tie: edges 0 and 2 cross.
 /// let bow = [Point::new(0., 0.), Point::new(2., 2.), Point::new(2., 0.), Point::new(0., 2.)];
 /// let c = self_intersections(&bow);
-/// assert_eq!((c.count, c.first), (1, Some((0, 2))));
+/// assert_eq!((c.count, c.first, c.complete), (1, Some((0, 2)), true));
 /// ```
 pub fn self_intersections(points: &[Point]) -> Crossings {
+    self_intersections_capped(points, u64::MAX)
+}
+
+/// [`self_intersections`] that stops after `max_pair_tests` candidate pairs.
+///
+/// **Grid.** Every edge is entered into each cell of side `h` (the mean edge length) that its
+/// segment passes through: per column of cells the segment's part in the column gives a range
+/// of rows. Entering widens both by a margin of 16 ε (ε the machine epsilon) of the polygon's
+/// extent plus 10⁻⁹ `h` — more than the rounding of computing the cells — so two edges that
+/// share a point always share a cell. The cells are sorted; then for `i = 0, 1, …` every edge
+/// `j > i` met in one of edge `i`'s cells is a candidate, decided once, exactly. An edge of
+/// length `L` has at most about `6 + 4.3 L/h` entries (usually two or three), so there are at
+/// most about `10 n` in all and for outlines of even edge lengths the cost is about linear in
+/// the number of vertices (10⁵ vertices take milliseconds); the cap bounds the quadratic case,
+/// many short edges crowded into one cell (say, one long edge and many tiny ones).
+///
+/// **Cap.** A candidate pair costs one test each time it is met in a shared cell (edges `i`
+/// and `j > i` meeting in two cells cost two). When the tests would exceed `max_pair_tests` the
+/// count stops and [`Crossings::complete`] is false: `count` is then a lower bound. Since edges
+/// are taken in order, every pair `(i, j)` whose `i` is below the edge being tested when the
+/// cap was reached has been decided, so a `first` pair from such an `i` is the true first.
+/// Memory is linear in the number of grid entries whatever the cap.
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::metrics::self_intersections_capped;
+/// // The pentagram {5/2}: five pairs, but a cap of two tests stops short.
+/// let star: Vec<Point> = (0..5)
+///     .map(|k| {
+///         let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+///         Point::new(a.cos(), a.sin())
+///     })
+///     .collect();
+/// assert_eq!(self_intersections_capped(&star, 1000).count, 5);
+/// let cut = self_intersections_capped(&star, 2);
+/// assert!(!cut.complete && cut.count <= 2);
+/// ```
+pub fn self_intersections_capped(points: &[Point], max_pair_tests: u64) -> Crossings {
     let n = points.len();
     if n < 4 {
         return Crossings::default();
     }
-    let seg = |i: usize| (points[i], points[(i + 1) % n]);
-    let (mut lo, mut hi) = (points[0], points[0]);
-    for p in points {
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    meeting_pairs(&closed_edges(&[points]), Pairs::Within, max_pair_tests)
+}
+
+/// Count the pairs of an edge of the closed polygon `a` and an edge of the closed polygon `b`
+/// that share a point (crossing, touching or overlapping), such as two contours of one shape
+/// that cut into each other. `first` is `(edge of a, edge of b)`. The grid and the exact tests
+/// are those of [`self_intersections_capped`], on the edges of both polygons, testing only
+/// pairs of one edge from each; polygons whose bounding boxes are apart are not gridded at
+/// all. Uncapped, as [`self_intersections`]; a non-finite coordinate gives `count` 0 and
+/// `complete` false.
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::metrics::crossings_between;
+/// let square = |x: f64, y: f64| [Point::new(x, y), Point::new(x + 2., y), Point::new(x + 2., y + 2.), Point::new(x, y + 2.)];
+/// // Two squares overlapping at a corner: each of two edges of one cuts an edge of the other.
+/// let c = crossings_between(&square(0., 0.), &square(1., 1.));
+/// assert_eq!((c.count, c.first), (2, Some((1, 0))));
+/// assert_eq!(crossings_between(&square(0., 0.), &square(5., 0.)).count, 0);
+/// ```
+pub fn crossings_between(a: &[Point], b: &[Point]) -> Crossings {
+    if a.is_empty() || b.is_empty() {
+        return Crossings::default();
     }
-    let extent = (hi.x - lo.x).max(hi.y - lo.y);
-    let mut h = perimeter(points) / n as f64;
-    if !(h > 0.0 && h.is_finite()) || extent / h > 1e9 {
-        h = extent.max(f64::MIN_POSITIVE) / 1e9;
+    let finite = |p: &Point| p.x.is_finite() && p.y.is_finite();
+    if !(a.iter().all(finite) && b.iter().all(finite)) {
+        return Crossings {
+            complete: false,
+            ..Crossings::default()
+        };
     }
-    let h = if h > 0.0 { h } else { 1.0 };
-    let cell = |v: f64, o: f64| ((v - o) / h).floor() as i64;
-    // (cell, edge) entries.
-    let mut entries: Vec<(i64, i64, u32)> = Vec::with_capacity(3 * n);
-    for i in 0..n {
-        let (a, b) = seg(i);
-        let (x0, x1) = (a.x.min(b.x), a.x.max(b.x));
-        let (c0, c1) = (cell(x0, lo.x), cell(x1, lo.x));
-        for cx in c0..=c1 {
-            // The part of the segment inside column cx (closed slab).
-            let sx0 = (lo.x + cx as f64 * h).max(x0);
-            let sx1 = (lo.x + (cx + 1) as f64 * h).min(x1);
-            let y_at = |x: f64| {
-                if b.x == a.x {
-                    None
-                } else {
-                    Some(a.y + (b.y - a.y) * ((x - a.x) / (b.x - a.x)))
-                }
-            };
-            let (ya, yb) = match (y_at(sx0), y_at(sx1)) {
-                (Some(p), Some(q)) if c0 != c1 => (p, q),
-                _ => (a.y, b.y),
-            };
-            let slack = 1e-9 * h;
-            let (r0, r1) = (
-                cell(ya.min(yb) - slack, lo.y),
-                cell(ya.max(yb) + slack, lo.y),
-            );
-            for cy in r0..=r1 {
-                entries.push((cx, cy, i as u32));
-            }
-        }
+    let (la, ha) = bounds(a);
+    let (lb, hb) = bounds(b);
+    if la.x > hb.x || lb.x > ha.x || la.y > hb.y || lb.y > ha.y {
+        return Crossings::default();
     }
-    entries.sort_unstable();
-    let mut candidates: Vec<(u32, u32)> = Vec::new();
-    let mut k = 0;
-    while k < entries.len() {
-        let mut end = k + 1;
-        while end < entries.len()
-            && entries[end].0 == entries[k].0
-            && entries[end].1 == entries[k].1
-        {
-            end += 1;
-        }
-        for p in k..end {
-            for q in p + 1..end {
-                let (i, j) = (entries[p].2, entries[q].2);
-                if i != j {
-                    candidates.push((i.min(j), i.max(j)));
-                }
-            }
-        }
-        k = end;
-    }
-    candidates.sort_unstable();
-    candidates.dedup();
+    meeting_pairs(
+        &closed_edges(&[a, b]),
+        Pairs::Across { split: a.len() },
+        u64::MAX,
+    )
+}
+
+/// The smallest and largest coordinates of non-empty `points`.
+fn bounds(points: &[Point]) -> (Point, Point) {
+    points.iter().fold((points[0], points[0]), |(lo, hi), p| {
+        (
+            Point::new(lo.x.min(p.x), lo.y.min(p.y)),
+            Point::new(hi.x.max(p.x), hi.y.max(p.y)),
+        )
+    })
+}
+
+/// The edges of closed polygons, one after the other.
+fn closed_edges(polygons: &[&[Point]]) -> Vec<(Point, Point)> {
+    polygons
+        .iter()
+        .flat_map(|ps| (0..ps.len()).map(move |i| (ps[i], ps[(i + 1) % ps.len()])))
+        .collect()
+}
+
+/// Which pairs of edges [`meeting_pairs`] tests.
+#[derive(Clone, Copy, Debug)]
+enum Pairs {
+    /// The edges of one closed polygon: every pair of non-adjacent edges.
+    Within,
+    /// Edges `0..split` of one polygon and `split..` of another: every pair of one from each;
+    /// `first` names the second edge from `split`.
+    Across { split: usize },
+}
+
+/// The pairs of `edges` selected by `pairs` that share a point, by the grid described at
+/// [`self_intersections_capped`], stopping after `max_pair_tests` candidate visits.
+fn meeting_pairs(edges: &[(Point, Point)], pairs: Pairs, max_pair_tests: u64) -> Crossings {
+    let Some(grid) = Grid::new(edges) else {
+        return Crossings {
+            complete: false,
+            ..Crossings::default()
+        };
+    };
+    let m = edges.len();
+    let (firsts, partners_from) = match pairs {
+        Pairs::Within => (m, 0),
+        Pairs::Across { split } => (split, split),
+    };
     let mut out = Crossings::default();
-    for (i, j) in candidates {
-        let (i, j) = (i as usize, j as usize);
-        if j == i + 1 || (i == 0 && j == n - 1) {
-            continue;
-        }
-        let (a, b) = seg(i);
-        let (c, d) = seg(j);
-        if segments_intersect(a, b, c, d) {
-            out.count += 1;
-            out.first.get_or_insert((i, j));
+    // The last edge `i` that tested `j`, so that a pair met in several cells is decided once.
+    let mut tested_by = vec![usize::MAX; m];
+    let mut tests: u64 = 0;
+    for i in 0..firsts {
+        for &pos in grid.cells_of(i) {
+            let end = grid.cell_end[pos];
+            // Entries of a cell are sorted by edge: the partners of `i` follow it.
+            let from =
+                pos + 1 + grid.entries[pos + 1..end].partition_point(|e| e.2 < partners_from);
+            for entry in &grid.entries[from..end] {
+                tests += 1;
+                if tests > max_pair_tests {
+                    out.complete = false;
+                    return out;
+                }
+                let j = entry.2;
+                if tested_by[j] == i {
+                    continue;
+                }
+                tested_by[j] = i;
+                if matches!(pairs, Pairs::Within) && (j == i + 1 || (i == 0 && j == m - 1)) {
+                    continue;
+                }
+                let ((a, b), (c, d)) = (edges[i], edges[j]);
+                if segments_intersect(a, b, c, d) {
+                    out.count += 1;
+                    let pair = (i, j - partners_from);
+                    if out.first.is_none_or(|f| pair < f) {
+                        out.first = Some(pair);
+                    }
+                }
+            }
         }
     }
     out
+}
+
+/// The sparse uniform grid of [`self_intersections_capped`].
+struct Grid {
+    /// `(column, row, edge)`, sorted.
+    entries: Vec<(i64, i64, usize)>,
+    /// For each entry, the end of its cell's run in `entries`.
+    cell_end: Vec<usize>,
+    /// The entries of edge `e` are `by_edge[starts[e]..starts[e + 1]]` (positions in `entries`).
+    starts: Vec<usize>,
+    by_edge: Vec<usize>,
+}
+
+impl Grid {
+    /// The grid of `edges`, or `None` when a coordinate is not finite.
+    ///
+    /// Cells are computed in local coordinates `q = p/4 − lo/4` (`lo` the lower corner of the
+    /// bounding box), which cannot overflow; quartering is exact and the subtraction is
+    /// monotone, so its rounding (at most ε/2 of the extent) stays inside the margin.
+    fn new(edges: &[(Point, Point)]) -> Option<Grid> {
+        let finite = |p: Point| p.x.is_finite() && p.y.is_finite();
+        if !edges.iter().all(|&(a, b)| finite(a) && finite(b)) {
+            return None;
+        }
+        let m = edges.len();
+        let ends = edges.iter().flat_map(|&(a, b)| [a, b]);
+        let lo = ends.fold(Point::new(f64::INFINITY, f64::INFINITY), |lo, p| {
+            Point::new(lo.x.min(0.25 * p.x), lo.y.min(0.25 * p.y))
+        });
+        let local = |p: Point| Point::new(0.25 * p.x - lo.x, 0.25 * p.y - lo.y);
+        let mut extent: f64 = 0.0;
+        let mut mean = 0.0;
+        for &(a, b) in edges {
+            let (a, b) = (local(a), local(b));
+            extent = extent.max(a.x).max(a.y).max(b.x).max(b.y);
+            mean += (b - a).hypot() / m as f64;
+        }
+        // Cell side: the mean edge length, but at most 10⁹ cells across (so an edge spans a
+        // bounded number of cells), and positive.
+        let mut h = mean;
+        if h <= 0.0 || extent / h > 1e9 {
+            h = extent / 1e9;
+        }
+        if h <= 0.0 {
+            h = if extent > 0.0 { extent } else { 1.0 };
+        }
+        let margin = 16.0 * f64::EPSILON * extent + 1e-9 * h + 64.0 * f64::from_bits(1);
+        let cell = |v: f64| (v / h).floor() as i64;
+        let mut entries: Vec<(i64, i64, usize)> = Vec::with_capacity(3 * m);
+        for (e, &(a, b)) in edges.iter().enumerate() {
+            let (a, b) = (local(a), local(b));
+            let (x0, x1) = (a.x.min(b.x), a.x.max(b.x));
+            let (c0, c1) = (cell(x0 - margin), cell(x1 + margin));
+            for cx in c0..=c1 {
+                let (y0, y1) = if c0 == c1 || a.x == b.x {
+                    (a.y.min(b.y), a.y.max(b.y))
+                } else {
+                    // The part of the segment over column cx, widened by the margin.
+                    let xa = (cx as f64 * h - margin).max(x0);
+                    let xb = ((cx + 1) as f64 * h + margin).min(x1);
+                    let y_at = |x: f64| a.y + (b.y - a.y) * ((x - a.x) / (b.x - a.x));
+                    let (ya, yb) = (y_at(xa), y_at(xb));
+                    (ya.min(yb), ya.max(yb))
+                };
+                for cy in cell(y0 - margin)..=cell(y1 + margin) {
+                    entries.push((cx, cy, e));
+                }
+            }
+        }
+        entries.sort_unstable();
+        let mut cell_end = vec![0; entries.len()];
+        let mut k = 0;
+        while k < entries.len() {
+            let (cx, cy, _) = entries[k];
+            let end = k + entries[k..].partition_point(|e| (e.0, e.1) == (cx, cy));
+            cell_end[k..end].fill(end);
+            k = end;
+        }
+        let mut starts = vec![0; m + 1];
+        for &(_, _, e) in &entries {
+            starts[e + 1] += 1;
+        }
+        for e in 0..m {
+            starts[e + 1] += starts[e];
+        }
+        let mut next = starts.clone();
+        let mut by_edge = vec![0; entries.len()];
+        for (pos, &(_, _, e)) in entries.iter().enumerate() {
+            by_edge[next[e]] = pos;
+            next[e] += 1;
+        }
+        Some(Grid {
+            entries,
+            cell_end,
+            starts,
+            by_edge,
+        })
+    }
+
+    /// Positions in `entries` of edge `e`'s cells.
+    fn cells_of(&self, e: usize) -> &[usize] {
+        &self.by_edge[self.starts[e]..self.starts[e + 1]]
+    }
 }
 
 /// Turning angle at each vertex of the closed polygon, `θ_i = α_i − α_{i−1}` wrapped into
@@ -411,23 +615,46 @@ mod tests {
         d1 * d2 < 0.0 && d3 * d4 < 0.0
     }
 
-    fn brute(points: &[Point]) -> (usize, Option<(usize, usize)>) {
-        let n = points.len();
+    fn edge(points: &[Point], i: usize) -> (Point, Point) {
+        (points[i], points[(i + 1) % points.len()])
+    }
+
+    type Meet = fn(Point, Point, Point, Point) -> bool;
+
+    /// All pairs of edge `i` of `a` and edge `j` of `b` that `meet`, in lexicographic order,
+    /// but those for which `skip(i, j)`: the count and the first.
+    fn brute_pairs(
+        a: &[Point],
+        b: &[Point],
+        skip: impl Fn(usize, usize) -> bool,
+        meet: Meet,
+    ) -> (usize, Option<(usize, usize)>) {
         let (mut count, mut first) = (0, None);
-        for i in 0..n {
-            for j in i + 2..n {
-                if i == 0 && j == n - 1 {
-                    continue;
-                }
-                if cross(points[i], points[i + 1], points[j], points[(j + 1) % n]) {
+        for i in 0..a.len() {
+            for j in (0..b.len()).filter(|&j| !skip(i, j)) {
+                let ((p, q), (r, s)) = (edge(a, i), edge(b, j));
+                if meet(p, q, r, s) {
                     count += 1;
-                    if first.is_none() {
-                        first = Some((i, j));
-                    }
+                    first.get_or_insert((i, j));
                 }
             }
         }
         (count, first)
+    }
+
+    /// All pairs of non-adjacent edges of one closed polygon that `meet`.
+    fn brute_within(points: &[Point], meet: Meet) -> (usize, Option<(usize, usize)>) {
+        let n = points.len();
+        brute_pairs(
+            points,
+            points,
+            |i, j| j < i + 2 || (i == 0 && j == n - 1),
+            meet,
+        )
+    }
+
+    fn brute(points: &[Point]) -> (usize, Option<(usize, usize)>) {
+        brute_within(points, cross)
     }
 
     #[test]
@@ -481,6 +708,227 @@ mod tests {
             Point::new(0., 1.),
         ];
         assert_eq!(self_intersections(&simple).count, 0);
+    }
+
+    /// Exact segment test on small integer coordinates in `i64` arithmetic: an oracle that
+    /// shares nothing with [`segments_intersect`].
+    fn meet_exact(a: Point, b: Point, c: Point, d: Point) -> bool {
+        let q = |p: Point| (p.x as i64, p.y as i64);
+        let (a, b, c, d) = (q(a), q(b), q(c), q(d));
+        let o = |p: (i64, i64), r: (i64, i64), s: (i64, i64)| {
+            ((r.0 - p.0) * (s.1 - p.1) - (r.1 - p.1) * (s.0 - p.0)).signum()
+        };
+        let on = |p: (i64, i64), r: (i64, i64), s: (i64, i64)| {
+            s.0 >= p.0.min(r.0) && s.0 <= p.0.max(r.0) && s.1 >= p.1.min(r.1) && s.1 <= p.1.max(r.1)
+        };
+        let (d1, d2, d3, d4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
+        (d1 * d2 < 0 && d3 * d4 < 0)
+            || (d1 == 0 && on(a, b, c))
+            || (d2 == 0 && on(a, b, d))
+            || (d3 == 0 && on(c, d, a))
+            || (d4 == 0 && on(c, d, b))
+    }
+
+    /// All pairs of non-adjacent edges, by [`meet_exact`].
+    fn brute_exact(points: &[Point]) -> (usize, Option<(usize, usize)>) {
+        brute_within(points, meet_exact)
+    }
+
+    /// Random polygons on a small integer lattice, where touching, collinear overlaps and
+    /// repeated vertices are common.
+    fn lattice_polygon(rng: &mut Lcg, n: usize, side: f64) -> Vec<Point> {
+        (0..n)
+            .map(|_| Point::new((side * rng.next()).floor(), (side * rng.next()).floor()))
+            .collect()
+    }
+
+    #[test]
+    fn grid_agrees_with_exact_brute_force_on_lattice_polygons() {
+        let mut rng = Lcg(0x2545_f491_4f6c_dd1d);
+        let (mut total, mut degenerate) = (0, 0);
+        for case in 0..400 {
+            let n = 4 + case % 37;
+            let side = [3.0, 8.0, 40.0][case % 3];
+            let pts = lattice_polygon(&mut rng, n, side);
+            let want = brute_exact(&pts);
+            let c = self_intersections(&pts);
+            assert_eq!((c.count, c.first), want, "case {case}: {pts:?}");
+            assert!(c.complete);
+            // A cap that is not reached changes nothing.
+            assert_eq!(self_intersections_capped(&pts, 1 << 40), c);
+            total += want.0;
+            // Pairs that only touch or overlap (no proper crossing) are the degenerate ones.
+            degenerate += want.0 - brute(&pts).0;
+        }
+        assert!(
+            total > 2000 && degenerate > 300,
+            "{total} pairs, {degenerate} degenerate"
+        );
+    }
+
+    #[test]
+    fn touching_collinear_and_star_cases() {
+        let p = Point::new;
+        // A vertex lying on a non-adjacent edge: edge 2–3 ends at (2, 0) on edge 0–1, and so
+        // does edge 3–4 start there.
+        let touch = [p(0., 0.), p(4., 0.), p(4., 4.), p(2., 0.), p(0., 4.)];
+        let c = self_intersections(&touch);
+        assert_eq!((c.count, c.first, c.complete), (2, Some((0, 2)), true));
+        // An edge running back along an earlier one (collinear overlap).
+        let back = [
+            p(0., 0.),
+            p(3., 0.),
+            p(3., 1.),
+            p(2., 0.),
+            p(1., 0.),
+            p(1., -1.),
+        ];
+        assert_eq!(self_intersections(&back), {
+            let (count, first) = brute_exact(&back);
+            Crossings {
+                count,
+                first,
+                complete: true,
+            }
+        });
+        assert!(self_intersections(&back).count >= 2);
+        // The pentagram {5/2}: every edge crosses the two edges it is not adjacent to.
+        let star: Vec<Point> = (0..5)
+            .map(|k| {
+                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+                p(a.cos(), a.sin())
+            })
+            .collect();
+        assert_eq!(self_intersections(&star).count, 5);
+        // A fine convex ring and a triangle: nothing, and complete.
+        let circle: Vec<Point> = (0..1000)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 1000.0;
+                p(a.cos(), a.sin())
+            })
+            .collect();
+        assert_eq!(self_intersections(&circle), Crossings::default());
+        assert_eq!(
+            self_intersections(&[p(0., 0.), p(1., 0.), p(0., 1.)]),
+            Crossings::default()
+        );
+    }
+
+    #[test]
+    fn capped_count_says_when_it_stopped_short() {
+        let mut rng = Lcg(11);
+        let pts: Vec<Point> = (0..60)
+            .map(|_| Point::new(10.0 * rng.next(), 3.0 * rng.next()))
+            .collect();
+        let full = self_intersections(&pts);
+        assert!(full.complete && full.count > 100, "{full:?}");
+        let none = self_intersections_capped(&pts, 0);
+        assert_eq!((none.count, none.first, none.complete), (0, None, false));
+        // Raising the cap only adds pairs, and once it suffices the count is the full one.
+        let mut last = 0;
+        let mut cap = 0;
+        loop {
+            let c = self_intersections_capped(&pts, cap);
+            assert!(c.count >= last && c.count <= full.count, "cap {cap}");
+            last = c.count;
+            if c.complete {
+                assert_eq!(c, full, "cap {cap}");
+                break;
+            }
+            assert!(cap < 1_000_000, "never completes");
+            cap += 1 + cap / 8;
+        }
+        assert!(cap > 100, "the cap should bite on this polygon ({cap})");
+    }
+
+    #[test]
+    fn crowded_cell_is_cut_short_by_the_cap() {
+        // One long edge out and back, and 1000 tiny edges zigzagging inside one grid cell:
+        // the mean edge length is about 2.8, so every tiny edge shares the cell with every
+        // other — the quadratic case the cap is for.
+        let mut pts = vec![Point::new(0.0, 0.0)];
+        for k in 0..1000 {
+            let y = if k % 2 == 0 { 0.0 } else { 1e-3 };
+            pts.push(Point::new(1000.0 + 1e-6 * k as f64, 1000.0 + y));
+        }
+        pts.push(Point::new(1000.0, 999.0));
+        let c = self_intersections_capped(&pts, 10_000);
+        assert!(!c.complete && c.count <= 10_000, "{c:?}");
+        // Uncapped, the count is exact (the tiny edges are not adjacent to each other but
+        // the zigzag only meets at shared vertices, so the answer is small).
+        let full = self_intersections(&pts);
+        assert!(full.complete);
+        assert_eq!((full.count, full.first), brute(&pts));
+    }
+
+    #[test]
+    fn non_finite_and_extreme_coordinates_neither_panic_nor_hang() {
+        let p = Point::new;
+        let bow = |s: f64| [p(0., 0.), p(2. * s, 2. * s), p(2. * s, 0.), p(0., 2. * s)];
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut pts = bow(1.0).to_vec();
+            pts[2].x = bad;
+            let c = self_intersections(&pts);
+            assert_eq!((c.count, c.complete), (0, false));
+            assert!(!crossings_between(&pts, &bow(1.0)).complete);
+        }
+        // Extents that overflow f64 and tiny ones still give a bounded grid. (The exact
+        // predicate is only exact while its products do not overflow or underflow, about
+        // 1e±150, which is also what a `Ring` accepts.)
+        for s in [1e-150, 1e150] {
+            let c = self_intersections(&bow(s));
+            assert_eq!(
+                (c.count, c.first, c.complete),
+                (1, Some((0, 2)), true),
+                "{s}"
+            );
+        }
+        let wide = [
+            p(-1.7e308, 0.),
+            p(1.7e308, 1.),
+            p(1.7e308, 0.),
+            p(-1.7e308, 1.),
+        ];
+        assert!(self_intersections(&wide).complete);
+        // All vertices equal: every non-adjacent pair touches.
+        let dot = [p(1., 1.); 6];
+        assert_eq!(self_intersections(&dot).count, 6 * 3 / 2);
+    }
+
+    /// All pairs of an edge of `a` and an edge of `b`, by [`meet_exact`].
+    fn brute_between(a: &[Point], b: &[Point]) -> (usize, Option<(usize, usize)>) {
+        brute_pairs(a, b, |_, _| false, meet_exact)
+    }
+
+    #[test]
+    fn crossings_between_agree_with_brute_force() {
+        let mut rng = Lcg(99);
+        let mut total = 0;
+        for case in 0..300 {
+            let a = lattice_polygon(&mut rng, 3 + case % 11, 10.0);
+            let mut b = lattice_polygon(&mut rng, 3 + case % 7, 6.0);
+            // Shift b about so that it is sometimes apart from a.
+            let dx = (case % 5) as f64 * 3.0;
+            b.iter_mut().for_each(|p| p.x += dx);
+            let c = crossings_between(&a, &b);
+            assert_eq!((c.count, c.first), brute_between(&a, &b), "case {case}");
+            assert!(c.complete);
+            total += c.count;
+        }
+        assert!(total > 1000, "{total}");
+        let p = Point::new;
+        let sq = |x: f64, y: f64, s: f64| [p(x, y), p(x + s, y), p(x + s, y + s), p(x, y + s)];
+        // Nested (a hole in an outline): nothing. Corner to corner: the two edges at the
+        // corner of each meet the two of the other. Identical: each edge meets itself and its
+        // two neighbours.
+        assert_eq!(crossings_between(&sq(0., 0., 4.), &sq(1., 1., 1.)).count, 0);
+        assert_eq!(crossings_between(&sq(0., 0., 1.), &sq(1., 1., 1.)).count, 4);
+        let c = crossings_between(&sq(0., 0., 1.), &sq(0., 0., 1.));
+        assert_eq!((c.count, c.first), (12, Some((0, 0))));
+        assert_eq!(
+            crossings_between(&[], &sq(0., 0., 1.)),
+            Crossings::default()
+        );
     }
 
     #[test]
