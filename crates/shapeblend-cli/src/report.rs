@@ -8,20 +8,24 @@
 //! touching non-adjacent edges of one contour, the first pair named). Over the whole sequence
 //! the report counts the vertices whose turning angle changes non-monotonically (section 4,
 //! tolerance [`shapeblend::metrics::ANGLE_TOL`]). Shapes of several contours add up areas,
-//! perimeters and counts over contours and take the largest changes; crossings between two
-//! different contours are not counted.
+//! perimeters and counts over contours and take the largest changes. Crossings between two
+//! different contours (a hole drifting through its outline) are not self-intersections; they
+//! are counted apart, as `contour_crossings` (pairs of edges of two contours that cross or
+//! touch, [`shapeblend::metrics::crossings_between`]) with the first pair named.
 //!
 //! Formats: `json` (`{"methods": {"linear": {"frames": [{"t", "area", "perimeter",
-//! "self_intersections", "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
+//! "self_intersections", "contour_crossings", "max_length_change", …}],
+//! "non_monotonic_angles": …}, …}}`), `text`
 //! (a table per method) and `svg` (area and largest length change over `t`, one line per
 //! method).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use kurbo::Point;
 use serde_json::{json, Value};
-use shapeblend::metrics::{AngleTracker, FrameMetrics, ANGLE_TOL};
-use shapeblend::{BlendOptions, Closure, Method, ShapeBlend};
+use shapeblend::metrics::{crossings_between, AngleTracker, FrameMetrics, ANGLE_TOL};
+use shapeblend::{Blend, BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
 use crate::keys;
@@ -122,6 +126,10 @@ pub struct FrameRow {
     pub self_intersections: usize,
     /// The first such pair: contour and edges.
     pub first_crossing: Option<(usize, usize, usize)>,
+    /// Pairs of edges of two different contours that cross or touch.
+    pub contour_crossings: usize,
+    /// The first such pair: `(contour, edge)` of each, the first contour lower.
+    pub first_contour_crossing: Option<((usize, usize), (usize, usize))>,
     /// The closure that produced the frame (of its first contour; `None` for linear paths).
     pub closure: Option<&'static str>,
     /// Largest number of wire iterations over the contours.
@@ -142,6 +150,10 @@ pub struct MethodReport {
 }
 
 /// Blend `a` into `b` by one method and measure every frame.
+///
+/// Frames are taken in order of `t`, all contours of one frame together, so that the pairs of
+/// contours can be checked against each other ([`crossings_between`]; contours whose bounding
+/// boxes are apart cost a scan of their points).
 pub fn measure(
     name: &'static str,
     a: &[Ring],
@@ -151,22 +163,21 @@ pub fn measure(
     context: &str,
 ) -> Result<MethodReport, Failure> {
     let blend = ShapeBlend::new(a, b, options).map_err(|e| from_lib(context, e))?;
-    let mut rows: Vec<FrameRow> = shapeblend::frame_times(frames)
-        .map(|t| FrameRow {
+    let contours: Vec<&Blend> = blend.contours().collect();
+    let mut sequences: Vec<_> = contours.iter().map(|c| c.sequence(frames)).collect();
+    let mut angles = vec![AngleTracker::new(ANGLE_TOL); contours.len()];
+    let mut rows = Vec::with_capacity(frames);
+    for t in shapeblend::frame_times(frames) {
+        let mut row = FrameRow {
             t,
             ..FrameRow::default()
-        })
-        .collect();
-    let mut edges_total = 0usize;
-    let mut report = MethodReport {
-        name,
-        frames: Vec::new(),
-        non_monotonic_angles: 0,
-        first_non_monotonic: None,
-    };
-    for (k, contour) in blend.contours().enumerate() {
-        let mut angles = AngleTracker::new(ANGLE_TOL);
-        for (row, frame) in rows.iter_mut().zip(contour.sequence(frames)) {
+        };
+        // (contour, points) of this frame.
+        let mut outlines: Vec<(usize, Vec<Point>)> = Vec::with_capacity(contours.len());
+        for (k, (contour, sequence)) in contours.iter().zip(&mut sequences).enumerate() {
+            let Some(frame) = sequence.next() else {
+                continue;
+            };
             let frame = frame.map_err(|e| from_lib(context, e))?;
             if frame
                 .points
@@ -196,19 +207,37 @@ pub fn measure(
             if row.first_crossing.is_none() {
                 row.first_crossing = m.crossings.first.map(|(i, j)| (k, i, j));
             }
-            angles.push(&frame.points);
+            angles[k].push(&frame.points);
+            outlines.push((k, frame.points));
         }
-        edges_total += contour.len();
-        let nm = angles.finish();
+        for (n, (k, first)) in outlines.iter().enumerate() {
+            for (l, second) in &outlines[n + 1..] {
+                let c = crossings_between(first, second);
+                row.contour_crossings += c.count;
+                if row.first_contour_crossing.is_none() {
+                    row.first_contour_crossing = c.first.map(|(i, j)| ((*k, i), (*l, j)));
+                }
+            }
+        }
+        rows.push(row);
+    }
+    let edges_total: usize = contours.iter().map(|c| c.len()).sum();
+    for row in &mut rows {
+        row.mean_length_change /= edges_total.max(1) as f64;
+    }
+    let mut report = MethodReport {
+        name,
+        frames: rows,
+        non_monotonic_angles: 0,
+        first_non_monotonic: None,
+    };
+    for (k, tracker) in angles.iter().enumerate() {
+        let nm = tracker.finish();
         report.non_monotonic_angles += nm.count;
         if report.first_non_monotonic.is_none() {
             report.first_non_monotonic = nm.first.map(|v| (k, v));
         }
     }
-    for row in &mut rows {
-        row.mean_length_change /= edges_total.max(1) as f64;
-    }
-    report.frames = rows;
     Ok(report)
 }
 
@@ -226,6 +255,8 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                     "perimeter": f.perimeter,
                     "self_intersections": f.self_intersections,
                     "first_crossing": f.first_crossing.map(|(c, i, j)| json!({"contour": c, "edges": [i, j]})),
+                    "contour_crossings": f.contour_crossings,
+                    "first_contour_crossing": f.first_contour_crossing.map(|((k, i), (l, j))| json!({"contours": [k, l], "edges": [i, j]})),
                     "max_length_change": f.max_length_change,
                     "mean_length_change": f.mean_length_change,
                     "closure_gap": f.closure_gap,
@@ -242,6 +273,7 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                 "non_monotonic_angles": r.non_monotonic_angles,
                 "first_non_monotonic": r.first_non_monotonic.map(|(c, v)| json!({"contour": c, "vertex": v})),
                 "frames_with_self_intersections": r.frames.iter().filter(|f| f.self_intersections > 0).count(),
+                "frames_with_contour_crossings": r.frames.iter().filter(|f| f.contour_crossings > 0).count(),
             }),
         );
     }
@@ -253,11 +285,13 @@ pub fn to_text(reports: &[MethodReport]) -> String {
     let mut s = String::new();
     for r in reports {
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
+        let cut = r.frames.iter().filter(|f| f.contour_crossings > 0).count();
         let _ = writeln!(
             s,
-            "{}: {} frame(s) with self-intersections, {} vertex angle(s) non-monotonic{}",
+            "{}: {} frame(s) with self-intersections, {} with contours crossing each other, {} vertex angle(s) non-monotonic{}",
             r.name,
             folded,
+            cut,
             r.non_monotonic_angles,
             r.first_non_monotonic
                 .map(|(c, v)| format!(" (first: contour {c}, vertex {v})"))

@@ -219,3 +219,75 @@ fn bench_reports_ratios_to_linear() {
         assert!((r["edges_ratio"].as_f64().unwrap() - edges / lin).abs() < 1e-9 * edges / lin);
     }
 }
+
+#[test]
+fn report_counts_crossings_between_contours() {
+    // A big square and a small one that moves from outside it to inside: on the way it cuts
+    // through the big square's right edge, while neither contour ever crosses itself.
+    let d = tempfile::tempdir().unwrap();
+    let square = |x: f64, y: f64, s: f64| {
+        format!(
+            "[[{x},{y}],[{},{y}],[{},{}],[{x},{}]]",
+            x + s,
+            x + s,
+            y + s,
+            y + s
+        )
+    };
+    let key = |small_x: f64| {
+        format!(
+            "{{\"contours\": [{}, {}]}}",
+            square(0.0, 0.0, 10.0),
+            square(small_x, 4.0, 2.0)
+        )
+    };
+    std::fs::write(d.path().join("out.json"), key(20.0)).unwrap();
+    std::fs::write(d.path().join("in.json"), key(4.0)).unwrap();
+    let o = run(
+        d.path(),
+        &[
+            "report", "out.json", "in.json", "--frames", "21", "--format", "json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    for m in ["linear", "edges", "wire", "auto"] {
+        let f = frames(&v, m);
+        let cut: Vec<&Value> = f
+            .iter()
+            .filter(|f| f["contour_crossings"].as_u64().unwrap() > 0)
+            .collect();
+        assert!(
+            !cut.is_empty(),
+            "{m}: the small square should cut the big one"
+        );
+        // Not at the keys, and never a self-intersection.
+        assert_eq!(f[0]["contour_crossings"].as_u64(), Some(0), "{m}");
+        assert_eq!(f[20]["contour_crossings"].as_u64(), Some(0), "{m}");
+        assert!(f
+            .iter()
+            .all(|f| f["self_intersections"].as_u64() == Some(0)));
+        assert!(f.iter().all(|f| f["first_crossing"].is_null()));
+        // A square's edge cuts through a straight edge: two of its edges meet it.
+        let first = &cut[0]["first_contour_crossing"];
+        assert_eq!(first["contours"], serde_json::json!([0, 1]), "{m}");
+        assert_eq!(first["edges"].as_array().map(Vec::len), Some(2));
+        assert_eq!(
+            v["methods"][m]["frames_with_contour_crossings"].as_u64(),
+            Some(cut.len() as u64)
+        );
+    }
+    // Frames with no crossing name none.
+    assert!(frames(&v, "linear")[0]["first_contour_crossing"].is_null());
+    let o = run(
+        d.path(),
+        &["report", "out.json", "in.json", "--frames", "21"],
+    );
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.starts_with(
+            "linear: 0 frame(s) with self-intersections, 3 with contours crossing each other"
+        ),
+        "{text}"
+    );
+}
