@@ -13,7 +13,7 @@
 //! 3. pick and negate by the quadrant `k mod 4`, with bit operations.
 //!
 //! The result differs from `f64::sin_cos` by at most a few units in the last place
-//! ([`tests`] checks 4·10⁻¹⁶ absolute over `|x| ≤ 10⁵`). Arguments beyond [`FAST_LIMIT`]
+//! (the tests check 4·10⁻¹⁶ absolute over `|x| ≤ 10⁵`). Arguments beyond [`FAST_LIMIT`]
 //! (or not finite) go through `f64::sin_cos`.
 
 // The constants are fdlibm's, digit for digit as published.
