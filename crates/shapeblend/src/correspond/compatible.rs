@@ -5,12 +5,18 @@
 //! pairs that the path leaves by a diagonal step (an edge matched to an edge) and the pinned
 //! pairs are kept as **matches**; between two consecutive matches, the unmatched vertices of
 //! either key are placed on the other key's polyline between the same matches at the same
-//! fraction of arc length. So no two output vertices of a key coincide (unless the input has
-//! repeated points), every original vertex appears exactly once, and a resampled copy of a ring
-//! maps point for point onto the original. A match is a cell *left* by a diagonal step: that is
-//! where the programme compares the two corners (a run of collapsed edges ends there), so corners
-//! matched by the bending work stay matched in the output. The reported work is that of the path (the model of
-//! the notes), not of this spreading.
+//! fraction of arc length. So every original vertex appears exactly once, a resampled copy of a
+//! ring maps point for point onto the original, and no two output vertices of a key coincide
+//! unless an input has repeated points. The ends of a zero-length edge of one key land on the
+//! same point of the other key, possibly on a vertex (`t` = 0 or 1 in [`Origin::OnEdge`]), so
+//! the two outputs share a zero-length edge; the same holds for an edge shorter than 1e-12 of
+//! the arc between its two matches (the tolerance within which fractions merge), and for an
+//! edge that simplification makes between two copies of a point.
+//!
+//! A match is a cell *left* by a diagonal step: that is where the programme compares the two
+//! corners (a run of collapsed edges ends there), so corners matched by the bending work stay
+//! matched in the output. The reported work is that of the path (the model of the notes), not
+//! of this spreading.
 
 use kurbo::Point;
 
@@ -24,7 +30,10 @@ pub enum Origin {
     Vertex(usize),
     /// A point inserted on the segment from input vertex `from` to input vertex `to` (the next
     /// vertex kept after simplification, in the traversal order of the output ring), at
-    /// parameter `t` in `(0, 1)`: the point is `from + t·(to − from)`.
+    /// parameter `t`: the point is `from + t·(to − from)`. `t` is in `(0, 1)`, except that it
+    /// may be 0 or 1 where the other key has a zero-length (or negligibly short) edge, after
+    /// simplification if any, both of whose ends then land on this segment's end (see the
+    /// note in `compatible.rs`).
     OnEdge {
         /// Input index of the segment's first vertex.
         from: usize,
@@ -180,6 +189,9 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
         }
         let fa = fractions(&cum_a, ia, dna);
         let fb = fractions(&cum_b, ib, dnb);
+        // Fractions within 1e-12 merge, so a vertex after a merge may lie a little before the
+        // other key's last vertex (when its edge is shorter than the tolerance): the parameters
+        // are clamped onto the edge (`t` = 0, that vertex's point).
         let (mut p, mut q) = (1, 1);
         while p < dna || q < dnb {
             let x = if p < dna { fa[p] } else { f64::INFINITY };
@@ -197,7 +209,7 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
                 // A's vertex p lands on B's edge q−1 → q of this piece.
                 let span = fb[q] - fb[q - 1];
                 let t = if span > 0.0 {
-                    (x - fb[q - 1]) / span
+                    ((x - fb[q - 1]) / span).clamp(0.0, 1.0)
                 } else {
                     0.5
                 };
@@ -211,7 +223,7 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
             } else {
                 let span = fa[p] - fa[p - 1];
                 let t = if span > 0.0 {
-                    (y - fa[p - 1]) / span
+                    ((y - fa[p - 1]) / span).clamp(0.0, 1.0)
                 } else {
                     0.5
                 };

@@ -8,7 +8,14 @@
 //!   least-work paths of different starts can be chosen not to cross, so once the paths of
 //!   starts `lo` and `hi` are known, the path of any start between them lies in the strip between
 //!   them. Bisecting the starts costs `O(m·n·log n)` instead of the `O(m·n²)` of trying each start
-//!   with a full programme — same answer, checked against the literal loop in the tests.
+//!   with a full programme — same answer, checked against the literal loop in the tests. In
+//!   floating point "the same" holds up to rounding *at the size of the bounding paths' work*:
+//!   a path whose work is `W` cannot tell apart two detours whose works differ by less than
+//!   about `1e-16·W`, so it may bound the strip with the one a much better start would need the
+//!   other of. With ordinary constants the works of all starts are within a few orders of
+//!   magnitude and this is rounding; with extreme ones (the fuzz target found `e_b = 100`,
+//!   `m_b = f64::MAX`: works from 6e56 to 8e66 across the starts) the least work can be missed
+//!   by about `1e-16` of the largest (here by 1.2e49, 2e-8 of the least).
 //! * [`StartSearch::Fast`] (the default) guesses the shift by aligning the rings as curves
 //!   ([`super::guess`], up to three candidate shifts), solves each in a band of half-width `w/2`
 //!   around the arc-length diagonal of that guess, and then, in a band of half-width `w + r`
@@ -32,9 +39,9 @@ pub enum StartSearch {
     /// `BENCHMARKS.md` for the measured agreement with [`StartSearch::Exhaustive`]).
     #[default]
     Fast,
-    /// Every start, each with the full programme (computed exactly in `O(m·n·log n)` time and
-    /// `O(m·n)` memory): for tests and measurements. Pinned pieces are then also solved on their
-    /// full grids.
+    /// Every start, each with the full programme (computed exactly, up to rounding at the size
+    /// of the largest work among the starts, in `O(m·n·log n)` time and `O(m·n)` memory): for
+    /// tests and measurements. Pinned pieces are then also solved on their full grids.
     Exhaustive,
 }
 

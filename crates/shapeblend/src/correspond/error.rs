@@ -113,6 +113,10 @@ pub enum CorrespondError {
         /// The contour index in both keys.
         index: usize,
     },
+    /// The least work is too large for an `f64` (huge work constants or exponents, or large
+    /// lengths measured in [`LengthUnit::Input`](super::LengthUnit::Input)).
+    #[error("the work of the correspondence overflows (it is more than 1.8e308): lower the work constants or exponents, or measure lengths in mean-edge units")]
+    WorkOverflow,
     /// The programme found no path; this cannot happen on validated input and would be a bug.
     #[error("no correspondence path was found (a bug in shapeblend; please report it)")]
     NoPath,

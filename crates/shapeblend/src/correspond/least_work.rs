@@ -287,13 +287,14 @@ pub(crate) fn least_work_path(
     Some(Path { start, steps, work })
 }
 
-/// The total work of `steps` from cell `(row0, start)` (both taken modulo the vertex counts).
+/// The total work of `steps` from cell `(row0, start)` (both taken modulo the vertex counts),
+/// with the uncapped step costs: infinite (or NaN) if it overflows.
 pub(crate) fn path_work(costs: &StepCosts, row0: usize, start: usize, steps: &[Step]) -> f64 {
     let (m, n) = (costs.m(), costs.n());
     let (mut i, mut j) = (row0 % m, start % n);
     let mut work = 0.0;
     for &step in steps {
-        work += costs.step(step, i, j);
+        work += costs.exact(step, i, j);
         let (di, dj) = step.delta();
         i = (i + di) % m;
         j = (j + dj) % n;

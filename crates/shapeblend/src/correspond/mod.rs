@@ -218,7 +218,8 @@ impl Correspondence {
 ///
 /// Errors name the problem: fewer than three vertices, a non-finite coordinate, zero perimeter,
 /// a pin out of range, sharing a vertex or out of cyclic order, an invalid constant or
-/// tolerance. The function never panics on any input.
+/// tolerance, or a least work too large for an `f64` ([`CorrespondError::WorkOverflow`]). The
+/// function never panics on any input.
 pub fn correspond(
     a: &[Point],
     b: &[Point],
@@ -276,25 +277,27 @@ pub fn correspond(
     // B is turned onto A by the best alignment's rotation before bending is measured.
     let rotation = guesses.first().map_or(0.0, |g| -g.rotation);
     let costs = StepCosts::new(&ring_a, &ring_b, rotation, &opts.work);
-    let (path, work) = if pins.is_empty() {
+    let path = if pins.is_empty() {
         let best = match opts.search {
             StartSearch::Exhaustive => cyclic::exhaustive(&costs),
             StartSearch::Fast => cyclic::fast(&costs, &ring_a, &ring_b, &guesses)
                 .or_else(|| cyclic::exhaustive(&costs)),
         };
         let best = best.ok_or(CorrespondError::NoPath)?;
-        let work = best.work;
-        (
-            CyclicPath {
-                start: (0, best.start % ring_b.len()),
-                steps: best.steps,
-                forced: Vec::new(),
-            },
-            work,
-        )
+        CyclicPath {
+            start: (0, best.start % ring_b.len()),
+            steps: best.steps,
+            forced: Vec::new(),
+        }
     } else {
         pinned_path(&costs, &ring_a, &ring_b, &pins, opts.search)?
     };
+    // The programmes add capped step costs (see `StepCosts`); the work reported is the sum of
+    // the true ones, which equals the programme's unless a step was capped.
+    let work = least_work::path_work(&costs, path.start.0, path.start.1, &path.steps);
+    if !work.is_finite() {
+        return Err(CorrespondError::WorkOverflow);
+    }
     let out = compatible::build(
         &path,
         &Working {
@@ -331,11 +334,10 @@ fn pinned_path(
     ring_b: &[Point],
     pins: &[Pin],
     search: StartSearch,
-) -> Result<(CyclicPath, f64), CorrespondError> {
+) -> Result<CyclicPath, CorrespondError> {
     let (m, n) = (ring_a.len(), ring_b.len());
     let mut steps = Vec::new();
     let mut forced = Vec::new();
-    let mut work = 0.0;
     for (x, pin) in pins.iter().enumerate() {
         let next = pins[(x + 1) % pins.len()];
         // A single pin makes one piece all the way round.
@@ -377,22 +379,19 @@ fn pinned_path(
         };
         let piece = piece.ok_or(CorrespondError::NoPath)?;
         forced.push(steps.len());
-        work += piece.work;
         steps.extend(piece.steps);
     }
     let first = pins[0];
-    Ok((
-        CyclicPath {
-            start: (first.a, first.b),
-            steps,
-            forced,
-        },
-        work,
-    ))
+    Ok(CyclicPath {
+        start: (first.a, first.b),
+        steps,
+        forced,
+    })
 }
 
 /// The correspondence of two rings of equal vertex count taken index by index (`--correspond
-/// index`): no search, no reversal; the work is that of the all-diagonal path.
+/// index`): no search, no reversal; the work is that of the all-diagonal path
+/// ([`CorrespondError::WorkOverflow`] if it is too large for an `f64`).
 pub fn correspond_by_index(
     a: &[Point],
     b: &[Point],
@@ -410,13 +409,17 @@ pub fn correspond_by_index(
     let rotation = -guess::rotation_at_zero_shift(a, b);
     let costs = StepCosts::new(a, b, rotation, work);
     let steps = vec![Step::Diagonal; a.len()];
+    let work = least_work::path_work(&costs, 0, 0, &steps);
+    if !work.is_finite() {
+        return Err(CorrespondError::WorkOverflow);
+    }
     Ok(Correspondence {
         a: a.to_vec(),
         b: b.to_vec(),
         origin_a: (0..a.len()).map(Origin::Vertex).collect(),
         origin_b: (0..b.len()).map(Origin::Vertex).collect(),
         reversed_b: false,
-        work: least_work::path_work(&costs, 0, 0, &steps),
+        work,
         start: (0, 0),
     })
 }

@@ -171,6 +171,10 @@ impl WorkParams {
     /// // collapsing an edge of length 2 to a point: 2² / (0.5·2) = 4
     /// assert_eq!(p.stretch_work(2.0, 0.0), 4.0);
     /// ```
+    ///
+    /// For valid constants and lengths the work is never NaN: it is 0 when `k_s` or the
+    /// powered difference is 0, even where `|L1 − L0|^e_s` overflows or the denominator
+    /// underflows, and `+∞` when it overflows.
     #[inline]
     pub fn stretch_work(&self, l0: f64, l1: f64) -> f64 {
         let diff = (l1 - l0).abs();
@@ -179,7 +183,14 @@ impl WorkParams {
         }
         let (lo, hi) = if l0 < l1 { (l0, l1) } else { (l1, l0) };
         let denom = (1.0 - self.c_s) * lo + self.c_s * hi;
-        self.k_s * pow(diff, self.e_s) / denom
+        let work = self.k_s * pow(diff, self.e_s) / denom;
+        // NaN only as 0·∞ (k_s = 0) or 0/0 (an underflowing power over an underflowing
+        // denominator): no work either way.
+        if work.is_nan() {
+            0.0
+        } else {
+            work
+        }
     }
 
     /// Radians to the configured angle unit.
@@ -200,10 +211,17 @@ impl WorkParams {
     /// let ten_degrees = AngleTravel { net: 10f64.to_radians(), excess: 0.0, folds: false };
     /// assert!((p.bend_work(ten_degrees) - 100.0).abs() < 1e-9);
     /// ```
+    ///
+    /// Never NaN for valid constants and a finite travel: `k_b = 0` gives no base work even
+    /// where the power overflows (a fold still costs `p_b`).
     #[inline]
     pub fn bend_work(&self, travel: AngleTravel) -> f64 {
         let scale = self.angle_scale();
-        let base = self.k_b * pow((travel.net + self.m_b * travel.excess) * scale, self.e_b);
+        let base = if self.k_b == 0.0 {
+            0.0
+        } else {
+            self.k_b * pow((travel.net + self.m_b * travel.excess) * scale, self.e_b)
+        };
         if travel.folds {
             base + self.p_b
         } else {
@@ -229,6 +247,16 @@ impl WorkParams {
     pub fn corner_work(&self, a: &Corner, b: &Corner) -> f64 {
         match self.bend_measure {
             BendMeasure::LinearBlend => self.bend_work(angle_travel(a, b)),
+            BendMeasure::TurningAngle => self.corner_work_moderate(a, b),
+        }
+    }
+
+    /// [`corner_work`](Self::corner_work) for edge vectors whose largest coordinate is known
+    /// to be within [`SAFE_SIZE`], without checking.
+    #[inline]
+    pub(crate) fn corner_work_moderate(&self, a: &Corner, b: &Corner) -> f64 {
+        match self.bend_measure {
+            BendMeasure::LinearBlend => self.bend_work(travel(a, b)),
             BendMeasure::TurningAngle => self.bend_work(AngleTravel {
                 net: (b.angle - a.angle).abs(),
                 excess: 0.0,
@@ -243,6 +271,9 @@ impl WorkParams {
     /// edge.
     #[inline]
     pub fn straighten_work(&self, angle: f64) -> f64 {
+        if self.k_b == 0.0 {
+            return 0.0;
+        }
         self.k_b * pow(angle.abs() * self.angle_scale(), self.e_b)
     }
 }
@@ -282,16 +313,45 @@ pub struct Corner {
     pub angle: f64,
 }
 
+/// Edge vectors with a coordinate beyond these are divided by their largest coordinate before
+/// the angle analysis: its products reach fourth powers of the coordinates, which would
+/// otherwise overflow (NaN angles) or underflow (corners taken as degenerate). The angles do
+/// not change.
+const SAFE_SIZE: (f64, f64) = (1e-60, 1e60);
+
+/// The largest absolute coordinate of some vectors.
+#[inline]
+pub(crate) fn largest_coordinate(vs: &[Vec2]) -> f64 {
+    vs.iter().fold(0.0, |s, v| s.max(v.x.abs()).max(v.y.abs()))
+}
+
+/// Whether a (finite, non-zero) largest coordinate `s` is outside [`SAFE_SIZE`].
+#[inline]
+pub(crate) fn needs_rescale(s: f64) -> bool {
+    (s > SAFE_SIZE.1 && s.is_finite()) || (s < SAFE_SIZE.0 && s > 0.0)
+}
+
+/// `v / s` coordinate by coordinate (kurbo's `Vec2 / f64` multiplies by `1 / s`, which
+/// overflows for a subnormal `s`).
+#[inline]
+pub(crate) fn divided(v: Vec2, s: f64) -> Vec2 {
+    Vec2::new(v.x / s, v.y / s)
+}
+
 impl Corner {
     /// The corner with edge vectors `u` (in) and `v` (out).
+    ///
+    /// The angle is exact (up to rounding) for any finite vectors, however large or small.
     pub fn new(u: Vec2, v: Vec2) -> Corner {
+        let size = largest_coordinate(&[u, v]);
         let p = Vec2::new(u.dot(v), u.cross(v));
-        Corner {
-            u,
-            v,
-            p,
-            angle: p.y.atan2(p.x),
-        }
+        let angle = if needs_rescale(size) {
+            let (su, sv) = (divided(u, size), divided(v, size));
+            su.cross(sv).atan2(su.dot(sv))
+        } else {
+            p.y.atan2(p.x)
+        };
+        Corner { u, v, p, angle }
     }
 }
 
@@ -446,6 +506,21 @@ fn roots_in_unit(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
 /// assert!(!t.folds);
 /// ```
 pub fn angle_travel(a: &Corner, b: &Corner) -> AngleTravel {
+    let size = largest_coordinate(&[a.u, a.v, b.u, b.v]);
+    if needs_rescale(size) {
+        // A common scale changes no angle; afterwards the largest coordinate is 1.
+        let (a, b) = (
+            Corner::new(divided(a.u, size), divided(a.v, size)),
+            Corner::new(divided(b.u, size), divided(b.v, size)),
+        );
+        return travel(&a, &b);
+    }
+    travel(a, b)
+}
+
+/// [`angle_travel`] for a largest coordinate within [`SAFE_SIZE`] (the products below reach
+/// fourth powers of the coordinates).
+fn travel(a: &Corner, b: &Corner) -> AngleTravel {
     let p0 = a.p;
     let p2 = b.p;
     let p1 = Vec2::new(
