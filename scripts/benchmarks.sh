@@ -87,9 +87,12 @@ for (const r of rows) {
   console.log(`- ${r.linear_ns_per_vertex.toFixed(2)}, ${r.edges_ns_per_vertex.toFixed(2)}, ` +
     `${r.edges_ratio.toFixed(1)}×, ${r.edges_sequence_ratio.toFixed(1)}×`);
 }
-const worst = Math.max(...rows.map((r) => r.edges_ratio));
+const ratios = rows.map((r) => r.edges_ratio);
+const floors = rows.map((r) => r.linear_ns_per_vertex);
 console.log("");
-console.log(`The goal is judged on the quietest floor: ${worst.toFixed(1)}× at worst over these runs.`);
+console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)}–${Math.max(...ratios).toFixed(1)}× ` +
+  `with the floor at ${Math.min(...floors).toFixed(2)}–${Math.max(...floors).toFixed(2)} ns/vertex; ` +
+  "see [Speed: notes by date](#speed-notes-by-date) for runs with a faster floor.");
 '
   echo
   echo "Where the rest of the time goes (by count of what each pass reads and writes, and"
