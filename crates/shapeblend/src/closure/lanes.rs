@@ -435,50 +435,7 @@ fn directions_and_sums(
     s: &mut [f64],
 ) -> DirectionSums {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    directions_and_sums_body::<FMA>(da, rot, la, dl, w, t, c, s)
-}
-
-/// The body of [`directions_and_sums`], with or without fused multiply-adds.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn directions_and_sums_body<const FMA: bool>(
-    da: &[f64],
-    rot: &[f64],
-    la: &[f64],
-    dl: &[f64],
-    w: &[f64],
-    t: f64,
-    c: &mut [f64],
-    s: &mut [f64],
-) -> DirectionSums {
-    let (da, _) = da.as_chunks::<LANES>();
-    let (rot, _) = rot.as_chunks::<LANES>();
-    let (la, _) = la.as_chunks::<LANES>();
-    let (dl, _) = dl.as_chunks::<LANES>();
-    let (w, _) = w.as_chunks::<LANES>();
-    let (c, _) = c.as_chunks_mut::<LANES>();
-    let (s, _) = s.as_chunks_mut::<LANES>();
-    let mut sums = DirectionSums::new();
-    let mut far = [0.0_f64; LANES];
-    let rows = da.iter().zip(rot).zip(la).zip(dl).zip(w);
-    for (((((da, rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
-        for j in 0..LANES {
-            // Eq. 3–4 with eq. 8, and eq. 5.
-            let x = madd::<FMA>(t, rot[j], da[j]);
-            let (sn, cs) = if FMA {
-                trig::sin_cos_fused(x)
-            } else {
-                trig::sin_cos_reduced(x)
-            };
-            let lbar = madd::<FMA>(t, dl[j], la[j]);
-            c[j] = cs;
-            s[j] = sn;
-            sums.add::<FMA>(j, w[j], lbar, cs, sn);
-            far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
-        }
-    }
-    sums.far = far.iter().any(|&f| f != 0.0);
-    sums
+    direction_pass_body::<FMA, false>(da, rot, la, dl, w, t, c, s)
 }
 
 /// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then the
@@ -500,15 +457,18 @@ fn turned_directions_and_sums(
     s: &mut [f64],
 ) -> DirectionSums {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    turned_directions_and_sums_body::<FMA>(sc, ss, la, dl, w, t, c, s)
+    direction_pass_body::<FMA, true>(sc, ss, la, dl, w, t, c, s)
 }
 
-/// The body of [`turned_directions_and_sums`], with or without fused multiply-adds.
+/// The body of [`directions_and_sums`] (`TURN = false`: `(p, q) = (α̃_A, ρ + σ)`, directions
+/// from the sine and cosine of `t·q + p`) and of [`turned_directions_and_sums`] (`TURN = true`:
+/// `(p, q)` the steps' cosines and sines, the directions in `c`, `s` turned by them), with or
+/// without fused multiply-adds; then the sums of eq. 10–14.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn turned_directions_and_sums_body<const FMA: bool>(
-    sc: &[f64],
-    ss: &[f64],
+fn direction_pass_body<const FMA: bool, const TURN: bool>(
+    p: &[f64],
+    q: &[f64],
     la: &[f64],
     dl: &[f64],
     w: &[f64],
@@ -516,27 +476,42 @@ fn turned_directions_and_sums_body<const FMA: bool>(
     c: &mut [f64],
     s: &mut [f64],
 ) -> DirectionSums {
-    let (sc, _) = sc.as_chunks::<LANES>();
-    let (ss, _) = ss.as_chunks::<LANES>();
+    let (p, _) = p.as_chunks::<LANES>();
+    let (q, _) = q.as_chunks::<LANES>();
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
     let (w, _) = w.as_chunks::<LANES>();
     let (c, _) = c.as_chunks_mut::<LANES>();
     let (s, _) = s.as_chunks_mut::<LANES>();
     let mut sums = DirectionSums::new();
-    let rows = sc.iter().zip(ss).zip(la).zip(dl).zip(w);
-    for (((((sc, ss), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+    let mut far = [0.0_f64; LANES];
+    let rows = p.iter().zip(q).zip(la).zip(dl).zip(w);
+    for (((((p, q), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
-            // (c + i·s)·(sc + i·ss).
-            let (c0, s0) = (c[j], s[j]);
-            let cs = madd::<FMA>(c0, sc[j], -(s0 * ss[j]));
-            let sn = madd::<FMA>(c0, ss[j], s0 * sc[j]);
-            let lbar = madd::<FMA>(t, dl[j], la[j]);
+            let (sn, cs) = if TURN {
+                // (c + i·s)·(p + i·q).
+                let (c0, s0) = (c[j], s[j]);
+                (
+                    madd::<FMA>(c0, q[j], s0 * p[j]),
+                    madd::<FMA>(c0, p[j], -(s0 * q[j])),
+                )
+            } else {
+                // Eq. 3–4 with eq. 8.
+                let x = madd::<FMA>(t, q[j], p[j]);
+                far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
+                if FMA {
+                    trig::sin_cos_fused(x)
+                } else {
+                    trig::sin_cos_reduced(x)
+                }
+            };
+            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
             c[j] = cs;
             s[j] = sn;
             sums.add::<FMA>(j, w[j], lbar, cs, sn);
         }
     }
+    sums.far = far.iter().any(|&f| f != 0.0);
     sums
 }
 
@@ -712,8 +687,8 @@ mod tests {
         ];
         let [c0, s0, c1, s1] = &mut dirs;
         let (pa, fu) = (&p.da, &p.rot);
-        let plain = directions_and_sums_body::<false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c0, s0);
-        let fused = directions_and_sums_body::<true>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c1, s1);
+        let plain = direction_pass_body::<false, false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c0, s0);
+        let fused = direction_pass_body::<true, false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         for (x, y) in [
             (plain.e, fused.e),
@@ -723,12 +698,11 @@ mod tests {
             assert!(worst(&x, &y) <= 1e-12, "{x:?} vs {y:?}");
         }
         let steps = p.steps(0.01);
-        let plain = turned_directions_and_sums_body::<false>(
+        let plain = direction_pass_body::<false, true>(
             &steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c0, s0,
         );
-        let fused = turned_directions_and_sums_body::<true>(
-            &steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c1, s1,
-        );
+        let fused =
+            direction_pass_body::<true, true>(&steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         assert!(worst(&plain.f, &fused.f) <= 1e-12 && worst(&plain.g, &fused.g) <= 1e-12);
         // The walk, each lane from the origin.
@@ -765,11 +739,11 @@ mod tests {
         let matches = [false, true].map(|fma| {
             let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
             let b = if fma {
-                directions_and_sums_body::<true>(
+                direction_pass_body::<true, false>(
                     &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
                 )
             } else {
-                directions_and_sums_body::<false>(
+                direction_pass_body::<false, false>(
                     &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
                 )
             };
