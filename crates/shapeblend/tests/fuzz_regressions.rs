@@ -1,6 +1,11 @@
 //! Inputs found by fuzzing (`fuzz/`), kept as regression tests (numbered in order found).
 
 use kurbo::Point;
+
+/// The `correspond` fuzz target's generated rings (the same file, included by both).
+#[path = "common/generated_ring.rs"]
+mod generated_ring;
+use generated_ring::generated_ring;
 use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, Ring};
 
 /// Principal-axis placement at an absurd extrapolation (t = −1.5e30) tripped an internal
@@ -358,33 +363,6 @@ fn fuzzing_test_case_13() {
     }
 }
 
-/// The ring of the `correspond` fuzz target's generated mode: a wobbly circle of `count`
-/// vertices from 8 bytes (centre, size, rotation, two harmonics, jitter and orientation).
-fn generated_ring(g: [u8; 8], count: usize) -> Vec<Point> {
-    use kurbo::Vec2;
-    let centre = Vec2::new(g[0] as i8 as f64, g[1] as i8 as f64);
-    let size = ((g[2] as f64 - 128.0) / 8.0).exp2();
-    let rot = g[3] as f64 / 256.0 * std::f64::consts::TAU;
-    let (a2, a3) = (g[4] as i8 as f64 / 300.0, g[5] as i8 as f64 / 300.0);
-    let jitter = (g[6] >> 1) as f64 / 128.0;
-    let mut state = (g[7] as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) + 1;
-    let mut points: Vec<Point> = (0..count)
-        .map(|k| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
-            let t = (k as f64 + jitter * u) / count as f64 * std::f64::consts::TAU;
-            let r = size * (1.0 + a2 * (2.0 * t).sin() + a3 * (3.0 * t + rot).cos());
-            (centre + Vec2::from_angle(t + rot) * r).to_point()
-        })
-        .collect();
-    if g[6] & 1 != 0 {
-        points.reverse();
-    }
-    points
-}
-
 /// Two generated rings of 96 vertices with bending to the 100th power and `m_b = f64::MAX`:
 /// the works of the starts range from 6e56 to 8e66, and Maes' divide and conquer (the
 /// exhaustive search) missed the least work of the right start by 1.2e49 (2e-8 of it), below
@@ -396,8 +374,8 @@ fn fuzzing_test_case_14() {
     use shapeblend::correspond::{
         correspond, AngleUnit, BendMeasure, CorrespondOptions, LengthUnit, StartSearch, WorkParams,
     };
-    let a = generated_ring([0x32, 0xff, 0xff, 0x27, 0x00, 0x0a, 0x03, 0x00], 96);
-    let b = generated_ring([0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x09, 0x00], 96);
+    let a = generated_ring(&[0x32, 0xff, 0xff, 0x27, 0x00, 0x0a, 0x03, 0x00], 96);
+    let b = generated_ring(&[0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x09, 0x00], 96);
     let work = WorkParams {
         k_s: 0.0,
         e_s: 3.0,
