@@ -4,21 +4,26 @@
 //! floor every method is measured against. For each size the keys are the two poses of
 //! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
 //! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
-//! reused buffers ([`shapeblend::Blend::at_with`]) over and over. A batch runs at least 2 ms;
-//! batches of all methods are run in turn, 25 rounds, and the time reported is the fastest
-//! batch of each divided by its frames and by the vertex count (the minimum, because on a
-//! shared machine noise only adds time; taking turns puts every method under the same load). The
-//! incremental path of [`shapeblend::Blend::sequence`] is timed too, per frame of a
-//! 101-frame sequence, as `edges_sequence_ns_per_vertex`.
+//! reused buffers ([`shapeblend::Blend::at_into_slice`]) over and over. A batch runs at least
+//! 2 ms; batches of all methods are run in turn, 32 rounds, and the time reported is the
+//! fastest batch of each divided by its frames and by the vertex count (the minimum, because
+//! on a shared machine noise only adds time; taking turns puts every method under the same
+//! load). The rounds cycle through eight [`PLACEMENTS`] of the output within a memory page,
+//! because at some of them a frame runs up to twice as slowly for reasons of address
+//! arithmetic alone (most likely 4K aliasing of loads with earlier stores); the fastest placement is the method's time, and the
+//! slowest is reported beside it. The incremental path of [`shapeblend::Blend::sequence`] is
+//! timed too, per frame of a 101-frame sequence, as `edges_sequence_ns_per_vertex`.
 //!
-//! JSON: `{"results": [{"n": …, "linear_ns_per_vertex": …, "edges_ns_per_vertex": …,
-//! "edges_ratio": …, "edges_sequence_ns_per_vertex": …, …}, …]}` (wire and auto appear when
-//! the library has them).
+//! JSON: `{"results": [{"n": …, "placements": 8, "linear_ns_per_vertex": …,
+//! "linear_slowest_placement_ns_per_vertex": …, "edges_ns_per_vertex": …, "edges_ratio": …,
+//! "edges_slowest_placement_ns_per_vertex": …, "edges_sequence_ns_per_vertex": …, …}, …]}`
+//! (wire appears the same way).
 
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
+use kurbo::Point;
 use serde_json::{json, Value};
 use shapeblend::articulated::timing_limb;
 use shapeblend::{Blend, BlendOptions, Closure, Method, Ring, Scratch};
@@ -53,19 +58,57 @@ pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     ]
 }
 
-/// Seconds per call of each of `fs`: batches of each (sized to run at least [`BATCH_MS`]) are
-/// run in turn, [`ROUNDS`] rounds, and the fastest batch of each counts. Interleaving puts every method
-/// under the same machine load, which matters for the ratios on a shared machine.
-pub fn time_per_call(fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+/// Where, within a 4 KiB page, each timed frame is written: offsets in points (16 bytes).
+///
+/// A frame's speed depends on where its output sits relative to its inputs: at some offsets
+/// the processor appears to mistake loads for reloads of stores 4 KiB away (4K aliasing): it slowed
+/// the linear floor from 0.44 to 0.86 ns/vertex at 10⁴ vertices on the benchmark machine.
+/// Which offsets are slow depends on where the allocator put the keys, so every method is
+/// timed at all of these, spread over the page and over the four positions in a cache line.
+pub const PLACEMENTS: [usize; 8] = [0, 33, 66, 99, 132, 165, 198, 231];
+
+/// Points per 4 KiB page.
+const PAGE_POINTS: usize = 4096 / std::mem::size_of::<Point>();
+
+/// A buffer from which an output of `n` points can be cut at every offset of [`PLACEMENTS`]
+/// (counted from a page boundary).
+pub struct PlacedOutput {
+    buf: Vec<Point>,
+    start: usize,
+    n: usize,
+}
+
+impl PlacedOutput {
+    /// A buffer for outputs of `n` points.
+    pub fn new(n: usize) -> PlacedOutput {
+        let buf = vec![Point::ZERO; n + 2 * PAGE_POINTS];
+        let addr = buf.as_ptr() as usize;
+        let start = (4096 - addr % 4096) % 4096 / std::mem::size_of::<Point>();
+        PlacedOutput { buf, start, n }
+    }
+
+    /// The output at placement `p` (an index into [`PLACEMENTS`]).
+    pub fn at(&mut self, p: usize) -> &mut [Point] {
+        let from = self.start + PLACEMENTS[p % PLACEMENTS.len()];
+        &mut self.buf[from..from + self.n]
+    }
+}
+
+/// Seconds per call of each of `fs` at each placement (`f(p)` writes its output at
+/// placement `p`): batches of each (sized to run at least [`BATCH_MS`]) are run in turn,
+/// [`ROUNDS`] rounds that cycle through the placements, and the fastest batch of each
+/// method at each placement counts. Interleaving puts every method under the same machine
+/// load, which matters for the ratios on a shared machine.
+pub fn time_per_call(fs: &mut [&mut dyn FnMut(usize)]) -> Vec<[f64; PLACEMENTS.len()]> {
     let reps: Vec<usize> = fs
         .iter_mut()
         .map(|f| {
-            f();
+            f(0);
             let mut reps = 1usize;
             loop {
                 let start = Instant::now();
                 for _ in 0..reps {
-                    f();
+                    f(0);
                 }
                 if start.elapsed() >= Duration::from_millis(BATCH_MS) {
                     return reps;
@@ -74,36 +117,40 @@ pub fn time_per_call(fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
             }
         })
         .collect();
-    let mut best = vec![f64::INFINITY; fs.len()];
-    for _ in 0..ROUNDS {
+    let mut best = vec![[f64::INFINITY; PLACEMENTS.len()]; fs.len()];
+    for round in 0..ROUNDS {
+        let p = round % PLACEMENTS.len();
         for ((f, &r), b) in fs.iter_mut().zip(&reps).zip(best.iter_mut()) {
             let start = Instant::now();
             for _ in 0..r {
-                f();
+                f(p);
             }
-            *b = b.min(start.elapsed().as_secs_f64() / r as f64);
+            b[p] = b[p].min(start.elapsed().as_secs_f64() / r as f64);
         }
     }
     best
 }
 
-/// A closure computing one frame of `blend` at `t = 0.37` into reused buffers.
-fn frame_fn(blend: &Blend) -> impl FnMut() + '_ {
+/// A closure computing one frame of `blend` at `t = 0.37` into reused buffers, at the
+/// placement it is given.
+fn frame_fn(blend: &Blend) -> impl FnMut(usize) + '_ {
     let mut scratch = Scratch::default();
-    let mut points = Vec::with_capacity(blend.len());
-    move || {
-        let _ = black_box(blend.at_with(black_box(0.37), &mut scratch, &mut points));
+    let mut out = PlacedOutput::new(blend.len());
+    move |p| {
+        let _ = black_box(blend.at_into_slice(black_box(0.37), &mut scratch, out.at(p)));
     }
 }
 
-/// A closure computing a whole 101-frame [`Blend::sequence`].
-fn sequence_fn(blend: &Blend) -> impl FnMut() + '_ {
-    let mut points = Vec::with_capacity(blend.len());
-    move || {
+/// A closure computing a whole 101-frame [`Blend::sequence`], every frame at the placement
+/// it is given.
+fn sequence_fn(blend: &Blend) -> impl FnMut(usize) + '_ {
+    let mut out = PlacedOutput::new(blend.len());
+    move |p| {
+        let out = out.at(p);
         let mut seq = blend.sequence(SEQUENCE_FRAMES);
-        while let Some(r) = seq.next_into(&mut points) {
+        while let Some(r) = seq.next_into_slice(out) {
             let _ = black_box(r);
-            black_box(&points);
+            black_box(&*out);
         }
     }
 }
@@ -112,8 +159,9 @@ fn sequence_fn(blend: &Blend) -> impl FnMut() + '_ {
 /// preempted on a loaded machine (a scheduler slice is a few milliseconds).
 const BATCH_MS: u64 = 2;
 
-/// Rounds of batches; the fastest batch of each method counts.
-const ROUNDS: usize = 25;
+/// Rounds of batches, cycling through the [`PLACEMENTS`]; the fastest batch of each method
+/// at each placement counts.
+const ROUNDS: usize = 4 * PLACEMENTS.len();
 
 /// Frames of the timed sequence.
 const SEQUENCE_FRAMES: usize = 101;
@@ -144,29 +192,47 @@ fn bench_size(n: usize) -> Result<Value, Failure> {
             r.map_err(|e| from_lib(ctx, e))?;
         }
     }
-    let mut fns: Vec<Box<dyn FnMut() + '_>> = vec![Box::new(frame_fn(&linear))];
+    let mut fns: Vec<Box<dyn FnMut(usize) + '_>> = vec![Box::new(frame_fn(&linear))];
     for (_, blend) in &methods {
         fns.push(Box::new(frame_fn(blend)));
     }
     if let Some((_, e)) = edges {
         fns.push(Box::new(sequence_fn(e)));
     }
-    let mut refs: Vec<&mut dyn FnMut()> = fns.iter_mut().map(|f| f.as_mut() as _).collect();
+    let mut refs: Vec<&mut dyn FnMut(usize)> = fns.iter_mut().map(|f| f.as_mut() as _).collect();
     let secs = time_per_call(&mut refs);
-    let per_vertex = |s: f64| 1e9 * s / a.len() as f64;
-    let floor = per_vertex(secs[0]);
+    // The fastest and the slowest placement, ns per vertex (per frame for the sequence).
+    let per_vertex = |s: &[f64; PLACEMENTS.len()], frames: usize| {
+        let scale = 1e9 / (a.len() * frames) as f64;
+        let fastest = s.iter().copied().fold(f64::INFINITY, f64::min);
+        let slowest = s.iter().copied().fold(0.0, f64::max);
+        (fastest * scale, slowest * scale)
+    };
+    let (floor, floor_slowest) = per_vertex(&secs[0], 1);
     let mut row = serde_json::Map::new();
     row.insert("n".into(), json!(a.len()));
+    row.insert("placements".into(), json!(PLACEMENTS.len()));
     row.insert("linear_ns_per_vertex".into(), json!(floor));
-    for (k, (name, _)) in methods.iter().enumerate() {
-        let ns = per_vertex(secs[k + 1]);
+    row.insert(
+        "linear_slowest_placement_ns_per_vertex".into(),
+        json!(floor_slowest),
+    );
+    let mut insert = |name: &str, (ns, slowest): (f64, f64)| {
         row.insert(format!("{name}_ns_per_vertex"), json!(ns));
         row.insert(format!("{name}_ratio"), json!(ns / floor));
+        row.insert(
+            format!("{name}_slowest_placement_ns_per_vertex"),
+            json!(slowest),
+        );
+    };
+    for (k, (name, _)) in methods.iter().enumerate() {
+        insert(name, per_vertex(&secs[k + 1], 1));
     }
     if edges.is_some() {
-        let seq = per_vertex(secs[methods.len() + 1]) / SEQUENCE_FRAMES as f64;
-        row.insert("edges_sequence_ns_per_vertex".into(), json!(seq));
-        row.insert("edges_sequence_ratio".into(), json!(seq / floor));
+        insert(
+            "edges_sequence",
+            per_vertex(&secs[methods.len() + 1], SEQUENCE_FRAMES),
+        );
     }
     Ok(Value::Object(row))
 }

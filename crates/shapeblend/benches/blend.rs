@@ -5,6 +5,12 @@
 //!
 //! Inputs: the two poses of [`shapeblend::articulated::timing_limb`]. Run with
 //! `cargo bench -p shapeblend --bench blend`.
+//!
+//! The outputs sit wherever the allocator put them, and at some addresses relative to the
+//! keys a frame runs up to twice as slowly (most likely 4K aliasing; the linear floor at 10⁴
+//! vertices measured 0.44 or 0.86 ns/vertex depending on it). `shapeblend bench` times every
+//! method at eight placements of its output and reports the fastest and the slowest; prefer
+//! its ratios.
 
 use std::hint::black_box;
 use std::time::Duration;

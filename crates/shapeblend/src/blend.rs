@@ -461,40 +461,82 @@ impl Blend {
         self.at_with(t, &mut Scratch::default(), points)
     }
 
-    /// The in-between at `t`, written into `points` (cleared first), with the working buffers
-    /// of `scratch` reused: after the first call with a blend of the same size, an
-    /// edge-tweak frame allocates nothing. The result is the same as [`Blend::at`]'s.
+    /// The in-between at `t`, written into `points` (resized to the vertex count; cleared on
+    /// error), with the working buffers of `scratch` reused: after the first call with a blend
+    /// of the same size, an edge-tweak frame allocates nothing. The result is the same as
+    /// [`Blend::at`]'s.
     pub fn at_with(
         &self,
         t: f64,
         scratch: &mut Scratch,
         points: &mut Vec<Point>,
     ) -> Result<FrameDiagnostics> {
+        points.resize(self.len(), Point::ZERO);
+        let r = self.at_into_slice(t, scratch, points);
+        if r.is_err() {
+            points.clear();
+        }
+        r
+    }
+
+    /// The in-between at `t`, written into `out`, which must hold exactly [`Blend::len`]
+    /// points ([`Error::OutputLength`] otherwise; on any error its contents are unspecified).
+    /// For callers that keep frames in buffers of their own, such as one array of all the
+    /// frames of an animation:
+    ///
+    /// ```
+    /// use shapeblend::{Blend, BlendOptions, Ring, Scratch};
+    /// use kurbo::Point;
+    /// let a = Ring::new(vec![Point::new(0., 0.), Point::new(4., 0.), Point::new(4., 1.), Point::new(0., 1.)])?;
+    /// let b = Ring::new(vec![Point::new(0., 0.), Point::new(0., 4.), Point::new(-1., 4.), Point::new(-1., 0.)])?;
+    /// let blend = Blend::new(&a, &b, &BlendOptions::default())?;
+    /// let (frames, n) = (5, blend.len());
+    /// let mut all = vec![Point::ZERO; frames * n];
+    /// let mut scratch = Scratch::default();
+    /// for (k, out) in all.chunks_exact_mut(n).enumerate() {
+    ///     blend.at_into_slice(k as f64 / 4.0, &mut scratch, out)?;
+    /// }
+    /// assert_eq!(&all[4 * n..], blend.at(1.0)?.points.as_slice());
+    /// # Ok::<(), shapeblend::Error>(())
+    /// ```
+    pub fn at_into_slice(
+        &self,
+        t: f64,
+        scratch: &mut Scratch,
+        out: &mut [Point],
+    ) -> Result<FrameDiagnostics> {
+        if out.len() != self.len() {
+            return Err(Error::OutputLength {
+                expected: self.len(),
+                found: out.len(),
+            });
+        }
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
-                // (The lane kernel overwrites `points` in place when it has the right length,
-                // which saves clearing and refilling it.)
                 if let Some(lanes) = &self.lanes {
-                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, points) {
+                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out) {
                         return r;
                     }
                 }
+                // The plain path walks into a vector of its own.
+                let mut points = std::mem::take(&mut scratch.frame);
                 points.clear();
                 self.fill_directions(t, placement.frame_spin(t), scratch);
-                self.close_walk_place(t, placement, scratch, points)
+                let r = self.close_walk_place(t, placement, scratch, &mut points);
+                if r.is_ok() {
+                    out.copy_from_slice(&points);
+                }
+                scratch.frame = points;
+                r
             }
             _ => {
-                points.clear();
-                points.extend(
-                    self.a
-                        .points()
-                        .iter()
-                        .zip(self.b.points())
-                        .map(|(p, q)| p.lerp(*q, t)),
-                );
+                let keys = self.a.points().iter().zip(self.b.points());
+                for (o, (p, q)) in out.iter_mut().zip(keys) {
+                    *o = p.lerp(*q, t);
+                }
                 Ok(FrameDiagnostics::default())
             }
         }
@@ -508,7 +550,7 @@ impl Blend {
         t: f64,
         placement: &Placement,
         scratch: &mut Scratch,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
     ) -> Option<Result<FrameDiagnostics>> {
         let outcome = lanes.frame(t, &mut scratch.lanes, points, |sums| {
             placement.translation_from_sums(t, sums)
@@ -525,7 +567,7 @@ impl Blend {
         t: f64,
         placement: &Placement,
         scratch: &mut Scratch,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
     ) -> Option<Result<FrameDiagnostics>> {
         let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, |sums| {
             placement.translation_from_sums(t, sums)
@@ -539,12 +581,11 @@ impl Blend {
         outcome: LaneOutcome,
         t: f64,
         placement: &Placement,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
     ) -> Option<Result<FrameDiagnostics>> {
         let report = match outcome {
             LaneOutcome::OutOfRange => return None,
             LaneOutcome::Singular => {
-                points.clear();
                 return Some(Err(Error::ClosureSingular {
                     contour: self.contour,
                     t,
@@ -920,6 +961,8 @@ pub struct Scratch {
     wire: WireScratch,
     stats: Option<WalkStats>,
     lanes: LaneScratch,
+    /// The plain path's vertices for [`Blend::at_into_slice`].
+    frame: Vec<Point>,
 }
 
 /// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
@@ -1012,11 +1055,31 @@ impl<'a> Sequence<'a> {
         }
     }
 
-    /// The next frame written into `points` (cleared first): its `t` and diagnostics, or
-    /// `None` after the last frame. Reusing `points` makes a whole sequence allocation-free.
+    /// The next frame written into `points` (resized to the vertex count; cleared on error):
+    /// its `t` and diagnostics, or `None` after the last frame. Reusing `points` makes a
+    /// whole sequence allocation-free.
     pub fn next_into(
         &mut self,
         points: &mut Vec<Point>,
+    ) -> Option<Result<(f64, FrameDiagnostics)>> {
+        if self.next >= self.count {
+            return None;
+        }
+        points.resize(self.blend.len(), Point::ZERO);
+        let r = self.next_into_slice(points)?;
+        if r.is_err() {
+            points.clear();
+        }
+        Some(r)
+    }
+
+    /// The next frame written into `out`, which must hold exactly [`Blend::len`] points
+    /// ([`Error::OutputLength`] otherwise, and the frame is skipped; on any error the contents
+    /// of `out` are unspecified), as [`Blend::at_into_slice`] does; `None` after the last
+    /// frame.
+    pub fn next_into_slice(
+        &mut self,
+        out: &mut [Point],
     ) -> Option<Result<(f64, FrameDiagnostics)>> {
         if self.next >= self.count {
             return None;
@@ -1025,27 +1088,40 @@ impl<'a> Sequence<'a> {
         self.next += 1;
         let t = self.time(k);
         let blend = self.blend;
+        if out.len() != blend.len() {
+            return Some(Err(Error::OutputLength {
+                expected: blend.len(),
+                found: out.len(),
+            }));
+        }
         let resync = k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count;
         if let (Some(steps), Some(lanes), Some(placement), false) =
             (&self.lane_steps, &blend.lanes, &blend.placement, resync)
         {
             let scratch = &mut self.scratch;
-            if let Some(r) = blend.lane_frame_stepped(lanes, steps, t, placement, scratch, points) {
+            if let Some(r) = blend.lane_frame_stepped(lanes, steps, t, placement, scratch, out) {
                 return Some(r.map(|d| (t, d)));
             }
         }
         let exact = self.step.is_empty() || resync;
         let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
-            return Some(blend.at_with(t, &mut self.scratch, points).map(|d| (t, d)));
+            return Some(
+                blend
+                    .at_into_slice(t, &mut self.scratch, out)
+                    .map(|d| (t, d)),
+            );
         };
         for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
             *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
         }
-        Some(
-            blend
-                .close_walk_place(t, placement, &mut self.scratch, points)
-                .map(|d| (t, d)),
-        )
+        let mut points = std::mem::take(&mut self.scratch.frame);
+        points.clear();
+        let r = blend.close_walk_place(t, placement, &mut self.scratch, &mut points);
+        if r.is_ok() {
+            out.copy_from_slice(&points);
+        }
+        self.scratch.frame = points;
+        Some(r.map(|d| (t, d)))
     }
 }
 
@@ -1182,6 +1258,87 @@ mod tests {
             assert_eq!(points, exact.points);
             assert_eq!(d, exact.diagnostics);
         }
+    }
+
+    #[test]
+    fn frames_written_into_slices_equal_frames_in_vectors() {
+        let cases = [
+            (BlendOptions::default(), 0.37),
+            (
+                BlendOptions {
+                    method: Method::Linear,
+                    ..BlendOptions::default()
+                },
+                0.37,
+            ),
+            (
+                BlendOptions {
+                    closure: Closure::Wire,
+                    ..BlendOptions::default()
+                },
+                0.37,
+            ),
+            // The lane kernel (above) and the plain path it falls back to beyond the range
+            // of its sine and cosine.
+            (
+                BlendOptions {
+                    closure: Closure::EdgeTweak,
+                    turns: 1,
+                    ..BlendOptions::default()
+                },
+                1e6,
+            ),
+        ];
+        for (options, t) in &cases {
+            let blend = arm_blend(options, 3);
+            let n = blend.len();
+            let exact = blend.at(*t).unwrap();
+            let mut scratch = Scratch::default();
+            // An odd offset into a larger buffer, whose other points must stay untouched.
+            let mut buf = vec![Point::new(-7.0, 7.0); n + 13];
+            let d = blend
+                .at_into_slice(*t, &mut scratch, &mut buf[5..5 + n])
+                .unwrap();
+            assert_eq!(&buf[5..5 + n], exact.points.as_slice());
+            assert_eq!(d, exact.diagnostics);
+            assert!(buf[..5]
+                .iter()
+                .chain(&buf[5 + n..])
+                .all(|p| *p == Point::new(-7.0, 7.0)));
+            let short = blend.at_into_slice(*t, &mut scratch, &mut buf[..n - 1]);
+            assert_eq!(
+                short,
+                Err(Error::OutputLength {
+                    expected: n,
+                    found: n - 1
+                })
+            );
+            // Sequences: the same frames into a slice as into a vector.
+            let mut seq = blend.sequence(40);
+            let mut vec_seq = blend.sequence(40);
+            let mut points = Vec::new();
+            while let Some(r) = seq.next_into_slice(&mut buf[..n]) {
+                let (ts, ds) = r.unwrap();
+                let (tv, dv) = vec_seq.next_into(&mut points).unwrap().unwrap();
+                assert_eq!((ts, ds), (tv, dv));
+                assert_eq!(&buf[..n], points.as_slice());
+            }
+            assert!(vec_seq.next_into(&mut points).is_none());
+            let mut seq = blend.sequence(3);
+            let wrong = seq.next_into_slice(&mut buf[..n + 1]).unwrap();
+            assert!(matches!(wrong, Err(Error::OutputLength { found, .. }) if found == n + 1));
+        }
+    }
+
+    #[test]
+    fn vectors_are_resized_to_the_frame_and_cleared_on_error() {
+        let blend = arm_blend(&BlendOptions::default(), 2);
+        let mut scratch = Scratch::default();
+        let mut points = vec![Point::ZERO; 3 * blend.len()];
+        blend.at_with(0.5, &mut scratch, &mut points).unwrap();
+        assert_eq!(points, blend.at(0.5).unwrap().points);
+        assert!(blend.at_with(f64::NAN, &mut scratch, &mut points).is_err());
+        assert!(points.is_empty());
     }
 
     #[test]
@@ -1451,7 +1608,7 @@ mod tests {
         let placement = blend.placement.as_ref().unwrap();
         let t = 1e6;
         let mut scratch = Scratch::default();
-        let mut points = Vec::new();
+        let mut points = vec![Point::ZERO; 20];
         assert!(blend
             .lane_frame(lanes, t, placement, &mut scratch, &mut points)
             .is_none());

@@ -184,6 +184,14 @@ pub enum Error {
     /// The blend parameter is not a finite number.
     #[error("t = {0} is not a finite number")]
     NonFiniteT(f64),
+    /// A frame was asked into a buffer of the wrong length.
+    #[error("frame buffer holds {found} points, the blend has {expected} vertices")]
+    OutputLength {
+        /// The blend's vertex count.
+        expected: usize,
+        /// The buffer's length.
+        found: usize,
+    },
 }
 
 /// The library's result type.

@@ -197,15 +197,15 @@ impl LaneTweak {
         Some(plan)
     }
 
-    /// The edge-tweak in-between at `t`, written into `points` (resized to the vertex
-    /// count): placed by `translate` when it gives the translation from the walk's sums
+    /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
+    /// vertex count; not reached otherwise): placed by `translate` when it gives the translation from the walk's sums
     /// (the vertices are then `P_i + translation`), otherwise unplaced, starting at the
     /// origin.
     pub(crate) fn frame(
         &self,
         t: f64,
         scratch: &mut LaneScratch,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
     ) -> LaneOutcome {
         let len = self.m * LANES;
@@ -248,7 +248,7 @@ impl LaneTweak {
         t: f64,
         steps: &LaneSteps,
         scratch: &mut LaneScratch,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
     ) -> Option<LaneOutcome> {
         let previous = scratch.directions_at?;
@@ -278,7 +278,7 @@ impl LaneTweak {
         t: f64,
         sums: &DirectionSums,
         scratch: &mut LaneScratch,
-        points: &mut Vec<Point>,
+        points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
     ) -> LaneOutcome {
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
@@ -303,10 +303,7 @@ impl LaneTweak {
         // (every entry of both is overwritten).
         let m = self.m;
         let full = self.n / m;
-        if points.len() != self.n {
-            points.clear();
-            points.resize(self.n, Point::ZERO);
-        }
+        assert_eq!(points.len(), self.n, "the callers size the output");
         scratch.tail.resize((LANES - full) * m, Point::ZERO);
         let mut lanes_out = points[..full * m]
             .chunks_exact_mut(m)
@@ -609,8 +606,13 @@ fn walk_body<const FMA: bool>(
             perimeter[j] += length.abs();
             let (a, l) = (tweak.abs(), lbar.abs());
             let larger = a * rel_den[j] > rel_num[j] * l;
-            rel_num[j] = if larger { a } else { rel_num[j] };
-            rel_den[j] = if larger { l } else { rel_den[j] };
+            let (num, den) = if larger {
+                (a, l)
+            } else {
+                (rel_num[j], rel_den[j])
+            };
+            rel_num[j] = num;
+            rel_den[j] = den;
             max_change[j] = if a > max_change[j] { a } else { max_change[j] };
             non_positive[j] += if length > 0.0 { 0.0 } else { 1.0 };
             px[j] = nx;
