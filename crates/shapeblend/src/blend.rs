@@ -26,7 +26,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
-use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak};
+use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak, WalkSums};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
     AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
@@ -517,7 +517,7 @@ impl Blend {
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
                 if let Some(lanes) = &self.lanes {
-                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out) {
+                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out, None) {
                         return r;
                     }
                 }
@@ -542,8 +542,10 @@ impl Blend {
         }
     }
 
-    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]); `None` when some
-    /// direction is beyond the range of its sine and cosine (the plain path then computes it).
+    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]), looking `ahead`
+    /// to the next frame of a sequence when asked (see [`LaneTweak::frame`]); `None` when
+    /// some direction is beyond the range of its sine and cosine (the plain path then
+    /// computes it).
     fn lane_frame(
         &self,
         lanes: &LaneTweak,
@@ -551,15 +553,20 @@ impl Blend {
         placement: &Placement,
         scratch: &mut Scratch,
         points: &mut [Point],
+        ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        let outcome = lanes.frame(t, &mut scratch.lanes, points, |sums| {
-            placement.translation_from_sums(t, sums)
-        });
-        self.lane_diagnostics(outcome, t, placement, points)
+        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
+        match lanes.frame(t, &mut scratch.lanes, points, translate, ahead) {
+            // Folded, and its directions were turned ahead: again without looking ahead.
+            LaneOutcome::Recompute => self.lane_frame(lanes, t, placement, scratch, points, None),
+            outcome => self.lane_diagnostics(outcome, t, placement, points),
+        }
     }
 
     /// [`Blend::lane_frame`] from the previous frame of a sequence, its directions turned by
-    /// `steps`; `None` when `scratch` holds no such frame.
+    /// `steps`; `None` when `scratch` holds no such frame, or when the frame folds after its
+    /// directions were turned `ahead`.
+    #[allow(clippy::too_many_arguments)]
     fn lane_frame_stepped(
         &self,
         lanes: &LaneTweak,
@@ -568,10 +575,11 @@ impl Blend {
         placement: &Placement,
         scratch: &mut Scratch,
         points: &mut [Point],
+        ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, |sums| {
-            placement.translation_from_sums(t, sums)
-        })?;
+        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
+        let outcome =
+            lanes.frame_stepped(t, steps, &mut scratch.lanes, points, translate, ahead)?;
         self.lane_diagnostics(outcome, t, placement, points)
     }
 
@@ -584,7 +592,7 @@ impl Blend {
         points: &mut [Point],
     ) -> Option<Result<FrameDiagnostics>> {
         let report = match outcome {
-            LaneOutcome::OutOfRange => return None,
+            LaneOutcome::OutOfRange | LaneOutcome::Recompute => return None,
             LaneOutcome::Singular => {
                 return Some(Err(Error::ClosureSingular {
                     contour: self.contour,
@@ -1044,6 +1052,12 @@ impl<'a> Sequence<'a> {
         }
     }
 
+    /// Whether frame `k` recomputes its directions exactly (every [`RESYNC_PERIOD`] frames
+    /// and the last).
+    fn resyncs(&self, k: usize) -> bool {
+        k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count
+    }
+
     /// The parameter of frame `k`, as [`frame_times`] gives it.
     fn time(&self, k: usize) -> f64 {
         if self.count <= 1 {
@@ -1094,12 +1108,21 @@ impl<'a> Sequence<'a> {
                 found: out.len(),
             }));
         }
-        let resync = k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count;
-        if let (Some(steps), Some(lanes), Some(placement), false) =
-            (&self.lane_steps, &blend.lanes, &blend.placement, resync)
+        let resync = self.resyncs(k);
+        if let (Some(steps), Some(lanes), Some(placement)) =
+            (&self.lane_steps, &blend.lanes, &blend.placement)
         {
+            // The walk of this frame sums step 1 of the next one, unless that one re-syncs.
+            let next = k + 1;
+            let ahead =
+                (next < self.count && !self.resyncs(next)).then(|| (steps, self.time(next)));
             let scratch = &mut self.scratch;
-            if let Some(r) = blend.lane_frame_stepped(lanes, steps, t, placement, scratch, out) {
+            let r = if resync {
+                blend.lane_frame(lanes, t, placement, scratch, out, ahead)
+            } else {
+                blend.lane_frame_stepped(lanes, steps, t, placement, scratch, out, ahead)
+            };
+            if let Some(r) = r {
                 return Some(r.map(|d| (t, d)));
             }
         }
@@ -1610,7 +1633,7 @@ mod tests {
         let mut scratch = Scratch::default();
         let mut points = vec![Point::ZERO; 20];
         assert!(blend
-            .lane_frame(lanes, t, placement, &mut scratch, &mut points)
+            .lane_frame(lanes, t, placement, &mut scratch, &mut points, None)
             .is_none());
         let frame = blend.at(t).unwrap();
         assert_eq!(frame.points.len(), 20);
@@ -1636,17 +1659,33 @@ mod tests {
         let mut points = Vec::new();
         // No previous frame, or one at the wrong t: refused.
         assert!(blend
-            .lane_frame_stepped(lanes, &steps, 0.31, placement, &mut scratch, &mut points)
+            .lane_frame_stepped(
+                lanes,
+                &steps,
+                0.31,
+                placement,
+                &mut scratch,
+                &mut points,
+                None
+            )
             .is_none());
         blend.at_with(0.3, &mut scratch, &mut points).unwrap();
         assert!(blend
-            .lane_frame_stepped(lanes, &steps, 0.5, placement, &mut scratch, &mut points)
+            .lane_frame_stepped(
+                lanes,
+                &steps,
+                0.5,
+                placement,
+                &mut scratch,
+                &mut points,
+                None
+            )
             .is_none());
         // Thirty steps from t = 0.3, each against an independent frame.
         for k in 1..=30 {
             let t = 0.3 + 0.01 * k as f64;
             let d = blend
-                .lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut points)
+                .lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut points, None)
                 .expect("the previous frame is in the scratch")
                 .unwrap();
             let exact = blend.at(t).unwrap();
@@ -1660,5 +1699,95 @@ mod tests {
             assert!((d.closure_gap - exact.diagnostics.closure_gap).abs() <= 1e-12 * size);
             assert_eq!(d.non_positive_edges, exact.diagnostics.non_positive_edges);
         }
+    }
+
+    #[test]
+    fn sequences_looking_ahead_give_the_frames_of_separate_passes() {
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = arm_blend(&options, 3);
+        let (lanes, placement) = (
+            blend.lanes.as_ref().unwrap(),
+            blend.placement.as_ref().unwrap(),
+        );
+        // 70 frames: re-syncs at 0, 32, 64 and 69, looked-ahead frames between them.
+        let count = 70;
+        let steps = lanes.steps(1.0 / (count - 1) as f64);
+        let mut seq = blend.sequence(count);
+        let mut scratch = Scratch::default();
+        let n = blend.len();
+        let (mut got, mut want) = (vec![Point::ZERO; n], vec![Point::ZERO; n]);
+        for k in 0..count {
+            let (t, d) = seq.next_into_slice(&mut got).unwrap().unwrap();
+            // The same frame in separate passes: exact directions at the re-syncs, else the
+            // previous frame's turned in their own pass.
+            let r = if k % RESYNC_PERIOD == 0 || k + 1 == count {
+                blend.lane_frame(lanes, t, placement, &mut scratch, &mut want, None)
+            } else {
+                blend.lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut want, None)
+            };
+            assert_eq!(r.unwrap().unwrap(), d, "frame {k}");
+            assert_eq!(got, want, "frame {k}");
+        }
+    }
+
+    #[test]
+    fn a_folded_frame_that_looked_ahead_is_computed_again() {
+        // t = 3 folds edges (see above); looking ahead loses the directions the first
+        // folded edge is found by, so the kernel asks for the frame again.
+        let (a, b) = (star(61, 0.3, 0.0, 1.0), star(61, 0.45, 2.0, 0.5));
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        let blend = Blend::new(&a, &b, &options).unwrap();
+        let (lanes, placement) = (
+            blend.lanes.as_ref().unwrap(),
+            blend.placement.as_ref().unwrap(),
+        );
+        let steps = lanes.steps(0.01);
+        let t = 3.0;
+        let mut scratch = Scratch::default();
+        let mut points = vec![Point::ZERO; blend.len()];
+        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
+        let outcome = lanes.frame(
+            t,
+            &mut scratch.lanes,
+            &mut points,
+            translate,
+            Some((&steps, t + 0.01)),
+        );
+        assert!(matches!(outcome, LaneOutcome::Recompute));
+        let ahead = blend
+            .lane_frame(
+                lanes,
+                t,
+                placement,
+                &mut scratch,
+                &mut points,
+                Some((&steps, t + 0.01)),
+            )
+            .unwrap()
+            .unwrap();
+        let mut plain = vec![Point::ZERO; blend.len()];
+        let d = blend
+            .lane_frame(
+                lanes,
+                t,
+                placement,
+                &mut Scratch::default(),
+                &mut plain,
+                None,
+            )
+            .unwrap()
+            .unwrap();
+        assert!(
+            d.non_positive_edges > 0,
+            "no folded edge: the test does not test"
+        );
+        assert_eq!(ahead, d);
+        assert_eq!(points, plain);
     }
 }

@@ -20,7 +20,7 @@
 //!    where the lanes before it end, lane 0 at the origin.
 //! 3. **Walk.** Each lane applies eq. 17 and walks (eq. 18) from its start, writing the
 //!    vertices in ring order and summing the area moments `Σ P_i × P_{i+1}` and
-//!    `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area centroid), the perimeter `Σ |L_i|`
+//!    `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area centroid), the largest tweak
 //!    and the diagnostics.
 //! 4. **Place.** When the angle line turns no vertex (`mean`: its rotation is already in
 //!    the spin, section 3) the anchor follows from the sums, and a last pass moves the
@@ -67,6 +67,9 @@ pub(crate) struct LaneTweak {
     dl: Vec<f64>,
     /// Scaled weights `L_ABi² / max L_AB²` (eq. 7).
     w: Vec<f64>,
+    /// The keys' perimeters `Σ L_A`, `Σ L_B`, stored units.
+    perimeter_a: f64,
+    perimeter_b: f64,
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
@@ -79,6 +82,9 @@ pub(crate) struct LaneScratch {
     tail: Vec<Point>,
     /// The `t` of the directions in `c` and `s`, when they are those of a frame.
     directions_at: Option<f64>,
+    /// The step-1 sums of the next frame of a sequence, at the `t` given, when the last walk
+    /// turned the directions ahead to it (see [`LaneTweak::frame_stepped`]).
+    ahead: Option<(f64, DirectionSums)>,
 }
 
 /// Per-edge unit rotations for a sequence of frames `dt` apart, row by row.
@@ -96,8 +102,9 @@ pub(crate) struct WalkSums<'a> {
     area2: f64,
     /// `Σ (P_i + P_{i+1})·(P_i × P_{i+1})`, both coordinates (6·area·centroid), stored units.
     moment: Vec2,
-    /// `Σ |L_i|`, stored units.
-    perimeter: f64,
+    /// An upper bound on the perimeter `Σ |L_i|`, stored units:
+    /// `|1 − t|·Σ L_A + |t|·Σ L_B + n·max |S_i|` (eq. 5 and the triangle inequality).
+    perimeter_bound: f64,
     /// The vertices, stored units, `P_0` at the origin.
     unplaced: &'a [Point],
     /// The stored units' size in real units.
@@ -120,13 +127,28 @@ impl WalkSums<'_> {
     }
 
     /// The area centroid, or `None` for a flat polygon (`|A| ≤ 10⁻¹⁴·perimeter²`, the rule
-    /// of [`crate::ring::DEGENERATE_AREA`]).
+    /// of [`crate::ring::DEGENERATE_AREA`], with the perimeter of the vertices as
+    /// [`crate::placement`] measures it; decided by the walk's bound on it when that
+    /// suffices, as it does for any polygon that is not nearly flat).
     pub(crate) fn centroid(&self) -> Option<Point> {
         let area = 0.5 * self.area2;
-        let flat = self.unplaced.len() < 3
-            || area.is_nan()
-            || area.abs() <= DEGENERATE_AREA * self.perimeter * self.perimeter;
-        (!flat).then(|| (self.moment * (self.scale / (3.0 * self.area2))).to_point())
+        let n = self.unplaced.len();
+        if n < 3 || area.is_nan() {
+            return None;
+        }
+        // The margin covers the rounding of the bound's terms.
+        let bound = self.perimeter_bound * (1.0 + 1e-6);
+        if area.abs() <= DEGENERATE_AREA * bound * bound {
+            let p = self.unplaced;
+            let mut per = (p[0] - p[n - 1]).hypot();
+            for w in p.windows(2) {
+                per += (w[1] - w[0]).hypot();
+            }
+            if area.abs() <= DEGENERATE_AREA * per * per {
+                return None;
+            }
+        }
+        Some((self.moment * (self.scale / (3.0 * self.area2))).to_point())
     }
 }
 
@@ -153,6 +175,9 @@ pub(crate) enum LaneOutcome {
     OutOfRange,
     /// Eq. 9 is singular.
     Singular,
+    /// The frame folds and was walked with the directions turned ahead to the next frame,
+    /// so its first folded edge cannot be found: compute it again without looking ahead.
+    Recompute,
     /// The frame is written.
     Done(LaneReport),
 }
@@ -185,6 +210,8 @@ impl LaneTweak {
             la: vec![0.0; m * LANES],
             dl: vec![0.0; m * LANES],
             w: vec![0.0; m * LANES],
+            perimeter_a: la.iter().map(|l| l.abs() * inv).sum(),
+            perimeter_b: lb.iter().map(|l| l.abs() * inv).sum(),
         };
         for (i, w) in tweak.scaled_weights().enumerate().take(n) {
             let r = (i % m) * LANES + i / m;
@@ -201,17 +228,24 @@ impl LaneTweak {
     /// vertex count; not reached otherwise): placed by `translate` when it gives the translation from the walk's sums
     /// (the vertices are then `P_i + translation`), otherwise unplaced, starting at the
     /// origin.
+    ///
+    /// With `ahead = Some((steps, t_next))` the walk also turns every direction by its step
+    /// and sums step 1 of the frame at `t_next` (the next frame of a sequence, `steps.dt`
+    /// later), which [`LaneTweak::frame_stepped`] then starts from: one pass over the edges
+    /// fewer per frame.
     pub(crate) fn frame(
         &self,
         t: f64,
         scratch: &mut LaneScratch,
         points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         let len = self.m * LANES;
         scratch.c.resize(len, 0.0);
         scratch.s.resize(len, 0.0);
         scratch.directions_at = None;
+        scratch.ahead = None;
         // Step 1.
         let sums = directions_and_sums(
             &self.da,
@@ -227,7 +261,7 @@ impl LaneTweak {
             return LaneOutcome::OutOfRange;
         }
         scratch.directions_at = Some(t);
-        self.finish(t, &sums, scratch, points, translate)
+        self.finish(t, &sums, scratch, points, translate, ahead)
     }
 
     /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
@@ -241,8 +275,10 @@ impl LaneTweak {
     /// (at `t − steps.dt`, left in `scratch` by the last call), each turned by its step: a
     /// complex multiplication per edge instead of a sine and a cosine (each step adds about
     /// one rounding error to a direction; [`crate::Sequence`] recomputes them every
-    /// [`crate::RESYNC_PERIOD`] frames). `None` when `scratch` holds no directions at
-    /// `t − steps.dt` (within 10⁻⁹).
+    /// [`crate::RESYNC_PERIOD`] frames). When the last call looked ahead to `t`, its walk
+    /// already turned them and summed step 1, and this frame starts at step 2. `None` when
+    /// `scratch` holds no directions at `t − steps.dt` (within 10⁻⁹) or at `t`. `ahead` is
+    /// as for [`LaneTweak::frame`].
     pub(crate) fn frame_stepped(
         &self,
         t: f64,
@@ -250,26 +286,35 @@ impl LaneTweak {
         scratch: &mut LaneScratch,
         points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<LaneOutcome> {
-        let previous = scratch.directions_at?;
         let len = self.m * LANES;
-        if (previous + steps.dt - t).abs() > 1e-9 || scratch.c.len() != len || steps.c.len() != len
-        {
+        if scratch.c.len() != len || steps.c.len() != len {
             return None;
         }
-        scratch.directions_at = None;
-        let sums = turned_directions_and_sums(
-            &steps.c,
-            &steps.s,
-            &self.la,
-            &self.dl,
-            &self.w,
-            t,
-            &mut scratch.c,
-            &mut scratch.s,
-        );
-        scratch.directions_at = Some(t);
-        Some(self.finish(t, &sums, scratch, points, translate))
+        let sums = match scratch.ahead.take() {
+            Some((at, sums)) if at == t && scratch.directions_at == Some(t) => sums,
+            _ => {
+                let previous = scratch.directions_at?;
+                if (previous + steps.dt - t).abs() > 1e-9 {
+                    return None;
+                }
+                scratch.directions_at = None;
+                let sums = turned_directions_and_sums(
+                    &steps.c,
+                    &steps.s,
+                    &self.la,
+                    &self.dl,
+                    &self.w,
+                    t,
+                    &mut scratch.c,
+                    &mut scratch.s,
+                );
+                scratch.directions_at = Some(t);
+                sums
+            }
+        };
+        Some(self.finish(t, &sums, scratch, points, translate, ahead))
     }
 
     /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`.
@@ -280,6 +325,7 @@ impl LaneTweak {
         scratch: &mut LaneScratch,
         points: &mut [Point],
         translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
         let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
@@ -310,17 +356,37 @@ impl LaneTweak {
             .chain(scratch.tail.chunks_exact_mut(m));
         let out: [&mut [Point]; LANES] =
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
-        let lanes = walk(
-            &self.la,
-            &self.dl,
-            &self.w,
-            &scratch.c,
-            &scratch.s,
-            t,
-            mu,
-            (sx, sy),
-            out,
-        );
+        let lanes = match ahead {
+            None => walk(
+                &self.la,
+                &self.dl,
+                &self.w,
+                &mut scratch.c,
+                &mut scratch.s,
+                (&[], &[]),
+                (t, t),
+                mu,
+                (sx, sy),
+                out,
+            ),
+            Some((steps, t_next)) => {
+                let lanes = walk_turning_ahead(
+                    &self.la,
+                    &self.dl,
+                    &self.w,
+                    &mut scratch.c,
+                    &mut scratch.s,
+                    (&steps.c, &steps.s),
+                    (t, t_next),
+                    mu,
+                    (sx, sy),
+                    out,
+                );
+                scratch.directions_at = Some(t_next);
+                scratch.ahead = Some((t_next, lanes.ahead.clone()));
+                lanes
+            }
+        };
         let valid = self.n - full * m;
         points[full * m..].copy_from_slice(&scratch.tail[..valid]);
         let mut max_relative = 0.0_f64;
@@ -333,15 +399,24 @@ impl LaneTweak {
         // Every pad has length exactly zero, so it is counted once.
         let pads = self.m * LANES - self.n;
         let non_positive = (lanes.non_positive.iter().sum::<f64>() as usize).saturating_sub(pads);
+        if non_positive > 0 && ahead.is_some() {
+            // The directions of this frame are gone (turned ahead).
+            scratch.directions_at = None;
+            scratch.ahead = None;
+            return LaneOutcome::Recompute;
+        }
         let first_non_positive = (non_positive > 0)
             .then(|| self.first_non_positive(scratch, t, mu))
             .flatten();
         // Step 4.
         let scale = self.scale;
+        let max_change = lanes.max_change.iter().copied().fold(0.0, f64::max);
         let sums = WalkSums {
             area2: total(&lanes.area2),
             moment: Vec2::new(total(&lanes.moment_x), total(&lanes.moment_y)),
-            perimeter: total(&lanes.perimeter),
+            perimeter_bound: (1.0 - t).abs() * self.perimeter_a
+                + t.abs() * self.perimeter_b
+                + self.n as f64 * max_change,
             unplaced: points,
             scale,
         };
@@ -350,7 +425,7 @@ impl LaneTweak {
         LaneOutcome::Done(LaneReport {
             gap: gap * scale,
             max_relative,
-            max_change: lanes.max_change.iter().copied().fold(0.0, f64::max) * scale,
+            max_change: max_change * scale,
             non_positive,
             first_non_positive,
             placed: shift.is_some(),
@@ -379,7 +454,15 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
+/// The direction `(c, s)` turned by the unit rotation `(p, q)`: `(c + i·s)·(p + i·q)`, as
+/// `(sine, cosine)`.
+#[inline(always)]
+fn turn<const FMA: bool>(c: f64, s: f64, p: f64, q: f64) -> (f64, f64) {
+    (madd::<FMA>(c, q, s * p), madd::<FMA>(c, p, -(s * q)))
+}
+
 /// Per-lane sums of step 1.
+#[derive(Clone, Debug)]
 struct DirectionSums {
     e: [f64; LANES],
     f: [f64; LANES],
@@ -486,12 +569,7 @@ fn direction_pass_body<const FMA: bool, const TURN: bool>(
     for (((((p, q), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
             let (sn, cs) = if TURN {
-                // (c + i·s)·(p + i·q).
-                let (c0, s0) = (c[j], s[j]);
-                (
-                    madd::<FMA>(c0, q[j], s0 * p[j]),
-                    madd::<FMA>(c0, p[j], -(s0 * q[j])),
-                )
+                turn::<FMA>(c[j], s[j], p[j], q[j])
             } else {
                 // Eq. 3–4 with eq. 8.
                 let x = madd::<FMA>(t, q[j], p[j]);
@@ -517,15 +595,16 @@ struct LaneWalk {
     area2: [f64; LANES],
     moment_x: [f64; LANES],
     moment_y: [f64; LANES],
-    perimeter: [f64; LANES],
     /// The largest `|S_i| / |L̄_i|` as a fraction, so that no edge divides.
     rel_num: [f64; LANES],
     rel_den: [f64; LANES],
     max_change: [f64; LANES],
     non_positive: [f64; LANES],
+    /// Step 1 of the next frame, when the walk turned the directions ahead.
+    ahead: DirectionSums,
 }
 
-/// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `q`.
+/// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out`.
 #[multiversion(targets(
     "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
     "x86_64+avx2+fma+avx",
@@ -536,27 +615,54 @@ fn walk(
     la: &[f64],
     dl: &[f64],
     w: &[f64],
-    c: &[f64],
-    s: &[f64],
-    t: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+    steps: (&[f64], &[f64]),
+    t: (f64, f64),
     mu: (f64, f64),
     start: ([f64; LANES], [f64; LANES]),
     out: [&mut [Point]; LANES],
 ) -> LaneWalk {
     const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    walk_body::<FMA>(la, dl, w, c, s, t, mu, start, out)
+    walk_body::<FMA, false>(la, dl, w, c, s, steps, t, mu, start, out)
 }
 
-/// The body of [`walk`], with or without fused multiply-adds.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn walk_body<const FMA: bool>(
+/// [`walk`], and each direction in `c`, `s` turned by its step `steps` once it is used, with
+/// the sums of step 1 at `t.1` (the next frame of a sequence).
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+    "x86_64+avx2+fma+avx",
+    "aarch64+neon"
+))]
+#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+fn walk_turning_ahead(
     la: &[f64],
     dl: &[f64],
     w: &[f64],
-    c: &[f64],
-    s: &[f64],
-    t: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+    steps: (&[f64], &[f64]),
+    t: (f64, f64),
+    mu: (f64, f64),
+    start: ([f64; LANES], [f64; LANES]),
+    out: [&mut [Point]; LANES],
+) -> LaneWalk {
+    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+    walk_body::<FMA, true>(la, dl, w, c, s, steps, t, mu, start, out)
+}
+
+/// The body of [`walk`] (`AHEAD = false`, `steps` and `t.1` unused) and of
+/// [`walk_turning_ahead`] (`AHEAD = true`), with or without fused multiply-adds.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn walk_body<const FMA: bool, const AHEAD: bool>(
+    la: &[f64],
+    dl: &[f64],
+    w: &[f64],
+    c: &mut [f64],
+    s: &mut [f64],
+    (sc, ss): (&[f64], &[f64]),
+    (t, t_next): (f64, f64),
     mu: (f64, f64),
     start: ([f64; LANES], [f64; LANES]),
     out: [&mut [Point]; LANES],
@@ -564,8 +670,10 @@ fn walk_body<const FMA: bool>(
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
     let (w, _) = w.as_chunks::<LANES>();
-    let (c, _) = c.as_chunks::<LANES>();
-    let (s, _) = s.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks_mut::<LANES>();
+    let (s, _) = s.as_chunks_mut::<LANES>();
+    let (sc, _) = sc.as_chunks::<LANES>();
+    let (ss, _) = ss.as_chunks::<LANES>();
     let m = la.len();
     // One entry per row in every buffer (checked once here, so that the loop below needs no
     // bounds checks; not reached otherwise).
@@ -573,17 +681,21 @@ fn walk_body<const FMA: bool>(
     for len in [dl.len(), w.len(), c.len(), s.len()] {
         assert_eq!(len, m);
     }
+    if AHEAD {
+        assert!(sc.len() == m && ss.len() == m);
+    }
     assert!(o0.len() == m && o1.len() == m && o2.len() == m && o3.len() == m);
     assert!(o4.len() == m && o5.len() == m && o6.len() == m && o7.len() == m);
     let (mu1, mu2) = mu;
     let (mut px, mut py) = start;
     // Plain local arrays (not fields of the result), which the compiler keeps in registers.
     let zero = [0.0; LANES];
-    let (mut area2, mut moment_x, mut moment_y, mut perimeter) = (zero, zero, zero, zero);
+    let (mut area2, mut moment_x, mut moment_y) = (zero, zero, zero);
     let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
     let (mut max_change, mut non_positive) = (zero, zero);
+    let mut ahead = DirectionSums::new();
     for k in 0..m {
-        let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &c[k], &s[k]);
+        let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &mut c[k], &mut s[k]);
         for (o, j) in [
             &mut *o0, &mut *o1, &mut *o2, &mut *o3, &mut *o4, &mut *o5, &mut *o6, &mut *o7,
         ]
@@ -593,17 +705,17 @@ fn walk_body<const FMA: bool>(
             o[k] = Point::new(px[j], py[j]);
         }
         for j in 0..LANES {
+            let (cj, sj) = (c[j], s[j]);
             let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
-            let tweak = w[j] * madd::<FMA>(mu1, c[j], mu2 * s[j]); // eq. 17
+            let tweak = w[j] * madd::<FMA>(mu1, cj, mu2 * sj); // eq. 17
             let length = lbar + tweak;
             let (x, y) = (px[j], py[j]);
             // Eq. 18.
-            let (nx, ny) = (madd::<FMA>(length, c[j], x), madd::<FMA>(length, s[j], y));
+            let (nx, ny) = (madd::<FMA>(length, cj, x), madd::<FMA>(length, sj, y));
             let cross = x * ny - y * nx;
             area2[j] += cross;
             moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
             moment_y[j] = madd::<FMA>(y + ny, cross, moment_y[j]);
-            perimeter[j] += length.abs();
             let (a, l) = (tweak.abs(), lbar.abs());
             let larger = a * rel_den[j] > rel_num[j] * l;
             let (num, den) = if larger {
@@ -614,20 +726,31 @@ fn walk_body<const FMA: bool>(
             rel_num[j] = num;
             rel_den[j] = den;
             max_change[j] = if a > max_change[j] { a } else { max_change[j] };
-            non_positive[j] += if length > 0.0 { 0.0 } else { 1.0 };
+            non_positive[j] = if length > 0.0 {
+                non_positive[j]
+            } else {
+                non_positive[j] + 1.0
+            };
             px[j] = nx;
             py[j] = ny;
+            if AHEAD {
+                // Step 1 of the next frame, as `turned_directions_and_sums` computes it.
+                let (sn, cs) = turn::<FMA>(cj, sj, sc[k][j], ss[k][j]);
+                c[j] = cs;
+                s[j] = sn;
+                ahead.add::<FMA>(j, w[j], madd::<FMA>(t_next, dl[j], la[j]), cs, sn);
+            }
         }
     }
     LaneWalk {
         area2,
         moment_x,
         moment_y,
-        perimeter,
         rel_num,
         rel_den,
         max_change,
         non_positive,
+        ahead,
     }
 }
 
@@ -716,18 +839,123 @@ mod tests {
         }
         let start = ([0.0; LANES], [0.0; LANES]);
         let mu = (0.01, -0.02);
-        let plain = walk_body::<false>(&p.la, &p.dl, &p.w, c0, s0, 0.38, mu, start, lanes(v0, p.m));
-        let fused = walk_body::<true>(&p.la, &p.dl, &p.w, c0, s0, 0.38, mu, start, lanes(v1, p.m));
+        let no_steps: (&[f64], &[f64]) = (&[], &[]);
+        let (lw, ld, ww) = (&p.la, &p.dl, &p.w);
+        let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
+        let plain = walk_body::<false, false>(lw, ld, ww, c0, s0, no_steps, t, mu, start, out0);
+        let fused = walk_body::<true, false>(lw, ld, ww, c0, s0, no_steps, t, mu, start, out1);
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-13);
         assert!(worst(&plain.area2, &fused.area2) <= 1e-13);
-        assert!(worst(&plain.perimeter, &fused.perimeter) <= 1e-13);
+        assert!(worst(&plain.max_change, &fused.max_change) <= 1e-13);
         assert_eq!(plain.non_positive, fused.non_positive);
         // The last pass.
         scale_and_shift_body::<false>(v0, 4.0, Vec2::new(1.0, -2.0));
         scale_and_shift_body::<true>(v1, 4.0, Vec2::new(1.0, -2.0));
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-12);
+    }
+
+    #[test]
+    fn walks_that_turn_ahead_walk_alike_and_sum_the_next_frame() {
+        // Looking ahead changes nothing in the walk, and leaves exactly the directions and
+        // sums of the separate turning pass at the next t.
+        let p = plan(300);
+        let len = p.m * LANES;
+        let steps = p.steps(0.01);
+        let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
+        directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 0.4, &mut c, &mut s);
+        fn lanes(v: &mut [Point], m: usize) -> [&mut [Point]; LANES] {
+            let mut it = v.chunks_exact_mut(m);
+            std::array::from_fn(|_| it.next().unwrap())
+        }
+        fn check<const FMA: bool>(p: &LaneTweak, steps: &LaneSteps, cs: (&[f64], &[f64])) {
+            let (t, t_next, mu) = (0.4, 0.41, (0.01, -0.02));
+            let start = ([0.5; LANES], [-0.25; LANES]);
+            let len = p.m * LANES;
+            let (mut c0, mut s0) = (cs.0.to_vec(), cs.1.to_vec());
+            let (mut c1, mut s1) = (cs.0.to_vec(), cs.1.to_vec());
+            let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
+            let [v0, v1] = &mut vertices;
+            let (la, dl, w) = (&p.la, &p.dl, &p.w);
+            let sep = walk_body::<FMA, false>(
+                la,
+                dl,
+                w,
+                &mut c0,
+                &mut s0,
+                (&[], &[]),
+                (t, t),
+                mu,
+                start,
+                lanes(v0, p.m),
+            );
+            let next = direction_pass_body::<FMA, true>(
+                &steps.c, &steps.s, la, dl, w, t_next, &mut c0, &mut s0,
+            );
+            let fused = walk_body::<FMA, true>(
+                la,
+                dl,
+                w,
+                &mut c1,
+                &mut s1,
+                (&steps.c, &steps.s),
+                (t, t_next),
+                mu,
+                start,
+                lanes(v1, p.m),
+            );
+            assert_eq!(v0, v1);
+            assert_eq!((sep.area2, sep.moment_x), (fused.area2, fused.moment_x));
+            assert_eq!((sep.rel_num, sep.rel_den), (fused.rel_num, fused.rel_den));
+            assert_eq!(sep.non_positive, fused.non_positive);
+            assert_eq!((c0, s0), (c1, s1));
+            let a = &fused.ahead;
+            assert_eq!((next.e, next.f, next.g), (a.e, a.f, a.g));
+            assert_eq!((next.gx, next.gy), (a.gx, a.gy));
+        }
+        check::<false>(&p, &steps, (&c, &s));
+        check::<true>(&p, &steps, (&c, &s));
+    }
+
+    #[test]
+    fn the_flatness_rule_is_decided_on_the_vertices_perimeter() {
+        // A 1 × h rectangle: perimeter ≈ 2, area h. The rule calls it flat when
+        // h ≤ 10⁻¹⁴·perimeter²; a loose bound on the perimeter must not change the verdict.
+        let sums = |h: f64, bound: f64, points: &[Point]| {
+            let area2 = 2.0 * h;
+            // The moment of the rectangle with its centroid at (0.5, h/2): 6·A·centroid.
+            let moment = Vec2::new(6.0 * h * 0.5, 6.0 * h * h * 0.5);
+            WalkSums {
+                area2,
+                moment,
+                perimeter_bound: bound,
+                unplaced: points,
+                scale: 1.0,
+            }
+            .centroid()
+        };
+        let rect = |h: f64| {
+            vec![
+                Point::new(0.0, 0.0),
+                Point::new(1.0, 0.0),
+                Point::new(1.0, h),
+                Point::new(0.0, h),
+            ]
+        };
+        let per = |h: f64| 2.0 + 2.0 * h;
+        // Clearly not flat, tight or loose bound: the centroid.
+        let c = sums(0.5, per(0.5), &rect(0.5)).unwrap();
+        assert!((c - Point::new(0.5, 0.25)).hypot() < 1e-15);
+        assert!(sums(0.5, 10.0 * per(0.5), &rect(0.5)).is_some());
+        // 2·10⁻¹⁴·perimeter²: not flat by the rule, though a bound 2× too large says flat.
+        let h = 2.0 * DEGENERATE_AREA * 4.0;
+        assert!(sums(h, 2.0 * per(h), &rect(h)).is_some());
+        // 0.5·10⁻¹⁴·perimeter²: flat, whatever the bound.
+        let h = 0.5 * DEGENERATE_AREA * 4.0;
+        assert!(sums(h, per(h), &rect(h)).is_none());
+        assert!(sums(h, 3.0 * per(h), &rect(h)).is_none());
+        assert!(sums(f64::NAN, 1.0, &rect(1.0)).is_none());
     }
 
     #[test]
