@@ -41,13 +41,15 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
   echo "## Speed"
   echo
   echo "One frame at t = 0.37, in process, into reused buffers (\`shapeblend bench\`), per vertex:"
-  echo "batches of ≥ 2 ms of every method in turn, 25 rounds, fastest batch of each. Keys:"
-  echo "\`articulated::timing_limb\` (3 segments, round caps). The ratio is to the linear floor of the"
-  echo "same run; *sequence* is one frame of a 101-frame \`Blend::sequence\` (directions turned"
-  echo "by a complex multiplication per edge instead of a sine and a cosine). Edge-tweak frames run"
-  echo "in the eight-lane kernel (\`crates/shapeblend/src/closure/lanes.rs\`: three passes, compiled"
-  echo "for AVX-512, AVX2 + FMA and the baseline, chosen at run time; this machine takes AVX-512)."
-  echo "Machine: $machine."
+  echo "batches of ≥ 2 ms of every method in turn, 32 rounds that cycle through eight placements of"
+  echo "the output within a 4 KiB page, fastest batch of each; the *slowest placement* column is the"
+  echo "linear floor at its worst placement (see below). Keys: \`articulated::timing_limb\` (3"
+  echo "segments, round caps). The ratio is to the linear floor of the same run; *sequence* is one"
+  echo "frame of a 101-frame \`Blend::sequence\` (directions turned by a complex multiplication per"
+  echo "edge instead of a sine and a cosine, inside the previous frame's walk). Edge-tweak frames run"
+  echo "in the eight-lane kernel (\`crates/shapeblend/src/closure/lanes.rs\`, compiled for AVX-512,"
+  echo "AVX2 + FMA and the baseline, chosen at run time; this machine takes AVX-512). Machine:"
+  echo "$machine."
   echo
   echo "Regenerate: \`cargo run --release -p shapeblend-cli -- bench --sizes $sizes\` (criterion:"
   echo "\`cargo bench -p shapeblend --bench blend\`)."
@@ -57,10 +59,10 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
 const rows = JSON.parse(require("fs").readFileSync(process.argv[2], "utf8")).results;
 const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "–");
 const wire = rows.some((r) => "wire_ns_per_vertex" in r);
-console.log(`| vertices | linear ns/v | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
-console.log(`|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
+console.log(`| vertices | linear ns/v | linear, slowest placement | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
+console.log(`|---|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
 for (const r of rows) {
-  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
+  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.linear_slowest_placement_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
 }
 const at = (n) => rows.reduce((b, r) => (Math.abs(r.n - n) < Math.abs(b.n - n) ? r : b));
 const small = at(1e4), big = at(1e6), tiny = at(230);
@@ -72,10 +74,15 @@ console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices —
   `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
 JS
   echo
-  echo "The floor is sensitive to the other tenants of this machine (a lerp frame at 10^4 vertices"
-  echo "is bound by cache bandwidth; the edge tweak mostly by arithmetic), so the ratio at 10^4"
-  echo "moves with the load: five more runs of \`shapeblend bench --sizes 10000\`, a minute apart"
-  echo "— linear ns/v, edges ns/v, edges ÷ linear, sequence ÷ linear:"
+  echo "Until 2026-12-14 the floor at 10^4 vertices swung between 0.44 and 0.86 ns/vertex from run"
+  echo "to run and from build to build, which was put down to the load of this shared machine. It"
+  echo "was the address of the output: the linear frame alone, with its keys fixed and its output"
+  echo "moved within a page, runs at 0.44 at most offsets and at 0.85 at a few (most likely 4K"
+  echo "aliasing of loads with earlier stores), and the allocator's choice differed between"
+  echo "builds. The bench now times every method at eight placements and reports the fastest; the"
+  echo "*slowest placement* column shows the other. Five more runs of"
+  echo "\`shapeblend bench --sizes 10000\`, a minute apart — linear ns/v, edges ns/v, edges ÷ linear,"
+  echo "sequence ÷ linear:"
   echo
   for k in 1 2 3 4 5; do
     [ "$k" = 1 ] || sleep 60
@@ -90,22 +97,26 @@ for (const r of rows) {
 const ratios = rows.map((r) => r.edges_ratio);
 const floors = rows.map((r) => r.linear_ns_per_vertex);
 console.log("");
+const seq = rows.map((r) => r.edges_sequence_ratio);
 console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)}–${Math.max(...ratios).toFixed(1)}× ` +
-  `with the floor at ${Math.min(...floors).toFixed(2)}–${Math.max(...floors).toFixed(2)} ns/vertex; ` +
-  "see [Speed: notes by date](#speed-notes-by-date) for runs with a faster floor.");
+  `and sequence ÷ linear ${Math.min(...seq).toFixed(1)}–${Math.max(...seq).toFixed(1)}×, ` +
+  `with the floor at ${Math.min(...floors).toFixed(2)}–${Math.max(...floors).toFixed(2)} ns/vertex.`);
 '
   echo
-  echo "Where the rest of the time goes (by count of what each pass reads and writes, and"
-  echo "\`objdump -d\` of the AVX-512 loops): a linear frame moves 48 bytes per vertex (two key"
+  echo "Where the rest of the time goes (by count of what each pass reads and writes, \`perf record\`"
+  echo "and \`objdump -d\` of the AVX-512 loops): a linear frame moves 48 bytes per vertex (two key"
   echo "points in, one out) and does almost no arithmetic. An edge-tweak frame needs the closure's"
   echo "sums (eq. 9–14) over every edge before it can walk (eq. 18), and the walk's area moments"
-  echo "before it can place (section 3), so it makes three passes: directions and sums (reads 5"
-  echo "numbers per edge, writes cos and sin: 56 B; 57 instructions per 8 edges, 33 of them the"
-  echo "sine and cosine), the walk (56 B; ≈ 70 instructions per 8 edges, a fifth of them storing"
-  echo "the points), and the translation (32 B) — 144 B per vertex, three times the floor's"
-  echo "traffic before any arithmetic. Beyond the 2 MB L2 both are bound by memory, and the"
-  echo "ratio falls towards that 3×; the cost per vertex rises with n for both (the cache"
-  echo "hierarchy), the algorithm is O(n) (no step is more than a pass)."
+  echo "before it can place (section 3), so a single frame makes three passes: directions and sums"
+  echo "(reads 5 numbers per edge, writes cos and sin: 56 B; 57 instructions per 8 edges, 33 of"
+  echo "them the sine and cosine; 41 % of the time), the walk (56 B; ≈ 75 instructions per 8"
+  echo "edges, a fifth of them storing the points; 43 %) and the translation (32 B; 12 %) —"
+  echo "144 B per vertex, three times the floor's traffic, and about 130 vector instructions per 8"
+  echo "edges on top. A frame of a sequence makes two: the walk also turns the directions ahead and"
+  echo "sums the next frame (88 B, ≈ 80 instructions per 8 edges), then the translation. Beyond the"
+  echo "2 MB L2 both methods are bound by memory, and the ratio falls towards the ratio of bytes;"
+  echo "the cost per vertex rises with n for both (the cache hierarchy), the algorithm is O(n) (no"
+  echo "step is more than a pass)."
   echo
   echo "### Peer: flubber 0.4.2"
   echo

@@ -988,9 +988,11 @@ pub const RESYNC_PERIOD: usize = 32;
 /// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
 /// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
 /// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
-/// placement are as in [`Blend::at`] (for edge-tweak blends, the eight-lane kernel turns its
-/// stored directions in the pass that sums eq. 10–14). Linear blends gain nothing and are
-/// computed directly.
+/// placement are as in [`Blend::at`]. For edge-tweak blends the eight-lane kernel goes
+/// further: the walk of each frame turns the directions it has just used and sums eq. 10–14
+/// for the next frame, so a frame of a sequence takes two passes over the edges instead of
+/// three (a frame that folds is computed again, exactly, to name its first folded edge).
+/// Linear blends gain nothing and are computed directly.
 ///
 /// ```
 /// use shapeblend::{Blend, BlendOptions, Ring};

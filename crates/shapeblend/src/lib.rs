@@ -27,8 +27,8 @@
 //!
 //! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
 //! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (about 2 ns
-//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, five times a linear
-//! frame). Frames are reproducible on one machine; between processors with and without FMA
+//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, 4.3–4.8 times a linear
+//! frame; a frame of a [`Blend::sequence`] about 1.5 ns, 3.3–3.5 times). Frames are reproducible on one machine; between processors with and without FMA
 //! they differ in the last bits (well below 10⁻¹² of the shape's size).
 //!
 //! ```
