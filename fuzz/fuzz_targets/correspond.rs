@@ -426,7 +426,8 @@ fn check_error(e: &CorrespondError, opts: &CorrespondOptions) {
     match e {
         CorrespondError::TooFewVertices { .. }
         | CorrespondError::NonFinite { .. }
-        | CorrespondError::ZeroPerimeter { .. } => {}
+        | CorrespondError::ZeroPerimeter { .. }
+        | CorrespondError::PerimeterOverflow { .. } => {}
         CorrespondError::PinOutOfRange { .. }
         | CorrespondError::PinsShareVertex { .. }
         | CorrespondError::PinsOutOfOrder { .. } => assert!(!opts.pins.is_empty(), "{e}"),

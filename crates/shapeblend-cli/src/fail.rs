@@ -48,3 +48,32 @@ pub fn from_lib(context: &str, e: shapeblend::Error) -> Failure {
         _ => Failure::input(line),
     }
 }
+
+/// Map an error of vertex correspondence to a failure, prefixed with the keys' names.
+///
+/// Every correspondence error is about the keys (too few vertices, a perimeter that is zero
+/// or too large for an `f64`, pins that do not fit them, a work too large to compute), so all
+/// are bad input, exit 1; the options that could make one (`--simplify`, the work constants)
+/// are checked before matching.
+pub fn from_correspond(context: &str, e: shapeblend::correspond::CorrespondError) -> Failure {
+    Failure::input(format!("{context}: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shapeblend::correspond::{CorrespondError, Key};
+
+    #[test]
+    fn an_overflowing_perimeter_is_bad_input() {
+        let f = from_correspond(
+            "a.json, b.json",
+            CorrespondError::PerimeterOverflow { key: Key::Second },
+        );
+        assert_eq!(f.code, 1);
+        assert_eq!(
+            f.message,
+            "a.json, b.json: the second key has a perimeter too large for an f64 (coordinates too large); scale the shape down"
+        );
+    }
+}

@@ -17,7 +17,7 @@ use shapeblend::correspond::{
 use shapeblend::{ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
 
-use crate::fail::{from_lib, Failure};
+use crate::fail::{from_correspond, from_lib, Failure};
 use crate::keys::Key;
 use crate::options::{BlendArgs, CorrespondArg, PairByArg, WorkArg};
 
@@ -162,16 +162,14 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         Vec::new()
     } else if ra.len() == 1 && rb.len() == 1 {
         // One contour each: match directly (pins apply).
-        let c = correspond(&ra[0], &rb[0], &options)
-            .map_err(|e| Failure::input(format!("{ctx}: {e}")))?;
+        let c = correspond(&ra[0], &rb[0], &options).map_err(|e| from_correspond(&ctx, e))?;
         vec![ContourMatch::Matched {
             a: 0,
             b: 0,
             correspondence: c,
         }]
     } else {
-        correspond_contours(&ra, &rb, by, &options)
-            .map_err(|e| Failure::input(format!("{ctx}: {e}")))?
+        correspond_contours(&ra, &rb, by, &options).map_err(|e| from_correspond(&ctx, e))?
     };
     for item in matches {
         let k = m.pairs.len();

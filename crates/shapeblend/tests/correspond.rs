@@ -5,8 +5,8 @@ use std::time::{Duration, Instant};
 use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
-    correspond, signed_area, CorrespondError, CorrespondOptions, Correspondence, Origin,
-    StartSearch,
+    correspond, correspond_by_index, signed_area, CorrespondError, CorrespondOptions,
+    Correspondence, Key, Origin, StartSearch,
 };
 
 // ---------- data ----------
@@ -352,6 +352,20 @@ fn bad_input_is_a_clear_error() {
         msg(&tri, &dot, &opts),
         "the second key has zero perimeter (all its vertices coincide)"
     );
+    // Finite coordinates, but the edge from x = -1e308 to x = 1e308 is longer than f64::MAX.
+    let huge = vec![
+        Point::new(-1e308, 0.),
+        Point::new(1e308, 0.),
+        Point::new(0., 1e308),
+    ];
+    assert_eq!(
+        msg(&huge, &tri, &opts),
+        "the first key has a perimeter too large for an f64 (coordinates too large); scale the shape down"
+    );
+    assert!(matches!(
+        correspond_by_index(&tri, &huge, &opts.work),
+        Err(CorrespondError::PerimeterOverflow { key: Key::Second })
+    ));
     let bad_tol = CorrespondOptions {
         simplify: Some(-1.0),
         ..opts.clone()

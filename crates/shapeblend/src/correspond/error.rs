@@ -48,6 +48,16 @@ pub enum CorrespondError {
         /// The key concerned.
         key: Key,
     },
+    /// The perimeter of a ring is too large for an `f64`: its coordinates are finite, but an
+    /// edge length `√(dx² + dy²)` overflows (from coordinate differences of about 1.34e154) or
+    /// the sum of the lengths does.
+    #[error(
+        "{key} has a perimeter too large for an f64 (coordinates too large); scale the shape down"
+    )]
+    PerimeterOverflow {
+        /// The key concerned.
+        key: Key,
+    },
     /// A pin names a vertex that does not exist.
     #[error("pin {}:{} is out of range ({key} has {count} vertices)", pin.0, pin.1)]
     PinOutOfRange {

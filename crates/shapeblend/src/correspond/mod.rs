@@ -216,10 +216,11 @@ impl Correspondence {
 
 /// The least-work correspondence of the closed rings `a` and `b`.
 ///
-/// Errors name the problem: fewer than three vertices, a non-finite coordinate, zero perimeter,
-/// a pin out of range, sharing a vertex or out of cyclic order, an invalid constant or
-/// tolerance, or a least work too large for an `f64` ([`CorrespondError::WorkOverflow`]). The
-/// function never panics on any input.
+/// Errors name the problem: fewer than three vertices, a non-finite coordinate, a perimeter
+/// that is zero or too large for an `f64` ([`CorrespondError::PerimeterOverflow`]), a pin out
+/// of range, sharing a vertex or out of cyclic order, an invalid constant or tolerance, or a
+/// least work too large for an `f64` ([`CorrespondError::WorkOverflow`]). The function never
+/// panics on any input.
 pub fn correspond(
     a: &[Point],
     b: &[Point],

@@ -4,7 +4,8 @@ use kurbo::Point;
 
 use super::error::{CorrespondError, Key};
 
-/// Checks that `ring` can be matched: at least three finite vertices, non-zero perimeter.
+/// Checks that `ring` can be matched: at least three finite vertices, a perimeter that is
+/// neither zero nor too large for an `f64`.
 pub(crate) fn validate(ring: &[Point], key: Key) -> Result<(), CorrespondError> {
     if ring.len() < 3 {
         return Err(CorrespondError::TooFewVertices {
@@ -18,7 +19,14 @@ pub(crate) fn validate(ring: &[Point], key: Key) -> Result<(), CorrespondError> 
     {
         return Err(CorrespondError::NonFinite { key, vertex });
     }
-    if perimeter(ring) <= 0.0 || !perimeter(ring).is_finite() {
+    // Finite coordinates give a perimeter in [0, ∞], never NaN: an edge length √(dx² + dy²)
+    // overflows once a coordinate difference passes about 1.34e154 (or the sum of the edges
+    // does).
+    let perimeter = perimeter(ring);
+    if !perimeter.is_finite() {
+        return Err(CorrespondError::PerimeterOverflow { key });
+    }
+    if perimeter <= 0.0 {
         return Err(CorrespondError::ZeroPerimeter { key });
     }
     Ok(())
@@ -146,5 +154,35 @@ mod tests {
             validate(&flat, Key::First),
             Err(CorrespondError::ZeroPerimeter { .. })
         ));
+    }
+
+    /// Finite coordinates whose perimeter overflows are not a zero perimeter.
+    #[test]
+    fn an_overflowing_perimeter_is_named() {
+        // The difference overflows: from x = -1e308 to x = 1e308 is 2e308 > f64::MAX ≈ 1.8e308.
+        let wide = [
+            Point::new(-1e308, 0.0),
+            Point::new(1e308, 0.0),
+            Point::new(0.0, 1e308),
+        ];
+        // The differences are finite but their squares are not: (1e155)² = 1e310 (lengths are
+        // √(dx² + dy²), so they overflow from differences of about 1.34e154).
+        let square = [
+            Point::new(0.0, 0.0),
+            Point::new(1e155, 0.0),
+            Point::new(1e155, 1e155),
+            Point::new(0.0, 1e155),
+        ];
+        for (ring, key) in [(&wide[..], Key::First), (&square[..], Key::Second)] {
+            assert_eq!(perimeter(ring), f64::INFINITY);
+            assert_eq!(
+                validate(ring, key),
+                Err(CorrespondError::PerimeterOverflow { key })
+            );
+        }
+        // A hundred times smaller, the squares are 1e306 and the ring is valid.
+        let smaller = square.map(|p| Point::new(p.x / 100.0, p.y / 100.0));
+        assert!((perimeter(&smaller) / 4e153 - 1.0).abs() < 1e-12);
+        assert_eq!(validate(&smaller, Key::First), Ok(()));
     }
 }
