@@ -24,7 +24,34 @@ impl fmt::Display for Key {
 ///
 /// Messages are one lower-case line naming the key, vertex or pin concerned; errors about one
 /// contour of a multi-contour shape are wrapped in [`CorrespondError::InContour`].
+///
+/// New variants are added as new problems are named, so the enum is `#[non_exhaustive]`: a
+/// `match` outside this crate needs a wildcard arm.
+///
+/// ```compile_fail,E0004
+/// use shapeblend::correspond::CorrespondError as E;
+/// fn exit_code(e: &E) -> u8 {
+///     match e {
+///         E::TooFewVertices { .. }
+///         | E::NonFinite { .. }
+///         | E::ZeroPerimeter { .. }
+///         | E::PerimeterOverflow { .. }
+///         | E::PinOutOfRange { .. }
+///         | E::PinsShareVertex { .. }
+///         | E::PinsOutOfOrder { .. }
+///         | E::InvalidParameter { .. }
+///         | E::InvalidTolerance(_)
+///         | E::CountMismatch { .. }
+///         | E::KindMismatch { .. }
+///         | E::WorkOverflow
+///         | E::NoPath
+///         | E::InContour { .. } => 1,
+///         // Without `_ => …` this does not compile, even with every variant listed.
+///     }
+/// }
+/// ```
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CorrespondError {
     /// A ring has fewer than three vertices.
     #[error("{key} has {count} vertices; a ring needs at least 3")]
@@ -146,6 +173,86 @@ impl CorrespondError {
         CorrespondError::InContour {
             contour,
             source: Box::new(self),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One error of each variant. The `match` has no wildcard, so a new variant does not compile
+    /// until it is added here (and to the `compile_fail` example of [`CorrespondError`]).
+    fn one_of_each() -> Vec<CorrespondError> {
+        let all = vec![
+            CorrespondError::TooFewVertices {
+                key: Key::First,
+                count: 2,
+            },
+            CorrespondError::NonFinite {
+                key: Key::Second,
+                vertex: 1,
+            },
+            CorrespondError::ZeroPerimeter { key: Key::First },
+            CorrespondError::PerimeterOverflow { key: Key::Second },
+            CorrespondError::PinOutOfRange {
+                pin: (0, 9),
+                key: Key::Second,
+                count: 4,
+            },
+            CorrespondError::PinsShareVertex {
+                first: (0, 1),
+                second: (2, 1),
+                key: Key::Second,
+                vertex: 1,
+            },
+            CorrespondError::PinsOutOfOrder {
+                first: (0, 2),
+                second: (1, 1),
+                reversed: true,
+            },
+            CorrespondError::InvalidParameter {
+                name: "e_b",
+                expected: "finite and ≥ 1",
+                value: 0.5,
+            },
+            CorrespondError::InvalidTolerance(-1.0),
+            CorrespondError::CountMismatch { a: 3, b: 4 },
+            CorrespondError::KindMismatch { index: 1 },
+            CorrespondError::WorkOverflow,
+            CorrespondError::NoPath,
+            CorrespondError::ZeroPerimeter { key: Key::Second }.in_contour(2),
+        ];
+        for e in &all {
+            match e {
+                CorrespondError::TooFewVertices { .. }
+                | CorrespondError::NonFinite { .. }
+                | CorrespondError::ZeroPerimeter { .. }
+                | CorrespondError::PerimeterOverflow { .. }
+                | CorrespondError::PinOutOfRange { .. }
+                | CorrespondError::PinsShareVertex { .. }
+                | CorrespondError::PinsOutOfOrder { .. }
+                | CorrespondError::InvalidParameter { .. }
+                | CorrespondError::InvalidTolerance(_)
+                | CorrespondError::CountMismatch { .. }
+                | CorrespondError::KindMismatch { .. }
+                | CorrespondError::WorkOverflow
+                | CorrespondError::NoPath
+                | CorrespondError::InContour { .. } => {}
+            }
+        }
+        all
+    }
+
+    #[test]
+    fn messages_are_one_lower_case_line() {
+        let all = one_of_each();
+        assert_eq!(all.len(), 14);
+        for e in all {
+            let m = e.to_string();
+            assert!(!m.contains('\n'), "{m}");
+            let first = m.chars().next().unwrap_or('?');
+            assert!(first.is_lowercase(), "{m}");
         }
     }
 }
