@@ -6,7 +6,8 @@
 //! [`shapeblend::metrics::self_intersections_capped`] (a grid of mean-edge-length cells, exact
 //! predicates). Keys come from untrusted files and a pathological ring (thousands of tiny edges
 //! crowded into one cell) would make the count quadratic, so it stops after
-//! [`MAX_PAIR_TESTS`] candidate pairs; the warning then says "at least N".
+//! [`MAX_PAIR_TESTS`] candidate pairs; the warning then says "at least N", or, if no crossing
+//! was found before the cap, that the ring was not fully checked.
 
 use kurbo::Point;
 use shapeblend::metrics::self_intersections_capped;
@@ -14,13 +15,14 @@ use shapeblend::metrics::self_intersections_capped;
 /// Most candidate edge pairs the check of one ring may test.
 pub const MAX_PAIR_TESTS: u64 = 20_000_000;
 
-/// The warning for a key's contour, if it crosses itself.
+/// The warning for a key's contour, if it crosses itself or could not be fully checked.
 pub fn warning(name: &str, contour: usize, points: &[Point]) -> Option<String> {
     capped_warning(name, contour, points, MAX_PAIR_TESTS)
 }
 
-/// [`warning`] with the cap as a parameter. A check cut short before any pair was found gives
-/// no warning.
+/// [`warning`] with the cap as a parameter. A check cut short before any pair was found says
+/// so (the points are those of a validated ring, all finite, so an incomplete count means the
+/// cap was reached).
 fn capped_warning(
     name: &str,
     contour: usize,
@@ -28,7 +30,13 @@ fn capped_warning(
     max_pair_tests: u64,
 ) -> Option<String> {
     let c = self_intersections_capped(points, max_pair_tests);
-    let (i, j) = c.first?;
+    let Some((i, j)) = c.first else {
+        return (!c.complete).then(|| {
+            format!(
+                "{name}: contour {contour}: self-intersection check stopped after {max_pair_tests} pair tests; not fully checked"
+            )
+        });
+    };
     let n = points.len();
     Some(format!(
         "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too",
@@ -65,6 +73,27 @@ mod tests {
         assert!(
             w.contains("contour 2 crosses itself (edge 0–1 meets edge 2–3; 2 such pair(s))"),
             "{w}"
+        );
+    }
+
+    /// A cap reached before any crossing was found is said, not passed over in silence.
+    #[test]
+    fn a_check_cut_short_without_a_crossing_says_so() {
+        // A regular 100-gon is simple. Adjacent edges share a vertex, hence a grid cell, and each
+        // such pair costs a test before it is skipped as adjacent: at least 100 tests, so a cap
+        // of 10 stops the check with nothing found.
+        let gon: Vec<Point> = (0..100)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 100.0;
+                p(a.cos(), a.sin())
+            })
+            .collect();
+        assert!(warning("gon.json", 0, &gon).is_none());
+        assert_eq!(
+            capped_warning("gon.json", 1, &gon, 10).as_deref(),
+            Some(
+                "gon.json: contour 1: self-intersection check stopped after 10 pair tests; not fully checked"
+            )
         );
     }
 
