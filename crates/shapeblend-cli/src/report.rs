@@ -13,9 +13,20 @@
 //! are counted apart, as `contour_crossings` (pairs of edges of two contours that cross or
 //! touch, [`shapeblend::metrics::crossings_between`]) with the first pair named.
 //!
+//! The in-betweens of untrusted keys can crowd many edges into one cell of the grid that
+//! finds the self-intersections, which makes the count quadratic. Each contour of each frame is
+//! therefore counted by [`shapeblend::metrics::self_intersections_capped`] with a cap of
+//! [`MAX_FRAME_PAIR_TESTS`] candidate edge-pair tests, the cap of the keys' check
+//! ([`crate::crossing::MAX_PAIR_TESTS`], 20 million, about 0.2 s in a release build). Outlines
+//! of even edge lengths need far fewer (a wavy 10⁵-vertex ring fewer than 3 per vertex), so
+//! reports of 10⁵-vertex keys stay fast and complete. When a frame's count stops at the cap it
+//! is a lower bound: the JSON says `"self_intersections_complete": false` for that frame (true
+//! otherwise; the method's `"frames_with_incomplete_self_intersections"` counts them), and the
+//! text table shows the count as `≥N` and says how many frames were not fully checked.
+//!
 //! Formats: `json` (`{"methods": {"linear": {"frames": [{"t", "area", "perimeter",
-//! "self_intersections", "contour_crossings", "max_length_change", …}],
-//! "non_monotonic_angles": …}, …}}`), `text`
+//! "self_intersections", "self_intersections_complete", "contour_crossings",
+//! "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
 //! (a table per method) and `svg` (area and largest length change over `t`, one line per
 //! method).
 
@@ -71,6 +82,10 @@ pub struct ReportCmd {
 /// Largest number of frames of one report.
 pub const MAX_REPORT_FRAMES: usize = 10_000;
 
+/// Most candidate edge pairs the self-intersection count of one contour of one frame may test
+/// (the keys' cap); see the module documentation.
+pub const MAX_FRAME_PAIR_TESTS: u64 = crate::crossing::MAX_PAIR_TESTS;
+
 /// The methods compared, in order: their names in the report and their options, built on
 /// `base` (placement, wire settings, constraints). `edges` is the edge tweak alone, so it
 /// drops the area and distance constraints (which imply the wire); `wire` and `auto` keep them.
@@ -122,8 +137,11 @@ pub struct FrameRow {
     pub closure_gap: f64,
     /// Largest relative tweak.
     pub max_relative_tweak: f64,
-    /// Pairs of crossing non-adjacent edges.
+    /// Pairs of crossing non-adjacent edges (a lower bound if
+    /// [`self_intersections_incomplete`](FrameRow::self_intersections_incomplete)).
     pub self_intersections: usize,
+    /// Whether the count of some contour stopped at the cap ([`MAX_FRAME_PAIR_TESTS`]).
+    pub self_intersections_incomplete: bool,
     /// The first such pair: contour and edges.
     pub first_crossing: Option<(usize, usize, usize)>,
     /// Pairs of edges of two different contours that cross or touch.
@@ -153,7 +171,8 @@ pub struct MethodReport {
 ///
 /// Frames are taken in order of `t`, all contours of one frame together, so that the pairs of
 /// contours can be checked against each other ([`crossings_between`]; contours whose bounding
-/// boxes are apart cost a scan of their points).
+/// boxes are apart cost a scan of their points). Self-intersections are counted with the cap
+/// [`MAX_FRAME_PAIR_TESTS`] per contour.
 pub fn measure(
     name: &'static str,
     a: &[Ring],
@@ -161,6 +180,20 @@ pub fn measure(
     options: &BlendOptions,
     frames: usize,
     context: &str,
+) -> Result<MethodReport, Failure> {
+    measure_capped(name, a, b, options, frames, context, MAX_FRAME_PAIR_TESTS)
+}
+
+/// [`measure`] with the cap on the pair tests of each contour's self-intersection count as a
+/// parameter.
+fn measure_capped(
+    name: &'static str,
+    a: &[Ring],
+    b: &[Ring],
+    options: &BlendOptions,
+    frames: usize,
+    context: &str,
+    max_pair_tests: u64,
 ) -> Result<MethodReport, Failure> {
     let blend = ShapeBlend::new(a, b, options).map_err(|e| from_lib(context, e))?;
     let contours: Vec<&Blend> = blend.contours().collect();
@@ -189,7 +222,11 @@ pub fn measure(
                     frame.t
                 )));
             }
-            let m = FrameMetrics::measure(&frame.points, &contour.interpolated_lengths(frame.t));
+            let m = FrameMetrics::measure_capped(
+                &frame.points,
+                &contour.interpolated_lengths(frame.t),
+                max_pair_tests,
+            );
             let n = frame.points.len();
             row.area += m.area;
             row.perimeter += m.perimeter;
@@ -200,6 +237,7 @@ pub fn measure(
                 .max_relative_tweak
                 .max(frame.diagnostics.max_relative_tweak);
             row.self_intersections += m.crossings.count;
+            row.self_intersections_incomplete |= !m.crossings.complete;
             if row.closure.is_none() {
                 row.closure = frame.diagnostics.closure.map(closure_name);
             }
@@ -254,6 +292,7 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                     "area": f.area,
                     "perimeter": f.perimeter,
                     "self_intersections": f.self_intersections,
+                    "self_intersections_complete": !f.self_intersections_incomplete,
                     "first_crossing": f.first_crossing.map(|(c, i, j)| json!({"contour": c, "edges": [i, j]})),
                     "contour_crossings": f.contour_crossings,
                     "first_contour_crossing": f.first_contour_crossing.map(|((k, i), (l, j))| json!({"contours": [k, l], "edges": [i, j]})),
@@ -274,10 +313,28 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                 "first_non_monotonic": r.first_non_monotonic.map(|(c, v)| json!({"contour": c, "vertex": v})),
                 "frames_with_self_intersections": r.frames.iter().filter(|f| f.self_intersections > 0).count(),
                 "frames_with_contour_crossings": r.frames.iter().filter(|f| f.contour_crossings > 0).count(),
+                "frames_with_incomplete_self_intersections": incomplete_frames(r),
             }),
         );
     }
     json!({ "methods": methods, "angle_tolerance": ANGLE_TOL })
+}
+
+/// How many frames of a method have a self-intersection count that stopped at the cap.
+fn incomplete_frames(r: &MethodReport) -> usize {
+    r.frames
+        .iter()
+        .filter(|f| f.self_intersections_incomplete)
+        .count()
+}
+
+/// A frame's self-intersection count for the text table: `≥N` when it stopped at the cap.
+fn crosses(f: &FrameRow) -> String {
+    if f.self_intersections_incomplete {
+        format!("≥{}", f.self_intersections)
+    } else {
+        f.self_intersections.to_string()
+    }
 }
 
 /// The report as a text table per method.
@@ -286,16 +343,22 @@ pub fn to_text(reports: &[MethodReport]) -> String {
     for r in reports {
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
         let cut = r.frames.iter().filter(|f| f.contour_crossings > 0).count();
+        let unchecked = incomplete_frames(r);
         let _ = writeln!(
             s,
-            "{}: {} frame(s) with self-intersections, {} with contours crossing each other, {} vertex angle(s) non-monotonic{}",
+            "{}: {} frame(s) with self-intersections, {} with contours crossing each other, {} vertex angle(s) non-monotonic{}{}",
             r.name,
             folded,
             cut,
             r.non_monotonic_angles,
             r.first_non_monotonic
                 .map(|(c, v)| format!(" (first: contour {c}, vertex {v})"))
-                .unwrap_or_default()
+                .unwrap_or_default(),
+            if unchecked > 0 {
+                format!("; {unchecked} frame(s) not fully checked for self-intersections (counts marked ≥)")
+            } else {
+                String::new()
+            }
         );
         let _ = writeln!(
             s,
@@ -313,7 +376,7 @@ pub fn to_text(reports: &[MethodReport]) -> String {
                 f.mean_length_change,
                 f.closure_gap,
                 f.max_relative_tweak,
-                f.self_intersections,
+                crosses(f),
                 f.first_crossing
                     .map(|(c, i, j)| format!("contour {c}: edges {i} and {j}"))
                     .unwrap_or_else(|| "-".to_string())
@@ -505,4 +568,72 @@ fn rings(pairs: &[ContourPair], context: &str) -> Result<(Vec<Ring>, Vec<Ring>),
         )));
     }
     Ok((ra, rb))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A regular polygon of `n` vertices: simple, so it has no self-intersections.
+    fn polygon(n: usize, r: f64) -> Ring {
+        let points = (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect();
+        Ring::new(points).expect("a regular polygon is a valid ring")
+    }
+
+    /// A count cut short by the cap is marked in the JSON (an added key; the old ones stay) and
+    /// in the text; a complete one is not.
+    #[test]
+    fn capped_self_intersection_counts_are_marked() {
+        let (a, b) = (vec![polygon(100, 1.0)], vec![polygon(100, 2.0)]);
+        let base = BlendOptions::default();
+        let run = |cap: u64| -> Vec<MethodReport> {
+            methods(&base)
+                .into_iter()
+                .map(|(name, o)| measure_capped(name, &a, &b, &o, 2, "a, b", cap))
+                .collect::<Result<_, _>>()
+                .unwrap_or_else(|f| panic!("{}", f.message))
+        };
+        // Every in-between is a scaled 100-gon. Its adjacent edges share a vertex, hence a grid
+        // cell, and each such pair costs a test: at least 100, so a cap of 10 stops the count
+        // with nothing found; the default cap lets it finish.
+        let (cut, full) = (run(10), run(MAX_FRAME_PAIR_TESTS));
+        for (reports, complete) in [(&cut, false), (&full, true)] {
+            let json = to_json(reports);
+            for r in reports.iter() {
+                let m = &json["methods"][r.name];
+                let frames = m["frames"].as_array().expect("frames");
+                assert_eq!(frames.len(), 2);
+                for f in frames {
+                    assert_eq!(f["self_intersections"], 0, "{f}");
+                    assert_eq!(f["self_intersections_complete"], complete, "{f}");
+                    for key in [
+                        "t",
+                        "area",
+                        "perimeter",
+                        "first_crossing",
+                        "contour_crossings",
+                    ] {
+                        assert!(f.get(key).is_some(), "{key} missing from {f}");
+                    }
+                }
+                assert_eq!(m["frames_with_self_intersections"], 0);
+                let unchecked = if complete { 0 } else { 2 };
+                assert_eq!(m["frames_with_incomplete_self_intersections"], unchecked);
+            }
+            let text = to_text(reports);
+            assert_eq!(text.contains("≥0"), !complete, "{text}");
+            assert_eq!(
+                text.contains(
+                    "; 2 frame(s) not fully checked for self-intersections (counts marked ≥)"
+                ),
+                !complete,
+                "{text}"
+            );
+        }
+    }
 }

@@ -96,6 +96,16 @@ fn report_catches_the_folding_linear_arm() {
         assert_eq!(f.len(), 21);
         assert!(f.iter().all(|f| crossings(f) == 0), "{m} folds");
     }
+    // A few dozen vertices are far below the cap: every count is complete, and says so.
+    for m in ["linear", "edges", "wire", "auto"] {
+        assert!(frames(&v, m)
+            .iter()
+            .all(|f| f["self_intersections_complete"] == true));
+        assert_eq!(
+            v["methods"][m]["frames_with_incomplete_self_intersections"],
+            0
+        );
+    }
     // The keys: no fold at t = 0 and t = 1 for either.
     assert_eq!(crossings(&linear[0]), 0);
     assert_eq!(crossings(&linear[20]), 0);

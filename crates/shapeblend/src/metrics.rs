@@ -583,11 +583,18 @@ pub struct FrameMetrics {
 impl FrameMetrics {
     /// Measure the in-between `points`, whose interpolated edge lengths are `expected`.
     pub fn measure(points: &[Point], expected: &[f64]) -> FrameMetrics {
+        FrameMetrics::measure_capped(points, expected, u64::MAX)
+    }
+
+    /// [`measure`](FrameMetrics::measure) with the self-intersections counted by
+    /// [`self_intersections_capped`]: after `max_pair_tests` candidate pairs the count stops
+    /// and [`Crossings::complete`] is false.
+    pub fn measure_capped(points: &[Point], expected: &[f64], max_pair_tests: u64) -> FrameMetrics {
         FrameMetrics {
             area: signed_area(points),
             perimeter: perimeter(points),
             length: length_change(points, expected),
-            crossings: self_intersections(points),
+            crossings: self_intersections_capped(points, max_pair_tests),
         }
     }
 }
@@ -1017,5 +1024,29 @@ mod tests {
         bent[2] = Point::new(2.5, 2.0);
         let e = truth_error(&bent, &sq, 1.0);
         assert!(e > 0.3 && e < 0.5, "{e}");
+    }
+
+    /// The capped frame measures differ from the uncapped ones only in the crossings.
+    #[test]
+    fn frame_metrics_capped() {
+        // The pentagram {5/2}: five pairs of crossing edges.
+        let star: Vec<Point> = (0..5)
+            .map(|k| {
+                let a = std::f64::consts::TAU * (2 * k) as f64 / 5.0;
+                Point::new(a.cos(), a.sin())
+            })
+            .collect();
+        let lengths: Vec<f64> = (0..5)
+            .map(|i| star[i].distance(star[(i + 1) % 5]))
+            .collect();
+        let full = FrameMetrics::measure(&star, &lengths);
+        assert_eq!((full.crossings.count, full.crossings.complete), (5, true));
+        assert_eq!(FrameMetrics::measure_capped(&star, &lengths, 1000), full);
+        let cut = FrameMetrics::measure_capped(&star, &lengths, 2);
+        assert!(!cut.crossings.complete && cut.crossings.count <= 2);
+        assert_eq!(
+            (cut.area, cut.perimeter, cut.length),
+            (full.area, full.perimeter, full.length)
+        );
     }
 }
