@@ -1206,6 +1206,23 @@ mod tests {
         Blend::new(&a, &b, options).unwrap()
     }
 
+    /// The three-joint arm blended by the edge tweak (the lane kernel).
+    fn edge_tweak_arm() -> Blend {
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
+        arm_blend(&options, 3)
+    }
+
+    /// The lane kernel and placement of an edge-tweak blend.
+    fn lane_parts(blend: &Blend) -> (&LaneTweak, &Placement) {
+        (
+            blend.lanes.as_ref().unwrap(),
+            blend.placement.as_ref().unwrap(),
+        )
+    }
+
     fn diameter(points: &[Point]) -> f64 {
         let (mut lo, mut hi) = (points[0], points[0]);
         for p in points {
@@ -1647,15 +1664,8 @@ mod tests {
 
     #[test]
     fn edge_tweak_sequences_turn_the_previous_frames_directions() {
-        let options = BlendOptions {
-            closure: Closure::EdgeTweak,
-            ..BlendOptions::default()
-        };
-        let blend = arm_blend(&options, 3);
-        let (lanes, placement) = (
-            blend.lanes.as_ref().unwrap(),
-            blend.placement.as_ref().unwrap(),
-        );
+        let blend = edge_tweak_arm();
+        let (lanes, placement) = lane_parts(&blend);
         let steps = lanes.steps(0.01);
         let mut scratch = Scratch::default();
         let mut points = Vec::new();
@@ -1705,15 +1715,8 @@ mod tests {
 
     #[test]
     fn sequences_looking_ahead_give_the_frames_of_separate_passes() {
-        let options = BlendOptions {
-            closure: Closure::EdgeTweak,
-            ..BlendOptions::default()
-        };
-        let blend = arm_blend(&options, 3);
-        let (lanes, placement) = (
-            blend.lanes.as_ref().unwrap(),
-            blend.placement.as_ref().unwrap(),
-        );
+        let blend = edge_tweak_arm();
+        let (lanes, placement) = lane_parts(&blend);
         // 70 frames: re-syncs at 0, 32, 64 and 69, looked-ahead frames between them.
         let count = 70;
         let steps = lanes.steps(1.0 / (count - 1) as f64);
@@ -1745,10 +1748,7 @@ mod tests {
             ..BlendOptions::default()
         };
         let blend = Blend::new(&a, &b, &options).unwrap();
-        let (lanes, placement) = (
-            blend.lanes.as_ref().unwrap(),
-            blend.placement.as_ref().unwrap(),
-        );
+        let (lanes, placement) = lane_parts(&blend);
         let steps = lanes.steps(0.01);
         let t = 3.0;
         let mut scratch = Scratch::default();
