@@ -12,12 +12,14 @@
 //! because at some of them a frame runs up to twice as slowly for reasons of address
 //! arithmetic alone (most likely 4K aliasing of loads with earlier stores); the fastest placement is the method's time, and the
 //! slowest is reported beside it. The incremental path of [`shapeblend::Blend::sequence`] is
-//! timed too, per frame of a 101-frame sequence, as `edges_sequence_ns_per_vertex`.
+//! timed too, per frame of a 101-frame sequence, as `edges_sequence_ns_per_vertex`. Besides
+//! the default placement (anchor: the area centroid), the edge tweak is timed anchored at
+//! `P_0`, the paper's own choice (`edges_p0_…`), whose frames need no pass after the walk.
 //!
 //! JSON: `{"results": [{"n": …, "placements": 8, "linear_ns_per_vertex": …,
 //! "linear_slowest_placement_ns_per_vertex": …, "edges_ns_per_vertex": …, "edges_ratio": …,
 //! "edges_slowest_placement_ns_per_vertex": …, "edges_sequence_ns_per_vertex": …, …}, …]}`
-//! (wire appears the same way).
+//! (wire, `edges_p0` and `edges_p0_sequence` appear the same way).
 
 use std::fmt::Write as _;
 use std::hint::black_box;
@@ -26,7 +28,7 @@ use std::time::{Duration, Instant};
 use kurbo::Point;
 use serde_json::{json, Value};
 use shapeblend::articulated::timing_limb;
-use shapeblend::{Blend, BlendOptions, Closure, Method, Ring, Scratch};
+use shapeblend::{Anchor, Blend, BlendOptions, Closure, Method, Ring, Scratch};
 
 use crate::fail::{from_lib, Failure};
 use crate::output;
@@ -45,7 +47,9 @@ pub struct BenchCmd {
 /// Largest vertex count accepted.
 pub const MAX_SIZE: usize = 20_000_000;
 
-/// Methods timed besides the linear floor, with their names.
+/// Methods timed besides the linear floor, with their names: the edge tweak and the wire
+/// with the default placement (anchor: area centroid), and the edge tweak anchored at `P_0`,
+/// the paper's choice, whose translation is known before the walk (one pass fewer).
 pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     let with = |closure: Closure| BlendOptions {
         method: Method::Intrinsic,
@@ -55,8 +59,18 @@ pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     vec![
         ("edges", with(Closure::EdgeTweak)),
         ("wire", with(Closure::Wire)),
+        (
+            "edges_p0",
+            BlendOptions {
+                anchor: Anchor::Vertex(0),
+                ..with(Closure::EdgeTweak)
+            },
+        ),
     ]
 }
+
+/// Methods whose 101-frame sequences are timed too, as `<name>_sequence`.
+pub const SEQUENCED: [&str; 2] = ["edges", "edges_p0"];
 
 /// Where, within a 4 KiB page, each timed frame is written: offsets in points (16 bytes).
 ///
@@ -186,9 +200,12 @@ fn bench_size(n: usize) -> Result<Value, Failure> {
             Ok((name, blend))
         })
         .collect::<Result<Vec<_>, Failure>>()?;
-    let edges = methods.iter().find(|(name, _)| *name == "edges");
-    if let Some((_, e)) = edges {
-        for r in e.sequence(SEQUENCE_FRAMES) {
+    let sequenced: Vec<_> = methods
+        .iter()
+        .filter(|(name, _)| SEQUENCED.contains(name))
+        .collect();
+    for (_, blend) in &sequenced {
+        for r in blend.sequence(SEQUENCE_FRAMES) {
             r.map_err(|e| from_lib(ctx, e))?;
         }
     }
@@ -196,8 +213,8 @@ fn bench_size(n: usize) -> Result<Value, Failure> {
     for (_, blend) in &methods {
         fns.push(Box::new(frame_fn(blend)));
     }
-    if let Some((_, e)) = edges {
-        fns.push(Box::new(sequence_fn(e)));
+    for (_, blend) in &sequenced {
+        fns.push(Box::new(sequence_fn(blend)));
     }
     let mut refs: Vec<&mut dyn FnMut(usize)> = fns.iter_mut().map(|f| f.as_mut() as _).collect();
     let secs = time_per_call(&mut refs);
@@ -228,10 +245,10 @@ fn bench_size(n: usize) -> Result<Value, Failure> {
     for (k, (name, _)) in methods.iter().enumerate() {
         insert(name, per_vertex(&secs[k + 1], 1));
     }
-    if edges.is_some() {
+    for (k, (name, _)) in sequenced.iter().enumerate() {
         insert(
-            "edges_sequence",
-            per_vertex(&secs[methods.len() + 1], SEQUENCE_FRAMES),
+            &format!("{name}_sequence"),
+            per_vertex(&secs[methods.len() + 1 + k], SEQUENCE_FRAMES),
         );
     }
     Ok(Value::Object(row))
@@ -269,7 +286,10 @@ fn to_text(rows: &[Value]) -> String {
     for n in &names {
         let _ = write!(s, "  {:>12}  {:>7}", format!("{n} ns/v"), "ratio");
     }
-    let _ = writeln!(s, "  {:>14}  {:>7}", "sequence ns/v", "ratio");
+    for n in SEQUENCED {
+        let _ = write!(s, "  {:>18}  {:>7}", format!("{n} seq. ns/v"), "ratio");
+    }
+    s.push('\n');
     let num = |r: &Value, k: &str| r.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     for r in rows {
         let _ = write!(
@@ -286,12 +306,15 @@ fn to_text(rows: &[Value]) -> String {
                 num(r, &format!("{n}_ratio"))
             );
         }
-        let _ = writeln!(
-            s,
-            "  {:>14.3}  {:>7.2}",
-            num(r, "edges_sequence_ns_per_vertex"),
-            num(r, "edges_sequence_ratio")
-        );
+        for n in SEQUENCED {
+            let _ = write!(
+                s,
+                "  {:>18.3}  {:>7.2}",
+                num(r, &format!("{n}_sequence_ns_per_vertex")),
+                num(r, &format!("{n}_sequence_ratio"))
+            );
+        }
+        s.push('\n');
     }
     s
 }

@@ -227,6 +227,26 @@ fn bench_reports_ratios_to_linear() {
         let edges = r["edges_ns_per_vertex"].as_f64().unwrap();
         assert!(lin > 0.0 && edges > 0.0);
         assert!((r["edges_ratio"].as_f64().unwrap() - edges / lin).abs() < 1e-9 * edges / lin);
+        // Every method at eight placements: the fastest is reported, the slowest beside it;
+        // sequences for the edge tweak with both anchors.
+        assert_eq!(r["placements"].as_u64(), Some(8));
+        for m in [
+            "linear",
+            "edges",
+            "wire",
+            "edges_p0",
+            "edges_sequence",
+            "edges_p0_sequence",
+        ] {
+            let fastest = r[format!("{m}_ns_per_vertex")].as_f64().unwrap();
+            let slowest = r[format!("{m}_slowest_placement_ns_per_vertex")]
+                .as_f64()
+                .unwrap();
+            assert!(
+                fastest > 0.0 && slowest >= fastest,
+                "{m}: {fastest} {slowest}"
+            );
+        }
     }
 }
 

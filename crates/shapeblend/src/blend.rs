@@ -26,7 +26,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
-use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak, WalkSums};
+use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak, Placing, WalkSums};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
     AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
@@ -555,8 +555,7 @@ impl Blend {
         points: &mut [Point],
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
-        match lanes.frame(t, &mut scratch.lanes, points, translate, ahead) {
+        match lanes.frame(t, &mut scratch.lanes, points, placing(placement, t), ahead) {
             // Folded, and its directions were turned ahead: again without looking ahead.
             LaneOutcome::Recompute => self.lane_frame(lanes, t, placement, scratch, points, None),
             outcome => self.lane_diagnostics(outcome, t, placement, points),
@@ -577,9 +576,8 @@ impl Blend {
         points: &mut [Point],
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
-        let outcome =
-            lanes.frame_stepped(t, steps, &mut scratch.lanes, points, translate, ahead)?;
+        let placing = placing(placement, t);
+        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, placing, ahead)?;
         self.lane_diagnostics(outcome, t, placement, points)
     }
 
@@ -925,6 +923,15 @@ impl Blend {
     }
 }
 
+/// How the lane kernel places a frame at `t`: by the translation known before the walk when
+/// there is one (the anchor `P_0`), else by the one read off the walk's sums.
+fn placing(placement: &Placement, t: f64) -> Placing<impl FnOnce(&WalkSums) -> Option<Vec2> + '_> {
+    match placement.translation_before_walk(t) {
+        Some(shift) => Placing::Known(shift),
+        None => Placing::FromSums(move |sums: &WalkSums| placement.translation_from_sums(t, sums)),
+    }
+}
+
 /// Auto's decision for a blend: the largest excess of the edge tweak over the probe times.
 fn auto_probe(
     tweak: &EdgeTweak,
@@ -1246,6 +1253,11 @@ mod tests {
                 ..BlendOptions::default()
             },
             BlendOptions {
+                anchor: Anchor::Vertex(0),
+                closure: Closure::EdgeTweak,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
                 method: Method::Linear,
                 ..BlendOptions::default()
             },
@@ -1549,6 +1561,8 @@ mod tests {
             (Anchor::Centroid, AngleLine::MeanRotation),
             (Anchor::VertexMean, AngleLine::MeanRotation),
             (Anchor::Vertex(2), AngleLine::MeanRotation),
+            // P_0: placed before the walk, written in place.
+            (Anchor::Vertex(0), AngleLine::MeanRotation),
             (Anchor::Centroid, AngleLine::Edge(1)),
             (Anchor::Vertex(0), AngleLine::PrincipalAxis),
         ];
@@ -1607,7 +1621,7 @@ mod tests {
                 }
             }
         }
-        assert!(compared > 1300, "{compared}");
+        assert!(compared > 1500, "{compared}");
     }
 
     #[test]
@@ -1753,12 +1767,11 @@ mod tests {
         let t = 3.0;
         let mut scratch = Scratch::default();
         let mut points = vec![Point::ZERO; blend.len()];
-        let translate = |sums: &WalkSums| placement.translation_from_sums(t, sums);
         let outcome = lanes.frame(
             t,
             &mut scratch.lanes,
             &mut points,
-            translate,
+            placing(placement, t),
             Some((&steps, t + 0.01)),
         );
         assert!(matches!(outcome, LaneOutcome::Recompute));

@@ -294,6 +294,17 @@ impl Placement {
         }
     }
 
+    /// The translation that places an in-between walked from the origin before it is walked:
+    /// known when the angle line turns no vertex (`mean`) and the anchor is `P_0`, the
+    /// paper's choice, which the walk starts at; `None` otherwise.
+    pub(crate) fn translation_before_walk(&self, t: f64) -> Option<Vec2> {
+        matches!(
+            (self.line, self.anchor),
+            (LinePlan::Mean, Anchor::Vertex(0))
+        )
+        .then(|| self.anchor_a.lerp(self.anchor_b, t).to_vec2())
+    }
+
     /// The translation that places an in-between walked from the origin, read off the sums
     /// of its walk, when the angle line turns no vertex (`mean`, whose rotation is in the
     /// frame spin); `None` for other lines, which need [`Placement::place`]. The anchor rules

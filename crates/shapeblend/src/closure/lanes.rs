@@ -23,13 +23,15 @@
 //!    `Σ (P_i + P_{i+1})·(P_i × P_{i+1})` (for the area centroid), the largest tweak
 //!    and the diagnostics.
 //! 4. **Place.** When the angle line turns no vertex (`mean`: its rotation is already in
-//!    the spin, section 3) the anchor follows from the sums, and a last pass moves the
-//!    vertices into place. Other angle lines take the vertices unplaced, and
-//!    [`crate::placement`] places them as after the plain walk.
+//!    the spin, section 3) and the anchor is not `P_0`, the anchor follows from the sums,
+//!    and a last pass moves the vertices into place. Other angle lines take the vertices
+//!    unplaced, and [`crate::placement`] places them as after the plain walk.
 //!
 //! Lengths are stored divided by a power of two near the keys' perimeter, so that the
 //! moments (cubic in the size) neither overflow for huge shapes nor underflow for tiny
-//! ones; the last pass multiplies back, exactly.
+//! ones; the last pass multiplies back, exactly. When the translation is known before the
+//! walk (the anchor `P_0`, where lane 0 starts, with the `mean` angle line), the walk writes
+//! every vertex in real units and in place, skips the moments, and there is no last pass.
 //!
 //! The passes are compiled for AVX-512, for AVX2 with FMA and for the baseline of the
 //! target, and the best the processor has is chosen at run time (the `multiversion`
@@ -58,26 +60,100 @@ pub(crate) struct LaneTweak {
     /// The power of two the stored lengths are divided by.
     scale: f64,
     /// `α̃_Ai`, row by row.
-    da: Vec<f64>,
+    da: PageSlot,
     /// `ρ_i + σ = α̃_Bi − α̃_Ai + σ`.
-    rot: Vec<f64>,
+    rot: PageSlot,
     /// `L_Ai / scale`.
-    la: Vec<f64>,
+    la: PageSlot,
     /// `(L_Bi − L_Ai) / scale`.
-    dl: Vec<f64>,
+    dl: PageSlot,
     /// Scaled weights `L_ABi² / max L_AB²` (eq. 7).
-    w: Vec<f64>,
+    w: PageSlot,
     /// The keys' perimeters `Σ L_A`, `Σ L_B`, stored units.
     perimeter_a: f64,
     perimeter_b: f64,
+}
+
+/// The per-edge arrays of the kernel, each of which starts at its own offset within a 4 KiB
+/// page (see [`PageSlot`]).
+#[derive(Clone, Copy, Debug)]
+enum Slot {
+    Da,
+    Rot,
+    La,
+    Dl,
+    W,
+    C,
+    S,
+    StepC,
+    StepS,
+}
+
+/// Bytes between the page offsets of consecutive [`Slot`]s: 6 rows of a lane array, and
+/// nine slots fit in a page.
+const SLOT_SPACING: usize = 384;
+
+/// `f64`s per page.
+const PAGE_F64: usize = 4096 / std::mem::size_of::<f64>();
+
+/// A zero-initialised array of `f64` whose first element sits at the page offset of its
+/// [`Slot`] (`slot × 384` bytes).
+///
+/// The passes stream up to nine of these arrays at once, a row of each per step, loading
+/// some while storing others. A load whose address matches that of a store still in flight
+/// in its low 12 bits waits for it (4K aliasing), so arrays that started at nearly the same
+/// page offset slowed a frame by up to 10 % — depending on where the allocator happened to
+/// put them. Offsets at least 6 rows apart rule that out whatever the allocator does.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PageSlot {
+    buf: Vec<f64>,
+    start: usize,
+    len: usize,
+}
+
+impl PageSlot {
+    /// `len` zeros at the offset of `slot`.
+    fn zeros(len: usize, slot: Slot) -> PageSlot {
+        let mut a = PageSlot::default();
+        a.resize(len, slot);
+        a
+    }
+
+    /// Resize to `len` at the offset of `slot`; the contents are unspecified unless the
+    /// length and the buffer stay the same (then they are kept).
+    fn resize(&mut self, len: usize, slot: Slot) {
+        if self.len == len && !self.buf.is_empty() {
+            return;
+        }
+        self.buf.clear();
+        self.buf.resize(len + PAGE_F64, 0.0);
+        let addr = self.buf.as_ptr() as usize;
+        let target = slot as usize * SLOT_SPACING;
+        self.start = (target + 4096 - addr % 4096) % 4096 / std::mem::size_of::<f64>();
+        self.len = len;
+    }
+}
+
+impl std::ops::Deref for PageSlot {
+    type Target = [f64];
+
+    fn deref(&self) -> &[f64] {
+        &self.buf[self.start..self.start + self.len]
+    }
+}
+
+impl std::ops::DerefMut for PageSlot {
+    fn deref_mut(&mut self) -> &mut [f64] {
+        &mut self.buf[self.start..self.start + self.len]
+    }
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
 /// lanes with pads.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct LaneScratch {
-    c: Vec<f64>,
-    s: Vec<f64>,
+    c: PageSlot,
+    s: PageSlot,
     /// The vertices of the lanes that hold pads (the last ones), `m` per lane.
     tail: Vec<Point>,
     /// The `t` of the directions in `c` and `s`, when they are those of a frame.
@@ -91,8 +167,8 @@ pub(crate) struct LaneScratch {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct LaneSteps {
     dt: f64,
-    c: Vec<f64>,
-    s: Vec<f64>,
+    c: PageSlot,
+    s: PageSlot,
 }
 
 /// What the walk of a frame summed, and the unplaced vertices, for the placement.
@@ -182,6 +258,16 @@ pub(crate) enum LaneOutcome {
     Done(LaneReport),
 }
 
+/// How [`LaneTweak::frame`] puts the vertices in place.
+pub(crate) enum Placing<F> {
+    /// By this translation, known before the walk (the anchor is `P_0`, where the walk
+    /// starts): the walk writes every vertex in place, and no pass follows.
+    Known(Vec2),
+    /// By the translation that `F` reads off the walk's sums (`None`: leave the vertices
+    /// unplaced, `P_0` at the origin).
+    FromSums(F),
+}
+
 impl LaneTweak {
     /// Deal the keys' lengths `la`, `lb`, unwrapped directions `da`, `db`, the weights of
     /// `tweak` and the frame spin rate `spin_rate` (the frame at `t` is turned by
@@ -205,11 +291,11 @@ impl LaneTweak {
             n,
             m,
             scale,
-            da: vec![0.0; m * LANES],
-            rot: vec![0.0; m * LANES],
-            la: vec![0.0; m * LANES],
-            dl: vec![0.0; m * LANES],
-            w: vec![0.0; m * LANES],
+            da: PageSlot::zeros(m * LANES, Slot::Da),
+            rot: PageSlot::zeros(m * LANES, Slot::Rot),
+            la: PageSlot::zeros(m * LANES, Slot::La),
+            dl: PageSlot::zeros(m * LANES, Slot::Dl),
+            w: PageSlot::zeros(m * LANES, Slot::W),
             perimeter_a: la.iter().map(|l| l.abs() * inv).sum(),
             perimeter_b: lb.iter().map(|l| l.abs() * inv).sum(),
         };
@@ -225,7 +311,7 @@ impl LaneTweak {
     }
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
-    /// vertex count; not reached otherwise): placed by `translate` when it gives the translation from the walk's sums
+    /// vertex count; not reached otherwise), placed as `placing` says
     /// (the vertices are then `P_i + translation`), otherwise unplaced, starting at the
     /// origin.
     ///
@@ -238,12 +324,12 @@ impl LaneTweak {
         t: f64,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         let len = self.m * LANES;
-        scratch.c.resize(len, 0.0);
-        scratch.s.resize(len, 0.0);
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
         scratch.directions_at = None;
         scratch.ahead = None;
         // Step 1.
@@ -261,13 +347,19 @@ impl LaneTweak {
             return LaneOutcome::OutOfRange;
         }
         scratch.directions_at = Some(t);
-        self.finish(t, &sums, scratch, points, translate, ahead)
+        self.finish(t, &sums, scratch, points, placing, ahead)
     }
 
     /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
     /// of `t`, for [`LaneTweak::frame_stepped`] (computed with `f64::sin_cos`).
     pub(crate) fn steps(&self, dt: f64) -> LaneSteps {
-        let (s, c) = self.rot.iter().map(|r| (dt * r).sin_cos()).unzip();
+        let (mut c, mut s) = (
+            PageSlot::zeros(self.rot.len(), Slot::StepC),
+            PageSlot::zeros(self.rot.len(), Slot::StepS),
+        );
+        for ((c, s), r) in c.iter_mut().zip(s.iter_mut()).zip(self.rot.iter()) {
+            (*s, *c) = (dt * r).sin_cos();
+        }
         LaneSteps { dt, c, s }
     }
 
@@ -285,7 +377,7 @@ impl LaneTweak {
         steps: &LaneSteps,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<LaneOutcome> {
         let len = self.m * LANES;
@@ -314,7 +406,7 @@ impl LaneTweak {
                 sums
             }
         };
-        Some(self.finish(t, &sums, scratch, points, translate, ahead))
+        Some(self.finish(t, &sums, scratch, points, placing, ahead))
     }
 
     /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`.
@@ -324,7 +416,7 @@ impl LaneTweak {
         sums: &DirectionSums,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        translate: impl FnOnce(&WalkSums) -> Option<Vec2>,
+        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
@@ -356,8 +448,14 @@ impl LaneTweak {
             .chain(scratch.tail.chunks_exact_mut(m));
         let out: [&mut [Point]; LANES] =
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
+        // The vertices are written in place when the translation is known; otherwise in
+        // stored units (`place` unused), for step 4.
+        let (placed_before, place) = match placing {
+            Placing::Known(shift) => (true, (self.scale, shift)),
+            Placing::FromSums(_) => (false, (1.0, Vec2::ZERO)),
+        };
         let lanes = match ahead {
-            None => walk(
+            None => (if placed_before { walk_placed } else { walk })(
                 &self.la,
                 &self.dl,
                 &self.w,
@@ -367,10 +465,16 @@ impl LaneTweak {
                 (t, t),
                 mu,
                 (sx, sy),
+                place,
                 out,
             ),
             Some((steps, t_next)) => {
-                let lanes = walk_turning_ahead(
+                let walk_ahead = if placed_before {
+                    walk_placed_turning_ahead
+                } else {
+                    walk_turning_ahead
+                };
+                let lanes = walk_ahead(
                     &self.la,
                     &self.dl,
                     &self.w,
@@ -380,6 +484,7 @@ impl LaneTweak {
                     (t, t_next),
                     mu,
                     (sx, sy),
+                    place,
                     out,
                 );
                 scratch.directions_at = Some(t_next);
@@ -420,15 +525,21 @@ impl LaneTweak {
             unplaced: points,
             scale,
         };
-        let shift = translate(&sums);
-        scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
+        let placed = match placing {
+            Placing::Known(_) => true,
+            Placing::FromSums(translate) => {
+                let shift = translate(&sums);
+                scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
+                shift.is_some()
+            }
+        };
         LaneOutcome::Done(LaneReport {
             gap: gap * scale,
             max_relative,
             max_change: max_change * scale,
             non_positive,
             first_non_positive,
-            placed: shift.is_some(),
+            placed,
         })
     }
 
@@ -604,58 +715,64 @@ struct LaneWalk {
     ahead: DirectionSums,
 }
 
-/// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out`.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-    "x86_64+avx2+fma+avx",
-    "aarch64+neon"
-))]
-#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
-fn walk(
-    la: &[f64],
-    dl: &[f64],
-    w: &[f64],
-    c: &mut [f64],
-    s: &mut [f64],
-    steps: (&[f64], &[f64]),
-    t: (f64, f64),
-    mu: (f64, f64),
-    start: ([f64; LANES], [f64; LANES]),
-    out: [&mut [Point]; LANES],
-) -> LaneWalk {
-    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    walk_body::<FMA, false>(la, dl, w, c, s, steps, t, mu, start, out)
+/// The walk of step 3 as a function of its own, compiled for each target (see
+/// [`walk_body`] for the arguments), for one choice of `AHEAD` and `PLACED`.
+macro_rules! walk_variant {
+    ($(#[doc = $doc:literal])* $name:ident, ahead: $ahead:literal, placed: $placed:literal) => {
+        $(#[doc = $doc])*
+        #[multiversion(targets(
+            "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+            "x86_64+avx2+fma+avx",
+            "aarch64+neon"
+        ))]
+        #[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+        fn $name(
+            la: &[f64],
+            dl: &[f64],
+            w: &[f64],
+            c: &mut [f64],
+            s: &mut [f64],
+            steps: (&[f64], &[f64]),
+            t: (f64, f64),
+            mu: (f64, f64),
+            start: ([f64; LANES], [f64; LANES]),
+            place: (f64, Vec2),
+            out: [&mut [Point]; LANES],
+        ) -> LaneWalk {
+            const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+            walk_body::<FMA, $ahead, $placed>(la, dl, w, c, s, steps, t, mu, start, place, out)
+        }
+    };
 }
 
-/// [`walk`], and each direction in `c`, `s` turned by its step `steps` once it is used, with
-/// the sums of step 1 at `t.1` (the next frame of a sequence).
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-    "x86_64+avx2+fma+avx",
-    "aarch64+neon"
-))]
-#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
-fn walk_turning_ahead(
-    la: &[f64],
-    dl: &[f64],
-    w: &[f64],
-    c: &mut [f64],
-    s: &mut [f64],
-    steps: (&[f64], &[f64]),
-    t: (f64, f64),
-    mu: (f64, f64),
-    start: ([f64; LANES], [f64; LANES]),
-    out: [&mut [Point]; LANES],
-) -> LaneWalk {
-    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    walk_body::<FMA, true>(la, dl, w, c, s, steps, t, mu, start, out)
-}
+walk_variant!(
+    /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
+    /// stored units, with the area moments.
+    walk, ahead: false, placed: false
+);
+walk_variant!(
+    /// [`walk`], and each direction in `c`, `s` turned by its step `steps` once it is used,
+    /// with the sums of step 1 at `t.1` (the next frame of a sequence).
+    walk_turning_ahead, ahead: true, placed: false
+);
+walk_variant!(
+    /// [`walk`] for frames placed before the walk: the vertices written as
+    /// `P·scale + shift` (`place`), no area moments.
+    walk_placed, ahead: false, placed: true
+);
+walk_variant!(
+    /// [`walk_turning_ahead`] for frames placed before the walk, as [`walk_placed`].
+    walk_placed_turning_ahead, ahead: true, placed: true
+);
 
-/// The body of [`walk`] (`AHEAD = false`, `steps` and `t.1` unused) and of
-/// [`walk_turning_ahead`] (`AHEAD = true`), with or without fused multiply-adds.
+/// The body of the walks: the edges' rows `la`, `dl`, `w` and directions `c`, `s` (with
+/// `AHEAD`, turned by `steps` once used, and step 1 summed at `t.1`; else `steps` and `t.1`
+/// are unused), the frame at `t.0` with multipliers `mu`, the lanes' starts; the vertices
+/// written into `out` as they are, with the area moments, or with `PLACED` as
+/// `P·scale + shift` (`place`), without; with or without fused multiply-adds.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn walk_body<const FMA: bool, const AHEAD: bool>(
+fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     la: &[f64],
     dl: &[f64],
     w: &[f64],
@@ -665,6 +782,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool>(
     (t, t_next): (f64, f64),
     mu: (f64, f64),
     start: ([f64; LANES], [f64; LANES]),
+    (scale, shift): (f64, Vec2),
     out: [&mut [Point]; LANES],
 ) -> LaneWalk {
     let (la, _) = la.as_chunks::<LANES>();
@@ -694,6 +812,15 @@ fn walk_body<const FMA: bool, const AHEAD: bool>(
     let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
     let (mut max_change, mut non_positive) = (zero, zero);
     let mut ahead = DirectionSums::new();
+    // The vertices as written: real units, and in place when the translation is known
+    // (computed in the walk's loop below, which the compiler keeps in vectors).
+    let (mut qx, mut qy) = (px, py);
+    if PLACED {
+        for j in 0..LANES {
+            qx[j] = madd::<FMA>(px[j], scale, shift.x);
+            qy[j] = madd::<FMA>(py[j], scale, shift.y);
+        }
+    }
     for k in 0..m {
         let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &mut c[k], &mut s[k]);
         for (o, j) in [
@@ -702,7 +829,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool>(
         .into_iter()
         .zip(0..LANES)
         {
-            o[k] = Point::new(px[j], py[j]);
+            o[k] = Point::new(qx[j], qy[j]);
         }
         for j in 0..LANES {
             let (cj, sj) = (c[j], s[j]);
@@ -712,10 +839,12 @@ fn walk_body<const FMA: bool, const AHEAD: bool>(
             let (x, y) = (px[j], py[j]);
             // Eq. 18.
             let (nx, ny) = (madd::<FMA>(length, cj, x), madd::<FMA>(length, sj, y));
-            let cross = x * ny - y * nx;
-            area2[j] += cross;
-            moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
-            moment_y[j] = madd::<FMA>(y + ny, cross, moment_y[j]);
+            if !PLACED {
+                let cross = x * ny - y * nx;
+                area2[j] += cross;
+                moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
+                moment_y[j] = madd::<FMA>(y + ny, cross, moment_y[j]);
+            }
             let (a, l) = (tweak.abs(), lbar.abs());
             let larger = a * rel_den[j] > rel_num[j] * l;
             let (num, den) = if larger {
@@ -733,6 +862,14 @@ fn walk_body<const FMA: bool, const AHEAD: bool>(
             };
             px[j] = nx;
             py[j] = ny;
+            (qx[j], qy[j]) = if PLACED {
+                (
+                    madd::<FMA>(nx, scale, shift.x),
+                    madd::<FMA>(ny, scale, shift.y),
+                )
+            } else {
+                (nx, ny)
+            };
             if AHEAD {
                 // Step 1 of the next frame, as `turned_directions_and_sums` computes it.
                 let (sn, cs) = turn::<FMA>(cj, sj, sc[k][j], ss[k][j]);
@@ -842,18 +979,30 @@ mod tests {
         let no_steps: (&[f64], &[f64]) = (&[], &[]);
         let (lw, ld, ww) = (&p.la, &p.dl, &p.w);
         let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
-        let plain = walk_body::<false, false>(lw, ld, ww, c0, s0, no_steps, t, mu, start, out0);
-        let fused = walk_body::<true, false>(lw, ld, ww, c0, s0, no_steps, t, mu, start, out1);
+        let unused = (1.0, Vec2::ZERO);
+        let plain = walk_body::<false, false, false>(
+            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out0,
+        );
+        let fused = walk_body::<true, false, false>(
+            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out1,
+        );
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-13);
         assert!(worst(&plain.area2, &fused.area2) <= 1e-13);
         assert!(worst(&plain.max_change, &fused.max_change) <= 1e-13);
         assert_eq!(plain.non_positive, fused.non_positive);
-        // The last pass.
-        scale_and_shift_body::<false>(v0, 4.0, Vec2::new(1.0, -2.0));
-        scale_and_shift_body::<true>(v1, 4.0, Vec2::new(1.0, -2.0));
-        let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
-        assert!(far.fold(0.0, f64::max) <= 1e-12);
+        // The last pass, and the walk that places as it writes: the same numbers.
+        let place = (4.0, Vec2::new(1.0, -2.0));
+        let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
+        let [w0, w1] = &mut placed;
+        let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
+        walk_body::<false, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out0);
+        walk_body::<true, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out1);
+        scale_and_shift_body::<false>(v0, place.0, place.1);
+        scale_and_shift_body::<true>(v1, place.0, place.1);
+        assert_eq!((&v0, &v1), (&w0, &w1));
+        // Lane 0 starts at P_0 = the shift.
+        assert_eq!(w0[0], Point::new(1.0, -2.0));
     }
 
     #[test]
@@ -878,7 +1027,7 @@ mod tests {
             let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
             let [v0, v1] = &mut vertices;
             let (la, dl, w) = (&p.la, &p.dl, &p.w);
-            let sep = walk_body::<FMA, false>(
+            let sep = walk_body::<FMA, false, false>(
                 la,
                 dl,
                 w,
@@ -888,12 +1037,13 @@ mod tests {
                 (t, t),
                 mu,
                 start,
+                (1.0, Vec2::ZERO),
                 lanes(v0, p.m),
             );
             let next = direction_pass_body::<FMA, true>(
                 &steps.c, &steps.s, la, dl, w, t_next, &mut c0, &mut s0,
             );
-            let fused = walk_body::<FMA, true>(
+            let fused = walk_body::<FMA, true, false>(
                 la,
                 dl,
                 w,
@@ -903,6 +1053,7 @@ mod tests {
                 (t, t_next),
                 mu,
                 start,
+                (1.0, Vec2::ZERO),
                 lanes(v1, p.m),
             );
             assert_eq!(v0, v1);
@@ -956,6 +1107,40 @@ mod tests {
         assert!(sums(h, per(h), &rect(h)).is_none());
         assert!(sums(h, 3.0 * per(h), &rect(h)).is_none());
         assert!(sums(f64::NAN, 1.0, &rect(1.0)).is_none());
+    }
+
+    #[test]
+    fn page_slots_start_at_their_offsets() {
+        let slots = [
+            Slot::Da,
+            Slot::Rot,
+            Slot::La,
+            Slot::Dl,
+            Slot::W,
+            Slot::C,
+            Slot::S,
+            Slot::StepC,
+            Slot::StepS,
+        ];
+        assert!(slots.len() * SLOT_SPACING <= 4096);
+        for (k, &slot) in slots.iter().enumerate() {
+            for len in [0, 1, 7, 1000, 80_000] {
+                let mut a = PageSlot::zeros(len, slot);
+                assert_eq!(a.len(), len);
+                assert!(a.iter().all(|&x| x == 0.0));
+                if len > 0 {
+                    assert_eq!(a.as_ptr() as usize % 4096, k * SLOT_SPACING);
+                    a[len - 1] = 3.0;
+                    // The same length again keeps the contents and the place.
+                    let at = a.as_ptr();
+                    a.resize(len, slot);
+                    assert_eq!((a[len - 1], a.as_ptr()), (3.0, at));
+                    a.resize(len + 1, slot);
+                    assert_eq!(a.len(), len + 1);
+                    assert_eq!(a.as_ptr() as usize % 4096, k * SLOT_SPACING);
+                }
+            }
+        }
     }
 
     #[test]
