@@ -46,7 +46,9 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
   echo "linear floor at its worst placement (see below). Keys: \`articulated::timing_limb\` (3"
   echo "segments, round caps). The ratio is to the linear floor of the same run; *sequence* is one"
   echo "frame of a 101-frame \`Blend::sequence\` (directions turned by a complex multiplication per"
-  echo "edge instead of a sine and a cosine, inside the previous frame's walk). Edge-tweak frames run"
+  echo "edge instead of a sine and a cosine, inside the previous frame's walk). *P₀* columns: the"
+  echo "edge tweak anchored at vertex 0, the paper's anchor (CLI: \`--anchor vertex:0\`;"
+  echo "\`Anchor::Vertex(0)\`), whose translation is known before the walk. Edge-tweak frames run"
   echo "in the eight-lane kernel (\`crates/shapeblend/src/closure/lanes.rs\`, compiled for AVX-512,"
   echo "AVX2 + FMA and the baseline, chosen at run time; this machine takes AVX-512). Machine:"
   echo "$machine."
@@ -59,16 +61,17 @@ machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(da
 const rows = JSON.parse(require("fs").readFileSync(process.argv[2], "utf8")).results;
 const f = (x, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "–");
 const wire = rows.some((r) => "wire_ns_per_vertex" in r);
-console.log(`| vertices | linear ns/v | linear, slowest placement | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
-console.log(`|---|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
+console.log(`| vertices | linear ns/v | linear, slowest placement | edges ns/v | edges ÷ linear | sequence ns/v | sequence ÷ linear | P₀: edges ns/v | P₀: edges ÷ linear | P₀: sequence ns/v | P₀: sequence ÷ linear |${wire ? " wire ns/v | wire ÷ linear |" : ""}`);
+console.log(`|---|---|---|---|---|---|---|---|---|---|---|${wire ? "---|---|" : ""}`);
 for (const r of rows) {
-  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.linear_slowest_placement_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
+  console.log(`| ${r.n} | ${f(r.linear_ns_per_vertex)} | ${f(r.linear_slowest_placement_ns_per_vertex)} | ${f(r.edges_ns_per_vertex)} | ${f(r.edges_ratio, 1)}× | ${f(r.edges_sequence_ns_per_vertex)} | ${f(r.edges_sequence_ratio, 1)}× | ${f(r.edges_p0_ns_per_vertex)} | ${f(r.edges_p0_ratio, 1)}× | ${f(r.edges_p0_sequence_ns_per_vertex)} | ${f(r.edges_p0_sequence_ratio, 1)}× |${wire ? ` ${f(r.wire_ns_per_vertex)} | ${f(r.wire_ratio, 1)}× |` : ""}`);
 }
 const at = (n) => rows.reduce((b, r) => (Math.abs(r.n - n) < Math.abs(b.n - n) ? r : b));
 const small = at(1e4), big = at(1e6), tiny = at(230);
 console.log("");
 console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices — measured ${f(small.edges_ratio, 1)}× ` +
-  `(${f(small.edges_sequence_ratio, 1)}× on the sequence path). Cost linear in n: edges ns/vertex ` +
+  `(${f(small.edges_sequence_ratio, 1)}× on the sequence path) with the default anchor, the area centroid; ` +
+  `${f(small.edges_p0_ratio, 1)}× (${f(small.edges_p0_sequence_ratio, 1)}× on the sequence path) with the paper's anchor P₀. Cost linear in n: edges ns/vertex ` +
   `${f(tiny.edges_ns_per_vertex)} at ${tiny.n}, ${f(small.edges_ns_per_vertex)} at ${small.n}, ` +
   `${f(big.edges_ns_per_vertex)} at ${big.n} (linear: ${f(tiny.linear_ns_per_vertex)}, ` +
   `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
@@ -113,7 +116,12 @@ console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)
   echo "edges, a fifth of them storing the points; 43 %) and the translation (32 B; 12 %) —"
   echo "144 B per vertex, three times the floor's traffic, and about 130 vector instructions per 8"
   echo "edges on top. A frame of a sequence makes two: the walk also turns the directions ahead and"
-  echo "sums the next frame (88 B, ≈ 80 instructions per 8 edges), then the translation. Beyond the"
+  echo "sums the next frame (88 B, ≈ 80 instructions per 8 edges), then the translation. With the"
+  echo "anchor P₀ the translation is known before the walk, which writes the vertices in place and"
+  echo "skips the area moments: a frame is two passes (112 B), a frame of a sequence one (88 B)."
+  echo "The kernel's arrays start at staggered offsets within a page (\`PageSlot\`), so no pass"
+  echo "loses time to 4K aliasing between its own arrays whatever the allocator does (that cost up"
+  echo "to 10 % of a sequence frame before). Beyond the"
   echo "2 MB L2 both methods are bound by memory, and the ratio falls towards the ratio of bytes;"
   echo "the cost per vertex rises with n for both (the cache hierarchy), the algorithm is O(n) (no"
   echo "step is more than a pass)."

@@ -998,7 +998,9 @@ pub const RESYNC_PERIOD: usize = 32;
 /// placement are as in [`Blend::at`]. For edge-tweak blends the eight-lane kernel goes
 /// further: the walk of each frame turns the directions it has just used and sums eq. 10–14
 /// for the next frame, so a frame of a sequence takes two passes over the edges instead of
-/// three (a frame that folds is computed again, exactly, to name its first folded edge).
+/// three (a frame that folds is computed again, exactly, to name its first folded edge),
+/// and one with the anchor `P_0` and the `mean` angle line, whose walk writes the vertices in
+/// place.
 /// Linear blends gain nothing and are computed directly.
 ///
 /// ```
