@@ -121,10 +121,12 @@ console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)
   echo "skips the area moments: a frame is two passes (112 B), a frame of a sequence one (88 B)."
   echo "The kernel's arrays start at staggered offsets within a page (\`PageSlot\`), so no pass"
   echo "loses time to 4K aliasing between its own arrays whatever the allocator does (that cost up"
-  echo "to 10 % of a sequence frame before). Beyond the"
-  echo "2 MB L2 both methods are bound by memory, and the ratio falls towards the ratio of bytes;"
-  echo "the cost per vertex rises with n for both (the cache hierarchy), the algorithm is O(n) (no"
-  echo "step is more than a pass)."
+  echo "to 10 % of a sequence frame before). Beyond the 2 MB L2 every method is bound by memory,"
+  echo "and the ratios fall below the ratios of bytes moved: at 10^6 vertices a P₀ sequence frame,"
+  echo "88 B per vertex, took less time than a linear frame, 48 B (the plain lerp loop draws less"
+  echo "of this machine's memory bandwidth than the kernel's vector loops; measured, not"
+  echo "profiled). The cost per vertex rises with n for every method (the cache hierarchy); the"
+  echo "algorithm is O(n) (no step is more than a pass)."
   echo
   echo "### Peer: flubber 0.4.2"
   echo
