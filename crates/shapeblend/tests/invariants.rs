@@ -7,6 +7,8 @@
 //! * relabelling the start vertex of both keys changes nothing (index-free placements), and
 //!   consecutive frames never flip;
 //! * every frame closes, with the lengths the edge tweak gave it, and is finite;
+//! * a sequence's frames (turned directions, each walk summing the next frame) are the
+//!   independent frames, for the anchors the lane kernel places in different ways;
 //! * (regression) blends are scale invariant over the whole usable `f64` range.
 //!
 //! Each test prints the largest difference it measured:
@@ -383,6 +385,49 @@ fn frames_close_and_are_finite() {
          largest |Σ L_i e_i| / perimeter = {:.3e}",
         worst_close.get(),
         worst_gap.get()
+    );
+}
+
+#[test]
+fn sequences_give_the_independent_frames() {
+    let worst = Max::default();
+    check(pair(), |p| {
+        let (ra, rb) = (
+            Ring::new(p.a.clone()).unwrap(),
+            Ring::new(p.b.clone()).unwrap(),
+        );
+        let size = perimeter(&p.a).max(perimeter(&p.b));
+        // Centroid: placed from the walk's moments; P_0: placed as the walk writes; vertex
+        // mean and vertex k: placed from the walk's vertices.
+        for anchor in [
+            Anchor::Centroid,
+            Anchor::Vertex(0),
+            Anchor::VertexMean,
+            Anchor::Vertex(p.k),
+        ] {
+            let blend = Blend::new(&ra, &rb, &options(anchor, AngleLine::MeanRotation)).unwrap();
+            // 70 frames: re-syncs at 0, 32, 64 and 69, frames prepared by the previous walk
+            // between them.
+            for frame in blend.sequence(70) {
+                let f = frame.unwrap();
+                let exact = blend.at(f.t).unwrap();
+                for (q, e) in f.points.iter().zip(&exact.points) {
+                    let d = worst.record((*q - *e).hypot() / size);
+                    prop_assert!(d <= 1e-12, "{anchor:?}, t = {}: {q:?} vs {e:?}", f.t);
+                }
+                prop_assert_eq!(
+                    f.diagnostics.non_positive_edges,
+                    exact.diagnostics.non_positive_edges
+                );
+                let gap = (f.diagnostics.closure_gap - exact.diagnostics.closure_gap).abs();
+                prop_assert!(gap <= 1e-12 * size);
+            }
+        }
+        Ok(())
+    });
+    println!(
+        "sequences: largest |sequence frame − independent frame| / perimeter = {:.3e}",
+        worst.get()
     );
 }
 
