@@ -1017,7 +1017,7 @@ mod tests {
             let mut it = v.chunks_exact_mut(m);
             std::array::from_fn(|_| it.next().unwrap())
         }
-        let start = ([0.0; LANES], [0.0; LANES]);
+        let start = || LaneWalk::starting_at([0.0; LANES], [0.0; LANES]);
         let mu = (0.01, -0.02);
         let no_steps: (&[f64], &[f64]) = (&[], &[]);
         let (lw, ld, ww) = (&p.la, &p.dl, &p.w);
@@ -1032,7 +1032,7 @@ mod tests {
             no_steps,
             t,
             mu,
-            LaneWalk::starting_at(start.0, start.1),
+            start(),
             unused,
             out0,
         );
@@ -1045,7 +1045,7 @@ mod tests {
             no_steps,
             t,
             mu,
-            LaneWalk::starting_at(start.0, start.1),
+            start(),
             unused,
             out1,
         );
@@ -1059,32 +1059,8 @@ mod tests {
         let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [w0, w1] = &mut placed;
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
-        walk_body::<false, false, true>(
-            lw,
-            ld,
-            ww,
-            c0,
-            s0,
-            no_steps,
-            t,
-            mu,
-            LaneWalk::starting_at(start.0, start.1),
-            place,
-            out0,
-        );
-        walk_body::<true, false, true>(
-            lw,
-            ld,
-            ww,
-            c0,
-            s0,
-            no_steps,
-            t,
-            mu,
-            LaneWalk::starting_at(start.0, start.1),
-            place,
-            out1,
-        );
+        walk_body::<false, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start(), place, out0);
+        walk_body::<true, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start(), place, out1);
         scale_and_shift_body::<false>(v0, place.0, place.1);
         scale_and_shift_body::<true>(v1, place.0, place.1);
         assert_eq!((&v0, &v1), (&w0, &w1));
@@ -1107,7 +1083,7 @@ mod tests {
         }
         fn check<const FMA: bool>(p: &LaneTweak, steps: &LaneSteps, cs: (&[f64], &[f64])) {
             let (t, t_next, mu) = (0.4, 0.41, (0.01, -0.02));
-            let start = ([0.5; LANES], [-0.25; LANES]);
+            let start = || LaneWalk::starting_at([0.5; LANES], [-0.25; LANES]);
             let len = p.m * LANES;
             let (mut c0, mut s0) = (cs.0.to_vec(), cs.1.to_vec());
             let (mut c1, mut s1) = (cs.0.to_vec(), cs.1.to_vec());
@@ -1123,7 +1099,7 @@ mod tests {
                 (&[], &[]),
                 (t, t),
                 mu,
-                LaneWalk::starting_at(start.0, start.1),
+                start(),
                 (1.0, Vec2::ZERO),
                 lanes(v0, p.m),
             );
@@ -1139,7 +1115,7 @@ mod tests {
                 (&steps.c, &steps.s),
                 (t, t_next),
                 mu,
-                LaneWalk::starting_at(start.0, start.1),
+                start(),
                 (1.0, Vec2::ZERO),
                 lanes(v1, p.m),
             );
