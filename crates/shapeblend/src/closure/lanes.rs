@@ -76,8 +76,9 @@ pub(crate) struct LaneTweak {
 
 /// The per-edge arrays of the kernel, each of which starts at its own offset within a 4 KiB
 /// page (see [`PageSlot`]).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum Slot {
+    #[default]
     Da,
     Rot,
     La,
@@ -104,11 +105,21 @@ const PAGE_F64: usize = 4096 / std::mem::size_of::<f64>();
 /// in its low 12 bits waits for it (4K aliasing), so arrays that started at nearly the same
 /// page offset slowed a frame by up to 10 % — depending on where the allocator happened to
 /// put them. Offsets at least 6 rows apart rule that out whatever the allocator does.
-#[derive(Clone, Debug, Default)]
+#[derive(Debug, Default)]
 pub(crate) struct PageSlot {
     buf: Vec<f64>,
     start: usize,
     len: usize,
+    slot: Slot,
+}
+
+impl Clone for PageSlot {
+    /// The same numbers, at the same page offset in the new buffer.
+    fn clone(&self) -> PageSlot {
+        let mut a = PageSlot::zeros(self.len, self.slot);
+        a.copy_from_slice(self);
+        a
+    }
 }
 
 impl PageSlot {
@@ -119,10 +130,10 @@ impl PageSlot {
         a
     }
 
-    /// Resize to `len` at the offset of `slot`; the contents are unspecified unless the
-    /// length and the buffer stay the same (then they are kept).
+    /// Resize to `len` at the offset of `slot`: zeros, unless the length and the slot stay
+    /// the same (then the contents are kept).
     fn resize(&mut self, len: usize, slot: Slot) {
-        if self.len == len && !self.buf.is_empty() {
+        if self.len == len && self.slot == slot && !self.buf.is_empty() {
             return;
         }
         self.buf.clear();
@@ -131,6 +142,7 @@ impl PageSlot {
         let target = slot as usize * SLOT_SPACING;
         self.start = (target + 4096 - addr % 4096) % 4096 / std::mem::size_of::<f64>();
         self.len = len;
+        self.slot = slot;
     }
 }
 
@@ -1198,6 +1210,8 @@ mod tests {
                     let at = a.as_ptr();
                     a.resize(len, slot);
                     assert_eq!((a[len - 1], a.as_ptr()), (3.0, at));
+                    let b = a.clone();
+                    assert_eq!((&*b, b.as_ptr() as usize % 4096), (&*a, k * SLOT_SPACING));
                     a.resize(len + 1, slot);
                     assert_eq!(a.len(), len + 1);
                     assert_eq!(a.as_ptr() as usize % 4096, k * SLOT_SPACING);
