@@ -93,12 +93,22 @@ fuzz_target!(|data: &[u8]| {
     let Ok(blend) = Blend::new(&a, &b, &options) else {
         return;
     };
+    let size = size(a.points()).max(size(b.points()));
     if let Ok(frame) = blend.at(t) {
         // A successful in-between is finite unless the inputs are near overflow; the blend
         // must say so by an error rather than return non-finite points for moderate inputs.
-        let size = size(a.points()).max(size(b.points()));
         if size < 1e100 && t.abs() <= 1e3 {
             assert!(finite(&frame.points), "{frame:?}");
+        }
+    }
+    // A sequence (turned directions, walks that prepare the next frame, re-syncs), written
+    // into a slice: no panic, and finite frames for moderate inputs.
+    let count = 2 + (head[3] as usize % 40);
+    let mut out = vec![Point::ZERO; blend.len()];
+    let mut seq = blend.sequence(count);
+    while let Some(r) = seq.next_into_slice(&mut out) {
+        if r.is_ok() && size < 1e100 {
+            assert!(finite(&out), "{count} frames: {out:?}");
         }
     }
 });
