@@ -449,75 +449,63 @@ impl LaneTweak {
             sx[j] = sx[j - 1] + sums.gx[j - 1] + (mu.0 * e + mu.1 * f);
             sy[j] = sy[j - 1] + sums.gy[j - 1] + (mu.0 * f + mu.1 * g);
         }
-        // Step 3. Lane j holds v_j = clamp(n − j·m, 0, m) vertices. The rows that every lane
-        // has (the head, all but at most 7 rows when n ≥ 64) are written into `points`
-        // directly; the others (the pads, and the last rows of the full lanes) into `tail`,
-        // whose vertices are then copied.
-        let (m, n) = (self.m, self.n);
-        assert_eq!(points.len(), n, "the callers size the output");
-        let has = |j: usize| n.saturating_sub(j * m).min(m);
-        let head = has(LANES - 1);
-        let rest = m - head;
-        scratch.tail.resize(LANES * rest, Point::ZERO);
+        // Step 3, into `points` for the lanes without pads, into `tail` for the others
+        // (every entry of both is overwritten).
+        let m = self.m;
+        let full = self.n / m;
+        assert_eq!(points.len(), self.n, "the callers size the output");
+        scratch.tail.resize((LANES - full) * m, Point::ZERO);
+        let mut lanes_out = points[..full * m]
+            .chunks_exact_mut(m)
+            .chain(scratch.tail.chunks_exact_mut(m));
+        let out: [&mut [Point]; LANES] =
+            std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
         let (placed_before, place) = match placing {
             Placing::Known(shift) => (true, (self.scale, shift)),
             Placing::FromSums(_) => (false, (1.0, Vec2::ZERO)),
         };
-        let walk_rows = match (ahead.is_some(), placed_before) {
-            (false, false) => walk,
-            (false, true) => walk_placed,
-            (true, false) => walk_turning_ahead,
-            (true, true) => walk_placed_turning_ahead,
-        };
-        let (steps, t_next): ((&[f64], &[f64]), f64) = match ahead {
-            Some((steps, t_next)) => ((&steps.c[..], &steps.s[..]), t_next),
-            None => ((&[], &[]), t),
-        };
-        let mut lanes = LaneWalk::starting_at(sx, sy);
-        for (rows, in_points) in [(0..head, true), (head..m, false)] {
-            if rows.is_empty() {
-                continue;
-            }
-            let out: [&mut [Point]; LANES] = if in_points {
-                let mut it = points.chunks_mut(m).map(|lane| &mut lane[..head]);
-                std::array::from_fn(|_| it.next().unwrap_or_default())
-            } else {
-                let mut it = scratch.tail.chunks_exact_mut(rest);
-                std::array::from_fn(|_| it.next().unwrap_or_default())
-            };
-            let cut = rows.start * LANES..rows.end * LANES;
-            let step_rows = if steps.0.is_empty() {
-                steps
-            } else {
-                (&steps.0[cut.clone()], &steps.1[cut.clone()])
-            };
-            lanes = walk_rows(
-                &self.la[cut.clone()],
-                &self.dl[cut.clone()],
-                &self.w[cut.clone()],
-                &mut scratch.c[cut.clone()],
-                &mut scratch.s[cut],
-                step_rows,
-                (t, t_next),
+        let lanes = match ahead {
+            None => (if placed_before { walk_placed } else { walk })(
+                &self.la,
+                &self.dl,
+                &self.w,
+                &mut scratch.c,
+                &mut scratch.s,
+                (&[], &[]),
+                (t, t),
                 mu,
-                lanes,
+                (sx, sy),
                 place,
                 out,
-            );
-        }
-        for j in 0..LANES {
-            let v = has(j);
-            if v > head {
-                let from = &scratch.tail[j * rest..j * rest + (v - head)];
-                points[j * m + head..j * m + v].copy_from_slice(from);
+            ),
+            Some((steps, t_next)) => {
+                let walk_ahead = if placed_before {
+                    walk_placed_turning_ahead
+                } else {
+                    walk_turning_ahead
+                };
+                let lanes = walk_ahead(
+                    &self.la,
+                    &self.dl,
+                    &self.w,
+                    &mut scratch.c,
+                    &mut scratch.s,
+                    (&steps.c, &steps.s),
+                    (t, t_next),
+                    mu,
+                    (sx, sy),
+                    place,
+                    out,
+                );
+                scratch.directions_at = Some(t_next);
+                scratch.ahead = Some((t_next, lanes.ahead.clone()));
+                lanes
             }
-        }
-        if ahead.is_some() {
-            scratch.directions_at = Some(t_next);
-            scratch.ahead = Some((t_next, lanes.ahead.clone()));
-        }
+        };
+        let valid = self.n - full * m;
+        points[full * m..].copy_from_slice(&scratch.tail[..valid]);
         let mut max_relative = 0.0_f64;
         for j in 0..LANES {
             let r = lanes.rel_num[j] / lanes.rel_den[j];
@@ -737,28 +725,6 @@ struct LaneWalk {
     non_positive: [f64; LANES],
     /// Step 1 of the next frame, when the walk turned the directions ahead.
     ahead: DirectionSums,
-    /// Where each lane's walk is (stored units).
-    px: [f64; LANES],
-    py: [f64; LANES],
-}
-
-impl LaneWalk {
-    /// Nothing summed yet, the lanes at their starts.
-    fn starting_at(px: [f64; LANES], py: [f64; LANES]) -> LaneWalk {
-        let zero = [0.0; LANES];
-        LaneWalk {
-            area2: zero,
-            moment_x: zero,
-            moment_y: zero,
-            rel_num: zero,
-            rel_den: [1.0; LANES],
-            max_change: zero,
-            non_positive: zero,
-            ahead: DirectionSums::new(),
-            px,
-            py,
-        }
-    }
 }
 
 /// The walk of step 3 as a function of its own, compiled for each target (see
@@ -781,12 +747,12 @@ macro_rules! walk_variant {
             steps: (&[f64], &[f64]),
             t: (f64, f64),
             mu: (f64, f64),
-            state: LaneWalk,
+            start: ([f64; LANES], [f64; LANES]),
             place: (f64, Vec2),
             out: [&mut [Point]; LANES],
         ) -> LaneWalk {
             const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-            walk_body::<FMA, $ahead, $placed>(la, dl, w, c, s, steps, t, mu, state, place, out)
+            walk_body::<FMA, $ahead, $placed>(la, dl, w, c, s, steps, t, mu, start, place, out)
         }
     };
 }
@@ -813,8 +779,7 @@ walk_variant!(
 
 /// The body of the walks: the edges' rows `la`, `dl`, `w` and directions `c`, `s` (with
 /// `AHEAD`, turned by `steps` once used, and step 1 summed at `t.1`; else `steps` and `t.1`
-/// are unused), the frame at `t.0` with multipliers `mu`, from `state` (the lanes' positions
-/// and what was summed over the rows before these); the vertices
+/// are unused), the frame at `t.0` with multipliers `mu`, the lanes' starts; the vertices
 /// written into `out` as they are, with the area moments, or with `PLACED` as
 /// `P·scale + shift` (`place`), without; with or without fused multiply-adds.
 #[inline(always)]
@@ -828,7 +793,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     (sc, ss): (&[f64], &[f64]),
     (t, t_next): (f64, f64),
     mu: (f64, f64),
-    state: LaneWalk,
+    start: ([f64; LANES], [f64; LANES]),
     (scale, shift): (f64, Vec2),
     out: [&mut [Point]; LANES],
 ) -> LaneWalk {
@@ -852,19 +817,13 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     assert!(o0.len() == m && o1.len() == m && o2.len() == m && o3.len() == m);
     assert!(o4.len() == m && o5.len() == m && o6.len() == m && o7.len() == m);
     let (mu1, mu2) = mu;
-    // Plain local arrays (not fields of the state), which the compiler keeps in registers.
-    let LaneWalk {
-        mut area2,
-        mut moment_x,
-        mut moment_y,
-        mut rel_num,
-        mut rel_den,
-        mut max_change,
-        mut non_positive,
-        mut ahead,
-        mut px,
-        mut py,
-    } = state;
+    let (mut px, mut py) = start;
+    // Plain local arrays (not fields of the result), which the compiler keeps in registers.
+    let zero = [0.0; LANES];
+    let (mut area2, mut moment_x, mut moment_y) = (zero, zero, zero);
+    let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
+    let (mut max_change, mut non_positive) = (zero, zero);
+    let mut ahead = DirectionSums::new();
     // The vertices as written: real units, and in place when the translation is known
     // (computed in the walk's loop below, which the compiler keeps in vectors).
     let (mut qx, mut qy) = (px, py);
@@ -941,8 +900,6 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
         max_change,
         non_positive,
         ahead,
-        px,
-        py,
     }
 }
 
@@ -1029,37 +986,17 @@ mod tests {
             let mut it = v.chunks_exact_mut(m);
             std::array::from_fn(|_| it.next().unwrap())
         }
-        let start = || LaneWalk::starting_at([0.0; LANES], [0.0; LANES]);
+        let start = ([0.0; LANES], [0.0; LANES]);
         let mu = (0.01, -0.02);
         let no_steps: (&[f64], &[f64]) = (&[], &[]);
         let (lw, ld, ww) = (&p.la, &p.dl, &p.w);
         let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
         let unused = (1.0, Vec2::ZERO);
         let plain = walk_body::<false, false, false>(
-            lw,
-            ld,
-            ww,
-            c0,
-            s0,
-            no_steps,
-            t,
-            mu,
-            start(),
-            unused,
-            out0,
+            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out0,
         );
         let fused = walk_body::<true, false, false>(
-            lw,
-            ld,
-            ww,
-            c0,
-            s0,
-            no_steps,
-            t,
-            mu,
-            start(),
-            unused,
-            out1,
+            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out1,
         );
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-13);
@@ -1071,8 +1008,8 @@ mod tests {
         let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [w0, w1] = &mut placed;
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
-        walk_body::<false, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start(), place, out0);
-        walk_body::<true, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start(), place, out1);
+        walk_body::<false, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out0);
+        walk_body::<true, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out1);
         scale_and_shift_body::<false>(v0, place.0, place.1);
         scale_and_shift_body::<true>(v1, place.0, place.1);
         assert_eq!((&v0, &v1), (&w0, &w1));
@@ -1095,7 +1032,7 @@ mod tests {
         }
         fn check<const FMA: bool>(p: &LaneTweak, steps: &LaneSteps, cs: (&[f64], &[f64])) {
             let (t, t_next, mu) = (0.4, 0.41, (0.01, -0.02));
-            let start = || LaneWalk::starting_at([0.5; LANES], [-0.25; LANES]);
+            let start = ([0.5; LANES], [-0.25; LANES]);
             let len = p.m * LANES;
             let (mut c0, mut s0) = (cs.0.to_vec(), cs.1.to_vec());
             let (mut c1, mut s1) = (cs.0.to_vec(), cs.1.to_vec());
@@ -1111,7 +1048,7 @@ mod tests {
                 (&[], &[]),
                 (t, t),
                 mu,
-                start(),
+                start,
                 (1.0, Vec2::ZERO),
                 lanes(v0, p.m),
             );
@@ -1127,7 +1064,7 @@ mod tests {
                 (&steps.c, &steps.s),
                 (t, t_next),
                 mu,
-                start(),
+                start,
                 (1.0, Vec2::ZERO),
                 lanes(v1, p.m),
             );
