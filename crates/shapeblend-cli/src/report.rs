@@ -11,7 +11,7 @@
 //! perimeters and counts over contours and take the largest changes. Crossings between two
 //! different contours (a hole drifting through its outline) are not self-intersections; they
 //! are counted apart, as `contour_crossings` (pairs of edges of two contours that cross or
-//! touch, [`shapeblend::metrics::crossings_between`]) with the first pair named.
+//! touch, [`shapeblend::metrics::crossings_between_capped`]) with the first pair named.
 //!
 //! The in-betweens of untrusted keys can crowd many edges into one cell of the grid that
 //! finds the self-intersections, which makes the count quadratic. Each contour of each frame is
@@ -22,11 +22,15 @@
 //! reports of 10⁵-vertex keys stay fast and complete. When a frame's count stops at the cap it
 //! is a lower bound: the JSON says `"self_intersections_complete": false` for that frame (true
 //! otherwise; the method's `"frames_with_incomplete_self_intersections"` counts them), and the
-//! text table shows the count as `≥N` and says how many frames were not fully checked.
+//! text table shows the count as `≥N` and says how many frames were not fully checked. The
+//! crossings between each pair of contours are counted with the same cap
+//! ([`shapeblend::metrics::crossings_between_capped`]); a count cut short gives
+//! `"contour_crossings_complete": false` for the frame and is counted by the method's
+//! `"frames_with_incomplete_contour_crossings"`.
 //!
 //! Formats: `json` (`{"methods": {"linear": {"frames": [{"t", "area", "perimeter",
 //! "self_intersections", "self_intersections_complete", "contour_crossings",
-//! "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
+//! "contour_crossings_complete", "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
 //! (a table per method) and `svg` (area and largest length change over `t`, one line per
 //! method).
 
@@ -35,7 +39,7 @@ use std::path::PathBuf;
 
 use kurbo::Point;
 use serde_json::{json, Value};
-use shapeblend::metrics::{crossings_between, AngleTracker, FrameMetrics, ANGLE_TOL};
+use shapeblend::metrics::{crossings_between_capped, AngleTracker, FrameMetrics, ANGLE_TOL};
 use shapeblend::{Blend, BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
@@ -144,8 +148,11 @@ pub struct FrameRow {
     pub self_intersections_incomplete: bool,
     /// The first such pair: contour and edges.
     pub first_crossing: Option<(usize, usize, usize)>,
-    /// Pairs of edges of two different contours that cross or touch.
+    /// Pairs of edges of two different contours that cross or touch (a lower bound if
+    /// [`contour_crossings_incomplete`](FrameRow::contour_crossings_incomplete)).
     pub contour_crossings: usize,
+    /// Whether the count of some pair of contours stopped at the cap ([`MAX_FRAME_PAIR_TESTS`]).
+    pub contour_crossings_incomplete: bool,
     /// The first such pair: `(contour, edge)` of each, the first contour lower.
     pub first_contour_crossing: Option<((usize, usize), (usize, usize))>,
     /// The closure that produced the frame (of its first contour; `None` for linear paths).
@@ -250,8 +257,9 @@ fn measure_capped(
         }
         for (n, (k, first)) in outlines.iter().enumerate() {
             for (l, second) in &outlines[n + 1..] {
-                let c = crossings_between(first, second);
+                let c = crossings_between_capped(first, second, max_pair_tests);
                 row.contour_crossings += c.count;
+                row.contour_crossings_incomplete |= !c.complete;
                 if row.first_contour_crossing.is_none() {
                     row.first_contour_crossing = c.first.map(|(i, j)| ((*k, i), (*l, j)));
                 }
@@ -295,6 +303,7 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                     "self_intersections_complete": !f.self_intersections_incomplete,
                     "first_crossing": f.first_crossing.map(|(c, i, j)| json!({"contour": c, "edges": [i, j]})),
                     "contour_crossings": f.contour_crossings,
+                    "contour_crossings_complete": !f.contour_crossings_incomplete,
                     "first_contour_crossing": f.first_contour_crossing.map(|((k, i), (l, j))| json!({"contours": [k, l], "edges": [i, j]})),
                     "max_length_change": f.max_length_change,
                     "mean_length_change": f.mean_length_change,
@@ -314,6 +323,7 @@ pub fn to_json(reports: &[MethodReport]) -> Value {
                 "frames_with_self_intersections": r.frames.iter().filter(|f| f.self_intersections > 0).count(),
                 "frames_with_contour_crossings": r.frames.iter().filter(|f| f.contour_crossings > 0).count(),
                 "frames_with_incomplete_self_intersections": incomplete_frames(r),
+                "frames_with_incomplete_contour_crossings": r.frames.iter().filter(|f| f.contour_crossings_incomplete).count(),
             }),
         );
     }
@@ -344,9 +354,14 @@ pub fn to_text(reports: &[MethodReport]) -> String {
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
         let cut = r.frames.iter().filter(|f| f.contour_crossings > 0).count();
         let unchecked = incomplete_frames(r);
+        let unchecked_between = r
+            .frames
+            .iter()
+            .filter(|f| f.contour_crossings_incomplete)
+            .count();
         let _ = writeln!(
             s,
-            "{}: {} frame(s) with self-intersections, {} with contours crossing each other, {} vertex angle(s) non-monotonic{}{}",
+            "{}: {} frame(s) with self-intersections, {} with contours crossing each other, {} vertex angle(s) non-monotonic{}{}{}",
             r.name,
             folded,
             cut,
@@ -356,6 +371,11 @@ pub fn to_text(reports: &[MethodReport]) -> String {
                 .unwrap_or_default(),
             if unchecked > 0 {
                 format!("; {unchecked} frame(s) not fully checked for self-intersections (counts marked ≥)")
+            } else {
+                String::new()
+            },
+            if unchecked_between > 0 {
+                format!("; {unchecked_between} frame(s) not fully checked for crossings between contours")
             } else {
                 String::new()
             }
@@ -634,6 +654,42 @@ mod tests {
                 !complete,
                 "{text}"
             );
+        }
+    }
+
+    #[test]
+    fn capped_contour_crossing_counts_are_marked() {
+        // An outline and a hole of the same size, the hole shifted half a radius: every
+        // in-between has contours that cut each other. Their edges share grid cells, so a cap of
+        // one pair test stops the count; the default cap lets it finish.
+        let shifted = |r: Ring, dx: f64| {
+            Ring::new(
+                r.points()
+                    .iter()
+                    .map(|p| *p + kurbo::Vec2::new(dx, 0.0))
+                    .collect(),
+            )
+            .unwrap()
+        };
+        let a = vec![polygon(40, 1.0), shifted(polygon(40, 1.0), 0.5)];
+        let b = vec![polygon(40, 2.0), shifted(polygon(40, 2.0), 1.0)];
+        let o = BlendOptions::default();
+        for (cap, complete) in [(1, false), (MAX_FRAME_PAIR_TESTS, true)] {
+            let r = measure_capped("edges", &a, &b, &o, 3, "a, b", cap)
+                .unwrap_or_else(|f| panic!("{}", f.message));
+            let json = to_json(std::slice::from_ref(&r));
+            let m = &json["methods"]["edges"];
+            for f in m["frames"].as_array().expect("frames") {
+                assert_eq!(f["contour_crossings_complete"], complete, "{f}");
+                if complete {
+                    assert!(f["contour_crossings"].as_u64() > Some(0), "{f}");
+                }
+            }
+            let unchecked = if complete { 0 } else { 3 };
+            assert_eq!(m["frames_with_incomplete_contour_crossings"], unchecked);
+            let text = to_text(std::slice::from_ref(&r));
+            let note = "; 3 frame(s) not fully checked for crossings between contours";
+            assert_eq!(text.contains(note), !complete, "{text}");
         }
     }
 }

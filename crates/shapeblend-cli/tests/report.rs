@@ -306,6 +306,12 @@ fn report_counts_crossings_between_contours() {
             v["methods"][m]["frames_with_contour_crossings"].as_u64(),
             Some(cut.len() as u64)
         );
+        // Two squares are far below the cap: every count is complete.
+        assert!(f.iter().all(|f| f["contour_crossings_complete"] == true));
+        assert_eq!(
+            v["methods"][m]["frames_with_incomplete_contour_crossings"].as_u64(),
+            Some(0)
+        );
     }
     // Frames with no crossing name none.
     assert!(frames(&v, "linear")[0]["first_contour_crossing"].is_null());

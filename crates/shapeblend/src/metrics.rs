@@ -219,8 +219,8 @@ pub fn self_intersections_capped(points: &[Point], max_pair_tests: u64) -> Cross
 /// that cut into each other. `first` is `(edge of a, edge of b)`. The grid and the exact tests
 /// are those of [`self_intersections_capped`], on the edges of both polygons, testing only
 /// pairs of one edge from each; polygons whose bounding boxes are apart are not gridded at
-/// all. Uncapped, as [`self_intersections`]; a non-finite coordinate gives `count` 0 and
-/// `complete` false.
+/// all. Uncapped, as [`self_intersections`] ([`crossings_between_capped`] bounds the work); a
+/// non-finite coordinate gives `count` 0 and `complete` false.
 ///
 /// ```
 /// use kurbo::Point;
@@ -232,6 +232,23 @@ pub fn self_intersections_capped(points: &[Point], max_pair_tests: u64) -> Cross
 /// assert_eq!(crossings_between(&square(0., 0.), &square(5., 0.)).count, 0);
 /// ```
 pub fn crossings_between(a: &[Point], b: &[Point]) -> Crossings {
+    crossings_between_capped(a, b, u64::MAX)
+}
+
+/// [`crossings_between`] with at most `max_pair_tests` exact pair tests, for untrusted input
+/// as in [`self_intersections_capped`]: when the cap is reached the count so far is returned
+/// with `complete` false (a lower bound).
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::metrics::crossings_between_capped;
+/// let square = |x: f64, y: f64| [Point::new(x, y), Point::new(x + 2., y), Point::new(x + 2., y + 2.), Point::new(x, y + 2.)];
+/// let c = crossings_between_capped(&square(0., 0.), &square(1., 1.), 1000);
+/// assert_eq!((c.count, c.complete), (2, true));
+/// let cut = crossings_between_capped(&square(0., 0.), &square(1., 1.), 1);
+/// assert!(!cut.complete && cut.count <= 1);
+/// ```
+pub fn crossings_between_capped(a: &[Point], b: &[Point], max_pair_tests: u64) -> Crossings {
     if a.is_empty() || b.is_empty() {
         return Crossings::default();
     }
@@ -250,7 +267,7 @@ pub fn crossings_between(a: &[Point], b: &[Point]) -> Crossings {
     meeting_pairs(
         &closed_edges(&[a, b]),
         Pairs::Across { split: a.len() },
-        u64::MAX,
+        max_pair_tests,
     )
 }
 
