@@ -323,9 +323,8 @@ impl LaneTweak {
     }
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
-    /// vertex count; not reached otherwise), placed as `placing` says
-    /// (the vertices are then `P_i + translation`), otherwise unplaced, starting at the
-    /// origin.
+    /// vertex count; not reached otherwise), placed as `placing` says: the vertices are then
+    /// `P_i + translation`, or unplaced, starting at the origin.
     ///
     /// With `ahead = Some((steps, t_next))` the walk also turns every direction by its step
     /// and sums step 1 of the frame at `t_next` (the next frame of a sequence, `steps.dt`
@@ -466,44 +465,34 @@ impl LaneTweak {
             Placing::Known(shift) => (true, (self.scale, shift)),
             Placing::FromSums(_) => (false, (1.0, Vec2::ZERO)),
         };
-        let lanes = match ahead {
-            None => (if placed_before { walk_placed } else { walk })(
-                &self.la,
-                &self.dl,
-                &self.w,
-                &mut scratch.c,
-                &mut scratch.s,
-                (&[], &[]),
-                (t, t),
-                mu,
-                (sx, sy),
-                place,
-                out,
-            ),
-            Some((steps, t_next)) => {
-                let walk_ahead = if placed_before {
-                    walk_placed_turning_ahead
-                } else {
-                    walk_turning_ahead
-                };
-                let lanes = walk_ahead(
-                    &self.la,
-                    &self.dl,
-                    &self.w,
-                    &mut scratch.c,
-                    &mut scratch.s,
-                    (&steps.c, &steps.s),
-                    (t, t_next),
-                    mu,
-                    (sx, sy),
-                    place,
-                    out,
-                );
-                scratch.directions_at = Some(t_next);
-                scratch.ahead = Some((t_next, lanes.ahead.clone()));
-                lanes
-            }
+        let walk_rows = match (ahead.is_some(), placed_before) {
+            (false, false) => walk,
+            (false, true) => walk_placed,
+            (true, false) => walk_turning_ahead,
+            (true, true) => walk_placed_turning_ahead,
         };
+        // Without looking ahead there are no steps, and `t.1` is unused.
+        let (steps, t_next): ((&[f64], &[f64]), f64) = match ahead {
+            Some((steps, t_next)) => ((&steps.c, &steps.s), t_next),
+            None => ((&[], &[]), t),
+        };
+        let lanes = walk_rows(
+            &self.la,
+            &self.dl,
+            &self.w,
+            &mut scratch.c,
+            &mut scratch.s,
+            steps,
+            (t, t_next),
+            mu,
+            (sx, sy),
+            place,
+            out,
+        );
+        if ahead.is_some() {
+            scratch.directions_at = Some(t_next);
+            scratch.ahead = Some((t_next, lanes.ahead));
+        }
         let valid = self.n - full * m;
         points[full * m..].copy_from_slice(&scratch.tail[..valid]);
         let mut max_relative = 0.0_f64;
@@ -620,47 +609,56 @@ impl DirectionSums {
     }
 }
 
-/// Step 1 over all rows: directions into `c`, `s`; per-lane sums of eq. 10–14.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-    "x86_64+avx2+fma+avx",
-    "aarch64+neon"
-))]
-#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
-fn directions_and_sums(
-    da: &[f64],
-    rot: &[f64],
-    la: &[f64],
-    dl: &[f64],
-    w: &[f64],
-    t: f64,
-    c: &mut [f64],
-    s: &mut [f64],
-) -> DirectionSums {
-    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    direction_pass_body::<FMA, false>(da, rot, la, dl, w, t, c, s)
+/// A pass of the kernel as a function of its own, compiled for AVX-512, for AVX2 + FMA, for
+/// NEON and for the baseline, the best chosen at run time: it calls `body::<FMA, …>` with
+/// its arguments, `FMA` saying whether the target fuses multiply-adds.
+macro_rules! lane_kernel {
+    (
+        $(#[doc = $doc:literal])*
+        fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)?
+            = $body:ident::<FMA $(, $gen:literal)*>;
+    ) => {
+        $(#[doc = $doc])*
+        #[multiversion(targets(
+            "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
+            "x86_64+avx2+fma+avx",
+            "aarch64+neon"
+        ))]
+        #[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
+        fn $name($($arg: $ty),*) $(-> $ret)? {
+            const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
+            $body::<FMA $(, $gen)*>($($arg),*)
+        }
+    };
 }
 
-/// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then the
-/// sums of [`directions_and_sums`].
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-    "x86_64+avx2+fma+avx",
-    "aarch64+neon"
-))]
-#[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
-fn turned_directions_and_sums(
-    sc: &[f64],
-    ss: &[f64],
-    la: &[f64],
-    dl: &[f64],
-    w: &[f64],
-    t: f64,
-    c: &mut [f64],
-    s: &mut [f64],
-) -> DirectionSums {
-    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    direction_pass_body::<FMA, true>(sc, ss, la, dl, w, t, c, s)
+lane_kernel! {
+    /// Step 1 over all rows: directions into `c`, `s`; per-lane sums of eq. 10–14.
+    fn directions_and_sums(
+        da: &[f64],
+        rot: &[f64],
+        la: &[f64],
+        dl: &[f64],
+        w: &[f64],
+        t: f64,
+        c: &mut [f64],
+        s: &mut [f64],
+    ) -> DirectionSums = direction_pass_body::<FMA, false>;
+}
+
+lane_kernel! {
+    /// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then
+    /// the sums of [`directions_and_sums`].
+    fn turned_directions_and_sums(
+        sc: &[f64],
+        ss: &[f64],
+        la: &[f64],
+        dl: &[f64],
+        w: &[f64],
+        t: f64,
+        c: &mut [f64],
+        s: &mut [f64],
+    ) -> DirectionSums = direction_pass_body::<FMA, true>;
 }
 
 /// The body of [`directions_and_sums`] (`TURN = false`: `(p, q) = (α̃_A, ρ + σ)`, directions
@@ -727,32 +725,25 @@ struct LaneWalk {
     ahead: DirectionSums,
 }
 
-/// The walk of step 3 as a function of its own, compiled for each target (see
-/// [`walk_body`] for the arguments), for one choice of `AHEAD` and `PLACED`.
+/// The walk of step 3 as a `lane_kernel!` (see [`walk_body`] for the arguments), for one
+/// choice of `AHEAD` and `PLACED`.
 macro_rules! walk_variant {
     ($(#[doc = $doc:literal])* $name:ident, ahead: $ahead:literal, placed: $placed:literal) => {
-        $(#[doc = $doc])*
-        #[multiversion(targets(
-            "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-            "x86_64+avx2+fma+avx",
-            "aarch64+neon"
-        ))]
-        #[allow(clippy::too_many_arguments)] // separate slices: the compiler knows they do not alias
-        fn $name(
-            la: &[f64],
-            dl: &[f64],
-            w: &[f64],
-            c: &mut [f64],
-            s: &mut [f64],
-            steps: (&[f64], &[f64]),
-            t: (f64, f64),
-            mu: (f64, f64),
-            start: ([f64; LANES], [f64; LANES]),
-            place: (f64, Vec2),
-            out: [&mut [Point]; LANES],
-        ) -> LaneWalk {
-            const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-            walk_body::<FMA, $ahead, $placed>(la, dl, w, c, s, steps, t, mu, start, place, out)
+        lane_kernel! {
+            $(#[doc = $doc])*
+            fn $name(
+                la: &[f64],
+                dl: &[f64],
+                w: &[f64],
+                c: &mut [f64],
+                s: &mut [f64],
+                steps: (&[f64], &[f64]),
+                t: (f64, f64),
+                mu: (f64, f64),
+                start: ([f64; LANES], [f64; LANES]),
+                place: (f64, Vec2),
+                out: [&mut [Point]; LANES],
+            ) -> LaneWalk = walk_body::<FMA, $ahead, $placed>;
         }
     };
 }
@@ -903,15 +894,9 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     }
 }
 
-/// Step 4: `p ← p·scale + shift` for every vertex.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx512dq+avx2+fma+avx",
-    "x86_64+avx2+fma+avx",
-    "aarch64+neon"
-))]
-fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) {
-    const FMA: bool = target_cfg_f!(any(target_feature = "fma", target_arch = "aarch64"));
-    scale_and_shift_body::<FMA>(points, scale, shift)
+lane_kernel! {
+    /// Step 4: `p ← p·scale + shift` for every vertex.
+    fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) = scale_and_shift_body::<FMA>;
 }
 
 /// The body of [`scale_and_shift`], with or without fused multiply-adds.
