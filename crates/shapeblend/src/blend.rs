@@ -521,16 +521,8 @@ impl Blend {
                         return r;
                     }
                 }
-                // The plain path walks into a vector of its own.
-                let mut points = std::mem::take(&mut scratch.frame);
-                points.clear();
                 self.fill_directions(t, placement.frame_spin(t), scratch);
-                let r = self.close_walk_place(t, placement, scratch, &mut points);
-                if r.is_ok() {
-                    out.copy_from_slice(&points);
-                }
-                scratch.frame = points;
-                r
+                self.close_walk_place_into(t, placement, scratch, out)
             }
             _ => {
                 let keys = self.a.points().iter().zip(self.b.points());
@@ -631,6 +623,24 @@ impl Blend {
         // Step 4: section 3.
         diag.rotation = placement.place(t, points, scratch.stats.as_ref())?;
         Ok(diag)
+    }
+
+    /// [`Blend::close_walk_place`] into `out` (of the vertex count): the plain path walks
+    /// into a vector of its own, `scratch.frame`, which is copied into `out` on success.
+    fn close_walk_place_into(
+        &self,
+        t: f64,
+        placement: &Placement,
+        scratch: &mut Scratch,
+        out: &mut [Point],
+    ) -> Result<FrameDiagnostics> {
+        let mut points = std::mem::take(&mut scratch.frame);
+        let r = self.close_walk_place(t, placement, scratch, &mut points);
+        if r.is_ok() {
+            out.copy_from_slice(&points);
+        }
+        scratch.frame = points;
+        r
     }
 
     /// Step 1, directions: `scratch.dirs[i] = (cos α_i, sin α_i)` with
@@ -1148,14 +1158,11 @@ impl<'a> Sequence<'a> {
         for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
             *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
         }
-        let mut points = std::mem::take(&mut self.scratch.frame);
-        points.clear();
-        let r = blend.close_walk_place(t, placement, &mut self.scratch, &mut points);
-        if r.is_ok() {
-            out.copy_from_slice(&points);
-        }
-        self.scratch.frame = points;
-        Some(r.map(|d| (t, d)))
+        Some(
+            blend
+                .close_walk_place_into(t, placement, &mut self.scratch, out)
+                .map(|d| (t, d)),
+        )
     }
 }
 
@@ -1626,15 +1633,21 @@ mod tests {
         assert!(compared > 1500, "{compared}");
     }
 
-    #[test]
-    fn lane_kernel_counts_folded_edges_like_the_plain_path() {
-        // Far extrapolation folds edges: the count and the first folded edge agree.
+    /// Two 61-pointed stars blended by the edge tweak, whose far extrapolations (t = 2 … 5,
+    /// −2, −4) fold edges.
+    fn folding_stars() -> Blend {
         let (a, b) = (star(61, 0.3, 0.0, 1.0), star(61, 0.45, 2.0, 0.5));
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
             ..BlendOptions::default()
         };
-        let blend = Blend::new(&a, &b, &options).unwrap();
+        Blend::new(&a, &b, &options).unwrap()
+    }
+
+    #[test]
+    fn lane_kernel_counts_folded_edges_like_the_plain_path() {
+        // Far extrapolation folds edges: the count and the first folded edge agree.
+        let blend = folding_stars();
         let placement = blend.placement.as_ref().unwrap();
         let mut folded = 0;
         for t in [2.0, 3.0, 5.0, -2.0, -4.0] {
@@ -1758,12 +1771,7 @@ mod tests {
     fn a_folded_frame_that_looked_ahead_is_computed_again() {
         // t = 3 folds edges (see above); looking ahead loses the directions the first
         // folded edge is found by, so the kernel asks for the frame again.
-        let (a, b) = (star(61, 0.3, 0.0, 1.0), star(61, 0.45, 2.0, 0.5));
-        let options = BlendOptions {
-            closure: Closure::EdgeTweak,
-            ..BlendOptions::default()
-        };
-        let blend = Blend::new(&a, &b, &options).unwrap();
+        let blend = folding_stars();
         let (lanes, placement) = lane_parts(&blend);
         let steps = lanes.steps(0.01);
         let t = 3.0;
