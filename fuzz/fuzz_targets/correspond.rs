@@ -613,15 +613,7 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
         }
     }
     assert!(seen_a.iter().chain(&seen_b).all(|&s| s == 1), "{pairs:?}");
-    let single = a.len() == 1 && b.len() == 1;
-    let per_pair = CorrespondOptions {
-        pins: if single {
-            opts.pins.clone()
-        } else {
-            Vec::new()
-        },
-        ..opts.clone()
-    };
+    let per_pair = opts.per_contour_pair(a.len(), b.len());
     match correspond_contours(&a, &b, by, opts) {
         Ok(matches) => {
             assert_eq!(matches.len(), pairs.len());

@@ -175,6 +175,30 @@ impl Default for CorrespondOptions {
     }
 }
 
+impl CorrespondOptions {
+    /// The options [`correspond_contours`] matches each pair of contours with, for shapes of
+    /// `contours_a` and `contours_b` contours: these options, without the pins unless both
+    /// shapes have a single contour (pins name vertices of single contours).
+    ///
+    /// ```
+    /// use shapeblend::correspond::CorrespondOptions;
+    /// let o = CorrespondOptions { pins: vec![(0, 2)], ..CorrespondOptions::default() };
+    /// assert_eq!(o.per_contour_pair(1, 1), o);
+    /// assert!(o.per_contour_pair(2, 1).pins.is_empty());
+    /// ```
+    pub fn per_contour_pair(&self, contours_a: usize, contours_b: usize) -> CorrespondOptions {
+        let single = contours_a == 1 && contours_b == 1;
+        CorrespondOptions {
+            pins: if single {
+                self.pins.clone()
+            } else {
+                Vec::new()
+            },
+            ..self.clone()
+        }
+    }
+}
+
 /// Two compatible rings and how they were obtained.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Correspondence {

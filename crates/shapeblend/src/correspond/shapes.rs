@@ -61,15 +61,7 @@ pub fn correspond_contours(
     by: PairBy,
     opts: &CorrespondOptions,
 ) -> Result<Vec<ContourMatch>, CorrespondError> {
-    let single = a.len() == 1 && b.len() == 1;
-    let per_pair = CorrespondOptions {
-        pins: if single {
-            opts.pins.clone()
-        } else {
-            Vec::new()
-        },
-        ..opts.clone()
-    };
+    let per_pair = opts.per_contour_pair(a.len(), b.len());
     pair_contours(a, b, by)?
         .into_iter()
         .map(|pair| match pair {
