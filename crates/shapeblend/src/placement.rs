@@ -36,7 +36,7 @@ use crate::blend::BlendOptions;
 use crate::closure::lanes::WalkSums;
 use crate::error::{Error, Key, Result};
 use crate::intrinsic::{nearest_branch, wrap_angle};
-use crate::ring::{area_moments, vertex_mean, AreaMoments, Ring, DEGENERATE_AREA};
+use crate::ring::{area_moments, is_flat, vertex_mean, AreaMoments, Ring};
 
 /// The point whose path fixes translation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -436,17 +436,17 @@ fn area_centroid_only(points: &[Point], stats: Option<&WalkStats>) -> Point {
     if area.is_nan() {
         return o;
     }
-    // l1 ≥ perimeter up to rounding; the margin covers the rounding of both sums.
-    let bound = l1 * (1.0 + 1e-6);
-    if area.abs() <= DEGENERATE_AREA * bound * bound {
+    // l1 ≥ perimeter up to rounding.
+    let flat = is_flat(area, l1, || {
         let scaled = |p: Point| (p - o) * inv;
         let mut per = (scaled(points[0]) - scaled(points[n - 1])).hypot2().sqrt();
         for w in points.windows(2) {
             per += (scaled(w[1]) - scaled(w[0])).hypot2().sqrt();
         }
-        if area.abs() <= DEGENERATE_AREA * per * per {
-            return o;
-        }
+        per
+    });
+    if flat {
+        return o;
     }
     o + Vec2::new(cx / (6.0 * area), cy / (6.0 * area)) * scale
 }

@@ -220,6 +220,17 @@ impl AreaMoments {
 /// flat: it has no centroid or moments.
 pub const DEGENERATE_AREA: f64 = 1e-14;
 
+/// The rule of [`DEGENERATE_AREA`] decided first against an upper bound on the perimeter
+/// (with a margin of 10⁻⁶ for its rounding), which settles it for any polygon that is not
+/// nearly flat; only when it cannot is the `perimeter` itself computed.
+pub(crate) fn is_flat(area: f64, perimeter_bound: f64, perimeter: impl FnOnce() -> f64) -> bool {
+    let bound = perimeter_bound * (1.0 + 1e-6);
+    area.abs() <= DEGENERATE_AREA * bound * bound && {
+        let per = perimeter();
+        area.abs() <= DEGENERATE_AREA * per * per
+    }
+}
+
 /// Area, centroid and central second moments (Green's theorem over the edges).
 ///
 /// Returns `None` when the signed area is zero relative to the size of the polygon

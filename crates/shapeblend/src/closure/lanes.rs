@@ -45,7 +45,7 @@ use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
 
 use super::edge_tweak::{EdgeTweak, Multipliers};
-use crate::ring::DEGENERATE_AREA;
+use crate::ring::is_flat;
 use crate::trig;
 
 /// Edges processed side by side: eight `f64`, one AVX-512 register.
@@ -224,19 +224,15 @@ impl WalkSums<'_> {
         if n < 3 || area.is_nan() {
             return None;
         }
-        // The margin covers the rounding of the bound's terms.
-        let bound = self.perimeter_bound * (1.0 + 1e-6);
-        if area.abs() <= DEGENERATE_AREA * bound * bound {
+        let flat = is_flat(area, self.perimeter_bound, || {
             let p = self.unplaced;
             let mut per = (p[0] - p[n - 1]).hypot();
             for w in p.windows(2) {
                 per += (w[1] - w[0]).hypot();
             }
-            if area.abs() <= DEGENERATE_AREA * per * per {
-                return None;
-            }
-        }
-        Some((self.moment * (self.scale / (3.0 * self.area2))).to_point())
+            per
+        });
+        (!flat).then(|| (self.moment * (self.scale / (3.0 * self.area2))).to_point())
     }
 }
 
@@ -913,6 +909,7 @@ fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ring::DEGENERATE_AREA;
 
     /// The timing limb's keys at about `n` vertices, dealt into lanes.
     fn plan(n: usize) -> LaneTweak {
