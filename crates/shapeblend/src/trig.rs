@@ -76,13 +76,21 @@ pub(crate) fn sin_cos_reduced(x: f64) -> (f64, f64) {
     let q = shifted.to_bits();
     // r = x − k·π/2, the product of each part with k exact for |k| < 2²⁰.
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3 - k * PIO2_3T;
+    let (s, c) = sin_cos_quarter(r);
+    by_quadrant(q, s, c)
+}
+
+/// `(sin r, cos r)` for `|r| ≤ π/4` (step 2 alone: fdlibm's polynomials, below one ulp;
+/// garbage beyond), branch-free.
+#[inline(always)]
+pub(crate) fn sin_cos_quarter(r: f64) -> (f64, f64) {
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let c =
         w + (((1.0 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-    by_quadrant(q, s, c)
+    (s, c)
 }
 
 /// [`sin_cos_reduced`] with fused multiply-adds (`a·b + c` rounded once), about two thirds
@@ -101,6 +109,14 @@ pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
     let k = shifted - ROUNDER;
     let q = shifted.to_bits();
     let r = (-k).mul_add(PIO2_LO, (-k).mul_add(PIO2_HI, x));
+    let (s, c) = sin_cos_quarter_fused(r);
+    by_quadrant(q, s, c)
+}
+
+/// [`sin_cos_quarter`] with fused multiply-adds and the plain Horner cosine of
+/// [`sin_cos_fused`] (for targets with FMA only, as that is).
+#[inline(always)]
+pub(crate) fn sin_cos_quarter_fused(r: f64) -> (f64, f64) {
     let z = r * r;
     let ps = z.mul_add(
         z.mul_add(z.mul_add(z.mul_add(z.mul_add(S6, S5), S4), S3), S2),
@@ -112,11 +128,10 @@ pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
         C1,
     );
     let c = z.mul_add(z.mul_add(pc, -0.5), 1.0);
-    by_quadrant(q, s, c)
+    (s, c)
 }
 
 /// `(sin x, cos x)` to within a few ulps of `f64::sin_cos`.
-#[cfg_attr(not(test), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let fast = sin_cos_reduced(x);
@@ -151,6 +166,16 @@ mod tests {
             worst = worst.max((s - es).abs()).max((c - ec).abs());
         }
         assert!(worst <= 4e-16, "{worst:e}");
+        // The polynomials alone, within their quarter turn.
+        let mut worst = 0.0_f64;
+        for k in 0..20_000 {
+            let r = std::f64::consts::FRAC_PI_4 * (2.0 * next() - 1.0) * [1.0, 1e-3][k % 2];
+            let (es, ec) = r.sin_cos();
+            for (s, c) in [sin_cos_quarter(r), sin_cos_quarter_fused(r)] {
+                worst = worst.max((s - es).abs()).max((c - ec).abs());
+            }
+        }
+        assert!(worst <= 2.3e-16, "{worst:e}");
         // Quadrant boundaries, signs and exact points.
         for (x, s, c) in [
             (0.0, 0.0, 1.0),

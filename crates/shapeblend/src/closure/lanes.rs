@@ -10,8 +10,12 @@
 //! each lane's walk is a chain of its own.
 //!
 //! 1. **Directions, lengths and sums.** For every edge `α_i = α̃_Ai + t·(ρ_i + σ)`
-//!    (eq. 3–4 with eq. 8; `σ` is the frame spin rate of the placement, folded into `ρ_i`), `d_i = (cos α_i, sin α_i)` by the branch-free sine and cosine of
-//!    [`crate::trig`], `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
+//!    (eq. 3–4 with eq. 8; `σ` is the frame spin rate of the placement, folded into `ρ_i`),
+//!    `d_i = (cos α_i, sin α_i)`: the directions at the nearest of a few reference times
+//!    `t_r` (kept with the keys) turned by the sine and cosine of `(t − t_r)·(ρ_i + σ)`,
+//!    which needs no range reduction while it is at most `π/4` (for every `t` between the
+//!    keys; see [`MAX_REFERENCES`]); else the branch-free sine and cosine of
+//!    [`crate::trig`] of `α_i` itself. Then `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
 //!    `Σ L̄_i·d_i` (half of eq. 13–14).
 //! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
@@ -69,6 +73,11 @@ pub(crate) struct LaneTweak {
     dl: PageSlot,
     /// Scaled weights `L_ABi² / max L_AB²` (eq. 7).
     w: PageSlot,
+    /// The directions at `K` reference times `(2j + 1)/(2K)`, for step 1 without range
+    /// reduction (see [`MAX_REFERENCES`]).
+    references: Vec<Reference>,
+    /// `max |ρ_i + σ|`, how fast the fastest direction turns with `t` (NaN if some rate is).
+    max_rate: f64,
     /// The keys' perimeters `Σ L_A`, `Σ L_B`, stored units.
     perimeter_a: f64,
     perimeter_b: f64,
@@ -88,6 +97,22 @@ enum Slot {
     S,
     StepC,
     StepS,
+    RefC,
+    RefS,
+}
+
+impl Slot {
+    /// The page offset of the slot, bytes: `SLOT_SPACING` apart for the arrays that one pass
+    /// streams together. The reference directions share the offsets of the steps, which no
+    /// pass streams beside them.
+    fn offset(self) -> usize {
+        let place = match self {
+            Slot::RefC => Slot::StepC,
+            Slot::RefS => Slot::StepS,
+            other => other,
+        };
+        place as usize * SLOT_SPACING
+    }
 }
 
 /// Bytes between the page offsets of consecutive [`Slot`]s: 6 rows of a lane array, and
@@ -98,7 +123,7 @@ const SLOT_SPACING: usize = 384;
 const PAGE_F64: usize = 4096 / std::mem::size_of::<f64>();
 
 /// A zero-initialised array of `f64` whose first element sits at the page offset of its
-/// [`Slot`] (`slot × 384` bytes).
+/// [`Slot`] ([`Slot::offset`]).
 ///
 /// The passes stream up to nine of these arrays at once, a row of each per step, loading
 /// some while storing others. A load whose address matches that of a store still in flight
@@ -139,7 +164,7 @@ impl PageSlot {
         self.buf.clear();
         self.buf.resize(len + PAGE_F64, 0.0);
         let addr = self.buf.as_ptr() as usize;
-        let target = slot as usize * SLOT_SPACING;
+        let target = slot.offset();
         self.start = (target + 4096 - addr % 4096) % 4096 / std::mem::size_of::<f64>();
         self.len = len;
         self.slot = slot;
@@ -158,6 +183,24 @@ impl std::ops::DerefMut for PageSlot {
     fn deref_mut(&mut self) -> &mut [f64] {
         &mut self.buf[self.start..self.start + self.len]
     }
+}
+
+/// The most reference times a [`LaneTweak`] keeps every direction at.
+///
+/// A frame at `t` turns the directions of the nearest reference `t_r` by
+/// `(t − t_r)·(ρ_i + σ)`, which the sine and cosine take without range reduction when no
+/// edge turns more than `π/4`. `K` references at `(2j + 1)/(2K)` are at most `1/(2K)` from
+/// any `t` of `[0, 1]`, so `K = ⌈2·max |ρ_i + σ|/π⌉` of them serve every frame between the
+/// keys; 4 (16 bytes an edge each) serve rings whose edges turn up to `2π` between the keys,
+/// and frames beyond the reach of the references reduce the angles instead.
+const MAX_REFERENCES: usize = 4;
+
+/// Every direction at one reference time, row by row.
+#[derive(Clone, Debug)]
+struct Reference {
+    at: f64,
+    c: PageSlot,
+    s: PageSlot,
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
@@ -304,6 +347,8 @@ impl LaneTweak {
             la: PageSlot::zeros(m * LANES, Slot::La),
             dl: PageSlot::zeros(m * LANES, Slot::Dl),
             w: PageSlot::zeros(m * LANES, Slot::W),
+            references: Vec::new(),
+            max_rate: 0.0,
             perimeter_a: la.iter().map(|l| l.abs() * inv).sum(),
             perimeter_b: lb.iter().map(|l| l.abs() * inv).sum(),
         };
@@ -315,7 +360,49 @@ impl LaneTweak {
             plan.dl[r] = (lb[i] - la[i]) * inv;
             plan.w[r] = w;
         }
+        // NaN stays NaN (then no frame uses the references).
+        plan.max_rate = plan.rot.iter().fold(0.0, |max: f64, r| {
+            if r.abs() > max || r.is_nan() {
+                r.abs()
+            } else {
+                max
+            }
+        });
+        // As many references as serve every frame between the keys, within the most kept (a
+        // NaN rate gives one, which no frame uses).
+        let wanted = (2.0 * plan.max_rate / std::f64::consts::PI).ceil();
+        let k = if wanted >= MAX_REFERENCES as f64 {
+            MAX_REFERENCES
+        } else {
+            (wanted as usize).max(1)
+        };
+        plan.references = (0..k)
+            .map(|j| {
+                let at = (2 * j + 1) as f64 / (2 * k) as f64;
+                let (mut c, mut s) = (
+                    PageSlot::zeros(m * LANES, Slot::RefC),
+                    PageSlot::zeros(m * LANES, Slot::RefS),
+                );
+                let rows = c.iter_mut().zip(s.iter_mut());
+                for ((c, s), (da, rot)) in rows.zip(plan.da.iter().zip(plan.rot.iter())) {
+                    // Eq. 3–4 with eq. 8 at t_r (pads: direction (1, 0)).
+                    (*s, *c) = trig::sin_cos(at * rot + da);
+                }
+                Reference { at, c, s }
+            })
+            .collect();
         Some(plan)
+    }
+
+    /// The reference to start a frame at `t` from: the nearest, when it is near enough that
+    /// no direction turns more than `π/4` from it (`None`: reduce the angles instead).
+    fn reference_for(&self, t: f64) -> Option<&Reference> {
+        let k = self.references.len();
+        // (t·K) rounded down and clamped names the nearest (casts saturate; NaN gives 0).
+        let r = self
+            .references
+            .get(((t * k as f64) as usize).min(k.checked_sub(1)?))?;
+        ((t - r.at).abs() * self.max_rate <= std::f64::consts::FRAC_PI_4).then_some(r)
     }
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
@@ -339,17 +426,16 @@ impl LaneTweak {
         scratch.s.resize(len, Slot::S);
         scratch.directions_at = None;
         scratch.ahead = None;
-        // Step 1.
-        let sums = directions_and_sums(
-            &self.da,
-            &self.rot,
-            &self.la,
-            &self.dl,
-            &self.w,
-            t,
-            &mut scratch.c,
-            &mut scratch.s,
-        );
+        // Step 1: from the nearest reference when it is near enough, else from α̃_A.
+        let (c, s) = (&mut scratch.c, &mut scratch.s);
+        let sums = match self.reference_for(t) {
+            Some(r) => {
+                let rows: (&[f64], &[f64], &[f64], &[f64]) =
+                    (&self.rot, &self.la, &self.dl, &self.w);
+                reference_directions_and_sums(&r.c, &r.s, rows, (t, t - r.at), c, s)
+            }
+            None => directions_and_sums(&self.da, &self.rot, &self.la, &self.dl, &self.w, t, c, s),
+        };
         if sums.far {
             return LaneOutcome::OutOfRange;
         }
@@ -655,6 +741,63 @@ lane_kernel! {
         c: &mut [f64],
         s: &mut [f64],
     ) -> DirectionSums = direction_pass_body::<FMA, true>;
+}
+
+lane_kernel! {
+    /// Step 1 near a reference: every direction of `(c_r, s_r)` (at `t − dt`) turned by
+    /// `dt·(ρ_i + σ)`, `|dt·(ρ_i + σ)| ≤ π/4`, into `c`, `s`; then the sums of
+    /// [`directions_and_sums`] at `t`.
+    fn reference_directions_and_sums(
+        c_r: &[f64],
+        s_r: &[f64],
+        rows: (&[f64], &[f64], &[f64], &[f64]),
+        t: (f64, f64),
+        c: &mut [f64],
+        s: &mut [f64],
+    ) -> DirectionSums = reference_pass_body::<FMA>;
+}
+
+/// The body of [`reference_directions_and_sums`]: `rows` are `ρ_i + σ`, `L_A`, `ΔL` and the
+/// weights, `t` the frame's and its distance `dt` from the reference; with or without fused
+/// multiply-adds. Against [`directions_and_sums`] it saves the range reduction, the
+/// quadrant and the range check (14 of 39 vector operations a row), and adds a complex
+/// multiplication (4).
+#[inline(always)]
+fn reference_pass_body<const FMA: bool>(
+    c_r: &[f64],
+    s_r: &[f64],
+    (rot, la, dl, w): (&[f64], &[f64], &[f64], &[f64]),
+    (t, dt): (f64, f64),
+    c: &mut [f64],
+    s: &mut [f64],
+) -> DirectionSums {
+    let (c_r, _) = c_r.as_chunks::<LANES>();
+    let (s_r, _) = s_r.as_chunks::<LANES>();
+    let (rot, _) = rot.as_chunks::<LANES>();
+    let (la, _) = la.as_chunks::<LANES>();
+    let (dl, _) = dl.as_chunks::<LANES>();
+    let (w, _) = w.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks_mut::<LANES>();
+    let (s, _) = s.as_chunks_mut::<LANES>();
+    let mut sums = DirectionSums::new();
+    let rows = c_r.iter().zip(s_r).zip(rot).zip(la).zip(dl).zip(w);
+    for ((((((c_r, s_r), rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+        for j in 0..LANES {
+            // Eq. 3–4 with eq. 8: α_i(t) = α_i(t_r) + dt·(ρ_i + σ).
+            let x = dt * rot[j];
+            let (sin, cos) = if FMA {
+                trig::sin_cos_quarter_fused(x)
+            } else {
+                trig::sin_cos_quarter(x)
+            };
+            let (sn, cs) = turn::<FMA>(c_r[j], s_r[j], cos, sin);
+            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
+            c[j] = cs;
+            s[j] = sn;
+            sums.add::<FMA>(j, w[j], lbar, cs, sn);
+        }
+    }
+    sums
 }
 
 /// The body of [`directions_and_sums`] (`TURN = false`: `(p, q) = (α̃_A, ρ + σ)`, directions
@@ -1115,9 +1258,24 @@ mod tests {
             Slot::S,
             Slot::StepC,
             Slot::StepS,
+            Slot::RefC,
+            Slot::RefS,
         ];
-        assert!(slots.len() * SLOT_SPACING <= 4096);
-        for (k, &slot) in slots.iter().enumerate() {
+        // Distinct offsets within a page for the arrays of each pass: step 1 from α̃_A, from
+        // a reference, turned; the walks (with the steps when they look ahead).
+        use Slot::*;
+        for pass in [
+            &[Da, Rot, La, Dl, W, C, S][..],
+            &[RefC, RefS, Rot, La, Dl, W, C, S],
+            &[StepC, StepS, La, Dl, W, C, S],
+        ] {
+            let mut offsets: Vec<usize> = pass.iter().map(|s| s.offset()).collect();
+            offsets.sort();
+            assert!(offsets.windows(2).all(|w| w[1] - w[0] >= SLOT_SPACING));
+            assert!(offsets[offsets.len() - 1] + SLOT_SPACING <= 4096);
+        }
+        for &slot in &slots {
+            let k = slot.offset() / SLOT_SPACING;
             for len in [0, 1, 7, 1000, 80_000] {
                 let mut a = PageSlot::zeros(len, slot);
                 assert_eq!(a.len(), len);
@@ -1137,6 +1295,84 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn directions_from_a_reference_match_the_reduced_ones() {
+        let p = plan(1000);
+        let len = p.m * LANES;
+        // The timing limb's fastest edge turns by 4.66 between the keys (with the test's
+        // spin): three references, 1/6, 1/2 and 5/6, serve every frame between the keys.
+        assert!((p.max_rate - 4.66).abs() < 0.01, "{}", p.max_rate);
+        let at: Vec<f64> = p.references.iter().map(|r| r.at).collect();
+        assert_eq!(at, [1.0 / 6.0, 0.5, 5.0 / 6.0]);
+        let rows: (&[f64], &[f64], &[f64], &[f64]) = (&p.rot, &p.la, &p.dl, &p.w);
+        let span = p.da.iter().fold(p.max_rate, |m, a| m.max(a.abs()));
+        for t in [0.0, 0.1, 0.25, 0.37, 0.5, 0.6, 0.9, 1.0] {
+            let r = p.reference_for(t).expect("near a reference");
+            assert!((t - r.at).abs() <= 1.0 / 6.0 + 1e-15);
+            let [mut c0, mut s0, mut c1, mut s1] = [0; 4].map(|_| vec![0.0; len]);
+            let reduced = direction_pass_body::<false, false>(
+                &p.da, &p.rot, &p.la, &p.dl, &p.w, t, &mut c0, &mut s0,
+            );
+            for fma in [false, true] {
+                let turned = if fma {
+                    reference_pass_body::<true>(&r.c, &r.s, rows, (t, t - r.at), &mut c1, &mut s1)
+                } else {
+                    reference_pass_body::<false>(&r.c, &r.s, rows, (t, t - r.at), &mut c1, &mut s1)
+                };
+                // Both round the angle α̃_A + t·(ρ + σ) (at t or at t_r) to double: a few
+                // units in the last place of the largest angle apart.
+                let bound = 8.0 * span * f64::EPSILON;
+                let (dc, ds) = (worst(&c0, &c1), worst(&s0, &s1));
+                assert!(
+                    dc <= bound && ds <= bound,
+                    "t = {t}: {dc:e}, {ds:e} > {bound:e}"
+                );
+                for (x, y) in [
+                    (reduced.e, turned.e),
+                    (reduced.f, turned.f),
+                    (reduced.g, turned.g),
+                    (reduced.gx, turned.gx),
+                    (reduced.gy, turned.gy),
+                ] {
+                    assert!(worst(&x, &y) <= 1e-12, "t = {t}: {x:?} vs {y:?}");
+                }
+                assert!(!turned.far);
+            }
+        }
+    }
+
+    #[test]
+    fn frames_far_from_the_references_reduce_the_angles() {
+        let mut p = plan(200);
+        // Beyond π/4 of turning from the nearest reference (t = 3 is 13/6 from 5/6), and
+        // the nearest within reach.
+        assert!(p.reference_for(3.0).is_none());
+        assert!(p.reference_for(-2.0).is_none());
+        assert!(p.reference_for(f64::NAN).is_none());
+        assert_eq!(p.reference_for(0.8).map(|r| r.at), Some(5.0 / 6.0));
+        assert_eq!(p.reference_for(0.34).map(|r| r.at), Some(0.5));
+        assert_eq!(p.reference_for(0.0).map(|r| r.at), Some(1.0 / 6.0));
+        assert!(p.reference_for(-0.1).is_none());
+        // A NaN rate rules the references out; a ring that does not turn always uses one.
+        p.max_rate = f64::NAN;
+        assert!(p.reference_for(0.25).is_none());
+        p.max_rate = 0.0;
+        assert!(p.reference_for(40.0).is_some());
+        // The frame far away equals the plain path (the reduced kernel ran).
+        let p = plan(200);
+        let mut scratch = LaneScratch::default();
+        let mut out = vec![Point::ZERO; p.n];
+        let none = Placing::FromSums(|_: &WalkSums| None);
+        assert!(matches!(
+            p.frame(3.0, &mut scratch, &mut out, none, None),
+            LaneOutcome::Done(_)
+        ));
+        let len = p.m * LANES;
+        let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
+        directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 3.0, &mut c, &mut s);
+        assert_eq!((&*scratch.c, &*scratch.s), (&c[..], &s[..]));
     }
 
     #[test]
