@@ -32,7 +32,8 @@
 //! "self_intersections", "self_intersections_complete", "contour_crossings",
 //! "contour_crossings_complete", "max_length_change", …}], "non_monotonic_angles": …}, …}}`), `text`
 //! (a table per method) and `svg` (area and largest length change over `t`, one line per
-//! method).
+//! method; on the area chart a dashed square marks each frame whose crossing counts were cut
+//! short by the cap, explained in a note under the legend).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -411,13 +412,22 @@ const COLOURS: [&str; 6] = [
     "#d1495b", "#2e86ab", "#3b9c4b", "#edae49", "#7d4e9e", "#555555",
 ];
 
+/// Whether some crossing count of a frame (self-intersections or crossings between contours)
+/// stopped at the cap, so that it is a lower bound.
+fn cut_short(f: &FrameRow) -> bool {
+    f.self_intersections_incomplete || f.contour_crossings_incomplete
+}
+
+/// One chart of `value` over `t`, a line per method. With `mark_frames`, a ring marks every
+/// frame that self-intersects and a dashed hollow square (class `cut-short`, with a tooltip)
+/// every frame whose crossing counts were cut short by the cap ([`cut_short`]).
 fn chart(
     s: &mut String,
     x0: f64,
     title: &str,
     reports: &[MethodReport],
     value: impl Fn(&FrameRow) -> f64,
-    mark_folds: bool,
+    mark_frames: bool,
 ) {
     let (w, h, pad) = (320.0, 200.0, 40.0);
     let values: Vec<f64> = reports
@@ -454,7 +464,8 @@ fn chart(
         30.0 + h + 14.0
     );
     for (k, r) in reports.iter().enumerate() {
-        let pts: Vec<String> = r
+        let colour = COLOURS[k % COLOURS.len()];
+        let pts: Vec<(f64, f64)> = r
             .frames
             .iter()
             .map(|f| {
@@ -462,27 +473,34 @@ fn chart(
                 let v = if v.is_finite() { v } else { hi };
                 let x = pad + w * f.t.clamp(0.0, 1.0);
                 let y = 30.0 + h - h * (v - lo) / (hi - lo);
-                format!("{x:.2},{y:.2}")
+                (x, y)
             })
             .collect();
+        let line: Vec<String> = pts.iter().map(|(x, y)| format!("{x:.2},{y:.2}")).collect();
         let _ = writeln!(
             s,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>",
-            pts.join(" "),
-            COLOURS[k % COLOURS.len()]
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>",
+            line.join(" "),
         );
-        if mark_folds {
-            // A ring on every frame that self-intersects.
-            for (f, p) in r.frames.iter().zip(&pts) {
-                if f.self_intersections > 0 {
-                    if let Some((x, y)) = p.split_once(',') {
-                        let _ = writeln!(
-                            s,
-                            "<circle cx=\"{x}\" cy=\"{y}\" r=\"3.5\" fill=\"none\" stroke=\"{}\"/>",
-                            COLOURS[k % COLOURS.len()]
-                        );
-                    }
-                }
+        if !mark_frames {
+            continue;
+        }
+        for (f, (x, y)) in r.frames.iter().zip(&pts) {
+            if f.self_intersections > 0 {
+                let _ = writeln!(
+                    s,
+                    "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"3.5\" fill=\"none\" stroke=\"{colour}\"/>"
+                );
+            }
+            if cut_short(f) {
+                let _ = writeln!(
+                    s,
+                    "<rect class=\"cut-short\" x=\"{:.2}\" y=\"{:.2}\" width=\"11\" height=\"11\" fill=\"none\" stroke=\"{colour}\" stroke-dasharray=\"2 1.5\"><title>{}, t = {:.3}: crossing counts cut short by the pair-test cap (lower bounds)</title></rect>",
+                    x - 5.5,
+                    y - 5.5,
+                    r.name,
+                    f.t
+                );
             }
         }
     }
@@ -490,19 +508,25 @@ fn chart(
 }
 
 /// The report as an SVG document: area and largest length change over `t`, one coloured line
-/// per method, with a legend.
+/// per method, with a legend. On the area chart, rings mark the frames that self-intersect and
+/// dashed squares the frames whose crossing counts were cut short by the cap; when there are
+/// such frames the title says so, a note under the legend explains the squares, and a method's
+/// count of folded frames in the legend is shown as `≥N` if any of its self-intersection
+/// counts was cut short.
 pub fn to_svg(reports: &[MethodReport]) -> String {
     let mut s = String::from(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"740\" height=\"310\" viewBox=\"0 0 740 310\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
     );
-    chart(
-        &mut s,
-        0.0,
-        "area (rings: frames that self-intersect)",
-        reports,
-        |f| f.area,
-        true,
-    );
+    let unchecked: usize = reports
+        .iter()
+        .map(|r| r.frames.iter().filter(|f| cut_short(f)).count())
+        .sum();
+    let title = if unchecked > 0 {
+        "area (rings: self-intersect; squares: not fully checked)"
+    } else {
+        "area (rings: frames that self-intersect)"
+    };
+    chart(&mut s, 0.0, title, reports, |f| f.area, true);
     chart(
         &mut s,
         370.0,
@@ -514,14 +538,21 @@ pub fn to_svg(reports: &[MethodReport]) -> String {
     for (k, r) in reports.iter().enumerate() {
         let (x, y) = (40.0 + 220.0 * (k % 3) as f64, 262.0 + 16.0 * (k / 3) as f64);
         let folded = r.frames.iter().filter(|f| f.self_intersections > 0).count();
+        let at_least = if incomplete_frames(r) > 0 { "≥" } else { "" };
         let _ = writeln!(
             s,
-            "<rect x=\"{x}\" y=\"{y}\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"{}\" font-size=\"11\">{} ({} frames folded)</text>",
+            "<rect x=\"{x}\" y=\"{y}\" width=\"14\" height=\"4\" fill=\"{}\"/><text x=\"{}\" y=\"{}\" font-size=\"11\">{} ({at_least}{} frames folded)</text>",
             COLOURS[k % COLOURS.len()],
             x + 18.0,
             y + 6.0,
             r.name,
             folded
+        );
+    }
+    if unchecked > 0 {
+        let _ = writeln!(
+            s,
+            "<text x=\"40\" y=\"302\" font-size=\"10\">Dashed squares: {unchecked} frame(s) whose crossing counts stopped at the pair-test cap; their counts are lower bounds.</text>"
         );
     }
     s.push_str("</svg>\n");
@@ -605,6 +636,29 @@ mod tests {
         Ring::new(points).expect("a regular polygon is a valid ring")
     }
 
+    /// The SVG of a report marks exactly the frames whose JSON says a crossing count is
+    /// incomplete: one dashed square each (and a note), none and no note when all are complete.
+    fn assert_svg_marks(svg: &str, json: &Value) {
+        let methods = json["methods"].as_object().expect("methods");
+        let cut = methods
+            .values()
+            .flat_map(|m| m["frames"].as_array().expect("frames"))
+            .filter(|f| {
+                f["self_intersections_complete"] == false
+                    || f["contour_crossings_complete"] == false
+            })
+            .count();
+        assert_eq!(
+            svg.matches("<rect class=\"cut-short\"").count(),
+            cut,
+            "{svg}"
+        );
+        let note = "frame(s) whose crossing counts stopped at the pair-test cap";
+        assert_eq!(svg.contains(note), cut > 0, "{svg}");
+        assert_eq!(svg.contains("squares: not fully checked"), cut > 0, "{svg}");
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    }
+
     /// A count cut short by the cap is marked in the JSON (an added key; the old ones stay) and
     /// in the text; a complete one is not.
     #[test]
@@ -645,6 +699,8 @@ mod tests {
                 let unchecked = if complete { 0 } else { 2 };
                 assert_eq!(m["frames_with_incomplete_self_intersections"], unchecked);
             }
+            let svg = to_svg(reports);
+            assert_svg_marks(&svg, &json);
             let text = to_text(reports);
             assert_eq!(text.contains("≥0"), !complete, "{text}");
             assert_eq!(
@@ -687,6 +743,7 @@ mod tests {
             }
             let unchecked = if complete { 0 } else { 3 };
             assert_eq!(m["frames_with_incomplete_contour_crossings"], unchecked);
+            assert_svg_marks(&to_svg(std::slice::from_ref(&r)), &json);
             let text = to_text(std::slice::from_ref(&r));
             let note = "; 3 frame(s) not fully checked for crossings between contours";
             assert_eq!(text.contains(note), !complete, "{text}");
