@@ -11,7 +11,7 @@
 //! perimeters and counts over contours and take the largest changes. Crossings between two
 //! different contours (a hole drifting through its outline) are not self-intersections; they
 //! are counted apart, as `contour_crossings` (pairs of edges of two contours that cross or
-//! touch, [`shapeblend::metrics::crossings_between_capped`]) with the first pair named.
+//! touch, [`shapeblend::metrics::crossings_among_capped`]) with the first pair named.
 //!
 //! The in-betweens of untrusted keys can crowd many edges into one cell of the grid that
 //! finds the self-intersections, which makes the count quadratic. Each contour of each frame is
@@ -24,7 +24,8 @@
 //! otherwise; the method's `"frames_with_incomplete_self_intersections"` counts them), and the
 //! text table shows the count as `≥N` and says how many frames were not fully checked. The
 //! crossings between each pair of contours are counted with the same cap
-//! ([`shapeblend::metrics::crossings_between_capped`]); a count cut short gives
+//! ([`shapeblend::metrics::crossings_among_capped`]; pairs whose bounding boxes are apart are
+//! skipped in O(1), so many small contours stay cheap); a count cut short gives
 //! `"contour_crossings_complete": false` for the frame and is counted by the method's
 //! `"frames_with_incomplete_contour_crossings"`.
 //!
@@ -40,7 +41,7 @@ use std::path::PathBuf;
 
 use kurbo::Point;
 use serde_json::{json, Value};
-use shapeblend::metrics::{crossings_between_capped, AngleTracker, FrameMetrics, ANGLE_TOL};
+use shapeblend::metrics::{crossings_among_capped, AngleTracker, FrameMetrics, ANGLE_TOL};
 use shapeblend::{Blend, BlendOptions, Closure, Method, ShapeBlend};
 
 use crate::fail::{from_lib, Failure};
@@ -178,9 +179,10 @@ pub struct MethodReport {
 /// Blend `a` into `b` by one method and measure every frame.
 ///
 /// Frames are taken in order of `t`, all contours of one frame together, so that the pairs of
-/// contours can be checked against each other ([`crossings_between`]; contours whose bounding
-/// boxes are apart cost a scan of their points). Self-intersections are counted with the cap
-/// [`MAX_FRAME_PAIR_TESTS`] per contour.
+/// contours can be checked against each other ([`crossings_among_capped`]: one scan of each
+/// contour for its bounding box, then O(1) for a pair of contours whose boxes are apart; only
+/// pairs whose boxes overlap are tested, with the cap [`MAX_FRAME_PAIR_TESTS`] per pair).
+/// Self-intersections are counted with the cap [`MAX_FRAME_PAIR_TESTS`] per contour.
 pub fn measure(
     name: &'static str,
     a: &[Ring],
@@ -256,16 +258,13 @@ fn measure_capped(
             angles[k].push(&frame.points);
             outlines.push((k, frame.points));
         }
-        for (n, (k, first)) in outlines.iter().enumerate() {
-            for (l, second) in &outlines[n + 1..] {
-                let c = crossings_between_capped(first, second, max_pair_tests);
-                row.contour_crossings += c.count;
-                row.contour_crossings_incomplete |= !c.complete;
-                if row.first_contour_crossing.is_none() {
-                    row.first_contour_crossing = c.first.map(|(i, j)| ((*k, i), (*l, j)));
-                }
-            }
-        }
+        let polygons: Vec<&[Point]> = outlines.iter().map(|(_, p)| p.as_slice()).collect();
+        let c = crossings_among_capped(&polygons, max_pair_tests);
+        row.contour_crossings = c.count;
+        row.contour_crossings_incomplete = !c.complete;
+        row.first_contour_crossing = c
+            .first
+            .map(|((n, i), (m, j))| ((outlines[n].0, i), (outlines[m].0, j)));
         rows.push(row);
     }
     let edges_total: usize = contours.iter().map(|c| c.len()).sum();

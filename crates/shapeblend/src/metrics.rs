@@ -19,7 +19,8 @@
 //!   milliseconds). A folded in-between has at least one such pair; a simple polygon has none.
 //!   [`self_intersections_capped`] bounds the work for untrusted input (and says when it
 //!   stopped short); [`crossings_between`] counts the pairs of edges of two polygons (two
-//!   contours of one shape) that meet, on the same grid.
+//!   contours of one shape) that meet, on the same grid, and [`crossings_among_capped`] those
+//!   of every pair of contours of a shape (pairs whose bounding boxes are apart cost O(1)).
 //! * **Non-monotonic angles** ([`non_monotonic_angles`]): over a sequence of frames, the number
 //!   of vertices whose turning angle first rises and later falls (or the reverse) by more than
 //!   [`ANGLE_TOL`]. Intrinsic in-betweens interpolate the angles linearly, so they are monotone
@@ -249,36 +250,123 @@ pub fn crossings_between(a: &[Point], b: &[Point]) -> Crossings {
 /// assert!(!cut.complete && cut.count <= 1);
 /// ```
 pub fn crossings_between_capped(a: &[Point], b: &[Point], max_pair_tests: u64) -> Crossings {
-    if a.is_empty() || b.is_empty() {
-        return Crossings::default();
-    }
-    let finite = |p: &Point| p.x.is_finite() && p.y.is_finite();
-    if !(a.iter().all(finite) && b.iter().all(finite)) {
-        return Crossings {
-            complete: false,
-            ..Crossings::default()
-        };
-    }
-    let (la, ha) = bounds(a);
-    let (lb, hb) = bounds(b);
-    if la.x > hb.x || lb.x > ha.x || la.y > hb.y || lb.y > ha.y {
-        return Crossings::default();
-    }
-    meeting_pairs(
-        &closed_edges(&[a, b]),
-        Pairs::Across { split: a.len() },
-        max_pair_tests,
-    )
+    crossings_across((a, Extent::of(a)), (b, Extent::of(b)), max_pair_tests)
 }
 
-/// The smallest and largest coordinates of non-empty `points`.
-fn bounds(points: &[Point]) -> (Point, Point) {
-    points.iter().fold((points[0], points[0]), |(lo, hi), p| {
-        (
-            Point::new(lo.x.min(p.x), lo.y.min(p.y)),
-            Point::new(hi.x.max(p.x), hi.y.max(p.y)),
-        )
-    })
+/// Edge pairs of two different contours of one shape that share a point: the result of
+/// [`crossings_among_capped`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContourCrossings {
+    /// Number of pairs of an edge of one contour and an edge of another that share a point
+    /// (a lower bound unless [`complete`](Self::complete)).
+    pub count: usize,
+    /// The first such pair, `((k, i), (l, j))`: edge `i` of contour `k` and edge `j` of
+    /// contour `l > k`, from the first pair of contours `(k, l)` in lexicographic order that
+    /// has one (within it, the [`Crossings::first`] of [`crossings_between_capped`]).
+    pub first: Option<((usize, usize), (usize, usize))>,
+    /// Whether every pair of contours was fully decided (see [`Crossings::complete`]).
+    pub complete: bool,
+}
+
+/// [`crossings_between_capped`] on every pair of `contours` (closed polygons), added up: the
+/// total count, the first pair and whether every pair was fully decided are exactly those of
+/// calling it on each pair `(k, l)`, `k < l`, in order, with the cap `max_pair_tests` for
+/// each pair.
+///
+/// The bounding box of each contour is found once (a scan of its points); two contours whose
+/// boxes are apart cannot share a point, so such a pair costs one comparison of boxes, O(1),
+/// and is neither gridded nor tested. The pairs whose boxes overlap are gridded as in
+/// [`crossings_between_capped`]. The number of pairs compared is still `K(K − 1)/2` for `K`
+/// contours, and in the worst case (every box overlapping every other, such as nested
+/// contours) every pair is gridded, so the cost is quadratic in the number of contours.
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::metrics::crossings_among_capped;
+/// let square = |x: f64, y: f64| vec![Point::new(x, y), Point::new(x + 2., y), Point::new(x + 2., y + 2.), Point::new(x, y + 2.)];
+/// // Two squares overlapping at a corner, and one far away.
+/// let shapes = [square(0., 0.), square(50., 0.), square(1., 1.)];
+/// let contours: Vec<&[Point]> = shapes.iter().map(Vec::as_slice).collect();
+/// let c = crossings_among_capped(&contours, 1000);
+/// assert_eq!((c.count, c.first, c.complete), (2, Some(((0, 1), (2, 0))), true));
+/// ```
+pub fn crossings_among_capped(contours: &[&[Point]], max_pair_tests: u64) -> ContourCrossings {
+    let extents: Vec<Extent> = contours.iter().map(|c| Extent::of(c)).collect();
+    let mut out = ContourCrossings {
+        count: 0,
+        first: None,
+        complete: true,
+    };
+    for (k, (a, ea)) in contours.iter().zip(&extents).enumerate() {
+        for (l, (b, eb)) in contours.iter().zip(&extents).enumerate().skip(k + 1) {
+            let c = crossings_across((*a, *ea), (*b, *eb), max_pair_tests);
+            out.count += c.count;
+            out.complete &= c.complete;
+            if out.first.is_none() {
+                out.first = c.first.map(|(i, j)| ((k, i), (l, j)));
+            }
+        }
+    }
+    out
+}
+
+/// What [`crossings_across`] needs to know of a polygon before gridding it.
+#[derive(Clone, Copy, Debug)]
+enum Extent {
+    /// No points.
+    Empty,
+    /// A coordinate is not finite.
+    NonFinite,
+    /// The smallest and largest coordinates.
+    Box(Point, Point),
+}
+
+impl Extent {
+    /// The extent of `points`, in one scan.
+    fn of(points: &[Point]) -> Extent {
+        let Some(&p0) = points.first() else {
+            return Extent::Empty;
+        };
+        let finite = |p: &Point| p.x.is_finite() && p.y.is_finite();
+        if !points.iter().all(finite) {
+            return Extent::NonFinite;
+        }
+        let (lo, hi) = points.iter().fold((p0, p0), |(lo, hi), p| {
+            (
+                Point::new(lo.x.min(p.x), lo.y.min(p.y)),
+                Point::new(hi.x.max(p.x), hi.y.max(p.y)),
+            )
+        });
+        Extent::Box(lo, hi)
+    }
+}
+
+/// [`crossings_between_capped`] of `a` and `b`, given their extents: nothing for an empty
+/// polygon, nothing decided for a non-finite one, nothing for boxes apart (in O(1)), else the
+/// grid.
+fn crossings_across(
+    (a, ea): (&[Point], Extent),
+    (b, eb): (&[Point], Extent),
+    max_pair_tests: u64,
+) -> Crossings {
+    match (ea, eb) {
+        (Extent::Empty, _) | (_, Extent::Empty) => Crossings::default(),
+        (Extent::NonFinite, _) | (_, Extent::NonFinite) => Crossings {
+            complete: false,
+            ..Crossings::default()
+        },
+        (Extent::Box(la, ha), Extent::Box(lb, hb)) => {
+            if la.x > hb.x || lb.x > ha.x || la.y > hb.y || lb.y > ha.y {
+                Crossings::default()
+            } else {
+                meeting_pairs(
+                    &closed_edges(&[a, b]),
+                    Pairs::Across { split: a.len() },
+                    max_pair_tests,
+                )
+            }
+        }
+    }
 }
 
 /// The edges of closed polygons, one after the other.
@@ -953,6 +1041,67 @@ mod tests {
             crossings_between(&[], &sq(0., 0., 1.)),
             Crossings::default()
         );
+    }
+
+    /// Many contours far apart (a grid of small lattice polygons, each crossing itself but none
+    /// another) and one pair that cuts each other, placed among them: the total over all pairs
+    /// is the brute-force total, the first pair is the brute-force first, and a small cap gives
+    /// exactly what [`crossings_between_capped`] gives pair by pair.
+    #[test]
+    fn crossings_among_many_contours_agree_with_brute_force() {
+        let mut rng = Lcg(2024);
+        let mut shapes: Vec<Vec<Point>> = (0..150)
+            .map(|k| {
+                let mut c = lattice_polygon(&mut rng, 4 + k % 9, 4.0);
+                let (dx, dy) = (20.0 * (k % 15) as f64, 20.0 * (k / 15) as f64);
+                c.iter_mut().for_each(|p| *p += kurbo::Vec2::new(dx, dy));
+                c
+            })
+            .collect();
+        // Contours 40 and 97 meet: 97 is moved onto 40 so that their first vertices coincide
+        // (by whole units: the brute force decides on integer coordinates).
+        let offset = shapes[40][0] - shapes[97][0];
+        shapes[97].iter_mut().for_each(|p| *p += offset);
+        let contours: Vec<&[Point]> = shapes.iter().map(Vec::as_slice).collect();
+        let (mut count, mut first) = (0, None);
+        for k in 0..contours.len() {
+            for l in k + 1..contours.len() {
+                let (c, f) = brute_between(contours[k], contours[l]);
+                count += c;
+                if first.is_none() {
+                    first = f.map(|(i, j)| ((k, i), (l, j)));
+                }
+            }
+        }
+        assert!(count > 0, "the moved pair should cut each other");
+        assert_eq!(first.map(|((k, _), (l, _))| (k, l)), Some((40, 97)));
+        let all = crossings_among_capped(&contours, u64::MAX);
+        assert_eq!((all.count, all.first, all.complete), (count, first, true));
+        for cap in [1, 3, 1000] {
+            let (mut count, mut first, mut complete) = (0, None, true);
+            for k in 0..contours.len() {
+                for l in k + 1..contours.len() {
+                    let c = crossings_between_capped(contours[k], contours[l], cap);
+                    count += c.count;
+                    complete &= c.complete;
+                    if first.is_none() {
+                        first = c.first.map(|(i, j)| ((k, i), (l, j)));
+                    }
+                }
+            }
+            let among = crossings_among_capped(&contours, cap);
+            assert_eq!(
+                (among.count, among.first, among.complete),
+                (count, first, complete)
+            );
+        }
+        assert!(!crossings_among_capped(&contours, 1).complete);
+        // A contour that is not finite leaves its pairs undecided; an empty one has none.
+        let nan = [Point::new(f64::NAN, 0.0); 4];
+        let c = crossings_among_capped(&[contours[40], &nan, contours[97], &[]], u64::MAX);
+        let pair = crossings_between(contours[40], contours[97]);
+        assert_eq!((c.count, c.complete), (pair.count, false));
+        assert_eq!(c.first, pair.first.map(|(i, j)| ((0, i), (2, j))));
     }
 
     #[test]
