@@ -56,6 +56,32 @@ fn polyline(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure>
         .map_err(|e| from_lib(ctx, e))
 }
 
+/// The least-work options the flags ask for: `--work`, `--pin`, `--simplify`.
+fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
+    let work = match args.work {
+        WorkArg::Shapes => WorkParams::default(),
+        WorkArg::Limbs => WorkParams {
+            angle_unit: AngleUnit::Radians,
+            bend_measure: BendMeasure::TurningAngle,
+            ..WorkParams::default()
+        },
+    };
+    CorrespondOptions {
+        work,
+        pins: args.pins.clone(),
+        simplify: args.simplify,
+        ..CorrespondOptions::default()
+    }
+}
+
+/// How `--pair-by` pairs the contours of two keys.
+fn pair_by(args: &BlendArgs) -> PairBy {
+    match args.pair_by {
+        PairByArg::Area => PairBy::AreaAndPosition,
+        PairByArg::Order => PairBy::Order,
+    }
+}
+
 /// Match two keys as the flags say.
 pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
     let ctx = format!("{}, {}", a.name, b.name);
@@ -112,20 +138,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         }
         return Ok(m);
     }
-    let work = match args.work {
-        WorkArg::Shapes => WorkParams::default(),
-        WorkArg::Limbs => WorkParams {
-            angle_unit: AngleUnit::Radians,
-            bend_measure: BendMeasure::TurningAngle,
-            ..WorkParams::default()
-        },
-    };
-    let options = CorrespondOptions {
-        work,
-        pins: args.pins.clone(),
-        simplify: args.simplify,
-        ..CorrespondOptions::default()
-    };
+    let options = correspond_options(args);
     // Closed contours by least work, open ones by arc length, each kind paired separately.
     let closed = |key: &Key| -> Vec<(usize, Vec<Point>)> {
         key.outlines
@@ -152,16 +165,18 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             "--pin needs keys of one contour each (pin vertices name that contour)",
         ));
     }
-    let by = match args.pair_by {
-        PairByArg::Area => PairBy::AreaAndPosition,
-        PairByArg::Order => PairBy::Order,
-    };
+    let by = pair_by(args);
     let ra: Vec<Vec<Point>> = ca.iter().map(|(_, p)| p.clone()).collect();
     let rb: Vec<Vec<Point>> = cb.iter().map(|(_, p)| p.clone()).collect();
     let matches = if ra.is_empty() && rb.is_empty() {
         Vec::new()
     } else if ra.len() == 1 && rb.len() == 1 {
-        // One contour each: match directly (pins apply).
+        // One closed contour each: match directly. `correspond_contours` would pair them the
+        // same way (a lone contour is never a hole, so it is matched whatever `--pair-by`) and
+        // match them with the same options (`per_contour_pair(1, 1)` keeps the pins), so a
+        // match comes out the same; but its errors are wrapped as "contour 0: …", an index
+        // among the closed contours only, which for a single contour says nothing and, beside
+        // open contours, may not be the key's contour number. Kept for those messages.
         let c = correspond(&ra[0], &rb[0], &options).map_err(|e| from_correspond(&ctx, e))?;
         vec![ContourMatch::Matched {
             a: 0,
@@ -269,4 +284,107 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         }
     }
     Ok(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::keys;
+    use clap::Parser;
+    use shapeblend_io::ReadOptions;
+
+    /// The matching flags as parsed from a command line.
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        blend: BlendArgs,
+    }
+
+    /// `BlendArgs` parsed from `args`, as the command line would.
+    fn flags(args: &[&str]) -> BlendArgs {
+        Flags::try_parse_from(std::iter::once("t").chain(args.iter().copied()))
+            .unwrap_or_else(|e| panic!("{e}"))
+            .blend
+    }
+
+    /// Two poses of one figure (Kimia-99, one closed contour each), read from the shared data
+    /// folder (not copied into the repository); `None` where it is absent.
+    fn figures() -> Option<(Key, Key)> {
+        let dir = "/work/shared/data/silhouettes/kimia99/figure";
+        let read = |f: &str| keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default());
+        match (read("figure-01.json"), read("figure-04.json")) {
+            (Ok(a), Ok(b)) => Some((a, b)),
+            _ => None,
+        }
+    }
+
+    /// With one closed contour per key the direct match is what `correspond_contours` gives,
+    /// under every option it takes: the work constants, pins, simplification, pairing.
+    #[test]
+    fn single_contours_match_as_correspond_contours_would() {
+        let Some((a, b)) = figures() else {
+            eprintln!("shared data absent; skipped");
+            return;
+        };
+        let (pa, pb) = (
+            vec![a.outlines[0].points().to_vec()],
+            vec![b.outlines[0].points().to_vec()],
+        );
+        for args in [
+            &[][..],
+            &["--work", "limbs"],
+            &["--pin", "0:25"],
+            &["--pin", "3:0", "--pin", "40:60", "--work", "limbs"],
+            &["--simplify", "1.5"],
+            &["--pair-by", "order"],
+        ] {
+            let f = flags(args);
+            let m = match_keys(&a, &b, &f).unwrap_or_else(|e| panic!("{args:?}: {e}"));
+            let (options, by) = (correspond_options(&f), pair_by(&f));
+            let library = correspond_contours(&pa, &pb, by, &options)
+                .unwrap_or_else(|e| panic!("{args:?}: {e}"));
+            let [ContourMatch::Matched {
+                a: 0,
+                b: 0,
+                correspondence: c,
+            }] = &library[..]
+            else {
+                panic!("{args:?}: {library:?}");
+            };
+            assert_eq!(m.lines, vec![(c.a.clone(), c.b.clone())], "{args:?}");
+            assert_eq!(m.pairs.len(), 1, "{args:?}");
+            for (x, y) in &f.pins {
+                // A pinned vertex of the first key travels to its pinned partner.
+                let k = c.a.iter().position(|p| *p == pa[0][*x]);
+                assert_eq!(k.map(|k| c.b[k]), Some(pb[0][*y]), "{args:?}");
+            }
+        }
+    }
+
+    /// The one difference: an error about the lone pair is not wrapped with a contour index.
+    #[test]
+    fn single_contour_errors_name_no_contour() {
+        let Some((a, b)) = figures() else {
+            eprintln!("shared data absent; skipped");
+            return;
+        };
+        let too_far = format!("0:{}", b.outlines[0].points().len() + 5);
+        let e = match match_keys(&a, &b, &flags(&["--pin", &too_far])) {
+            Ok(_) => panic!("a pin beyond the second key's vertices is refused"),
+            Err(e) => e,
+        };
+        assert_eq!(e.code, 1);
+        assert!(e.message.contains("pin"), "{}", e.message);
+        assert!(!e.message.contains("contour 0"), "{}", e.message);
+        let (pa, pb) = (
+            vec![a.outlines[0].points().to_vec()],
+            vec![b.outlines[0].points().to_vec()],
+        );
+        let options = correspond_options(&flags(&["--pin", &too_far]));
+        let library = correspond_contours(&pa, &pb, PairBy::AreaAndPosition, &options);
+        assert!(
+            library.is_err_and(|e| e.to_string().starts_with("contour 0: ")),
+            "correspond_contours wraps the error"
+        );
+    }
 }
