@@ -307,25 +307,22 @@ mod tests {
             .blend
     }
 
-    /// Two poses of one figure (Kimia-99, one closed contour each), read from the shared data
-    /// folder (not copied into the repository); `None` where it is absent.
-    fn figures() -> Option<(Key, Key)> {
-        let dir = "/work/shared/data/silhouettes/kimia99/figure";
-        let read = |f: &str| keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default());
-        match (read("figure-01.json"), read("figure-04.json")) {
-            (Ok(a), Ok(b)) => Some((a, b)),
-            _ => None,
-        }
+    /// Two poses of one figure (Kimia-99, one closed contour each), from the copies under
+    /// `crates/shapeblend/tests/data` (licence and source in its README).
+    fn figures() -> (Key, Key) {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shapeblend/tests/data");
+        let read = |f: &str| {
+            keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default())
+                .unwrap_or_else(|e| panic!("{f}: {e}"))
+        };
+        (read("figure-01.json"), read("figure-05.json"))
     }
 
     /// With one closed contour per key the direct match is what `correspond_contours` gives,
     /// under every option it takes: the work constants, pins, simplification, pairing.
     #[test]
     fn single_contours_match_as_correspond_contours_would() {
-        let Some((a, b)) = figures() else {
-            eprintln!("shared data absent; skipped");
-            return;
-        };
+        let (a, b) = figures();
         let (pa, pb) = (
             vec![a.outlines[0].points().to_vec()],
             vec![b.outlines[0].points().to_vec()],
@@ -364,10 +361,7 @@ mod tests {
     /// The one difference: an error about the lone pair is not wrapped with a contour index.
     #[test]
     fn single_contour_errors_name_no_contour() {
-        let Some((a, b)) = figures() else {
-            eprintln!("shared data absent; skipped");
-            return;
-        };
+        let (a, b) = figures();
         let too_far = format!("0:{}", b.outlines[0].points().len() + 5);
         let e = match match_keys(&a, &b, &flags(&["--pin", &too_far])) {
             Ok(_) => panic!("a pin beyond the second key's vertices is refused"),
