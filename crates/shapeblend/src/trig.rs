@@ -132,6 +132,7 @@ pub(crate) fn sin_cos_quarter_fused(r: f64) -> (f64, f64) {
 }
 
 /// `(sin x, cos x)` to within a few ulps of `f64::sin_cos`.
+#[cfg_attr(not(test), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     let fast = sin_cos_reduced(x);

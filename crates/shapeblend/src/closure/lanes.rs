@@ -383,10 +383,18 @@ impl LaneTweak {
                     PageSlot::zeros(m * LANES, Slot::RefC),
                     PageSlot::zeros(m * LANES, Slot::RefS),
                 );
-                let rows = c.iter_mut().zip(s.iter_mut());
-                for ((c, s), (da, rot)) in rows.zip(plan.da.iter().zip(plan.rot.iter())) {
-                    // Eq. 3–4 with eq. 8 at t_r (pads: direction (1, 0)).
-                    (*s, *c) = trig::sin_cos(at * rot + da);
+                // Eq. 3–4 with eq. 8 at t_r (pads: direction (1, 0)), by step 1 of a frame,
+                // or by the library when some angle is beyond its range.
+                let (da, rot) = (&plan.da, &plan.rot);
+                let (la, dl, w) = (&plan.la, &plan.dl, &plan.w);
+                if directions_and_sums(da, rot, la, dl, w, at, &mut c, &mut s).far {
+                    for ((c, s), (da, rot)) in c
+                        .iter_mut()
+                        .zip(s.iter_mut())
+                        .zip(da.iter().zip(rot.iter()))
+                    {
+                        (*s, *c) = (at * rot + da).sin_cos();
+                    }
                 }
                 Reference { at, c, s }
             })
@@ -1339,6 +1347,29 @@ mod tests {
                     assert!(worst(&x, &y) <= 1e-12, "t = {t}: {x:?} vs {y:?}");
                 }
                 assert!(!turned.far);
+            }
+        }
+    }
+
+    #[test]
+    fn references_beyond_the_fast_range_come_from_the_library() {
+        // Directions wound two million radians up (whole turns, so the same ring): the
+        // references cannot come from the fast sine and cosine.
+        let (limb, pa, pb) = crate::articulated::timing_limb(100);
+        let a = crate::Ring::new(limb.outline(&pa)).unwrap();
+        let b = crate::Ring::new(limb.outline(&pb)).unwrap();
+        let (fa, fb) = (crate::IntrinsicForm::new(&a), crate::IntrinsicForm::new(&b));
+        let tweak = EdgeTweak::new(fa.lengths(), fb.lengths());
+        let turns = 2.0 * std::f64::consts::TAU * 159_155.0;
+        let wound = |d: &[f64]| d.iter().map(|x| x + turns).collect::<Vec<f64>>();
+        let (da, db) = (wound(fa.directions()), wound(fb.directions()));
+        let p = LaneTweak::new(fa.lengths(), fb.lengths(), (&da, &db), &tweak, 0.0).unwrap();
+        assert!(p.da.iter().any(|x| !trig::in_fast_range(*x)));
+        for r in &p.references {
+            for i in 0..p.n {
+                let k = (i % p.m) * LANES + i / p.m;
+                let (s, c) = (r.at * p.rot[k] + p.da[k]).sin_cos();
+                assert_eq!((r.c[k], r.s[k]), (c, s));
             }
         }
     }
