@@ -387,7 +387,7 @@ impl LaneTweak {
                 // or by the library when some angle is beyond its range.
                 let (da, rot) = (&plan.da, &plan.rot);
                 let (la, dl, w) = (&plan.la, &plan.dl, &plan.w);
-                if directions_and_sums(da, rot, la, dl, w, at, &mut c, &mut s).far {
+                if directions_and_sums((da, rot, rot), la, dl, w, (at, 0.0), &mut c, &mut s).far {
                     for ((c, s), (da, rot)) in c
                         .iter_mut()
                         .zip(s.iter_mut())
@@ -438,11 +438,21 @@ impl LaneTweak {
         let (c, s) = (&mut scratch.c, &mut scratch.s);
         let sums = match self.reference_for(t) {
             Some(r) => {
-                let rows: (&[f64], &[f64], &[f64], &[f64]) =
-                    (&self.rot, &self.la, &self.dl, &self.w);
-                reference_directions_and_sums(&r.c, &r.s, rows, (t, t - r.at), c, s)
+                let rows = (&r.c[..], &r.s[..], &self.rot[..]);
+                reference_directions_and_sums(
+                    rows,
+                    &self.la,
+                    &self.dl,
+                    &self.w,
+                    (t, t - r.at),
+                    c,
+                    s,
+                )
             }
-            None => directions_and_sums(&self.da, &self.rot, &self.la, &self.dl, &self.w, t, c, s),
+            None => {
+                let rows = (&self.da[..], &self.rot[..], &self.rot[..]);
+                directions_and_sums(rows, &self.la, &self.dl, &self.w, (t, 0.0), c, s)
+            }
         };
         if sums.far {
             return LaneOutcome::OutOfRange;
@@ -494,12 +504,11 @@ impl LaneTweak {
                 }
                 scratch.directions_at = None;
                 let sums = turned_directions_and_sums(
-                    &steps.c,
-                    &steps.s,
+                    (&steps.c, &steps.s, &steps.c),
                     &self.la,
                     &self.dl,
                     &self.w,
-                    t,
+                    (t, 0.0),
                     &mut scratch.c,
                     &mut scratch.s,
                 );
@@ -706,7 +715,7 @@ macro_rules! lane_kernel {
     (
         $(#[doc = $doc:literal])*
         fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)?
-            = $body:ident::<FMA $(, $gen:literal)*>;
+            = $body:ident::<FMA $(, $gen:tt)*>;
     ) => {
         $(#[doc = $doc])*
         #[multiversion(targets(
@@ -722,110 +731,79 @@ macro_rules! lane_kernel {
     };
 }
 
-lane_kernel! {
-    /// Step 1 over all rows: directions into `c`, `s`; per-lane sums of eq. 10–14.
-    fn directions_and_sums(
-        da: &[f64],
-        rot: &[f64],
-        la: &[f64],
-        dl: &[f64],
-        w: &[f64],
-        t: f64,
-        c: &mut [f64],
-        s: &mut [f64],
-    ) -> DirectionSums = direction_pass_body::<FMA, false>;
-}
-
-lane_kernel! {
-    /// Step 1 for a sequence: every direction in `c`, `s` turned by its step `(sc, ss)`, then
-    /// the sums of [`directions_and_sums`].
-    fn turned_directions_and_sums(
-        sc: &[f64],
-        ss: &[f64],
-        la: &[f64],
-        dl: &[f64],
-        w: &[f64],
-        t: f64,
-        c: &mut [f64],
-        s: &mut [f64],
-    ) -> DirectionSums = direction_pass_body::<FMA, true>;
-}
-
-lane_kernel! {
-    /// Step 1 near a reference: every direction of `(c_r, s_r)` (at `t − dt`) turned by
-    /// `dt·(ρ_i + σ)`, `|dt·(ρ_i + σ)| ≤ π/4`, into `c`, `s`; then the sums of
-    /// [`directions_and_sums`] at `t`.
-    fn reference_directions_and_sums(
-        c_r: &[f64],
-        s_r: &[f64],
-        rows: (&[f64], &[f64], &[f64], &[f64]),
-        t: (f64, f64),
-        c: &mut [f64],
-        s: &mut [f64],
-    ) -> DirectionSums = reference_pass_body::<FMA>;
-}
-
-/// The body of [`reference_directions_and_sums`]: `rows` are `ρ_i + σ`, `L_A`, `ΔL` and the
-/// weights, `t` the frame's and its distance `dt` from the reference; with or without fused
-/// multiply-adds. Against [`directions_and_sums`] it saves the range reduction, the
-/// quadrant and the range check (14 of 39 vector operations a row), and adds a complex
-/// multiplication (4).
-#[inline(always)]
-fn reference_pass_body<const FMA: bool>(
-    c_r: &[f64],
-    s_r: &[f64],
-    (rot, la, dl, w): (&[f64], &[f64], &[f64], &[f64]),
-    (t, dt): (f64, f64),
-    c: &mut [f64],
-    s: &mut [f64],
-) -> DirectionSums {
-    let (c_r, _) = c_r.as_chunks::<LANES>();
-    let (s_r, _) = s_r.as_chunks::<LANES>();
-    let (rot, _) = rot.as_chunks::<LANES>();
-    let (la, _) = la.as_chunks::<LANES>();
-    let (dl, _) = dl.as_chunks::<LANES>();
-    let (w, _) = w.as_chunks::<LANES>();
-    let (c, _) = c.as_chunks_mut::<LANES>();
-    let (s, _) = s.as_chunks_mut::<LANES>();
-    let mut sums = DirectionSums::new();
-    let rows = c_r.iter().zip(s_r).zip(rot).zip(la).zip(dl).zip(w);
-    for ((((((c_r, s_r), rot), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
-        for j in 0..LANES {
-            // Eq. 3–4 with eq. 8: α_i(t) = α_i(t_r) + dt·(ρ_i + σ).
-            let x = dt * rot[j];
-            let (sin, cos) = if FMA {
-                trig::sin_cos_quarter_fused(x)
-            } else {
-                trig::sin_cos_quarter(x)
-            };
-            let (sn, cs) = turn::<FMA>(c_r[j], s_r[j], cos, sin);
-            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
-            c[j] = cs;
-            s[j] = sn;
-            sums.add::<FMA>(j, w[j], lbar, cs, sn);
+/// Step 1 as a `lane_kernel!` (see [`direction_pass_body`] for the arguments), for one
+/// choice of `FROM`.
+macro_rules! step_one_variant {
+    ($(#[doc = $doc:literal])* $name:ident, from: $from:path) => {
+        lane_kernel! {
+            $(#[doc = $doc])*
+            fn $name(
+                rows: (&[f64], &[f64], &[f64]),
+                la: &[f64],
+                dl: &[f64],
+                w: &[f64],
+                t: (f64, f64),
+                c: &mut [f64],
+                s: &mut [f64],
+            ) -> DirectionSums = direction_pass_body::<FMA, { $from }>;
         }
-    }
-    sums
+    };
 }
 
-/// The body of [`directions_and_sums`] (`TURN = false`: `(p, q) = (α̃_A, ρ + σ)`, directions
-/// from the sine and cosine of `t·q + p`) and of [`turned_directions_and_sums`] (`TURN = true`:
-/// `(p, q)` the steps' cosines and sines, the directions in `c`, `s` turned by them), with or
-/// without fused multiply-adds; then the sums of eq. 10–14.
+step_one_variant!(
+    /// Step 1 over all rows: directions into `c`, `s` from the angles, `rows = (α̃_A, ρ + σ, _)`
+    /// at `t.0`; per-lane sums of eq. 10–14.
+    directions_and_sums, from: from::ANGLES
+);
+step_one_variant!(
+    /// Step 1 for a sequence: every direction in `c`, `s` turned by its step,
+    /// `rows = (cos, sin, _)` of the steps; then the sums of [`directions_and_sums`] at `t.0`.
+    turned_directions_and_sums, from: from::TURNED
+);
+step_one_variant!(
+    /// Step 1 near a reference: every direction of `rows = (c_r, s_r, ρ + σ)` turned by
+    /// `dt·(ρ_i + σ)`, `|dt·(ρ_i + σ)| ≤ π/4`, into `c`, `s`; then the sums of
+    /// [`directions_and_sums`] at `t`, where `(t, dt) = t`.
+    reference_directions_and_sums, from: from::REFERENCE
+);
+
+/// Where step 1 takes the directions from (the `FROM` of [`direction_pass_body`]).
+mod from {
+    /// The sine and cosine of `α = α̃_A + t·(ρ + σ)`, reduced.
+    pub(super) const ANGLES: u8 = 0;
+    /// The directions left in `c`, `s`, turned by a step.
+    pub(super) const TURNED: u8 = 1;
+    /// A reference's directions turned by `dt·(ρ + σ)`.
+    pub(super) const REFERENCE: u8 = 2;
+}
+
+/// The body of step 1, with or without fused multiply-adds: directions into `c`, `s` from
+///
+/// * `FROM = from::ANGLES` ([`directions_and_sums`]): `(p, q) = (α̃_A, ρ + σ)`, the sine and
+///   cosine of `t·q + p` (eq. 3–4 with eq. 8; `far` when some angle is beyond their range);
+/// * `from::TURNED` ([`turned_directions_and_sums`]): `(p, q)` the steps' cosines and sines,
+///   the directions in `c`, `s` turned by them;
+/// * `from::REFERENCE` ([`reference_directions_and_sums`]): `(p, q)` a reference's
+///   directions and `r` the rates `ρ + σ`, turned by the sine and cosine of `dt·r`
+///   (`|dt·r| ≤ π/4`: no range reduction, quadrant or range check, 14 of 39 vector
+///   operations a row, for a complex multiplication, 4);
+///
+/// then the sums of eq. 10–14 at `t`. `r` and `dt` are unused but for `from::REFERENCE`
+/// (any slice of the row count will do).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn direction_pass_body<const FMA: bool, const TURN: bool>(
-    p: &[f64],
-    q: &[f64],
+fn direction_pass_body<const FMA: bool, const FROM: u8>(
+    (p, q, r): (&[f64], &[f64], &[f64]),
     la: &[f64],
     dl: &[f64],
     w: &[f64],
-    t: f64,
+    (t, dt): (f64, f64),
     c: &mut [f64],
     s: &mut [f64],
 ) -> DirectionSums {
     let (p, _) = p.as_chunks::<LANES>();
     let (q, _) = q.as_chunks::<LANES>();
+    let (r, _) = r.as_chunks::<LANES>();
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
     let (w, _) = w.as_chunks::<LANES>();
@@ -833,19 +811,30 @@ fn direction_pass_body<const FMA: bool, const TURN: bool>(
     let (s, _) = s.as_chunks_mut::<LANES>();
     let mut sums = DirectionSums::new();
     let mut far = [0.0_f64; LANES];
-    let rows = p.iter().zip(q).zip(la).zip(dl).zip(w);
-    for (((((p, q), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+    let rows = p.iter().zip(q).zip(r).zip(la).zip(dl).zip(w);
+    for ((((((p, q), r), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
-            let (sn, cs) = if TURN {
-                turn::<FMA>(c[j], s[j], p[j], q[j])
-            } else {
-                // Eq. 3–4 with eq. 8.
-                let x = madd::<FMA>(t, q[j], p[j]);
-                far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
-                if FMA {
-                    trig::sin_cos_fused(x)
-                } else {
-                    trig::sin_cos_reduced(x)
+            let (sn, cs) = match FROM {
+                from::TURNED => turn::<FMA>(c[j], s[j], p[j], q[j]),
+                from::REFERENCE => {
+                    // Eq. 3–4 with eq. 8: α_i(t) = α_i(t_r) + dt·(ρ_i + σ).
+                    let x = dt * r[j];
+                    let (sin, cos) = if FMA {
+                        trig::sin_cos_quarter_fused(x)
+                    } else {
+                        trig::sin_cos_quarter(x)
+                    };
+                    turn::<FMA>(p[j], q[j], cos, sin)
+                }
+                _ => {
+                    // Eq. 3–4 with eq. 8.
+                    let x = madd::<FMA>(t, q[j], p[j]);
+                    far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
+                    if FMA {
+                        trig::sin_cos_fused(x)
+                    } else {
+                        trig::sin_cos_reduced(x)
+                    }
                 }
             };
             let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
@@ -1093,9 +1082,12 @@ mod tests {
             vec![0.0; len],
         ];
         let [c0, s0, c1, s1] = &mut dirs;
-        let (pa, fu) = (&p.da, &p.rot);
-        let plain = direction_pass_body::<false, false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c0, s0);
-        let fused = direction_pass_body::<true, false>(pa, fu, &p.la, &p.dl, &p.w, 0.37, c1, s1);
+        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+        let (la, dl, w) = (&p.la, &p.dl, &p.w);
+        let plain =
+            direction_pass_body::<false, { from::ANGLES }>(angles, la, dl, w, (0.37, 0.0), c0, s0);
+        let fused =
+            direction_pass_body::<true, { from::ANGLES }>(angles, la, dl, w, (0.37, 0.0), c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         for (x, y) in [
             (plain.e, fused.e),
@@ -1105,11 +1097,11 @@ mod tests {
             assert!(worst(&x, &y) <= 1e-12, "{x:?} vs {y:?}");
         }
         let steps = p.steps(0.01);
-        let plain = direction_pass_body::<false, true>(
-            &steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c0, s0,
-        );
+        let turns = (&steps.c[..], &steps.s[..], &steps.c[..]);
+        let plain =
+            direction_pass_body::<false, { from::TURNED }>(turns, la, dl, w, (0.38, 0.0), c0, s0);
         let fused =
-            direction_pass_body::<true, true>(&steps.c, &steps.s, &p.la, &p.dl, &p.w, 0.38, c1, s1);
+            direction_pass_body::<true, { from::TURNED }>(turns, la, dl, w, (0.38, 0.0), c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         assert!(worst(&plain.f, &fused.f) <= 1e-12 && worst(&plain.g, &fused.g) <= 1e-12);
         // The walk, each lane from the origin.
@@ -1158,7 +1150,8 @@ mod tests {
         let len = p.m * LANES;
         let steps = p.steps(0.01);
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 0.4, &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+        directions_and_sums(angles, &p.la, &p.dl, &p.w, (0.4, 0.0), &mut c, &mut s);
         fn lanes(v: &mut [Point], m: usize) -> [&mut [Point]; LANES] {
             let mut it = v.chunks_exact_mut(m);
             std::array::from_fn(|_| it.next().unwrap())
@@ -1185,8 +1178,15 @@ mod tests {
                 (1.0, Vec2::ZERO),
                 lanes(v0, p.m),
             );
-            let next = direction_pass_body::<FMA, true>(
-                &steps.c, &steps.s, la, dl, w, t_next, &mut c0, &mut s0,
+            let turns = (&steps.c[..], &steps.s[..], &steps.c[..]);
+            let next = direction_pass_body::<FMA, { from::TURNED }>(
+                turns,
+                la,
+                dl,
+                w,
+                (t_next, 0.0),
+                &mut c0,
+                &mut s0,
             );
             let fused = walk_body::<FMA, true, false>(
                 la,
@@ -1314,25 +1314,35 @@ mod tests {
         assert!((p.max_rate - 4.66).abs() < 0.01, "{}", p.max_rate);
         let at: Vec<f64> = p.references.iter().map(|r| r.at).collect();
         assert_eq!(at, [1.0 / 6.0, 0.5, 5.0 / 6.0]);
-        let rows: (&[f64], &[f64], &[f64], &[f64]) = (&p.rot, &p.la, &p.dl, &p.w);
+        let (la, dl, w) = (&p.la, &p.dl, &p.w);
         let span = p.da.iter().fold(p.max_rate, |m, a| m.max(a.abs()));
         for t in [0.0, 0.1, 0.25, 0.37, 0.5, 0.6, 0.9, 1.0] {
             let r = p.reference_for(t).expect("near a reference");
             assert!((t - r.at).abs() <= 1.0 / 6.0 + 1e-15);
             let [mut c0, mut s0, mut c1, mut s1] = [0; 4].map(|_| vec![0.0; len]);
-            let reduced = direction_pass_body::<false, false>(
-                &p.da, &p.rot, &p.la, &p.dl, &p.w, t, &mut c0, &mut s0,
+            let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+            let reduced = direction_pass_body::<false, { from::ANGLES }>(
+                angles,
+                la,
+                dl,
+                w,
+                (t, 0.0),
+                &mut c0,
+                &mut s0,
             );
+            let rows = (&r.c[..], &r.s[..], &p.rot[..]);
+            let dt = (t, t - r.at);
             for fma in [false, true] {
+                let (c1, s1) = (&mut c1, &mut s1);
                 let turned = if fma {
-                    reference_pass_body::<true>(&r.c, &r.s, rows, (t, t - r.at), &mut c1, &mut s1)
+                    direction_pass_body::<true, { from::REFERENCE }>(rows, la, dl, w, dt, c1, s1)
                 } else {
-                    reference_pass_body::<false>(&r.c, &r.s, rows, (t, t - r.at), &mut c1, &mut s1)
+                    direction_pass_body::<false, { from::REFERENCE }>(rows, la, dl, w, dt, c1, s1)
                 };
                 // Both round the angle α̃_A + t·(ρ + σ) (at t or at t_r) to double: a few
                 // units in the last place of the largest angle apart.
                 let bound = 8.0 * span * f64::EPSILON;
-                let (dc, ds) = (worst(&c0, &c1), worst(&s0, &s1));
+                let (dc, ds) = (worst(&c0, c1), worst(&s0, s1));
                 assert!(
                     dc <= bound && ds <= bound,
                     "t = {t}: {dc:e}, {ds:e} > {bound:e}"
@@ -1402,7 +1412,8 @@ mod tests {
         ));
         let len = p.m * LANES;
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 3.0, &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+        directions_and_sums(angles, &p.la, &p.dl, &p.w, (3.0, 0.0), &mut c, &mut s);
         assert_eq!((&*scratch.c, &*scratch.s), (&c[..], &s[..]));
     }
 
@@ -1413,16 +1424,18 @@ mod tests {
         let p = plan(500);
         let len = p.m * LANES;
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let d = directions_and_sums(&p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+        let d = directions_and_sums(angles, &p.la, &p.dl, &p.w, (0.6, 0.0), &mut c, &mut s);
         let matches = [false, true].map(|fma| {
             let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
+            let (la, dl, w, t) = (&p.la, &p.dl, &p.w, (0.6, 0.0));
             let b = if fma {
-                direction_pass_body::<true, false>(
-                    &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
+                direction_pass_body::<true, { from::ANGLES }>(
+                    angles, la, dl, w, t, &mut c2, &mut s2,
                 )
             } else {
-                direction_pass_body::<false, false>(
-                    &p.da, &p.rot, &p.la, &p.dl, &p.w, 0.6, &mut c2, &mut s2,
+                direction_pass_body::<false, { from::ANGLES }>(
+                    angles, la, dl, w, t, &mut c2, &mut s2,
                 )
             };
             c == c2 && s == s2 && d.e == b.e && d.gx == b.gx
