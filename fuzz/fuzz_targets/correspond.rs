@@ -656,10 +656,14 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
                 }
             }
         }
-        Err(CorrespondError::InContour { contour, source }) => {
+        Err(CorrespondError::InPair {
+            a: ea,
+            b: eb,
+            source,
+        }) => {
             assert!(pairs
                 .iter()
-                .any(|p| matches!(p, ContourPair::Matched { a: i, .. } if *i == contour)));
+                .any(|p| matches!(p, ContourPair::Matched { a: i, b: j } if (*i, *j) == (ea, eb))));
             check_error(&source, &per_pair);
         }
         Err(e) => panic!("{e:?}"),

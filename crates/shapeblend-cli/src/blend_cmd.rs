@@ -140,11 +140,40 @@ pub fn blend_frames(
     Ok(frames)
 }
 
+/// The blend of `pairs` with `options` for rings, `open` for open polylines, and the distance
+/// pairs `distances[k]` (of `--distance C:I,J`, see [`crate::matching::Matched::distances`])
+/// added to the options of contour `k`.
+pub fn shape_blend(
+    pairs: &[ContourPair],
+    options: &BlendOptions,
+    open: &BlendOptions,
+    distances: &[Vec<(usize, usize)>],
+    context: &str,
+) -> Result<ShapeBlend, Failure> {
+    let blend = if distances.iter().all(Vec::is_empty) {
+        ShapeBlend::from_pairs_with_open(pairs, options, open)
+    } else {
+        ShapeBlend::from_pairs_by_contour(
+            pairs,
+            |k| {
+                let mut o = options.clone();
+                o.distances
+                    .extend(distances.get(k).into_iter().flatten().copied());
+                o
+            },
+            open,
+        )
+    };
+    blend.map_err(|e| from_lib(context, e))
+}
+
 /// The frames of `pairs` blended by `method` with the other settings of `options` (for rings,
-/// for open polylines), as the formats crate's frames.
+/// for open polylines) and the per-contour `distances` (as in [`shape_blend`]), as the formats
+/// crate's frames.
 pub fn method_frames(
     pairs: &[ContourPair],
     options: (&BlendOptions, &BlendOptions),
+    distances: &[Vec<(usize, usize)>],
     method: Method,
     times: &[f64],
     context: &str,
@@ -153,8 +182,13 @@ pub fn method_frames(
         method,
         ..o.clone()
     };
-    let blend = ShapeBlend::from_pairs_with_open(pairs, &with(options.0), &with(options.1))
-        .map_err(|e| from_lib(context, e))?;
+    let blend = shape_blend(
+        pairs,
+        &with(options.0),
+        &with(options.1),
+        distances,
+        context,
+    )?;
     Ok(to_frame_data(
         &blend_frames(&blend, times, context)?,
         &closed_flags(pairs),
@@ -282,7 +316,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let a = read_key(&cmd.a, &read)?;
     let b = read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
+    let matched = crate::matching::match_keys_with_distances(&a, &b, &cmd.blend)?;
     let pairs = matched.pairs;
     let vertices: usize = pairs.iter().map(pair_len).sum();
     let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
@@ -305,8 +339,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     }
     let options = cmd.blend.options();
     let open = cmd.blend.open_options();
-    let blend = ShapeBlend::from_pairs_with_open(&pairs, &options, &open)
-        .map_err(|e| from_lib(&context, e))?;
+    let blend = shape_blend(&pairs, &options, &open, &matched.distances, &context)?;
     let frames = blend_frames(&blend, &times, &context)?;
     report(cmd, &frames, warnings);
     let closed = closed_flags(&pairs);
@@ -315,6 +348,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         Some(_) => Some(method_frames(
             &pairs,
             (&options, &open),
+            &matched.distances,
             Method::Linear,
             &times,
             &context,

@@ -74,7 +74,7 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
     let options = BlendOptions::default();
     let sequences = [Method::Intrinsic, Method::Linear]
         .into_iter()
-        .map(|m| method_frames(&pairs, (&options, &options), m, &times, "built-in arm"))
+        .map(|m| method_frames(&pairs, (&options, &options), &[], m, &times, "built-in arm"))
         .collect::<Result<Vec<_>, _>>()?;
     let style = Style {
         fill: Some(shapeblend_io::Paint::Color(Color::rgb(0x4a, 0x7b, 0xd1))),
@@ -185,6 +185,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
             method_frames(
                 &matched.pairs,
                 (&options, &open),
+                &matched.distances,
                 m,
                 times,
                 "walk.svg, run.svg",

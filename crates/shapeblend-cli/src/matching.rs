@@ -8,18 +8,24 @@
 //!
 //! What the matching did that a user should know (a reversed key, a growing contour) is said on
 //! standard error.
+//!
+//! **Contour numbers.** `C` of `--pin C:I:J` and `--distance C:I,J`, and every contour number in
+//! the messages, count the contours of a key from 0 in the order of its file (the order the
+//! formats crate reads them: JSON `contours`, SVG elements and subpaths in document order, glyph
+//! contours in font order), closed contours and open paths alike. The library sees the closed
+//! contours only; its contour indices are turned back into these numbers before they are shown.
 
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, correspond_contours, correspond_open, AngleUnit, BendMeasure, ContourMatch,
-    CorrespondOptions, PairBy, WorkParams,
+    correspond, correspond_contours_pinned, correspond_open, AngleUnit, BendMeasure, ContourMatch,
+    CorrespondError, CorrespondOptions, PairBy, WorkParams,
 };
 use shapeblend::{ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
 
 use crate::fail::{from_correspond, from_lib, Failure};
 use crate::keys::Key;
-use crate::options::{BlendArgs, CorrespondArg, PairByArg, WorkArg};
+use crate::options::{BlendArgs, CorrespondArg, DistanceArg, PairByArg, WorkArg};
 
 /// Most vertices of one contour that least-work matching takes without `--simplify` (its cost
 /// grows with the size: about 0.5 s at 10⁴ × 10⁴ here).
@@ -35,6 +41,14 @@ pub struct Matched {
     pub notes: Vec<String>,
     /// For each closed least-work pair: (output contour, the matched points).
     pub lines: Vec<(Vec<Point>, Vec<Point>)>,
+    /// For each output contour: the contour of the first key and of the second key it comes
+    /// from (`None` for the missing partner of a contour that grows or shrinks), in the keys'
+    /// numbering (see the module documentation).
+    pub contours: Vec<(Option<usize>, Option<usize>)>,
+    /// For each output contour: the vertex pairs of `--distance C:I,J` on it, checked against
+    /// the matched contour (the `I,J` ones, for every contour, are in
+    /// [`BlendArgs::options`]). Blend contour `k` with these added to its options.
+    pub distances: Vec<Vec<(usize, usize)>>,
 }
 
 fn closed_points(o: &Outline) -> Option<&[Point]> {
@@ -56,7 +70,8 @@ fn polyline(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure>
         .map_err(|e| from_lib(ctx, e))
 }
 
-/// The least-work options the flags ask for: `--work`, `--pin`, `--simplify`.
+/// The least-work options the flags ask for: `--work`, `--simplify`. Without pins: those go to
+/// their contour pair (see [`contour_pins`]).
 fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     let work = match args.work {
         WorkArg::Shapes => WorkParams::default(),
@@ -68,10 +83,156 @@ fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     };
     CorrespondOptions {
         work,
-        pins: args.pins.clone(),
         simplify: args.simplify,
         ..CorrespondOptions::default()
     }
+}
+
+/// The pins of the flags as `(closed contour, I, J)`, the closed contour an index into `closed`
+/// (the first key's closed contours with their numbers in the key). `I:J` is for keys of one
+/// contour each (a usage error otherwise, exit 2); a contour that does not exist or is an open
+/// path is bad input (exit 1, as a pin vertex out of range is).
+fn contour_pins(
+    a: &Key,
+    b: &Key,
+    args: &BlendArgs,
+    closed: &[(usize, Vec<Point>)],
+    ctx: &str,
+) -> Result<Vec<(usize, usize, usize)>, Failure> {
+    let single = a.outlines.len() == 1 && b.outlines.len() == 1;
+    let mut pins = Vec::with_capacity(args.pins.len());
+    for p in &args.pins {
+        let c = match p.contour {
+            Some(c) => c,
+            None if single => 0,
+            None => {
+                return Err(Failure::usage(format!(
+                    "--pin {p}: the keys have {} and {} contours; say which contour of the first key with --pin C:{p} (C counts its contours from 0 in file order, open paths included)",
+                    a.outlines.len(),
+                    b.outlines.len(),
+                )))
+            }
+        };
+        let Some(k) = closed.iter().position(|(n, _)| *n == c) else {
+            let n = a.outlines.len();
+            return Err(Failure::input(if c >= n {
+                format!(
+                    "{ctx}: --pin {p}: contour {c} does not exist ({} has {n} contour(s), 0 to {})",
+                    a.name,
+                    n.saturating_sub(1)
+                )
+            } else {
+                format!(
+                    "{ctx}: --pin {p}: contour {c} of {} is an open path; pins apply to closed contours (open paths are matched by arc length)",
+                    a.name
+                )
+            }));
+        };
+        pins.push((k, p.a, p.b));
+    }
+    Ok(pins)
+}
+
+/// An error of `correspond_contours_pinned` on the closed contours `ca`, `cb` (with their
+/// numbers in the keys), as a failure naming contours by those numbers.
+fn pair_failure(
+    ctx: &str,
+    e: CorrespondError,
+    ca: &[(usize, Vec<Point>)],
+    cb: &[(usize, Vec<Point>)],
+) -> Failure {
+    let first = |k: usize| ca.get(k).map_or(k, |c| c.0);
+    let second = |k: usize| cb.get(k).map_or(k, |c| c.0);
+    if let CorrespondError::KindMismatch { index } = e {
+        // One index among the closed contours of both keys: the keys' numbers may differ.
+        return Failure::input(format!(
+            "{ctx}: contour {} of the first key / contour {} of the second key: an outer contour cannot pair with a hole (pairing by order)",
+            first(index),
+            second(index)
+        ));
+    }
+    from_correspond(ctx, e.renumber_contours(&first, &second))
+}
+
+/// The `--distance` flags checked against the matched contours: for each output contour, the
+/// pairs of `C:I,J` on it. `I,J` (every matched closed contour) is checked on every one so the
+/// message can name the contour; its pairs stay in [`BlendArgs::options`]. Every problem is a
+/// usage error (exit 2), as a distance vertex out of range has always been.
+fn contour_distances(
+    a: &Key,
+    b: &Key,
+    distances: &[DistanceArg],
+    m: &Matched,
+) -> Result<Vec<Vec<(usize, usize)>>, Failure> {
+    let mut out = vec![Vec::new(); m.pairs.len()];
+    let closed_len = |k: usize| match &m.pairs[k] {
+        ContourPair::Matched(Outline::Closed(r), _) => Some(r.points().len()),
+        _ => None,
+    };
+    for d in distances {
+        let (i, j) = d.vertices;
+        if i == j {
+            return Err(Failure::usage(format!(
+                "--distance {d}: a distance needs two different vertices"
+            )));
+        }
+        let check = |k: usize, c: usize, every: bool| -> Result<(), Failure> {
+            let n = closed_len(k).unwrap_or(0);
+            match [i, j].into_iter().find(|&v| v >= n) {
+                None => Ok(()),
+                Some(v) => Err(Failure::usage(format!(
+                    "--distance {d}: vertex {v} does not exist: contour {c} of {} has {n} vertices after matching (0 to {}){}",
+                    a.name,
+                    n.saturating_sub(1),
+                    if every {
+                        "; I,J applies to every matched closed contour, C:I,J to contour C only"
+                    } else {
+                        ""
+                    }
+                ))),
+            }
+        };
+        match d.contour {
+            None => {
+                for (k, (ca, _)) in m.contours.iter().enumerate() {
+                    if let (Some(c), Some(_)) = (ca, closed_len(k)) {
+                        check(k, *c, true)?;
+                    }
+                }
+            }
+            Some(c) => {
+                let n = a.outlines.len();
+                if c >= n {
+                    return Err(Failure::usage(format!(
+                        "--distance {d}: contour {c} does not exist ({} has {n} contour(s), 0 to {})",
+                        a.name,
+                        n.saturating_sub(1)
+                    )));
+                }
+                if matches!(a.outlines[c], Outline::Open(_)) {
+                    return Err(Failure::usage(format!(
+                        "--distance {d}: contour {c} of {} is an open path; distances are kept on closed contours (by the wire)",
+                        a.name
+                    )));
+                }
+                let Some(k) = m.contours.iter().position(|x| x.0 == Some(c)) else {
+                    return Err(Failure::usage(format!(
+                        "--distance {d}: contour {c} of {} was not blended",
+                        a.name
+                    )));
+                };
+                if closed_len(k).is_none() {
+                    return Err(Failure::usage(format!(
+                        "--distance {d}: contour {c} of {} has no partner in {} (it shrinks to a point); distances are kept on matched contours",
+                        a.name, b.name
+                    )));
+                }
+                check(k, c, false)?;
+                out[k].push((i, j));
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// How `--pair-by` pairs the contours of two keys.
@@ -82,8 +243,27 @@ fn pair_by(args: &BlendArgs) -> PairBy {
     }
 }
 
-/// Match two keys as the flags say.
+/// Match two keys as the flags say, for a command that blends with [`BlendArgs::options`] alone:
+/// `--distance C:I,J` is refused (a usage error), since those pairs are in
+/// [`Matched::distances`]; [`match_keys_with_distances`] takes them.
 pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
+    if let Some(d) = args.distances.iter().find(|d| d.contour.is_some()) {
+        return Err(Failure::usage(format!(
+            "--distance {d}: this command does not take distances on one contour (C:I,J); use I,J, which applies to every matched closed contour"
+        )));
+    }
+    match_keys_with_distances(a, b, args)
+}
+
+/// Match two keys as the flags say; `--distance C:I,J` is checked and its pairs put in
+/// [`Matched::distances`], for the caller to add to the options of their contour.
+pub fn match_keys_with_distances(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
+    let mut m = match_contours(a, b, args)?;
+    m.distances = contour_distances(a, b, &args.distances, &m)?;
+    Ok(m)
+}
+
+fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
     let ctx = format!("{}, {}", a.name, b.name);
     if let Some(tol) = args.simplify {
         if !(tol.is_finite() && tol > 0.0) {
@@ -111,6 +291,8 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         styling,
         notes: Vec::new(),
         lines: Vec::new(),
+        contours: Vec::new(),
+        distances: Vec::new(),
     };
     if args.correspond == CorrespondArg::Index {
         if !args.pins.is_empty() || args.simplify.is_some() {
@@ -135,6 +317,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             }
             m.pairs.push(ContourPair::Matched(x.clone(), y.clone()));
             m.styling.shape_of.push(style_a(k));
+            m.contours.push((Some(k), Some(k)));
         }
         return Ok(m);
     }
@@ -160,23 +343,23 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         }
     }
     let single = a.outlines.len() == 1 && b.outlines.len() == 1;
-    if !args.pins.is_empty() && !single {
-        return Err(Failure::usage(
-            "--pin needs keys of one contour each (pin vertices name that contour)",
-        ));
-    }
+    let pins = contour_pins(a, b, args, &ca, &ctx)?;
     let by = pair_by(args);
     let ra: Vec<Vec<Point>> = ca.iter().map(|(_, p)| p.clone()).collect();
     let rb: Vec<Vec<Point>> = cb.iter().map(|(_, p)| p.clone()).collect();
     let matches = if ra.is_empty() && rb.is_empty() {
         Vec::new()
-    } else if ra.len() == 1 && rb.len() == 1 {
-        // One closed contour each: match directly. `correspond_contours` would pair them the
-        // same way (a lone contour is never a hole, so it is matched whatever `--pair-by`) and
-        // match them with the same options (`per_contour_pair(1, 1)` keeps the pins), so a
-        // match comes out the same; but its errors are wrapped as "contour 0: …", an index
-        // among the closed contours only, which for a single contour says nothing and, beside
-        // open contours, may not be the key's contour number. Kept for those messages.
+    } else if single && ra.len() == 1 && rb.len() == 1 {
+        // One contour each, closed: match directly. `correspond_contours_pinned` would pair them
+        // the same way (a lone contour is never a hole, so it is matched whatever `--pair-by`)
+        // and match them with the same options and pins, so a match comes out the same; but its
+        // errors name the pair ("contour 0 of the first key / contour 0 of the second key: …"),
+        // which for keys of one contour says nothing. Kept for those messages. (Beside open
+        // contours the pair is named, as the key's contour numbers then tell something.)
+        let options = CorrespondOptions {
+            pins: pins.iter().map(|&(_, i, j)| (i, j)).collect(),
+            ..options
+        };
         let c = correspond(&ra[0], &rb[0], &options).map_err(|e| from_correspond(&ctx, e))?;
         vec![ContourMatch::Matched {
             a: 0,
@@ -184,7 +367,8 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             correspondence: c,
         }]
     } else {
-        correspond_contours(&ra, &rb, by, &options).map_err(|e| from_correspond(&ctx, e))?
+        correspond_contours_pinned(&ra, &rb, by, &options, &pins)
+            .map_err(|e| pair_failure(&ctx, e, &ca, &cb))?
     };
     for item in matches {
         let k = m.pairs.len();
@@ -207,6 +391,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     ring(c.b, k, &ctx)?,
                 ));
                 m.styling.shape_of.push(style_a(ia));
+                m.contours.push((Some(ia), Some(jb)));
             }
             ContourMatch::GrowsFrom { b: j, pair, .. } => {
                 let jb = cb[j].0;
@@ -219,6 +404,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     from: pair.point,
                 });
                 m.styling.shape_of.push(style_b(jb));
+                m.contours.push((None, Some(jb)));
             }
             ContourMatch::ShrinksTo { a: i, pair, .. } => {
                 let ia = ca[i].0;
@@ -231,6 +417,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     to: pair.point,
                 });
                 m.styling.shape_of.push(style_a(ia));
+                m.contours.push((Some(ia), None));
             }
         }
     }
@@ -248,7 +435,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
     for idx in 0..oa.len().max(ob.len()) {
         let k = m.pairs.len();
         match (oa.get(idx), ob.get(idx)) {
-            (Some((ia, pa)), Some((_, pb))) => {
+            (Some((ia, pa)), Some((jb, pb))) => {
                 let (x, y) = correspond_open(pa, pb).ok_or_else(|| {
                     Failure::input(format!("{ctx}: open contour {ia} has zero length"))
                 })?;
@@ -257,6 +444,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     polyline(y, k, &ctx)?,
                 ));
                 m.styling.shape_of.push(style_a(*ia));
+                m.contours.push((Some(*ia), Some(*jb)));
             }
             (Some((ia, pa)), None) => {
                 m.notes.push(format!(
@@ -268,6 +456,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     to: pa[0],
                 });
                 m.styling.shape_of.push(style_a(*ia));
+                m.contours.push((Some(*ia), None));
             }
             (None, Some((jb, pb))) => {
                 m.notes.push(format!(
@@ -279,6 +468,7 @@ pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     from: pb[0],
                 });
                 m.styling.shape_of.push(style_b(*jb));
+                m.contours.push((None, Some(*jb)));
             }
             (None, None) => {}
         }
@@ -291,6 +481,7 @@ mod tests {
     use super::*;
     use crate::keys;
     use clap::Parser;
+    use shapeblend::correspond::correspond_contours;
     use shapeblend_io::ReadOptions;
 
     /// The matching flags as parsed from a command line.
@@ -318,8 +509,10 @@ mod tests {
         (read("figure-01.json"), read("figure-05.json"))
     }
 
-    /// With one closed contour per key the direct match is what `correspond_contours` gives,
-    /// under every option it takes: the work constants, pins, simplification, pairing.
+    /// With one closed contour per key the direct match is what `correspond_contours` gives
+    /// (pins in the options) and what `correspond_contours_pinned` gives (pins on contour 0),
+    /// under every option they take: the work constants, pins (`I:J` and `0:I:J`),
+    /// simplification, pairing.
     #[test]
     fn single_contours_match_as_correspond_contours_would() {
         let (a, b) = figures();
@@ -331,29 +524,42 @@ mod tests {
             &[][..],
             &["--work", "limbs"],
             &["--pin", "0:25"],
+            &["--pin", "0:0:25"],
             &["--pin", "3:0", "--pin", "40:60", "--work", "limbs"],
+            &["--pin", "0:3:0", "--pin", "40:60", "--work", "limbs"],
             &["--simplify", "1.5"],
             &["--pair-by", "order"],
         ] {
             let f = flags(args);
             let m = match_keys(&a, &b, &f).unwrap_or_else(|e| panic!("{args:?}: {e}"));
             let (options, by) = (correspond_options(&f), pair_by(&f));
-            let library = correspond_contours(&pa, &pb, by, &options)
-                .unwrap_or_else(|e| panic!("{args:?}: {e}"));
-            let [ContourMatch::Matched {
-                a: 0,
-                b: 0,
-                correspondence: c,
-            }] = &library[..]
-            else {
-                panic!("{args:?}: {library:?}");
+            let pins: Vec<(usize, usize)> = f.pins.iter().map(|p| (p.a, p.b)).collect();
+            let in_options = CorrespondOptions {
+                pins: pins.clone(),
+                ..options.clone()
             };
-            assert_eq!(m.lines, vec![(c.a.clone(), c.b.clone())], "{args:?}");
-            assert_eq!(m.pairs.len(), 1, "{args:?}");
-            for (x, y) in &f.pins {
-                // A pinned vertex of the first key travels to its pinned partner.
-                let k = c.a.iter().position(|p| *p == pa[0][*x]);
-                assert_eq!(k.map(|k| c.b[k]), Some(pb[0][*y]), "{args:?}");
+            let on_contour: Vec<_> = pins.iter().map(|&(i, j)| (0, i, j)).collect();
+            for library in [
+                correspond_contours(&pa, &pb, by, &in_options),
+                correspond_contours_pinned(&pa, &pb, by, &options, &on_contour),
+            ] {
+                let library = library.unwrap_or_else(|e| panic!("{args:?}: {e}"));
+                let [ContourMatch::Matched {
+                    a: 0,
+                    b: 0,
+                    correspondence: c,
+                }] = &library[..]
+                else {
+                    panic!("{args:?}: {library:?}");
+                };
+                assert_eq!(m.lines, vec![(c.a.clone(), c.b.clone())], "{args:?}");
+                assert_eq!(m.pairs.len(), 1, "{args:?}");
+                assert_eq!(m.contours, vec![(Some(0), Some(0))], "{args:?}");
+                for (x, y) in &pins {
+                    // A pinned vertex of the first key travels to its pinned partner.
+                    let k = c.a.iter().position(|p| *p == pa[0][*x]);
+                    assert_eq!(k.map(|k| c.b[k]), Some(pb[0][*y]), "{args:?}");
+                }
             }
         }
     }
@@ -374,11 +580,123 @@ mod tests {
             vec![a.outlines[0].points().to_vec()],
             vec![b.outlines[0].points().to_vec()],
         );
-        let options = correspond_options(&flags(&["--pin", &too_far]));
+        let options = CorrespondOptions {
+            pins: vec![(0, b.outlines[0].points().len() + 5)],
+            ..correspond_options(&flags(&[]))
+        };
         let library = correspond_contours(&pa, &pb, PairBy::AreaAndPosition, &options);
         assert!(
-            library.is_err_and(|e| e.to_string().starts_with("contour 0: ")),
+            library.is_err_and(|e| e
+                .to_string()
+                .starts_with("contour 0 of the first key / contour 0 of the second key: ")),
             "correspond_contours wraps the error"
         );
+    }
+
+    /// A key of the two figures side by side: contour 0 is `first`, contour 1 is `second`
+    /// moved right by 500 (so the pairing by area and position keeps them apart).
+    fn side_by_side(first: &Key, second: &Key, name: &str) -> Key {
+        let moved: Vec<Point> = second.outlines[0]
+            .points()
+            .iter()
+            .map(|p| Point::new(p.x + 500.0, p.y))
+            .collect();
+        let drawing = shapeblend_io::Drawing {
+            contours: vec![
+                shapeblend_io::Contour {
+                    points: first.outlines[0].points().to_vec(),
+                    closed: true,
+                },
+                shapeblend_io::Contour {
+                    points: moved,
+                    closed: true,
+                },
+            ],
+            ..first.drawing.clone()
+        };
+        keys::key_from_drawing(name, drawing).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// Pins of different contours go to their own pair, each vertex to its partner; `I:J` on
+    /// keys of several contours is a usage error that suggests `C:I:J`.
+    #[test]
+    fn contour_pins_go_to_their_own_pair() {
+        let (f1, f5) = figures();
+        let (a, b) = (side_by_side(&f1, &f5, "a"), side_by_side(&f5, &f1, "b"));
+        let f = flags(&["--pin", "0:3:20", "--pin", "1:10:4", "--pin", "1:30:40"]);
+        let m = match_keys(&a, &b, &f).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(m.contours, vec![(Some(0), Some(0)), (Some(1), Some(1))]);
+        for p in &f.pins {
+            let c = p.contour.unwrap();
+            let (ka, kb) = (a.outlines[c].points(), b.outlines[c].points());
+            let (la, lb) = &m.lines[c];
+            let k = la.iter().position(|q| *q == ka[p.a]);
+            assert_eq!(k.map(|k| lb[k]), Some(kb[p.b]), "{p}");
+        }
+        let e = match match_keys(&a, &b, &flags(&["--pin", "3:20"])) {
+            Ok(_) => panic!("I:J on two contours is refused"),
+            Err(e) => e,
+        };
+        assert_eq!(e.code, 2);
+        assert!(e.message.contains("--pin C:3:20"), "{}", e.message);
+    }
+
+    /// Contour numbers in errors are the keys' own, open paths counted: with an open path
+    /// first, closed contour 0 of the library is contour 1 of the key.
+    #[test]
+    fn pair_errors_name_the_keys_contours() {
+        let (f1, f5) = figures();
+        let with_path = |k: &Key, name: &str| {
+            let mut d = k.drawing.clone();
+            d.contours = vec![
+                shapeblend_io::Contour {
+                    points: vec![Point::new(0.0, 0.0), Point::new(1.0, 1.0)],
+                    closed: false,
+                },
+                d.contours[0].clone(),
+            ];
+            keys::key_from_drawing(name, d).unwrap_or_else(|e| panic!("{e}"))
+        };
+        let a = with_path(&f1, "a");
+        let b = side_by_side(&f5, &f1, "b");
+        let too_far = format!("1:0:{}", b.outlines[0].points().len() + 5);
+        let e = match match_keys(&a, &b, &flags(&["--pin", &too_far])) {
+            Ok(_) => panic!("a pin beyond its partner's vertices is refused"),
+            Err(e) => e,
+        };
+        assert_eq!(e.code, 1);
+        let pair = m_pair(&a, &b, &flags(&[]));
+        assert_eq!(pair, (Some(1), Some(0)));
+        assert!(
+            e.message
+                .contains("contour 1 of the first key / contour 0 of the second key: pin "),
+            "{}",
+            e.message
+        );
+        for (pin, needle) in [
+            ("0:0:0", "contour 0 of a is an open path"),
+            (
+                "2:0:0",
+                "contour 2 does not exist (a has 2 contour(s), 0 to 1)",
+            ),
+        ] {
+            let e = match match_keys(&a, &b, &flags(&["--pin", pin])) {
+                Ok(_) => panic!("{pin} is refused"),
+                Err(e) => e,
+            };
+            assert_eq!(e.code, 1, "{pin}");
+            assert!(e.message.contains(needle), "{pin}: {}", e.message);
+        }
+    }
+
+    /// The pair of the first key's closed contour (the first matched pair).
+    fn m_pair(a: &Key, b: &Key, f: &BlendArgs) -> (Option<usize>, Option<usize>) {
+        let m = match_keys(a, b, f).unwrap_or_else(|e| panic!("{e}"));
+        m.contours
+            .iter()
+            .zip(&m.pairs)
+            .find(|(_, p)| matches!(p, ContourPair::Matched(Outline::Closed(_), _)))
+            .map(|(c, _)| *c)
+            .unwrap_or((None, None))
     }
 }

@@ -70,9 +70,11 @@ pub struct BlendArgs {
     /// Keep each in-between's area at the interpolated area of the keys (uses the wire).
     #[arg(long = "keep-area")]
     pub keep_area: bool,
-    /// Keep the distance between vertices I and J interpolated (repeatable; uses the wire).
-    #[arg(long = "distance", value_parser = parse_pair)]
-    pub distances: Vec<(usize, usize)>,
+    /// Keep the distance between vertices I and J interpolated (repeatable; uses the wire):
+    /// C:I,J for contour C of the first key only, I,J for every matched closed contour. I and J
+    /// number the vertices of the matched contour (as --export-matched writes it).
+    #[arg(long = "distance", value_parser = parse_distance)]
+    pub distances: Vec<DistanceArg>,
     /// Anchor point: vertex:K, centroid or mean [default: centroid; vertex:0 for open paths].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
@@ -86,10 +88,12 @@ pub struct BlendArgs {
     /// Vertex correspondence.
     #[arg(long, value_enum, default_value = "auto")]
     pub correspond: CorrespondArg,
-    /// Pin vertex I of the first key to vertex J of the second (repeatable; single-contour
-    /// keys).
+    /// Pin vertex I of the first key to vertex J of the second (repeatable): I:J for keys of
+    /// one contour each, C:I:J for vertex I of contour C of the first key and vertex J of the
+    /// contour it is paired with. Contours count from 0 in the order of the first key's file,
+    /// open paths included, as in the messages.
     #[arg(long = "pin", value_parser = parse_pin)]
-    pub pins: Vec<(usize, usize)>,
+    pub pins: Vec<PinArg>,
     /// How contours are paired.
     #[arg(long = "pair-by", value_enum, default_value = "area")]
     pub pair_by: PairByArg,
@@ -101,6 +105,49 @@ pub struct BlendArgs {
     pub simplify: Option<f64>,
 }
 
+/// A `--pin`: `I:J`, or `C:I:J` for a contour of a multi-contour key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PinArg {
+    /// The contour of the first key (`C` of `C:I:J`), counted from 0 in the order of the key's
+    /// file with open paths included; `None` for `I:J`.
+    pub contour: Option<usize>,
+    /// Vertex `I` of that contour of the first key (input numbering).
+    pub a: usize,
+    /// Vertex `J` of its partner in the second key (input numbering).
+    pub b: usize,
+}
+
+impl std::fmt::Display for PinArg {
+    /// As the user wrote it: `I:J` or `C:I:J`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.contour {
+            Some(c) => write!(f, "{c}:{}:{}", self.a, self.b),
+            None => write!(f, "{}:{}", self.a, self.b),
+        }
+    }
+}
+
+/// A `--distance`: `I,J` (every matched closed contour) or `C:I,J` (contour `C` only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DistanceArg {
+    /// The contour of the first key (`C` of `C:I,J`), numbered as for [`PinArg::contour`];
+    /// `None` for `I,J`.
+    pub contour: Option<usize>,
+    /// The two vertices, numbered along the matched contour.
+    pub vertices: (usize, usize),
+}
+
+impl std::fmt::Display for DistanceArg {
+    /// As the user wrote it: `I,J` or `C:I,J`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (i, j) = self.vertices;
+        match self.contour {
+            Some(c) => write!(f, "{c}:{i},{j}"),
+            None => write!(f, "{i},{j}"),
+        }
+    }
+}
+
 /// `I,J`.
 pub fn parse_pair(s: &str) -> Result<(usize, usize), String> {
     let (i, j) = s
@@ -109,15 +156,45 @@ pub fn parse_pair(s: &str) -> Result<(usize, usize), String> {
     Ok((index(i, "a vertex")?, index(j, "a vertex")?))
 }
 
-/// `I:J`.
-pub fn parse_pin(s: &str) -> Result<(usize, usize), String> {
-    let (i, j) = s.split_once(':').ok_or_else(|| {
-        format!("'{s}': a pin is I:J (vertex I of the first key to vertex J of the second)")
-    })?;
-    Ok((
-        index(i, "a pin's first vertex")?,
-        index(j, "a pin's second vertex")?,
-    ))
+/// `I,J` or `C:I,J`.
+pub fn parse_distance(s: &str) -> Result<DistanceArg, String> {
+    match s.split_once(':') {
+        None => Ok(DistanceArg {
+            contour: None,
+            vertices: parse_pair(s).map_err(|_| {
+                format!("'{s}': a distance is I,J (two vertex indices) or C:I,J (on contour C)")
+            })?,
+        }),
+        Some((c, ij)) => {
+            let contour = contour_index(c, "a distance's contour")?;
+            let (i, j) = ij.split_once(',').ok_or_else(|| {
+                format!("'{s}': a distance is I,J (two vertex indices) or C:I,J (on contour C)")
+            })?;
+            Ok(DistanceArg {
+                contour: Some(contour),
+                vertices: (index(i, "a vertex")?, index(j, "a vertex")?),
+            })
+        }
+    }
+}
+
+/// `I:J` or `C:I:J`.
+pub fn parse_pin(s: &str) -> Result<PinArg, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let (contour, i, j) = match parts[..] {
+        [i, j] => (None, i, j),
+        [c, i, j] => (Some(contour_index(c, "a pin's contour")?), i, j),
+        _ => {
+            return Err(format!(
+                "'{s}': a pin is I:J (vertex I of the first key to vertex J of the second) or C:I:J (vertex I of contour C of the first key)"
+            ))
+        }
+    };
+    Ok(PinArg {
+        contour,
+        a: index(i, "a pin's first vertex")?,
+        b: index(j, "a pin's second vertex")?,
+    })
 }
 
 impl BlendArgs {
@@ -147,13 +224,24 @@ impl BlendArgs {
                 .bend_weight
                 .unwrap_or(shapeblend::closure::DEFAULT_BEND_WEIGHT),
             keep_area: self.keep_area,
-            distances: self.distances.clone(),
+            distances: self
+                .distances
+                .iter()
+                .filter(|d| d.contour.is_none())
+                .map(|d| d.vertices)
+                .collect(),
             anchor: self.anchor.unwrap_or(anchor),
             angle_line: self.angle_line.unwrap_or(angle_line),
             turns: self.turns,
             ..BlendOptions::default()
         }
     }
+}
+
+fn contour_index(s: &str, what: &str) -> Result<usize, String> {
+    s.trim()
+        .parse::<usize>()
+        .map_err(|_| format!("{what} must be a contour index (0, 1, 2, …), got '{s}'"))
 }
 
 fn index(s: &str, what: &str) -> Result<usize, String> {
@@ -267,5 +355,85 @@ mod tests {
         assert_eq!(parse_angle_line("edge:0"), Ok(AngleLine::Edge(0)));
         assert!(parse_angle_line("vertices:1").is_err());
         assert!(parse_angle_line("axis").is_err());
+    }
+
+    #[test]
+    fn parses_pins_with_and_without_a_contour() {
+        assert_eq!(
+            parse_pin("3:7"),
+            Ok(PinArg {
+                contour: None,
+                a: 3,
+                b: 7
+            })
+        );
+        assert_eq!(
+            parse_pin("2:3:7"),
+            Ok(PinArg {
+                contour: Some(2),
+                a: 3,
+                b: 7
+            })
+        );
+        for s in ["3:7", "2:3:7", "0:0:0"] {
+            assert_eq!(parse_pin(s).map(|p| p.to_string()).as_deref(), Ok(s));
+        }
+        for bad in ["3", "1:2:3:4", "a:1:2", "1:-2", "1::2", ""] {
+            assert!(parse_pin(bad).is_err(), "{bad}");
+        }
+        assert!(parse_pin("x:1:2").unwrap_err().contains("contour index"));
+        assert!(parse_pin("1:2:y").unwrap_err().contains("second vertex"));
+        assert!(parse_pin("1;2").unwrap_err().contains("C:I:J"));
+    }
+
+    #[test]
+    fn parses_distances_with_and_without_a_contour() {
+        assert_eq!(
+            parse_distance("3,7"),
+            Ok(DistanceArg {
+                contour: None,
+                vertices: (3, 7)
+            })
+        );
+        assert_eq!(
+            parse_distance("1:3,7"),
+            Ok(DistanceArg {
+                contour: Some(1),
+                vertices: (3, 7)
+            })
+        );
+        for s in ["3,7", "1:3,7"] {
+            assert_eq!(parse_distance(s).map(|d| d.to_string()).as_deref(), Ok(s));
+        }
+        for bad in ["3", "1:3", "1:2:3,4", "a:1,2", "1,2,3", "1:,2", ""] {
+            assert!(parse_distance(bad).is_err(), "{bad}");
+        }
+        assert!(parse_distance("7").unwrap_err().contains("C:I,J"));
+        assert!(parse_distance("q:1,2")
+            .unwrap_err()
+            .contains("contour index"));
+    }
+
+    #[test]
+    fn only_every_contour_distances_reach_the_blend_options() {
+        let args = BlendArgs {
+            method: MethodArg::Intrinsic,
+            closure: ClosureArg::Auto,
+            bend_weight: None,
+            keep_area: false,
+            distances: ["0,5", "1:2,3", "4,6"]
+                .iter()
+                .map(|s| parse_distance(s).unwrap())
+                .collect(),
+            anchor: None,
+            angle_line: None,
+            turns: 0,
+            correspond: CorrespondArg::Auto,
+            pins: Vec::new(),
+            pair_by: PairByArg::Area,
+            work: WorkArg::Shapes,
+            simplify: None,
+        };
+        assert_eq!(args.options().distances, vec![(0, 5), (4, 6)]);
     }
 }

@@ -111,13 +111,57 @@ impl ShapeBlend {
         options: &BlendOptions,
         open: &BlendOptions,
     ) -> Result<ShapeBlend> {
+        ShapeBlend::build(pairs, &|_| std::borrow::Cow::Borrowed(options), open)
+    }
+
+    /// As [`ShapeBlend::from_pairs_with_open`], with the options of each matched pair of rings
+    /// given by its index: `closed(k)` for `pairs[k]`. For settings that belong to one contour,
+    /// such as [`BlendOptions::distances`], which name vertices of that contour.
+    ///
+    /// ```
+    /// use kurbo::Point;
+    /// use shapeblend::{BlendOptions, ContourPair, Outline, Ring, ShapeBlend};
+    /// let ring = |s: f64, x: f64| {
+    ///     let p = [(0., 0.), (s, 0.), (s, s), (0., s)].map(|(a, b)| Point::new(a + x, b));
+    ///     Outline::Closed(Ring::new(p.to_vec()).unwrap())
+    /// };
+    /// let pairs = [
+    ///     ContourPair::Matched(ring(2., 0.), ring(4., 0.)),
+    ///     ContourPair::Matched(ring(1., 9.), ring(1., 9.)),
+    /// ];
+    /// // Keep the diagonal 0–2 of the first contour only.
+    /// let keep = BlendOptions { distances: vec![(0, 2)], ..BlendOptions::default() };
+    /// let plain = BlendOptions::default();
+    /// let blend = ShapeBlend::from_pairs_by_contour(
+    ///     &pairs,
+    ///     |k| if k == 0 { keep.clone() } else { plain.clone() },
+    ///     &plain,
+    /// )?;
+    /// let mid = blend.at(0.5)?;
+    /// let d = (mid.contours[0].points[2] - mid.contours[0].points[0]).hypot();
+    /// assert!((d - 3.0 * 2f64.sqrt()).abs() < 1e-6);
+    /// # Ok::<(), shapeblend::Error>(())
+    /// ```
+    pub fn from_pairs_by_contour(
+        pairs: &[ContourPair],
+        closed: impl Fn(usize) -> BlendOptions,
+        open: &BlendOptions,
+    ) -> Result<ShapeBlend> {
+        ShapeBlend::build(pairs, &|k| std::borrow::Cow::Owned(closed(k)), open)
+    }
+
+    fn build<'a>(
+        pairs: &[ContourPair],
+        closed: &dyn Fn(usize) -> std::borrow::Cow<'a, BlendOptions>,
+        open: &BlendOptions,
+    ) -> Result<ShapeBlend> {
         let parts = pairs
             .iter()
             .enumerate()
             .map(|(k, pair)| {
                 Ok(match pair {
                     ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
-                        Part::Closed(Box::new(Blend::for_contour(a, b, options, k)?))
+                        Part::Closed(Box::new(Blend::for_contour(a, b, &closed(k), k)?))
                     }
                     ContourPair::Matched(Outline::Open(a), Outline::Open(b)) => {
                         Part::Open(Box::new(OpenBlend::new(a, b, open, k)?))

@@ -45,7 +45,10 @@ impl fmt::Display for Key {
 ///         | E::KindMismatch { .. }
 ///         | E::WorkOverflow
 ///         | E::NoPath
-///         | E::InContour { .. } => 1,
+///         | E::InContour { .. }
+///         | E::InPair { .. }
+///         | E::PinContourOutOfRange { .. }
+///         | E::PinnedContourUnpaired { .. } => 1,
 ///         // Without `_ => …` this does not compile, even with every variant listed.
 ///     }
 /// }
@@ -165,6 +168,33 @@ pub enum CorrespondError {
         /// What went wrong with it.
         source: Box<CorrespondError>,
     },
+    /// An error about one matched pair of contours: contour `a` of the first key and contour
+    /// `b` of the second ([`correspond_contours`](super::correspond_contours) wraps every error
+    /// of a pair in this). Inside it, "the first key" and "the second key" mean those contours.
+    #[error("contour {a} of the first key / contour {b} of the second key: {source}")]
+    InPair {
+        /// The contour index in the first key.
+        a: usize,
+        /// The contour index in the second key.
+        b: usize,
+        /// What went wrong with the pair.
+        source: Box<CorrespondError>,
+    },
+    /// A contour pin `C:I:J` names a contour the first key does not have.
+    #[error("pin {}:{}:{} names contour {}, but the first key has {count} contours", pin.0, pin.1, pin.2, pin.0)]
+    PinContourOutOfRange {
+        /// The pin as given, `(contour of a, vertex of that contour, vertex of its partner)`.
+        pin: (usize, usize, usize),
+        /// The first key's contour count.
+        count: usize,
+    },
+    /// A contour pin `C:I:J` names a contour of the first key that the pairing left without a
+    /// partner (it shrinks to a point), so there is no vertex `J` to pin it to.
+    #[error("pin {}:{}:{}: contour {} of the first key has no partner in the second key (it shrinks to a point)", pin.0, pin.1, pin.2, pin.0)]
+    PinnedContourUnpaired {
+        /// The pin as given, `(contour of a, vertex of that contour, vertex of its partner)`.
+        pin: (usize, usize, usize),
+    },
 }
 
 impl CorrespondError {
@@ -173,6 +203,76 @@ impl CorrespondError {
         CorrespondError::InContour {
             contour,
             source: Box::new(self),
+        }
+    }
+
+    /// Wraps this error with the contour pair it concerns: contour `a` of the first key and
+    /// contour `b` of the second ([`CorrespondError::InPair`]).
+    pub fn in_pair(self, a: usize, b: usize) -> CorrespondError {
+        CorrespondError::InPair {
+            a,
+            b,
+            source: Box::new(self),
+        }
+    }
+
+    /// The same error with its contour indices renumbered: `first(k)` for a contour of the first
+    /// key, `second(k)` for one of the second. For a caller that passed only some of a drawing's
+    /// contours (the closed ones, say) and wants messages in the drawing's own numbering.
+    ///
+    /// Renumbered: both indices of [`InPair`](Self::InPair), the contour of
+    /// [`PinnedContourUnpaired`](Self::PinnedContourUnpaired), and that of
+    /// [`InContour`](Self::InContour) by the key its inner error names (the first key when it
+    /// names none). [`PinContourOutOfRange`](Self::PinContourOutOfRange) and
+    /// [`KindMismatch`](Self::KindMismatch) (one index for both keys) are kept as they are.
+    ///
+    /// ```
+    /// use shapeblend::correspond::{CorrespondError, Key};
+    /// let e = CorrespondError::ZeroPerimeter { key: Key::Second }.in_pair(0, 1);
+    /// let e = e.renumber_contours(&|k| k + 2, &|k| k * 10);
+    /// assert_eq!(
+    ///     e.to_string(),
+    ///     "contour 2 of the first key / contour 10 of the second key: \
+    ///      the second key has zero perimeter (all its vertices coincide)"
+    /// );
+    /// ```
+    pub fn renumber_contours(
+        self,
+        first: &dyn Fn(usize) -> usize,
+        second: &dyn Fn(usize) -> usize,
+    ) -> CorrespondError {
+        match self {
+            CorrespondError::InPair { a, b, source } => CorrespondError::InPair {
+                a: first(a),
+                b: second(b),
+                source,
+            },
+            CorrespondError::PinnedContourUnpaired { pin } => {
+                CorrespondError::PinnedContourUnpaired {
+                    pin: (first(pin.0), pin.1, pin.2),
+                }
+            }
+            CorrespondError::InContour { contour, source } => {
+                let contour = match source.key() {
+                    Some(Key::Second) => second(contour),
+                    _ => first(contour),
+                };
+                CorrespondError::InContour { contour, source }
+            }
+            e => e,
+        }
+    }
+
+    /// The key this error names, if it names one.
+    fn key(&self) -> Option<Key> {
+        match self {
+            CorrespondError::TooFewVertices { key, .. }
+            | CorrespondError::NonFinite { key, .. }
+            | CorrespondError::ZeroPerimeter { key }
+            | CorrespondError::PerimeterOverflow { key }
+            | CorrespondError::PinOutOfRange { key, .. }
+            | CorrespondError::PinsShareVertex { key, .. } => Some(*key),
+            _ => None,
         }
     }
 }
@@ -222,6 +322,12 @@ mod tests {
             CorrespondError::WorkOverflow,
             CorrespondError::NoPath,
             CorrespondError::ZeroPerimeter { key: Key::Second }.in_contour(2),
+            CorrespondError::ZeroPerimeter { key: Key::Second }.in_pair(2, 0),
+            CorrespondError::PinContourOutOfRange {
+                pin: (3, 0, 1),
+                count: 2,
+            },
+            CorrespondError::PinnedContourUnpaired { pin: (1, 0, 1) },
         ];
         for e in &all {
             match e {
@@ -238,7 +344,10 @@ mod tests {
                 | CorrespondError::KindMismatch { .. }
                 | CorrespondError::WorkOverflow
                 | CorrespondError::NoPath
-                | CorrespondError::InContour { .. } => {}
+                | CorrespondError::InContour { .. }
+                | CorrespondError::InPair { .. }
+                | CorrespondError::PinContourOutOfRange { .. }
+                | CorrespondError::PinnedContourUnpaired { .. } => {}
             }
         }
         all
@@ -247,12 +356,39 @@ mod tests {
     #[test]
     fn messages_are_one_lower_case_line() {
         let all = one_of_each();
-        assert_eq!(all.len(), 14);
+        assert_eq!(all.len(), 17);
         for e in all {
             let m = e.to_string();
             assert!(!m.contains('\n'), "{m}");
             let first = m.chars().next().unwrap_or('?');
             assert!(first.is_lowercase(), "{m}");
         }
+    }
+
+    #[test]
+    fn renumbering_maps_each_key_by_its_own_numbering() {
+        let first = |k: usize| k + 100;
+        let second = |k: usize| k + 200;
+        let pair = CorrespondError::NoPath.in_pair(1, 2);
+        assert!(matches!(
+            pair.renumber_contours(&first, &second),
+            CorrespondError::InPair { a: 101, b: 202, .. }
+        ));
+        let inside = CorrespondError::TooFewVertices {
+            key: Key::Second,
+            count: 2,
+        }
+        .in_contour(3);
+        assert!(matches!(
+            inside.renumber_contours(&first, &second),
+            CorrespondError::InContour { contour: 203, .. }
+        ));
+        let unpaired = CorrespondError::PinnedContourUnpaired { pin: (4, 5, 6) };
+        assert_eq!(
+            unpaired.renumber_contours(&first, &second),
+            CorrespondError::PinnedContourUnpaired { pin: (104, 5, 6) }
+        );
+        let kind = CorrespondError::KindMismatch { index: 1 };
+        assert_eq!(kind.clone().renumber_contours(&first, &second), kind);
     }
 }

@@ -63,9 +63,11 @@
 //! * `--correspond least-work` (and `auto`): [`correspond`] with [`CorrespondOptions`];
 //!   `--correspond index`: [`correspond_by_index`] (equal counts, else
 //!   [`CorrespondError::CountMismatch`]).
-//! * `--pin I:J` (repeatable): push `(I, J)` onto [`CorrespondOptions::pins`]. With several
-//!   contours the indices are per contour pair; wrap errors with
-//!   [`CorrespondError::in_contour`].
+//! * `--pin I:J` (repeatable): push `(I, J)` onto [`CorrespondOptions::pins`] (keys of one
+//!   contour each). `--pin C:I:J` on keys of several contours: pass `(C, I, J)` to
+//!   [`correspond_contours_pinned`], which gives each contour pair its own pins; errors about a
+//!   pair come wrapped in [`CorrespondError::InPair`] (renumber them with
+//!   [`CorrespondError::renumber_contours`] if the contours passed were a selection).
 //! * Several contours: [`correspond_contours`] does all of the following in one call.
 //! * `--pair-by area|order`: [`PairBy`] for [`pair_contours`]; then `correspond` each
 //!   [`ContourPair::Matched`] pair, and for [`ContourPair::GrowsFrom`] /
@@ -134,7 +136,7 @@ pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
-pub use shapes::{correspond_contours, ContourMatch};
+pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;
 pub use work::{angle_travel, AngleTravel, AngleUnit, BendMeasure, Corner, LengthUnit, WorkParams};
 
@@ -178,7 +180,8 @@ impl Default for CorrespondOptions {
 impl CorrespondOptions {
     /// The options [`correspond_contours`] matches each pair of contours with, for shapes of
     /// `contours_a` and `contours_b` contours: these options, without the pins unless both
-    /// shapes have a single contour (pins name vertices of single contours).
+    /// shapes have a single contour (pins name vertices of single contours; pins of one contour
+    /// of a multi-contour shape go to [`correspond_contours_pinned`]).
     ///
     /// ```
     /// use shapeblend::correspond::CorrespondOptions;
