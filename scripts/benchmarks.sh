@@ -85,7 +85,7 @@ JS
   echo "builds. The bench now times every method at eight placements and reports the fastest; the"
   echo "*slowest placement* column shows the other. Five more runs of"
   echo "\`shapeblend bench --sizes 10000\`, a minute apart — linear ns/v, edges ns/v, edges ÷ linear,"
-  echo "sequence ÷ linear:"
+  echo "sequence ÷ linear, P₀: edges ÷ linear, P₀: sequence ÷ linear:"
   echo
   for k in 1 2 3 4 5; do
     [ "$k" = 1 ] || sleep 60
@@ -95,30 +95,39 @@ const lines = require("fs").readFileSync(0, "utf8").trim().split("\n");
 const rows = lines.map((l) => JSON.parse(l).results[0]);
 for (const r of rows) {
   console.log(`- ${r.linear_ns_per_vertex.toFixed(2)}, ${r.edges_ns_per_vertex.toFixed(2)}, ` +
-    `${r.edges_ratio.toFixed(1)}×, ${r.edges_sequence_ratio.toFixed(1)}×`);
+    `${r.edges_ratio.toFixed(1)}×, ${r.edges_sequence_ratio.toFixed(1)}×, ` +
+    `${r.edges_p0_ratio.toFixed(2)}×, ${r.edges_p0_sequence_ratio.toFixed(1)}×`);
 }
 const ratios = rows.map((r) => r.edges_ratio);
 const floors = rows.map((r) => r.linear_ns_per_vertex);
 console.log("");
 const seq = rows.map((r) => r.edges_sequence_ratio);
+const p0 = rows.map((r) => r.edges_p0_ratio);
 console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)}–${Math.max(...ratios).toFixed(1)}× ` +
-  `and sequence ÷ linear ${Math.min(...seq).toFixed(1)}–${Math.max(...seq).toFixed(1)}×, ` +
+  `and sequence ÷ linear ${Math.min(...seq).toFixed(1)}–${Math.max(...seq).toFixed(1)}× ` +
+  `(P₀: ${Math.min(...p0).toFixed(2)}–${Math.max(...p0).toFixed(2)}×), ` +
   `with the floor at ${Math.min(...floors).toFixed(2)}–${Math.max(...floors).toFixed(2)} ns/vertex.`);
 '
   echo
   echo "Where the rest of the time goes (by count of what each pass reads and writes, \`perf record\`"
-  echo "and \`objdump -d\` of the AVX-512 loops): a linear frame moves 48 bytes per vertex (two key"
-  echo "points in, one out) and does almost no arithmetic. An edge-tweak frame needs the closure's"
-  echo "sums (eq. 9–14) over every edge before it can walk (eq. 18), and the walk's area moments"
-  echo "before it can place (section 3), so a single frame makes three passes: directions and sums"
-  echo "(reads 5 numbers per edge, writes cos and sin: 56 B; 57 instructions per 8 edges, 33 of"
-  echo "them the sine and cosine; 41 % of the time), the walk (56 B; ≈ 75 instructions per 8"
-  echo "edges, a fifth of them storing the points; 43 %) and the translation (32 B; 12 %) —"
-  echo "144 B per vertex, three times the floor's traffic, and about 130 vector instructions per 8"
-  echo "edges on top. A frame of a sequence makes two: the walk also turns the directions ahead and"
-  echo "sums the next frame (88 B, ≈ 80 instructions per 8 edges), then the translation. With the"
-  echo "anchor P₀ the translation is known before the walk, which writes the vertices in place and"
-  echo "skips the area moments: a frame is two passes (112 B), a frame of a sequence one (88 B)."
+  echo "of \`examples/wire_profile edges\`, and \`llvm-mca\` of the AVX-512 loops): a linear frame moves 48"
+  echo "bytes per vertex (two key points in, one out) and does almost no arithmetic. An edge-tweak"
+  echo "frame needs the closure's sums (eq. 9–14) over every edge before it can walk (eq. 18), and"
+  echo "the walk's area moments before it can place (section 3), so a single frame makes three"
+  echo "passes. First the directions and sums: the directions at the nearest of up to four"
+  echo "reference times kept with the keys, turned by at most π/4 (a sine and cosine without range"
+  echo "reduction, then a complex multiplication), reading 6 numbers per edge and writing cos and"
+  echo "sin, 64 B; 30 vector operations per 8 edges, 15 of them the sine and cosine (39, of them 29,"
+  echo "with the range reduction used before 2026-12-14 and still used for frames out of the"
+  echo "references' reach); 39 % of the time. Then the walk (56 B; ≈ 40 vector operations per 8 edges, 14 of"
+  echo "them shuffles for storing the points, which bound it; 43 %) and the translation (32 B;"
+  echo "15 %) — 152 B per vertex, three times the floor's traffic. A frame of a sequence makes two"
+  echo "passes: the walk also turns the directions ahead and sums the next frame (88 B), then the"
+  echo "translation. With the anchor P₀ the translation is known before the walk, which writes the"
+  echo "vertices in place and skips the area moments: a frame is two passes (120 B), a frame of a"
+  echo "sequence one (88 B). The area centroid cannot be known before the walk: its moments are"
+  echo "cubic in the closure's multipliers, and summing their coefficients in the first pass would"
+  echo "cost about 80 more operations per 8 edges than the pass it would save."
   echo "The kernel's arrays start at staggered offsets within a page (\`PageSlot\`), so no pass"
   echo "loses time to 4K aliasing between its own arrays whatever the allocator does (that cost up"
   echo "to 10 % of a sequence frame before). Beyond the 2 MB L2 every method is bound by memory,"
