@@ -14,7 +14,8 @@
 //!    `d_i = (cos α_i, sin α_i)`: the directions at the nearest of a few reference times
 //!    `t_r` (kept with the keys) turned by the sine and cosine of `(t − t_r)·(ρ_i + σ)`,
 //!    which needs no range reduction while it is at most `π/4` (for every `t` between the
-//!    keys; see [`MAX_REFERENCES`]); else the branch-free sine and cosine of
+//!    keys; see [`MAX_REFERENCES`]; rings of up to [`REFERENCE_MAX_EDGES`] edges); else the
+//!    branch-free sine and cosine of
 //!    [`crate::trig`] of `α_i` itself. Then `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
 //!    `Σ L̄_i·d_i` (half of eq. 13–14).
@@ -195,6 +196,17 @@ impl std::ops::DerefMut for PageSlot {
 /// and frames beyond the reach of the references reduce the angles instead.
 const MAX_REFERENCES: usize = 4;
 
+/// The most edges for which a [`LaneTweak`] keeps reference directions.
+///
+/// Turning a reference reads 8 bytes an edge more than reducing the angles (a cosine and a
+/// sine instead of an angle), and saves a quarter of the arithmetic. While a frame's arrays
+/// stay in the L2 cache (2 MB a core on the machine of `BENCHMARKS.md`) the arithmetic is
+/// what costs; beyond, the bytes are: `shapeblend bench` measured an edge-tweak frame
+/// 2–20 % faster with references up to 25 000 edges (1.77 against 2.05–2.15 ns/vertex at
+/// 20 000) and 5–15 % slower from 30 000 (4.28 against 3.72–3.81 at 50 000). Larger rings
+/// reduce the angles, and keep no references (which also saves their memory).
+const REFERENCE_MAX_EDGES: usize = 24_576;
+
 /// Every direction at one reference time, row by row.
 #[derive(Clone, Debug)]
 struct Reference {
@@ -369,9 +381,11 @@ impl LaneTweak {
             }
         });
         // As many references as serve every frame between the keys, within the most kept (a
-        // NaN rate gives one, which no frame uses).
+        // NaN rate gives one, which no frame uses); none for large rings.
         let wanted = (2.0 * plan.max_rate / std::f64::consts::PI).ceil();
-        let k = if wanted >= MAX_REFERENCES as f64 {
+        let k = if n > REFERENCE_MAX_EDGES {
+            0
+        } else if wanted >= MAX_REFERENCES as f64 {
             MAX_REFERENCES
         } else {
             (wanted as usize).max(1)
@@ -1401,6 +1415,10 @@ mod tests {
         assert!(p.reference_for(0.25).is_none());
         p.max_rate = 0.0;
         assert!(p.reference_for(40.0).is_some());
+        // Rings beyond REFERENCE_MAX_EDGES keep none.
+        let big = plan(REFERENCE_MAX_EDGES + 100);
+        assert!(big.n > REFERENCE_MAX_EDGES && big.references.is_empty());
+        assert!(big.reference_for(0.5).is_none());
         // The frame far away equals the plain path (the reduced kernel ran).
         let p = plan(200);
         let mut scratch = LaneScratch::default();
