@@ -178,36 +178,46 @@ pub struct MethodReport {
     pub first_non_monotonic: Option<(usize, usize)>,
 }
 
-/// Blend `a` into `b` by one method and measure every frame.
+/// The measured contours: the rings of both keys, and for each contour the distance pairs of
+/// `--distance C:I,J` on it (contours beyond the end of `distances` have none).
+type Measured<'a> = (&'a [Ring], &'a [Ring], &'a [Vec<(usize, usize)>]);
+
+/// Blend `a` into `b` by one method (`options`, with `distances[k]` added to those of contour
+/// `k`) and measure every one of `frames` evenly spaced frames.
 ///
 /// Frames are taken in order of `t`, all contours of one frame together, so that the pairs of
 /// contours can be checked against each other ([`crossings_among_capped`]: one scan of each
 /// contour for its bounding box, then O(1) for a pair of contours whose boxes are apart; only
-/// pairs whose boxes overlap are tested, with the cap [`MAX_FRAME_PAIR_TESTS`] per pair).
-/// Self-intersections are counted with the cap [`MAX_FRAME_PAIR_TESTS`] per contour.
-pub fn measure(
-    name: &'static str,
-    a: &[Ring],
-    b: &[Ring],
-    options: &BlendOptions,
-    frames: usize,
-    context: &str,
-) -> Result<MethodReport, Failure> {
-    measure_capped(name, a, b, options, frames, context, MAX_FRAME_PAIR_TESTS)
-}
-
-/// [`measure`] with the cap on the pair tests of each contour's self-intersection count as a
-/// parameter.
+/// pairs whose boxes overlap are tested, with the cap `max_pair_tests` per pair).
+/// Self-intersections are counted with the cap `max_pair_tests` per contour (the report uses
+/// [`MAX_FRAME_PAIR_TESTS`]).
 fn measure_capped(
     name: &'static str,
-    a: &[Ring],
-    b: &[Ring],
+    (a, b, distances): Measured<'_>,
     options: &BlendOptions,
     frames: usize,
     context: &str,
     max_pair_tests: u64,
 ) -> Result<MethodReport, Failure> {
-    let blend = ShapeBlend::new(a, b, options).map_err(|e| from_lib(context, e))?;
+    let blend = if distances.iter().all(Vec::is_empty) {
+        ShapeBlend::new(a, b, options)
+    } else {
+        let pairs: Vec<ContourPair> = a
+            .iter()
+            .zip(b)
+            .map(|(ra, rb)| {
+                ContourPair::Matched(Outline::Closed(ra.clone()), Outline::Closed(rb.clone()))
+            })
+            .collect();
+        let for_contour = |k: usize| {
+            let mut o = options.clone();
+            o.distances
+                .extend(distances.get(k).into_iter().flatten().copied());
+            o
+        };
+        ShapeBlend::from_pairs_by_contour(&pairs, for_contour, options)
+    };
+    let blend = blend.map_err(|e| from_lib(context, e))?;
     let contours: Vec<&Blend> = blend.contours().collect();
     let mut sequences: Vec<_> = contours.iter().map(|c| c.sequence(frames)).collect();
     let mut angles = vec![AngleTracker::new(ANGLE_TOL); contours.len()];
@@ -889,15 +899,34 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     let a = keys::read_key(&cmd.a, &read)?;
     let b = keys::read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
+    let matched = crate::matching::match_keys_with_distances(&a, &b, &cmd.blend)?;
     for note in &matched.notes {
         eprintln!("shapeblend: note: {note}");
     }
-    let (ra, rb) = rings(&matched.pairs, &context)?;
+    let (ra, rb, kept) = rings(&matched.pairs, &context)?;
+    // The distances of `--distance C:I,J`, by measured ring.
+    let distances: Vec<Vec<(usize, usize)>> = kept
+        .iter()
+        .map(|&k| matched.distances.get(k).cloned().unwrap_or_default())
+        .collect();
     let base = cmd.blend.options();
     let reports = methods(&base)
         .into_iter()
-        .map(|(name, options)| measure(name, &ra, &rb, &options, cmd.frames, &context))
+        .map(|(name, options)| {
+            // The edge tweak alone keeps no distances (see `methods`).
+            let edges =
+                options.method == Method::Intrinsic && options.closure == Closure::EdgeTweak;
+            let extra: &[Vec<(usize, usize)>] = if edges { &[] } else { &distances };
+            let contours = (&ra[..], &rb[..], extra);
+            measure_capped(
+                name,
+                contours,
+                &options,
+                cmd.frames,
+                &context,
+                MAX_FRAME_PAIR_TESTS,
+            )
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let text = match cmd.format {
         Format::Json => {
@@ -916,15 +945,21 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     }
 }
 
-/// The matched closed contours of both keys. The measures are of rings: open polylines and
-/// contours that grow from or shrink to a point are left out, with a note on standard error.
-fn rings(pairs: &[ContourPair], context: &str) -> Result<(Vec<Ring>, Vec<Ring>), Failure> {
-    let (mut ra, mut rb) = (Vec::new(), Vec::new());
+/// The matched closed contours of both keys, and the index in `pairs` of each. The measures
+/// are of rings: open polylines and contours that grow from or shrink to a point are left
+/// out, with a note on standard error.
+#[allow(clippy::type_complexity)]
+fn rings(
+    pairs: &[ContourPair],
+    context: &str,
+) -> Result<(Vec<Ring>, Vec<Ring>, Vec<usize>), Failure> {
+    let (mut ra, mut rb, mut kept) = (Vec::new(), Vec::new(), Vec::new());
     for (k, p) in pairs.iter().enumerate() {
         match p {
             ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
                 ra.push(a.clone());
                 rb.push(b.clone());
+                kept.push(k);
             }
             _ => eprintln!(
                 "shapeblend: note: {context}: contour {k} is open or has no partner; the report measures matched closed contours only"
@@ -936,7 +971,7 @@ fn rings(pairs: &[ContourPair], context: &str) -> Result<(Vec<Ring>, Vec<Ring>),
             "{context}: no matched closed contours to measure"
         )));
     }
-    Ok((ra, rb))
+    Ok((ra, rb, kept))
 }
 
 #[cfg(test)]
@@ -986,7 +1021,7 @@ mod tests {
         let run = |cap: u64| -> Vec<MethodReport> {
             methods(&base)
                 .into_iter()
-                .map(|(name, o)| measure_capped(name, &a, &b, &o, 2, "a, b", cap))
+                .map(|(name, o)| measure_capped(name, (&a, &b, &[]), &o, 2, "a, b", cap))
                 .collect::<Result<_, _>>()
                 .unwrap_or_else(|f| panic!("{}", f.message))
         };
@@ -1049,7 +1084,7 @@ mod tests {
         let b = vec![polygon(40, 2.0), shifted(polygon(40, 2.0), 1.0)];
         let o = BlendOptions::default();
         for (cap, complete) in [(1, false), (MAX_FRAME_PAIR_TESTS, true)] {
-            let r = measure_capped("edges", &a, &b, &o, 3, "a, b", cap)
+            let r = measure_capped("edges", (&a, &b, &[]), &o, 3, "a, b", cap)
                 .unwrap_or_else(|f| panic!("{}", f.message));
             let json = to_json(std::slice::from_ref(&r));
             let m = &json["methods"]["edges"];
@@ -1206,7 +1241,9 @@ mod tests {
         fn reports(a: &[Ring], b: &[Ring]) -> Vec<MethodReport> {
             methods(&BlendOptions::default())
                 .into_iter()
-                .map(|(name, o)| measure(name, a, b, &o, 11, "a, b"))
+                .map(|(name, o)| {
+                    measure_capped(name, (a, b, &[]), &o, 11, "a, b", MAX_FRAME_PAIR_TESTS)
+                })
                 .collect::<Result<_, _>>()
                 .unwrap_or_else(|f| panic!("{}", f.message))
         }

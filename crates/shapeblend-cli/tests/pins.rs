@@ -326,11 +326,50 @@ fn distances_on_several_contours_refuse_what_cannot_be() {
         ],
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    // `report` blends with the flags' options alone and says it does not take `C:I,J`.
+    // `report` refuses them alike.
     let o = run(
         d.path(),
-        &["report", "two.json", "one.json", "--distance", "0:0,2"],
+        &["report", "two.json", "one.json", "--distance", "5:0,1"],
     );
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("C:I,J"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("contour 5 does not exist"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn report_measures_a_distance_on_one_contour() {
+    // The wire and auto keep the distance on that contour (their measures change), the edge
+    // tweak alone does not take it (its measures stay), as `report` documents.
+    let d = tempfile::tempdir().unwrap();
+    let (a, b) = (light(), bold());
+    let ts = ["--t", "0", "--t", "1"];
+    let plain = frames(
+        d.path(),
+        &[&["blend", a.as_str(), b.as_str()][..], &ts].concat(),
+    );
+    let (ka, kb) = (contours(&a), contours(&b));
+    let (o, _) = partner(&plain, &ka, &kb, 1);
+    let flag = format!("1:0,{}", plain[0][o].len() / 2);
+    let report = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "report",
+            a.as_str(),
+            b.as_str(),
+            "--format",
+            "json",
+            "--frames",
+            "5",
+        ];
+        args.extend(extra);
+        let out = run(d.path(), &args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        serde_json::from_slice(&out.stdout).expect("JSON")
+    };
+    let (without, with) = (report(&[]), report(&["--distance", flag.as_str()]));
+    let frames_of = |r: &serde_json::Value, m: &str| r["methods"][m]["frames"].clone();
+    assert_eq!(frames_of(&without, "edges"), frames_of(&with, "edges"));
+    assert_ne!(frames_of(&without, "wire"), frames_of(&with, "wire"));
 }
