@@ -15,8 +15,8 @@
 //!    `t_r` (kept with the keys) turned by the sine and cosine of `(t − t_r)·(ρ_i + σ)`,
 //!    which needs no range reduction while it is at most `π/4` (for every `t` between the
 //!    keys; see [`MAX_REFERENCES`]; rings of up to [`REFERENCE_MAX_EDGES`] edges); else the
-//!    branch-free sine and cosine of
-//!    [`crate::trig`] of `α_i` itself. Then `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
+//!    branch-free sine and cosine of [`crate::trig`] of `α_i` itself. Then
+//!    `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
 //!    `Σ L̄_i·d_i` (half of eq. 13–14).
 //! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
