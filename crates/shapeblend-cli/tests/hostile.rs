@@ -814,6 +814,255 @@ fn unparsable_option() {
     );
 }
 
+// ---- pins and distances on contours -------------------------------------------------------
+
+/// A square of side 4 and, apart from it, a small square: two contours.
+const TWO_SQUARES: &str =
+    r#"{"contours": [[[0,0],[4,0],[4,4],[0,4]], [[10,0],[11,0],[11,1],[10,1]]]}"#;
+/// The squares of [`TWO_SQUARES`] the other way round: the small one is contour 0 here.
+const TWO_SQUARES_SWAPPED: &str =
+    r#"{"contours": [[[10,0],[11,0],[11,1],[10,1]], [[0,0],[4,0],[4,4],[0,4]]]}"#;
+/// The big square of [`TWO_SQUARES`] alone.
+const BIG_SQUARE: &str = "[[0,0],[4,0],[4,4],[0,4]]";
+/// An open path (contour 0) and a closed square (contour 1).
+const PATH_AND_SQUARE: &str =
+    r#"{"contours": [[[0,0],[1,1]], [[0,0],[4,0],[4,4],[0,4]]], "closed": [false, true]}"#;
+
+/// A folder with `two.json` ([`TWO_SQUARES`]), `swapped.json` ([`TWO_SQUARES_SWAPPED`]),
+/// `one.json` ([`BIG_SQUARE`]) and `path.json` ([`PATH_AND_SQUARE`]).
+fn contour_dir() -> Dir {
+    let d = Dir::new();
+    d.file("two.json", TWO_SQUARES)
+        .file("swapped.json", TWO_SQUARES_SWAPPED)
+        .file("one.json", BIG_SQUARE)
+        .file("path.json", PATH_AND_SQUARE);
+    d
+}
+
+#[test]
+fn pin_contour_missing() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--pin", "5:0:0", "-o", "out.svg"],
+        1,
+        "two.json, one.json: --pin 5:0:0: contour 5 does not exist (two.json has 2 contour(s), 0 to 1)",
+    );
+}
+
+#[test]
+fn pin_on_open_path() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "path.json", "path.json", "--pin", "0:0:0", "-o", "out.svg"],
+        1,
+        "path.json, path.json: --pin 0:0:0: contour 0 of path.json is an open path; pins apply to closed contours (open paths are matched by arc length)",
+    );
+}
+
+#[test]
+fn pin_on_lone_open_path() {
+    let d = Dir::new();
+    d.file(
+        "open.json",
+        format!("{{\"contours\": [{SQUARE}], \"closed\": [false]}}"),
+    );
+    // Silently ignored before; refused since `C:I:J` came.
+    d.refuses(
+        &["blend", "open.json", "open.json", "--pin", "0:0", "-o", "out.svg"],
+        1,
+        "open.json, open.json: --pin 0:0: contour 0 of open.json is an open path; pins apply to closed contours (open paths are matched by arc length)",
+    );
+}
+
+#[test]
+fn pinned_contour_unpaired() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--pin", "1:0:0", "-o", "out.svg"],
+        1,
+        "two.json, one.json: pin 1:0:0: contour 1 of the first key has no partner in the second key (it shrinks to a point)",
+    );
+}
+
+#[test]
+fn pin_vertex_out_of_range_in_pair() {
+    let d = contour_dir();
+    // The small square is contour 1 of the first key and contour 0 of the second; both named.
+    d.refuses(
+        &["blend", "two.json", "swapped.json", "--pin", "1:0:9", "-o", "out.svg"],
+        1,
+        "two.json, swapped.json: contour 1 of the first key / contour 0 of the second key: pin 0:9 is out of range (the second key has 4 vertices)",
+    );
+}
+
+#[test]
+fn pin_without_contour_on_several() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--pin", "3:5", "-o", "out.svg"],
+        2,
+        "--pin 3:5: the keys have 2 and 1 contours; say which contour of the first key with --pin C:3:5 (C counts its contours from 0 in file order, open paths included)",
+    );
+}
+
+#[test]
+fn pins_share_vertex_in_pair() {
+    let d = contour_dir();
+    d.refuses(
+        &[
+            "blend",
+            "two.json",
+            "swapped.json",
+            "--pin",
+            "1:0:0",
+            "--pin",
+            "1:0:1",
+            "-o",
+            "out.svg",
+        ],
+        1,
+        "two.json, swapped.json: contour 1 of the first key / contour 0 of the second key: pins 0:0 and 0:1 share vertex 0 of the first key",
+    );
+}
+
+#[test]
+fn pins_out_of_order_in_pair() {
+    let d = contour_dir();
+    d.refuses(
+        &[
+            "blend",
+            "two.json",
+            "swapped.json",
+            "--pin",
+            "1:0:0",
+            "--pin",
+            "1:1:3",
+            "--pin",
+            "1:2:1",
+            "-o",
+            "out.svg",
+        ],
+        1,
+        "two.json, swapped.json: contour 1 of the first key / contour 0 of the second key: pins 1:3 and 2:1 are not in the same cyclic order around both keys",
+    );
+}
+
+#[test]
+fn pair_by_order_kind_mismatch() {
+    let d = Dir::new();
+    // An open path, a square and a hole in it, against the hole and the square: paired by
+    // order, closed contour 1 of the first key (outer) meets contour 0 of the second (a hole).
+    d.file(
+        "holed.json",
+        r#"{"contours": [[[0,0],[1,1]], [[0,0],[4,0],[4,4],[0,4]], [[1,1],[1,2],[2,2],[2,1]]], "closed": [false, true, true]}"#,
+    )
+    .file(
+        "turned.json",
+        r#"{"contours": [[[1,1],[1,2],[2,2],[2,1]], [[0,0],[4,0],[4,4],[0,4]]]}"#,
+    );
+    d.refuses(
+        &["blend", "holed.json", "turned.json", "--pair-by", "order", "-o", "out.svg"],
+        1,
+        "holed.json, turned.json: contour 1 of the first key / contour 0 of the second key: an outer contour cannot pair with a hole (pairing by order)",
+    );
+}
+
+#[test]
+fn distance_contour_missing() {
+    let d = contour_dir();
+    d.refuses(
+        &[
+            "blend",
+            "two.json",
+            "one.json",
+            "--distance",
+            "5:0,1",
+            "-o",
+            "out.svg",
+        ],
+        2,
+        "--distance 5:0,1: contour 5 does not exist (two.json has 2 contour(s), 0 to 1)",
+    );
+}
+
+#[test]
+fn distance_vertex_missing() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--distance", "0:0,9", "-o", "out.svg"],
+        2,
+        "--distance 0:0,9: vertex 9 does not exist: contour 0 of two.json has 4 vertices after matching (0 to 3)",
+    );
+}
+
+#[test]
+fn distance_vertex_missing_on_every_contour() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--distance", "0,9", "-o", "out.svg"],
+        2,
+        "--distance 0,9: vertex 9 does not exist: contour 0 of two.json has 4 vertices after matching (0 to 3); I,J applies to every matched closed contour, C:I,J to contour C only",
+    );
+}
+
+#[test]
+fn distance_on_open_path() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "path.json", "path.json", "--distance", "0:0,1", "-o", "out.svg"],
+        2,
+        "--distance 0:0,1: contour 0 of path.json is an open path; distances are kept on closed contours (by the wire)",
+    );
+}
+
+#[test]
+fn distance_contour_unpaired() {
+    let d = contour_dir();
+    d.refuses(
+        &["blend", "two.json", "one.json", "--distance", "1:0,2", "-o", "out.svg"],
+        2,
+        "--distance 1:0,2: contour 1 of two.json has no partner in one.json (it shrinks to a point); distances are kept on matched contours",
+    );
+}
+
+#[test]
+fn distance_same_vertex() {
+    let d = contour_dir();
+    d.refuses(
+        &[
+            "blend",
+            "two.json",
+            "one.json",
+            "--distance",
+            "0:2,2",
+            "-o",
+            "out.svg",
+        ],
+        2,
+        "--distance 0:2,2: a distance needs two different vertices",
+    );
+}
+
+#[test]
+fn report_refuses_contour_distance() {
+    let d = contour_dir();
+    d.refuses(
+        &[
+            "report",
+            "two.json",
+            "one.json",
+            "--distance",
+            "0:0,2",
+            "--format",
+            "json",
+            "-o",
+            "report.json",
+        ],
+        2,
+        "--distance 0:0,2: this command does not take distances on one contour (C:I,J); use I,J, which applies to every matched closed contour",
+    );
+}
+
 // ---- fonts ------------------------------------------------------------------------------
 
 fn font_dir() -> Dir {
