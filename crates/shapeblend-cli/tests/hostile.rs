@@ -1044,7 +1044,7 @@ fn distance_same_vertex() {
 }
 
 #[test]
-fn report_refuses_contour_distance() {
+fn report_distance_contour_missing() {
     let d = contour_dir();
     d.refuses(
         &[
@@ -1052,14 +1052,14 @@ fn report_refuses_contour_distance() {
             "two.json",
             "one.json",
             "--distance",
-            "0:0,2",
+            "5:0,1",
             "--format",
             "json",
             "-o",
             "report.json",
         ],
         2,
-        "--distance 0:0,2: this command does not take distances on one contour (C:I,J); use I,J, which applies to every matched closed contour",
+        "--distance 5:0,1: contour 5 does not exist (two.json has 2 contour(s), 0 to 1)",
     );
 }
 
