@@ -194,10 +194,18 @@ fn contour_distances(
         };
         match d.contour {
             None => {
+                let mut kept = 0;
                 for (k, (ca, _)) in m.contours.iter().enumerate() {
                     if let (Some(c), Some(_)) = (ca, closed_len(k)) {
                         check(k, *c, true)?;
+                        kept += 1;
                     }
+                }
+                if kept == 0 {
+                    return Err(Failure::usage(format!(
+                        "--distance {d}: {} and {} have no matched closed contour to keep it on (distances are kept on closed contours, by the wire)",
+                        a.name, b.name
+                    )));
                 }
             }
             Some(c) => {

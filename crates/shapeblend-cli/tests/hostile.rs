@@ -1016,6 +1016,21 @@ fn distance_on_open_path() {
 }
 
 #[test]
+fn distance_without_closed_contour() {
+    let d = Dir::new();
+    d.file(
+        "open.json",
+        format!("{{\"contours\": [{SQUARE}], \"closed\": [false]}}"),
+    );
+    // Silently ignored before.
+    d.refuses(
+        &["blend", "open.json", "open.json", "--distance", "0,1", "-o", "out.svg"],
+        2,
+        "--distance 0,1: open.json and open.json have no matched closed contour to keep it on (distances are kept on closed contours, by the wire)",
+    );
+}
+
+#[test]
 fn distance_contour_unpaired() {
     let d = contour_dir();
     d.refuses(
