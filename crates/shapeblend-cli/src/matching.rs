@@ -18,7 +18,7 @@
 use kurbo::Point;
 use shapeblend::correspond::{
     correspond, correspond_contours_pinned, correspond_open, AngleUnit, BendMeasure, ContourMatch,
-    CorrespondError, CorrespondOptions, PairBy, WorkParams,
+    CorrespondError, CorrespondOptions, PairBy, WorkModel, WorkParams,
 };
 use shapeblend::{ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
@@ -74,15 +74,20 @@ fn polyline(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure>
 /// their contour pair (see [`contour_pins`]).
 fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     let work = match args.work {
-        WorkArg::Shapes => WorkParams::default(),
+        WorkArg::Shapes | WorkArg::Auto => WorkParams::default(),
         WorkArg::Limbs => WorkParams {
             angle_unit: AngleUnit::Radians,
             bend_measure: BendMeasure::TurningAngle,
             ..WorkParams::default()
         },
     };
+    let model = match args.work {
+        WorkArg::Auto => WorkModel::Auto,
+        WorkArg::Shapes | WorkArg::Limbs => WorkModel::Given,
+    };
     CorrespondOptions {
         work,
+        model,
         simplify: args.simplify,
         ..CorrespondOptions::default()
     }
@@ -523,6 +528,7 @@ mod tests {
         for args in [
             &[][..],
             &["--work", "limbs"],
+            &["--work", "auto"],
             &["--pin", "0:25"],
             &["--pin", "0:0:25"],
             &["--pin", "3:0", "--pin", "40:60", "--work", "limbs"],

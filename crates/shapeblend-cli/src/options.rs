@@ -43,6 +43,9 @@ pub enum WorkArg {
     /// Bending measured as the change of turning angle, in radians: for articulated limbs
     /// whose parts turn by different amounts (see `correspond/LIMBS.md`).
     Limbs,
+    /// Both models, keeping per contour pair the matching whose in-betweens close best
+    /// (about 1.3–1.7 times the time of `shapes`; see `correspond/LIMBS.md`).
+    Auto,
 }
 
 /// How contours of the two keys are paired.

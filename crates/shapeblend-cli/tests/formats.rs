@@ -215,6 +215,17 @@ fn open_strokes_stay_open_and_reproduce_both_keys() {
 /// the default model (tuned for general shapes) does not (see `correspond/LIMBS.md`).
 #[test]
 fn limbs_work_model_recovers_an_articulated_arm() {
+    arm_keeps_its_area_with("limbs");
+}
+
+/// `--work auto` picks the turning-angle model's matching for the demo arm (its in-betweens
+/// close, the default model's do not), so it recovers the arm as `--work limbs` does.
+#[test]
+fn auto_work_model_recovers_an_articulated_arm() {
+    arm_keeps_its_area_with("auto");
+}
+
+fn arm_keeps_its_area_with(work: &str) {
     use shapeblend::articulated::{Cap, Limb, Pose};
     let arm = Limb {
         cap: Cap::Round(6),
@@ -248,16 +259,14 @@ fn limbs_work_model_recovers_an_articulated_arm() {
         area(&serde_json::to_value(a.iter().map(|q| [q.x, q.y]).collect::<Vec<_>>()).unwrap());
     let o = run(
         d.path(),
-        &[
-            "blend", "a.json", "b.json", "--frames", "5", "--work", "limbs",
-        ],
+        &["blend", "a.json", "b.json", "--frames", "5", "--work", work],
     );
     for f in frames(&o) {
         let c = &f["contours"][0];
         assert_eq!(c.as_array().unwrap().len(), a.len());
         assert!(
             (area(c) - key_area).abs() < 1e-6 * key_area.abs(),
-            "t={}: {} vs {key_area}",
+            "--work {work}, t={}: {} vs {key_area}",
             f["t"],
             area(c)
         );

@@ -2,10 +2,14 @@
 //! `N` repetitions of the least-work correspondence of horse-01 and horse-02 resampled to `SIZE`
 //! vertices (the same rings as `benches/correspond.rs`).
 //!
-//! Run: `perf stat -e task-clock target/release/examples/correspond_timing SIZE N`
-//! (after `cargo build --release -p shapeblend --example correspond_timing`).
+//! Run: `perf stat -e task-clock target/release/examples/correspond_timing SIZE N [MODEL]`
+//! (after `cargo build --release -p shapeblend --example correspond_timing`). `MODEL` is
+//! `shapes` (the default options), `limbs` (turning-angle bending in radians) or `auto`
+//! ([`WorkModel::Auto`]).
 
-use shapeblend::correspond::{correspond, CorrespondOptions};
+use shapeblend::correspond::{
+    correspond, AngleUnit, BendMeasure, CorrespondOptions, WorkModel, WorkParams,
+};
 
 #[path = "../benches/support/horses.rs"]
 mod horses;
@@ -23,7 +27,21 @@ fn main() {
         .unwrap_or(1);
     let a = resample(&h1, n, 1);
     let b = resample(&h2, n, 2);
-    let opts = CorrespondOptions::default();
+    let opts = match std::env::args().nth(3).as_deref() {
+        Some("limbs") => CorrespondOptions {
+            work: WorkParams {
+                angle_unit: AngleUnit::Radians,
+                bend_measure: BendMeasure::TurningAngle,
+                ..WorkParams::default()
+            },
+            ..CorrespondOptions::default()
+        },
+        Some("auto") => CorrespondOptions {
+            model: WorkModel::Auto,
+            ..CorrespondOptions::default()
+        },
+        _ => CorrespondOptions::default(),
+    };
     let mut w = 0.0;
     for _ in 0..reps {
         w = correspond(&a, &b, &opts).map_or(f64::NAN, |c| c.work);

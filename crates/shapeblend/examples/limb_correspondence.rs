@@ -6,7 +6,9 @@
 //! Options: `exhaustive` (start search), `radians` (angle unit), `input` (length unit),
 //! `turning` ([`BendMeasure::TurningAngle`]), `no-excess` (`m_b = 0`), `no-fold` (`p_b = 0`),
 //! `k_s=X`, `e_b=X`, `pin1` / `pin2` (pin A's vertex 0, and `n/2`, to their true partners),
-//! `dump=CASE` (print the pairs of one case). Without options: the defaults.
+//! `dump=CASE` (print the pairs of one case), `auto` ([`WorkModel::Auto`]: the other options'
+//! constants and their turning-angle-in-radians variant, whichever matching closes best).
+//! Without options: the defaults.
 //!
 //! Key B is shifted by a third of its vertices before matching. "matched" is the fraction of
 //! A's vertices matched within one vertex or 2% of the perimeter of their true partner; the
@@ -18,7 +20,7 @@
 mod limbs;
 
 use shapeblend::correspond::{
-    AngleUnit, BendMeasure, CorrespondOptions, LengthUnit, StartSearch, WorkParams,
+    AngleUnit, BendMeasure, CorrespondOptions, LengthUnit, StartSearch, WorkModel, WorkParams,
 };
 
 fn main() {
@@ -57,6 +59,11 @@ fn main() {
                 BendMeasure::LinearBlend
             },
             ..WorkParams::default()
+        },
+        model: if has("auto") {
+            WorkModel::Auto
+        } else {
+            WorkModel::Given
         },
         ..CorrespondOptions::default()
     };

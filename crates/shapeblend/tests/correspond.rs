@@ -6,7 +6,7 @@ use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
     correspond, correspond_by_index, signed_area, CorrespondError, CorrespondOptions,
-    Correspondence, Key, Origin, StartSearch,
+    Correspondence, Key, Origin, StartSearch, WorkModel,
 };
 
 // ---------- data ----------
@@ -134,14 +134,21 @@ fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec<Poi
 }
 
 fn assert_recovers_similarity(ring: &[Point], shift: usize, search: StartSearch) {
+    assert_recovers_similarity_with(
+        ring,
+        shift,
+        &CorrespondOptions {
+            search,
+            ..CorrespondOptions::default()
+        },
+    );
+}
+
+fn assert_recovers_similarity_with(ring: &[Point], shift: usize, opts: &CorrespondOptions) {
     let similarity =
         Affine::translate(Vec2::new(40.0, -7.0)) * Affine::rotate(2.2) * Affine::scale(3.5);
     let copy = transformed_copy(ring, shift, similarity);
-    let opts = CorrespondOptions {
-        search,
-        ..CorrespondOptions::default()
-    };
-    let c = correspond(ring, &copy, &opts).expect("valid rings");
+    let c = correspond(ring, &copy, opts).expect("valid rings");
     check_compatible(&c);
     assert!(c.reversed_b, "the copy runs the other way round");
     check_every_vertex_once(&c.origin_a, ring.len());
@@ -168,6 +175,25 @@ fn real_silhouettes_map_onto_their_transformed_copies() {
     assert_recovers_similarity(&silhouette("figure-01.json"), 20, StartSearch::Fast);
     assert_recovers_similarity(&silhouette("horse-01.json"), 101, StartSearch::Fast);
     assert_recovers_similarity(&icon_outer("walk.svg"), 5, StartSearch::Fast);
+}
+
+#[test]
+fn auto_work_model_recovers_the_same_copies() {
+    // The turning-angle model alone fails most of these (corners land up to 4% of the perimeter
+    // away, `correspond/LIMBS.md`); the automatic choice keeps the linear-blend matching.
+    let auto = |search| CorrespondOptions {
+        search,
+        model: WorkModel::Auto,
+        ..CorrespondOptions::default()
+    };
+    for (seed, n) in [(1, 12), (2, 30), (3, 80), (4, 200)] {
+        assert_recovers_similarity_with(&random_ring(n, seed), n / 3, &auto(StartSearch::Fast));
+    }
+    assert_recovers_similarity_with(&random_ring(40, 9), 17, &auto(StartSearch::Exhaustive));
+    let fast = auto(StartSearch::Fast);
+    assert_recovers_similarity_with(&silhouette("figure-01.json"), 20, &fast);
+    assert_recovers_similarity_with(&silhouette("horse-01.json"), 101, &fast);
+    assert_recovers_similarity_with(&icon_outer("walk.svg"), 5, &fast);
 }
 
 // ---------- pins ----------
@@ -440,6 +466,27 @@ proptest! {
         let opts = CorrespondOptions { pins, simplify: tol, ..CorrespondOptions::default() };
         if let Ok(c) = correspond(&a, &b, &opts) {
             check_compatible(&c);
+        }
+    }
+
+    #[test]
+    fn auto_work_model_never_panics(
+        a in prop::collection::vec(arb_point(), 0..12),
+        b in prop::collection::vec(arb_point(), 0..12),
+        pins in prop::collection::vec((0usize..14, 0usize..14), 0..4),
+        tol in prop::option::of(-1.0..5.0f64),
+    ) {
+        let opts = CorrespondOptions {
+            pins,
+            simplify: tol,
+            model: WorkModel::Auto,
+            ..CorrespondOptions::default()
+        };
+        let given = correspond(&a, &b, &CorrespondOptions { model: WorkModel::Given, ..opts.clone() });
+        match correspond(&a, &b, &opts) {
+            Ok(c) => check_compatible(&c),
+            // Auto fails exactly when the given model does (its errors are about the input).
+            Err(e) => prop_assert_eq!(Err(e), given),
         }
     }
 

@@ -6,7 +6,9 @@
 mod common;
 
 use common::limbs::{limb_cases, measure, measure_pinned, Quality};
-use shapeblend::correspond::{AngleUnit, BendMeasure, CorrespondOptions, WorkParams};
+use shapeblend::correspond::{
+    correspond, AngleUnit, BendMeasure, CorrespondOptions, WorkModel, WorkParams,
+};
 
 fn turning_radians() -> CorrespondOptions {
     CorrespondOptions {
@@ -80,5 +82,52 @@ fn one_pin_settles_the_symmetric_limbs() {
     assert!(mean >= 0.96, "mean matched {:.1}%", 100.0 * mean);
     for (name, q) in &rows {
         assert!(q.matched >= 0.4, "{name}: {q:?}");
+    }
+}
+
+fn auto() -> CorrespondOptions {
+    CorrespondOptions {
+        model: WorkModel::Auto,
+        ..CorrespondOptions::default()
+    }
+}
+
+#[test]
+fn auto_model_matches_as_many_vertices_as_the_better_model_on_every_limb() {
+    let (shapes, limbs, auto) = (
+        table(&CorrespondOptions::default(), &[]),
+        table(&turning_radians(), &[]),
+        table(&auto(), &[]),
+    );
+    for ((name, s), ((_, l), (_, a))) in shapes.iter().zip(limbs.iter().zip(&auto)) {
+        assert!(
+            a.matched >= s.matched.max(l.matched) - 1e-12,
+            "{name}: auto {:.3}, shapes {:.3}, limbs {:.3}",
+            a.matched,
+            s.matched,
+            l.matched
+        );
+    }
+    // Measured: mean 69.6% (as `turning radians`), 100% on 10 of the 15 cases.
+    let mean = mean_matched(&auto);
+    assert!(mean >= 0.69, "mean matched {:.1}%", 100.0 * mean);
+    let full = auto.iter().filter(|(_, q)| q.matched == 1.0).count();
+    assert!(full >= 10, "{full} cases fully matched");
+}
+
+#[test]
+fn auto_model_returns_one_of_the_two_models_results() {
+    for case in limb_cases() {
+        let a = case.key_a();
+        let b = common::limbs::shifted_b(&case, a.len() / 3);
+        let auto = correspond(&a, &b, &auto()).expect("valid rings");
+        let shapes = correspond(&a, &b, &CorrespondOptions::default()).expect("valid rings");
+        let limbs = correspond(&a, &b, &turning_radians()).expect("valid rings");
+        assert!(auto == shapes || auto == limbs, "{}", case.name);
+        if case.name == "demo-arm" {
+            // Measured: the linear-blend model's matching leaves a closure gap of 0.136 of the
+            // perimeter, the turning-angle one 0.026.
+            assert_eq!(auto, limbs);
+        }
     }
 }

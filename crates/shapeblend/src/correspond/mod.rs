@@ -17,6 +17,8 @@
 //! e_b = 2, m_b = 10, p_b = 1000`, lengths in mean-edge units, angles in degrees);
 //! [`angle_travel`] explains how `Δθ`, `Δθ*` and folds are computed exactly, and
 //! [`BendMeasure`] offers measuring them as the intrinsic blend moves a corner instead.
+//! [`WorkModel::Auto`] runs both measures (the second in radians) and keeps, per pair, the
+//! matching whose intrinsic in-betweens close best ([`blend_closure_score`]).
 //!
 //! # The search
 //!
@@ -51,6 +53,7 @@
 //! | `costs.rs` | the work of each grid step, precomputed per vertex |
 //! | `least_work.rs` | the dynamic programme over a banded region of the grid |
 //! | `guess.rs` | first guess of the shift (arc-length Procrustes alignment) |
+//! | `auto.rs` | choosing the work model per pair ([`WorkModel`], [`blend_closure_score`]) |
 //! | `cyclic.rs` | the start search ([`StartSearch`]): exact (Maes) and fast (band, coarse to fine) |
 //! | `pins.rs` | pin validation and order |
 //! | `compatible.rs` | from the path to two rings of equal count ([`Origin`]) |
@@ -60,6 +63,8 @@
 //!
 //! # Wiring the command line
 //!
+//! * `--work shapes|limbs|auto`: [`WorkParams::default()`], its turning-angle variant in
+//!   radians, or the default with [`CorrespondOptions::model`] = [`WorkModel::Auto`].
 //! * `--correspond least-work` (and `auto`): [`correspond`] with [`CorrespondOptions`];
 //!   `--correspond index`: [`correspond_by_index`] (equal counts, else
 //!   [`CorrespondError::CountMismatch`]).
@@ -95,8 +100,11 @@
 //!   bending as the intrinsic blend does ([`BendMeasure::TurningAngle`]) in
 //!   [`AngleUnit::Radians`] recovers most limbs (the CLI's demo arm exactly), plus one pin for
 //!   limbs that are symmetric end to end; it is not the default because the fast search then
-//!   agrees less often with the exhaustive one on unrelated shapes. Figures and diagnosis:
-//!   `correspond/LIMBS.md`.
+//!   agrees less often with the exhaustive one on unrelated shapes. [`WorkModel::Auto`]
+//!   matches as well as the better of the two on every limb case and still recovers similar
+//!   copies, at about 1.3–1.7 times the time; it is not the default either (on unrelated
+//!   shapes it mostly keeps the turning-angle matching, whose fast search is less reliable).
+//!   Figures and diagnosis: `correspond/LIMBS.md`.
 //!
 //! # Example
 //!
@@ -114,6 +122,7 @@
 //! }
 //! ```
 
+mod auto;
 mod compatible;
 mod contours;
 mod costs;
@@ -130,6 +139,7 @@ mod work;
 
 use kurbo::Point;
 
+pub use auto::{blend_closure_score, WorkModel};
 pub use compatible::Origin;
 pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPair, PairBy};
 pub use cyclic::StartSearch;
@@ -163,6 +173,9 @@ pub struct CorrespondOptions {
     /// Reverse the second key when the orientations (signs of the signed areas) differ.
     /// Default `true`.
     pub allow_reverse: bool,
+    /// Whether [`work`](Self::work) is used as given or chosen per pair between it and its
+    /// articulated variant ([`WorkModel::Auto`]). Default [`WorkModel::Given`].
+    pub model: WorkModel,
 }
 
 impl Default for CorrespondOptions {
@@ -173,6 +186,7 @@ impl Default for CorrespondOptions {
             simplify: None,
             search: StartSearch::Fast,
             allow_reverse: true,
+            model: WorkModel::Given,
         }
     }
 }
@@ -249,6 +263,18 @@ impl Correspondence {
 /// least work too large for an `f64` ([`CorrespondError::WorkOverflow`]). The function never
 /// panics on any input.
 pub fn correspond(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    match opts.model {
+        WorkModel::Given => correspond_given(a, b, opts),
+        WorkModel::Auto => auto::correspond_auto(a, b, opts),
+    }
+}
+
+/// [`correspond`] with [`CorrespondOptions::work`] as given.
+fn correspond_given(
     a: &[Point],
     b: &[Point],
     opts: &CorrespondOptions,
