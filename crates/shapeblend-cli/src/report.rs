@@ -199,24 +199,12 @@ fn measure_capped(
     context: &str,
     max_pair_tests: u64,
 ) -> Result<MethodReport, Failure> {
-    let blend = if distances.iter().all(Vec::is_empty) {
-        ShapeBlend::new(a, b, options)
-    } else {
-        let pairs: Vec<ContourPair> = a
-            .iter()
-            .zip(b)
-            .map(|(ra, rb)| {
-                ContourPair::Matched(Outline::Closed(ra.clone()), Outline::Closed(rb.clone()))
-            })
-            .collect();
-        let for_contour = |k: usize| {
-            let mut o = options.clone();
-            o.distances
-                .extend(distances.get(k).into_iter().flatten().copied());
-            o
-        };
-        ShapeBlend::from_pairs_by_contour(&pairs, for_contour, options)
-    };
+    let blend = ShapeBlend::new_by_contour(a, b, |k| {
+        let mut o = options.clone();
+        o.distances
+            .extend(distances.get(k).into_iter().flatten().copied());
+        o
+    });
     let blend = blend.map_err(|e| from_lib(context, e))?;
     let contours: Vec<&Blend> = blend.contours().collect();
     let mut sequences: Vec<_> = contours.iter().map(|c| c.sequence(frames)).collect();

@@ -83,6 +83,16 @@ pub struct ShapeFrame {
 impl ShapeBlend {
     /// Pair closed contours by order and precompute each blend.
     pub fn new(a: &[Ring], b: &[Ring], options: &BlendOptions) -> Result<ShapeBlend> {
+        ShapeBlend::new_by_contour(a, b, |_| options.clone())
+    }
+
+    /// As [`ShapeBlend::new`], with the options of contour pair `k` from `closed(k)` (as
+    /// [`ShapeBlend::from_pairs_by_contour`] for rings).
+    pub fn new_by_contour(
+        a: &[Ring],
+        b: &[Ring],
+        closed: impl Fn(usize) -> BlendOptions,
+    ) -> Result<ShapeBlend> {
         if a.len() != b.len() {
             return Err(Error::ContourCountMismatch {
                 a: a.len(),
@@ -96,7 +106,8 @@ impl ShapeBlend {
                 ContourPair::Matched(Outline::Closed(ra.clone()), Outline::Closed(rb.clone()))
             })
             .collect();
-        ShapeBlend::from_pairs(&pairs, options)
+        let open = closed(0);
+        ShapeBlend::from_pairs_by_contour(&pairs, closed, &open)
     }
 
     /// Precompute the blend of contour pairs (contour `k` in messages is `pairs[k]`).
