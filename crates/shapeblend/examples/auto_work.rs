@@ -14,6 +14,8 @@
 
 #[path = "../tests/common/limbs.rs"]
 mod limbs;
+#[path = "../tests/common/rings.rs"]
+mod rings;
 
 use std::time::Instant;
 
@@ -23,6 +25,8 @@ use shapeblend::correspond::{
     Origin, StartSearch, WorkModel, WorkParams,
 };
 use shapeblend::{Blend, BlendOptions, Closure, Ring};
+
+use rings::{data_path, perimeter, random_ring, transformed_copy};
 
 fn shapes_opts(search: StartSearch) -> CorrespondOptions {
     CorrespondOptions {
@@ -53,12 +57,6 @@ fn auto_opts(search: StartSearch) -> CorrespondOptions {
         model: WorkModel::Auto,
         ..CorrespondOptions::default()
     }
-}
-
-fn perimeter(ring: &[Point]) -> f64 {
-    (0..ring.len())
-        .map(|k| ring[k].distance(ring[(k + 1) % ring.len()]))
-        .sum()
 }
 
 /// Blend measures of a correspondence: (largest gap / mean perimeter, largest relative tweak,
@@ -248,10 +246,6 @@ fn limb_table(pin1: bool) {
 
 // ---------- the copy tests of tests/correspond.rs ----------
 
-fn data_path(name: &str) -> String {
-    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
 fn silhouette_at(path: &str) -> Vec<Point> {
     let text = std::fs::read_to_string(path).expect("data file");
     let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
@@ -265,47 +259,6 @@ fn silhouette_at(path: &str) -> Vec<Point> {
 
 fn silhouette(name: &str) -> Vec<Point> {
     silhouette_at(&data_path(name))
-}
-
-fn random_ring(n: usize, seed: u64) -> Vec<Point> {
-    let mut state = seed.wrapping_mul(0x9E3779B97F4A7C15) ^ 0x5DEECE66D;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let harmonics: Vec<(f64, f64)> = (0..5)
-        .map(|_| (0.25 * rnd(), std::f64::consts::TAU * rnd()))
-        .collect();
-    (0..n)
-        .map(|k| {
-            let t = (k as f64 + 0.5 * rnd()) / n as f64 * std::f64::consts::TAU;
-            let mut r = 1.0 + 0.03 * rnd();
-            for (h, (amp, phase)) in harmonics.iter().enumerate() {
-                r += amp * ((h as f64 + 2.0) * t + phase).sin() / (h as f64 + 1.0);
-            }
-            Point::new(r * t.cos(), r * t.sin())
-        })
-        .collect()
-}
-
-fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec<Point> {
-    let n = ring.len();
-    let mut resampled = Vec::new();
-    for k in 0..n {
-        resampled.push(ring[k]);
-        if k % 3 == 0 {
-            let t = 0.3 + 0.4 * ((k * 7) % 10) as f64 / 10.0;
-            resampled.push(ring[k].lerp(ring[(k + 1) % n], t));
-        }
-    }
-    let len = resampled.len();
-    let mut out: Vec<Point> = (0..len)
-        .map(|k| similarity * resampled[(k + shift) % len])
-        .collect();
-    out.reverse();
-    out
 }
 
 /// Largest distance of a pair from the copy's undone partner, over the perimeter.

@@ -1,7 +1,10 @@
 //! Integration tests of `shapeblend::correspond` on synthetic and real rings.
 
+mod common;
+
 use std::time::{Duration, Instant};
 
+use common::rings::{data_path, perimeter, random_ring, transformed_copy};
 use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
@@ -10,10 +13,6 @@ use shapeblend::correspond::{
 };
 
 // ---------- data ----------
-
-fn data_path(name: &str) -> String {
-    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
-}
 
 /// The first contour of a silhouette JSON file.
 fn silhouette(name: &str) -> Vec<Point> {
@@ -60,36 +59,6 @@ fn icon_contours(name: &str) -> Vec<Vec<Point>> {
     rings
 }
 
-fn perimeter(ring: &[Point]) -> f64 {
-    (0..ring.len())
-        .map(|k| ring[k].distance(ring[(k + 1) % ring.len()]))
-        .sum()
-}
-
-/// A random star-shaped ring: smooth random radius function plus noise, jittered angles.
-fn random_ring(n: usize, seed: u64) -> Vec<Point> {
-    let mut state = seed.wrapping_mul(0x9E3779B97F4A7C15) ^ 0x5DEECE66D;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let harmonics: Vec<(f64, f64)> = (0..5)
-        .map(|_| (0.25 * rnd(), std::f64::consts::TAU * rnd()))
-        .collect();
-    (0..n)
-        .map(|k| {
-            let t = (k as f64 + 0.5 * rnd()) / n as f64 * std::f64::consts::TAU;
-            let mut r = 1.0 + 0.03 * rnd();
-            for (h, (amp, phase)) in harmonics.iter().enumerate() {
-                r += amp * ((h as f64 + 2.0) * t + phase).sin() / (h as f64 + 1.0);
-            }
-            Point::new(r * t.cos(), r * t.sin())
-        })
-        .collect()
-}
-
 fn check_compatible(c: &Correspondence) {
     assert_eq!(c.a.len(), c.b.len());
     assert_eq!(c.a.len(), c.origin_a.len());
@@ -112,26 +81,6 @@ fn check_every_vertex_once(origins: &[Origin], count: usize) {
 }
 
 // ---------- a ring against a transformed copy of itself ----------
-
-/// `ring` resampled (an extra point on every third edge, at a varying parameter), cyclically
-/// shifted by `shift`, traversed backwards, then moved by `similarity`.
-fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec<Point> {
-    let n = ring.len();
-    let mut resampled = Vec::new();
-    for k in 0..n {
-        resampled.push(ring[k]);
-        if k % 3 == 0 {
-            let t = 0.3 + 0.4 * ((k * 7) % 10) as f64 / 10.0;
-            resampled.push(ring[k].lerp(ring[(k + 1) % n], t));
-        }
-    }
-    let len = resampled.len();
-    let mut out: Vec<Point> = (0..len)
-        .map(|k| similarity * resampled[(k + shift) % len])
-        .collect();
-    out.reverse();
-    out
-}
 
 fn assert_recovers_similarity(ring: &[Point], shift: usize, search: StartSearch) {
     assert_recovers_similarity_with(

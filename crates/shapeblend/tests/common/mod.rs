@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod limbs;
+pub mod rings;
 
 use std::cell::Cell;
 use std::f64::consts::{PI, TAU};

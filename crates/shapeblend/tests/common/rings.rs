@@ -1,0 +1,62 @@
+//! Rings shared by the correspondence tests and `examples/auto_work.rs` (which measures the
+//! same sets): random star-shaped rings, resampled similar copies, the data folder.
+
+#![allow(dead_code)]
+
+use kurbo::{Affine, Point};
+
+/// A file of the crate's test data (`tests/data`).
+pub fn data_path(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The perimeter of a closed ring.
+pub fn perimeter(ring: &[Point]) -> f64 {
+    (0..ring.len())
+        .map(|k| ring[k].distance(ring[(k + 1) % ring.len()]))
+        .sum()
+}
+
+/// A random star-shaped ring: smooth random radius function plus noise, jittered angles.
+pub fn random_ring(n: usize, seed: u64) -> Vec<Point> {
+    let mut state = seed.wrapping_mul(0x9E3779B97F4A7C15) ^ 0x5DEECE66D;
+    let mut rnd = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let harmonics: Vec<(f64, f64)> = (0..5)
+        .map(|_| (0.25 * rnd(), std::f64::consts::TAU * rnd()))
+        .collect();
+    (0..n)
+        .map(|k| {
+            let t = (k as f64 + 0.5 * rnd()) / n as f64 * std::f64::consts::TAU;
+            let mut r = 1.0 + 0.03 * rnd();
+            for (h, (amp, phase)) in harmonics.iter().enumerate() {
+                r += amp * ((h as f64 + 2.0) * t + phase).sin() / (h as f64 + 1.0);
+            }
+            Point::new(r * t.cos(), r * t.sin())
+        })
+        .collect()
+}
+
+/// `ring` resampled (an extra point on every third edge, at a varying parameter), cyclically
+/// shifted by `shift`, traversed backwards, then moved by `similarity`.
+pub fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec<Point> {
+    let n = ring.len();
+    let mut resampled = Vec::new();
+    for k in 0..n {
+        resampled.push(ring[k]);
+        if k % 3 == 0 {
+            let t = 0.3 + 0.4 * ((k * 7) % 10) as f64 / 10.0;
+            resampled.push(ring[k].lerp(ring[(k + 1) % n], t));
+        }
+    }
+    let len = resampled.len();
+    let mut out: Vec<Point> = (0..len)
+        .map(|k| similarity * resampled[(k + shift) % len])
+        .collect();
+    out.reverse();
+    out
+}
