@@ -69,9 +69,10 @@ for (const r of rows) {
 const at = (n) => rows.reduce((b, r) => (Math.abs(r.n - n) < Math.abs(b.n - n) ? r : b));
 const small = at(1e4), big = at(1e6), tiny = at(230);
 console.log("");
-console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices — measured ${f(small.edges_ratio, 1)}× ` +
-  `(${f(small.edges_sequence_ratio, 1)}× on the sequence path) with the default anchor, the area centroid; ` +
-  `${f(small.edges_p0_ratio, 1)}× (${f(small.edges_p0_sequence_ratio, 1)}× on the sequence path) with the paper's anchor P₀. Cost linear in n: edges ns/vertex ` +
+const met = (x) => (x <= 3 ? "met" : "not met");
+console.log(`Goals: edge-tweak frame ≤ 3× a linear frame at 10^4 vertices — measured ${f(small.edges_ratio)}× ` +
+  `(${met(small.edges_ratio)}; ${f(small.edges_sequence_ratio)}× on the sequence path, ${met(small.edges_sequence_ratio)}) with the default anchor, the area centroid; ` +
+  `${f(small.edges_p0_ratio)}× (${met(small.edges_p0_ratio)}; ${f(small.edges_p0_sequence_ratio)}× on the sequence path, ${met(small.edges_p0_sequence_ratio)}) with the paper's anchor P₀. Cost linear in n: edges ns/vertex ` +
   `${f(tiny.edges_ns_per_vertex)} at ${tiny.n}, ${f(small.edges_ns_per_vertex)} at ${small.n}, ` +
   `${f(big.edges_ns_per_vertex)} at ${big.n} (linear: ${f(tiny.linear_ns_per_vertex)}, ` +
   `${f(small.linear_ns_per_vertex)}, ${f(big.linear_ns_per_vertex)}).`);
