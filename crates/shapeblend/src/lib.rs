@@ -26,10 +26,11 @@
 //!   benchmark built from them ([`articulated::benchmark_cases`]).
 //!
 //! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
-//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (about 2 ns
-//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, about 4.4 times a linear
-//! frame; a frame of a [`Blend::sequence`] about 1.5 ns, 3.4 times; with the paper's anchor
-//! `P_0`, [`Anchor::Vertex`]`(0)`, 1.55 and 1.07 ns, 3.5 and 2.4 times). Frames are reproducible on one machine; between processors with and without FMA
+//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (about 1.8 ns
+//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, about 4 times a linear
+//! frame; a frame of a [`Blend::sequence`] about 1.5 ns, 3.3 times; with the paper's anchor
+//! `P_0`, [`Anchor::Vertex`]`(0)`, 1.37 and 1.07 ns, 3.1 and 2.4 times). Frames are
+//! reproducible on one machine; between processors with and without FMA
 //! they differ in the last bits (well below 10⁻¹² of the shape's size).
 //!
 //! ```
