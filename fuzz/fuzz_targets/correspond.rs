@@ -66,7 +66,7 @@ use shapeblend::correspond::{
     angle_travel, correspond, correspond_by_index, correspond_contours, correspond_open,
     pair_contours, signed_area, simplify, AngleUnit, BendMeasure, ContourMatch, ContourPair,
     Corner, CorrespondError, CorrespondOptions, Correspondence, LengthUnit, Origin, PairBy,
-    StartSearch, WorkParams,
+    StartSearch, WorkModel, WorkParams,
 };
 
 /// Above this many cells (`m·n`) the exhaustive search is replaced by the fast one.
@@ -241,6 +241,7 @@ fuzz_target!(|data: &[u8]| {
             StartSearch::Fast
         },
         allow_reverse: h[1] & 2 == 0,
+        model: WorkModel::Given,
     };
     let by = if h[1] & 128 != 0 {
         PairBy::Order
@@ -317,14 +318,35 @@ fuzz_target!(|data: &[u8]| {
             }
             opts.pins = pins;
             show(format_args!("correspond({a:?}, {b:?}, {opts:?})"));
-            match correspond(&a, &b, &opts) {
+            let given = correspond(&a, &b, &opts);
+            match &given {
                 Ok(c) => {
-                    check(&a, &b, &opts, &c);
+                    check(&a, &b, &opts, c);
                     if m * n <= EXHAUSTIVE_CELLS {
-                        least(&a, &b, &opts, &c);
+                        least(&a, &b, &opts, c);
                     }
                 }
-                Err(e) => check_error(&e, &opts),
+                Err(e) => check_error(e, &opts),
+            }
+            if h[1] & 64 != 0 && m * n <= EXHAUSTIVE_CELLS {
+                // The automatic model returns a valid correspondence exactly when the given
+                // model does (it runs it, and keeps it unless the other closes better).
+                let auto = CorrespondOptions {
+                    model: WorkModel::Auto,
+                    ..opts.clone()
+                };
+                show(format_args!("correspond({a:?}, {b:?}, {auto:?})"));
+                match correspond(&a, &b, &auto) {
+                    Ok(c) => {
+                        assert!(given.is_ok(), "auto succeeded where the given model failed");
+                        assert_eq!(c.a.len(), c.b.len());
+                        assert!(c.work.is_finite() && c.work >= 0.0, "{c:?}");
+                    }
+                    Err(e) => {
+                        assert!(given.is_err(), "auto failed where the given model did not: {e}");
+                        check_error(&e, &auto);
+                    }
+                }
             }
         }
     }
