@@ -411,3 +411,53 @@ fn fuzzing_test_case_14() {
     // The exhaustive search's miss: within 1e-7 of the least, far below 1e-16 of 8e66.
     assert!(exhaustive.work >= every && exhaustive.work <= every * (1.0 + 1e-7));
 }
+
+/// Keys of sizes 10⁻¹³⁰ and 10⁴⁷, closed by the edge tweak, placed at the area centroid, at
+/// t ≈ 10⁻¹³⁰: the lane kernel stores lengths in units of the keys' mean perimeter, so the
+/// frame measured about 10⁻¹⁷⁸ of them, its area moments underflowed, and the in-between came
+/// out all NaN without an error (found by the CI's fuzz smoke). Such frames now take the
+/// plain path; the frame is finite, and at t = 0 it is the first key.
+#[test]
+fn fuzzing_test_case_15() {
+    use shapeblend::Closure;
+    let p = Point::new;
+    let (Ok(a), Ok(b)) = (
+        Ring::new(vec![
+            p(8.2890456e-317, 3.2126e-319),
+            p(0.0, 9.532824124368179e-130),
+            p(9.53256860323261e-130, 3.078974284e-315),
+            p(9.532823126223572e-130, 2.0178365873717e-310),
+        ]),
+        Ring::new(vec![
+            p(9.532824124368238e-130, 9.532824124368238e-130),
+            p(5.009993751374489e-306, 9.532824124368238e-130),
+            p(-2.9444959414220596e+47, -2.9444959457990247e+47),
+            p(-2.9444959457990247e+47, -2.9444959457990247e+47),
+        ]),
+    ) else {
+        panic!("the keys are valid rings");
+    };
+    let options = BlendOptions {
+        closure: Closure::EdgeTweak,
+        turns: 2,
+        ..BlendOptions::default()
+    };
+    let blend = Blend::new(&a, &b, &options).expect("a blend");
+    for t in [0.0, 9.5328241243685e-130, 1e-100, 0.5, 1.0] {
+        let f = blend.at(t).expect("a frame");
+        let finite = f.points.iter().all(|q| q.x.is_finite() && q.y.is_finite());
+        assert!(finite, "t = {t:e}: {:?}", f.points);
+    }
+    // At t = 0 the key itself, to its own scale.
+    let first = blend.at(0.0).expect("a frame");
+    for (q, k) in first.points.iter().zip(a.points()) {
+        assert!((*q - *k).hypot() <= 1e-12 * 9.5e-130, "{q:?} vs {k:?}");
+    }
+    // A sequence through the small end, frame by frame.
+    let mut seq = blend.sequence(5);
+    let mut out = vec![Point::ZERO; blend.len()];
+    while let Some(r) = seq.next_into_slice(&mut out) {
+        r.expect("a frame");
+        assert!(out.iter().all(|q| q.x.is_finite() && q.y.is_finite()));
+    }
+}

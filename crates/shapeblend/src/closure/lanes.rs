@@ -186,6 +186,11 @@ impl std::ops::DerefMut for PageSlot {
     }
 }
 
+/// The sizes `|1 − t|·Σ L_A + |t|·Σ L_B` of a frame, in stored units, that the lane kernel
+/// takes: their cubes (the area moments) stay within `2^±900`, far from overflow and
+/// underflow. Frames outside take the plain path.
+const STORED_SIZE_RANGE: (f64, f64) = (4.909_093_465_297_727e-91, 2.037_035_976_334_486e90); // 2^∓300
+
 /// The most reference times a [`LaneTweak`] keeps every direction at.
 ///
 /// A frame at `t` turns the directions of the nearest reference `t_r` by
@@ -287,7 +292,7 @@ impl WalkSums<'_> {
             }
             per
         });
-        (!flat).then(|| (self.moment * (self.scale / (3.0 * self.area2))).to_point())
+        (!flat).then(|| (self.moment / (3.0 * self.area2) * self.scale).to_point())
     }
 }
 
@@ -310,7 +315,8 @@ pub(crate) struct LaneReport {
 
 /// How [`LaneTweak::frame`] ended.
 pub(crate) enum LaneOutcome {
-    /// Some direction is beyond the range of the fast sine and cosine: use the plain path.
+    /// Some direction is beyond the range of the fast sine and cosine, or the frame's size
+    /// beyond the range of the stored units (see [`STORED_SIZE_RANGE`]): use the plain path.
     OutOfRange,
     /// Eq. 9 is singular.
     Singular,
@@ -543,6 +549,13 @@ impl LaneTweak {
         placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
+        // The walk's moments are cubic in the frame's size in stored units, which is about 1
+        // for frames between keys of like sizes, but not for keys of sizes far apart near the
+        // smaller key's end (keys of 10⁻¹³⁰ and 10⁴⁷, t = 10⁻¹³⁰: the moments underflowed).
+        let size = (1.0 - t).abs() * self.perimeter_a + t.abs() * self.perimeter_b;
+        if !(STORED_SIZE_RANGE.0..=STORED_SIZE_RANGE.1).contains(&size) {
+            return LaneOutcome::OutOfRange;
+        }
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
         let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
         let gap = Vec2::new(total(&sums.gx), total(&sums.gy));
