@@ -17,8 +17,8 @@
 
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, correspond_contours_pinned, correspond_open, AngleUnit, BendMeasure, ContourMatch,
-    CorrespondError, CorrespondOptions, PairBy, WorkModel, WorkParams,
+    correspond, correspond_contours_pinned, correspond_open, ContourMatch, CorrespondError,
+    CorrespondOptions, PairBy, WorkModel, WorkParams,
 };
 use shapeblend::{ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
@@ -75,11 +75,7 @@ fn polyline(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure>
 fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     let work = match args.work {
         WorkArg::Shapes | WorkArg::Auto => WorkParams::default(),
-        WorkArg::Limbs => WorkParams {
-            angle_unit: AngleUnit::Radians,
-            bend_measure: BendMeasure::TurningAngle,
-            ..WorkParams::default()
-        },
+        WorkArg::Limbs => WorkParams::default().limbs_variant(),
     };
     let model = match args.work {
         WorkArg::Auto => WorkModel::Auto,

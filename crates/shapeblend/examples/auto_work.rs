@@ -21,8 +21,8 @@ use std::time::Instant;
 
 use kurbo::{Affine, Point, Vec2};
 use shapeblend::correspond::{
-    correspond, correspond_by_index, AngleUnit, BendMeasure, CorrespondOptions, Correspondence,
-    Origin, StartSearch, WorkModel, WorkParams,
+    correspond, correspond_by_index, CorrespondOptions, Correspondence, Origin, StartSearch,
+    WorkModel, WorkParams,
 };
 use shapeblend::{Blend, BlendOptions, Closure, Ring};
 
@@ -36,11 +36,7 @@ fn shapes_opts(search: StartSearch) -> CorrespondOptions {
 }
 
 fn limbs_work() -> WorkParams {
-    WorkParams {
-        angle_unit: AngleUnit::Radians,
-        bend_measure: BendMeasure::TurningAngle,
-        ..WorkParams::default()
-    }
+    WorkParams::default().limbs_variant()
 }
 
 fn limbs_opts(search: StartSearch) -> CorrespondOptions {

@@ -7,9 +7,7 @@
 //! `shapes` (the default options), `limbs` (turning-angle bending in radians) or `auto`
 //! ([`WorkModel::Auto`]).
 
-use shapeblend::correspond::{
-    correspond, AngleUnit, BendMeasure, CorrespondOptions, WorkModel, WorkParams,
-};
+use shapeblend::correspond::{correspond, CorrespondOptions, WorkModel, WorkParams};
 
 #[path = "../benches/support/horses.rs"]
 mod horses;
@@ -29,11 +27,7 @@ fn main() {
     let b = resample(&h2, n, 2);
     let opts = match std::env::args().nth(3).as_deref() {
         Some("limbs") => CorrespondOptions {
-            work: WorkParams {
-                angle_unit: AngleUnit::Radians,
-                bend_measure: BendMeasure::TurningAngle,
-                ..WorkParams::default()
-            },
+            work: WorkParams::default().limbs_variant(),
             ..CorrespondOptions::default()
         },
         Some("auto") => CorrespondOptions {

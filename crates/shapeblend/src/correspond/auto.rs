@@ -11,8 +11,8 @@
 
 use kurbo::Point;
 
-use super::{correspond_given, AngleUnit, BendMeasure, CorrespondError, CorrespondOptions};
-use super::{Correspondence, WorkParams};
+use super::ring::perimeter;
+use super::{correspond_given, CorrespondError, CorrespondOptions, Correspondence};
 use crate::{Blend, BlendOptions, Closure, Ring};
 
 /// How [`correspond`](super::correspond) uses [`CorrespondOptions::work`].
@@ -68,21 +68,6 @@ pub fn blend_closure_score(a: &[Point], b: &[Point]) -> f64 {
     }
 }
 
-fn perimeter(ring: &[Point]) -> f64 {
-    (0..ring.len())
-        .map(|k| ring[k].distance(ring[(k + 1) % ring.len()]))
-        .sum()
-}
-
-/// The articulated variant of `work`.
-pub(super) fn limbs_variant(work: &WorkParams) -> WorkParams {
-    WorkParams {
-        angle_unit: AngleUnit::Radians,
-        bend_measure: BendMeasure::TurningAngle,
-        ..*work
-    }
-}
-
 /// [`WorkModel::Auto`].
 pub(super) fn correspond_auto(
     a: &[Point],
@@ -90,7 +75,7 @@ pub(super) fn correspond_auto(
     opts: &CorrespondOptions,
 ) -> Result<Correspondence, CorrespondError> {
     let given = correspond_given(a, b, opts)?;
-    let variant = limbs_variant(&opts.work);
+    let variant = opts.work.limbs_variant();
     if variant == opts.work {
         return Ok(given);
     }
@@ -154,7 +139,7 @@ mod tests {
     fn auto_with_the_articulated_constants_is_one_run_of_them() {
         let (a, b) = (ring(30), ring(37));
         let limbs = CorrespondOptions {
-            work: limbs_variant(&WorkParams::default()),
+            work: crate::correspond::WorkParams::default().limbs_variant(),
             ..CorrespondOptions::default()
         };
         let auto = CorrespondOptions {

@@ -116,21 +116,10 @@ pub fn correspond_contours_pinned(
         .into_iter()
         .map(|pair| match pair {
             ContourPair::Matched { a: i, b: j } => {
-                let own: Vec<(usize, usize)> = pins
-                    .iter()
-                    .filter(|p| p.0 == i)
-                    .map(|p| (p.1, p.2))
-                    .collect();
-                let with_pins;
-                let options = if own.is_empty() {
-                    &per_pair
-                } else {
-                    let mut o = per_pair.clone();
-                    o.pins.extend(own);
-                    with_pins = o;
-                    &with_pins
-                };
-                correspond(&a[i], &b[j], options)
+                let mut options = per_pair.clone();
+                let own = pins.iter().filter(|p| p.0 == i).map(|p| (p.1, p.2));
+                options.pins.extend(own);
+                correspond(&a[i], &b[j], &options)
                     .map(|correspondence| ContourMatch::Matched {
                         a: i,
                         b: j,

@@ -133,6 +133,24 @@ impl Default for WorkParams {
 }
 
 impl WorkParams {
+    /// The articulated variant of these constants: bending measured as the intrinsic blend
+    /// moves a corner ([`BendMeasure::TurningAngle`]), in [`AngleUnit::Radians`] (the CLI's
+    /// `--work limbs`; see `correspond/LIMBS.md`).
+    ///
+    /// ```
+    /// use shapeblend::correspond::{AngleUnit, BendMeasure, WorkParams};
+    /// let l = WorkParams::default().limbs_variant();
+    /// assert_eq!((l.angle_unit, l.bend_measure), (AngleUnit::Radians, BendMeasure::TurningAngle));
+    /// assert_eq!(l.k_s, WorkParams::default().k_s);
+    /// ```
+    pub fn limbs_variant(&self) -> WorkParams {
+        WorkParams {
+            angle_unit: AngleUnit::Radians,
+            bend_measure: BendMeasure::TurningAngle,
+            ..*self
+        }
+    }
+
     /// Checks every constant against its domain.
     pub fn validate(&self) -> Result<(), CorrespondError> {
         let check = |name, value: f64, ok: bool, expected| {
