@@ -316,7 +316,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let a = read_key(&cmd.a, &read)?;
     let b = read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let matched = crate::matching::match_keys_with_distances(&a, &b, &cmd.blend)?;
+    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     let pairs = matched.pairs;
     let vertices: usize = pairs.iter().map(pair_len).sum();
     let panels = if cmd.io.compare.is_some() { 2 } else { 1 };

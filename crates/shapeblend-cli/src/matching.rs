@@ -252,21 +252,9 @@ fn pair_by(args: &BlendArgs) -> PairBy {
     }
 }
 
-/// Match two keys as the flags say, for a command that blends with [`BlendArgs::options`] alone:
-/// `--distance C:I,J` is refused (a usage error), since those pairs are in
-/// [`Matched::distances`]; [`match_keys_with_distances`] takes them.
-pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
-    if let Some(d) = args.distances.iter().find(|d| d.contour.is_some()) {
-        return Err(Failure::usage(format!(
-            "--distance {d}: this command does not take distances on one contour (C:I,J); use I,J, which applies to every matched closed contour"
-        )));
-    }
-    match_keys_with_distances(a, b, args)
-}
-
 /// Match two keys as the flags say; `--distance C:I,J` is checked and its pairs put in
 /// [`Matched::distances`], for the caller to add to the options of their contour.
-pub fn match_keys_with_distances(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
+pub fn match_keys(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure> {
     let mut m = match_contours(a, b, args)?;
     m.distances = contour_distances(a, b, &args.distances, &m)?;
     Ok(m)

@@ -887,7 +887,7 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
     let a = keys::read_key(&cmd.a, &read)?;
     let b = keys::read_key(&cmd.b, &read)?;
     let context = format!("{}, {}", a.name, b.name);
-    let matched = crate::matching::match_keys_with_distances(&a, &b, &cmd.blend)?;
+    let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     for note in &matched.notes {
         eprintln!("shapeblend: note: {note}");
     }
