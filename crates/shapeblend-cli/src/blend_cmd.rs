@@ -150,21 +150,8 @@ pub fn shape_blend(
     distances: &[Vec<(usize, usize)>],
     context: &str,
 ) -> Result<ShapeBlend, Failure> {
-    let blend = if distances.iter().all(Vec::is_empty) {
-        ShapeBlend::from_pairs_with_open(pairs, options, open)
-    } else {
-        ShapeBlend::from_pairs_by_contour(
-            pairs,
-            |k| {
-                let mut o = options.clone();
-                o.distances
-                    .extend(distances.get(k).into_iter().flatten().copied());
-                o
-            },
-            open,
-        )
-    };
-    blend.map_err(|e| from_lib(context, e))
+    let closed = |k| crate::matching::with_contour_distances(options, distances, k);
+    ShapeBlend::from_pairs_by_contour(pairs, closed, open).map_err(|e| from_lib(context, e))
 }
 
 /// The frames of `pairs` blended by `method` with the other settings of `options` (for rings,

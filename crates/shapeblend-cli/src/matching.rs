@@ -20,7 +20,7 @@ use shapeblend::correspond::{
     correspond, correspond_contours_pinned, correspond_open, ContourMatch, CorrespondError,
     CorrespondOptions, PairBy, WorkModel, WorkParams,
 };
-use shapeblend::{ContourPair, Outline, Polyline, Ring};
+use shapeblend::{BlendOptions, ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
 
 use crate::fail::{from_correspond, from_lib, Failure};
@@ -250,6 +250,19 @@ fn pair_by(args: &BlendArgs) -> PairBy {
         PairByArg::Area => PairBy::AreaAndPosition,
         PairByArg::Order => PairBy::Order,
     }
+}
+
+/// `options` with the distance pairs of `--distance C:I,J` on contour `k` added
+/// (`distances` as in [`Matched::distances`]; none beyond its end).
+pub fn with_contour_distances(
+    options: &BlendOptions,
+    distances: &[Vec<(usize, usize)>],
+    k: usize,
+) -> BlendOptions {
+    let mut o = options.clone();
+    o.distances
+        .extend(distances.get(k).into_iter().flatten().copied());
+    o
 }
 
 /// Match two keys as the flags say; `--distance C:I,J` is checked and its pairs put in

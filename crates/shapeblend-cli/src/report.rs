@@ -200,10 +200,7 @@ fn measure_capped(
     max_pair_tests: u64,
 ) -> Result<MethodReport, Failure> {
     let blend = ShapeBlend::new_by_contour(a, b, |k| {
-        let mut o = options.clone();
-        o.distances
-            .extend(distances.get(k).into_iter().flatten().copied());
-        o
+        crate::matching::with_contour_distances(options, distances, k)
     });
     let blend = blend.map_err(|e| from_lib(context, e))?;
     let contours: Vec<&Blend> = blend.contours().collect();
