@@ -161,18 +161,15 @@ pub fn parse_pair(s: &str) -> Result<(usize, usize), String> {
 
 /// `I,J` or `C:I,J`.
 pub fn parse_distance(s: &str) -> Result<DistanceArg, String> {
+    let usage = || format!("'{s}': a distance is I,J (two vertex indices) or C:I,J (on contour C)");
     match s.split_once(':') {
         None => Ok(DistanceArg {
             contour: None,
-            vertices: parse_pair(s).map_err(|_| {
-                format!("'{s}': a distance is I,J (two vertex indices) or C:I,J (on contour C)")
-            })?,
+            vertices: parse_pair(s).map_err(|_| usage())?,
         }),
         Some((c, ij)) => {
             let contour = contour_index(c, "a distance's contour")?;
-            let (i, j) = ij.split_once(',').ok_or_else(|| {
-                format!("'{s}': a distance is I,J (two vertex indices) or C:I,J (on contour C)")
-            })?;
+            let (i, j) = ij.split_once(',').ok_or_else(usage)?;
             Ok(DistanceArg {
                 contour: Some(contour),
                 vertices: (index(i, "a vertex")?, index(j, "a vertex")?),
@@ -241,16 +238,19 @@ impl BlendArgs {
     }
 }
 
-fn contour_index(s: &str, what: &str) -> Result<usize, String> {
+/// `s` as an index of a `kind` (vertex, contour); `what` names it in the message.
+fn index_of(s: &str, what: &str, kind: &str) -> Result<usize, String> {
     s.trim()
         .parse::<usize>()
-        .map_err(|_| format!("{what} must be a contour index (0, 1, 2, …), got '{s}'"))
+        .map_err(|_| format!("{what} must be a {kind} index (0, 1, 2, …), got '{s}'"))
+}
+
+fn contour_index(s: &str, what: &str) -> Result<usize, String> {
+    index_of(s, what, "contour")
 }
 
 fn index(s: &str, what: &str) -> Result<usize, String> {
-    s.trim()
-        .parse::<usize>()
-        .map_err(|_| format!("{what} must be a vertex index (0, 1, 2, …), got '{s}'"))
+    index_of(s, what, "vertex")
 }
 
 /// `vertex:K`, `centroid` or `mean`.
