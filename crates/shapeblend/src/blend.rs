@@ -537,9 +537,10 @@ impl Blend {
     }
 
     /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]), looking `ahead`
-    /// to the next frame of a sequence when asked (see [`LaneTweak::frame`]); `None` when
-    /// some direction is beyond the range of its sine and cosine (the plain path then
-    /// computes it).
+    /// to the next frame of a sequence when asked (see [`LaneTweak::frame`]); `None` when the
+    /// kernel does not take the frame ([`LaneOutcome::OutOfRange`]: a direction beyond the
+    /// range of its sine and cosine, or a frame beyond the range of its stored units), and
+    /// the plain path then computes it.
     fn lane_frame(
         &self,
         lanes: &LaneTweak,
