@@ -26,7 +26,7 @@ use shapeblend::correspond::{
 };
 use shapeblend::{Blend, BlendOptions, Closure, Ring};
 
-use rings::{data_path, perimeter, random_ring, transformed_copy};
+use rings::{perimeter, random_ring, silhouette, silhouette_at, transformed_copy};
 
 fn shapes_opts(search: StartSearch) -> CorrespondOptions {
     CorrespondOptions {
@@ -128,6 +128,25 @@ fn picks(cs: &Correspondence, cl: &Correspondence) -> Picks {
     }
 }
 
+/// The matchings every table compares: shapes, limbs, the four rules' picks `p` between them,
+/// and the library's `WorkModel::Auto`.
+fn candidates<'a>(
+    cs: &'a Correspondence,
+    cl: &'a Correspondence,
+    ca: &'a Correspondence,
+    p: &Picks,
+) -> [&'a Correspondence; 7] {
+    [
+        cs,
+        cl,
+        pick(p.gap, cs, cl),
+        pick(p.tweak, cs, cl),
+        pick(p.cross, cs, cl),
+        pick(p.gap || p.cross, cs, cl),
+        ca,
+    ]
+}
+
 fn pick<'a>(limbs: bool, s: &'a Correspondence, l: &'a Correspondence) -> &'a Correspondence {
     if limbs {
         l
@@ -184,15 +203,7 @@ fn limb_table(pin1: bool) {
         let cl = correspond(&a, &b, &with_pins(limbs_opts(StartSearch::Fast))).expect("valid");
         let ca = correspond(&a, &b, &with_pins(auto_opts(StartSearch::Fast))).expect("valid");
         let p = picks(&cs, &cl);
-        let chosen = [
-            &cs,
-            &cl,
-            pick(p.gap, &cs, &cl),
-            pick(p.tweak, &cs, &cl),
-            pick(p.cross, &cs, &cl),
-            pick(p.gap || p.cross, &cs, &cl),
-            &ca,
-        ];
+        let chosen = candidates(&cs, &cl, &ca, &p);
         let m: Vec<f64> = chosen
             .iter()
             .map(|c| limbs::matched_fraction(c, &b, shift))
@@ -241,21 +252,6 @@ fn limb_table(pin1: bool) {
 }
 
 // ---------- the copy tests of tests/correspond.rs ----------
-
-fn silhouette_at(path: &str) -> Vec<Point> {
-    let text = std::fs::read_to_string(path).expect("data file");
-    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-    json["contours"][0]
-        .as_array()
-        .expect("a contour")
-        .iter()
-        .map(|p| Point::new(p[0].as_f64().expect("x"), p[1].as_f64().expect("y")))
-        .collect()
-}
-
-fn silhouette(name: &str) -> Vec<Point> {
-    silhouette_at(&data_path(name))
-}
 
 /// Largest distance of a pair from the copy's undone partner, over the perimeter.
 fn copy_error(ring: &[Point], c: &Correspondence, undo: Affine) -> f64 {
@@ -308,15 +304,7 @@ fn copy_table() {
         let cl = correspond(ring, &copy, &limbs_opts(*search)).expect("valid");
         let ca = correspond(ring, &copy, &auto_opts(*search)).expect("valid");
         let p = picks(&cs, &cl);
-        let chosen = [
-            &cs,
-            &cl,
-            pick(p.gap, &cs, &cl),
-            pick(p.tweak, &cs, &cl),
-            pick(p.cross, &cs, &cl),
-            pick(p.gap || p.cross, &cs, &cl),
-            &ca,
-        ];
+        let chosen = candidates(&cs, &cl, &ca, &p);
         print!("| {name} |");
         for (k, c) in chosen.iter().enumerate() {
             let e = copy_error(ring, c, similarity.inverse());

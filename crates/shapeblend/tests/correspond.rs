@@ -4,7 +4,7 @@ mod common;
 
 use std::time::{Duration, Instant};
 
-use common::rings::{data_path, perimeter, random_ring, transformed_copy};
+use common::rings::{data_path, perimeter, random_ring, silhouette, transformed_copy};
 use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
@@ -13,18 +13,6 @@ use shapeblend::correspond::{
 };
 
 // ---------- data ----------
-
-/// The first contour of a silhouette JSON file.
-fn silhouette(name: &str) -> Vec<Point> {
-    let text = std::fs::read_to_string(data_path(name)).expect("test data file");
-    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-    json["contours"][0]
-        .as_array()
-        .expect("a contour")
-        .iter()
-        .map(|p| Point::new(p[0].as_f64().expect("x"), p[1].as_f64().expect("y")))
-        .collect()
-}
 
 /// The largest subpath of an MDI icon, flattened.
 fn icon_outer(name: &str) -> Vec<Point> {

@@ -10,6 +10,23 @@ pub fn data_path(name: &str) -> String {
     format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The first contour of a silhouette JSON file at `path`.
+pub fn silhouette_at(path: &str) -> Vec<Point> {
+    let text = std::fs::read_to_string(path).expect("test data file");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    json["contours"][0]
+        .as_array()
+        .expect("a contour")
+        .iter()
+        .map(|p| Point::new(p[0].as_f64().expect("x"), p[1].as_f64().expect("y")))
+        .collect()
+}
+
+/// The first contour of the silhouette `name` of the test data.
+pub fn silhouette(name: &str) -> Vec<Point> {
+    silhouette_at(&data_path(name))
+}
+
 /// The perimeter of a closed ring.
 pub fn perimeter(ring: &[Point]) -> f64 {
     (0..ring.len())
