@@ -5,9 +5,9 @@
 //! any way; the walk `P_{i+1} = P_i + L_i·d_i` (eq. 18) is a prefix sum, one long chain of
 //! dependent additions. Both split the same way: deal the `n` edges into [`LANES`] lanes of
 //! `m = ⌈n/8⌉` consecutive edges (lane `j` holds edges `j·m … j·m + m − 1`; the last lanes
-//! are padded with edges of length and weight zero) and store them row by row, so that row
-//! `k` holds edge `k` of every lane. A row is one SIMD vector (AVX-512) or two (AVX2), and
-//! each lane's walk is a chain of its own.
+//! are padded with edges of direction zero, which add nothing) and store them row by row,
+//! so that row `k` holds edge `k` of every lane. A row is one SIMD vector (AVX-512) or two
+//! (AVX2), and each lane's walk is a chain of its own.
 //!
 //! 1. **Directions, lengths and sums.** For every edge `α_i = α̃_Ai + t·(ρ_i + σ)`
 //!    (eq. 3–4 with eq. 8; `σ` is the frame spin rate of the placement, folded into `ρ_i`),
@@ -31,6 +31,19 @@
 //!    the spin, section 3) and the anchor is not `P_0`, the anchor follows from the sums,
 //!    and a last pass moves the vertices into place. Other angle lines take the vertices
 //!    unplaced, and [`crate::placement`] places them as after the plain walk.
+//!
+//! **The weights are folded into the data.** With `u_i = √w_i` (the scaled weight of
+//! eq. 7), the kernel keeps every direction as `u_i·d_i` and every length as `L/u_i`. Then
+//! eq. 10–12 are `Σ (u_i cos α_i)²`, …, eq. 13–14 are `Σ (L̄_i/u_i)·(u_i cos α_i)`, …,
+//! eq. 17 over `u_i` is `S_i/u_i = μ·(u_i·d_i)`, whose ratio to `L̄_i/u_i` is that of `S_i`
+//! to `L̄_i`, and the edge of eq. 18 is `(L_i/u_i)·(u_i·d_i)`. So step 1 reads no weight
+//! and multiplies by none, and the walk reads `u_i` only for `|S_i|` (a diagnostic). Every
+//! `u_i ≥ 10⁻⁴` (eq. 7's `L_tol`), so no stored length is magnified beyond `10⁴`.
+//!
+//! **Folds.** The walk keeps each lane's shortest closed length (one `min` a row) rather
+//! than a count; the pads' lengths are positive. Only when the shortest is not positive, or
+//! a lane ends at a point that is not finite (a NaN length), a scan with the walk's own
+//! arithmetic ([`non_positive_lengths`]) counts the folded edges and finds the first.
 //!
 //! Lengths are stored divided by a power of two near the keys' perimeter, so that the
 //! moments (cubic in the size) neither overflow for huge shapes nor underflow for tiny
@@ -68,14 +81,15 @@ pub(crate) struct LaneTweak {
     da: PageSlot,
     /// `ρ_i + σ = α̃_Bi − α̃_Ai + σ`.
     rot: PageSlot,
-    /// `L_Ai / scale`.
+    /// `L_Ai / (scale·u_i)`.
     la: PageSlot,
-    /// `(L_Bi − L_Ai) / scale`.
+    /// `(L_Bi − L_Ai) / (scale·u_i)`.
     dl: PageSlot,
-    /// Scaled weights `L_ABi² / max L_AB²` (eq. 7).
-    w: PageSlot,
-    /// The directions at `K` reference times `(2j + 1)/(2K)`, for step 1 without range
-    /// reduction (see [`MAX_REFERENCES`]).
+    /// `u_i = L_ABi / max L_AB`, the square roots of the scaled weights of eq. 7 (see
+    /// [`LaneTweak::new`]; pads: 0).
+    u: PageSlot,
+    /// The directions at `K` reference times `(2j + 1)/(2K)`, times `u_i`, for step 1
+    /// without range reduction (see [`MAX_REFERENCES`]).
     references: Vec<Reference>,
     /// `max |ρ_i + σ|`, how fast the fastest direction turns with `t` (NaN if some rate is).
     max_rate: f64,
@@ -93,7 +107,7 @@ enum Slot {
     Rot,
     La,
     Dl,
-    W,
+    U,
     C,
     S,
     StepC,
@@ -340,7 +354,12 @@ pub(crate) enum Placing<F> {
 impl LaneTweak {
     /// Deal the keys' lengths `la`, `lb`, unwrapped directions `da`, `db`, the weights of
     /// `tweak` and the frame spin rate `spin_rate` (the frame at `t` is turned by
-    /// `t·spin_rate`) into lanes; `None` for an empty ring or lengths that are not finite.
+    /// `t·spin_rate`) into lanes; `None` for an empty ring, lengths that are not finite or
+    /// a weight that is not positive (eq. 7 gives none).
+    ///
+    /// Lengths are stored over `u_i = √w_i` and directions (the references', and those
+    /// every pass computes) times `u_i`, so that no pass reads the weights (see the
+    /// [module docs](self)).
     pub(crate) fn new(
         la: &[f64],
         lb: &[f64],
@@ -364,7 +383,7 @@ impl LaneTweak {
             rot: PageSlot::zeros(m * LANES, Slot::Rot),
             la: PageSlot::zeros(m * LANES, Slot::La),
             dl: PageSlot::zeros(m * LANES, Slot::Dl),
-            w: PageSlot::zeros(m * LANES, Slot::W),
+            u: PageSlot::zeros(m * LANES, Slot::U),
             references: Vec::new(),
             max_rate: 0.0,
             perimeter_a: la.iter().map(|l| l.abs() * inv).sum(),
@@ -372,11 +391,22 @@ impl LaneTweak {
         };
         for (i, w) in tweak.scaled_weights().enumerate().take(n) {
             let r = (i % m) * LANES + i / m;
+            // Eq. 7 gives every edge a weight of at least L_tol² / max L_AB² = 10⁻⁸ (see
+            // `EdgeTweak`); a ring without one takes the plain path.
+            let u = w.sqrt();
+            if !(u > 0.0 && u.is_finite()) {
+                return None;
+            }
             plan.da[r] = da[i];
             plan.rot[r] = (db[i] - da[i]) + spin_rate;
-            plan.la[r] = la[i] * inv;
-            plan.dl[r] = (lb[i] - la[i]) * inv;
-            plan.w[r] = w;
+            plan.la[r] = la[i] * inv / u;
+            plan.dl[r] = (lb[i] - la[i]) * inv / u;
+            plan.u[r] = u;
+        }
+        // Pads: direction 0 and a positive length, so that a pad's edge is 0 and its length
+        // never looks like a fold (the walk tracks the shortest length).
+        for i in n..m * LANES {
+            plan.la[(i % m) * LANES + i / m] = 1.0;
         }
         // NaN stays NaN (then no frame uses the references).
         plan.max_rate = plan.rot.iter().fold(0.0, |max: f64, r| {
@@ -403,17 +433,19 @@ impl LaneTweak {
                     PageSlot::zeros(m * LANES, Slot::RefC),
                     PageSlot::zeros(m * LANES, Slot::RefS),
                 );
-                // Eq. 3–4 with eq. 8 at t_r (pads: direction (1, 0)), by step 1 of a frame,
-                // or by the library when some angle is beyond its range.
-                let (da, rot) = (&plan.da, &plan.rot);
-                let (la, dl, w) = (&plan.la, &plan.dl, &plan.w);
-                if directions_and_sums((da, rot, rot), la, dl, w, (at, 0.0), &mut c, &mut s).far {
-                    for ((c, s), (da, rot)) in c
+                // Eq. 3–4 with eq. 8 at t_r, times u_i (pads: 0), by step 1 of a frame, or
+                // by the library when some angle is beyond its range.
+                let rows = (&plan.da[..], &plan.rot[..], &plan.u[..]);
+                let (la, dl) = (&plan.la, &plan.dl);
+                if directions_and_sums(rows, la, dl, (at, 0.0), &mut c, &mut s).far {
+                    let (da, rot, u) = rows;
+                    for ((c, s), ((da, rot), u)) in c
                         .iter_mut()
                         .zip(s.iter_mut())
-                        .zip(da.iter().zip(rot.iter()))
+                        .zip(da.iter().zip(rot).zip(u))
                     {
-                        (*s, *c) = (at * rot + da).sin_cos();
+                        let (sin, cos) = (at * rot + da).sin_cos();
+                        (*c, *s) = (u * cos, u * sin);
                     }
                 }
                 Reference { at, c, s }
@@ -459,19 +491,11 @@ impl LaneTweak {
         let sums = match self.reference_for(t) {
             Some(r) => {
                 let rows = (&r.c[..], &r.s[..], &self.rot[..]);
-                reference_directions_and_sums(
-                    rows,
-                    &self.la,
-                    &self.dl,
-                    &self.w,
-                    (t, t - r.at),
-                    c,
-                    s,
-                )
+                reference_directions_and_sums(rows, &self.la, &self.dl, (t, t - r.at), c, s)
             }
             None => {
-                let rows = (&self.da[..], &self.rot[..], &self.rot[..]);
-                directions_and_sums(rows, &self.la, &self.dl, &self.w, (t, 0.0), c, s)
+                let rows = (&self.da[..], &self.rot[..], &self.u[..]);
+                directions_and_sums(rows, &self.la, &self.dl, (t, 0.0), c, s)
             }
         };
         if sums.far {
@@ -527,7 +551,6 @@ impl LaneTweak {
                     (&steps.c, &steps.s, &steps.c),
                     &self.la,
                     &self.dl,
-                    &self.w,
                     (t, 0.0),
                     &mut scratch.c,
                     &mut scratch.s,
@@ -605,7 +628,7 @@ impl LaneTweak {
         let lanes = walk_rows(
             &self.la,
             &self.dl,
-            &self.w,
+            &self.u,
             &mut scratch.c,
             &mut scratch.s,
             steps,
@@ -628,18 +651,22 @@ impl LaneTweak {
                 max_relative = r;
             }
         }
-        // Every pad has length exactly zero, so it is counted once.
-        let pads = self.m * LANES - self.n;
-        let non_positive = (lanes.non_positive.iter().sum::<f64>() as usize).saturating_sub(pads);
-        if non_positive > 0 && ahead.is_some() {
-            // The directions of this frame are gone (turned ahead).
-            scratch.directions_at = None;
-            scratch.ahead = None;
-            return LaneOutcome::Recompute;
-        }
-        let first_non_positive = (non_positive > 0)
-            .then(|| self.first_non_positive(scratch, t, mu))
-            .flatten();
+        // A length that is not positive makes the shortest so (or, NaN, the lane's end NaN):
+        // only then are the edges counted, by a scan of the same arithmetic.
+        let shortest = lanes.shortest.iter().copied().fold(f64::INFINITY, f64::min);
+        let ends = lanes.end.0.iter().chain(&lanes.end.1);
+        let (non_positive, first_non_positive) =
+            if shortest > 0.0 && ends.into_iter().all(|x| x.is_finite()) {
+                (0, None)
+            } else if ahead.is_some() {
+                // The directions of this frame are gone (turned ahead).
+                scratch.directions_at = None;
+                scratch.ahead = None;
+                return LaneOutcome::Recompute;
+            } else {
+                let rows = (&self.la[..], &self.dl[..], &scratch.c[..], &scratch.s[..]);
+                non_positive_lengths(rows, (t, mu), self.n)
+            };
         // Step 4.
         let scale = self.scale;
         let max_change = lanes.max_change.iter().copied().fold(0.0, f64::max);
@@ -667,17 +694,6 @@ impl LaneTweak {
             non_positive,
             first_non_positive,
             placed,
-        })
-    }
-
-    /// The first edge, in ring order, whose closed length is not positive (rare: a scan).
-    fn first_non_positive(&self, scratch: &LaneScratch, t: f64, mu: (f64, f64)) -> Option<usize> {
-        (0..self.n).find(|&i| {
-            let r = (i % self.m) * LANES + i / self.m;
-            let lbar = self.la[r] + t * self.dl[r];
-            let s = self.w[r] * (mu.0 * scratch.c[r] + mu.1 * scratch.s[r]);
-            let length = lbar + s;
-            length.is_nan() || length <= 0.0
         })
     }
 }
@@ -723,14 +739,14 @@ impl DirectionSums {
         }
     }
 
-    /// Add edge `j` of a row: weight `w`, interpolated length `lbar`, direction `(c, s)`.
+    /// Add edge `j` of a row: interpolated length `lbar = L̄_i/u_i`, direction
+    /// `(c, s) = u_i·d_i` (see [`LaneTweak::new`]).
     #[inline(always)]
-    fn add<const FMA: bool>(&mut self, j: usize, w: f64, lbar: f64, c: f64, s: f64) {
-        let (wc, ws) = (w * c, w * s);
-        self.e[j] = madd::<FMA>(wc, c, self.e[j]); // eq. 10
-        self.f[j] = madd::<FMA>(wc, s, self.f[j]); // eq. 11
-        self.g[j] = madd::<FMA>(ws, s, self.g[j]); // eq. 12
-        self.gx[j] = madd::<FMA>(lbar, c, self.gx[j]); // eq. 13–14, halved
+    fn add<const FMA: bool>(&mut self, j: usize, lbar: f64, c: f64, s: f64) {
+        self.e[j] = madd::<FMA>(c, c, self.e[j]); // eq. 10: w_i cos² α_i = (u_i cos α_i)²
+        self.f[j] = madd::<FMA>(c, s, self.f[j]); // eq. 11
+        self.g[j] = madd::<FMA>(s, s, self.g[j]); // eq. 12
+        self.gx[j] = madd::<FMA>(lbar, c, self.gx[j]); // eq. 13–14, halved: L̄_i cos α_i
         self.gy[j] = madd::<FMA>(lbar, s, self.gy[j]);
     }
 }
@@ -768,7 +784,6 @@ macro_rules! step_one_variant {
                 rows: (&[f64], &[f64], &[f64]),
                 la: &[f64],
                 dl: &[f64],
-                w: &[f64],
                 t: (f64, f64),
                 c: &mut [f64],
                 s: &mut [f64],
@@ -778,8 +793,8 @@ macro_rules! step_one_variant {
 }
 
 step_one_variant!(
-    /// Step 1 over all rows: directions into `c`, `s` from the angles, `rows = (α̃_A, ρ + σ, _)`
-    /// at `t.0`; per-lane sums of eq. 10–14.
+    /// Step 1 over all rows: directions into `c`, `s` from the angles,
+    /// `rows = (α̃_A, ρ + σ, u)` at `t.0`; per-lane sums of eq. 10–14.
     directions_and_sums, from: from::ANGLES
 );
 step_one_variant!(
@@ -804,10 +819,12 @@ mod from {
     pub(super) const REFERENCE: u8 = 2;
 }
 
-/// The body of step 1, with or without fused multiply-adds: directions into `c`, `s` from
+/// The body of step 1, with or without fused multiply-adds: directions (times `u_i`, as
+/// everywhere in the kernel: see [`LaneTweak::new`]) into `c`, `s` from
 ///
-/// * `FROM = from::ANGLES` ([`directions_and_sums`]): `(p, q) = (α̃_A, ρ + σ)`, the sine and
-///   cosine of `t·q + p` (eq. 3–4 with eq. 8; `far` when some angle is beyond their range);
+/// * `FROM = from::ANGLES` ([`directions_and_sums`]): `(p, q, r) = (α̃_A, ρ + σ, u)`, the sine
+///   and cosine of `t·q + p` times `r` (eq. 3–4 with eq. 8; `far` when some angle is beyond
+///   their range);
 /// * `from::TURNED` ([`turned_directions_and_sums`]): `(p, q)` the steps' cosines and sines,
 ///   the directions in `c`, `s` turned by them;
 /// * `from::REFERENCE` ([`reference_directions_and_sums`]): `(p, q)` a reference's
@@ -815,15 +832,14 @@ mod from {
 ///   (`|dt·r| ≤ π/4`: no range reduction, quadrant or range check, 14 of 39 vector
 ///   operations a row, for a complex multiplication, 4);
 ///
-/// then the sums of eq. 10–14 at `t`. `r` and `dt` are unused but for `from::REFERENCE`
-/// (any slice of the row count will do).
+/// then the sums of eq. 10–14 at `t`. `r` is unused for `from::TURNED` (any slice of the row
+/// count will do), and `dt` but for `from::REFERENCE`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn direction_pass_body<const FMA: bool, const FROM: u8>(
     (p, q, r): (&[f64], &[f64], &[f64]),
     la: &[f64],
     dl: &[f64],
-    w: &[f64],
     (t, dt): (f64, f64),
     c: &mut [f64],
     s: &mut [f64],
@@ -833,13 +849,12 @@ fn direction_pass_body<const FMA: bool, const FROM: u8>(
     let (r, _) = r.as_chunks::<LANES>();
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
-    let (w, _) = w.as_chunks::<LANES>();
     let (c, _) = c.as_chunks_mut::<LANES>();
     let (s, _) = s.as_chunks_mut::<LANES>();
     let mut sums = DirectionSums::new();
     let mut far = [0.0_f64; LANES];
-    let rows = p.iter().zip(q).zip(r).zip(la).zip(dl).zip(w);
-    for ((((((p, q), r), la), dl), w), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
+    let rows = p.iter().zip(q).zip(r).zip(la).zip(dl);
+    for (((((p, q), r), la), dl), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
             let (sn, cs) = match FROM {
                 from::TURNED => turn::<FMA>(c[j], s[j], p[j], q[j]),
@@ -857,17 +872,18 @@ fn direction_pass_body<const FMA: bool, const FROM: u8>(
                     // Eq. 3–4 with eq. 8.
                     let x = madd::<FMA>(t, q[j], p[j]);
                     far[j] = if trig::in_fast_range(x) { far[j] } else { 1.0 };
-                    if FMA {
+                    let (sin, cos) = if FMA {
                         trig::sin_cos_fused(x)
                     } else {
                         trig::sin_cos_reduced(x)
-                    }
+                    };
+                    (r[j] * sin, r[j] * cos)
                 }
             };
-            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
+            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5, over u_i
             c[j] = cs;
             s[j] = sn;
-            sums.add::<FMA>(j, w[j], lbar, cs, sn);
+            sums.add::<FMA>(j, lbar, cs, sn);
         }
     }
     sums.far = far.iter().any(|&f| f != 0.0);
@@ -882,8 +898,12 @@ struct LaneWalk {
     /// The largest `|S_i| / |L̄_i|` as a fraction, so that no edge divides.
     rel_num: [f64; LANES],
     rel_den: [f64; LANES],
+    /// The largest `|S_i|`.
     max_change: [f64; LANES],
-    non_positive: [f64; LANES],
+    /// The shortest closed length over `u_i` (the pads' are positive).
+    shortest: [f64; LANES],
+    /// Where the lanes end (not finite once a length is not).
+    end: ([f64; LANES], [f64; LANES]),
     /// Step 1 of the next frame, when the walk turned the directions ahead.
     ahead: DirectionSums,
 }
@@ -897,7 +917,7 @@ macro_rules! walk_variant {
             fn $name(
                 la: &[f64],
                 dl: &[f64],
-                w: &[f64],
+                u: &[f64],
                 c: &mut [f64],
                 s: &mut [f64],
                 steps: (&[f64], &[f64]),
@@ -931,7 +951,8 @@ walk_variant!(
     walk_placed_turning_ahead, ahead: true, placed: true
 );
 
-/// The body of the walks: the edges' rows `la`, `dl`, `w` and directions `c`, `s` (with
+/// The body of the walks: the edges' rows `la`, `dl` and directions `c`, `s` (all over or
+/// times `u_i`: see [`LaneTweak::new`]; with
 /// `AHEAD`, turned by `steps` once used, and step 1 summed at `t.1`; else `steps` and `t.1`
 /// are unused), the frame at `t.0` with multipliers `mu`, the lanes' starts; the vertices
 /// written into `out` as they are, with the area moments, or with `PLACED` as
@@ -941,7 +962,7 @@ walk_variant!(
 fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     la: &[f64],
     dl: &[f64],
-    w: &[f64],
+    u: &[f64],
     c: &mut [f64],
     s: &mut [f64],
     (sc, ss): (&[f64], &[f64]),
@@ -953,7 +974,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
 ) -> LaneWalk {
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
-    let (w, _) = w.as_chunks::<LANES>();
+    let (u, _) = u.as_chunks::<LANES>();
     let (c, _) = c.as_chunks_mut::<LANES>();
     let (s, _) = s.as_chunks_mut::<LANES>();
     let (sc, _) = sc.as_chunks::<LANES>();
@@ -962,7 +983,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     // One entry per row in every buffer (checked once here, so that the loop below needs no
     // bounds checks; not reached otherwise).
     let [o0, o1, o2, o3, o4, o5, o6, o7] = out;
-    for len in [dl.len(), w.len(), c.len(), s.len()] {
+    for len in [dl.len(), u.len(), c.len(), s.len()] {
         assert_eq!(len, m);
     }
     if AHEAD {
@@ -976,7 +997,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
     let zero = [0.0; LANES];
     let (mut area2, mut moment_x, mut moment_y) = (zero, zero, zero);
     let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
-    let (mut max_change, mut non_positive) = (zero, zero);
+    let (mut max_change, mut shortest) = (zero, [f64::INFINITY; LANES]);
     let mut ahead = DirectionSums::new();
     // The vertices as written: real units, and in place when the translation is known
     // (computed in the walk's loop below, which the compiler keeps in vectors).
@@ -988,7 +1009,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
         }
     }
     for k in 0..m {
-        let (la, dl, w, c, s) = (&la[k], &dl[k], &w[k], &mut c[k], &mut s[k]);
+        let (la, dl, u, c, s) = (&la[k], &dl[k], &u[k], &mut c[k], &mut s[k]);
         for (o, j) in [
             &mut *o0, &mut *o1, &mut *o2, &mut *o3, &mut *o4, &mut *o5, &mut *o6, &mut *o7,
         ]
@@ -998,12 +1019,14 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
             o[k] = Point::new(qx[j], qy[j]);
         }
         for j in 0..LANES {
+            // u_i·d_i, L̄_i/u_i (eq. 5), S_i/u_i = u_i·(μ₁ cos α_i + μ₂ sin α_i) (eq. 17)
+            // and L_i/u_i: the ratio of S_i to L̄_i and the sign of L_i are as they are.
             let (cj, sj) = (c[j], s[j]);
-            let lbar = madd::<FMA>(t, dl[j], la[j]); // eq. 5
-            let tweak = w[j] * madd::<FMA>(mu1, cj, mu2 * sj); // eq. 17
+            let lbar = madd::<FMA>(t, dl[j], la[j]);
+            let tweak = madd::<FMA>(mu1, cj, mu2 * sj);
             let length = lbar + tweak;
             let (x, y) = (px[j], py[j]);
-            // Eq. 18.
+            // Eq. 18: L_i·d_i = (L_i/u_i)·(u_i·d_i).
             let (nx, ny) = (madd::<FMA>(length, cj, x), madd::<FMA>(length, sj, y));
             if !PLACED {
                 let cross = x * ny - y * nx;
@@ -1020,11 +1043,16 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
             };
             rel_num[j] = num;
             rel_den[j] = den;
-            max_change[j] = if a > max_change[j] { a } else { max_change[j] };
-            non_positive[j] = if length > 0.0 {
-                non_positive[j]
+            let change = a * u[j]; // |S_i|
+            max_change[j] = if change > max_change[j] {
+                change
             } else {
-                non_positive[j] + 1.0
+                max_change[j]
+            };
+            shortest[j] = if length < shortest[j] {
+                length
+            } else {
+                shortest[j]
             };
             px[j] = nx;
             py[j] = ny;
@@ -1041,7 +1069,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
                 let (sn, cs) = turn::<FMA>(cj, sj, sc[k][j], ss[k][j]);
                 c[j] = cs;
                 s[j] = sn;
-                ahead.add::<FMA>(j, w[j], madd::<FMA>(t_next, dl[j], la[j]), cs, sn);
+                ahead.add::<FMA>(j, madd::<FMA>(t_next, dl[j], la[j]), cs, sn);
             }
         }
     }
@@ -1052,7 +1080,8 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
         rel_num,
         rel_den,
         max_change,
-        non_positive,
+        shortest,
+        end: (px, py),
         ahead,
     }
 }
@@ -1071,6 +1100,40 @@ fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift
             madd::<FMA>(p.y, scale, shift.y),
         );
     }
+}
+
+lane_kernel! {
+    /// The edges of the `n` whose closed length at `t` with multipliers `mu` is not positive
+    /// (or not a number), counted, and the first in ring order: a scan of the rows
+    /// `(la, dl, c, s)` with the walk's arithmetic (rare: frames that fold).
+    fn non_positive_lengths(
+        rows: (&[f64], &[f64], &[f64], &[f64]),
+        at: (f64, (f64, f64)),
+        n: usize,
+    ) -> (usize, Option<usize>) = non_positive_body::<FMA>;
+}
+
+/// The body of [`non_positive_lengths`], with or without fused multiply-adds.
+#[inline(always)]
+fn non_positive_body<const FMA: bool>(
+    (la, dl, c, s): (&[f64], &[f64], &[f64], &[f64]),
+    (t, (mu1, mu2)): (f64, (f64, f64)),
+    n: usize,
+) -> (usize, Option<usize>) {
+    let m = la.len() / LANES;
+    let (mut count, mut first) = (0, None);
+    // Ring order: lane by lane, row by row.
+    for i in 0..n {
+        let r = (i % m) * LANES + i / m;
+        // L̄_i/u_i + S_i/u_i, as the walk computes it: its sign is that of L_i.
+        let lbar = madd::<FMA>(t, dl[r], la[r]);
+        let length = lbar + madd::<FMA>(mu1, c[r], mu2 * s[r]);
+        if length.is_nan() || length <= 0.0 {
+            count += 1;
+            first.get_or_insert(i);
+        }
+    }
+    (count, first)
 }
 
 #[cfg(test)]
@@ -1109,12 +1172,12 @@ mod tests {
             vec![0.0; len],
         ];
         let [c0, s0, c1, s1] = &mut dirs;
-        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
-        let (la, dl, w) = (&p.la, &p.dl, &p.w);
+        let angles = (&p.da[..], &p.rot[..], &p.u[..]);
+        let (la, dl) = (&p.la, &p.dl);
         let plain =
-            direction_pass_body::<false, { from::ANGLES }>(angles, la, dl, w, (0.37, 0.0), c0, s0);
+            direction_pass_body::<false, { from::ANGLES }>(angles, la, dl, (0.37, 0.0), c0, s0);
         let fused =
-            direction_pass_body::<true, { from::ANGLES }>(angles, la, dl, w, (0.37, 0.0), c1, s1);
+            direction_pass_body::<true, { from::ANGLES }>(angles, la, dl, (0.37, 0.0), c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         for (x, y) in [
             (plain.e, fused.e),
@@ -1126,9 +1189,9 @@ mod tests {
         let steps = p.steps(0.01);
         let turns = (&steps.c[..], &steps.s[..], &steps.c[..]);
         let plain =
-            direction_pass_body::<false, { from::TURNED }>(turns, la, dl, w, (0.38, 0.0), c0, s0);
+            direction_pass_body::<false, { from::TURNED }>(turns, la, dl, (0.38, 0.0), c0, s0);
         let fused =
-            direction_pass_body::<true, { from::TURNED }>(turns, la, dl, w, (0.38, 0.0), c1, s1);
+            direction_pass_body::<true, { from::TURNED }>(turns, la, dl, (0.38, 0.0), c1, s1);
         assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
         assert!(worst(&plain.f, &fused.f) <= 1e-12 && worst(&plain.g, &fused.g) <= 1e-12);
         // The walk, each lane from the origin.
@@ -1141,27 +1204,27 @@ mod tests {
         let start = ([0.0; LANES], [0.0; LANES]);
         let mu = (0.01, -0.02);
         let no_steps: (&[f64], &[f64]) = (&[], &[]);
-        let (lw, ld, ww) = (&p.la, &p.dl, &p.w);
+        let (lw, ld, lu) = (&p.la, &p.dl, &p.u);
         let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
         let unused = (1.0, Vec2::ZERO);
         let plain = walk_body::<false, false, false>(
-            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out0,
+            lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out0,
         );
         let fused = walk_body::<true, false, false>(
-            lw, ld, ww, c0, s0, no_steps, t, mu, start, unused, out1,
+            lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out1,
         );
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-13);
         assert!(worst(&plain.area2, &fused.area2) <= 1e-13);
         assert!(worst(&plain.max_change, &fused.max_change) <= 1e-13);
-        assert_eq!(plain.non_positive, fused.non_positive);
+        assert!(worst(&plain.shortest, &fused.shortest) <= 1e-13);
         // The last pass, and the walk that places as it writes: the same numbers.
         let place = (4.0, Vec2::new(1.0, -2.0));
         let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [w0, w1] = &mut placed;
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
-        walk_body::<false, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out0);
-        walk_body::<true, false, true>(lw, ld, ww, c0, s0, no_steps, t, mu, start, place, out1);
+        walk_body::<false, false, true>(lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out0);
+        walk_body::<true, false, true>(lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out1);
         scale_and_shift_body::<false>(v0, place.0, place.1);
         scale_and_shift_body::<true>(v1, place.0, place.1);
         assert_eq!((&v0, &v1), (&w0, &w1));
@@ -1177,8 +1240,8 @@ mod tests {
         let len = p.m * LANES;
         let steps = p.steps(0.01);
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
-        directions_and_sums(angles, &p.la, &p.dl, &p.w, (0.4, 0.0), &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.u[..]);
+        directions_and_sums(angles, &p.la, &p.dl, (0.4, 0.0), &mut c, &mut s);
         fn lanes(v: &mut [Point], m: usize) -> [&mut [Point]; LANES] {
             let mut it = v.chunks_exact_mut(m);
             std::array::from_fn(|_| it.next().unwrap())
@@ -1191,11 +1254,11 @@ mod tests {
             let (mut c1, mut s1) = (cs.0.to_vec(), cs.1.to_vec());
             let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
             let [v0, v1] = &mut vertices;
-            let (la, dl, w) = (&p.la, &p.dl, &p.w);
+            let (la, dl) = (&p.la, &p.dl);
             let sep = walk_body::<FMA, false, false>(
                 la,
                 dl,
-                w,
+                &p.u,
                 &mut c0,
                 &mut s0,
                 (&[], &[]),
@@ -1210,7 +1273,6 @@ mod tests {
                 turns,
                 la,
                 dl,
-                w,
                 (t_next, 0.0),
                 &mut c0,
                 &mut s0,
@@ -1218,7 +1280,7 @@ mod tests {
             let fused = walk_body::<FMA, true, false>(
                 la,
                 dl,
-                w,
+                &p.u,
                 &mut c1,
                 &mut s1,
                 (&steps.c, &steps.s),
@@ -1231,7 +1293,7 @@ mod tests {
             assert_eq!(v0, v1);
             assert_eq!((sep.area2, sep.moment_x), (fused.area2, fused.moment_x));
             assert_eq!((sep.rel_num, sep.rel_den), (fused.rel_num, fused.rel_den));
-            assert_eq!(sep.non_positive, fused.non_positive);
+            assert_eq!((sep.shortest, sep.end), (fused.shortest, fused.end));
             assert_eq!((c0, s0), (c1, s1));
             let a = &fused.ahead;
             assert_eq!((next.e, next.f, next.g), (a.e, a.f, a.g));
@@ -1288,7 +1350,7 @@ mod tests {
             Slot::Rot,
             Slot::La,
             Slot::Dl,
-            Slot::W,
+            Slot::U,
             Slot::C,
             Slot::S,
             Slot::StepC,
@@ -1300,9 +1362,9 @@ mod tests {
         // a reference, turned; the walks (with the steps when they look ahead).
         use Slot::*;
         for pass in [
-            &[Da, Rot, La, Dl, W, C, S][..],
-            &[RefC, RefS, Rot, La, Dl, W, C, S],
-            &[StepC, StepS, La, Dl, W, C, S],
+            &[Da, Rot, La, Dl, U, C, S][..],
+            &[RefC, RefS, Rot, La, Dl, U, C, S],
+            &[StepC, StepS, La, Dl, U, C, S],
         ] {
             let mut offsets: Vec<usize> = pass.iter().map(|s| s.offset()).collect();
             offsets.sort();
@@ -1341,18 +1403,17 @@ mod tests {
         assert!((p.max_rate - 4.66).abs() < 0.01, "{}", p.max_rate);
         let at: Vec<f64> = p.references.iter().map(|r| r.at).collect();
         assert_eq!(at, [1.0 / 6.0, 0.5, 5.0 / 6.0]);
-        let (la, dl, w) = (&p.la, &p.dl, &p.w);
+        let (la, dl) = (&p.la, &p.dl);
         let span = p.da.iter().fold(p.max_rate, |m, a| m.max(a.abs()));
         for t in [0.0, 0.1, 0.25, 0.37, 0.5, 0.6, 0.9, 1.0] {
             let r = p.reference_for(t).expect("near a reference");
             assert!((t - r.at).abs() <= 1.0 / 6.0 + 1e-15);
             let [mut c0, mut s0, mut c1, mut s1] = [0; 4].map(|_| vec![0.0; len]);
-            let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
+            let angles = (&p.da[..], &p.rot[..], &p.u[..]);
             let reduced = direction_pass_body::<false, { from::ANGLES }>(
                 angles,
                 la,
                 dl,
-                w,
                 (t, 0.0),
                 &mut c0,
                 &mut s0,
@@ -1362,9 +1423,9 @@ mod tests {
             for fma in [false, true] {
                 let (c1, s1) = (&mut c1, &mut s1);
                 let turned = if fma {
-                    direction_pass_body::<true, { from::REFERENCE }>(rows, la, dl, w, dt, c1, s1)
+                    direction_pass_body::<true, { from::REFERENCE }>(rows, la, dl, dt, c1, s1)
                 } else {
-                    direction_pass_body::<false, { from::REFERENCE }>(rows, la, dl, w, dt, c1, s1)
+                    direction_pass_body::<false, { from::REFERENCE }>(rows, la, dl, dt, c1, s1)
                 };
                 // Both round the angle α̃_A + t·(ρ + σ) (at t or at t_r) to double: a few
                 // units in the last place of the largest angle apart.
@@ -1406,7 +1467,7 @@ mod tests {
             for i in 0..p.n {
                 let k = (i % p.m) * LANES + i / p.m;
                 let (s, c) = (r.at * p.rot[k] + p.da[k]).sin_cos();
-                assert_eq!((r.c[k], r.s[k]), (c, s));
+                assert_eq!((r.c[k], r.s[k]), (p.u[k] * c, p.u[k] * s));
             }
         }
     }
@@ -1443,8 +1504,8 @@ mod tests {
         ));
         let len = p.m * LANES;
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
-        directions_and_sums(angles, &p.la, &p.dl, &p.w, (3.0, 0.0), &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.u[..]);
+        directions_and_sums(angles, &p.la, &p.dl, (3.0, 0.0), &mut c, &mut s);
         assert_eq!((&*scratch.c, &*scratch.s), (&c[..], &s[..]));
     }
 
@@ -1455,19 +1516,15 @@ mod tests {
         let p = plan(500);
         let len = p.m * LANES;
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let angles = (&p.da[..], &p.rot[..], &p.rot[..]);
-        let d = directions_and_sums(angles, &p.la, &p.dl, &p.w, (0.6, 0.0), &mut c, &mut s);
+        let angles = (&p.da[..], &p.rot[..], &p.u[..]);
+        let d = directions_and_sums(angles, &p.la, &p.dl, (0.6, 0.0), &mut c, &mut s);
         let matches = [false, true].map(|fma| {
             let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
-            let (la, dl, w, t) = (&p.la, &p.dl, &p.w, (0.6, 0.0));
+            let (la, dl, t) = (&p.la, &p.dl, (0.6, 0.0));
             let b = if fma {
-                direction_pass_body::<true, { from::ANGLES }>(
-                    angles, la, dl, w, t, &mut c2, &mut s2,
-                )
+                direction_pass_body::<true, { from::ANGLES }>(angles, la, dl, t, &mut c2, &mut s2)
             } else {
-                direction_pass_body::<false, { from::ANGLES }>(
-                    angles, la, dl, w, t, &mut c2, &mut s2,
-                )
+                direction_pass_body::<false, { from::ANGLES }>(angles, la, dl, t, &mut c2, &mut s2)
             };
             c == c2 && s == s2 && d.e == b.e && d.gx == b.gx
         });
