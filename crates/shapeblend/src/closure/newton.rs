@@ -21,14 +21,32 @@
 //!
 //! by `y₀ = H⁻¹∇f`, `Y_a = H⁻¹J_aᵀ`, `(J Y) ν' = g − J y₀` (the `k × k` system) and
 //! `dx = −(y₀ + Y ν')`. `H` is block tridiagonal: eliminating each `s_i` leaves a tridiagonal
-//! system in `φ`, factored once per step (`LDLᵀ`) and solved `k + 1` times — `O(n k)`. When a
-//! pivot is not positive (the curvature makes `H` indefinite) the step is taken without the
-//! curvature (`H = Q`, the Gauss–Newton step, whose fixed points are the same).
+//! system in `φ`, factored once per step (`LDLᵀ`) and solved `k + 1` times — `O(n k)`.
+//!
+//! With extra rows (the solve from the start, [`solve`]): when a pivot of `H` is not positive
+//! the step is taken without the curvature (`H = Q`, the Gauss–Newton step, whose fixed points
+//! are the same); the merit is the largest scaled residual.
+//!
+//! Without extra rows (the continuation of slow Gauss–Newton, [`solve_closed`]) every iterate
+//! is kept closed by the edge tweak's lengths, the merit is the objective, and `H` need not be
+//! positive definite. The closure's curvature `−ℓ_i ν_c·e_i` can exceed the stiffness
+//! `2(κ_m + κ_{m+1})` of soft vertices (section 2.2: the bending stiffness is inversely
+//! proportional to the keys' angle change, so a vertex whose angle changes a lot is soft), and
+//! then `H` has negative pivots although the equilibrium is a strict minimum. What the step
+//! needs is that the quadratic model be convex on the linearised constraints, `ZᵀHZ ≻ 0` for a
+//! basis `Z` of `ker J`, i.e. that the KKT matrix `[H Jᵀ; J 0]` have `dim x` positive and `k`
+//! negative eigenvalues. Its inertia is that of `H` plus that of the Schur complement
+//! `−J H⁻¹ Jᵀ` (Haynsworth), so the condition is: `J H⁻¹ Jᵀ` has exactly as many negative
+//! eigenvalues as `H` (the tridiagonal factor's negative pivots; the `s` block is positive).
+//! The `k × k` system is solved by Cholesky when `H ≻ 0` and by a symmetric eigen
+//! decomposition otherwise ([`solve_with_inertia`]). When the condition fails, less of the
+//! curvature is tried, down to none.
 
 use kurbo::{Point, Vec2};
 
 use super::wire::{
-    merit_of, remaining, solve_spd, turn, Constraint, WireFailure, MAX_HALVINGS, PIVOT_TOL,
+    merit_of, remaining, solve_spd, solve_spd_in_place, turn, Constraint, WireFailure,
+    MAX_HALVINGS, PIVOT_TOL,
 };
 
 /// Problem data of one solve.
@@ -93,30 +111,53 @@ impl Iterate {
     }
 }
 
+/// Smallest negative pivot of the tridiagonal factor, relative to the row's entries: an
+/// indefinite `LDLᵀ` without pivoting is stable only while no pivot is small.
+const NEGATIVE_PIVOT_TOL: f64 = 1e-8;
+
 /// Symmetric tridiagonal `LDLᵀ` factor of the `φ` system (unknowns `φ_1 … φ_{n−1}`).
 struct Tridiagonal {
     d: Vec<f64>,
     l: Vec<f64>,
+    /// Number of negative pivots: by Sylvester's law, of negative eigenvalues.
+    negative: usize,
 }
 
 impl Tridiagonal {
     /// Factor diagonal `diag` and off-diagonal `off` (`off[m]` couples `m` and `m + 1`);
-    /// `None` when a pivot is not positive.
+    /// `None` when a pivot is too small (positive pivots as small as [`PIVOT_TOL`] relative
+    /// to the off-diagonals, negative ones down to [`NEGATIVE_PIVOT_TOL`] relative to the
+    /// row) or not finite.
     fn factor(mut diag: Vec<f64>, off: &[f64]) -> Option<Tridiagonal> {
         let m = diag.len();
         let mut l = vec![0.0; m];
+        let mut negative = 0;
         for j in 0..m {
+            let own = diag[j].abs();
             if j > 0 {
                 l[j] = off[j - 1] / diag[j - 1];
                 diag[j] -= l[j] * off[j - 1];
             }
             let scale =
                 if j > 0 { off[j - 1].abs() } else { 0.0 } + off.get(j).map_or(0.0, |o| o.abs());
-            if diag[j].is_nan() || diag[j] <= PIVOT_TOL * scale || !diag[j].is_finite() {
+            let d = diag[j];
+            if !d.is_finite() {
                 return None;
             }
+            if d > PIVOT_TOL * scale {
+                continue;
+            }
+            if d < -NEGATIVE_PIVOT_TOL * (own + scale) {
+                negative += 1;
+                continue;
+            }
+            return None;
         }
-        Some(Tridiagonal { d: diag, l })
+        Some(Tridiagonal {
+            d: diag,
+            l,
+            negative,
+        })
     }
 
     fn solve(&self, r: &mut [f64]) {
@@ -209,12 +250,15 @@ fn chords(pr: &Problem<'_>, it: &Iterate) -> Option<Vec<Vec2>> {
 }
 
 /// One step from `it`; returns `(ds, dφ, ν')`, or `None` when `H` (with the curvature of
-/// `nu`, if given) or the `k × k` system is singular.
+/// `nu`, if given) or the `k × k` system is singular, or the model is not convex on the
+/// linearised constraints. With `indefinite` false, `H` itself must be positive definite (the
+/// test of the solve with extra rows, whose curvature `H` leaves out).
 #[allow(clippy::type_complexity)]
 fn step(
     pr: &Problem<'_>,
     it: &Iterate,
     nu: Option<&[f64]>,
+    indefinite: bool,
 ) -> Option<(Vec<f64>, Vec<f64>, Vec<f64>)> {
     let n = pr.lbar.len();
     let k = it.resid.len();
@@ -243,7 +287,11 @@ fn step(
                 off.push(-2.0 * kappa(m + 1));
             }
         }
-        Some(Tridiagonal::factor(diag, &off)?)
+        let t = Tridiagonal::factor(diag, &off)?;
+        if t.negative > 0 && !indefinite {
+            return None;
+        }
+        Some(t)
     } else {
         None
     };
@@ -291,7 +339,14 @@ fn step(
         }
         rhs[a] = it.resid[a] - dot(a, &y0s, &y0p);
     }
-    let nu_new = solve_spd(&mut m, rhs, k)?;
+    // A minimum of the model needs `J H⁻¹ Jᵀ` to have as many negative eigenvalues as `H`
+    // (module documentation); with `H ≻ 0` that is Cholesky's positive definiteness.
+    let negative = hess.phi.as_ref().map_or(0, |t| t.negative);
+    let nu_new = if negative == 0 {
+        solve_spd(&mut m, rhs, k)?
+    } else {
+        solve_with_inertia(&mut m, rhs, k, negative)?
+    };
     let mut ds = y0s;
     let mut dp = y0p;
     for i in 0..n {
@@ -308,6 +363,105 @@ fn step(
     Some((ds, dp, nu_new))
 }
 
+/// Solve the symmetric `k × k` system `m x = rhs` if `m` has exactly `negative` negative
+/// eigenvalues, none of them (after scaling to a unit diagonal) within [`PIVOT_TOL`] of zero
+/// relative to the largest; else `None`. By the cyclic Jacobi eigenvalue method (`k` is the
+/// number of rows, a handful), `x = V Λ⁻¹ Vᵀ rhs`.
+fn solve_with_inertia(
+    m: &mut [f64],
+    mut rhs: Vec<f64>,
+    k: usize,
+    negative: usize,
+) -> Option<Vec<f64>> {
+    // Scale to a unit |diagonal|: a congruence, which keeps the inertia.
+    let mut scale = vec![0.0; k];
+    for a in 0..k {
+        let d = m[a * k + a].abs();
+        if !(d > 0.0 && d.is_finite()) {
+            return None;
+        }
+        scale[a] = 1.0 / d.sqrt();
+    }
+    for a in 0..k {
+        for b in 0..k {
+            m[a * k + b] *= scale[a] * scale[b];
+        }
+        rhs[a] *= scale[a];
+    }
+    let mut v = vec![0.0; k * k];
+    for a in 0..k {
+        v[a * k + a] = 1.0;
+    }
+    for _sweep in 0..64 {
+        let mut off = 0.0;
+        let mut diag = 0.0;
+        for a in 0..k {
+            for b in 0..k {
+                let x = m[a * k + b] * m[a * k + b];
+                if a == b {
+                    diag += x;
+                } else {
+                    off += x;
+                }
+            }
+        }
+        if off.is_nan() || off <= 1e-32 * diag {
+            break;
+        }
+        for p in 0..k {
+            for q in p + 1..k {
+                let apq = m[p * k + q];
+                if apq == 0.0 {
+                    continue;
+                }
+                // The rotation that zeroes m_pq: t = tan θ, the smaller root of
+                // t² + 2t·cot 2θ − 1 = 0 with cot 2θ = (m_qq − m_pp)/(2 m_pq).
+                let theta = (m[q * k + q] - m[p * k + p]) / (2.0 * apq);
+                let t = if theta.abs() > 1e150 {
+                    0.5 / theta
+                } else {
+                    theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+                };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for r in 0..k {
+                    let (x, y) = (m[r * k + p], m[r * k + q]);
+                    m[r * k + p] = c * x - s * y;
+                    m[r * k + q] = s * x + c * y;
+                }
+                for r in 0..k {
+                    let (x, y) = (m[p * k + r], m[q * k + r]);
+                    m[p * k + r] = c * x - s * y;
+                    m[q * k + r] = s * x + c * y;
+                }
+                for r in 0..k {
+                    let (x, y) = (v[r * k + p], v[r * k + q]);
+                    v[r * k + p] = c * x - s * y;
+                    v[r * k + q] = s * x + c * y;
+                }
+            }
+        }
+    }
+    let lambda: Vec<f64> = (0..k).map(|a| m[a * k + a]).collect();
+    let largest = lambda.iter().fold(0.0_f64, |x, l| x.max(l.abs()));
+    if !largest.is_finite()
+        || lambda
+            .iter()
+            .any(|l| l.is_nan() || l.abs() <= PIVOT_TOL * largest)
+        || lambda.iter().filter(|&&l| l < 0.0).count() != negative
+    {
+        return None;
+    }
+    // x = V Λ⁻¹ Vᵀ rhs, then undo the scaling.
+    let w: Vec<f64> = (0..k)
+        .map(|a| (0..k).map(|r| v[r * k + a] * rhs[r]).sum::<f64>() / lambda[a])
+        .collect();
+    for r in 0..k {
+        rhs[r] = scale[r] * (0..k).map(|a| v[r * k + a] * w[a]).sum::<f64>();
+    }
+    Some(rhs)
+}
+
 /// Bound on how far a vertex moved: `Σ|Δs_i| + (P/2)·Σ|Δδ_i|`.
 fn step_size(pr: &Problem<'_>, ds: &[f64], dp: &[f64], tau: f64) -> f64 {
     let n = ds.len();
@@ -316,12 +470,168 @@ fn step_size(pr: &Problem<'_>, ds: &[f64], dp: &[f64], tau: f64) -> f64 {
     tau * (s + 0.5 * pr.perimeter * d)
 }
 
+/// Fractions of the closure's curvature tried, in order, for a step without extra rows: the
+/// full Newton step first, then less curvature, down to none (`H = Q`, the Gauss–Newton step,
+/// whose model is always convex).
+const CURVATURE_FRACTIONS: [f64; 6] = [1.0, 0.5, 0.25, 0.125, 0.0625, 0.0];
+
+/// Armijo's constant: a step must lower the objective by this fraction of the decrease its
+/// slope promises.
+const ARMIJO: f64 = 1e-4;
+
+/// Rounding slack of the objective's decrease test, relative to the objective (a sum of `2n`
+/// positive terms), so that the last steps, whose decrease is below rounding, still pass.
+const OBJECTIVE_SLACK: f64 = 1e-12;
+
+/// Close `it`'s polygon by its lengths alone, at least cost: for its directions `e_i` (from
+/// `it.phi`), the edge tweak's solution (eq. 9–17, with the wire's compliances `c_L` for the
+/// weights `L_AB²`): `s_i = −½ c_Li ν·e_i` with `(Σ c_Li e_i e_iᵀ) ν = 2 Σ L̄_i e_i`. The
+/// closure is linear in the lengths, so this is exact, and `ν` is the closure rows' multiplier
+/// (`∂f/∂s_i + ν·e_i = 0`). Evaluates `it`; `None` when all edges are parallel.
+fn project(pr: &Problem<'_>, it: &mut Iterate) -> Option<Vec2> {
+    let n = pr.lbar.len();
+    let (mut m, mut g) = ([0.0; 4], Vec2::ZERO);
+    for i in 0..n {
+        let e = turn(pr.dirs[i], it.phi[i]);
+        let c = pr.cl[i];
+        m[0] += c * e.x * e.x;
+        m[1] += c * e.x * e.y;
+        m[3] += c * e.y * e.y;
+        g += pr.lbar[i] * e;
+        it.e[i] = e;
+    }
+    m[2] = m[1];
+    let mut nu = [2.0 * g.x, 2.0 * g.y];
+    if !solve_spd_in_place(&mut m, &mut nu, 2) {
+        return None;
+    }
+    let nu = Vec2::new(nu[0], nu[1]);
+    for i in 0..n {
+        it.s[i] = -0.5 * pr.cl[i] * nu.dot(it.e[i]);
+    }
+    it.evaluate(pr);
+    Some(nu)
+}
+
+/// The wire objective `f = Σ s_i²/c_Li + Σ δ_i²/c_θi` at `it` (rigid vertices do not turn).
+fn objective(pr: &Problem<'_>, it: &Iterate) -> f64 {
+    let n = pr.lbar.len();
+    let mut f = 0.0;
+    for i in 0..n {
+        f += it.s[i] * it.s[i] / pr.cl[i];
+        if pr.ct[i] > 0.0 {
+            let d = it.phi[i] - it.phi[(i + n - 1) % n];
+            f += d * d / pr.ct[i];
+        }
+    }
+    f
+}
+
+/// `∇f·(ds, dφ)`, the objective's slope along a step.
+fn slope(pr: &Problem<'_>, it: &Iterate, ds: &[f64], dp: &[f64]) -> f64 {
+    let n = pr.lbar.len();
+    let mut d = 0.0;
+    for i in 0..n {
+        d += 2.0 * it.s[i] * ds[i] / pr.cl[i];
+        if pr.ct[i] > 0.0 {
+            let j = (i + n - 1) % n;
+            d += 2.0 * (it.phi[i] - it.phi[j]) * (dp[i] - dp[j]) / pr.ct[i];
+        }
+    }
+    d
+}
+
+/// [`solve`] without extra rows: a reduced-space Newton method that keeps every iterate
+/// closed. The closure is linear in the lengths, so for any directions the least-cost closing
+/// lengths are the edge tweak's ([`project`]), and the wire problem is the unconstrained
+/// minimisation of `F(φ) = f(s*(φ), φ)` — the equilibrium of section 2.2, a minimum of the
+/// wire's energy. Each step is the SQP step at `(s*(φ), φ)` with the projection's `ν` (its
+/// `φ` part is Newton's step on `F`; the reduced Hessian `ZᵀHZ` is `F''`), then `φ` moves
+/// along it and the lengths are projected again, with Armijo backtracking on `F` itself.
+///
+/// Why not the residual as the merit: when soft vertices meet a soft edge the start can lie
+/// where `F` is concave (the straight wire buckles), and the equilibrium far along a shallow
+/// valley; steps that keep the closure residual from growing then crawl along it. Where
+/// `F''` is not positive definite the inertia test of [`step`] rejects the full curvature and
+/// a fraction of it is tried ([`CURVATURE_FRACTIONS`]), down to the Gauss–Newton model; every
+/// accepted model is convex on the tangent, so its step descends `F`.
+fn solve_closed(
+    pr: &Problem<'_>,
+    it: &mut Iterate,
+    first_iteration: usize,
+) -> Result<usize, WireFailure> {
+    let n = pr.lbar.len();
+    let singular = |iteration| WireFailure::Singular { iteration };
+    let mut nu = project(pr, it).ok_or(singular(first_iteration))?;
+    let mut merit = merit_of(&it.resid, pr.tols);
+    let mut f = objective(pr, it);
+    let mut iterations = first_iteration;
+    let mut last_step = f64::INFINITY;
+    let mut prev_step = f64::INFINITY;
+    let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
+    while !(merit <= 1.0 && (iterations == 0 || remaining(last_step, prev_step) <= pr.step_tol)) {
+        if iterations >= pr.max_iterations {
+            return Err(WireFailure::NotConverged {
+                iterations,
+                residual: merit.max(last_step / pr.step_tol),
+            });
+        }
+        let (ds, dp) = CURVATURE_FRACTIONS
+            .iter()
+            .find_map(|&theta| {
+                let curvature = [theta * nu.x, theta * nu.y];
+                let r = step(pr, it, (theta > 0.0).then_some(&curvature[..]), true)?;
+                Some((r.0, r.1))
+            })
+            .ok_or(singular(iterations))?;
+        let descent = slope(pr, it, &ds, &dp).min(0.0);
+        old_s.copy_from_slice(&it.s);
+        old_p.copy_from_slice(&it.phi);
+        iterations += 1;
+        let mut tau = 1.0;
+        let mut halvings = 0;
+        loop {
+            for i in 0..n {
+                it.phi[i] = old_p[i] + tau * dp[i];
+            }
+            if let Some(nu_new) = project(pr, it) {
+                let f_new = objective(pr, it);
+                // F(φ + τ dφ) ≤ F(φ) + c τ F'·dφ, up to rounding.
+                if f_new <= f + ARMIJO * tau * descent + OBJECTIVE_SLACK * f {
+                    (nu, f) = (nu_new, f_new);
+                    merit = merit_of(&it.resid, pr.tols);
+                    break;
+                }
+            }
+            if halvings >= MAX_HALVINGS {
+                return Err(WireFailure::NotConverged {
+                    iterations,
+                    residual: merit.max(last_step / pr.step_tol),
+                });
+            }
+            halvings += 1;
+            tau *= 0.5;
+        }
+        // How far the vertices moved (the projection changed the lengths by more than τ ds).
+        for i in 0..n {
+            old_s[i] = it.s[i] - old_s[i];
+            old_p[i] = it.phi[i] - old_p[i];
+        }
+        prev_step = last_step;
+        last_step = step_size(pr, &old_s, &old_p, 1.0);
+    }
+    Ok(iterations)
+}
+
 /// Iterate from `it` (already evaluated) until converged. Returns the number of steps.
 pub(crate) fn solve(
     pr: &Problem<'_>,
     it: &mut Iterate,
     first_iteration: usize,
 ) -> Result<usize, WireFailure> {
+    if pr.extra.is_empty() {
+        return solve_closed(pr, it, first_iteration);
+    }
     let n = pr.lbar.len();
     let mut merit = merit_of(&it.resid, pr.tols);
     let mut iterations = first_iteration;
@@ -343,11 +653,11 @@ pub(crate) fn solve(
         old_p.copy_from_slice(&it.phi);
         // With curvature when a multiplier estimate exists, else (or if that fails) without.
         let mut curved = nu.is_some();
-        let (mut ds, mut dp, mut nu_new) = match step(pr, it, nu.as_deref()) {
+        let (mut ds, mut dp, mut nu_new) = match step(pr, it, nu.as_deref(), false) {
             Some(r) => r,
             None if curved => {
                 curved = false;
-                step(pr, it, None).ok_or(singular)?
+                step(pr, it, None, false).ok_or(singular)?
             }
             None => return Err(singular),
         };
@@ -371,7 +681,7 @@ pub(crate) fn solve(
                 it.s.copy_from_slice(&old_s);
                 it.phi.copy_from_slice(&old_p);
                 it.evaluate(pr);
-                (ds, dp, nu_new) = step(pr, it, None).ok_or(singular)?;
+                (ds, dp, nu_new) = step(pr, it, None, false).ok_or(singular)?;
                 continue;
             }
             if halvings >= MAX_HALVINGS || !m.is_finite() {
@@ -393,6 +703,53 @@ pub(crate) fn solve(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The symmetric indefinite solve returns `m⁻¹ rhs` exactly when `m` has the stated number
+    /// of negative eigenvalues.
+    #[test]
+    fn solve_with_inertia_checks_the_count() {
+        let cases: [(&[f64], usize, usize); 3] = [
+            // Eigenvalues 3 and −1: positive diagonal, so only the inertia tells.
+            (&[1.0, 2.0, 2.0, 1.0], 2, 1),
+            (&[4.0, 1.0, 0.5, 1.0, -3.0, 0.2, 0.5, 0.2, 2.0], 3, 1),
+            (&[-2.0, 0.3, 0.3, -1.0], 2, 2),
+        ];
+        for (m, k, negative) in cases {
+            let rhs: Vec<f64> = (0..k).map(|a| 1.0 + a as f64).collect();
+            for wrong in [negative - 1, negative + 1] {
+                assert!(solve_with_inertia(&mut m.to_vec(), rhs.clone(), k, wrong).is_none());
+            }
+            let x = solve_with_inertia(&mut m.to_vec(), rhs.clone(), k, negative).unwrap();
+            for a in 0..k {
+                let r: f64 = (0..k).map(|b| m[a * k + b] * x[b]).sum();
+                assert!((r - rhs[a]).abs() < 1e-14, "row {a}: {r} vs {}", rhs[a]);
+            }
+        }
+        // Singular.
+        assert!(solve_with_inertia(&mut [1.0, 1.0, 1.0, 1.0], vec![1.0, 2.0], 2, 0).is_none());
+    }
+
+    /// The tridiagonal factor counts negative pivots (Sylvester) and solves indefinite systems.
+    #[test]
+    fn tridiagonal_counts_negative_pivots() {
+        let (diag, off) = (vec![3.0, -2.0, 4.0, 1.0], vec![1.0, 0.5, -1.5]);
+        let t = Tridiagonal::factor(diag.clone(), &off).unwrap();
+        // Leading minors 3, −7, −28.75, −13: pivots 3, −7/3, 28.75/7, 13/28.75.
+        assert_eq!(t.negative, 1);
+        let mut x = vec![1.0, -1.0, 2.0, 0.5];
+        let b = x.clone();
+        t.solve(&mut x);
+        for i in 0..4 {
+            let mut r = diag[i] * x[i];
+            if i > 0 {
+                r += off[i - 1] * x[i - 1];
+            }
+            if i + 1 < 4 {
+                r += off[i] * x[i + 1];
+            }
+            assert!((r - b[i]).abs() < 1e-13, "row {i}: {r} vs {}", b[i]);
+        }
+    }
 
     /// The rows' derivatives agree with central differences.
     #[test]

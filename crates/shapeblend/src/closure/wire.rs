@@ -104,9 +104,18 @@
 //!
 //! `k × k` systems are solved by Cholesky after symmetric diagonal scaling; a pivot below
 //! [`PIVOT_TOL`] is reported as [`WireFailure::Singular`] (for instance, contradictory
-//! distances). When a step increases the largest scaled residual it is halved (at most
-//! [`MAX_HALVINGS`] times); a curved Newton step that does so, or whose Hessian is not
-//! positive definite, is replaced by the plain one.
+//! distances). With extra rows, when a step increases the largest scaled residual it is
+//! halved (at most [`MAX_HALVINGS`] times); a curved Newton step that does so, or whose
+//! Hessian is not positive definite, is replaced by the plain one. Without them (Newton after
+//! slow Gauss–Newton) every iterate is closed exactly by the lengths — for given directions
+//! the closure is linear in them, and the cheapest closing lengths are the edge tweak's,
+//! eq. 9–17 — so the wire problem becomes the unconstrained minimisation of the energy over
+//! the directions, and a step is halved until the energy decreases (Armijo). There the
+//! interpolated polygon can be an unstable shape of the wire (its energy concave along some
+//! turn: a soft edge between soft vertices buckles), so a Newton step is taken only when its
+//! model is convex on the closed polygons, which allows an indefinite Hessian; otherwise with
+//! a fraction of the curvature, down to none. A residual merit would crawl there: the
+//! equilibrium can lie far along a shallow valley of the energy.
 //!
 //! Convergence: the closure gap `|Σ ℓ_i e_i| ≤ GAP_TOL · Σ L̄_i`, each extra row within
 //! [`EXTRA_TOL`] of its target (relative), and the vertices are within [`STEP_TOL`] `· Σ L̄_i`
