@@ -701,3 +701,78 @@ fn wire_frames_reach_the_keys() {
         assert!(c.error(&f.points, t) < 1e-12, "t = {t}");
     }
 }
+
+/// The case `wire_converges_on_random_rings` once shrank to (its seed is kept in
+/// `wire.proptest-regressions`): two four-vertex stars where one soft edge (compliance 1,
+/// the others below 0.01) meets two soft vertices. From the interpolated polygon the wire's
+/// energy is concave along a turn of edge 2 (the straight wire buckles), and the equilibrium
+/// lies far down a shallow valley: edge 3 shortens by 0.19, edge 2 turns by 0.15 rad. The
+/// solver used to crawl along it and stop after 60 steps with `NotConverged`.
+#[test]
+fn wire_reaches_the_equilibrium_of_four_vertex_stars_that_buckle() {
+    let ra = [
+        1.00235519332497,
+        1.0826127819130904,
+        1.077719527993027,
+        1.1505264555569876,
+    ];
+    let ja = [
+        0.11895670538623385,
+        0.23727654190176523,
+        -0.09874950407820557,
+        0.010657822038382574,
+    ];
+    let rb = [
+        0.9050969482419366,
+        1.0564370644238366,
+        1.1941841562086992,
+        0.7043825878948347,
+    ];
+    let jb = [
+        -0.14759531675116505,
+        0.14949955720586,
+        -0.16735835181137235,
+        0.2632535154126082,
+    ];
+    let (t, bw) = (0.45327001611489365, 1.0);
+    let (a, b) = (star(&ra, &ja), star(&rb, &jb));
+    let p = problem(&a, &b, t);
+    let n = p.lbar.len();
+    let wire = Wire::new(&p.la, &p.lb, &p.rotation, bw).expect("valid input");
+    let (mut lw, mut dw) = (vec![0.0; n], vec![Vec2::ZERO; n]);
+    let report = wire
+        .close(
+            &p.lbar,
+            &p.dirs,
+            &[],
+            &WireSettings::default(),
+            &mut lw,
+            &mut dw,
+        )
+        .expect("converges");
+    assert!(report.iterations <= 20, "{} iterations", report.iterations);
+    let perimeter: f64 = p.lbar.iter().sum();
+    assert!(gap(&lw, &dw) <= 1e-12 * perimeter, "gap {}", gap(&lw, &dw));
+    let tweak = EdgeTweak::new(&p.la, &p.lb);
+    let mut le = vec![0.0; n];
+    tweak.close(&p.lbar, &p.dirs, &mut le).expect("regular");
+    let f_wire = objective(&wire, &p, &lw, &dw);
+    let f_tweak = objective(&wire, &p, &le, &p.dirs);
+    assert!(
+        f_wire <= f_tweak,
+        "wire {f_wire} above the edge tweak's {f_tweak}"
+    );
+    // An equilibrium, not just a cheaper closed polygon: turning any one edge a little and
+    // closing again by the lengths alone (the edge tweak, whose weights are proportional to
+    // the wire's length compliances) costs more.
+    for i in 0..n {
+        for h in [-1e-4, 1e-4] {
+            let mut d = dw.clone();
+            d[i] = Vec2::from_angle(d[i].angle() + h);
+            let mut l = vec![0.0; n];
+            tweak.close(&p.lbar, &d, &mut l).expect("regular");
+            let f = objective(&wire, &p, &l, &d);
+            assert!(f > f_wire, "turning edge {i} by {h}: {f} below {f_wire}");
+        }
+    }
+}
