@@ -550,7 +550,7 @@ impl Blend {
         points: &mut [Point],
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        match lanes.frame(t, &mut scratch.lanes, points, placing(placement, t), ahead) {
+        match lanes.frame(t, &mut scratch.lanes, points, &placing(placement, t), ahead) {
             // Folded, and its directions were turned ahead: again without looking ahead.
             LaneOutcome::Recompute => self.lane_frame(lanes, t, placement, scratch, points, None),
             outcome => self.lane_diagnostics(outcome, t, placement, points),
@@ -572,7 +572,7 @@ impl Blend {
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
         let placing = placing(placement, t);
-        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, placing, ahead)?;
+        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, &placing, ahead)?;
         self.lane_diagnostics(outcome, t, placement, points)
     }
 
@@ -938,7 +938,7 @@ impl Blend {
 
 /// How the lane kernel places a frame at `t`: by the translation known before the walk when
 /// there is one (the anchor `P_0`), else by the one read off the walk's sums.
-fn placing(placement: &Placement, t: f64) -> Placing<impl FnOnce(&WalkSums) -> Option<Vec2> + '_> {
+fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Option<Vec2> + '_> {
     match placement.translation_before_walk(t) {
         Some(shift) => Placing::Known(shift),
         None => Placing::FromSums(move |sums: &WalkSums| placement.translation_from_sums(t, sums)),
@@ -1760,13 +1760,29 @@ mod tests {
             let (t, d) = seq.next_into_slice(&mut got).unwrap().unwrap();
             // The same frame in separate passes: exact directions at the re-syncs, else the
             // previous frame's turned in their own pass.
-            let r = if k % RESYNC_PERIOD == 0 || k + 1 == count {
+            let resync = k % RESYNC_PERIOD == 0 || k + 1 == count;
+            let r = if resync {
                 blend.lane_frame(lanes, t, placement, &mut scratch, &mut want, None)
             } else {
                 blend.lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut want, None)
             };
-            assert_eq!(r.unwrap().unwrap(), d, "frame {k}");
-            assert_eq!(got, want, "frame {k}");
+            let r = r.unwrap().unwrap();
+            if resync {
+                // A frame alone takes the sums of step 1 from the references' series (the
+                // same directions, sums that differ in the last bits); the sequence sums them
+                // in the pass, to look ahead.
+                let size = diameter(&want);
+                let far = got.iter().zip(&want).map(|(p, q)| (*p - *q).hypot());
+                assert!(far.fold(0.0, f64::max) <= 1e-13 * size, "frame {k}");
+                assert!(
+                    (r.closure_gap - d.closure_gap).abs() <= 1e-13 * size,
+                    "frame {k}"
+                );
+                assert_eq!(r.non_positive_edges, d.non_positive_edges);
+            } else {
+                assert_eq!(r, d, "frame {k}");
+                assert_eq!(got, want, "frame {k}");
+            }
         }
     }
 
@@ -1784,7 +1800,7 @@ mod tests {
             t,
             &mut scratch.lanes,
             &mut points,
-            placing(placement, t),
+            &placing(placement, t),
             Some((&steps, t + 0.01)),
         );
         assert!(matches!(outcome, LaneOutcome::Recompute));

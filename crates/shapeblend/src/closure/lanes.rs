@@ -18,7 +18,10 @@
 //!    branch-free sine and cosine of [`crate::trig`] of `α_i` itself. Then
 //!    `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
-//!    `Σ L̄_i·d_i` (half of eq. 13–14).
+//!    `Σ L̄_i·d_i` (half of eq. 13–14). Near a reference these sums are analytic in
+//!    `t − t_r`: a frame that is not part of a sequence takes them from power series kept
+//!    with the reference ([`SumSeries`], a few hundred operations whatever `n`), and the
+//!    pass only turns the directions.
 //! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
 //!    Eq. 17 is linear in the direction, so the closed edges of lane `j` sum to
 //!    `Σ L̄_i·d_i − ½·(λ₁E_j + λ₂F_j, λ₁F_j + λ₂G_j)` without another pass: lane `j` starts
@@ -226,12 +229,93 @@ const MAX_REFERENCES: usize = 4;
 /// reduce the angles, and keep no references (which also saves their memory).
 const REFERENCE_MAX_EDGES: usize = 24_576;
 
-/// Every direction at one reference time, row by row.
+/// Every direction at one reference time, row by row, and the sums of step 1 near it.
 #[derive(Clone, Debug)]
 struct Reference {
     at: f64,
     c: PageSlot,
     s: PageSlot,
+    /// Summed by the first frame that uses them (sequences never do).
+    series: std::sync::OnceLock<SumSeries>,
+}
+
+/// Terms kept of the series of `Σ L̄_i·d_i` in `X = R·(t − t_r)`, `|X| ≤ π/4`: the first term
+/// left out is below `(π/4)¹⁸/18! = 2·10⁻¹⁸` of the sum of the terms' sizes.
+const SERIES_TERMS: usize = 18;
+
+/// Terms kept of the series of `Σ (u_i·d_i)²` in `2X`, `|2X| ≤ π/2`: the first left out is
+/// below `(π/2)²³/23! = 1.3·10⁻¹⁸` of the sum of the terms' sizes.
+const SQUARE_SERIES_TERMS: usize = 23;
+
+/// Lane sums of one complex coefficient: real parts, imaginary parts.
+type LaneComplex = [[f64; LANES]; 2];
+
+/// The sums of step 1 (eq. 10–14, per lane) of every frame near one reference `t_r`, as power
+/// series in `X = R·(t − t_r)` with `R = max |ρ_i + σ|`.
+///
+/// A frame near the reference turns each direction by `e^{i(t − t_r)(ρ_i + σ)}`, so with
+/// `z_i = u_i·d_i(t_r)` (the reference's direction, see the [module docs](self)) and
+/// `q_i = (ρ_i + σ)/R ∈ [−1, 1]`:
+///
+/// ```text
+/// Σ L̄_i/u_i · u_i d_i(t)  =  Σ_k (A_k + t·B_k)·(iX)^k,   A_k = Σ_i (L_Ai/u_i)·z_i·q_i^k/k!,
+///                                                        B_k = Σ_i ((L_Bi − L_Ai)/u_i)·z_i·q_i^k/k!
+/// Σ (u_i d_i(t))²         =  Σ_k W_k·(2iX)^k,           W_k = Σ_i z_i²·q_i^k/k!
+/// ```
+///
+/// (complex numbers for vectors), and eq. 10–12 follow from `(u d)² = u²(cos 2α + i sin 2α)`:
+/// `E = (Σu² + Re)/2`, `G = (Σu² − Re)/2`, `F = Im/2`; eq. 13–14 are the first sum. The
+/// coefficients are summed by the first frame that uses the reference (about 25 vector
+/// operations an edge, once; sequences never need them); then a frame evaluates them
+/// (Horner, about 170 vector operations whatever the ring's size) instead of summing over
+/// the edges, and its first pass only turns the directions. The series are truncated where
+/// the terms left out are below `2·10⁻¹⁸` of the sum of the terms' sizes (see
+/// [`SERIES_TERMS`]); the sums agree with the pass's to `10⁻¹⁴` of `Σ u_i²` and
+/// `Σ |L̄_i|` (tested). Only for a ring whose edges are nearly all parallel, where `EG − F²`
+/// is tiny against `(E + G)²`, can that change the multipliers noticeably:
+/// [`LaneTweak::finish`] then sees the lanes fail to meet (by more than `10⁻¹²` of the
+/// frame's size) and the pass sums them.
+#[derive(Clone, Debug)]
+struct SumSeries {
+    /// `R`, or 1 when no edge turns.
+    rate: f64,
+    /// `Σ u_i²` per lane: `E_j + G_j` at every `t`.
+    weight: [f64; LANES],
+    /// `A_k`.
+    la: Vec<LaneComplex>,
+    /// `B_k`.
+    dl: Vec<LaneComplex>,
+    /// `W_k`.
+    square: Vec<LaneComplex>,
+}
+
+impl SumSeries {
+    /// The series of a reference whose directions (times `u_i`) are `c`, `s`, for the edges
+    /// of `plan` (rows of `LANES`; `R = plan.max_rate`): [`series_terms`].
+    fn new(plan: &LaneTweak, c: &[f64], s: &[f64]) -> SumSeries {
+        let rate = if plan.max_rate > 0.0 {
+            plan.max_rate
+        } else {
+            1.0
+        };
+        let zero = [[0.0; LANES]; 2];
+        let mut series = SumSeries {
+            rate,
+            weight: [0.0; LANES],
+            la: vec![zero; SERIES_TERMS],
+            dl: vec![zero; SERIES_TERMS],
+            square: vec![zero; SQUARE_SERIES_TERMS],
+        };
+        let rows = (c, s, &plan.rot[..], &plan.u[..]);
+        series_terms(rows, (&plan.la, &plan.dl), &mut series);
+        series
+    }
+
+    /// The lane sums of step 1 at `t`, `dt = t − t_r` from the reference (`|R·dt| ≤ π/4`):
+    /// [`series_sums`].
+    fn sums(&self, t: f64, dt: f64) -> DirectionSums {
+        series_sums(self, (t, dt))
+    }
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
@@ -448,7 +532,8 @@ impl LaneTweak {
                         (*c, *s) = (u * cos, u * sin);
                     }
                 }
-                Reference { at, c, s }
+                let series = std::sync::OnceLock::new();
+                Reference { at, c, s, series }
             })
             .collect();
         Some(plan)
@@ -472,13 +557,14 @@ impl LaneTweak {
     /// With `ahead = Some((steps, t_next))` the walk also turns every direction by its step
     /// and sums step 1 of the frame at `t_next` (the next frame of a sequence, `steps.dt`
     /// later), which [`LaneTweak::frame_stepped`] then starts from: one pass over the edges
-    /// fewer per frame.
+    /// fewer per frame. Without, near a reference, the sums of step 1 come from its
+    /// [`SumSeries`], and the first pass only turns the directions.
     pub(crate) fn frame(
         &self,
         t: f64,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
+        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         let len = self.m * LANES;
@@ -486,6 +572,35 @@ impl LaneTweak {
         scratch.s.resize(len, Slot::S);
         scratch.directions_at = None;
         scratch.ahead = None;
+        if let (Some(r), None) = (self.reference_for(t), ahead) {
+            // Step 1's sums from the reference's series, and a pass that only turns the
+            // directions. When the lanes do not meet (`SumSeries`), or the series' system is
+            // singular, the pass sums them.
+            let dt = t - r.at;
+            let series = r.series.get_or_init(|| SumSeries::new(self, &r.c, &r.s));
+            let sums = series.sums(t, dt);
+            let rows = (&r.c[..], &r.s[..], &self.rot[..]);
+            let (c, s) = (&mut scratch.c, &mut scratch.s);
+            reference_directions(rows, dt, c, s);
+            scratch.directions_at = Some(t);
+            let from = SumsFrom::Series;
+            if let Some(outcome) = self.finish(t, &sums, from, scratch, points, placing, None) {
+                return outcome;
+            }
+        }
+        self.frame_by_pass(t, scratch, points, placing, ahead)
+    }
+
+    /// [`LaneTweak::frame`] with the sums of step 1 taken by the pass over the edges that
+    /// computes the directions (`scratch` sized for them).
+    fn frame_by_pass(
+        &self,
+        t: f64,
+        scratch: &mut LaneScratch,
+        points: &mut [Point],
+        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
+        ahead: Option<(&LaneSteps, f64)>,
+    ) -> LaneOutcome {
         // Step 1: from the nearest reference when it is near enough, else from α̃_A.
         let (c, s) = (&mut scratch.c, &mut scratch.s);
         let sums = match self.reference_for(t) {
@@ -502,7 +617,8 @@ impl LaneTweak {
             return LaneOutcome::OutOfRange;
         }
         scratch.directions_at = Some(t);
-        self.finish(t, &sums, scratch, points, placing, ahead)
+        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
+            .unwrap_or(LaneOutcome::OutOfRange)
     }
 
     /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
@@ -532,7 +648,7 @@ impl LaneTweak {
         steps: &LaneSteps,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
+        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<LaneOutcome> {
         let len = self.m * LANES;
@@ -559,25 +675,29 @@ impl LaneTweak {
                 sums
             }
         };
-        Some(self.finish(t, &sums, scratch, points, placing, ahead))
+        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
     }
 
-    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`.
+    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums` (from
+    /// `from`). `None` (only for [`SumsFrom::Series`]) when the series' system is singular or
+    /// the lanes do not meet within `10⁻¹²` of the frame's size: the pass must sum them.
+    #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
         t: f64,
         sums: &DirectionSums,
+        from: SumsFrom,
         scratch: &mut LaneScratch,
         points: &mut [Point],
-        placing: Placing<impl FnOnce(&WalkSums) -> Option<Vec2>>,
+        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
-    ) -> LaneOutcome {
+    ) -> Option<LaneOutcome> {
         // The walk's moments are cubic in the frame's size in stored units, which is about 1
         // for frames between keys of like sizes, but not for keys of sizes far apart near the
         // smaller key's end (keys of 10⁻¹³⁰ and 10⁴⁷, t = 10⁻¹³⁰: the moments underflowed).
         let size = (1.0 - t).abs() * self.perimeter_a + t.abs() * self.perimeter_b;
         if !(STORED_SIZE_RANGE.0..=STORED_SIZE_RANGE.1).contains(&size) {
-            return LaneOutcome::OutOfRange;
+            return Some(LaneOutcome::OutOfRange);
         }
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
         let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
@@ -585,7 +705,10 @@ impl LaneTweak {
         let Some(multipliers) =
             Multipliers::solve(total(&sums.e), total(&sums.f), total(&sums.g), gap)
         else {
-            return LaneOutcome::Singular;
+            return match from {
+                SumsFrom::Pass => Some(LaneOutcome::Singular),
+                SumsFrom::Series => None,
+            };
         };
         // Eq. 17 is S_i = w_i·(μ₁ cos α_i + μ₂ sin α_i) with μ = −λ/2.
         let (l1, l2) = multipliers.lambdas();
@@ -611,7 +734,7 @@ impl LaneTweak {
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
         let (placed_before, place) = match placing {
-            Placing::Known(shift) => (true, (self.scale, shift)),
+            Placing::Known(shift) => (true, (self.scale, *shift)),
             Placing::FromSums(_) => (false, (1.0, Vec2::ZERO)),
         };
         let walk_rows = match (ahead.is_some(), placed_before) {
@@ -638,6 +761,22 @@ impl LaneTweak {
             place,
             out,
         );
+        if matches!(from, SumsFrom::Series) {
+            // The lanes must meet where the sums put their starts, and the last end at the
+            // first start (the origin): else the series were not accurate enough.
+            let tol = 1e-12 * size;
+            let meets = (0..LANES).all(|j| {
+                let (x, y) = if j + 1 < LANES {
+                    (sx[j + 1], sy[j + 1])
+                } else {
+                    (0.0, 0.0)
+                };
+                (lanes.end.0[j] - x).abs() <= tol && (lanes.end.1[j] - y).abs() <= tol
+            });
+            if !meets {
+                return None;
+            }
+        }
         if ahead.is_some() {
             scratch.directions_at = Some(t_next);
             scratch.ahead = Some((t_next, lanes.ahead));
@@ -662,7 +801,7 @@ impl LaneTweak {
                 // The directions of this frame are gone (turned ahead).
                 scratch.directions_at = None;
                 scratch.ahead = None;
-                return LaneOutcome::Recompute;
+                return Some(LaneOutcome::Recompute);
             } else {
                 let rows = (&self.la[..], &self.dl[..], &scratch.c[..], &scratch.s[..]);
                 non_positive_lengths(rows, (t, mu), self.n)
@@ -687,14 +826,14 @@ impl LaneTweak {
                 shift.is_some()
             }
         };
-        LaneOutcome::Done(LaneReport {
+        Some(LaneOutcome::Done(LaneReport {
             gap: gap * scale,
             max_relative,
             max_change: max_change * scale,
             non_positive,
             first_non_positive,
             placed,
-        })
+        }))
     }
 }
 
@@ -713,6 +852,15 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
 #[inline(always)]
 fn turn<const FMA: bool>(c: f64, s: f64, p: f64, q: f64) -> (f64, f64) {
     (madd::<FMA>(c, q, s * p), madd::<FMA>(c, p, -(s * q)))
+}
+
+/// Where the sums of step 1 that [`LaneTweak::finish`] takes come from.
+#[derive(Clone, Copy)]
+enum SumsFrom {
+    /// The pass over the edges that computed the directions.
+    Pass,
+    /// A reference's [`SumSeries`].
+    Series,
 }
 
 /// Per-lane sums of step 1.
@@ -808,6 +956,37 @@ step_one_variant!(
     /// [`directions_and_sums`] at `t`, where `(t, dt) = t`.
     reference_directions_and_sums, from: from::REFERENCE
 );
+lane_kernel! {
+    /// The directions of [`reference_directions_and_sums`] without its sums, for a frame that
+    /// takes them from the reference's [`SumSeries`]: `rows = (c_r, s_r, ρ + σ)`, every
+    /// direction turned by `dt·(ρ_i + σ)` into `c`, `s` (element by element: no lanes).
+    fn reference_directions(
+        rows: (&[f64], &[f64], &[f64]),
+        dt: f64,
+        c: &mut [f64],
+        s: &mut [f64],
+    ) = reference_directions_body::<FMA>;
+}
+
+/// The body of [`reference_directions`], with or without fused multiply-adds.
+#[inline(always)]
+fn reference_directions_body<const FMA: bool>(
+    (p, q, r): (&[f64], &[f64], &[f64]),
+    dt: f64,
+    c: &mut [f64],
+    s: &mut [f64],
+) {
+    for ((c, s), ((p, q), r)) in c.iter_mut().zip(s.iter_mut()).zip(p.iter().zip(q).zip(r)) {
+        // Eq. 3–4 with eq. 8, as `direction_pass_body` turns a reference.
+        let x = dt * r;
+        let (sin, cos) = if FMA {
+            trig::sin_cos_quarter_fused(x)
+        } else {
+            trig::sin_cos_quarter(x)
+        };
+        (*s, *c) = turn::<FMA>(*p, *q, cos, sin);
+    }
+}
 
 /// Where step 1 takes the directions from (the `FROM` of [`direction_pass_body`]).
 mod from {
@@ -1100,6 +1279,119 @@ fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift
             madd::<FMA>(p.y, scale, shift.y),
         );
     }
+}
+
+lane_kernel! {
+    /// The lane sums of step 1 at `(t, dt)` from `series` (Horner's rule in `i·R·dt` and
+    /// `2i·R·dt`, eight lanes at a time).
+    fn series_sums(series: &SumSeries, at: (f64, f64)) -> DirectionSums = series_sums_body::<FMA>;
+}
+
+/// The body of [`series_sums`], with or without fused multiply-adds.
+#[inline(always)]
+fn series_sums_body<const FMA: bool>(series: &SumSeries, (t, dt): (f64, f64)) -> DirectionSums {
+    let x = series.rate * dt;
+    // Σ_k (A_k + t·B_k)(i·x)^k: p ← (A_k + t·B_k) + i·x·p, from the last term.
+    let (mut gx, mut gy) = ([0.0; LANES], [0.0; LANES]);
+    for (a, b) in series.la.iter().zip(&series.dl).rev() {
+        for j in 0..LANES {
+            let re = madd::<FMA>(t, b[0][j], a[0][j]);
+            let im = madd::<FMA>(t, b[1][j], a[1][j]);
+            (gx[j], gy[j]) = (madd::<FMA>(-x, gy[j], re), madd::<FMA>(x, gx[j], im));
+        }
+    }
+    // Σ_k W_k (2i·x)^k.
+    let y = 2.0 * x;
+    let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+    for w in series.square.iter().rev() {
+        for j in 0..LANES {
+            (sr[j], si[j]) = (
+                madd::<FMA>(-y, si[j], w[0][j]),
+                madd::<FMA>(y, sr[j], w[1][j]),
+            );
+        }
+    }
+    let mut sums = DirectionSums::new();
+    for j in 0..LANES {
+        // (u·d)² = u²·(cos 2α + i sin 2α): eq. 10–12.
+        sums.e[j] = 0.5 * (series.weight[j] + sr[j]);
+        sums.g[j] = 0.5 * (series.weight[j] - sr[j]);
+        sums.f[j] = 0.5 * si[j];
+    }
+    sums.gx = gx;
+    sums.gy = gy;
+    sums
+}
+
+lane_kernel! {
+    /// The coefficients of a [`SumSeries`] (its `rate` set, the rest zero) summed over the
+    /// rows `(c, s, ρ + σ, u)` of a reference's directions and `(la, dl)`: row by row, eight
+    /// lanes at a time (about 25 vector operations an edge).
+    fn series_terms(
+        rows: (&[f64], &[f64], &[f64], &[f64]),
+        lengths: (&[f64], &[f64]),
+        series: &mut SumSeries,
+    ) = series_terms_body::<FMA>;
+}
+
+/// The body of [`series_terms`], with or without fused multiply-adds.
+#[inline(always)]
+fn series_terms_body<const FMA: bool>(
+    (c, s, rot, u): (&[f64], &[f64], &[f64], &[f64]),
+    (la, dl): (&[f64], &[f64]),
+    series: &mut SumSeries,
+) {
+    // 1/(k + 1), so that z·q^k/k! is a product, term by term.
+    let inverse: [f64; SQUARE_SERIES_TERMS] = std::array::from_fn(|k| 1.0 / (k + 1) as f64);
+    let chunks = |a| <[f64]>::as_chunks::<LANES>(a).0;
+    let (c, s, rot, u, la, dl) = (
+        chunks(c),
+        chunks(s),
+        chunks(rot),
+        chunks(u),
+        chunks(la),
+        chunks(dl),
+    );
+    let rate = series.rate;
+    // Fixed-size accumulators, which the compiler keeps apart and vectorises.
+    let zero = [[0.0; LANES]; 2];
+    let mut weight = [0.0; LANES];
+    let (mut acc_la, mut acc_dl) = ([zero; SERIES_TERMS], [zero; SERIES_TERMS]);
+    let mut acc_square = [zero; SQUARE_SERIES_TERMS];
+    let rows = c.iter().zip(s).zip(rot).zip(u).zip(la).zip(dl);
+    for (((((c, s), rot), u), la), dl) in rows {
+        let q: [f64; LANES] = std::array::from_fn(|j| rot[j] / rate);
+        for j in 0..LANES {
+            weight[j] = madd::<FMA>(u[j], u[j], weight[j]);
+        }
+        // z·q^k/k!, k = 0, 1, …
+        let (mut pr, mut pi) = (*c, *s);
+        for k in 0..SERIES_TERMS {
+            for j in 0..LANES {
+                acc_la[k][0][j] = madd::<FMA>(la[j], pr[j], acc_la[k][0][j]);
+                acc_la[k][1][j] = madd::<FMA>(la[j], pi[j], acc_la[k][1][j]);
+                acc_dl[k][0][j] = madd::<FMA>(dl[j], pr[j], acc_dl[k][0][j]);
+                acc_dl[k][1][j] = madd::<FMA>(dl[j], pi[j], acc_dl[k][1][j]);
+                let f = q[j] * inverse[k];
+                (pr[j], pi[j]) = (pr[j] * f, pi[j] * f);
+            }
+        }
+        // z²·q^k/k!.
+        let mut pr: [f64; LANES] = std::array::from_fn(|j| madd::<FMA>(c[j], c[j], -(s[j] * s[j])));
+        let mut pi: [f64; LANES] = std::array::from_fn(|j| 2.0 * c[j] * s[j]);
+        for (k, w) in acc_square.iter_mut().enumerate() {
+            for j in 0..LANES {
+                w[0][j] += pr[j];
+                w[1][j] += pi[j];
+                let f = q[j] * inverse[k];
+                (pr[j], pi[j]) = (pr[j] * f, pi[j] * f);
+            }
+        }
+    }
+    series.weight = weight;
+    series.la = acc_la.to_vec();
+    series.dl = acc_dl.to_vec();
+    series.square = acc_square.to_vec();
 }
 
 lane_kernel! {
@@ -1450,6 +1742,90 @@ mod tests {
     }
 
     #[test]
+    fn series_sums_match_the_pass() {
+        // Every lane's sums of step 1 from the reference's series and from the pass agree
+        // to 10⁻¹⁴ of the sums' sizes (Σ u², Σ |L̄|), out to the references' reach.
+        let p = plan(1000);
+        let len = p.m * LANES;
+        let reach = std::f64::consts::FRAC_PI_4 / p.max_rate;
+        let mut worst_seen = 0.0_f64;
+        for r in &p.references {
+            for f in [-1.0, -0.999, -0.7, -0.3, -1e-9, 0.0, 0.2, 0.55, 0.9, 1.0] {
+                let dt = f * reach;
+                let t = r.at + dt;
+                let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
+                let rows = (&r.c[..], &r.s[..], &p.rot[..]);
+                let pass =
+                    reference_directions_and_sums(rows, &p.la, &p.dl, (t, dt), &mut c, &mut s);
+                let series = SumSeries::new(&p, &r.c, &r.s).sums(t, dt);
+                // The sizes: Σ u² per lane for eq. 10–12, Σ |L̄/u|·u for eq. 13–14.
+                let (mut weight, mut length) = ([0.0; LANES], [0.0; LANES]);
+                for (i, u) in p.u.iter().enumerate() {
+                    weight[i % LANES] += u * u;
+                    length[i % LANES] += (p.la[i] + t * p.dl[i]).abs() * u;
+                }
+                for (x, y, size) in [
+                    (pass.e, series.e, weight),
+                    (pass.f, series.f, weight),
+                    (pass.g, series.g, weight),
+                    (pass.gx, series.gx, length),
+                    (pass.gy, series.gy, length),
+                ] {
+                    for j in 0..LANES {
+                        worst_seen = worst_seen.max((x[j] - y[j]).abs() / size[j]);
+                    }
+                }
+                // The pass that only turns the directions turns them as step 1 does.
+                let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
+                reference_directions(rows, dt, &mut c2, &mut s2);
+                assert_eq!((&c, &s), (&c2, &s2));
+            }
+        }
+        assert!(worst_seen <= 1e-14, "{worst_seen:e}");
+    }
+
+    #[test]
+    fn frames_whose_lanes_do_not_meet_take_the_pass() {
+        // A series off by 10⁻⁶ in one lane's Σ L̄·d: the lanes of its walk do not meet, so
+        // the frame is the one whose sums the pass took, to the last bit.
+        let mut p = plan(200);
+        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None));
+        let r = p.reference_for(t).map(|r| r.at).unwrap();
+        let k = p.references.iter().position(|x| x.at == r).unwrap();
+        let mut wrong = SumSeries::new(&p, &p.references[k].c, &p.references[k].s);
+        wrong.la[0][0][3] += 1e-6;
+        let sums = wrong.sums(t, t - r);
+        p.references[k].series = std::sync::OnceLock::from(wrong);
+        let mut scratch = LaneScratch::default();
+        let mut out = vec![Point::ZERO; p.n];
+        let len = p.m * LANES;
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
+        let rows = (&p.references[k].c[..], &p.references[k].s[..], &p.rot[..]);
+        reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
+        let series = SumsFrom::Series;
+        assert!(p
+            .finish(t, &sums, series, &mut scratch, &mut out, &none, None)
+            .is_none());
+        // An exact series meets: this is what the test perturbs.
+        let exact = plan(200);
+        let sums = SumSeries::new(&exact, &exact.references[k].c, &exact.references[k].s);
+        let sums = sums.sums(t, t - r);
+        let done = exact.finish(t, &sums, series, &mut scratch, &mut out, &none, None);
+        assert!(matches!(done, Some(LaneOutcome::Done(_))));
+        let mut by_pass = vec![Point::ZERO; p.n];
+        let mut scratch2 = LaneScratch::default();
+        scratch2.c.resize(len, Slot::C);
+        scratch2.s.resize(len, Slot::S);
+        p.frame_by_pass(t, &mut scratch2, &mut by_pass, &none, None);
+        assert!(matches!(
+            p.frame(t, &mut scratch, &mut out, &none, None),
+            LaneOutcome::Done(_)
+        ));
+        assert_eq!(out, by_pass);
+    }
+
+    #[test]
     fn references_beyond_the_fast_range_come_from_the_library() {
         // Directions wound two million radians up (whole turns, so the same ring): the
         // references cannot come from the fast sine and cosine.
@@ -1499,7 +1875,7 @@ mod tests {
         let mut out = vec![Point::ZERO; p.n];
         let none = Placing::FromSums(|_: &WalkSums| None);
         assert!(matches!(
-            p.frame(3.0, &mut scratch, &mut out, none, None),
+            p.frame(3.0, &mut scratch, &mut out, &none, None),
             LaneOutcome::Done(_)
         ));
         let len = p.m * LANES;
