@@ -941,7 +941,10 @@ impl Blend {
 fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Option<Vec2> + '_> {
     match placement.translation_before_walk(t) {
         Some(shift) => Placing::Known(shift),
-        None => Placing::FromSums(move |sums: &WalkSums| placement.translation_from_sums(t, sums)),
+        None => Placing::FromSums(
+            move |sums: &WalkSums| placement.translation_from_sums(t, sums),
+            placement.centroid_target(t),
+        ),
     }
 }
 

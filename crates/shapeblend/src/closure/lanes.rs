@@ -1,5 +1,5 @@
-//! The edge-tweak frame in eight lanes: eq. 3–5, 9–18 and the placement in three passes
-//! that the compiler runs eight edges at a time.
+//! The edge-tweak frame in eight lanes: eq. 3–5, 9–18 and the placement in two or three
+//! passes that the compiler runs eight edges at a time.
 //!
 //! A frame of the edge tweak is a few sums and a walk. The sums of eq. 10–14 can be split
 //! any way; the walk `P_{i+1} = P_i + L_i·d_i` (eq. 18) is a prefix sum, one long chain of
@@ -32,8 +32,11 @@
 //!    and the diagnostics.
 //! 4. **Place.** When the angle line turns no vertex (`mean`: its rotation is already in
 //!    the spin, section 3) and the anchor is not `P_0`, the anchor follows from the sums,
-//!    and a last pass moves the vertices into place. Other angle lines take the vertices
-//!    unplaced, and [`crate::placement`] places them as after the plain walk.
+//!    and a last pass moves the vertices into place. A frame alone (not of a sequence)
+//!    anchored at the area centroid near a reference needs no last pass: its walk writes the
+//!    vertices where a predicted centroid puts them ([`CentroidPredictor`]) and sums the
+//!    moments that check the prediction. Other angle lines take the vertices unplaced, and
+//!    [`crate::placement`] places them as after the plain walk.
 //!
 //! **The weights are folded into the data.** With `u_i = √w_i` (the scaled weight of
 //! eq. 7), the kernel keeps every direction as `u_i·d_i` and every length as `L/u_i`. Then
@@ -237,6 +240,59 @@ struct Reference {
     s: PageSlot,
     /// Summed by the first frame that uses them (sequences never do).
     series: std::sync::OnceLock<SumSeries>,
+    /// Built by the first frame placed at the area centroid near this reference (`None`
+    /// inside: some frame of the interval is flat, or not computed by the kernel).
+    predictor: std::sync::OnceLock<Option<CentroidPredictor>>,
+}
+
+/// Chebyshev nodes of a [`CentroidPredictor`].
+const PREDICTOR_NODES: usize = 16;
+
+/// How far a frame's area centroid may lie from the predicted one, in units of the frame's
+/// size `|1 − t|·Σ L_A + |t|·Σ L_B`, for the frame to keep the place it was walked at (the
+/// tests' predictions are within `4·10⁻¹⁵`).
+const PREDICTOR_TOL: f64 = 3e-14;
+
+/// The area centroid of the unplaced frames near one reference (`P_0` at the origin, real
+/// units), as a function of `t` on `[t_r − h, t_r + h]`, `h = 1/(2K)`: Chebyshev
+/// interpolation at [`PREDICTOR_NODES`] frames computed the ordinary way.
+///
+/// The centroid of the in-between is an analytic function of `t` (eq. 3–18 are: directions
+/// turn, lengths interpolate, the multipliers solve a linear system, the moments are
+/// polynomials in the vertices), and over a reference's interval the directions turn by at
+/// most `π/2`, so a few Chebyshev terms represent it to rounding for ordinary shapes. A frame
+/// placed at the area centroid then needs no pass after its walk: the walk writes each vertex
+/// where the predicted centroid puts it, and sums the area moments as it goes; the frame
+/// keeps that place when its own centroid lies within [`PREDICTOR_TOL`] of its size from the
+/// predicted one (so its centroid is on the anchor path to that tolerance, about the
+/// rounding error of computing the centroid), else it is computed again in three passes.
+#[derive(Clone, Debug)]
+struct CentroidPredictor {
+    /// The interval's centre and half-width.
+    mid: f64,
+    half: f64,
+    /// Chebyshev coefficients of the two coordinates.
+    x: [f64; PREDICTOR_NODES],
+    y: [f64; PREDICTOR_NODES],
+}
+
+impl CentroidPredictor {
+    /// The predicted centroid at `t`, or `None` outside the interval.
+    fn at(&self, t: f64) -> Option<Point> {
+        let u = (t - self.mid) / self.half;
+        if u.is_nan() || u.abs() > 1.0 {
+            return None;
+        }
+        // Clenshaw's recurrence for c₀/2 + Σ c_k T_k(u).
+        let clenshaw = |c: &[f64; PREDICTOR_NODES]| {
+            let (mut b1, mut b2) = (0.0, 0.0);
+            for &ck in c[1..].iter().rev() {
+                (b1, b2) = (2.0 * u * b1 - b2 + ck, b1);
+            }
+            u * b1 - b2 + 0.5 * c[0]
+        };
+        Some(Point::new(clenshaw(&self.x), clenshaw(&self.y)))
+    }
 }
 
 /// Terms kept of the series of `Σ L̄_i·d_i` in `X = R·(t − t_r)`, `|X| ≤ π/4`: the first term
@@ -431,8 +487,10 @@ pub(crate) enum Placing<F> {
     /// starts): the walk writes every vertex in place, and no pass follows.
     Known(Vec2),
     /// By the translation that `F` reads off the walk's sums (`None`: leave the vertices
-    /// unplaced, `P_0` at the origin).
-    FromSums(F),
+    /// unplaced, `P_0` at the origin); with `Some(target)` when that translation puts the
+    /// area centroid at `target` (then a frame near a reference may be placed as it is
+    /// walked, by a predicted centroid: see [`CentroidPredictor`]).
+    FromSums(F, Option<Point>),
 }
 
 impl LaneTweak {
@@ -532,8 +590,14 @@ impl LaneTweak {
                         (*c, *s) = (u * cos, u * sin);
                     }
                 }
-                let series = std::sync::OnceLock::new();
-                Reference { at, c, s, series }
+                let (series, predictor) = (std::sync::OnceLock::new(), std::sync::OnceLock::new());
+                Reference {
+                    at,
+                    c,
+                    s,
+                    series,
+                    predictor,
+                }
             })
             .collect();
         Some(plan)
@@ -548,6 +612,49 @@ impl LaneTweak {
             .references
             .get(((t * k as f64) as usize).min(k.checked_sub(1)?))?;
         ((t - r.at).abs() * self.max_rate <= std::f64::consts::FRAC_PI_4).then_some(r)
+    }
+
+    /// The [`CentroidPredictor`] of reference `r`, from [`PREDICTOR_NODES`] frames computed
+    /// in passes; `None` when some of them is flat or not computed by the kernel.
+    fn centroid_predictor(&self, r: &Reference) -> Option<CentroidPredictor> {
+        let half = 0.5 / self.references.len() as f64;
+        let mut scratch = LaneScratch::default();
+        let len = self.m * LANES;
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
+        let mut points = vec![Point::ZERO; self.n];
+        let nodes = PREDICTOR_NODES as f64;
+        let angle = |k: usize, m: usize| std::f64::consts::PI * k as f64 * (m as f64 + 0.5) / nodes;
+        let mut values = [Point::ZERO; PREDICTOR_NODES];
+        for (m, value) in values.iter_mut().enumerate() {
+            let t = r.at + half * angle(1, m).cos();
+            let centroid = std::cell::Cell::new(None);
+            let read = |sums: &WalkSums| {
+                centroid.set(sums.centroid());
+                None
+            };
+            let placing = Placing::FromSums(read, None);
+            let outcome = self.frame_by_pass(t, &mut scratch, &mut points, &placing, None);
+            if !matches!(outcome, LaneOutcome::Done(_)) {
+                return None;
+            }
+            *value = centroid.get()?;
+        }
+        // c_k = (2/N)·Σ_m f(cos θ_m)·cos(k·θ_m), θ_m = π(m + ½)/N.
+        let coefficients = |f: fn(Point) -> f64| {
+            std::array::from_fn(|k| {
+                let sum: f64 = (0..PREDICTOR_NODES)
+                    .map(|m| f(values[m]) * angle(k, m).cos())
+                    .sum();
+                2.0 * sum / nodes
+            })
+        };
+        Some(CentroidPredictor {
+            mid: r.at,
+            half,
+            x: coefficients(|p| p.x),
+            y: coefficients(|p| p.y),
+        })
     }
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
@@ -579,11 +686,21 @@ impl LaneTweak {
             let dt = t - r.at;
             let series = r.series.get_or_init(|| SumSeries::new(self, &r.c, &r.s));
             let sums = series.sums(t, dt);
+            // Placed at the area centroid: by the predicted one, as the walk writes.
+            let guess = match placing {
+                Placing::FromSums(_, Some(target)) => r
+                    .predictor
+                    .get_or_init(|| self.centroid_predictor(r))
+                    .as_ref()
+                    .and_then(|p| p.at(t))
+                    .map(|c| (*target, c)),
+                _ => None,
+            };
             let rows = (&r.c[..], &r.s[..], &self.rot[..]);
             let (c, s) = (&mut scratch.c, &mut scratch.s);
             reference_directions(rows, dt, c, s);
             scratch.directions_at = Some(t);
-            let from = SumsFrom::Series;
+            let from = (SumsFrom::Series, guess);
             if let Some(outcome) = self.finish(t, &sums, from, scratch, points, placing, None) {
                 return outcome;
             }
@@ -617,8 +734,16 @@ impl LaneTweak {
             return LaneOutcome::OutOfRange;
         }
         scratch.directions_at = Some(t);
-        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
-            .unwrap_or(LaneOutcome::OutOfRange)
+        self.finish(
+            t,
+            &sums,
+            (SumsFrom::Pass, None),
+            scratch,
+            points,
+            placing,
+            ahead,
+        )
+        .unwrap_or(LaneOutcome::OutOfRange)
     }
 
     /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
@@ -675,18 +800,30 @@ impl LaneTweak {
                 sums
             }
         };
-        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
+        self.finish(
+            t,
+            &sums,
+            (SumsFrom::Pass, None),
+            scratch,
+            points,
+            placing,
+            ahead,
+        )
     }
 
     /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums` (from
-    /// `from`). `None` (only for [`SumsFrom::Series`]) when the series' system is singular or
-    /// the lanes do not meet within `10⁻¹²` of the frame's size: the pass must sum them.
+    /// `from.0`), the frame placed as it is walked by `from.1 = Some((target, predicted))`
+    /// (the area centroid's place and the [`CentroidPredictor`]'s centroid, for a frame
+    /// placed at the area centroid). `None` (only for [`SumsFrom::Series`]) when the series'
+    /// system is singular, the lanes do not meet within `10⁻¹²` of the frame's size, or the
+    /// frame's centroid is not within [`PREDICTOR_TOL`] of the predicted one: the frame must
+    /// then be computed in passes.
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
         t: f64,
         sums: &DirectionSums,
-        from: SumsFrom,
+        (from, guess): (SumsFrom, Option<(Point, Point)>),
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
@@ -733,15 +870,17 @@ impl LaneTweak {
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
-        let (placed_before, place) = match placing {
-            Placing::Known(shift) => (true, (self.scale, *shift)),
-            Placing::FromSums(_) => (false, (1.0, Vec2::ZERO)),
+        let (placed_before, place) = match (placing, guess) {
+            (Placing::Known(shift), _) => (true, (self.scale, *shift)),
+            (Placing::FromSums(..), Some((target, c))) => (true, (self.scale, target - c)),
+            (Placing::FromSums(..), None) => (false, (1.0, Vec2::ZERO)),
         };
-        let walk_rows = match (ahead.is_some(), placed_before) {
-            (false, false) => walk,
-            (false, true) => walk_placed,
-            (true, false) => walk_turning_ahead,
-            (true, true) => walk_placed_turning_ahead,
+        let walk_rows = match (ahead.is_some(), placed_before, guess.is_some()) {
+            (false, false, _) => walk,
+            (false, true, false) => walk_placed,
+            (false, true, true) => walk_placed_with_moments,
+            (true, false, _) => walk_turning_ahead,
+            (true, true, _) => walk_placed_turning_ahead,
         };
         // Without looking ahead there are no steps, and `t.1` is unused.
         let (steps, t_next): ((&[f64], &[f64]), f64) = match ahead {
@@ -818,9 +957,19 @@ impl LaneTweak {
             unplaced: points,
             scale,
         };
-        let placed = match placing {
-            Placing::Known(_) => true,
-            Placing::FromSums(translate) => {
+        let placed = match (placing, guess) {
+            (Placing::Known(_), _) => true,
+            (Placing::FromSums(..), Some((_, predicted))) => {
+                // Walked into the place of the predicted centroid: kept when the frame's own
+                // (clearly not flat) is within the tolerance of it.
+                let clear = !is_flat(0.5 * sums.area2, sums.perimeter_bound, || f64::INFINITY);
+                let own = (sums.moment / (3.0 * sums.area2) * scale).to_point();
+                if !(clear && (own - predicted).hypot() <= PREDICTOR_TOL * size * scale) {
+                    return None;
+                }
+                true
+            }
+            (Placing::FromSums(translate, _), None) => {
                 let shift = translate(&sums);
                 scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
                 shift.is_some()
@@ -1090,7 +1239,10 @@ struct LaneWalk {
 /// The walk of step 3 as a `lane_kernel!` (see [`walk_body`] for the arguments), for one
 /// choice of `AHEAD` and `PLACED`.
 macro_rules! walk_variant {
-    ($(#[doc = $doc:literal])* $name:ident, ahead: $ahead:literal, placed: $placed:literal) => {
+    (
+        $(#[doc = $doc:literal])* $name:ident,
+        ahead: $ahead:literal, placed: $placed:literal, moments: $moments:literal
+    ) => {
         lane_kernel! {
             $(#[doc = $doc])*
             fn $name(
@@ -1105,7 +1257,7 @@ macro_rules! walk_variant {
                 start: ([f64; LANES], [f64; LANES]),
                 place: (f64, Vec2),
                 out: [&mut [Point]; LANES],
-            ) -> LaneWalk = walk_body::<FMA, $ahead, $placed>;
+            ) -> LaneWalk = walk_body::<FMA, $ahead, $placed, $moments>;
         }
     };
 }
@@ -1113,21 +1265,26 @@ macro_rules! walk_variant {
 walk_variant!(
     /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
     /// stored units, with the area moments.
-    walk, ahead: false, placed: false
+    walk, ahead: false, placed: false, moments: true
 );
 walk_variant!(
     /// [`walk`], and each direction in `c`, `s` turned by its step `steps` once it is used,
     /// with the sums of step 1 at `t.1` (the next frame of a sequence).
-    walk_turning_ahead, ahead: true, placed: false
+    walk_turning_ahead, ahead: true, placed: false, moments: true
 );
 walk_variant!(
     /// [`walk`] for frames placed before the walk: the vertices written as
     /// `P·scale + shift` (`place`), no area moments.
-    walk_placed, ahead: false, placed: true
+    walk_placed, ahead: false, placed: true, moments: false
 );
 walk_variant!(
     /// [`walk_turning_ahead`] for frames placed before the walk, as [`walk_placed`].
-    walk_placed_turning_ahead, ahead: true, placed: true
+    walk_placed_turning_ahead, ahead: true, placed: true, moments: false
+);
+walk_variant!(
+    /// [`walk_placed`] with the area moments (a frame placed by a predicted centroid, which
+    /// the moments check).
+    walk_placed_with_moments, ahead: false, placed: true, moments: true
 );
 
 /// The body of the walks: the edges' rows `la`, `dl` and directions `c`, `s` (all over or
@@ -1138,7 +1295,7 @@ walk_variant!(
 /// `P·scale + shift` (`place`), without; with or without fused multiply-adds.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
+fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMENTS: bool>(
     la: &[f64],
     dl: &[f64],
     u: &[f64],
@@ -1207,7 +1364,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool>(
             let (x, y) = (px[j], py[j]);
             // Eq. 18: L_i·d_i = (L_i/u_i)·(u_i·d_i).
             let (nx, ny) = (madd::<FMA>(length, cj, x), madd::<FMA>(length, sj, y));
-            if !PLACED {
+            if MOMENTS {
                 let cross = x * ny - y * nx;
                 area2[j] += cross;
                 moment_x[j] = madd::<FMA>(x + nx, cross, moment_x[j]);
@@ -1499,10 +1656,10 @@ mod tests {
         let (lw, ld, lu) = (&p.la, &p.dl, &p.u);
         let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
         let unused = (1.0, Vec2::ZERO);
-        let plain = walk_body::<false, false, false>(
+        let plain = walk_body::<false, false, false, true>(
             lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out0,
         );
-        let fused = walk_body::<true, false, false>(
+        let fused = walk_body::<true, false, false, true>(
             lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out1,
         );
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
@@ -1515,8 +1672,12 @@ mod tests {
         let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [w0, w1] = &mut placed;
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
-        walk_body::<false, false, true>(lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out0);
-        walk_body::<true, false, true>(lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out1);
+        walk_body::<false, false, true, false>(
+            lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out0,
+        );
+        walk_body::<true, false, true, false>(
+            lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out1,
+        );
         scale_and_shift_body::<false>(v0, place.0, place.1);
         scale_and_shift_body::<true>(v1, place.0, place.1);
         assert_eq!((&v0, &v1), (&w0, &w1));
@@ -1547,7 +1708,7 @@ mod tests {
             let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
             let [v0, v1] = &mut vertices;
             let (la, dl) = (&p.la, &p.dl);
-            let sep = walk_body::<FMA, false, false>(
+            let sep = walk_body::<FMA, false, false, true>(
                 la,
                 dl,
                 &p.u,
@@ -1569,7 +1730,7 @@ mod tests {
                 &mut c0,
                 &mut s0,
             );
-            let fused = walk_body::<FMA, true, false>(
+            let fused = walk_body::<FMA, true, false, true>(
                 la,
                 dl,
                 &p.u,
@@ -1789,7 +1950,7 @@ mod tests {
         // A series off by 10⁻⁶ in one lane's Σ L̄·d: the lanes of its walk do not meet, so
         // the frame is the one whose sums the pass took, to the last bit.
         let mut p = plan(200);
-        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None));
+        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None, None));
         let r = p.reference_for(t).map(|r| r.at).unwrap();
         let k = p.references.iter().position(|x| x.at == r).unwrap();
         let mut wrong = SumSeries::new(&p, &p.references[k].c, &p.references[k].s);
@@ -1803,7 +1964,7 @@ mod tests {
         scratch.s.resize(len, Slot::S);
         let rows = (&p.references[k].c[..], &p.references[k].s[..], &p.rot[..]);
         reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
-        let series = SumsFrom::Series;
+        let series = (SumsFrom::Series, None);
         assert!(p
             .finish(t, &sums, series, &mut scratch, &mut out, &none, None)
             .is_none());
@@ -1822,6 +1983,87 @@ mod tests {
             p.frame(t, &mut scratch, &mut out, &none, None),
             LaneOutcome::Done(_)
         ));
+        assert_eq!(out, by_pass);
+    }
+
+    /// The unplaced area centroid of the frame at `t`, computed in passes.
+    fn centroid_by_pass(p: &LaneTweak, t: f64) -> Point {
+        let mut scratch = LaneScratch::default();
+        let len = p.m * LANES;
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
+        let mut out = vec![Point::ZERO; p.n];
+        let centroid = std::cell::Cell::new(None);
+        let read = |sums: &WalkSums| {
+            centroid.set(sums.centroid());
+            None
+        };
+        p.frame_by_pass(
+            t,
+            &mut scratch,
+            &mut out,
+            &Placing::FromSums(read, None),
+            None,
+        );
+        centroid.get().unwrap()
+    }
+
+    #[test]
+    fn predicted_centroids_are_the_frames_own() {
+        // Over every reference's interval, between and beside the Chebyshev nodes, the
+        // predicted centroid is the frame's own to far below the tolerance. Not at the very
+        // ends: within about 10⁻⁴ of t = 0 the frames of this plan (not those of t = 1/3,
+        // 2/3 or 1) lie up to 2·10⁻¹² of their size off the smooth curve through the nodes
+        // (seen, not explained), and those frames are computed in passes.
+        let p = plan(1000);
+        let mut worst_seen = 0.0_f64;
+        for r in &p.references {
+            let predictor = p.centroid_predictor(r).unwrap();
+            for k in 0..=24 {
+                let u = 0.99 * (k as f64 / 12.0 - 1.0);
+                let t = r.at + predictor.half * u;
+                let size = ((1.0 - t) * p.perimeter_a + t * p.perimeter_b) * p.scale;
+                let d = (predictor.at(t).unwrap() - centroid_by_pass(&p, t)).hypot();
+                worst_seen = worst_seen.max(d / size);
+            }
+            assert!(predictor.at(r.at + 1.001 * predictor.half).is_none());
+            assert!(predictor.at(f64::NAN).is_none());
+        }
+        assert!(worst_seen <= 0.25 * PREDICTOR_TOL, "{worst_seen:e}");
+    }
+
+    #[test]
+    fn frames_placed_by_a_wrong_prediction_are_computed_again() {
+        // Placed at the area centroid, by the predicted one: within the tolerance of the
+        // frame computed in passes; with a prediction off by 10⁻⁶, exactly that frame.
+        let mut p = plan(200);
+        let t = 0.4;
+        let target = Point::new(3.0, -1.0);
+        let translate = |sums: &WalkSums| sums.centroid().map(|c| target - c);
+        let placing = Placing::FromSums(translate, Some(target));
+        let len = p.m * LANES;
+        let mut scratch = LaneScratch::default();
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
+        let mut by_pass = vec![Point::ZERO; p.n];
+        p.frame_by_pass(t, &mut scratch, &mut by_pass, &placing, None);
+        let size = ((1.0 - t) * p.perimeter_a + t * p.perimeter_b) * p.scale;
+        let mut out = vec![Point::ZERO; p.n];
+        assert!(matches!(
+            p.frame(t, &mut scratch, &mut out, &placing, None),
+            LaneOutcome::Done(r) if r.placed
+        ));
+        let far = out.iter().zip(&by_pass).map(|(a, b)| (*a - *b).hypot());
+        assert!(far.fold(0.0, f64::max) <= PREDICTOR_TOL * size);
+        let k = p
+            .references
+            .iter()
+            .position(|r| p.reference_for(t).unwrap().at == r.at);
+        let k = k.unwrap();
+        let mut wrong = p.centroid_predictor(&p.references[k]).unwrap();
+        wrong.x[0] += 1e-6;
+        p.references[k].predictor = std::sync::OnceLock::from(Some(wrong));
+        p.frame(t, &mut scratch, &mut out, &placing, None);
         assert_eq!(out, by_pass);
     }
 
@@ -1873,7 +2115,7 @@ mod tests {
         let p = plan(200);
         let mut scratch = LaneScratch::default();
         let mut out = vec![Point::ZERO; p.n];
-        let none = Placing::FromSums(|_: &WalkSums| None);
+        let none = Placing::FromSums(|_: &WalkSums| None, None);
         assert!(matches!(
             p.frame(3.0, &mut scratch, &mut out, &none, None),
             LaneOutcome::Done(_)
