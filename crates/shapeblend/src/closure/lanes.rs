@@ -233,17 +233,58 @@ const MAX_REFERENCES: usize = 4;
 const REFERENCE_MAX_EDGES: usize = 24_576;
 
 /// Every direction at one reference time, row by row, and the sums of step 1 near it.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 struct Reference {
     at: f64,
     c: PageSlot,
     s: PageSlot,
     /// Summed by the first frame that uses them (sequences never do).
     series: std::sync::OnceLock<SumSeries>,
-    /// Built by the first frame placed at the area centroid near this reference (`None`
-    /// inside: some frame of the interval is flat, or not computed by the kernel).
+    /// Built once [`PREDICTOR_AFTER`] frames placed at the area centroid have used this
+    /// reference (`None` inside: some frame of the interval is flat, or not computed by the
+    /// kernel).
     predictor: std::sync::OnceLock<Option<CentroidPredictor>>,
+    /// Frames placed at the area centroid that used this reference, up to
+    /// [`PREDICTOR_AFTER`].
+    centroid_frames: std::sync::atomic::AtomicUsize,
 }
+
+impl Clone for Reference {
+    fn clone(&self) -> Reference {
+        let frames = self
+            .centroid_frames
+            .load(std::sync::atomic::Ordering::Relaxed);
+        Reference {
+            at: self.at,
+            c: self.c.clone(),
+            s: self.s.clone(),
+            series: self.series.clone(),
+            predictor: self.predictor.clone(),
+            centroid_frames: frames.into(),
+        }
+    }
+}
+
+impl Reference {
+    /// The [`CentroidPredictor`] for a frame placed at the area centroid near this reference
+    /// of `plan`, once [`PREDICTOR_AFTER`] such frames have asked: building it costs
+    /// [`PREDICTOR_NODES`] frames, which a blend asked for a frame or two should not pay.
+    fn predictor(&self, plan: &LaneTweak) -> Option<&CentroidPredictor> {
+        use std::sync::atomic::Ordering::Relaxed;
+        if self.predictor.get().is_none()
+            && self.centroid_frames.fetch_add(1, Relaxed) < PREDICTOR_AFTER
+        {
+            return None;
+        }
+        self.predictor
+            .get_or_init(|| plan.centroid_predictor(self))
+            .as_ref()
+    }
+}
+
+/// Frames placed at the area centroid near a reference that are computed in passes before
+/// its [`CentroidPredictor`] is built.
+const PREDICTOR_AFTER: usize = 32;
 
 /// Chebyshev nodes of a [`CentroidPredictor`].
 const PREDICTOR_NODES: usize = 16;
@@ -597,6 +638,7 @@ impl LaneTweak {
                     s,
                     series,
                     predictor,
+                    centroid_frames: 0.into(),
                 }
             })
             .collect();
@@ -689,9 +731,7 @@ impl LaneTweak {
             // Placed at the area centroid: by the predicted one, as the walk writes.
             let guess = match placing {
                 Placing::FromSums(_, Some(target)) => r
-                    .predictor
-                    .get_or_init(|| self.centroid_predictor(r))
-                    .as_ref()
+                    .predictor(self)
                     .and_then(|p| p.at(t))
                     .map(|c| (*target, c)),
                 _ => None,
@@ -2034,8 +2074,9 @@ mod tests {
 
     #[test]
     fn frames_placed_by_a_wrong_prediction_are_computed_again() {
-        // Placed at the area centroid, by the predicted one: within the tolerance of the
-        // frame computed in passes; with a prediction off by 10⁻⁶, exactly that frame.
+        // Placed at the area centroid, by the predicted one (once enough frames asked):
+        // within the tolerance of the frame computed in passes; with a prediction off by
+        // 10⁻⁶, exactly that frame.
         let mut p = plan(200);
         let t = 0.4;
         let target = Point::new(3.0, -1.0);
@@ -2049,17 +2090,28 @@ mod tests {
         p.frame_by_pass(t, &mut scratch, &mut by_pass, &placing, None);
         let size = ((1.0 - t) * p.perimeter_a + t * p.perimeter_b) * p.scale;
         let mut out = vec![Point::ZERO; p.n];
-        assert!(matches!(
-            p.frame(t, &mut scratch, &mut out, &placing, None),
-            LaneOutcome::Done(r) if r.placed
-        ));
-        let far = out.iter().zip(&by_pass).map(|(a, b)| (*a - *b).hypot());
-        assert!(far.fold(0.0, f64::max) <= PREDICTOR_TOL * size);
         let k = p
             .references
             .iter()
             .position(|r| p.reference_for(t).unwrap().at == r.at);
         let k = k.unwrap();
+        // The first PREDICTOR_AFTER frames are computed in passes; the next builds it.
+        let farthest = |a: &[Point], b: &[Point]| {
+            let far = a.iter().zip(b).map(|(a, b)| (*a - *b).hypot());
+            far.fold(0.0, f64::max)
+        };
+        for _ in 0..PREDICTOR_AFTER {
+            p.frame(t, &mut scratch, &mut out, &placing, None);
+            // Placed in passes; the sums of step 1 from the series.
+            assert!(farthest(&out, &by_pass) <= 1e-14 * size);
+        }
+        assert!(p.references[k].predictor.get().is_none());
+        assert!(matches!(
+            p.frame(t, &mut scratch, &mut out, &placing, None),
+            LaneOutcome::Done(r) if r.placed
+        ));
+        assert!(p.references[k].predictor.get().is_some_and(|p| p.is_some()));
+        assert!(farthest(&out, &by_pass) <= PREDICTOR_TOL * size);
         let mut wrong = p.centroid_predictor(&p.references[k]).unwrap();
         wrong.x[0] += 1e-6;
         p.references[k].predictor = std::sync::OnceLock::from(Some(wrong));
