@@ -1651,6 +1651,35 @@ mod tests {
     }
 
     #[test]
+    fn frames_placed_by_predicted_centroids_are_the_plain_paths() {
+        // Enough frames near every reference that their centroid predictors are built and
+        // used: every frame is the plain path's to 10⁻¹³ of its size, its area centroid on
+        // the anchor path.
+        let blend = edge_tweak_arm();
+        let (lanes, placement) = lane_parts(&blend);
+        let mut scratch = Scratch::default();
+        let mut points = Vec::new();
+        let mut worst = 0.0_f64;
+        for k in 0..=240 {
+            let t = k as f64 / 240.0;
+            let lane = blend.at(t).unwrap();
+            blend.fill_directions(t, placement.frame_spin(t), &mut scratch);
+            blend
+                .close_walk_place(t, placement, &mut scratch, &mut points)
+                .unwrap();
+            let size = diameter(&points);
+            for (p, q) in lane.points.iter().zip(&points) {
+                worst = worst.max((*p - *q).hypot() / size);
+            }
+        }
+        assert!(
+            lanes.predictors_built() > 0,
+            "no predictor: the test does not test"
+        );
+        assert!(worst <= 1e-13, "{worst:e}");
+    }
+
+    #[test]
     fn lane_kernel_counts_folded_edges_like_the_plain_path() {
         // Far extrapolation folds edges: the count and the first folded edge agree.
         let blend = folding_stars();

@@ -656,6 +656,13 @@ impl LaneTweak {
         ((t - r.at).abs() * self.max_rate <= std::f64::consts::FRAC_PI_4).then_some(r)
     }
 
+    /// How many references have built their [`CentroidPredictor`] (for tests).
+    #[cfg(test)]
+    pub(crate) fn predictors_built(&self) -> usize {
+        let built = |r: &&Reference| r.predictor.get().is_some_and(|p| p.is_some());
+        self.references.iter().filter(built).count()
+    }
+
     /// The [`CentroidPredictor`] of reference `r`, from [`PREDICTOR_NODES`] frames computed
     /// in passes; `None` when some of them is flat or not computed by the kernel.
     fn centroid_predictor(&self, r: &Reference) -> Option<CentroidPredictor> {
