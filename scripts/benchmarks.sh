@@ -96,7 +96,7 @@ const lines = require("fs").readFileSync(0, "utf8").trim().split("\n");
 const rows = lines.map((l) => JSON.parse(l).results[0]);
 for (const r of rows) {
   console.log(`- ${r.linear_ns_per_vertex.toFixed(2)}, ${r.edges_ns_per_vertex.toFixed(2)}, ` +
-    `${r.edges_ratio.toFixed(1)}×, ${r.edges_sequence_ratio.toFixed(1)}×, ` +
+    `${r.edges_ratio.toFixed(2)}×, ${r.edges_sequence_ratio.toFixed(2)}×, ` +
     `${r.edges_p0_ratio.toFixed(2)}×, ${r.edges_p0_sequence_ratio.toFixed(1)}×`);
 }
 const ratios = rows.map((r) => r.edges_ratio);
@@ -104,8 +104,8 @@ const floors = rows.map((r) => r.linear_ns_per_vertex);
 console.log("");
 const seq = rows.map((r) => r.edges_sequence_ratio);
 const p0 = rows.map((r) => r.edges_p0_ratio);
-console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(1)}–${Math.max(...ratios).toFixed(1)}× ` +
-  `and sequence ÷ linear ${Math.min(...seq).toFixed(1)}–${Math.max(...seq).toFixed(1)}× ` +
+console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(2)}–${Math.max(...ratios).toFixed(2)}× ` +
+  `and sequence ÷ linear ${Math.min(...seq).toFixed(2)}–${Math.max(...seq).toFixed(2)}× ` +
   `(P₀: ${Math.min(...p0).toFixed(2)}–${Math.max(...p0).toFixed(2)}×), ` +
   `with the floor at ${Math.min(...floors).toFixed(2)}–${Math.max(...floors).toFixed(2)} ns/vertex.`);
 '
