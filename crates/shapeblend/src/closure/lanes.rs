@@ -240,12 +240,12 @@ struct Reference {
     s: PageSlot,
     /// Summed by the first frame that uses them (sequences never do).
     series: std::sync::OnceLock<SumSeries>,
-    /// Built once [`PREDICTOR_AFTER`] frames placed at the area centroid have used this
+    /// Built once [`PREDICTOR_AFTER`](predictor::PREDICTOR_AFTER) frames placed at the area centroid have used this
     /// reference (`None` inside: some frame of the interval is flat, or not computed by the
     /// kernel).
     predictor: std::sync::OnceLock<Option<CentroidPredictor>>,
     /// Frames placed at the area centroid that used this reference, up to
-    /// [`PREDICTOR_AFTER`].
+    /// [`PREDICTOR_AFTER`](predictor::PREDICTOR_AFTER).
     centroid_frames: std::sync::atomic::AtomicUsize,
 }
 
@@ -262,156 +262,6 @@ impl Clone for Reference {
             predictor: self.predictor.clone(),
             centroid_frames: frames.into(),
         }
-    }
-}
-
-impl Reference {
-    /// The [`CentroidPredictor`] for a frame placed at the area centroid near this reference
-    /// of `plan`, once [`PREDICTOR_AFTER`] such frames have asked: building it costs
-    /// [`PREDICTOR_NODES`] frames, which a blend asked for a frame or two should not pay.
-    fn predictor(&self, plan: &LaneTweak) -> Option<&CentroidPredictor> {
-        use std::sync::atomic::Ordering::Relaxed;
-        if self.predictor.get().is_none()
-            && self.centroid_frames.fetch_add(1, Relaxed) < PREDICTOR_AFTER
-        {
-            return None;
-        }
-        self.predictor
-            .get_or_init(|| plan.centroid_predictor(self))
-            .as_ref()
-    }
-}
-
-/// Frames placed at the area centroid near a reference that are computed in passes before
-/// its [`CentroidPredictor`] is built.
-const PREDICTOR_AFTER: usize = 32;
-
-/// Chebyshev nodes of a [`CentroidPredictor`].
-const PREDICTOR_NODES: usize = 16;
-
-/// How far a frame's area centroid may lie from the predicted one, in units of the frame's
-/// size `|1 − t|·Σ L_A + |t|·Σ L_B`, for the frame to keep the place it was walked at (the
-/// tests' predictions are within `4·10⁻¹⁵`).
-const PREDICTOR_TOL: f64 = 3e-14;
-
-/// The area centroid of the unplaced frames near one reference (`P_0` at the origin, real
-/// units), as a function of `t` on `[t_r − h, t_r + h]`, `h = 1/(2K)`: Chebyshev
-/// interpolation at [`PREDICTOR_NODES`] frames computed the ordinary way.
-///
-/// The centroid of the in-between is an analytic function of `t` (eq. 3–18 are: directions
-/// turn, lengths interpolate, the multipliers solve a linear system, the moments are
-/// polynomials in the vertices), and over a reference's interval the directions turn by at
-/// most `π/2`, so a few Chebyshev terms represent it to rounding for ordinary shapes. A frame
-/// placed at the area centroid then needs no pass after its walk: the walk writes each vertex
-/// where the predicted centroid puts it, and sums the area moments as it goes; the frame
-/// keeps that place when its own centroid lies within [`PREDICTOR_TOL`] of its size from the
-/// predicted one (so its centroid is on the anchor path to that tolerance, about the
-/// rounding error of computing the centroid), else it is computed again in three passes.
-#[derive(Clone, Debug)]
-struct CentroidPredictor {
-    /// The interval's centre and half-width.
-    mid: f64,
-    half: f64,
-    /// Chebyshev coefficients of the two coordinates.
-    x: [f64; PREDICTOR_NODES],
-    y: [f64; PREDICTOR_NODES],
-}
-
-impl CentroidPredictor {
-    /// The predicted centroid at `t`, or `None` outside the interval.
-    fn at(&self, t: f64) -> Option<Point> {
-        let u = (t - self.mid) / self.half;
-        if u.is_nan() || u.abs() > 1.0 {
-            return None;
-        }
-        // Clenshaw's recurrence for c₀/2 + Σ c_k T_k(u).
-        let clenshaw = |c: &[f64; PREDICTOR_NODES]| {
-            let (mut b1, mut b2) = (0.0, 0.0);
-            for &ck in c[1..].iter().rev() {
-                (b1, b2) = (2.0 * u * b1 - b2 + ck, b1);
-            }
-            u * b1 - b2 + 0.5 * c[0]
-        };
-        Some(Point::new(clenshaw(&self.x), clenshaw(&self.y)))
-    }
-}
-
-/// Terms kept of the series of `Σ L̄_i·d_i` in `X = R·(t − t_r)`, `|X| ≤ π/4`: the first term
-/// left out is below `(π/4)¹⁸/18! = 2·10⁻¹⁸` of the sum of the terms' sizes.
-const SERIES_TERMS: usize = 18;
-
-/// Terms kept of the series of `Σ (u_i·d_i)²` in `2X`, `|2X| ≤ π/2`: the first left out is
-/// below `(π/2)²³/23! = 1.3·10⁻¹⁸` of the sum of the terms' sizes.
-const SQUARE_SERIES_TERMS: usize = 23;
-
-/// Lane sums of one complex coefficient: real parts, imaginary parts.
-type LaneComplex = [[f64; LANES]; 2];
-
-/// The sums of step 1 (eq. 10–14, per lane) of every frame near one reference `t_r`, as power
-/// series in `X = R·(t − t_r)` with `R = max |ρ_i + σ|`.
-///
-/// A frame near the reference turns each direction by `e^{i(t − t_r)(ρ_i + σ)}`, so with
-/// `z_i = u_i·d_i(t_r)` (the reference's direction, see the [module docs](self)) and
-/// `q_i = (ρ_i + σ)/R ∈ [−1, 1]`:
-///
-/// ```text
-/// Σ L̄_i/u_i · u_i d_i(t)  =  Σ_k (A_k + t·B_k)·(iX)^k,   A_k = Σ_i (L_Ai/u_i)·z_i·q_i^k/k!,
-///                                                        B_k = Σ_i ((L_Bi − L_Ai)/u_i)·z_i·q_i^k/k!
-/// Σ (u_i d_i(t))²         =  Σ_k W_k·(2iX)^k,           W_k = Σ_i z_i²·q_i^k/k!
-/// ```
-///
-/// (complex numbers for vectors), and eq. 10–12 follow from `(u d)² = u²(cos 2α + i sin 2α)`:
-/// `E = (Σu² + Re)/2`, `G = (Σu² − Re)/2`, `F = Im/2`; eq. 13–14 are the first sum. The
-/// coefficients are summed by the first frame that uses the reference (about 25 vector
-/// operations an edge, once; sequences never need them); then a frame evaluates them
-/// (Horner, about 170 vector operations whatever the ring's size) instead of summing over
-/// the edges, and its first pass only turns the directions. The series are truncated where
-/// the terms left out are below `2·10⁻¹⁸` of the sum of the terms' sizes (see
-/// [`SERIES_TERMS`]); the sums agree with the pass's to `10⁻¹⁴` of `Σ u_i²` and
-/// `Σ |L̄_i|` (tested). Only for a ring whose edges are nearly all parallel, where `EG − F²`
-/// is tiny against `(E + G)²`, can that change the multipliers noticeably:
-/// [`LaneTweak::finish`] then sees the lanes fail to meet (by more than `10⁻¹²` of the
-/// frame's size) and the pass sums them.
-#[derive(Clone, Debug)]
-struct SumSeries {
-    /// `R`, or 1 when no edge turns.
-    rate: f64,
-    /// `Σ u_i²` per lane: `E_j + G_j` at every `t`.
-    weight: [f64; LANES],
-    /// `A_k`.
-    la: Vec<LaneComplex>,
-    /// `B_k`.
-    dl: Vec<LaneComplex>,
-    /// `W_k`.
-    square: Vec<LaneComplex>,
-}
-
-impl SumSeries {
-    /// The series of a reference whose directions (times `u_i`) are `c`, `s`, for the edges
-    /// of `plan` (rows of `LANES`; `R = plan.max_rate`): [`series_terms`].
-    fn new(plan: &LaneTweak, c: &[f64], s: &[f64]) -> SumSeries {
-        let rate = if plan.max_rate > 0.0 {
-            plan.max_rate
-        } else {
-            1.0
-        };
-        let zero = [[0.0; LANES]; 2];
-        let mut series = SumSeries {
-            rate,
-            weight: [0.0; LANES],
-            la: vec![zero; SERIES_TERMS],
-            dl: vec![zero; SERIES_TERMS],
-            square: vec![zero; SQUARE_SERIES_TERMS],
-        };
-        let rows = (c, s, &plan.rot[..], &plan.u[..]);
-        series_terms(rows, (&plan.la, &plan.dl), &mut series);
-        series
-    }
-
-    /// The lane sums of step 1 at `t`, `dt = t − t_r` from the reference (`|R·dt| ≤ π/4`):
-    /// [`series_sums`].
-    fn sums(&self, t: f64, dt: f64) -> DirectionSums {
-        series_sums(self, (t, dt))
     }
 }
 
@@ -654,56 +504,6 @@ impl LaneTweak {
             .references
             .get(((t * k as f64) as usize).min(k.checked_sub(1)?))?;
         ((t - r.at).abs() * self.max_rate <= std::f64::consts::FRAC_PI_4).then_some(r)
-    }
-
-    /// How many references have built their [`CentroidPredictor`] (for tests).
-    #[cfg(test)]
-    pub(crate) fn predictors_built(&self) -> usize {
-        let built = |r: &&Reference| r.predictor.get().is_some_and(|p| p.is_some());
-        self.references.iter().filter(built).count()
-    }
-
-    /// The [`CentroidPredictor`] of reference `r`, from [`PREDICTOR_NODES`] frames computed
-    /// in passes; `None` when some of them is flat or not computed by the kernel.
-    fn centroid_predictor(&self, r: &Reference) -> Option<CentroidPredictor> {
-        let half = 0.5 / self.references.len() as f64;
-        let mut scratch = LaneScratch::default();
-        let len = self.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
-        let mut points = vec![Point::ZERO; self.n];
-        let nodes = PREDICTOR_NODES as f64;
-        let angle = |k: usize, m: usize| std::f64::consts::PI * k as f64 * (m as f64 + 0.5) / nodes;
-        let mut values = [Point::ZERO; PREDICTOR_NODES];
-        for (m, value) in values.iter_mut().enumerate() {
-            let t = r.at + half * angle(1, m).cos();
-            let centroid = std::cell::Cell::new(None);
-            let read = |sums: &WalkSums| {
-                centroid.set(sums.centroid());
-                None
-            };
-            let placing = Placing::FromSums(read, None);
-            let outcome = self.frame_by_pass(t, &mut scratch, &mut points, &placing, None);
-            if !matches!(outcome, LaneOutcome::Done(_)) {
-                return None;
-            }
-            *value = centroid.get()?;
-        }
-        // c_k = (2/N)·Σ_m f(cos θ_m)·cos(k·θ_m), θ_m = π(m + ½)/N.
-        let coefficients = |f: fn(Point) -> f64| {
-            std::array::from_fn(|k| {
-                let sum: f64 = (0..PREDICTOR_NODES)
-                    .map(|m| f(values[m]) * angle(k, m).cos())
-                    .sum();
-                2.0 * sum / nodes
-            })
-        };
-        Some(CentroidPredictor {
-            mid: r.at,
-            half,
-            x: coefficients(|p| p.x),
-            y: coefficients(|p| p.y),
-        })
     }
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
@@ -1309,6 +1109,12 @@ macro_rules! walk_variant {
     };
 }
 
+mod predictor;
+mod series;
+
+use predictor::{CentroidPredictor, PREDICTOR_TOL};
+use series::SumSeries;
+
 walk_variant!(
     /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
     /// stored units, with the area moments.
@@ -1486,119 +1292,6 @@ fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift
 }
 
 lane_kernel! {
-    /// The lane sums of step 1 at `(t, dt)` from `series` (Horner's rule in `i·R·dt` and
-    /// `2i·R·dt`, eight lanes at a time).
-    fn series_sums(series: &SumSeries, at: (f64, f64)) -> DirectionSums = series_sums_body::<FMA>;
-}
-
-/// The body of [`series_sums`], with or without fused multiply-adds.
-#[inline(always)]
-fn series_sums_body<const FMA: bool>(series: &SumSeries, (t, dt): (f64, f64)) -> DirectionSums {
-    let x = series.rate * dt;
-    // Σ_k (A_k + t·B_k)(i·x)^k: p ← (A_k + t·B_k) + i·x·p, from the last term.
-    let (mut gx, mut gy) = ([0.0; LANES], [0.0; LANES]);
-    for (a, b) in series.la.iter().zip(&series.dl).rev() {
-        for j in 0..LANES {
-            let re = madd::<FMA>(t, b[0][j], a[0][j]);
-            let im = madd::<FMA>(t, b[1][j], a[1][j]);
-            (gx[j], gy[j]) = (madd::<FMA>(-x, gy[j], re), madd::<FMA>(x, gx[j], im));
-        }
-    }
-    // Σ_k W_k (2i·x)^k.
-    let y = 2.0 * x;
-    let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
-    for w in series.square.iter().rev() {
-        for j in 0..LANES {
-            (sr[j], si[j]) = (
-                madd::<FMA>(-y, si[j], w[0][j]),
-                madd::<FMA>(y, sr[j], w[1][j]),
-            );
-        }
-    }
-    let mut sums = DirectionSums::new();
-    for j in 0..LANES {
-        // (u·d)² = u²·(cos 2α + i sin 2α): eq. 10–12.
-        sums.e[j] = 0.5 * (series.weight[j] + sr[j]);
-        sums.g[j] = 0.5 * (series.weight[j] - sr[j]);
-        sums.f[j] = 0.5 * si[j];
-    }
-    sums.gx = gx;
-    sums.gy = gy;
-    sums
-}
-
-lane_kernel! {
-    /// The coefficients of a [`SumSeries`] (its `rate` set, the rest zero) summed over the
-    /// rows `(c, s, ρ + σ, u)` of a reference's directions and `(la, dl)`: row by row, eight
-    /// lanes at a time (about 25 vector operations an edge).
-    fn series_terms(
-        rows: (&[f64], &[f64], &[f64], &[f64]),
-        lengths: (&[f64], &[f64]),
-        series: &mut SumSeries,
-    ) = series_terms_body::<FMA>;
-}
-
-/// The body of [`series_terms`], with or without fused multiply-adds.
-#[inline(always)]
-fn series_terms_body<const FMA: bool>(
-    (c, s, rot, u): (&[f64], &[f64], &[f64], &[f64]),
-    (la, dl): (&[f64], &[f64]),
-    series: &mut SumSeries,
-) {
-    // 1/(k + 1), so that z·q^k/k! is a product, term by term.
-    let inverse: [f64; SQUARE_SERIES_TERMS] = std::array::from_fn(|k| 1.0 / (k + 1) as f64);
-    let chunks = |a| <[f64]>::as_chunks::<LANES>(a).0;
-    let (c, s, rot, u, la, dl) = (
-        chunks(c),
-        chunks(s),
-        chunks(rot),
-        chunks(u),
-        chunks(la),
-        chunks(dl),
-    );
-    let rate = series.rate;
-    // Fixed-size accumulators, which the compiler keeps apart and vectorises.
-    let zero = [[0.0; LANES]; 2];
-    let mut weight = [0.0; LANES];
-    let (mut acc_la, mut acc_dl) = ([zero; SERIES_TERMS], [zero; SERIES_TERMS]);
-    let mut acc_square = [zero; SQUARE_SERIES_TERMS];
-    let rows = c.iter().zip(s).zip(rot).zip(u).zip(la).zip(dl);
-    for (((((c, s), rot), u), la), dl) in rows {
-        let q: [f64; LANES] = std::array::from_fn(|j| rot[j] / rate);
-        for j in 0..LANES {
-            weight[j] = madd::<FMA>(u[j], u[j], weight[j]);
-        }
-        // z·q^k/k!, k = 0, 1, …
-        let (mut pr, mut pi) = (*c, *s);
-        for k in 0..SERIES_TERMS {
-            for j in 0..LANES {
-                acc_la[k][0][j] = madd::<FMA>(la[j], pr[j], acc_la[k][0][j]);
-                acc_la[k][1][j] = madd::<FMA>(la[j], pi[j], acc_la[k][1][j]);
-                acc_dl[k][0][j] = madd::<FMA>(dl[j], pr[j], acc_dl[k][0][j]);
-                acc_dl[k][1][j] = madd::<FMA>(dl[j], pi[j], acc_dl[k][1][j]);
-                let f = q[j] * inverse[k];
-                (pr[j], pi[j]) = (pr[j] * f, pi[j] * f);
-            }
-        }
-        // z²·q^k/k!.
-        let mut pr: [f64; LANES] = std::array::from_fn(|j| madd::<FMA>(c[j], c[j], -(s[j] * s[j])));
-        let mut pi: [f64; LANES] = std::array::from_fn(|j| 2.0 * c[j] * s[j]);
-        for (k, w) in acc_square.iter_mut().enumerate() {
-            for j in 0..LANES {
-                w[0][j] += pr[j];
-                w[1][j] += pi[j];
-                let f = q[j] * inverse[k];
-                (pr[j], pi[j]) = (pr[j] * f, pi[j] * f);
-            }
-        }
-    }
-    series.weight = weight;
-    series.la = acc_la.to_vec();
-    series.dl = acc_dl.to_vec();
-    series.square = acc_square.to_vec();
-}
-
-lane_kernel! {
     /// The edges of the `n` whose closed length at `t` with multipliers `mu` is not positive
     /// (or not a number), counted, and the first in ring order: a scan of the rows
     /// `(la, dl, c, s)` with the walk's arithmetic (rare: frames that fold).
@@ -1634,6 +1327,7 @@ fn non_positive_body<const FMA: bool>(
 
 #[cfg(test)]
 mod tests {
+    use super::predictor::PREDICTOR_AFTER;
     use super::*;
     use crate::ring::DEGENERATE_AREA;
 
@@ -2059,9 +1753,11 @@ mod tests {
     fn predicted_centroids_are_the_frames_own() {
         // Over every reference's interval, between and beside the Chebyshev nodes, the
         // predicted centroid is the frame's own to far below the tolerance. Not at the very
-        // ends: within about 10⁻⁴ of t = 0 the frames of this plan (not those of t = 1/3,
-        // 2/3 or 1) lie up to 2·10⁻¹² of their size off the smooth curve through the nodes
-        // (seen, not explained), and those frames are computed in passes.
+        // ends: within about 10⁻⁴ of t = 0 the frames of this plan (keys' directions taken
+        // as they are, not unwrapped as `Blend` does; not at t = 1/3, 2/3 or 1) lie up to
+        // 2·10⁻¹² of their size off the smooth curve through the nodes (seen, not
+        // explained; a `Blend` of the arm shows no such kink), and those frames are
+        // computed in passes.
         let p = plan(1000);
         let mut worst_seen = 0.0_f64;
         for r in &p.references {
