@@ -495,6 +495,19 @@ impl LaneTweak {
         Some(plan)
     }
 
+    /// The size `|1 − t|·Σ L_A + |t|·Σ L_B` of the frame at `t`, stored units (a bound on its
+    /// perimeter before the tweak).
+    fn frame_size(&self, t: f64) -> f64 {
+        (1.0 - t).abs() * self.perimeter_a + t.abs() * self.perimeter_b
+    }
+
+    /// `scratch` with room for this plan's directions.
+    fn size_scratch(&self, scratch: &mut LaneScratch) {
+        let len = self.m * LANES;
+        scratch.c.resize(len, Slot::C);
+        scratch.s.resize(len, Slot::S);
+    }
+
     /// The reference to start a frame at `t` from: the nearest, when it is near enough that
     /// no direction turns more than `π/4` from it (`None`: reduce the angles instead).
     fn reference_for(&self, t: f64) -> Option<&Reference> {
@@ -523,9 +536,7 @@ impl LaneTweak {
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
         ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
-        let len = self.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        self.size_scratch(scratch);
         scratch.directions_at = None;
         scratch.ahead = None;
         if let (Some(r), None) = (self.reference_for(t), ahead) {
@@ -547,7 +558,7 @@ impl LaneTweak {
             let (c, s) = (&mut scratch.c, &mut scratch.s);
             reference_directions(rows, dt, c, s);
             scratch.directions_at = Some(t);
-            let from = (SumsFrom::Series, guess);
+            let from = SumsFrom::Series { guess };
             if let Some(outcome) = self.finish(t, &sums, from, scratch, points, placing, None) {
                 return outcome;
             }
@@ -581,16 +592,8 @@ impl LaneTweak {
             return LaneOutcome::OutOfRange;
         }
         scratch.directions_at = Some(t);
-        self.finish(
-            t,
-            &sums,
-            (SumsFrom::Pass, None),
-            scratch,
-            points,
-            placing,
-            ahead,
-        )
-        .unwrap_or(LaneOutcome::OutOfRange)
+        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
+            .unwrap_or(LaneOutcome::OutOfRange)
     }
 
     /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
@@ -647,30 +650,20 @@ impl LaneTweak {
                 sums
             }
         };
-        self.finish(
-            t,
-            &sums,
-            (SumsFrom::Pass, None),
-            scratch,
-            points,
-            placing,
-            ahead,
-        )
+        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
     }
 
-    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums` (from
-    /// `from.0`), the frame placed as it is walked by `from.1 = Some((target, predicted))`
-    /// (the area centroid's place and the [`CentroidPredictor`]'s centroid, for a frame
-    /// placed at the area centroid). `None` (only for [`SumsFrom::Series`]) when the series'
-    /// system is singular, the lanes do not meet within `10⁻¹²` of the frame's size, or the
-    /// frame's centroid is not within [`PREDICTOR_TOL`] of the predicted one: the frame must
-    /// then be computed in passes.
+    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`
+    /// (from `from`). `None` (only for [`SumsFrom::Series`]) when the series' system is
+    /// singular, the lanes do not meet within `10⁻¹²` of the frame's size, or the frame's
+    /// centroid is not within [`PREDICTOR_TOL`] of the predicted one: the frame must then be
+    /// computed in passes.
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
         t: f64,
         sums: &DirectionSums,
-        (from, guess): (SumsFrom, Option<(Point, Point)>),
+        from: SumsFrom,
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
@@ -679,7 +672,7 @@ impl LaneTweak {
         // The walk's moments are cubic in the frame's size in stored units, which is about 1
         // for frames between keys of like sizes, but not for keys of sizes far apart near the
         // smaller key's end (keys of 10⁻¹³⁰ and 10⁴⁷, t = 10⁻¹³⁰: the moments underflowed).
-        let size = (1.0 - t).abs() * self.perimeter_a + t.abs() * self.perimeter_b;
+        let size = self.frame_size(t);
         if !(STORED_SIZE_RANGE.0..=STORED_SIZE_RANGE.1).contains(&size) {
             return Some(LaneOutcome::OutOfRange);
         }
@@ -691,7 +684,7 @@ impl LaneTweak {
         else {
             return match from {
                 SumsFrom::Pass => Some(LaneOutcome::Singular),
-                SumsFrom::Series => None,
+                SumsFrom::Series { .. } => None,
             };
         };
         // Eq. 17 is S_i = w_i·(μ₁ cos α_i + μ₂ sin α_i) with μ = −λ/2.
@@ -717,6 +710,10 @@ impl LaneTweak {
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
+        let guess = match from {
+            SumsFrom::Series { guess } => guess,
+            SumsFrom::Pass => None,
+        };
         let (placed_before, place) = match (placing, guess) {
             (Placing::Known(shift), _) => (true, (self.scale, *shift)),
             (Placing::FromSums(..), Some((target, c))) => (true, (self.scale, target - c)),
@@ -747,7 +744,7 @@ impl LaneTweak {
             place,
             out,
         );
-        if matches!(from, SumsFrom::Series) {
+        if matches!(from, SumsFrom::Series { .. }) {
             // The lanes must meet where the sums put their starts, and the last end at the
             // first start (the origin): else the series were not accurate enough.
             let tol = 1e-12 * size;
@@ -798,9 +795,7 @@ impl LaneTweak {
         let sums = WalkSums {
             area2: total(&lanes.area2),
             moment: Vec2::new(total(&lanes.moment_x), total(&lanes.moment_y)),
-            perimeter_bound: (1.0 - t).abs() * self.perimeter_a
-                + t.abs() * self.perimeter_b
-                + self.n as f64 * max_change,
+            perimeter_bound: size + self.n as f64 * max_change,
             unplaced: points,
             scale,
         };
@@ -855,8 +850,10 @@ fn turn<const FMA: bool>(c: f64, s: f64, p: f64, q: f64) -> (f64, f64) {
 enum SumsFrom {
     /// The pass over the edges that computed the directions.
     Pass,
-    /// A reference's [`SumSeries`].
-    Series,
+    /// A reference's [`SumSeries`]; with `guess = Some((target, predicted))` the frame is
+    /// placed as it is walked, by the [`CentroidPredictor`]'s centroid `predicted` (a frame
+    /// placed at the area centroid, which goes to `target`).
+    Series { guess: Option<(Point, Point)> },
 }
 
 /// Per-lane sums of step 1.
@@ -1700,12 +1697,10 @@ mod tests {
         p.references[k].series = std::sync::OnceLock::from(wrong);
         let mut scratch = LaneScratch::default();
         let mut out = vec![Point::ZERO; p.n];
-        let len = p.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        p.size_scratch(&mut scratch);
         let rows = (&p.references[k].c[..], &p.references[k].s[..], &p.rot[..]);
         reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
-        let series = (SumsFrom::Series, None);
+        let series = SumsFrom::Series { guess: None };
         assert!(p
             .finish(t, &sums, series, &mut scratch, &mut out, &none, None)
             .is_none());
@@ -1717,8 +1712,7 @@ mod tests {
         assert!(matches!(done, Some(LaneOutcome::Done(_))));
         let mut by_pass = vec![Point::ZERO; p.n];
         let mut scratch2 = LaneScratch::default();
-        scratch2.c.resize(len, Slot::C);
-        scratch2.s.resize(len, Slot::S);
+        p.size_scratch(&mut scratch2);
         p.frame_by_pass(t, &mut scratch2, &mut by_pass, &none, None);
         assert!(matches!(
             p.frame(t, &mut scratch, &mut out, &none, None),
@@ -1730,23 +1724,9 @@ mod tests {
     /// The unplaced area centroid of the frame at `t`, computed in passes.
     fn centroid_by_pass(p: &LaneTweak, t: f64) -> Point {
         let mut scratch = LaneScratch::default();
-        let len = p.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        p.size_scratch(&mut scratch);
         let mut out = vec![Point::ZERO; p.n];
-        let centroid = std::cell::Cell::new(None);
-        let read = |sums: &WalkSums| {
-            centroid.set(sums.centroid());
-            None
-        };
-        p.frame_by_pass(
-            t,
-            &mut scratch,
-            &mut out,
-            &Placing::FromSums(read, None),
-            None,
-        );
-        centroid.get().unwrap()
+        p.unplaced_centroid(t, &mut scratch, &mut out).unwrap()
     }
 
     #[test]
@@ -1765,7 +1745,7 @@ mod tests {
             for k in 0..=24 {
                 let u = 0.99 * (k as f64 / 12.0 - 1.0);
                 let t = r.at + predictor.half * u;
-                let size = ((1.0 - t) * p.perimeter_a + t * p.perimeter_b) * p.scale;
+                let size = p.frame_size(t) * p.scale;
                 let d = (predictor.at(t).unwrap() - centroid_by_pass(&p, t)).hypot();
                 worst_seen = worst_seen.max(d / size);
             }
@@ -1785,13 +1765,11 @@ mod tests {
         let target = Point::new(3.0, -1.0);
         let translate = |sums: &WalkSums| sums.centroid().map(|c| target - c);
         let placing = Placing::FromSums(translate, Some(target));
-        let len = p.m * LANES;
         let mut scratch = LaneScratch::default();
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        p.size_scratch(&mut scratch);
         let mut by_pass = vec![Point::ZERO; p.n];
         p.frame_by_pass(t, &mut scratch, &mut by_pass, &placing, None);
-        let size = ((1.0 - t) * p.perimeter_a + t * p.perimeter_b) * p.scale;
+        let size = p.frame_size(t) * p.scale;
         let mut out = vec![Point::ZERO; p.n];
         let k = p
             .references

@@ -8,7 +8,7 @@
 
 use kurbo::Point;
 
-use super::{LaneOutcome, LaneScratch, LaneTweak, Placing, Reference, Slot, WalkSums, LANES};
+use super::{LaneOutcome, LaneScratch, LaneTweak, Placing, Reference, WalkSums};
 
 impl Reference {
     /// The [`CentroidPredictor`] for a frame placed at the area centroid near this reference
@@ -89,31 +89,39 @@ impl LaneTweak {
         self.references.iter().filter(built).count()
     }
 
+    /// The area centroid of the frame at `t` walked from the origin (real units), computed in
+    /// passes (`scratch` sized for the plan, `points` of the vertex count); `None` when the
+    /// frame is flat or not computed by the kernel.
+    pub(super) fn unplaced_centroid(
+        &self,
+        t: f64,
+        scratch: &mut LaneScratch,
+        points: &mut [Point],
+    ) -> Option<Point> {
+        let centroid = std::cell::Cell::new(None);
+        let read = |sums: &WalkSums| {
+            centroid.set(sums.centroid());
+            None
+        };
+        let outcome = self.frame_by_pass(t, scratch, points, &Placing::FromSums(read, None), None);
+        matches!(outcome, LaneOutcome::Done(_))
+            .then(|| centroid.get())
+            .flatten()
+    }
+
     /// The [`CentroidPredictor`] of reference `r`, from [`PREDICTOR_NODES`] frames computed
     /// in passes; `None` when some of them is flat or not computed by the kernel.
     pub(super) fn centroid_predictor(&self, r: &Reference) -> Option<CentroidPredictor> {
         let half = 0.5 / self.references.len() as f64;
         let mut scratch = LaneScratch::default();
-        let len = self.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        self.size_scratch(&mut scratch);
         let mut points = vec![Point::ZERO; self.n];
         let nodes = PREDICTOR_NODES as f64;
         let angle = |k: usize, m: usize| std::f64::consts::PI * k as f64 * (m as f64 + 0.5) / nodes;
         let mut values = [Point::ZERO; PREDICTOR_NODES];
         for (m, value) in values.iter_mut().enumerate() {
             let t = r.at + half * angle(1, m).cos();
-            let centroid = std::cell::Cell::new(None);
-            let read = |sums: &WalkSums| {
-                centroid.set(sums.centroid());
-                None
-            };
-            let placing = Placing::FromSums(read, None);
-            let outcome = self.frame_by_pass(t, &mut scratch, &mut points, &placing, None);
-            if !matches!(outcome, LaneOutcome::Done(_)) {
-                return None;
-            }
-            *value = centroid.get()?;
+            *value = self.unplaced_centroid(t, &mut scratch, &mut points)?;
         }
         // c_k = (2/N)·Σ_m f(cos θ_m)·cos(k·θ_m), θ_m = π(m + ½)/N.
         let coefficients = |f: fn(Point) -> f64| {

@@ -53,11 +53,11 @@ pub(super) struct SumSeries {
     /// `Σ u_i²` per lane: `E_j + G_j` at every `t`.
     pub(super) weight: [f64; LANES],
     /// `A_k`.
-    pub(super) la: Vec<LaneComplex>,
+    pub(super) la: [LaneComplex; SERIES_TERMS],
     /// `B_k`.
-    pub(super) dl: Vec<LaneComplex>,
+    pub(super) dl: [LaneComplex; SERIES_TERMS],
     /// `W_k`.
-    pub(super) square: Vec<LaneComplex>,
+    pub(super) square: [LaneComplex; SQUARE_SERIES_TERMS],
 }
 
 impl SumSeries {
@@ -69,17 +69,8 @@ impl SumSeries {
         } else {
             1.0
         };
-        let zero = [[0.0; LANES]; 2];
-        let mut series = SumSeries {
-            rate,
-            weight: [0.0; LANES],
-            la: vec![zero; SERIES_TERMS],
-            dl: vec![zero; SERIES_TERMS],
-            square: vec![zero; SQUARE_SERIES_TERMS],
-        };
         let rows = (c, s, &plan.rot[..], &plan.u[..]);
-        series_terms(rows, (&plan.la, &plan.dl), &mut series);
-        series
+        series_terms(rows, (&plan.la, &plan.dl), rate)
     }
 
     /// The lane sums of step 1 at `t`, `dt = t − t_r` from the reference (`|R·dt| ≤ π/4`):
@@ -132,14 +123,14 @@ fn series_sums_body<const FMA: bool>(series: &SumSeries, (t, dt): (f64, f64)) ->
 }
 
 lane_kernel! {
-    /// The coefficients of a [`SumSeries`] (its `rate` set, the rest zero) summed over the
-    /// rows `(c, s, ρ + σ, u)` of a reference's directions and `(la, dl)`: row by row, eight
-    /// lanes at a time (about 25 vector operations an edge).
+    /// The [`SumSeries`] in `X = rate·(t − t_r)` of the rows `(c, s, ρ + σ, u)` of a
+    /// reference's directions and `(la, dl)`: row by row, eight lanes at a time (about 25
+    /// vector operations an edge).
     fn series_terms(
         rows: (&[f64], &[f64], &[f64], &[f64]),
         lengths: (&[f64], &[f64]),
-        series: &mut SumSeries,
-    ) = series_terms_body::<FMA>;
+        rate: f64,
+    ) -> SumSeries = series_terms_body::<FMA>;
 }
 
 /// The body of [`series_terms`], with or without fused multiply-adds.
@@ -147,8 +138,8 @@ lane_kernel! {
 fn series_terms_body<const FMA: bool>(
     (c, s, rot, u): (&[f64], &[f64], &[f64], &[f64]),
     (la, dl): (&[f64], &[f64]),
-    series: &mut SumSeries,
-) {
+    rate: f64,
+) -> SumSeries {
     // 1/(k + 1), so that z·q^k/k! is a product, term by term.
     let inverse: [f64; SQUARE_SERIES_TERMS] = std::array::from_fn(|k| 1.0 / (k + 1) as f64);
     let chunks = |a| <[f64]>::as_chunks::<LANES>(a).0;
@@ -160,7 +151,6 @@ fn series_terms_body<const FMA: bool>(
         chunks(la),
         chunks(dl),
     );
-    let rate = series.rate;
     // Fixed-size accumulators, which the compiler keeps apart and vectorises.
     let zero = [[0.0; LANES]; 2];
     let mut weight = [0.0; LANES];
@@ -196,8 +186,11 @@ fn series_terms_body<const FMA: bool>(
             }
         }
     }
-    series.weight = weight;
-    series.la = acc_la.to_vec();
-    series.dl = acc_dl.to_vec();
-    series.square = acc_square.to_vec();
+    SumSeries {
+        rate,
+        weight,
+        la: acc_la,
+        dl: acc_dl,
+        square: acc_square,
+    }
 }
