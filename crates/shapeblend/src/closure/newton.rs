@@ -462,6 +462,22 @@ fn solve_with_inertia(
     Some(rhs)
 }
 
+/// The convergence test of both solves: every scaled residual within its tolerance
+/// (`merit ≤ 1`) and, after a first step, the vertices' remaining movement (from the last two
+/// steps) within `pr.step_tol`.
+fn converged(pr: &Problem<'_>, merit: f64, iterations: usize, steps: (f64, f64)) -> bool {
+    merit <= 1.0 && (iterations == 0 || remaining(steps.0, steps.1) <= pr.step_tol)
+}
+
+/// The failure of a solve that stops after `iterations` steps: its residual is the larger of
+/// the merit and the last step in units of `pr.step_tol`.
+fn not_converged(pr: &Problem<'_>, iterations: usize, merit: f64, last_step: f64) -> WireFailure {
+    WireFailure::NotConverged {
+        iterations,
+        residual: merit.max(last_step / pr.step_tol),
+    }
+}
+
 /// Bound on how far a vertex moved: `Σ|Δs_i| + (P/2)·Σ|Δδ_i|`.
 fn step_size(pr: &Problem<'_>, ds: &[f64], dp: &[f64], tau: f64) -> f64 {
     let n = ds.len();
@@ -569,12 +585,9 @@ fn solve_closed(
     let mut last_step = f64::INFINITY;
     let mut prev_step = f64::INFINITY;
     let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
-    while !(merit <= 1.0 && (iterations == 0 || remaining(last_step, prev_step) <= pr.step_tol)) {
+    while !converged(pr, merit, iterations, (last_step, prev_step)) {
         if iterations >= pr.max_iterations {
-            return Err(WireFailure::NotConverged {
-                iterations,
-                residual: merit.max(last_step / pr.step_tol),
-            });
+            return Err(not_converged(pr, iterations, merit, last_step));
         }
         let (ds, dp) = CURVATURE_FRACTIONS
             .iter()
@@ -604,10 +617,7 @@ fn solve_closed(
                 }
             }
             if halvings >= MAX_HALVINGS {
-                return Err(WireFailure::NotConverged {
-                    iterations,
-                    residual: merit.max(last_step / pr.step_tol),
-                });
+                return Err(not_converged(pr, iterations, merit, last_step));
             }
             halvings += 1;
             tau *= 0.5;
@@ -639,12 +649,9 @@ pub(crate) fn solve(
     let mut prev_step = f64::INFINITY;
     let mut nu: Option<Vec<f64>> = None;
     let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
-    while !(merit <= 1.0 && (iterations == 0 || remaining(last_step, prev_step) <= pr.step_tol)) {
+    while !converged(pr, merit, iterations, (last_step, prev_step)) {
         if iterations >= pr.max_iterations {
-            return Err(WireFailure::NotConverged {
-                iterations,
-                residual: merit.max(last_step / pr.step_tol),
-            });
+            return Err(not_converged(pr, iterations, merit, last_step));
         }
         let singular = WireFailure::Singular {
             iteration: iterations,
