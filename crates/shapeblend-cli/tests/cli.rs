@@ -1,34 +1,14 @@
 //! The command line as scripts see it: JSON shapes, exit codes, messages, files.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 use serde_json::Value;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
-}
-
-fn run(dir: &Path, args: &[&str]) -> Output {
-    bin()
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("spawn shapeblend")
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+mod common;
+use common::{run, stderr, write};
 
 const SQUARE: &str = "[[0,0],[2,0],[2,2],[0,2]]";
 const BAR: &str = "[[0,0],[4,0],[4,1],[0,1]]";
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 #[test]
 fn frames_come_out_as_json() {

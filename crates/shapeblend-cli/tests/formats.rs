@@ -2,17 +2,16 @@
 //! GIF, animated PNG and JSON out.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use serde_json::Value;
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
-}
 
 fn here(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
 }
+
+mod common;
+use common::bin;
 
 fn run(dir: &Path, args: &[&str]) -> Output {
     let o = bin().current_dir(dir).args(args).output().expect("spawn");

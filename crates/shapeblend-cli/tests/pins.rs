@@ -5,11 +5,13 @@
 //! `crates/shapeblend-io/tests/data/Inter-COPYRIGHT.txt`). The expected vertices come from
 //! reading the same glyphs with the formats crate, independently of the matching.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 use serde_json::Value;
 use shapeblend_io::{read_input, ReadOptions};
+
+mod common;
+use common::{run, stderr, write};
 
 type Pt = (f64, f64);
 
@@ -26,24 +28,6 @@ fn light() -> String {
 
 fn bold() -> String {
     format!("{}#B@wght=900", inter())
-}
-
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("spawn shapeblend")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
 }
 
 /// The contours of a key as the formats crate reads them (the numbering `C` and `I` refer to).

@@ -1,22 +1,12 @@
 //! `shapeblend report` and `shapeblend bench` as scripts see them.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
 use serde_json::Value;
 use shapeblend::articulated::{Cap, Limb, Pose};
 
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shapeblend"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("spawn shapeblend")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod common;
+use common::{run, stderr};
 
 fn ring_json(points: &[kurbo::Point]) -> String {
     let v: Vec<[f64; 2]> = points.iter().map(|p| [p.x, p.y]).collect();
