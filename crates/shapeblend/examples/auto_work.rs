@@ -326,24 +326,7 @@ fn copy_table() {
 
 fn agreement_table() {
     println!("## Fast vs exhaustive (50 random pairs + 6 real)\n");
-    let random: Vec<(Vec<Point>, Vec<Point>)> = (0..50u64)
-        .map(|k| {
-            let m = 100 + (k as usize * 37) % 151;
-            let n = 100 + (k as usize * 71 + 13) % 151;
-            (random_ring(m, 1000 + k), random_ring(n, 2000 + k))
-        })
-        .collect();
-    let real: Vec<(Vec<Point>, Vec<Point>)> = [
-        ("horse-01.json", "horse-02.json"),
-        ("horse-02.json", "horse-03.json"),
-        ("horse-03.json", "horse-04.json"),
-        ("horse-01.json", "horse-04.json"),
-        ("figure-01.json", "figure-02.json"),
-        ("figure-03.json", "figure-05.json"),
-    ]
-    .iter()
-    .map(|(x, y)| (silhouette(x), silhouette(y)))
-    .collect();
+    let (random, real) = rings::agreement_set();
     println!("| set | shapes agree | limbs agree | auto agrees (same model, same work) | auto picks limbs (fast) | fast and exhaustive auto pick the same model |");
     println!("|---|---:|---:|---:|---:|---:|");
     for (name, set) in [("random", &random), ("real", &real)] {

@@ -4,7 +4,9 @@ mod common;
 
 use std::time::{Duration, Instant};
 
-use common::rings::{data_path, perimeter, random_ring, silhouette, transformed_copy};
+use common::rings::{
+    agreement_set, data_path, perimeter, random_ring, silhouette, transformed_copy, RingPair,
+};
 use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
@@ -492,8 +494,6 @@ proptest! {
 
 // ---------- fast vs exhaustive start search ----------
 
-type RingPair = (Vec<Point>, Vec<Point>);
-
 /// Runs both searches and returns `(same, total)`: how many pairs the fast search gives the same
 /// least work as the exhaustive one (within 1e-9 relative).
 fn agreement(pairs: &[RingPair]) -> (usize, usize) {
@@ -529,30 +529,6 @@ fn agreement(pairs: &[RingPair]) -> (usize, usize) {
         }
     }
     (same, pairs.len())
-}
-
-/// The test set of the agreement figure in BENCHMARKS.md: 50 pairs of unrelated random rings of
-/// 100–250 vertices (large enough that the fast search really is the banded one), and real pairs.
-fn agreement_set() -> (Vec<RingPair>, Vec<RingPair>) {
-    let random = (0..50u64)
-        .map(|k| {
-            let m = 100 + (k as usize * 37) % 151;
-            let n = 100 + (k as usize * 71 + 13) % 151;
-            (random_ring(m, 1000 + k), random_ring(n, 2000 + k))
-        })
-        .collect();
-    let real = [
-        ("horse-01.json", "horse-02.json"),
-        ("horse-02.json", "horse-03.json"),
-        ("horse-03.json", "horse-04.json"),
-        ("horse-01.json", "horse-04.json"),
-        ("figure-01.json", "figure-02.json"),
-        ("figure-03.json", "figure-05.json"),
-    ]
-    .iter()
-    .map(|(x, y)| (silhouette(x), silhouette(y)))
-    .collect();
-    (random, real)
 }
 
 #[test]

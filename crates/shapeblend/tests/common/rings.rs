@@ -77,3 +77,30 @@ pub fn transformed_copy(ring: &[Point], shift: usize, similarity: Affine) -> Vec
     out.reverse();
     out
 }
+
+/// Two rings to be matched.
+pub type RingPair = (Vec<Point>, Vec<Point>);
+
+/// The test set of the agreement figure in BENCHMARKS.md: 50 pairs of unrelated random rings of
+/// 100–250 vertices (large enough that the fast search really is the banded one), and real pairs.
+pub fn agreement_set() -> (Vec<RingPair>, Vec<RingPair>) {
+    let random = (0..50u64)
+        .map(|k| {
+            let m = 100 + (k as usize * 37) % 151;
+            let n = 100 + (k as usize * 71 + 13) % 151;
+            (random_ring(m, 1000 + k), random_ring(n, 2000 + k))
+        })
+        .collect();
+    let real = [
+        ("horse-01.json", "horse-02.json"),
+        ("horse-02.json", "horse-03.json"),
+        ("horse-03.json", "horse-04.json"),
+        ("horse-01.json", "horse-04.json"),
+        ("figure-01.json", "figure-02.json"),
+        ("figure-03.json", "figure-05.json"),
+    ]
+    .iter()
+    .map(|(x, y)| (silhouette(x), silhouette(y)))
+    .collect();
+    (random, real)
+}
