@@ -18,7 +18,7 @@
 use kurbo::Point;
 use shapeblend::correspond::{
     correspond, correspond_contours_pinned, correspond_open, ContourMatch, CorrespondError,
-    CorrespondOptions, PairBy, WorkModel, WorkParams,
+    CorrespondOptions, PairBy, Strategy, WorkModel, WorkParams,
 };
 use shapeblend::{BlendOptions, ContourPair, Outline, Polyline, Ring};
 use shapeblend_io::{Shape, Styling};
@@ -81,9 +81,16 @@ fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
         WorkArg::Auto => WorkModel::Auto,
         WorkArg::Shapes | WorkArg::Limbs => WorkModel::Given,
     };
+    let strategy = match args.correspond {
+        CorrespondArg::Auto | CorrespondArg::Index => Strategy::Auto,
+        CorrespondArg::LeastWork => Strategy::LeastWork,
+        CorrespondArg::Turning => Strategy::Turning,
+        CorrespondArg::ArcLength => Strategy::ArcLength,
+    };
     CorrespondOptions {
         work,
         model,
+        strategy,
         simplify: args.simplify,
         ..CorrespondOptions::default()
     }
@@ -331,8 +338,17 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         }
         return Ok(m);
     }
+    if matches!(
+        args.correspond,
+        CorrespondArg::Turning | CorrespondArg::ArcLength
+    ) && !args.pins.is_empty()
+    {
+        return Err(Failure::usage(
+            "--pin needs --correspond auto or least-work (pins name vertices for the least-work programme)",
+        ));
+    }
     let options = correspond_options(args);
-    // Closed contours by least work, open ones by arc length, each kind paired separately.
+    // Closed contours by the correspondence strategy, open ones by arc length, each kind paired separately.
     let closed = |key: &Key| -> Vec<(usize, Vec<Point>)> {
         key.outlines
             .iter()

@@ -26,12 +26,17 @@ pub enum ClosureArg {
 /// How vertices of the two keys are matched.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum CorrespondArg {
-    /// Least work (the default).
+    /// Keep a given structure (equal counts, vertex i is vertex i), else the best of turning,
+    /// least-work and arc-length by their in-betweens (the default).
     Auto,
     /// Least stretching and bending work (Sederberg & Greenwood 1992).
     LeastWork,
     /// Vertex i travels to vertex i (equal counts needed).
     Index,
+    /// Multi-scale turning angles with an arc-length prior.
+    Turning,
+    /// Uniform arc length with the best offset.
+    ArcLength,
 }
 
 /// Which work model the least-work correspondence uses.

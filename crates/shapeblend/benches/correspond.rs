@@ -17,7 +17,7 @@ fn bench(c: &mut Criterion) {
     for n in [230usize, 1000, 10_000] {
         let a = resample(&h1, n, 1);
         let b = resample(&h2, n, 2);
-        let opts = CorrespondOptions::default();
+        let opts = CorrespondOptions::least_work();
         group.bench_with_input(
             BenchmarkId::new("horse-01 vs horse-02", n),
             &n,

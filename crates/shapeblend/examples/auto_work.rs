@@ -31,7 +31,7 @@ use rings::{perimeter, random_ring, silhouette, silhouette_at, transformed_copy}
 fn shapes_opts(search: StartSearch) -> CorrespondOptions {
     CorrespondOptions {
         search,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     }
 }
 
@@ -43,7 +43,7 @@ fn limbs_opts(search: StartSearch) -> CorrespondOptions {
     CorrespondOptions {
         search,
         work: limbs_work(),
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     }
 }
 
@@ -51,7 +51,7 @@ fn auto_opts(search: StartSearch) -> CorrespondOptions {
     CorrespondOptions {
         search,
         model: WorkModel::Auto,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     }
 }
 

@@ -28,13 +28,13 @@ fn main() {
     let opts = match std::env::args().nth(3).as_deref() {
         Some("limbs") => CorrespondOptions {
             work: WorkParams::default().limbs_variant(),
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         },
         Some("auto") => CorrespondOptions {
             model: WorkModel::Auto,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         },
-        _ => CorrespondOptions::default(),
+        _ => CorrespondOptions::least_work(),
     };
     let mut w = 0.0;
     for _ in 0..reps {

@@ -65,7 +65,7 @@ fn main() {
         } else {
             WorkModel::Given
         },
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     println!("options: {args:?}\n");
     if let Some(name) = args.iter().find_map(|a| a.strip_prefix("dump=")) {

@@ -272,7 +272,7 @@ fn real_table(names: &[&str], methods: &[(&str, BlendOptions)]) -> String {
             let c = shapeblend::correspond::correspond(
                 &pa,
                 &pb,
-                &shapeblend::correspond::CorrespondOptions::default(),
+                &shapeblend::correspond::CorrespondOptions::least_work(),
             )
             .map_err(|e| e.to_string())?;
             let a = Ring::new(c.a.clone()).map_err(|e| e.to_string())?;

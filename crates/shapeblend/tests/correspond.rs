@@ -78,7 +78,7 @@ fn assert_recovers_similarity(ring: &[Point], shift: usize, search: StartSearch)
         shift,
         &CorrespondOptions {
             search,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         },
     );
 }
@@ -123,7 +123,7 @@ fn auto_work_model_recovers_the_same_copies() {
     let auto = |search| CorrespondOptions {
         search,
         model: WorkModel::Auto,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     for (seed, n) in [(1, 12), (2, 30), (3, 80), (4, 200)] {
         assert_recovers_similarity_with(&random_ring(n, seed), n / 3, &auto(StartSearch::Fast));
@@ -141,7 +141,7 @@ fn auto_work_model_recovers_the_same_copies() {
 fn pins_are_honoured() {
     let a = silhouette("horse-01.json");
     let b = silhouette("horse-02.json");
-    let opts = CorrespondOptions::default();
+    let opts = CorrespondOptions::least_work();
     let free = correspond(&a, &b, &opts).expect("valid rings");
     // Pin three vertices away from where the free correspondence sends them.
     let n = b.len();
@@ -175,7 +175,7 @@ fn a_single_pin_fixes_the_start() {
         &b,
         &CorrespondOptions {
             pins: vec![(4, 20)],
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         },
     )
     .expect("valid");
@@ -190,7 +190,7 @@ fn pins_survive_simplification() {
     let opts = CorrespondOptions {
         pins: vec![(3, 9), (250, 100)],
         simplify: Some(2.0),
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     let c = correspond(&a, &b, &opts).expect("valid");
     check_compatible(&c);
@@ -212,7 +212,7 @@ fn inconsistent_and_out_of_range_pins_are_errors() {
             &b,
             &CorrespondOptions {
                 pins,
-                ..CorrespondOptions::default()
+                ..CorrespondOptions::least_work()
             },
         )
     };
@@ -242,7 +242,7 @@ fn inconsistent_and_out_of_range_pins_are_errors() {
 
 fn run_real(a: &[Point], b: &[Point]) -> (Correspondence, Duration) {
     let t = Instant::now();
-    let c = correspond(a, b, &CorrespondOptions::default()).expect("valid rings");
+    let c = correspond(a, b, &CorrespondOptions::least_work()).expect("valid rings");
     let took = t.elapsed();
     check_compatible(&c);
     check_every_vertex_once(&c.origin_a, a.len());
@@ -288,7 +288,7 @@ fn real_pairs_run_quickly() {
 #[test]
 fn bad_input_is_a_clear_error() {
     let tri = vec![Point::new(0., 0.), Point::new(1., 0.), Point::new(0., 1.)];
-    let opts = CorrespondOptions::default();
+    let opts = CorrespondOptions::least_work();
     let msg = |a: &[Point], b: &[Point], o: &CorrespondOptions| {
         correspond(a, b, o).unwrap_err().to_string()
     };
@@ -372,7 +372,7 @@ fn degenerate_but_valid_rings_do_not_panic() {
                     b,
                     &CorrespondOptions {
                         search,
-                        ..CorrespondOptions::default()
+                        ..CorrespondOptions::least_work()
                     },
                 )
                 .expect("valid");
@@ -402,7 +402,7 @@ proptest! {
         pins in prop::collection::vec((0usize..14, 0usize..14), 0..4),
         tol in prop::option::of(-1.0..5.0f64),
     ) {
-        let opts = CorrespondOptions { pins, simplify: tol, ..CorrespondOptions::default() };
+        let opts = CorrespondOptions { pins, simplify: tol, ..CorrespondOptions::least_work() };
         if let Ok(c) = correspond(&a, &b, &opts) {
             check_compatible(&c);
         }
@@ -419,7 +419,7 @@ proptest! {
             pins,
             simplify: tol,
             model: WorkModel::Auto,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         };
         let given = correspond(&a, &b, &CorrespondOptions { model: WorkModel::Given, ..opts.clone() });
         match correspond(&a, &b, &opts) {
@@ -440,7 +440,7 @@ proptest! {
         let b: Vec<Point> = b.into_iter().map(|(x, y)| Point::new(x, y)).collect();
         let p = a[repeat];
         a.splice(repeat..repeat, [p, p, p]);
-        let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid");
+        let c = correspond(&a, &b, &CorrespondOptions::least_work()).expect("valid");
         check_compatible(&c);
         check_every_vertex_once(&c.origin_a, a.len());
         check_every_vertex_once(&c.origin_b, b.len());
@@ -465,7 +465,7 @@ proptest! {
         ib.dedup();
         let k = ia.len().min(ib.len());
         let pins: Vec<(usize, usize)> = (0..k).map(|x| (ia[x], ib[(x + offset) % k])).collect();
-        let opts = CorrespondOptions { pins: pins.clone(), ..CorrespondOptions::default() };
+        let opts = CorrespondOptions { pins: pins.clone(), ..CorrespondOptions::least_work() };
         let c = correspond(&a, &b, &opts).expect("consistent pins");
         check_compatible(&c);
         check_every_vertex_once(&c.origin_a, m);
@@ -481,7 +481,7 @@ proptest! {
         let a = random_ring(n, seed);
         let s = shift % n;
         let b: Vec<Point> = (0..n).map(|k| a[(k + s) % n]).collect();
-        let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid");
+        let c = correspond(&a, &b, &CorrespondOptions::least_work()).expect("valid");
         prop_assert_eq!(c.a.len(), n);
         prop_assert!(!c.reversed_b);
         prop_assert!(c.work.abs() < 1e-9, "work {}", c.work);
@@ -499,13 +499,13 @@ proptest! {
 fn agreement(pairs: &[RingPair]) -> (usize, usize) {
     let mut same = 0;
     for (k, (a, b)) in pairs.iter().enumerate() {
-        let fast = correspond(a, b, &CorrespondOptions::default()).expect("valid");
+        let fast = correspond(a, b, &CorrespondOptions::least_work()).expect("valid");
         let exact = correspond(
             a,
             b,
             &CorrespondOptions {
                 search: StartSearch::Exhaustive,
-                ..CorrespondOptions::default()
+                ..CorrespondOptions::least_work()
             },
         )
         .expect("valid");
@@ -570,7 +570,7 @@ fn work_of_a_split_edge_follows_the_formulas() {
             &b,
             &CorrespondOptions {
                 search,
-                ..CorrespondOptions::default()
+                ..CorrespondOptions::least_work()
             },
         )
         .expect("valid");
@@ -589,7 +589,7 @@ fn large_pinned_pieces_are_solved_in_a_band() {
         &b,
         &CorrespondOptions {
             pins: vec![(10, 460)],
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         },
     )
     .expect("valid");
@@ -639,7 +639,7 @@ fn whole_icons_pair_head_with_head_and_body_with_body() {
         &walk,
         &run,
         PairBy::AreaAndPosition,
-        &CorrespondOptions::default(),
+        &CorrespondOptions::least_work(),
     )
     .expect("valid icons");
     assert_eq!(matches.len(), 2);
@@ -678,7 +678,7 @@ fn pins_and_simplification_on_a_reversed_key() {
         pins: pins.clone(),
         // Tiny tolerance: drops exactly the collinear points the resampling inserted.
         simplify: Some(1e-9),
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     let c = correspond(&a, &copy, &opts).expect("consistent pins");
     assert!(c.reversed_b);
@@ -692,7 +692,7 @@ fn pins_and_simplification_on_a_reversed_key() {
     // The same pins in the other cyclic order around the reversed key are refused.
     let crossed = CorrespondOptions {
         pins: vec![(0, image(0)), (20, image(40)), (40, image(20))],
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     assert!(matches!(
         correspond(&a, &copy, &crossed),

@@ -73,7 +73,7 @@ fn inter_weights_recover_the_exact_correspondence() {
             let n = b.len();
             let shift = n / 3 + 1;
             let shifted: Vec<Point> = (0..n).map(|i| b[(i + shift) % n]).collect();
-            let c = correspond(a, &shifted, &CorrespondOptions::default()).expect("valid");
+            let c = correspond(a, &shifted, &CorrespondOptions::least_work()).expect("valid");
             // Vertex i of `a` truly goes to vertex i of `b`, which is vertex i − shift of `shifted`.
             let pairs = c.vertex_pairs();
             let good = (0..a.len())

@@ -17,7 +17,7 @@ fn turning_radians() -> CorrespondOptions {
             bend_measure: BendMeasure::TurningAngle,
             ..WorkParams::default()
         },
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     }
 }
 
@@ -39,7 +39,7 @@ fn mean_matched(rows: &[(&str, Quality)]) -> f64 {
 #[test]
 fn default_work_floor_on_limbs() {
     // Measured: mean 50.7%; the linear-blend bending in degrees pairs joints with cap corners.
-    let rows = table(&CorrespondOptions::default(), &[]);
+    let rows = table(&CorrespondOptions::least_work(), &[]);
     let mean = mean_matched(&rows);
     assert!(mean >= 0.50, "mean matched {:.1}%", 100.0 * mean);
 }
@@ -54,7 +54,7 @@ fn turning_angle_in_radians_recovers_the_demo_arm() {
     // Measured: 100% matched, blend error 0.000 (true correspondence 0.000).
     assert_eq!(q.matched, 1.0, "{q:?}");
     assert!(q.error <= 0.005, "{q:?}");
-    let linear = measure(&case, &CorrespondOptions::default()).expect("valid rings");
+    let linear = measure(&case, &CorrespondOptions::least_work()).expect("valid rings");
     // Measured: 0% matched, error 0.886 with the defaults.
     assert!(linear.error > 0.5, "{linear:?}");
 }
@@ -88,14 +88,14 @@ fn one_pin_settles_the_symmetric_limbs() {
 fn auto() -> CorrespondOptions {
     CorrespondOptions {
         model: WorkModel::Auto,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     }
 }
 
 #[test]
 fn auto_model_matches_as_many_vertices_as_the_better_model_on_every_limb() {
     let (shapes, limbs, auto) = (
-        table(&CorrespondOptions::default(), &[]),
+        table(&CorrespondOptions::least_work(), &[]),
         table(&turning_radians(), &[]),
         table(&auto(), &[]),
     );
@@ -121,7 +121,7 @@ fn auto_model_returns_one_of_the_two_models_results() {
         let a = case.key_a();
         let b = common::limbs::shifted_b(&case, a.len() / 3);
         let auto = correspond(&a, &b, &auto()).expect("valid rings");
-        let shapes = correspond(&a, &b, &CorrespondOptions::default()).expect("valid rings");
+        let shapes = correspond(&a, &b, &CorrespondOptions::least_work()).expect("valid rings");
         let limbs = correspond(&a, &b, &turning_radians()).expect("valid rings");
         assert!(auto == shapes || auto == limbs, "{}", case.name);
         if case.name == "demo-arm" {

@@ -147,7 +147,7 @@ fn fuzzing_test_case_10() {
     let opts = CorrespondOptions {
         pins: vec![(0, 0)],
         search: StartSearch::Exhaustive,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     let c = correspond(&a, &b, &opts).expect("valid rings");
     assert_well_formed(&a, &b, &c);
@@ -183,7 +183,7 @@ fn fuzzing_test_case_10() {
         simplify: Some(0.0),
         search: StartSearch::Exhaustive,
         allow_reverse: false,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     let c = correspond(&a, &b, &opts).expect("valid rings");
     assert_eq!(c.a.len(), c.b.len());
@@ -230,7 +230,7 @@ fn fuzzing_test_case_11() {
             work,
             search,
             allow_reverse: false,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         };
         assert_eq!(
             correspond(&square, &oblong, &opts),
@@ -262,7 +262,7 @@ fn fuzzing_test_case_11() {
         let opts = CorrespondOptions {
             work,
             search,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         };
         let c = correspond(&a, &b, &opts).expect("a finite least work");
         assert_well_formed(&a, &b, &c);
@@ -288,13 +288,13 @@ fn fuzzing_test_case_12() {
         (0.0, -1.0),
         (1.0, 36.0),
     ]);
-    let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid rings");
+    let c = correspond(&a, &b, &CorrespondOptions::least_work()).expect("valid rings");
     assert_well_formed(&a, &b, &c);
     for s in 0..b.len() {
         let opts = CorrespondOptions {
             pins: vec![(0, s)],
             search: StartSearch::Exhaustive,
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         };
         let c = correspond(&a, &b, &opts).expect("valid rings and pin");
         assert_well_formed(&a, &b, &c);
@@ -391,7 +391,7 @@ fn fuzzing_test_case_14() {
     let opts = |search| CorrespondOptions {
         work,
         search,
-        ..CorrespondOptions::default()
+        ..CorrespondOptions::least_work()
     };
     let fast = correspond(&a, &b, &opts(StartSearch::Fast)).expect("a finite work");
     let exhaustive = correspond(&a, &b, &opts(StartSearch::Exhaustive)).expect("a finite work");

@@ -140,7 +140,7 @@ mod tests {
         let (a, b) = (ring(30), ring(37));
         let limbs = CorrespondOptions {
             work: crate::correspond::WorkParams::default().limbs_variant(),
-            ..CorrespondOptions::default()
+            ..CorrespondOptions::least_work()
         };
         let auto = CorrespondOptions {
             model: WorkModel::Auto,

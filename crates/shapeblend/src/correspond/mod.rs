@@ -122,6 +122,8 @@
 //! }
 //! ```
 
+mod arc_length;
+mod arc_map;
 mod auto;
 mod compatible;
 mod contours;
@@ -134,7 +136,10 @@ mod open;
 mod pins;
 mod ring;
 mod shapes;
+mod select;
 mod simplify;
+mod structure;
+mod turning;
 mod work;
 
 use kurbo::Point;
@@ -147,6 +152,7 @@ pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
+pub use select::{in_between_quality, InBetweenQuality, Strategy, AREA_GUARD, TURN_MARGIN};
 pub use simplify::simplify;
 pub use work::{angle_travel, AngleTravel, AngleUnit, BendMeasure, Corner, LengthUnit, WorkParams};
 
@@ -176,6 +182,11 @@ pub struct CorrespondOptions {
     /// Whether [`work`](Self::work) is used as given or chosen per pair between it and its
     /// articulated variant ([`WorkModel::Auto`]). Default [`WorkModel::Given`].
     pub model: WorkModel,
+    /// How the rings are matched: [`Strategy::Auto`] (the default) keeps a given structure or
+    /// the best of turning angles, least work and arc length by their in-betweens;
+    /// [`work`](Self::work), [`model`](Self::model) and [`search`](Self::search) are those of
+    /// the least-work programme.
+    pub strategy: Strategy,
 }
 
 impl Default for CorrespondOptions {
@@ -187,6 +198,17 @@ impl Default for CorrespondOptions {
             search: StartSearch::Fast,
             allow_reverse: true,
             model: WorkModel::Given,
+            strategy: Strategy::Auto,
+        }
+    }
+}
+
+impl CorrespondOptions {
+    /// The default options with [`Strategy::LeastWork`]: the least-work programme alone.
+    pub fn least_work() -> CorrespondOptions {
+        CorrespondOptions {
+            strategy: Strategy::LeastWork,
+            ..CorrespondOptions::default()
         }
     }
 }
@@ -255,7 +277,11 @@ impl Correspondence {
     }
 }
 
-/// The least-work correspondence of the closed rings `a` and `b`.
+/// The correspondence of the closed rings `a` and `b` by [`CorrespondOptions::strategy`]:
+/// by default ([`Strategy::Auto`]) a given structure kept, else the best of the turning-angle
+/// programme, least work and uniform arc length by their in-betweens (see [`Strategy`]).
+/// For matchings other than least work, [`Correspondence::work`] is the work of the output
+/// rings matched vertex to vertex.
 ///
 /// Errors name the problem: fewer than three vertices, a non-finite coordinate, a perimeter
 /// that is zero or too large for an `f64` ([`CorrespondError::PerimeterOverflow`]), a pin out
@@ -263,6 +289,20 @@ impl Correspondence {
 /// least work too large for an `f64` ([`CorrespondError::WorkOverflow`]). The function never
 /// panics on any input.
 pub fn correspond(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    match opts.strategy {
+        Strategy::Auto => select::correspond_auto(a, b, opts),
+        Strategy::LeastWork => correspond_least_work(a, b, opts),
+        Strategy::Turning => select::correspond_turning(a, b, opts),
+        Strategy::ArcLength => select::correspond_arc_length(a, b, opts),
+    }
+}
+
+/// The least-work correspondence, with the work model of [`CorrespondOptions::model`].
+fn correspond_least_work(
     a: &[Point],
     b: &[Point],
     opts: &CorrespondOptions,

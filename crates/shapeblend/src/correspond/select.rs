@@ -1,0 +1,415 @@
+//! The default matching ([`Strategy::Auto`]): keep a given structure, else the candidate whose
+//! in-betweens are best.
+//!
+//! 1. **Same structure** (`structure.rs`): keys of equal vertex count offer the given labelling
+//!    (vertex `i` to vertex `i`) and possibly one cyclic shift of it. The better of them by the
+//!    rule below is kept *exactly* unless it trips a guard that the best other candidate does
+//!    not, or its score exceeds twice that candidate's plus [`STRUCTURE_SLACK`]: a kept
+//!    labelling is worth a somewhat worse closure (an elbow bent by 150° moves its miter
+//!    points, and a search would spread the bend over inserted vertices to hide it).
+//! 2. Otherwise three **candidates** are built — the turning-angle programme (`turning.rs`),
+//!    least work (the rest of this module) and uniform arc length with the best offset
+//!    (`arc_length.rs`) — and each is judged by its **intrinsic in-betweens** at
+//!    `t = ¼, ½, ¾` ([`InBetweenQuality`], edge tweak, placed at the area centroid by the mean
+//!    edge rotation, so the judgement depends on the matching only):
+//!    * the **closure gap** `G`: the largest `|Σ L̄_i·(cos α_i, sin α_i)|` over the mean
+//!      perimeter — a right matching of two poses interpolates lengths and angles into
+//!      polygons that nearly close by themselves, a wrong one does not;
+//!    * the **area deviation** `A`: the largest `|ln(area / ((1 − t)·area_A + t·area_B))|`;
+//!    * **folds** `X`: the number of the three frames that cross themselves;
+//!    * the **tumble** `R`: how far (radians) the frame at `t = ½` turns outside the keys' own
+//!      range of orientation, `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`], where `ω`
+//!      is the least-squares (Procrustes) rotation of the matched A onto the matched B, vertex
+//!      to vertex, and the frame's rotation the same of A onto the frame. A wrong cyclic offset
+//!      turns the edges by much more than it turns the points, and the in-between placed by
+//!      the mean edge rotation then tumbles away from both keys.
+//!
+//!    A candidate **trips a guard** when some frame's area leaves
+//!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
+//!    candidates that trip no guard beat those that do; among equals the least
+//!    `score = G + A / 4 + X / 50 + R` wins; exact ties go to the earlier candidate in the
+//!    order turning, least work, arc length.
+//!
+//! Pins name vertices for the least-work programme, so with pins [`Strategy::Auto`] is least
+//! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
+//! candidate only (the others resample anyway).
+
+use kurbo::Point;
+
+use super::arc_length::{best_offset, normalized_samples, OFFSET_SAMPLES};
+use super::arc_map::{from_map, ArcMap};
+use super::compatible::{Origin, Working};
+use super::ring::{perimeter, signed_area, validate};
+use super::turning::{turning_map, SAMPLES};
+use super::{
+    correspond_by_index, correspond_least_work, structure, CorrespondError, CorrespondOptions,
+    Correspondence, Key,
+};
+use crate::metrics::self_intersections_capped;
+use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
+
+/// How [`correspond`](super::correspond) matches two closed rings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Strategy {
+    /// Keep a given structure, else the best of the other three by their in-betweens (the
+    /// default; see the module `select.rs`). With pins: least work.
+    #[default]
+    Auto,
+    /// Least stretching and bending work (Sederberg & Greenwood 1992), with
+    /// [`CorrespondOptions::work`] and [`CorrespondOptions::model`].
+    LeastWork,
+    /// Multi-scale turning angles with an arc-length prior (no pins).
+    Turning,
+    /// Uniform arc length with the best offset (no pins).
+    ArcLength,
+}
+
+/// Times at which candidates are judged.
+const TIMES: [f64; 3] = [0.25, 0.5, 0.75];
+
+/// A frame's area outside this range times the interpolated area trips a guard.
+pub const AREA_GUARD: (f64, f64) = (0.7, 1.4);
+
+/// Radians by which the in-between may turn beyond the keys' own range of orientation.
+pub const TURN_MARGIN: f64 = 0.35;
+
+/// Most edge pairs tested for self-crossings per frame.
+const CROSSING_TESTS: u64 = 2_000_000;
+
+/// How the intrinsic in-betweens of a matching look (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InBetweenQuality {
+    /// Largest closure gap over the mean perimeter.
+    pub gap: f64,
+    /// Largest `|ln(area / interpolated area)|`.
+    pub area: f64,
+    /// Frames (of three) that cross themselves.
+    pub folds: usize,
+    /// Radians the middle frame turns outside the keys' range of orientation.
+    pub tumble: f64,
+    /// Whether an area left [`AREA_GUARD`] or the middle frame tumbled.
+    pub guard: bool,
+}
+
+impl InBetweenQuality {
+    /// The score of the rule (smaller is better).
+    pub fn score(&self) -> f64 {
+        self.gap + 0.25 * self.area + self.folds as f64 / 50.0 + self.tumble
+    }
+
+    /// Whether `self` beats `other` by the rule (guards first, then the score).
+    pub fn beats(&self, other: &InBetweenQuality) -> bool {
+        match (self.guard, other.guard) {
+            (false, true) => true,
+            (true, false) => false,
+            _ => self.score() < other.score(),
+        }
+    }
+}
+
+/// The least-squares rotation taking `from` onto `to`, vertex to vertex, about their vertex
+/// means (radians in (−π, π]).
+pub(crate) fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
+    let n = from.len().min(to.len()).max(1) as f64;
+    let mean = |p: &[Point]| p.iter().fold(kurbo::Vec2::ZERO, |s, q| s + q.to_vec2()) / n;
+    let (ma, mb) = (mean(from), mean(to));
+    let (mut dot, mut cross) = (0.0, 0.0);
+    for (p, q) in from.iter().zip(to) {
+        let (u, v) = (p.to_vec2() - ma, q.to_vec2() - mb);
+        dot += u.dot(v);
+        cross += u.cross(v);
+    }
+    cross.atan2(dot)
+}
+
+/// The in-betweens of the compatible rings `a`, `b` judged by the rule; `None` when they
+/// cannot be blended.
+pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> {
+    let omega = procrustes_rotation(a, b);
+    let (ra, rb) = (Ring::new(a.to_vec()).ok()?, Ring::new(b.to_vec()).ok()?);
+    let opts = BlendOptions {
+        closure: Closure::EdgeTweak,
+        anchor: Anchor::Centroid,
+        angle_line: AngleLine::MeanRotation,
+        ..BlendOptions::default()
+    };
+    let blend = Blend::new(&ra, &rb, &opts).ok()?;
+    let per = 0.5 * (perimeter(a) + perimeter(b));
+    let (area_a, area_b) = (signed_area(a), signed_area(b));
+    let mut q = InBetweenQuality {
+        gap: 0.0,
+        area: 0.0,
+        folds: 0,
+        tumble: 0.0,
+        guard: false,
+    };
+    for t in TIMES {
+        let (l, d) = (blend.interpolated_lengths(t), blend.interpolated_directions(t));
+        let (x, y) = l.iter().zip(&d).fold((0.0, 0.0), |(x, y), (l, d)| {
+            (x + l * d.cos(), y + l * d.sin())
+        });
+        q.gap = q.gap.max(x.hypot(y) / per);
+        let frame = blend.at(t).ok()?;
+        let expected = (1.0 - t) * area_a + t * area_b;
+        let ratio = signed_area(&frame.points) / expected;
+        if ratio > 0.0 && ratio.is_finite() {
+            q.area = q.area.max(ratio.ln().abs());
+            q.guard |= !(AREA_GUARD.0..=AREA_GUARD.1).contains(&ratio);
+        } else {
+            q.area = f64::INFINITY;
+            q.guard = true;
+        }
+        if self_intersections_capped(&frame.points, CROSSING_TESTS).count > 0 {
+            q.folds += 1;
+        }
+        if t == 0.5 {
+            let turn = procrustes_rotation(a, &frame.points);
+            let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
+            q.tumble = (lo - turn).max(turn - hi).max(0.0);
+            q.guard |= q.tumble > 0.0;
+        }
+    }
+    (q.gap.is_finite()).then_some(q)
+}
+
+/// The working rings of a map-based matching: A as given, B reversed when the orientations
+/// differ (and [`CorrespondOptions::allow_reverse`]), with the input index of each vertex.
+struct Keys {
+    a: Vec<Point>,
+    index_a: Vec<usize>,
+    b: Vec<Point>,
+    index_b: Vec<usize>,
+    reversed: bool,
+}
+
+impl Keys {
+    fn new(a: &[Point], b: &[Point], opts: &CorrespondOptions) -> Keys {
+        let n = b.len();
+        let reversed = opts.allow_reverse && signed_area(a) * signed_area(b) < 0.0;
+        let index_b: Vec<usize> = if reversed {
+            (0..n).map(|k| (n - k) % n).collect()
+        } else {
+            (0..n).collect()
+        };
+        Keys {
+            a: a.to_vec(),
+            index_a: (0..a.len()).collect(),
+            b: index_b.iter().map(|&k| b[k]).collect(),
+            index_b,
+            reversed,
+        }
+    }
+
+    /// The correspondence along `map`, its work measured vertex to vertex on the output.
+    fn along(&self, map: &ArcMap, opts: &CorrespondOptions) -> Correspondence {
+        let out = from_map(
+            map,
+            &Working {
+                ring: &self.a,
+                input_index: &self.index_a,
+            },
+            &Working {
+                ring: &self.b,
+                input_index: &self.index_b,
+            },
+        );
+        let work = correspond_by_index(&out.a, &out.b, &opts.work).map_or(f64::INFINITY, |c| c.work);
+        let start = match (out.origin_a.first(), out.origin_b.first()) {
+            (Some(Origin::Vertex(i)), Some(Origin::Vertex(j))) => (*i, *j),
+            _ => (0, self.index_b[0]),
+        };
+        Correspondence {
+            a: out.a,
+            b: out.b,
+            origin_a: out.origin_a,
+            origin_b: out.origin_b,
+            reversed_b: self.reversed,
+            work,
+            start,
+        }
+    }
+
+    /// Vertex `i` of A to vertex `i + s` of the working B.
+    fn shifted(&self, s: usize, opts: &CorrespondOptions) -> Correspondence {
+        let n = self.b.len();
+        let b: Vec<Point> = (0..n).map(|i| self.b[(i + s) % n]).collect();
+        let origin_b: Vec<Origin> = (0..n)
+            .map(|i| Origin::Vertex(self.index_b[(i + s) % n]))
+            .collect();
+        let work = correspond_by_index(&self.a, &b, &opts.work).map_or(f64::INFINITY, |c| c.work);
+        Correspondence {
+            a: self.a.clone(),
+            b,
+            origin_a: (0..self.a.len()).map(Origin::Vertex).collect(),
+            origin_b,
+            reversed_b: self.reversed,
+            work,
+            start: (0, self.index_b[s % n]),
+        }
+    }
+}
+
+/// The offset of the uniform arc-length matching of the working rings.
+fn offset_of(keys: &Keys) -> f64 {
+    let (sa, sb) = (
+        normalized_samples(&keys.a, OFFSET_SAMPLES),
+        normalized_samples(&keys.b, OFFSET_SAMPLES),
+    );
+    best_offset(&sa, &sb).0
+}
+
+fn turning_candidate(keys: &Keys, prior: f64, opts: &CorrespondOptions) -> Option<Correspondence> {
+    let (sa, sb) = (
+        normalized_samples(&keys.a, SAMPLES),
+        normalized_samples(&keys.b, SAMPLES),
+    );
+    let spacing = |s: &[kurbo::Vec2]| {
+        let m = s.len();
+        (0..m).map(|k| (s[(k + 1) % m] - s[k]).hypot()).sum::<f64>() / m as f64
+    };
+    let map = turning_map(&sa, &sb, (spacing(&sa), spacing(&sb)), prior)?;
+    Some(keys.along(&map, opts))
+}
+
+fn validate_both(a: &[Point], b: &[Point]) -> Result<(), CorrespondError> {
+    validate(a, Key::First)?;
+    validate(b, Key::Second)
+}
+
+/// [`Strategy::ArcLength`].
+pub(super) fn correspond_arc_length(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    validate_both(a, b)?;
+    let keys = Keys::new(a, b, opts);
+    let offset = offset_of(&keys);
+    Ok(keys.along(&ArcMap::uniform(offset), opts))
+}
+
+/// [`Strategy::Turning`].
+pub(super) fn correspond_turning(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    validate_both(a, b)?;
+    let keys = Keys::new(a, b, opts);
+    let offset = offset_of(&keys);
+    turning_candidate(&keys, offset, opts).ok_or(CorrespondError::NoPath)
+}
+
+/// [`Strategy::Auto`].
+pub(super) fn correspond_auto(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<Correspondence, CorrespondError> {
+    if !opts.pins.is_empty() {
+        return correspond_least_work(a, b, opts);
+    }
+    validate_both(a, b)?;
+    let keys = Keys::new(a, b, opts);
+    let offset = offset_of(&keys);
+    let near = ((offset * keys.b.len() as f64).round() as usize) % keys.b.len();
+    let structural: Vec<Correspondence> = structure::structural_shifts(&keys.a, &keys.b, near)
+        .into_iter()
+        .map(|s| keys.shifted(s, opts))
+        .collect();
+    let arc = keys.along(&ArcMap::uniform(offset), opts);
+    let mut others: Vec<Correspondence> = Vec::with_capacity(3);
+    if let Some(c) = turning_candidate(&keys, offset, opts) {
+        others.push(c);
+    }
+    let least = correspond_least_work(a, b, opts);
+    if let Ok(c) = &least {
+        others.push(c.clone());
+    }
+    others.push(arc);
+    let judge = |list: &[Correspondence]| -> Option<(InBetweenQuality, usize)> {
+        let mut best: Option<(InBetweenQuality, usize)> = None;
+        for (k, c) in list.iter().enumerate() {
+            let Some(q) = in_between_quality(&c.a, &c.b) else {
+                continue;
+            };
+            if best.as_ref().is_none_or(|(b, _)| q.beats(b)) {
+                best = Some((q, k));
+            }
+        }
+        best
+    };
+    // The given labelling first: kept against everything else, the shifted one included.
+    let quality: Vec<Option<InBetweenQuality>> = structural
+        .iter()
+        .map(|c| in_between_quality(&c.a, &c.b))
+        .collect();
+    let best_other = judge(&others);
+    for (k, q) in quality.iter().enumerate() {
+        let Some(q) = q else { continue };
+        let rivals = quality
+            .iter()
+            .skip(k + 1)
+            .flatten()
+            .chain(best_other.as_ref().map(|(o, _)| o));
+        if rivals.clone().all(|o| keeps_structure(q, o)) {
+            if let Some(c) = structural.into_iter().nth(k) {
+                return Ok(c);
+            }
+            break;
+        }
+    }
+    match best_other {
+        Some((_, k)) => Ok(others.swap_remove(k)),
+        // No candidate can be blended (degenerate keys): least work's answer or its error.
+        None => least.or_else(|_| others.pop().ok_or(CorrespondError::NoPath)),
+    }
+}
+
+/// Whether a structural candidate of quality `q` is kept against the best other `o`: unless
+/// it trips a guard that `o` does not, or its score exceeds `2·score(o) +`
+/// [`STRUCTURE_SLACK`].
+fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
+    !(q.guard && !o.guard) && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
+}
+
+/// The absolute slack of [`keeps_structure`].
+pub const STRUCTURE_SLACK: f64 = 0.05;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::articulated::benchmark_cases;
+
+    #[test]
+    fn procrustes_finds_a_rotation() {
+        let a = [(0., 0.), (2., 0.), (2., 1.), (0., 1.)].map(|(x, y)| Point::new(x, y));
+        let m = kurbo::Affine::translate((5.0, 1.0)) * kurbo::Affine::rotate(0.8);
+        let b: Vec<Point> = a.iter().map(|p| m * *p).collect();
+        assert!((procrustes_rotation(&a, &b) - 0.8).abs() < 1e-12);
+    }
+
+    #[test]
+    fn limb_poses_keep_their_labelling() {
+        for case in benchmark_cases() {
+            let (a, b) = (case.key_a(), case.key_b());
+            let c = correspond_auto(&a, &b, &CorrespondOptions::default()).unwrap();
+            assert_eq!(c.a, a, "{}", case.name);
+            assert_eq!(c.b, b, "{}", case.name);
+        }
+    }
+
+    #[test]
+    fn quality_prefers_guards_then_score() {
+        let q = |gap: f64, guard: bool| InBetweenQuality {
+            gap,
+            area: 0.0,
+            folds: 0,
+            tumble: 0.0,
+            guard,
+        };
+        assert!(q(0.5, false).beats(&q(0.01, true)));
+        assert!(q(0.01, false).beats(&q(0.02, false)));
+        assert!(!q(0.02, false).beats(&q(0.02, false)));
+    }
+}
