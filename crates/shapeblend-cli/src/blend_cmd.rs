@@ -329,6 +329,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let blend = shape_blend(&pairs, &options, &open, &matched.distances, &context)?;
     let frames = blend_frames(&blend, &times, &context)?;
     report(cmd, &frames, warnings);
+    warnings.extend(guard_warnings(&pairs, &matched.contours, &frames));
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
     let compare = match cmd.io.compare {
@@ -375,6 +376,85 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         }
     }
     Ok(())
+}
+
+/// The guards of the in-betweens (`shapeblend::correspond::FrameGuard`), said once per contour
+/// and guard with the range of frames that trip it: an area outside 0.7–1.4× the interpolated
+/// area, or a turn outside the keys' own range of orientation. Frames at the keys (t = 0, 1)
+/// and beyond them are not judged. `numbers` gives each output contour's contour numbers in
+/// the two keys (`Matched::contours`), which the messages name.
+pub fn guard_warnings(
+    pairs: &[ContourPair],
+    numbers: &[(Option<usize>, Option<usize>)],
+    frames: &[ShapeFrame],
+) -> Vec<String> {
+    use shapeblend::correspond::{procrustes_rotation, FrameGuard, AREA_GUARD};
+    let mut out = Vec::new();
+    for (k, pair) in pairs.iter().enumerate() {
+        let ContourPair::Matched(Outline::Closed(ra), Outline::Closed(rb)) = pair else {
+            continue;
+        };
+        let (a, b) = (ra.points(), rb.points());
+        let name = match numbers.get(k) {
+            Some((Some(i), Some(j))) if i == j => format!("contour {i}"),
+            Some((Some(i), Some(j))) => {
+                format!("contour {i} of the first key / contour {j} of the second key")
+            }
+            _ => format!("contour {k}"),
+        };
+        let omega = procrustes_rotation(a, b);
+        let mut area: Vec<(f64, f64)> = Vec::new();
+        let mut turn: Vec<(f64, f64)> = Vec::new();
+        for f in frames.iter().filter(|f| f.t > 0.0 && f.t < 1.0) {
+            let Some(c) = f.contours.get(k) else { continue };
+            if c.points.len() != a.len() {
+                continue;
+            }
+            let g = FrameGuard::check(a, b, &c.points, f.t, omega);
+            if g.area_tripped() {
+                area.push((f.t, g.area_ratio));
+            }
+            if g.turn_excess > 0.0 {
+                turn.push((f.t, g.turn_excess));
+            }
+        }
+        let judged = frames.iter().filter(|f| f.t > 0.0 && f.t < 1.0).count();
+        let range = |v: &[(f64, f64)]| {
+            let lo = v.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
+            let hi = v.iter().map(|x| x.0).fold(f64::NEG_INFINITY, f64::max);
+            if v.len() == 1 {
+                format!("the in-between at t = {lo:.3}")
+            } else {
+                format!("{} of {judged} in-betweens, t = {lo:.3}–{hi:.3},", v.len())
+            }
+        };
+        if !area.is_empty() {
+            let worst = area.iter().map(|x| x.1).fold(1.0, |w: f64, r| {
+                if (r.ln()).abs() > w.ln().abs() {
+                    r
+                } else {
+                    w
+                }
+            });
+            out.push(format!(
+                "{name}: {} {} the interpolated area (as much as {worst:.2}×; the guard is {}–{}×); try --keep-area, --pin or another --correspond",
+                range(&area),
+                if area.len() == 1 { "has an area far from" } else { "have areas far from" },
+                AREA_GUARD.0,
+                AREA_GUARD.1
+            ));
+        }
+        if !turn.is_empty() {
+            let worst = turn.iter().map(|x| x.1).fold(0.0, f64::max);
+            out.push(format!(
+                "{name}: {} {} outside the keys' own range of orientation (by up to {:.0}°); the matching may be off: see --show-correspondence, try --pin",
+                range(&turn),
+                if turn.len() == 1 { "turns" } else { "turn" },
+                worst.to_degrees()
+            ));
+        }
+    }
+    out
 }
 
 fn report(cmd: &BlendCmd, frames: &[ShapeFrame], warnings: &mut Vec<String>) {

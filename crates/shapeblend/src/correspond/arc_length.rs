@@ -57,7 +57,11 @@ pub(crate) fn best_offset(a: &[Vec2], b: &[Vec2]) -> (f64, f64) {
         .min_by(|&x, &y| costs[x].total_cmp(&costs[y]))
         .unwrap_or(0);
     // Parabola through the neighbours: the vertex lies within half a sample of `best`.
-    let (l, c, r) = (costs[(best + n - 1) % n], costs[best], costs[(best + 1) % n]);
+    let (l, c, r) = (
+        costs[(best + n - 1) % n],
+        costs[best],
+        costs[(best + 1) % n],
+    );
     let den = l - 2.0 * c + r;
     let frac = if den > 0.0 {
         (0.5 * (l - r) / den).clamp(-0.5, 0.5)

@@ -252,7 +252,8 @@ mod tests {
     fn a_resampled_square_keeps_every_vertex_and_merges_the_shared_ones() {
         let sq = [(0., 0.), (2., 0.), (2., 2.), (0., 2.)].map(|(x, y)| Point::new(x, y));
         // The same square starting at (2, 0), with a midpoint on its first edge.
-        let other = [(2., 0.), (2., 1.), (2., 2.), (0., 2.), (0., 0.)].map(|(x, y)| Point::new(x, y));
+        let other =
+            [(2., 0.), (2., 1.), (2., 2.), (0., 2.), (0., 0.)].map(|(x, y)| Point::new(x, y));
         let (ra, ia) = working(&sq);
         let (rb, ib) = working(&other);
         let wa = Working {

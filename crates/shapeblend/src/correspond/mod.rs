@@ -135,8 +135,8 @@ mod least_work;
 mod open;
 mod pins;
 mod ring;
-mod shapes;
 mod select;
+mod shapes;
 mod simplify;
 mod structure;
 mod turning;
@@ -151,8 +151,11 @@ pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
+pub use select::{
+    in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, Strategy, AREA_GUARD,
+    STRUCTURE_SLACK, TURN_MARGIN,
+};
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
-pub use select::{in_between_quality, InBetweenQuality, Strategy, AREA_GUARD, TURN_MARGIN};
 pub use simplify::simplify;
 pub use work::{angle_travel, AngleTravel, AngleUnit, BendMeasure, Corner, LengthUnit, WorkParams};
 

@@ -109,7 +109,7 @@ impl InBetweenQuality {
 
 /// The least-squares rotation taking `from` onto `to`, vertex to vertex, about their vertex
 /// means (radians in (−π, π]).
-pub(crate) fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
+pub fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
     let n = from.len().min(to.len()).max(1) as f64;
     let mean = |p: &[Point]| p.iter().fold(kurbo::Vec2::ZERO, |s, q| s + q.to_vec2()) / n;
     let (ma, mb) = (mean(from), mean(to));
@@ -120,6 +120,36 @@ pub(crate) fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
         cross += u.cross(v);
     }
     cross.atan2(dot)
+}
+
+/// The guards of one in-between (see the module docs): its area against the interpolated area
+/// and its turn outside the keys' range of orientation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrameGuard {
+    /// The frame's signed area over `(1 − t)·area_A + t·area_B`.
+    pub area_ratio: f64,
+    /// Radians the frame turns outside `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`]
+    /// (0 inside).
+    pub turn_excess: f64,
+}
+
+impl FrameGuard {
+    /// The guards of `frame` (vertex `i` travels with vertex `i` of the compatible rings `a`,
+    /// `b`) at `t`, where `omega` is [`procrustes_rotation`]`(a, b)`.
+    pub fn check(a: &[Point], b: &[Point], frame: &[Point], t: f64, omega: f64) -> FrameGuard {
+        let expected = (1.0 - t) * signed_area(a) + t * signed_area(b);
+        let turn = procrustes_rotation(a, frame);
+        let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
+        FrameGuard {
+            area_ratio: signed_area(frame) / expected,
+            turn_excess: (lo - turn).max(turn - hi).max(0.0),
+        }
+    }
+
+    /// Whether the area left [`AREA_GUARD`] (or is not comparable).
+    pub fn area_tripped(&self) -> bool {
+        !(AREA_GUARD.0..=AREA_GUARD.1).contains(&self.area_ratio)
+    }
 }
 
 /// The in-betweens of the compatible rings `a`, `b` judged by the rule; `None` when they
@@ -135,7 +165,6 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
     };
     let blend = Blend::new(&ra, &rb, &opts).ok()?;
     let per = 0.5 * (perimeter(a) + perimeter(b));
-    let (area_a, area_b) = (signed_area(a), signed_area(b));
     let mut q = InBetweenQuality {
         gap: 0.0,
         area: 0.0,
@@ -144,29 +173,28 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
         guard: false,
     };
     for t in TIMES {
-        let (l, d) = (blend.interpolated_lengths(t), blend.interpolated_directions(t));
+        let (l, d) = (
+            blend.interpolated_lengths(t),
+            blend.interpolated_directions(t),
+        );
         let (x, y) = l.iter().zip(&d).fold((0.0, 0.0), |(x, y), (l, d)| {
             (x + l * d.cos(), y + l * d.sin())
         });
         q.gap = q.gap.max(x.hypot(y) / per);
         let frame = blend.at(t).ok()?;
-        let expected = (1.0 - t) * area_a + t * area_b;
-        let ratio = signed_area(&frame.points) / expected;
-        if ratio > 0.0 && ratio.is_finite() {
-            q.area = q.area.max(ratio.ln().abs());
-            q.guard |= !(AREA_GUARD.0..=AREA_GUARD.1).contains(&ratio);
+        let g = FrameGuard::check(a, b, &frame.points, t, omega);
+        if g.area_ratio > 0.0 && g.area_ratio.is_finite() {
+            q.area = q.area.max(g.area_ratio.ln().abs());
         } else {
             q.area = f64::INFINITY;
-            q.guard = true;
         }
+        q.guard |= g.area_tripped();
         if self_intersections_capped(&frame.points, CROSSING_TESTS).count > 0 {
             q.folds += 1;
         }
         if t == 0.5 {
-            let turn = procrustes_rotation(a, &frame.points);
-            let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
-            q.tumble = (lo - turn).max(turn - hi).max(0.0);
-            q.guard |= q.tumble > 0.0;
+            q.tumble = g.turn_excess;
+            q.guard |= g.turn_excess > 0.0;
         }
     }
     (q.gap.is_finite()).then_some(q)
@@ -213,7 +241,8 @@ impl Keys {
                 input_index: &self.index_b,
             },
         );
-        let work = correspond_by_index(&out.a, &out.b, &opts.work).map_or(f64::INFINITY, |c| c.work);
+        let work =
+            correspond_by_index(&out.a, &out.b, &opts.work).map_or(f64::INFINITY, |c| c.work);
         let start = match (out.origin_a.first(), out.origin_b.first()) {
             (Some(Origin::Vertex(i)), Some(Origin::Vertex(j))) => (*i, *j),
             _ => (0, self.index_b[0]),

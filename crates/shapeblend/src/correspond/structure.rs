@@ -90,7 +90,10 @@ pub(crate) fn structural_shifts(a: &[Point], b: &[Point], near: usize) -> Vec<us
     let shifts: Vec<usize> = if n <= ALL_SHIFTS_UP_TO {
         (1..n).collect()
     } else {
-        (0..=16).map(|d| (near + n + d - 8) % n).filter(|&s| s != 0).collect()
+        (0..=16)
+            .map(|d| (near + n + d - 8) % n)
+            .filter(|&s| s != 0)
+            .collect()
     };
     let at_zero = kept(&ta, &tb, &la, &lb, 0);
     let best = shifts
@@ -141,7 +144,10 @@ mod tests {
                 })
                 .collect()
         };
-        assert_eq!(structural_shifts(&blob(40, 3.0), &blob(40, 5.0), 0), vec![0]);
+        assert_eq!(
+            structural_shifts(&blob(40, 3.0), &blob(40, 5.0), 0),
+            vec![0]
+        );
         assert!(structural_shifts(&blob(40, 3.0), &blob(41, 3.0), 0).is_empty());
     }
 }
