@@ -33,7 +33,7 @@ use crate::closure::{
 };
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
-use crate::placement::{Anchor, AngleLine, Placement, WalkStats};
+use crate::placement::{Anchor, AnchorPath, AngleLine, Placement, RigidPart, WalkStats};
 use crate::ring::Ring;
 
 /// How vertices travel between the keys.
@@ -76,9 +76,11 @@ pub struct BlendOptions {
     pub distances: Vec<(usize, usize)>,
     /// Most Newton steps of the wire per in-between.
     pub wire_max_iterations: usize,
-    /// Anchor point (section 3).
+    /// Anchor point (section 3; default [`Anchor::Auto`]: a vertex of the most rigid part,
+    /// on the arc of its rotation, else the area centroid).
     pub anchor: Anchor,
-    /// Angle line (section 3).
+    /// Angle line (section 3; default [`AngleLine::Auto`]: a line of the most rigid part,
+    /// else the mean rotation).
     pub angle_line: AngleLine,
     /// Whole extra turns added to the angle line's rotation from the first key to the second.
     pub turns: i32,
@@ -97,8 +99,8 @@ impl Default for BlendOptions {
             keep_area: false,
             distances: Vec::new(),
             wire_max_iterations: MAX_ITERATIONS,
-            anchor: Anchor::Centroid,
-            angle_line: AngleLine::MeanRotation,
+            anchor: Anchor::Auto,
+            angle_line: AngleLine::Auto,
             turns: 0,
             axis_tolerance: AXIS_TOLERANCE,
         }
@@ -322,7 +324,17 @@ impl Blend {
             && distances.is_empty())
         .then(|| auto_probe(&tweak, &la, &lb, &da, &db, options.auto_threshold));
         let placement = match options.method {
-            Method::Intrinsic => Some(Placement::new(a, b, options, mean_rotation, contour)?),
+            Method::Intrinsic => {
+                let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+                Some(Placement::new(
+                    a,
+                    b,
+                    options,
+                    mean_rotation,
+                    &rotation,
+                    contour,
+                )?)
+            }
             Method::Linear => None,
         };
         let mut blend = Blend {
@@ -425,6 +437,20 @@ impl Blend {
     /// [−π, π].
     pub fn mean_rotation(&self) -> f64 {
         self.mean_rotation
+    }
+
+    /// The rigid part of the outline that [`Anchor::Auto`] or [`AngleLine::Auto`] resolved
+    /// to (see [`crate::placement::find_rigid_part`]); `None` when neither was asked for, no
+    /// part is rigid (the placement then falls back to the centroid and the mean rotation),
+    /// or the blend is linear.
+    pub fn rigid_part(&self) -> Option<RigidPart> {
+        self.placement.as_ref().and_then(Placement::rigid_part)
+    }
+
+    /// The anchor as resolved (a vertex, the centroid or the vertex mean; never
+    /// [`Anchor::Auto`]) and the path it moves on; `None` for linear blends.
+    pub fn anchor_path(&self) -> Option<(Anchor, AnchorPath)> {
+        self.placement.as_ref().map(Placement::anchor_path)
     }
 
     /// Interpolated lengths `L̄_i` (eq. 5).

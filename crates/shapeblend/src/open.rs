@@ -5,7 +5,9 @@
 //! directions (eq. 3, 4, 8) and walking the edges (eq. 18) gives an in-between that is already
 //! valid. Placement follows section 3 with the same [`Anchor`] and [`AngleLine`] choices as
 //! rings, except that a polyline has no area: [`Anchor::Centroid`] means its vertex mean and
-//! [`AngleLine::PrincipalAxis`] is refused. By default (in the command line) an open polyline
+//! [`AngleLine::PrincipalAxis`] is refused. Automatic placement is for rings: on a polyline
+//! [`Anchor::Auto`] and [`AngleLine::Auto`] (the defaults of [`BlendOptions`]) keep the
+//! behaviour those defaults had before it, the vertex mean and the mean rotation. By default (in the command line) an open polyline
 //! is anchored at its first point and oriented by its first edge.
 
 use std::f64::consts::TAU;
@@ -149,7 +151,7 @@ impl OpenBlend {
                 let k = check("anchor vertex", k)?;
                 (a.points[k], b.points[k], Anchor::Vertex(k))
             }
-            Anchor::Centroid | Anchor::VertexMean => (
+            Anchor::Auto | Anchor::Centroid | Anchor::VertexMean => (
                 vertex_mean(&a.points),
                 vertex_mean(&b.points),
                 Anchor::VertexMean,
@@ -189,7 +191,7 @@ impl OpenBlend {
                     "contour {contour} is an open polyline: it has no principal axis of area; use edge:K, vertices:I,J or mean"
                 )))
             }
-            AngleLine::MeanRotation => None,
+            AngleLine::Auto | AngleLine::MeanRotation => None,
         };
         Ok(OpenBlend {
             a: a.points.clone(),

@@ -5,7 +5,8 @@
 //!
 //! * the **anchor point** ([`Anchor`]) — a vertex, the area centroid or the vertex mean —
 //!   moves on the straight line between its positions in the two keys,
-//!   `a(t) = (1 − t)·a_A + t·a_B`;
+//!   `a(t) = (1 − t)·a_A + t·a_B`, or, for [`Anchor::Auto`], on the arc of a rigid motion
+//!   ([`AnchorPath`]);
 //! * the **angle line** ([`AngleLine`]) — an edge, the line through two vertices, the principal
 //!   axis of area, or the mean edge rotation — turns from its direction `φ_A` in the first key
 //!   to `φ_B` in the second, `φ(t) = φ_A + t·(Δ + 2π·turns)`, where `Δ` is the shorter rotation
@@ -13,6 +14,19 @@
 //!
 //! The in-between built from the interpolated intrinsic form is rotated about its own anchor
 //! until its angle line has direction `φ(t)`, then moved so that its anchor lies on `a(t)`.
+//!
+//! **Automatic placement** ([`Anchor::Auto`], [`AngleLine::Auto`], the defaults for rings) is
+//! resolved once, when the blend is built: [`find_rigid_part`] looks for the part of the
+//! outline that moves most rigidly between the matched keys (a forearm swinging about the
+//! elbow leaves the upper arm rigid). When there is one, the angle line is the line through
+//! two far-apart vertices of that part ([`RigidPart::line_vertices`], its rotation `Δ` taken
+//! on the branch of the part's own edges in the interpolating frame), and the anchor is a
+//! vertex of the part ([`RigidPart::anchor_vertex`]) moving on the arc of a rotation by the
+//! angle line's `Δ + 2π·turns` about a fixed centre ([`AnchorPath::Arc`]): that is exactly how
+//! a rigid part moves, so a rigid motion of the whole ring is reproduced at every `t`. When
+//! no part is rigid (two drawings in different poses), `Auto` is the area centroid on the
+//! chord and the mean rotation, exactly as [`Anchor::Centroid`] and
+//! [`AngleLine::MeanRotation`].
 //!
 //! The principal axis is a line without a direction, so `Δ` is known only modulo π. The
 //! in-betweens are built in a frame whose edge directions interpolate those of the keys
@@ -28,6 +42,9 @@
 //! nothing flips by 180° between consecutive frames. [`AngleLine::MeanRotation`] uses that
 //! interpolating frame itself: it needs no axis and works for round shapes.
 
+mod anchor_path;
+mod rigid_part;
+
 use std::f64::consts::{PI, TAU};
 
 use kurbo::{Affine, Point, Vec2};
@@ -38,13 +55,24 @@ use crate::error::{Error, Key, Result};
 use crate::intrinsic::{nearest_branch, wrap_angle};
 use crate::ring::{area_moments, is_flat, vertex_mean, AreaMoments, Ring};
 
+pub use anchor_path::{AnchorPath, ARC_MIN_SINE};
+pub use rigid_part::{
+    find_rigid_part, RigidPart, COLLINEAR_TOLERANCE, PART_TIE, RIGID_ANGLE_TOLERANCE,
+    RIGID_LENGTH_TOLERANCE, RIGID_RESIDUAL,
+};
+
 /// The point whose path fixes translation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Anchor {
+    /// A vertex of the most rigid part of the outline, moving on the arc of that part's
+    /// rotation; the area centroid on the chord when no part is rigid (see the
+    /// [module documentation](self)). The default for rings; an open polyline
+    /// ([`crate::OpenBlend`]) takes it as its vertex mean.
+    #[default]
+    Auto,
     /// Vertex `k` (the paper's choice is `P_0`).
     Vertex(usize),
     /// The area centroid (index-free; "good for objects in free fall").
-    #[default]
     Centroid,
     /// The mean of the vertices.
     VertexMean,
@@ -53,6 +81,12 @@ pub enum Anchor {
 /// The line whose rotation fixes orientation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum AngleLine {
+    /// The line through two far-apart vertices of the most rigid part of the outline; the
+    /// mean rotation when no part is rigid (see the [module documentation](self)). The
+    /// default for rings; an open polyline ([`crate::OpenBlend`]) takes it as the mean
+    /// rotation.
+    #[default]
+    Auto,
     /// Edge `k`, directed from `P_k` to `P_{k+1}` (the paper's figure 3 uses `L_0`).
     Edge(usize),
     /// The line from vertex `i` to vertex `j`.
@@ -60,7 +94,6 @@ pub enum AngleLine {
     /// The major principal axis of area; an error when it is not well defined.
     PrincipalAxis,
     /// The length-weighted mean rotation of the edges (index-free, always defined).
-    #[default]
     MeanRotation,
 }
 
@@ -81,9 +114,16 @@ pub(crate) struct WalkStats {
 #[derive(Clone, Debug)]
 pub(crate) struct Placement {
     contour: usize,
+    /// The anchor, resolved: never [`Anchor::Auto`].
     anchor: Anchor,
-    anchor_a: Point,
-    anchor_b: Point,
+    /// The path of the anchor from the first key to the second.
+    path: AnchorPath,
+    /// Whether the path is the arc of the line's rotation ([`Anchor::Auto`] with a part);
+    /// [`Placement::set_axis_track`] then renews it.
+    arc: bool,
+    /// The rigid part that [`Anchor::Auto`] or [`AngleLine::Auto`] resolved to, if any.
+    part: Option<RigidPart>,
+    mean_rotation: f64,
     line: LinePlan,
     spin: f64,
     axis_tolerance: f64,
@@ -143,23 +183,38 @@ fn axis_of(points: &[Point], tolerance: f64) -> Option<(f64, AreaMoments)> {
 impl Placement {
     /// Precompute the placement of a blend of `a` into `b` with the anchor, angle line, turns
     /// and axis tolerance of `options`. `mean_rotation` is `ρ̄`, the
-    /// length-weighted mean rotation of the edges in the interpolating frame.
+    /// length-weighted mean rotation of the edges in the interpolating frame, and
+    /// `frame_rotation[i]` the rotation `α̃_Bi − α̃_Ai` of edge `i` in that frame.
     pub(crate) fn new(
         a: &Ring,
         b: &Ring,
         options: &BlendOptions,
         mean_rotation: f64,
+        frame_rotation: &[f64],
         contour: usize,
     ) -> Result<Placement> {
         let (anchor, line, axis_tolerance) =
             (options.anchor, options.angle_line, options.axis_tolerance);
         let n = a.len();
+        let wants_part = anchor == Anchor::Auto || line == AngleLine::Auto;
+        let part = if wants_part {
+            find_rigid_part(a, b)
+        } else {
+            None
+        };
+        // Section 3: Auto resolves to a vertex of the rigid part and the line through two of
+        // its vertices, or to the index-free centroid and mean rotation without one.
+        let (anchor, arc) = match (anchor, part) {
+            (Anchor::Auto, Some(p)) => (Anchor::Vertex(p.anchor_vertex(n)), true),
+            (Anchor::Auto, None) => (Anchor::Centroid, false),
+            (other, _) => (other, false),
+        };
         let (anchor_a, anchor_b) = match anchor {
             Anchor::Vertex(k) => {
                 check_index(contour, "anchor vertex", k, n)?;
                 (a.points()[k], b.points()[k])
             }
-            Anchor::Centroid => (a.centroid(), b.centroid()),
+            Anchor::Centroid | Anchor::Auto => (a.centroid(), b.centroid()),
             Anchor::VertexMean => (a.vertex_mean(), b.vertex_mean()),
         };
         let directed = |from: usize, to: usize| {
@@ -173,6 +228,25 @@ impl Placement {
             }
         };
         let line = match line {
+            AngleLine::Auto => match part {
+                Some(p) => {
+                    let (from, to) = p.line_vertices(a.points());
+                    let LinePlan::Directed { phi_a, delta, .. } = directed(from, to) else {
+                        unreachable!("`directed` makes a directed line")
+                    };
+                    // The part's edges turn by the same angle in the interpolating frame up to
+                    // 2π (they are rigid); take the line's rotation on their branch, so that
+                    // the placement does not spin the frame by whole turns against them.
+                    let frame = frame_rotation.get(p.first).copied().unwrap_or(delta);
+                    LinePlan::Directed {
+                        from,
+                        to,
+                        phi_a,
+                        delta: nearest_branch(delta, frame),
+                    }
+                }
+                None => LinePlan::Mean,
+            },
             AngleLine::Edge(k) => {
                 check_index(contour, "angle-line edge", k, n)?;
                 directed(k, (k + 1) % n)
@@ -207,16 +281,53 @@ impl Placement {
             }
             AngleLine::MeanRotation => LinePlan::Mean,
         };
-        Ok(Placement {
+        let mut placement = Placement {
             contour,
             anchor,
-            anchor_a,
-            anchor_b,
+            path: AnchorPath::Chord {
+                from: anchor_a,
+                to: anchor_b,
+            },
+            arc,
+            part,
+            mean_rotation,
             line,
             spin: TAU * f64::from(options.turns),
             axis_tolerance,
             axis_track: Vec::new(),
-        })
+        };
+        placement.renew_arc();
+        Ok(placement)
+    }
+
+    /// The rotation of the angle line from the first key to the second, whole turns included:
+    /// `Δ + 2π·turns` (for the mean rotation, `ρ̄ + 2π·turns`).
+    fn line_rotation(&self) -> f64 {
+        let delta = match self.line {
+            LinePlan::Directed { delta, .. } | LinePlan::Axis { delta, .. } => delta,
+            LinePlan::Mean => self.mean_rotation,
+        };
+        delta + self.spin
+    }
+
+    /// For an arc path, make it the arc of the angle line's current rotation.
+    fn renew_arc(&mut self) {
+        if self.arc {
+            let (from, to) = match self.path {
+                AnchorPath::Chord { from, to } | AnchorPath::Arc { from, to, .. } => (from, to),
+            };
+            self.path = AnchorPath::arc(from, to, self.line_rotation());
+        }
+    }
+
+    /// The rigid part that automatic placement resolved to, if any.
+    pub(crate) fn rigid_part(&self) -> Option<RigidPart> {
+        self.part
+    }
+
+    /// The anchor as resolved (never [`Anchor::Auto`]) and its path.
+    pub(crate) fn anchor_path(&self) -> (Anchor, AnchorPath) {
+        (self.anchor, self.path)
     }
 
     /// Whether [`Placement::set_axis_track`] should be called (principal-axis lines only).
@@ -256,6 +367,7 @@ impl Placement {
         let phi_b = phi_b + PI * ((end - phi_b) / PI).round();
         *delta = phi_b - *phi_a;
         self.axis_track = track;
+        self.renew_arc();
     }
 
     /// The principal-axis direction of an unplaced in-between, with this placement's
@@ -302,14 +414,14 @@ impl Placement {
             (self.line, self.anchor),
             (LinePlan::Mean, Anchor::Vertex(0))
         )
-        .then(|| self.anchor_a.lerp(self.anchor_b, t).to_vec2())
+        .then(|| self.path.at(t).to_vec2())
     }
 
     /// Where the area centroid of the in-between at `t` goes, when the anchor is the area
     /// centroid and the angle line turns no vertex (`mean`); `None` otherwise.
     pub(crate) fn centroid_target(&self, t: f64) -> Option<Point> {
         matches!((self.line, self.anchor), (LinePlan::Mean, Anchor::Centroid))
-            .then(|| self.anchor_a.lerp(self.anchor_b, t))
+            .then(|| self.path.at(t))
     }
 
     /// The translation that places an in-between walked from the origin, read off the sums
@@ -324,9 +436,11 @@ impl Placement {
         let own = match self.anchor {
             Anchor::Vertex(k) => sums.vertex(k),
             Anchor::VertexMean => sums.vertex_mean(),
-            Anchor::Centroid => sums.centroid().unwrap_or_else(|| sums.vertex_mean()),
+            Anchor::Centroid | Anchor::Auto => {
+                sums.centroid().unwrap_or_else(|| sums.vertex_mean())
+            }
         };
-        Some(self.anchor_a.lerp(self.anchor_b, t) - own)
+        Some(self.path.at(t) - own)
     }
 
     /// Rotate and move the in-between `q` (built in the interpolating frame) into place.
@@ -367,7 +481,7 @@ impl Placement {
         };
         let own_anchor = match self.anchor {
             Anchor::Vertex(k) => q[k],
-            Anchor::Centroid => match moments {
+            Anchor::Centroid | Anchor::Auto => match moments {
                 Some(m) => m.centroid,
                 None => area_centroid_only(q, stats),
             },
@@ -376,7 +490,7 @@ impl Placement {
                 _ => vertex_mean(q),
             },
         };
-        let target = self.anchor_a.lerp(self.anchor_b, t);
+        let target = self.path.at(t);
         let map = Affine::translate(target.to_vec2())
             * Affine::rotate(rotation)
             * Affine::translate(-own_anchor.to_vec2());
