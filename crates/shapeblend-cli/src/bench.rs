@@ -31,7 +31,7 @@ use std::time::{Duration, Instant};
 use kurbo::Point;
 use serde_json::{json, Value};
 use shapeblend::articulated::timing_limb;
-use shapeblend::{Anchor, Blend, BlendOptions, Closure, Method, Ring, Scratch};
+use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, Closure, Method, Ring, Scratch};
 
 use crate::fail::{from_lib, Failure};
 use crate::output;
@@ -51,12 +51,15 @@ pub struct BenchCmd {
 pub const MAX_SIZE: usize = 20_000_000;
 
 /// Methods timed besides the linear floor, with their names: the edge tweak and the wire
-/// with the default placement (anchor: area centroid), and the edge tweak anchored at `P_0`,
-/// the paper's choice, whose translation is known before the walk (one pass fewer).
+/// placed by the area centroid and the mean rotation (the index-free placement, and the
+/// fallback of the default automatic one), and the edge tweak anchored at `P_0`, the paper's
+/// choice, whose translation is known before the walk (one pass fewer).
 pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     let with = |closure: Closure| BlendOptions {
         method: Method::Intrinsic,
         closure,
+        anchor: Anchor::Centroid,
+        angle_line: AngleLine::MeanRotation,
         ..BlendOptions::default()
     };
     vec![

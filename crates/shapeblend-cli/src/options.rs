@@ -78,11 +78,15 @@ pub struct BlendArgs {
     /// number the vertices of the matched contour (as --export-matched writes it).
     #[arg(long = "distance", value_parser = parse_distance)]
     pub distances: Vec<DistanceArg>,
-    /// Anchor point: vertex:K, centroid or mean [default: centroid; vertex:0 for open paths].
+    /// Anchor point: auto (a vertex of the most rigid part, moving on the arc of its
+    /// rotation; the area centroid when no part is rigid), vertex:K, centroid or mean
+    /// [default: auto; vertex:0 for open paths, where auto means vertex:0 too].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
-    /// Angle line: edge:K, vertices:I,J, principal or mean (the mean edge rotation)
-    /// [default: mean; edge:0 for open paths].
+    /// Angle line: auto (the line through two far-apart vertices of the most rigid part; the
+    /// mean edge rotation when no part is rigid), edge:K, vertices:I,J, principal or mean
+    /// (the mean edge rotation) [default: auto; edge:0 for open paths, where auto means edge:0
+    /// too].
     #[arg(long = "angle-line", value_parser = parse_angle_line)]
     pub angle_line: Option<AngleLine>,
     /// Whole extra turns of the angle line from the first key to the second.
@@ -198,15 +202,24 @@ pub fn parse_pin(s: &str) -> Result<PinArg, String> {
 }
 
 impl BlendArgs {
-    /// The library options for closed rings.
+    /// The library options for closed rings: automatic placement unless the flags say
+    /// otherwise.
     pub fn options(&self) -> BlendOptions {
-        self.options_with(Anchor::Centroid, AngleLine::MeanRotation)
+        self.options_with(Anchor::Auto, AngleLine::Auto)
     }
 
     /// The library options for open polylines: anchored at the first point and oriented by the
-    /// first edge unless the flags say otherwise.
+    /// first edge unless the flags say otherwise (`auto`, which finds rigid parts of rings,
+    /// means this too).
     pub fn open_options(&self) -> BlendOptions {
-        self.options_with(Anchor::Vertex(0), AngleLine::Edge(0))
+        let mut options = self.options_with(Anchor::Vertex(0), AngleLine::Edge(0));
+        if options.anchor == Anchor::Auto {
+            options.anchor = Anchor::Vertex(0);
+        }
+        if options.angle_line == AngleLine::Auto {
+            options.angle_line = AngleLine::Edge(0);
+        }
+        options
     }
 
     fn options_with(&self, anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
@@ -253,23 +266,25 @@ fn index(s: &str, what: &str) -> Result<usize, String> {
     index_of(s, what, "vertex")
 }
 
-/// `vertex:K`, `centroid` or `mean`.
+/// `auto`, `vertex:K`, `centroid` or `mean`.
 pub fn parse_anchor(s: &str) -> Result<Anchor, String> {
     match s {
+        "auto" => Ok(Anchor::Auto),
         "centroid" => Ok(Anchor::Centroid),
         "mean" => Ok(Anchor::VertexMean),
         _ => match s.strip_prefix("vertex:") {
             Some(k) => Ok(Anchor::Vertex(index(k, "the anchor vertex")?)),
             None => Err(format!(
-                "unknown anchor '{s}'; use vertex:K, centroid or mean"
+                "unknown anchor '{s}'; use auto, vertex:K, centroid or mean"
             )),
         },
     }
 }
 
-/// `edge:K`, `vertices:I,J`, `principal` or `mean`.
+/// `auto`, `edge:K`, `vertices:I,J`, `principal` or `mean`.
 pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
     match s {
+        "auto" => Ok(AngleLine::Auto),
         "principal" => Ok(AngleLine::PrincipalAxis),
         "mean" => Ok(AngleLine::MeanRotation),
         _ => {
@@ -285,7 +300,7 @@ pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
                 ))
             } else {
                 Err(format!(
-                    "unknown angle line '{s}'; use edge:K, vertices:I,J, principal or mean"
+                    "unknown angle line '{s}'; use auto, edge:K, vertices:I,J, principal or mean"
                 ))
             }
         }
@@ -349,6 +364,8 @@ mod tests {
     #[test]
     fn parses_placements() {
         assert_eq!(parse_anchor("vertex:3"), Ok(Anchor::Vertex(3)));
+        assert_eq!(parse_anchor("auto"), Ok(Anchor::Auto));
+        assert_eq!(parse_angle_line("auto"), Ok(AngleLine::Auto));
         assert_eq!(parse_anchor("mean"), Ok(Anchor::VertexMean));
         assert!(parse_anchor("vertex:-1").is_err());
         assert_eq!(

@@ -1254,10 +1254,13 @@ mod tests {
         Blend::new(&a, &b, options).unwrap()
     }
 
-    /// The three-joint arm blended by the edge tweak (the lane kernel).
+    /// The three-joint arm blended by the edge tweak (the lane kernel), placed by the area
+    /// centroid (whose target the lane kernel predicts) and the mean rotation.
     fn edge_tweak_arm() -> Blend {
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            anchor: Anchor::Centroid,
+            angle_line: AngleLine::MeanRotation,
             ..BlendOptions::default()
         };
         arm_blend(&options, 3)
@@ -1606,6 +1609,8 @@ mod tests {
             (Anchor::Vertex(0), AngleLine::MeanRotation),
             (Anchor::Centroid, AngleLine::Edge(1)),
             (Anchor::Vertex(0), AngleLine::PrincipalAxis),
+            // No rigid part in these stars: the fallback, centroid and mean rotation.
+            (Anchor::Auto, AngleLine::Auto),
         ];
         let mut compared = 0;
         for n in [3, 4, 5, 7, 8, 9, 15, 16, 17, 56, 57, 63, 64, 65, 200, 1001] {
@@ -1674,6 +1679,55 @@ mod tests {
             ..BlendOptions::default()
         };
         Blend::new(&a, &b, &options).unwrap()
+    }
+
+    #[test]
+    fn auto_placement_agrees_between_the_lane_kernel_and_the_plain_path() {
+        // Automatic placement on an arm (a rigid base cap: a directed line and the arc
+        // anchor), with auto anchor or line alone and with extra turns: frames alone, by the
+        // plain steps and in a sequence agree.
+        let placements = [
+            (Anchor::Auto, AngleLine::Auto, 0),
+            (Anchor::Auto, AngleLine::MeanRotation, 0),
+            (Anchor::Auto, AngleLine::Edge(2), 0),
+            (Anchor::Centroid, AngleLine::Auto, 0),
+            (Anchor::Auto, AngleLine::Auto, 1),
+        ];
+        for (anchor, angle_line, turns) in placements {
+            let options = BlendOptions {
+                closure: Closure::EdgeTweak,
+                anchor,
+                angle_line,
+                turns,
+                ..BlendOptions::default()
+            };
+            let blend = arm_blend(&options, 3);
+            assert!(blend.lanes.is_some() && blend.rigid_part().is_some());
+            let placement = blend.placement.as_ref().unwrap();
+            let count = 41;
+            let sequence: Vec<Frame> = blend.sequence(count).map(|f| f.unwrap()).collect();
+            for (k, frame) in sequence.iter().enumerate() {
+                let t = frame.t;
+                let alone = blend.at(t).unwrap();
+                let mut scratch = Scratch::default();
+                let mut plain = Vec::new();
+                blend.fill_directions(t, placement.frame_spin(t), &mut scratch);
+                blend
+                    .close_walk_place(t, placement, &mut scratch, &mut plain)
+                    .unwrap();
+                let d = diameter(&plain);
+                for ((p, q), r) in alone.points.iter().zip(&plain).zip(&frame.points) {
+                    assert!(
+                        (*p - *q).hypot() <= 1e-12 * d,
+                        "{anchor:?} {angle_line:?} {k}"
+                    );
+                    assert!(
+                        (*r - *q).hypot() <= 1e-12 * d,
+                        "{anchor:?} {angle_line:?} {k}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -1,0 +1,244 @@
+//! Automatic placement (section 3): the rigid part's angle line and the arc anchor path.
+
+use std::f64::consts::TAU;
+
+use kurbo::{Point, Vec2};
+use proptest::prelude::*;
+use shapeblend::articulated::{benchmark_cases, BenchmarkCase, BENCHMARK_TIMES};
+use shapeblend::placement::AnchorPath;
+use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, OpenBlend, Polyline, Ring};
+
+fn with(anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
+    BlendOptions {
+        anchor,
+        angle_line,
+        ..BlendOptions::default()
+    }
+}
+
+fn keys(case: &BenchmarkCase) -> (Ring, Ring) {
+    (
+        Ring::new(case.key_a()).unwrap(),
+        Ring::new(case.key_b()).unwrap(),
+    )
+}
+
+/// Largest vertex distance to the true in-between as it stands (the limb's base joint stays
+/// at the origin), relative to the limb length.
+fn absolute_error(case: &BenchmarkCase, points: &[Point], t: f64) -> f64 {
+    let truth = case.truth(t);
+    points
+        .iter()
+        .zip(&truth)
+        .map(|(p, q)| (*p - *q).hypot())
+        .fold(0.0, f64::max)
+        / case.scale()
+}
+
+/// (shape error, absolute error) of a placement at `t`.
+fn errors(case: &BenchmarkCase, options: &BlendOptions, t: f64) -> (f64, f64) {
+    let (a, b) = keys(case);
+    let frame = Blend::new(&a, &b, options).unwrap().at(t).unwrap();
+    (
+        case.error(&frame.points, t),
+        absolute_error(case, &frame.points, t),
+    )
+}
+
+fn star(n: usize, wobble: f64, phase: f64, centre: Point) -> Vec<Point> {
+    (0..n)
+        .map(|i| {
+            let th = TAU * i as f64 / n as f64;
+            let r = 1.0 + wobble * (3.0 * th + phase).sin();
+            centre + r * Vec2::from_angle(th)
+        })
+        .collect()
+}
+
+fn rotate(p: Point, angle: f64) -> Point {
+    let (s, c) = angle.sin_cos();
+    Point::new(c * p.x - s * p.y, s * p.x + c * p.y)
+}
+
+#[test]
+fn auto_is_within_twice_the_papers_error_on_the_articulated_benchmark() {
+    let paper = with(Anchor::Vertex(0), AngleLine::Edge(0));
+    let old = with(Anchor::Centroid, AngleLine::MeanRotation);
+    let mut better_than_old = 0;
+    for case in benchmark_cases() {
+        for &t in &BENCHMARK_TIMES {
+            let (shape, absolute) = errors(&case, &BlendOptions::default(), t);
+            let (paper_shape, paper_absolute) = errors(&case, &paper, t);
+            let name = case.name;
+            assert!(shape <= 2.0 * paper_shape + 1e-6, "{name} {t}: {shape}");
+            assert!(
+                absolute <= 2.0 * paper_absolute + 1e-6,
+                "{name} {t}: {absolute} vs {paper_absolute}"
+            );
+            if absolute < 0.5 * errors(&case, &old, t).1 {
+                better_than_old += 1;
+            }
+        }
+    }
+    // The old default's anchor moved on the chord, 4–21 % of the limb length off.
+    assert!(better_than_old >= 40, "{better_than_old}");
+}
+
+#[test]
+fn pivoting_arms_are_placed_exactly() {
+    // Two segments about a fixed base joint: the base cap is rigid and moves on the arc
+    // about the origin, exactly the true in-between's motion.
+    for case in benchmark_cases()
+        .iter()
+        .filter(|c| c.name.starts_with("arm2"))
+    {
+        let (a, b) = keys(case);
+        let blend = Blend::new(&a, &b, &BlendOptions::default()).unwrap();
+        let part = blend.rigid_part().unwrap();
+        assert!(part.vertices(a.len()).any(|k| k == 0), "{part:?}");
+        let (anchor, path) = blend.anchor_path().unwrap();
+        assert!(matches!(anchor, Anchor::Vertex(_)));
+        assert!(path.centre().unwrap().to_vec2().hypot() < 1e-12, "{path:?}");
+        for &t in &BENCHMARK_TIMES {
+            let frame = blend.at(t).unwrap();
+            let e = absolute_error(case, &frame.points, t);
+            assert!(e < 1e-6, "{} {t}: {e}", case.name);
+        }
+    }
+}
+
+#[test]
+fn keys_are_reproduced() {
+    let mut pairs: Vec<(Ring, Ring)> = benchmark_cases().iter().map(keys).collect();
+    pairs.push((
+        Ring::new(star(40, 0.3, 0.0, Point::ZERO)).unwrap(),
+        Ring::new(star(40, 0.2, 1.0, Point::new(2.0, 1.0))).unwrap(),
+    ));
+    for (a, b) in &pairs {
+        let blend = Blend::new(a, b, &BlendOptions::default()).unwrap();
+        let size = a.perimeter();
+        for (t, key) in [(0.0, a), (1.0, b)] {
+            let frame = blend.at(t).unwrap();
+            for (p, q) in frame.points.iter().zip(key.points()) {
+                assert!((*p - *q).hypot() <= 1e-12 * size, "{t}: {p:?} vs {q:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn without_a_rigid_part_auto_is_centroid_and_mean_rotation() {
+    let a = Ring::new(star(37, 0.3, 0.0, Point::ZERO)).unwrap();
+    let b = Ring::new(star(37, 0.25, 0.9, Point::new(3.0, -1.0))).unwrap();
+    let auto = Blend::new(&a, &b, &BlendOptions::default()).unwrap();
+    assert_eq!(auto.rigid_part(), None);
+    let old = Blend::new(&a, &b, &with(Anchor::Centroid, AngleLine::MeanRotation)).unwrap();
+    for t in [-0.5, 0.0, 0.3, 0.5, 1.0, 1.7] {
+        assert_eq!(auto.at(t).unwrap(), old.at(t).unwrap(), "{t}");
+    }
+    let auto: Vec<_> = auto.sequence(17).map(|f| f.unwrap()).collect();
+    let old: Vec<_> = old.sequence(17).map(|f| f.unwrap()).collect();
+    assert_eq!(auto, old);
+}
+
+#[test]
+fn the_arc_tends_to_the_chord_as_the_rotation_vanishes() {
+    // A ring moved by a rotation ε about (4, 0) and a translation: as ε → 0 the frames tend
+    // to the translated ring, the anchor path to the chord, without a jump.
+    let a = star(23, 0.2, 0.4, Point::ZERO);
+    let shift = Vec2::new(1.0, 2.0);
+    let moved = |eps: f64| -> Ring {
+        let c = Point::new(4.0, 0.0);
+        Ring::new(
+            a.iter()
+                .map(|p| c + rotate(*p - c.to_vec2(), eps).to_vec2() + shift)
+                .collect(),
+        )
+        .unwrap()
+    };
+    let ra = Ring::new(a.clone()).unwrap();
+    let at = |eps: f64, t: f64| {
+        Blend::new(&ra, &moved(eps), &BlendOptions::default())
+            .unwrap()
+            .at(t)
+            .unwrap()
+            .points
+    };
+    for t in [0.25, 0.5, 0.9] {
+        let still = at(0.0, t);
+        for (p, q) in still.iter().zip(&a) {
+            assert!((*p - (*q + t * shift)).hypot() < 1e-12, "translation, {t}");
+        }
+        let mut previous = f64::INFINITY;
+        for eps in [1e-2, 1e-4, 1e-6, 1e-9, 1e-12] {
+            let gap = at(eps, t)
+                .iter()
+                .zip(&still)
+                .map(|(p, q)| (*p - *q).hypot())
+                .fold(0.0, f64::max);
+            // Every point moves by at most |ε|·(distance to the centre ≈ 6) along the way.
+            assert!(gap <= 10.0 * eps + 1e-12, "{t} {eps}: {gap}");
+            assert!(gap <= previous + 1e-12);
+            previous = gap;
+        }
+    }
+}
+
+#[test]
+fn open_polylines_keep_their_defaults() {
+    let a = Polyline::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(2.0, 1.0),
+    ])
+    .unwrap();
+    let b = Polyline::new(vec![
+        Point::new(0.0, 1.0),
+        Point::new(1.0, 2.0),
+        Point::new(1.0, 3.0),
+    ])
+    .unwrap();
+    let auto = OpenBlend::new(&a, &b, &BlendOptions::default(), 0).unwrap();
+    let mean = OpenBlend::new(
+        &a,
+        &b,
+        &with(Anchor::VertexMean, AngleLine::MeanRotation),
+        0,
+    )
+    .unwrap();
+    for t in [0.0, 0.4, 1.0] {
+        assert_eq!(auto.at(t).unwrap(), mean.at(t).unwrap());
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A rigid motion of a ring is reproduced at every `t`: the in-between is the ring turned
+    /// by `t·θ` about the motion's fixed centre (every vertex on its arc).
+    #[test]
+    fn a_rigid_motion_is_reproduced_on_its_arc(
+        n in 3usize..60,
+        wobble in 0.0f64..0.4,
+        phase in 0.0f64..TAU,
+        theta in -3.0f64..3.0,
+        dx in -5.0f64..5.0,
+        dy in -5.0f64..5.0,
+        t in -0.5f64..1.5,
+    ) {
+        let a = star(n, wobble, phase, Point::new(0.5, -0.3));
+        let b: Vec<Point> = a.iter().map(|p| rotate(*p, theta) + Vec2::new(dx, dy)).collect();
+        let blend = Blend::new(
+            &Ring::new(a.clone()).unwrap(),
+            &Ring::new(b.clone()).unwrap(),
+            &BlendOptions::default(),
+        )
+        .unwrap();
+        prop_assert!(blend.rigid_part().is_some());
+        let frame = blend.at(t).unwrap();
+        for ((p, qa), qb) in frame.points.iter().zip(&a).zip(&b) {
+            let want = AnchorPath::arc(*qa, *qb, theta).at(t);
+            prop_assert!((*p - want).hypot() < 1e-9, "{:?} vs {:?}", p, want);
+        }
+    }
+}
