@@ -355,18 +355,41 @@ pub(super) fn correspond_auto(
     if let Ok(c) = &least {
         others.push(c.clone());
     }
+    // Least work with bending as change of turning angle (`--work limbs`): articulated limbs.
+    let limbs = CorrespondOptions {
+        work: opts.work.limbs_variant(),
+        model: super::WorkModel::Given,
+        ..opts.clone()
+    };
+    if limbs.work != opts.work {
+        if let Ok(c) = correspond_least_work(a, b, &limbs) {
+            others.push(c);
+        }
+    }
     others.push(arc);
     let judge = |list: &[Correspondence]| -> Option<(InBetweenQuality, usize)> {
+        let judged: Vec<(InBetweenQuality, usize)> = list
+            .iter()
+            .enumerate()
+            .filter_map(|(k, c)| in_between_quality(&c.a, &c.b).map(|q| (q, k)))
+            .collect();
         let mut best: Option<(InBetweenQuality, usize)> = None;
-        for (k, c) in list.iter().enumerate() {
-            let Some(q) = in_between_quality(&c.a, &c.b) else {
-                continue;
-            };
+        for (q, k) in &judged {
             if best.as_ref().is_none_or(|(b, _)| q.beats(b)) {
-                best = Some((q, k));
+                best = Some((*q, *k));
             }
         }
-        best
+        // Near-ties (a limb symmetric end to end has several matchings that all close): the
+        // one nearest the uniform arc-length map.
+        let (top, _) = best?;
+        judged
+            .iter()
+            .filter(|(q, _)| q.guard == top.guard && q.score() <= top.score() + SCORE_TIE)
+            .min_by(|x, y| {
+                let d = |k: usize| arc_deviation(&list[k], &keys, offset);
+                d(x.1).total_cmp(&d(y.1))
+            })
+            .copied()
     };
     // The given labelling first: kept against everything else, the shifted one included.
     let quality: Vec<Option<InBetweenQuality>> = structural
@@ -400,6 +423,77 @@ pub(super) fn correspond_auto(
 /// [`STRUCTURE_SLACK`].
 fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
     !(q.guard && !o.guard) && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
+}
+
+/// Candidates whose scores are within this of the best (and that trip the same guards) are
+/// near-ties, decided by their distance from the uniform arc-length map ([`arc_deviation`]).
+pub const SCORE_TIE: f64 = 0.02;
+
+/// The mean distance, in fractions of a lap weighted by A's arc length, of a matching from the
+/// uniform arc-length map with offset `offset`: `|wrap(v_i − u_i − offset)|` over the output
+/// pairs, `u_i` the fraction of pair `i` along A and `v_i` along the working B.
+fn arc_deviation(c: &Correspondence, keys: &Keys, offset: f64) -> f64 {
+    let fractions = |ring: &[Point]| -> Vec<f64> {
+        let n = ring.len();
+        let mut cum = Vec::with_capacity(n);
+        let mut s = 0.0;
+        for k in 0..n {
+            cum.push(s);
+            s += ring[k].distance(ring[(k + 1) % n]);
+        }
+        cum.iter()
+            .map(|x| if s > 0.0 { x / s } else { 0.0 })
+            .collect()
+    };
+    let (u, v) = (fractions(&c.a), fractions(&c.b));
+    let n = c.a.len();
+    if n == 0 || c.b.len() != n {
+        return f64::INFINITY;
+    }
+    // Where the output's first pair sits on each key: its first points' fractions along the
+    // input rings.
+    let u0 = position_on(&keys.a, c.a[0]);
+    let v0 = position_on(&keys.b, c.b[0]);
+    let mut total = 0.0;
+    let mut weight = 0.0;
+    for i in 0..n {
+        let w = c.a[i].distance(c.a[(i + 1) % n]);
+        let d = (v0 + v[i] * 1.0 - u0 - u[i] - offset).rem_euclid(1.0);
+        total += w * d.min(1.0 - d);
+        weight += w;
+    }
+    if weight > 0.0 {
+        total / weight
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The fraction of arc length along `ring` (from its vertex 0) of its point nearest `p`.
+fn position_on(ring: &[Point], p: Point) -> f64 {
+    let n = ring.len();
+    let mut s = 0.0;
+    let mut best = (f64::INFINITY, 0.0);
+    for k in 0..n {
+        let (x, y) = (ring[k], ring[(k + 1) % n]);
+        let seg = y - x;
+        let len = seg.hypot();
+        let t = if len > 0.0 {
+            ((p - x).dot(seg) / (len * len)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let d = p.distance(x + seg * t);
+        if d < best.0 {
+            best = (d, s + t * len);
+        }
+        s += len;
+    }
+    if s > 0.0 {
+        best.1 / s
+    } else {
+        0.0
+    }
 }
 
 /// The absolute slack of [`keeps_structure`].
