@@ -18,7 +18,7 @@
 //     normalising position and size).
 import { createRequire } from "node:module";
 import { execFileSync } from "node:child_process";
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 
 const [peersDir, bin, casesPath, silDir, landmarksPath, work] = process.argv.slice(2);
@@ -73,15 +73,46 @@ function segDist(q, a, b) {
   u = Math.max(0, Math.min(1, u));
   return [Math.hypot(q[0] - a[0] - u * dx, q[1] - a[1] - u * dy), u];
 }
-function distToRings(q, rings) {
+// Segments of rings bucketed in a uniform grid, for nearest-segment queries.
+function segmentGrid(rings) {
+  const [x0, y0, x1, y1] = bbox(rings);
+  const cell = Math.max(x1 - x0, y1 - y0, 1e-12) / 64;
+  const cells = new Map();
+  for (const p of rings) for (let i = 0; i < p.length; i++) {
+    const a = p[i], b = p[(i + 1) % p.length];
+    const [i0, i1] = [Math.floor((Math.min(a[0], b[0]) - x0) / cell), Math.floor((Math.max(a[0], b[0]) - x0) / cell)];
+    const [j0, j1] = [Math.floor((Math.min(a[1], b[1]) - y0) / cell), Math.floor((Math.max(a[1], b[1]) - y0) / cell)];
+    for (let u = i0; u <= i1; u++) for (let v = j0; v <= j1; v++) {
+      const k = u * 100003 + v;
+      if (!cells.has(k)) cells.set(k, []);
+      cells.get(k).push([a, b]);
+    }
+  }
+  return { x0, y0, cell, cells, reach: Math.ceil(Math.max(x1 - x0, y1 - y0) / cell) + 2 };
+}
+// Distance from q to the nearest segment: cells in square rings round q's cell until the best
+// distance found is no more than the ring's inner radius.
+function distToGrid(q, g) {
+  const ci = Math.floor((q[0] - g.x0) / g.cell), cj = Math.floor((q[1] - g.y0) / g.cell);
   let best = Infinity;
-  for (const p of rings) for (let i = 0; i < p.length; i++) best = Math.min(best, segDist(q, p[i], p[(i + 1) % p.length])[0]);
+  const outside = Math.max(0, -ci, -cj, ci - g.reach, cj - g.reach);
+  for (let r = 0; r <= outside + 2 * g.reach; r++) {
+    for (let u = ci - r; u <= ci + r; u++) for (let v = cj - r; v <= cj + r; v++) {
+      if (Math.max(Math.abs(u - ci), Math.abs(v - cj)) !== r) continue;
+      const segs = g.cells.get(u * 100003 + v);
+      if (segs) for (const [a, b] of segs) best = Math.min(best, segDist(q, a, b)[0]);
+    }
+    if (best <= r * g.cell) break;
+  }
   return best;
 }
 // Hausdorff distance between the boundaries: points of each, at most h apart, to the other's segments.
 function hausdorff(A, B, h) {
   let d = 0;
-  for (const [X, Y] of [[A, B], [B, A]]) for (const p of X) for (const q of densify(p, h)) d = Math.max(d, distToRings(q, Y));
+  for (const [X, Y] of [[A, B], [B, A]]) {
+    const g = segmentGrid(Y);
+    for (const p of X) for (const q of densify(p, h)) d = Math.max(d, distToGrid(q, g));
+  }
   return d;
 }
 function bbox(rings) {
@@ -229,10 +260,12 @@ const METHODS = [
 const HAND = ["--correspond", "index", "--anchor", "vertex:0", "--angle-line", "edge:0"];
 const lines = [];
 const say = (s = "") => lines.push(s);
+// FAMILIES=1,3 runs only those tables (all by default).
+const want = (k) => !process.env.FAMILIES || process.env.FAMILIES.split(",").includes(String(k));
 const safe = (f) => { try { return f(); } catch (e) { process.stderr.write(`${e.message.split("\n")[0]}\n`); return null; } };
 
 // 1. articulated limbs
-{
+if (want(1)) {
   const doc = JSON.parse(readFileSync(casesPath, "utf8"));
   const ts = doc.times;
   const mid = ts.indexOf(0.5);
@@ -297,88 +330,123 @@ function findLimb(p) {
   }
   return best;
 }
-// The puppet at angle θ (radians): the points of the limb arc (i forward to j) turned about the
-// chord's midpoint by a fraction of θ ramped smoothly (smoothstep) over a band as wide as half the
-// chord beyond the cut; `isLimb(k)` says whether vertex k of `ring` is on the arc.
+// The puppet at angle θ (radians): the points of the limb arc (flagged by `isLimb(k)`) turned
+// about the pivot by a fraction of θ ramped smoothly (smoothstep) over a band beyond the cut.
 function pose(ring, isLimb, cut, theta) {
-  const { pivot, normal, band } = cut;
+  const { pivot, base, normal, band } = cut;
   return ring.map((q, k) => {
     if (!isLimb(k)) return q;
-    const s = Math.max(0, Math.min(1, ((q[0] - pivot[0]) * normal[0] + (q[1] - pivot[1]) * normal[1]) / band));
+    const s = Math.max(0, Math.min(1, ((q[0] - base[0]) * normal[0] + (q[1] - base[1]) * normal[1]) / band));
     const a = theta * s * s * (3 - 2 * s), c = Math.cos(a), sn = Math.sin(a);
     const dx = q[0] - pivot[0], dy = q[1] - pivot[1];
     return [pivot[0] + c * dx - sn * dy, pivot[1] + sn * dx + c * dy];
   });
 }
-// A ring resampled to m points evenly by arc length, starting `start` of the way round.
+// A ring resampled to m points evenly by arc length, starting `start` of the way round; each
+// point with its arc-length position on the ring.
 function resampleRing(p, m, start) {
-  const d = densify(p, perimeter(p) / (20 * m));
-  const per = perimeter(d);
-  const out = [];
+  const n = p.length, per = perimeter(p);
+  const out = [], at = [];
   let k = 0, acc = 0;
   for (let s = 0; s < m; s++) {
-    const target = (((start + s / m) % 1) + 1) % 1 * per;
+    const target = ((start + s / m) % 1) * per;
     if (target < acc) { k = 0; acc = 0; }
     for (;;) {
-      const a = d[k % d.length], b = d[(k + 1) % d.length], l = Math.hypot(b[0] - a[0], b[1] - a[1]);
-      if (acc + l >= target || k >= d.length) { const u = l > 0 ? (target - acc) / l : 0; out.push([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])]); break; }
+      const a = p[k % n], b = p[(k + 1) % n], l = Math.hypot(b[0] - a[0], b[1] - a[1]);
+      if (acc + l >= target || k >= n - 1) {
+        const u = l > 0 ? Math.min(1, (target - acc) / l) : 0;
+        out.push([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])]);
+        at.push(target);
+        break;
+      }
       acc += l; k++;
     }
   }
-  return out;
+  return [out, at];
 }
-function makePuppet(rel, wanted) {
+function makePuppet(rel, wanted, minAngle) {
   const p = silhouette(rel);
-  const limb = findLimb(p);
-  const { i, j } = limb;
-  const n = p.length;
-  const onArc = (k) => (j > i ? k >= i && k <= j : k >= i || k <= j);
-  const arcMid = (() => { const ks = []; for (let k = 0; k < n; k++) if (onArc(k)) ks.push(p[k]); return [mean(ks.map((q) => q[0])), mean(ks.map((q) => q[1]))]; })();
-  const pivot = [(p[i][0] + p[j][0]) / 2, (p[i][1] + p[j][1]) / 2];
+  const { i, j } = findLimb(p);
+  const n = p.length, per = perimeter(p), size = Math.sqrt(shapeArea([p]));
+  const arcAt = [0];
+  for (let k = 0; k < n; k++) arcAt.push(arcAt[k] + Math.hypot(p[(k + 1) % n][0] - p[k][0], p[(k + 1) % n][1] - p[k][1]));
+  const [si, sj] = [arcAt[i], arcAt[j]];
+  const onArc = (s) => (sj > si ? s >= si && s <= sj : s >= si || s <= sj);
+  const limbPts = p.filter((_, k) => onArc(arcAt[k]));
+  const arcMid = [mean(limbPts.map((q) => q[0])), mean(limbPts.map((q) => q[1]))];
+  const base = [(p[i][0] + p[j][0]) / 2, (p[i][1] + p[j][1]) / 2];
   const chord = Math.hypot(p[j][0] - p[i][0], p[j][1] - p[i][1]);
   let normal = [-(p[j][1] - p[i][1]) / chord, (p[j][0] - p[i][0]) / chord];
-  if ((arcMid[0] - pivot[0]) * normal[0] + (arcMid[1] - pivot[1]) * normal[1] < 0) normal = normal.map((v) => -v);
-  const cut = { pivot, normal, band: 0.5 * chord };
-  // Dense copy of the outline (the limb arc marked) for the truth.
-  const size = Math.sqrt(shapeArea([p]));
-  const dense = [], denseLimb = [];
-  for (let k = 0; k < n; k++) {
-    const a = p[k], b = p[(k + 1) % n], m = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / (size / 400)));
-    for (let s = 0; s < m; s++) { dense.push([a[0] + ((b[0] - a[0]) * s) / m, a[1] + ((b[1] - a[1]) * s) / m]); denseLimb.push(onArc(k) && (s === 0 || onArc((k + 1) % n))); }
+  if ((arcMid[0] - base[0]) * normal[0] + (arcMid[1] - base[1]) * normal[1] < 0) normal = normal.map((v) => -v);
+  // The dense outline (every original vertex kept) with arc-length positions, for the truth.
+  const [dense, denseAt] = resampleRing(p, Math.ceil(per / (size / 400)), 0);
+  for (let k = 0; k < n; k++) { dense.push(p[k]); denseAt.push(arcAt[k]); }
+  const order = dense.map((_, k) => k).sort((x, y) => denseAt[x] - denseAt[y]);
+  const truthRing = order.map((k) => dense[k]), truthAt = order.map((k) => denseAt[k]);
+  // The largest angle, from the wanted one down by 15° steps, and a pivot (either end of the cut
+  // or its middle) whose poses at t = 0.25, 0.5, 0.75, 1 do not cross themselves.
+  const vertexOnArc = (k) => onArc(arcAt[k]);
+  let cut = null, theta = wanted;
+  for (; Math.abs(theta) >= 15 && !cut; theta -= 15 * Math.sign(theta)) {
+    for (const pivot of [p[i], p[j], base]) {
+      const c = { pivot, base, normal, band: chord };
+      const th = (theta * Math.PI) / 180;
+      if ([0.25, 0.5, 0.75, 1].every((t) => !selfIntersects(pose(p, vertexOnArc, c, t * th)))) { cut = c; break; }
+    }
+    if (cut) break;
   }
-  const truth = (theta) => [pose(dense, (k) => denseLimb[k], cut, theta)];
-  // The largest angle, from the wanted one down by 15° steps, whose poses stay simple.
-  let theta = wanted;
-  const simple = (th) => [0.25, 0.5, 0.75, 1].every((t) => !selfIntersects(pose(p, onArc, cut, t * th)));
-  while (Math.abs(theta) > 30 && !simple((theta * Math.PI) / 180)) theta -= 15 * Math.sign(theta);
+  if (!cut || Math.abs(theta) < minAngle) return null;
   const th = (theta * Math.PI) / 180;
-  // Key B: the outline resampled to about 0.8 of A's count plus 7, start moved by 0.37 of the way round.
-  const m = Math.round(0.8 * n) + 7;
-  const bBase = resampleRing(p, m, 0.37);
-  // Which resampled points are on the limb arc: nearest dense point's flag.
-  const bLimb = bBase.map((q) => { let bi = 0, bd = Infinity; dense.forEach((r, k) => { const dd = Math.hypot(r[0] - q[0], r[1] - q[1]); if (dd < bd) { bd = dd; bi = k; } }); return denseLimb[bi]; });
-  const B = pose(bBase, (k) => bLimb[k], cut, th);
-  return { name: rel.replace(/\.json$/, ""), A: [p], B: [B], truth, theta, th, size };
+  const truth = (a) => [pose(truthRing, (k) => onArc(truthAt[k]), cut, a)];
+  // Key B: the silhouette's vertices and round(n/2) more, evenly spaced by arc length, start
+  // moved 37 % of the way round; then posed.
+  const [extra, extraAt] = resampleRing(p, Math.round(n / 2), 0.5 / Math.round(n / 2));
+  const merged = [...p.map((q, k) => [q, arcAt[k]]), ...extra.map((q, k) => [q, extraAt[k]])].sort((x, y) => x[1] - y[1]);
+  // Within the band, where the limb bends, points every √area/100, so that B's straight edges
+  // follow the bent outline.
+  const depth = (q) => (q[0] - base[0]) * normal[0] + (q[1] - base[1]) * normal[1];
+  const all = [];
+  merged.forEach(([q, at], k) => {
+    all.push([q, at]);
+    const [r, rAt] = merged[(k + 1) % merged.length];
+    if (!onArc(at) || !onArc(rAt) || Math.min(depth(q), depth(r)) > chord) return;
+    const m = Math.ceil(Math.hypot(r[0] - q[0], r[1] - q[1]) / (size / 100));
+    const span = rAt >= at ? rAt - at : rAt + per - at;
+    for (let u = 1; u < m; u++) all.push([[q[0] + ((r[0] - q[0]) * u) / m, q[1] + ((r[1] - q[1]) * u) / m], (at + (span * u) / m) % per]);
+  });
+  all.push(...all.splice(0, Math.round(0.37 * all.length)));
+  const B = pose(all.map((x) => x[0]), (k) => onArc(all[k][1]), cut, th);
+  const bandPoints = all.length - merged.length;
+  const pivotName = cut.pivot === base ? "middle" : "end";
+  return { name: rel.replace(/\.json$/, ""), A: [p], B: [B], truth, theta, th, size, pivotName, bandPoints };
 }
-{
+if (want(2)) {
+  // Per class, the first drawing whose limb turns by at least 60° without crossing itself.
   const puppets = [
-    ["mpeg7/horse/horse-01.json", 120], ["mpeg7/deer/deer-01.json", -120], ["mpeg7/camel/camel-01.json", 90],
-    ["mpeg7/elephant/elephant-01.json", -90], ["mpeg7/lizzard/lizzard-01.json", 120], ["mpeg7/octopus/octopus-01.json", -120],
-    ["mpeg7/chicken/chicken-01.json", 90], ["kimia99/figure/figure-01.json", 120],
+    ["mpeg7/horse", 120], ["mpeg7/deer", -120], ["mpeg7/camel", 90], ["mpeg7/elephant", -90],
+    ["mpeg7/lizzard", 120], ["mpeg7/octopus", -120], ["mpeg7/chicken", 90], ["mpeg7/children", -120],
+    ["kimia99/figure", 120],
   ];
   const ts = [0.25, 0.5, 0.75];
   const rows = [], sums = METHODS.map(() => [[], [], []]);
   let floor = 0;
-  for (const [rel, wanted] of puppets) {
-    const pup = safe(() => makePuppet(rel, wanted));
-    if (!pup) continue;
-    floor = Math.max(floor, (100 * hausdorff(pup.B, pup.truth(pup.th), pup.size / 500)) / pup.size);
+  for (const [cls, wanted] of puppets) {
+    let pup = null;
+    for (const f of readdirSync(join(silDir, cls)).filter((x) => x.endsWith(".json")).sort()) {
+      pup = makePuppet(`${cls}/${f}`, wanted, 60);
+      if (pup) break;
+    }
+    if (!pup) { process.stderr.write(`${cls}: no drawing's limb turns by 60° without crossing\n`); continue; }
+    const rel = pup.name;
+    const keyFloor = (100 * hausdorff(pup.B, pup.truth(pup.th), pup.size / 500)) / pup.size;
+    floor = Math.max(floor, keyFloor);
     const truths = ts.map((t) => pup.truth(t * pup.th));
-    const row = [pup.name, `${pup.A[0].length} / ${pup.B[0].length}`, `${pup.theta}°`];
+    const row = [pup.name, `${pup.A[0].length} / ${pup.B[0].length}`, `${pup.theta}° (${pup.pivotName})`];
     METHODS.forEach(([, f], k) => {
       const frames = safe(() => f(pup.A, pup.B, ts));
       const errs = frames ? frames.map((fr, q) => (100 * hausdorff(fr, truths[q], pup.size / 500)) / pup.size) : ts.map(() => NaN);
       const ious = frames ? frames.map((fr, q) => iou(fr, truths[q])) : ts.map(() => NaN);
+      if (process.env.DUMP) writeFileSync(join(process.env.DUMP, `${rel.replace(/\//g, "_")}-${k}.json`), JSON.stringify({ A: pup.A, B: pup.B, truth: truths[1], frame: frames[1] }));
       row.push(`${fmt(errs[1], 1)} / ${fmt(Math.max(...errs), 1)} / ${fmt(Math.min(...ious), 3)}`);
       sums[k][0].push(errs[1]); sums[k][1].push(Math.max(...errs)); sums[k][2].push(Math.min(...ious));
     });
@@ -388,16 +456,18 @@ function makePuppet(rel, wanted) {
   say("### Puppets: one limb of a real silhouette turned");
   say();
   say("Silhouettes from `../shared/data/silhouettes` (MPEG-7, Kimia; research data, read at run time,");
-  say("not in the repo). The limb is the narrowest neck that cuts off 8–35 % of the perimeter (chord");
-  say("inside the shape, least chord ÷ arc length); its points turn about the chord's midpoint by a");
-  say("fraction of θ ramped by smoothstep over a band of half the chord's length beyond the cut. The");
-  say("truth at t is the same construction at t·θ (on the outline densified to √area/400). θ is");
-  say("the wanted angle, reduced by 15° steps until the poses at t = 0.25, 0.5, 0.75, 1 do not");
-  say("cross themselves. Key A: the silhouette's vertices; key B: the outline resampled evenly to");
-  say("0.8·n + 7 points starting 37 % of the way round, then posed. Cells: **Hausdorff at t = 0.5 /");
-  say("largest over t = 0.25, 0.5, 0.75, in % of √area of A / smallest IoU with the truth** (even-odd");
-  say("fill, 400-pixel grid over both shapes' bounding box). Resampling alone puts key B within");
-  say(`${fmt(floor)} % of its truth (the floor of the distance).`);
+  say("not in the repo). The limb is the narrowest neck that cuts off 8–35 % of the perimeter (a chord");
+  say("between two vertices, inside the shape, least chord ÷ arc length: a leg, an arm, a tail, a");
+  say("trunk); its points turn about one end of the chord (or its middle) by a fraction of θ ramped by");
+  say("smoothstep over a band as deep as the chord is long beyond the cut. The truth at t is the same");
+  say("construction at t·θ, on the outline densified to √area/400. Per class, the first drawing and");
+  say("pivot whose poses at t = 0.25, 0.5, 0.75, 1 do not cross themselves at θ or at θ reduced by 15°");
+  say("steps, down to 60°. Key A: the silhouette's vertices; key B: those and n/2 more, evenly spaced,");
+  say("plus points every √area/100 in the band, start moved 37 % of the way round, then posed (so");
+  say(`key B is within ${fmt(floor)} % of its truth). Cells: **Hausdorff at t = 0.5 / largest over`);
+  say("t = 0.25, 0.5, 0.75, in % of √area of A / smallest IoU with the truth over the three** (even-odd");
+  say("fill, 400-pixel grid over both shapes' bounding box). No alignment: an in-between in the wrong");
+  say("place loses IoU even when its outline is right.");
   say();
   say(table(["puppet", "vertices A / B", "θ", ...METHODS.map(([n]) => n)], rows));
   say();
@@ -436,7 +506,7 @@ function landmarkErrors(A, B, ka, kb, MA, MB) {
   });
 }
 const figPairs = [[1, 2], [2, 3], [3, 4], [4, 5], [5, 6], [6, 7], [7, 8], [8, 9], [9, 10], [10, 11], [1, 6], [3, 9], [2, 11], [4, 8]];
-{
+if (want(3)) {
   const corr = [
     ["shapeblend defaults (`--export-matched`)", (A, B) => shapeblendMatched([A], [B])],
     [`flubber ${flubberVersion}`, (A, B) => [flubberFrames([A], [B], [1e-6])[0][0], flubberFrames([A], [B], [T_END])[0][0]]],
@@ -472,7 +542,7 @@ const figPairs = [[1, 2], [2, 3], [3, 4], [4, 5], [5, 6], [6, 7], [7, 8], [8, 9]
 }
 
 // 4. Kimia pose triplets
-{
+if (want(4)) {
   const rows = [], sums = METHODS.map(() => []);
   const floorIous = [];
   for (let k = 2; k <= 10; k++) {
