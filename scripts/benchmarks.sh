@@ -1,15 +1,29 @@
 #!/usr/bin/env bash
-# Regenerate the `## Quality` and `## Speed` sections of BENCHMARKS.md (other sections are
-# left as they are): the articulated benchmark table, `shapeblend bench`, and the flubber
-# comparison of scripts/peer-flubber.sh, with the machine they ran on.
+# Regenerate the `## Quality`, `## Speed` and `## Defaults against peers` sections of
+# BENCHMARKS.md (other sections are left as they are): the articulated benchmark table,
+# `shapeblend bench`, the flubber comparison of scripts/peer-flubber.sh, and the CLI's
+# defaults against the peers (scripts/peer-defaults.sh), with the machine they ran on.
 #
 # Usage: scripts/benchmarks.sh   (release builds; takes a few minutes)
+#        scripts/benchmarks.sh --defaults-only [path/to/shapeblend]
+#          (only `## Defaults against peers`, with that binary; default: a release build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+only=""
+defaults_bin="$PWD/target/release/shapeblend"
+if [ "${1:-}" = "--defaults-only" ]; then
+  only=defaults
+  if [ -n "${2:-}" ]; then
+    defaults_bin="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"
+  else
+    cargo build -q --release -p shapeblend-cli
+  fi
+fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 sizes=230,1000,10000,100000,1000000,3000000
 machine="$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(date -u +%Y-%m-%d), load average $(cut -d' ' -f1 /proc/loadavg) at the start (the machine is shared)"
+if [ -z "$only" ]; then
 {
   echo "## Quality"
   echo
@@ -153,13 +167,49 @@ console.log(`Over these runs edges ÷ linear is ${Math.min(...ratios).toFixed(2)
   scripts/peer-flubber.sh
   echo
 } >"$work/speed.md"
+cargo build -q --release -p shapeblend-cli
+fi
+{
+  echo "## Defaults against peers"
+  echo
+  echo "What a user gets with **no options** (\`shapeblend blend A.json B.json --t 0.25 --t 0.5 --t 0.75\`)"
+  echo "against straight lines (\`--method linear\`, the same correspondence), the paper's hand"
+  echo "settings where the vertex correspondence is known, flubber 0.4.2 (\`interpolate(a, b, {string:"
+  echo "false})\`) and GSAP MorphSVG (npm \`gsap\` 3.15, MorphSVGPlugin, in Node on a jsdom \`<path>\`: a"
+  echo "paused tween with \`ease: \"none\"\`, \`progress(t)\`, the \`d\` attribute read back; its default type"
+  echo "and \`type: \"rotational\"\`, both with \`precision: 6\` instead of its 2 decimals). The keys are"
+  echo "given as a user gives them: other vertex counts, other start vertices. Every method gets the same"
+  echo "two rings; shapes are compared as outlines (MorphSVG's cubics flattened into 8 pieces each)."
+  echo
+  echo "Regenerate: \`scripts/peer-defaults.sh [path/to/shapeblend]\` (installs the peers into a"
+  echo "temporary folder, writes the cases with \`cargo run --release -p shapeblend --example"
+  echo "default_cases\`, runs \`scripts/peer-defaults.mjs\`; this section alone:"
+  echo "\`scripts/benchmarks.sh --defaults-only [path/to/shapeblend]\`). This run: \`$("$defaults_bin" --version)\`"
+  echo "(scripts at commit \`$(git rev-parse --short HEAD)\`), node $(node --version). Machine: $machine."
+  echo
+  scripts/peer-defaults.sh "$defaults_bin"
+  echo "Peer notes. flubber takes one ring per shape (its \`interpolate\`; multi-contour shapes need"
+  echo "\`separate\`/\`combine\`, not used here: every case is one ring); it adds points to the ring with"
+  echo "fewer (and to edges longer than \`maxSegmentLength\`, 10 units) and picks the start offset with the"
+  echo "least sum of squared distances, so its frame at t = 0 is already a resampled, rotated A."
+  echo "MorphSVG converts every segment to a cubic, subdivides the path with fewer points, moves the"
+  echo "start point (its output at progress 0 starts elsewhere than A), pairs several subpaths by its"
+  echo "\`map\` option (not exercised: one ring each here); at progress exactly 1 it writes B's own"
+  echo "string back (hence 1 − 10⁻⁶ for the correspondence). \`rotational\` changes the paths, not the"
+  echo "point correspondence, so its landmark errors equal the default type's. A new \`gsap.to\` starts"
+  echo "from the \`d\` the element has, so the harness resets \`d\` to A before each tween."
+  echo
+} >"$work/defaults.md"
 touch BENCHMARKS.md
-node - "$work/quality.md" "$work/speed.md" <<'JS'
+node - "$work" <<'JS'
 const fs = require("fs");
-const [quality, speed] = process.argv.slice(2).map((p) => fs.readFileSync(p, "utf8"));
+const path = require("path");
+const dir = process.argv[2];
 let text = fs.readFileSync("BENCHMARKS.md", "utf8");
 if (!text.trim()) text = "# Benchmarks\n\n";
-for (const [title, body] of [["## Quality", quality], ["## Speed", speed]]) {
+for (const [title, file] of [["## Quality", "quality.md"], ["## Speed", "speed.md"], ["## Defaults against peers", "defaults.md"]]) {
+  if (!fs.existsSync(path.join(dir, file))) continue;
+  const body = fs.readFileSync(path.join(dir, file), "utf8");
   const start = text.search(new RegExp(`^${title}\\s*$`, "m"));
   if (start < 0) {
     text = text.replace(/\n*$/, "\n\n") + body;
@@ -172,4 +222,4 @@ for (const [title, body] of [["## Quality", quality], ["## Speed", speed]]) {
 }
 fs.writeFileSync("BENCHMARKS.md", text.replace(/\n{3,}/g, "\n\n"));
 JS
-echo "BENCHMARKS.md: ## Quality and ## Speed regenerated"
+echo "BENCHMARKS.md: $( [ -n "$only" ] && echo "## Defaults against peers" || echo "## Quality, ## Speed and ## Defaults against peers") regenerated"
