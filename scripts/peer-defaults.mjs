@@ -6,6 +6,8 @@
 // temporary folder; prints markdown tables.
 //
 // Usage: node peer-defaults.mjs PEERS_DIR SHAPEBLEND_BIN CASES.json SILHOUETTES_DIR LANDMARKS.json WORK_DIR
+// (FAMILIES=2,3 runs only those tables; DUMP=DIR writes each puppet's keys, truth and mid frame
+// per method as JSON, for looking at.)
 //
 // Families (each a table):
 //  1. articulated limbs (crates/shapeblend/examples/default_cases.rs): Hausdorff distance
