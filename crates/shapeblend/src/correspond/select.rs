@@ -497,7 +497,7 @@ fn position_on(ring: &[Point], p: Point) -> f64 {
 }
 
 /// The absolute slack of [`keeps_structure`].
-pub const STRUCTURE_SLACK: f64 = 0.05;
+pub const STRUCTURE_SLACK: f64 = 0.1;
 
 #[cfg(test)]
 mod tests {
