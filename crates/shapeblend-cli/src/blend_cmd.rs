@@ -327,6 +327,15 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let options = cmd.blend.options();
     let open = cmd.blend.open_options();
     let blend = shape_blend(&pairs, &options, &open, &matched.distances, &context)?;
+    if cmd.verbose {
+        for contour in blend.contours() {
+            eprintln!(
+                "contour {}: placement {}",
+                contour.contour(),
+                placement_summary(contour)
+            );
+        }
+    }
     let frames = blend_frames(&blend, &times, &context)?;
     report(cmd, &frames, warnings);
     let closed = closed_flags(&pairs);
@@ -375,6 +384,34 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         }
     }
     Ok(())
+}
+
+/// What a closed contour's placement resolved to, for `--verbose`.
+fn placement_summary(blend: &shapeblend::Blend) -> String {
+    use shapeblend::placement::AnchorPath;
+    let part = match blend.rigid_part() {
+        Some(p) => {
+            let n = blend.len();
+            let last = p.vertices(n).last().unwrap_or(p.first);
+            format!(
+                "rigid part: vertices {}..{last} ({} edges, length {:.6}, rotation {:.6} rad, fit residual {:.1e}), ",
+                p.first, p.edges, p.length, p.rotation, p.residual
+            )
+        }
+        None => String::new(),
+    };
+    let anchor = match blend.anchor_path() {
+        Some((anchor, path @ AnchorPath::Arc { rotation, .. })) => match path.centre() {
+            Some(c) => format!(
+                "anchor {anchor:?} on the arc of {rotation:.6} rad about ({:.6}, {:.6})",
+                c.x, c.y
+            ),
+            None => format!("anchor {anchor:?} on the arc of {rotation:.3e} rad (the chord)"),
+        },
+        Some((anchor, AnchorPath::Chord { .. })) => format!("anchor {anchor:?} on the chord"),
+        None => "linear".to_string(),
+    };
+    format!("{part}{anchor}")
 }
 
 fn report(cmd: &BlendCmd, frames: &[ShapeFrame], warnings: &mut Vec<String>) {

@@ -809,7 +809,7 @@ fn unparsable_option() {
     d.file("a.json", SQUARE);
     let e = d.refuses_with(&["blend", "a.json", "a.json", "--anchor", "elbow"], 2);
     assert!(
-        e.starts_with("error: invalid value 'elbow' for '--anchor <ANCHOR>': unknown anchor 'elbow'; use vertex:K, centroid or mean"),
+        e.starts_with("error: invalid value 'elbow' for '--anchor <ANCHOR>': unknown anchor 'elbow'; use auto, vertex:K, centroid or mean"),
         "{e}"
     );
 }

@@ -439,6 +439,11 @@ impl Blend {
         self.mean_rotation
     }
 
+    /// The contour index that errors of this blend name.
+    pub fn contour(&self) -> usize {
+        self.contour
+    }
+
     /// The rigid part of the outline that [`Anchor::Auto`] or [`AngleLine::Auto`] resolved
     /// to (see [`crate::placement::find_rigid_part`]); `None` when neither was asked for, no
     /// part is rigid (the placement then falls back to the centroid and the mean rotation),

@@ -439,10 +439,30 @@ fn overconstrained_rigid_arm_fails_with_a_typed_error() {
 #[test]
 fn auto_never_loses_to_the_edge_tweak_on_the_benchmark() {
     let mut switched = 0;
+    // The closures are compared under the index-free placement (centroid and mean
+    // rotation), which follows the wire's bent angles on average; under the default rigid-part
+    // placement the in-between is turned by a cap of the limb, and auto must not lose either.
+    let index_free = |closure: Closure| BlendOptions {
+        closure,
+        anchor: shapeblend::Anchor::Centroid,
+        angle_line: shapeblend::AngleLine::MeanRotation,
+        ..BlendOptions::default()
+    };
     for c in benchmark_cases() {
         let (a, b) = rings(&c);
-        let edges = worst_error(&c, &options(Closure::EdgeTweak));
-        let auto = worst_error(&c, &BlendOptions::default());
+        let by_part = (
+            worst_error(&c, &options(Closure::EdgeTweak)),
+            worst_error(&c, &BlendOptions::default()),
+        );
+        assert!(
+            by_part.1 <= by_part.0 * (1.0 + 1e-9) + 1e-12,
+            "{}: auto {:.3e} worse than edges {:.3e} (rigid-part placement)",
+            c.name,
+            by_part.1,
+            by_part.0
+        );
+        let edges = worst_error(&c, &index_free(Closure::EdgeTweak));
+        let auto = worst_error(&c, &index_free(Closure::Auto));
         assert!(
             auto <= edges * (1.0 + 1e-9) + 1e-12,
             "{}: auto {auto:.3e} worse than edges {edges:.3e}",
