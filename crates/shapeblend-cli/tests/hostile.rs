@@ -360,10 +360,18 @@ fn self_intersecting_key() {
     let o = d.run(&["blend", "a.json", "bow.json", "--frames", "3"]);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{e}");
+    let mut lines = e.lines();
     assert_eq!(
-        e,
-        "shapeblend: warning: bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too\n"
+        lines.next(),
+        Some("shapeblend: warning: bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too")
     );
+    // A key of zero area: the in-between's guards may speak too, once each, about contour 0.
+    for l in lines {
+        assert!(
+            l.starts_with("shapeblend: warning: contour 0: the in-between at t = 0.500 "),
+            "{l}"
+        );
+    }
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON frames");
     assert_eq!(v["frames"].as_array().map(Vec::len), Some(3));
 }

@@ -153,7 +153,7 @@ pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
 pub use select::{
     in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, Strategy, AREA_GUARD,
-    STRUCTURE_SLACK, TURN_MARGIN,
+    DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

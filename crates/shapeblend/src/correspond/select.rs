@@ -27,8 +27,12 @@
 //!    A candidate **trips a guard** when some frame's area leaves
 //!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
 //!    candidates that trip no guard beat those that do; among equals the least
-//!    `score = G + A / 4 + X / 50 + R` wins; exact ties go to the earlier candidate in the
-//!    order turning, least work, arc length.
+//!    `score = G + A / 4 + X / 50 + R` wins. **Near-ties** — candidates within [`SCORE_TIE`] of
+//!    the best score that trip the same guards, as the several matchings of a limb symmetric
+//!    end to end that all close — go to the one nearest the uniform arc-length map (its mean
+//!    distance from it, [`DEVIATION_TIE`] apart or more; closer than that the score decides).
+//!    Exact ties go to the earlier candidate in the order turning, least work (the notes'
+//!    bending), least work (turning-angle bending, the CLI's `--work limbs`), arc length.
 //!
 //! Pins name vertices for the least-work programme, so with pins [`Strategy::Auto`] is least
 //! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
@@ -381,15 +385,18 @@ pub(super) fn correspond_auto(
         }
         // Near-ties (a limb symmetric end to end has several matchings that all close): the
         // one nearest the uniform arc-length map.
+        // Deviations within DEVIATION_TIE of the nearest count as equal, and the score decides.
         let (top, _) = best?;
-        judged
+        let tied: Vec<(InBetweenQuality, usize, f64)> = judged
             .iter()
             .filter(|(q, _)| q.guard == top.guard && q.score() <= top.score() + SCORE_TIE)
-            .min_by(|x, y| {
-                let d = |k: usize| arc_deviation(&list[k], &keys, offset);
-                d(x.1).total_cmp(&d(y.1))
-            })
-            .copied()
+            .map(|&(q, k)| (q, k, arc_deviation(&list[k], &keys, offset)))
+            .collect();
+        let nearest = tied.iter().map(|x| x.2).fold(f64::INFINITY, f64::min);
+        tied.iter()
+            .filter(|x| x.2 <= nearest + DEVIATION_TIE)
+            .min_by(|x, y| x.0.score().total_cmp(&y.0.score()))
+            .map(|x| (x.0, x.1))
     };
     // The given labelling first: kept against everything else, the shifted one included.
     let quality: Vec<Option<InBetweenQuality>> = structural
@@ -428,6 +435,10 @@ fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
 /// Candidates whose scores are within this of the best (and that trip the same guards) are
 /// near-ties, decided by their distance from the uniform arc-length map ([`arc_deviation`]).
 pub const SCORE_TIE: f64 = 0.02;
+
+/// Arc deviations ([`arc_deviation`], fractions of a lap) within this of the nearest count as
+/// equal among near-ties.
+pub const DEVIATION_TIE: f64 = 0.02;
 
 /// The mean distance, in fractions of a lap weighted by A's arc length, of a matching from the
 /// uniform arc-length map with offset `offset`: `|wrap(v_i − u_i − offset)|` over the output
