@@ -429,7 +429,7 @@ pub(super) fn correspond_auto(
 /// it trips a guard that `o` does not, or its score exceeds `2·score(o) +`
 /// [`STRUCTURE_SLACK`].
 fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
-    !(q.guard && !o.guard) && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
+    (o.guard || !q.guard) && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
 }
 
 /// Candidates whose scores are within this of the best (and that trip the same guards) are
