@@ -397,7 +397,7 @@ pub fn guard_warnings(
     numbers: &[(Option<usize>, Option<usize>)],
     frames: &[ShapeFrame],
 ) -> Vec<String> {
-    use shapeblend::correspond::{procrustes_rotation, FrameGuard, AREA_GUARD};
+    use shapeblend::correspond::{KeyGuards, AREA_GUARD};
     let mut out = Vec::new();
     for (k, pair) in pairs.iter().enumerate() {
         let ContourPair::Matched(Outline::Closed(ra), Outline::Closed(rb)) = pair else {
@@ -411,7 +411,7 @@ pub fn guard_warnings(
             }
             _ => format!("contour {k}"),
         };
-        let omega = procrustes_rotation(a, b);
+        let guards = KeyGuards::new(a, b);
         let mut area: Vec<(f64, f64)> = Vec::new();
         let mut turn: Vec<(f64, f64)> = Vec::new();
         for f in frames.iter().filter(|f| f.t > 0.0 && f.t < 1.0) {
@@ -419,7 +419,7 @@ pub fn guard_warnings(
             if c.points.len() != a.len() {
                 continue;
             }
-            let g = FrameGuard::check(a, b, &c.points, f.t, omega);
+            let g = guards.check(&c.points, f.t);
             if g.area_tripped() {
                 area.push((f.t, g.area_ratio));
             }

@@ -1,11 +1,12 @@
 //! The benchmark's workload without criterion, for CPU-time measurements on a shared machine:
-//! `N` repetitions of the least-work correspondence of horse-01 and horse-02 resampled to `SIZE`
+//! `N` repetitions of the correspondence of horse-01 and horse-02 resampled to `SIZE`
 //! vertices (the same rings as `benches/correspond.rs`).
 //!
 //! Run: `perf stat -e task-clock target/release/examples/correspond_timing SIZE N [MODEL]`
 //! (after `cargo build --release -p shapeblend --example correspond_timing`). `MODEL` is
-//! `shapes` (the default options), `limbs` (turning-angle bending in radians) or `auto`
-//! ([`WorkModel::Auto`]).
+//! `shapes` (least work with its default constants), `limbs` (turning-angle bending in
+//! radians), `auto` ([`WorkModel::Auto`]) or `default` (the default options,
+//! `Strategy::Auto`: the whole default choice of a matching).
 
 use shapeblend::correspond::{correspond, CorrespondOptions, WorkModel, WorkParams};
 
@@ -34,6 +35,7 @@ fn main() {
             model: WorkModel::Auto,
             ..CorrespondOptions::least_work()
         },
+        Some("default") => CorrespondOptions::default(),
         _ => CorrespondOptions::least_work(),
     };
     let mut w = 0.0;

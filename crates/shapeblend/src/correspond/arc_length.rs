@@ -15,7 +15,7 @@
 
 use kurbo::{Point, Vec2};
 
-use super::ring::{cumulative_arc, point_at_arc};
+use super::ring::{arc_samples, perimeter};
 
 /// Samples per ring of the offset search.
 pub(crate) const OFFSET_SAMPLES: usize = 256;
@@ -23,8 +23,7 @@ pub(crate) const OFFSET_SAMPLES: usize = 256;
 /// `count` points evenly spaced in arc length from vertex 0, normalised: area centroid at the
 /// origin, scaled by `1/√|area|` (by `1/perimeter` if the area is zero).
 pub(crate) fn normalized_samples(ring: &[Point], count: usize) -> Vec<Vec2> {
-    let cum = cumulative_arc(ring);
-    let per = cum[ring.len()];
+    let per = perimeter(ring);
     let c = crate::ring::area_centroid(ring).to_vec2();
     let area = crate::ring::signed_area(ring).abs();
     let scale = if area > 0.0 && area.is_finite() {
@@ -34,8 +33,9 @@ pub(crate) fn normalized_samples(ring: &[Point], count: usize) -> Vec<Vec2> {
     } else {
         1.0
     };
-    (0..count)
-        .map(|k| (point_at_arc(ring, &cum, per * k as f64 / count as f64).to_vec2() - c) * scale)
+    arc_samples(ring, count)
+        .into_iter()
+        .map(|p| (p.to_vec2() - c) * scale)
         .collect()
 }
 
@@ -77,6 +77,7 @@ pub(crate) fn best_offset(a: &[Vec2], b: &[Vec2]) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::correspond::ring::cumulative_arc;
 
     fn offset_of_rings(a: &[Point], b: &[Point]) -> f64 {
         let (sa, sb) = (

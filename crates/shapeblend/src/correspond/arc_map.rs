@@ -19,7 +19,7 @@
 use kurbo::Point;
 
 use super::compatible::{Compatible, Origin, Working};
-use super::ring::cumulative_arc;
+use super::ring::{arc_to_edge, cumulative_arc};
 
 /// Fractions of a lap (in both `u` and `v`) within which a vertex of A and a vertex of B that
 /// the map sends onto each other are merged into one pair of vertices.
@@ -116,15 +116,7 @@ struct Event {
 /// The point at fraction `s` (in `[0, 1)`) of a working ring, and its origin.
 fn locate(w: &Working<'_>, cum: &[f64], s: f64) -> (Point, Origin) {
     let n = w.ring.len();
-    let per = cum[n];
-    let arc = s.rem_euclid(1.0) * per;
-    let k = cum.partition_point(|&c| c <= arc).clamp(1, n) - 1;
-    let len = cum[k + 1] - cum[k];
-    let t = if len > 0.0 {
-        ((arc - cum[k]) / len).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let (k, t) = arc_to_edge(cum, s.rem_euclid(1.0) * cum[n]);
     let p = w.ring[k].lerp(w.ring[(k + 1) % n], t);
     let origin = Origin::OnEdge {
         from: w.input_index[k],

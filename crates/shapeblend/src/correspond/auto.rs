@@ -31,7 +31,7 @@ pub enum WorkModel {
 }
 
 /// The times at which [`blend_closure_score`] looks at the in-betweens.
-const SCORE_TIMES: [f64; 3] = [0.25, 0.5, 0.75];
+pub(super) const SCORE_TIMES: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// How badly the intrinsic in-betweens of two compatible rings fail to close by themselves:
 /// the largest closure gap `|Σ L̄_i·(cos α_i, sin α_i)|` at t = 1/4, 1/2 and 3/4, over the mean
@@ -52,20 +52,29 @@ pub fn blend_closure_score(a: &[Point], b: &[Point]) -> f64 {
     if !(per.is_finite() && per > 0.0) {
         return f64::INFINITY;
     }
-    let lengths = |t: f64| blend.interpolated_lengths(t);
-    let mut worst: f64 = 0.0;
-    for t in SCORE_TIMES {
-        let (l, d) = (lengths(t), blend.interpolated_directions(t));
-        let (x, y) = l.iter().zip(&d).fold((0.0, 0.0), |(x, y), (l, d)| {
-            (x + l * d.cos(), y + l * d.sin())
-        });
-        worst = worst.max(x.hypot(y) / per);
-    }
+    let worst = largest_gap(&blend, per);
     if worst.is_finite() {
         worst
     } else {
         f64::INFINITY
     }
+}
+
+/// The largest closure gap `|Σ L̄_i·(cos α_i, sin α_i)|` of `blend` at [`SCORE_TIMES`], over
+/// `per`.
+pub(super) fn largest_gap(blend: &Blend, per: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    for t in SCORE_TIMES {
+        let (l, d) = (
+            blend.interpolated_lengths(t),
+            blend.interpolated_directions(t),
+        );
+        let (x, y) = l.iter().zip(&d).fold((0.0, 0.0), |(x, y), (l, d)| {
+            (x + l * d.cos(), y + l * d.sin())
+        });
+        worst = worst.max(x.hypot(y) / per);
+    }
+    worst
 }
 
 /// [`WorkModel::Auto`].

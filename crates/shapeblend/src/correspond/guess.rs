@@ -15,7 +15,7 @@
 
 use kurbo::{Point, Vec2};
 
-use super::ring::{cumulative_arc, point_at_arc};
+use super::ring::arc_samples;
 
 /// Other candidates must score at least this fraction of the best one (near-symmetric shapes).
 const CLOSE_SCORE: f64 = 0.9;
@@ -28,10 +28,9 @@ const UPRIGHT_FIT: f64 = 0.999;
 const SAMPLES: usize = 256;
 
 fn normalized_samples(ring: &[Point]) -> Vec<Vec2> {
-    let cum = cumulative_arc(ring);
-    let per = cum[ring.len()];
-    let pts: Vec<Vec2> = (0..SAMPLES)
-        .map(|k| point_at_arc(ring, &cum, per * k as f64 / SAMPLES as f64).to_vec2())
+    let pts: Vec<Vec2> = arc_samples(ring, SAMPLES)
+        .into_iter()
+        .map(Point::to_vec2)
         .collect();
     let mean = pts.iter().fold(Vec2::ZERO, |s, p| s + *p) / SAMPLES as f64;
     let rms = (pts.iter().map(|p| (*p - mean).hypot2()).sum::<f64>() / SAMPLES as f64).sqrt();
@@ -131,6 +130,7 @@ pub(crate) fn rotation_at_zero_shift(a: &[Point], b: &[Point]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::correspond::ring::cumulative_arc;
 
     #[test]
     fn recovers_the_shift_of_a_rotated_copy() {

@@ -152,8 +152,8 @@ pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
 pub use ring::{centroid, signed_area};
 pub use select::{
-    in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, Strategy, AREA_GUARD,
-    DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
+    in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, KeyGuards, Strategy,
+    AREA_GUARD, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;
@@ -332,13 +332,7 @@ fn correspond_given(
     }
     pins::check_range(&opts.pins, a.len(), b.len())?;
     let (m0, n0) = (a.len(), b.len());
-    let reversed = opts.allow_reverse && signed_area(a) * signed_area(b) < 0.0;
-    // Working order of B: input index of each working vertex (vertex 0 stays first).
-    let order_b: Vec<usize> = if reversed {
-        (0..n0).map(|k| (n0 - k) % n0).collect()
-    } else {
-        (0..n0).collect()
-    };
+    let (reversed, order_b) = working_order(a, b, opts.allow_reverse);
     let b_ordered: Vec<Point> = order_b.iter().map(|&k| b[k]).collect();
     let pin_b_ordered = |j: usize| if reversed { (n0 - j) % n0 } else { j };
     let (index_a, index_b): (Vec<usize>, Vec<usize>) = match opts.simplify {
@@ -419,6 +413,20 @@ fn correspond_given(
         work,
         start,
     })
+}
+
+/// Whether B is traversed backwards (the signed areas differ in sign and reversing is
+/// allowed), and the working order of B: the input index of each working vertex (vertex 0
+/// stays first).
+fn working_order(a: &[Point], b: &[Point], allow_reverse: bool) -> (bool, Vec<usize>) {
+    let n = b.len();
+    let reversed = allow_reverse && signed_area(a) * signed_area(b) < 0.0;
+    let order = if reversed {
+        (0..n).map(|k| (n - k) % n).collect()
+    } else {
+        (0..n).collect()
+    };
+    (reversed, order)
 }
 
 /// Above this many cells a pinned piece is solved in a band (with [`StartSearch::Fast`]).

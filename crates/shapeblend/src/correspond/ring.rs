@@ -66,6 +66,12 @@ pub(crate) fn cumulative_arc(ring: &[Point]) -> Vec<f64> {
 /// Fractional vertex position of arc length `s` (in `[0, perimeter]`): `k + t` means the point
 /// at parameter `t` on edge `k`.
 pub(crate) fn arc_to_position(cum: &[f64], s: f64) -> f64 {
+    let (k, t) = arc_to_edge(cum, s);
+    k as f64 + t
+}
+
+/// [`arc_to_position`] as the edge `k` and the parameter `t` in `[0, 1]` along it.
+pub(crate) fn arc_to_edge(cum: &[f64], s: f64) -> (usize, f64) {
     let n = cum.len() - 1;
     // First index with cum[k] > s, minus one.
     let k = cum.partition_point(|&c| c <= s).clamp(1, n) - 1;
@@ -75,7 +81,7 @@ pub(crate) fn arc_to_position(cum: &[f64], s: f64) -> f64 {
     } else {
         0.0
     };
-    k as f64 + t
+    (k, t)
 }
 
 /// The point at arc length `s` along the ring from vertex 0.
@@ -84,6 +90,15 @@ pub(crate) fn point_at_arc(ring: &[Point], cum: &[f64], s: f64) -> Point {
     let pos = arc_to_position(cum, s.clamp(0.0, cum[n]));
     let k = (pos.floor() as usize).min(n - 1);
     ring[k].lerp(ring[(k + 1) % n], pos - k as f64)
+}
+
+/// `count` points of the ring evenly spaced in arc length, from vertex 0.
+pub(crate) fn arc_samples(ring: &[Point], count: usize) -> Vec<Point> {
+    let cum = cumulative_arc(ring);
+    let per = cum[ring.len()];
+    (0..count)
+        .map(|k| point_at_arc(ring, &cum, per * k as f64 / count as f64))
+        .collect()
 }
 
 /// The area centroid of the ring (the vertex mean if its area is zero).

@@ -38,16 +38,17 @@
 //! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
 //! candidate only (the others resample anyway).
 
-use kurbo::Point;
+use kurbo::{Line, ParamCurveNearest, Point};
 
 use super::arc_length::{best_offset, normalized_samples, OFFSET_SAMPLES};
 use super::arc_map::{from_map, ArcMap};
+use super::auto::{largest_gap, SCORE_TIMES};
 use super::compatible::{Origin, Working};
-use super::ring::{perimeter, signed_area, validate};
+use super::ring::{cumulative_arc, perimeter, signed_area, validate};
 use super::turning::{turning_map, SAMPLES};
 use super::{
-    correspond_by_index, correspond_least_work, structure, CorrespondError, CorrespondOptions,
-    Correspondence, Key,
+    correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
+    CorrespondOptions, Correspondence, Key,
 };
 use crate::metrics::self_intersections_capped;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
@@ -67,9 +68,6 @@ pub enum Strategy {
     /// Uniform arc length with the best offset (no pins).
     ArcLength,
 }
-
-/// Times at which candidates are judged.
-const TIMES: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// A frame's area outside this range times the interpolated area trips a guard.
 pub const AREA_GUARD: (f64, f64) = (0.7, 1.4);
@@ -137,19 +135,43 @@ pub struct FrameGuard {
     pub turn_excess: f64,
 }
 
-impl FrameGuard {
-    /// The guards of `frame` (vertex `i` travels with vertex `i` of the compatible rings `a`,
-    /// `b`) at `t`, where `omega` is [`procrustes_rotation`]`(a, b)`.
-    pub fn check(a: &[Point], b: &[Point], frame: &[Point], t: f64, omega: f64) -> FrameGuard {
-        let expected = (1.0 - t) * signed_area(a) + t * signed_area(b);
-        let turn = procrustes_rotation(a, frame);
+/// What the guards need of two compatible keys, computed once for all their in-betweens.
+#[derive(Clone, Copy, Debug)]
+pub struct KeyGuards<'a> {
+    a: &'a [Point],
+    area_a: f64,
+    area_b: f64,
+    /// `ω`: [`procrustes_rotation`]`(a, b)`.
+    omega: f64,
+}
+
+impl<'a> KeyGuards<'a> {
+    /// The guards of the in-betweens of the compatible rings `a`, `b` (vertex `i` travels to
+    /// vertex `i`).
+    pub fn new(a: &'a [Point], b: &[Point]) -> KeyGuards<'a> {
+        KeyGuards {
+            a,
+            area_a: signed_area(a),
+            area_b: signed_area(b),
+            omega: procrustes_rotation(a, b),
+        }
+    }
+
+    /// The guards of `frame`, the in-between at `t` (vertex `i` travels with vertex `i` of
+    /// the keys).
+    pub fn check(&self, frame: &[Point], t: f64) -> FrameGuard {
+        let expected = (1.0 - t) * self.area_a + t * self.area_b;
+        let turn = procrustes_rotation(self.a, frame);
+        let omega = self.omega;
         let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
         FrameGuard {
             area_ratio: signed_area(frame) / expected,
             turn_excess: (lo - turn).max(turn - hi).max(0.0),
         }
     }
+}
 
+impl FrameGuard {
     /// Whether the area left [`AREA_GUARD`] (or is not comparable).
     pub fn area_tripped(&self) -> bool {
         !(AREA_GUARD.0..=AREA_GUARD.1).contains(&self.area_ratio)
@@ -159,7 +181,7 @@ impl FrameGuard {
 /// The in-betweens of the compatible rings `a`, `b` judged by the rule; `None` when they
 /// cannot be blended.
 pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> {
-    let omega = procrustes_rotation(a, b);
+    let guards = KeyGuards::new(a, b);
     let (ra, rb) = (Ring::new(a.to_vec()).ok()?, Ring::new(b.to_vec()).ok()?);
     let opts = BlendOptions {
         closure: Closure::EdgeTweak,
@@ -170,23 +192,15 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
     let blend = Blend::new(&ra, &rb, &opts).ok()?;
     let per = 0.5 * (perimeter(a) + perimeter(b));
     let mut q = InBetweenQuality {
-        gap: 0.0,
+        gap: largest_gap(&blend, per),
         area: 0.0,
         folds: 0,
         tumble: 0.0,
         guard: false,
     };
-    for t in TIMES {
-        let (l, d) = (
-            blend.interpolated_lengths(t),
-            blend.interpolated_directions(t),
-        );
-        let (x, y) = l.iter().zip(&d).fold((0.0, 0.0), |(x, y), (l, d)| {
-            (x + l * d.cos(), y + l * d.sin())
-        });
-        q.gap = q.gap.max(x.hypot(y) / per);
+    for t in SCORE_TIMES {
         let frame = blend.at(t).ok()?;
-        let g = FrameGuard::check(a, b, &frame.points, t, omega);
+        let g = guards.check(&frame.points, t);
         if g.area_ratio > 0.0 && g.area_ratio.is_finite() {
             q.area = q.area.max(g.area_ratio.ln().abs());
         } else {
@@ -216,13 +230,7 @@ struct Keys {
 
 impl Keys {
     fn new(a: &[Point], b: &[Point], opts: &CorrespondOptions) -> Keys {
-        let n = b.len();
-        let reversed = opts.allow_reverse && signed_area(a) * signed_area(b) < 0.0;
-        let index_b: Vec<usize> = if reversed {
-            (0..n).map(|k| (n - k) % n).collect()
-        } else {
-            (0..n).collect()
-        };
+        let (reversed, index_b) = working_order(a, b, opts.allow_reverse);
         Keys {
             a: a.to_vec(),
             index_a: (0..a.len()).collect(),
@@ -304,9 +312,17 @@ fn turning_candidate(keys: &Keys, prior: f64, opts: &CorrespondOptions) -> Optio
     Some(keys.along(&map, opts))
 }
 
-fn validate_both(a: &[Point], b: &[Point]) -> Result<(), CorrespondError> {
+/// The keys checked, their working rings, and the offset of their uniform arc-length map.
+fn prepared(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+) -> Result<(Keys, f64), CorrespondError> {
     validate(a, Key::First)?;
-    validate(b, Key::Second)
+    validate(b, Key::Second)?;
+    let keys = Keys::new(a, b, opts);
+    let offset = offset_of(&keys);
+    Ok((keys, offset))
 }
 
 /// [`Strategy::ArcLength`].
@@ -315,9 +331,7 @@ pub(super) fn correspond_arc_length(
     b: &[Point],
     opts: &CorrespondOptions,
 ) -> Result<Correspondence, CorrespondError> {
-    validate_both(a, b)?;
-    let keys = Keys::new(a, b, opts);
-    let offset = offset_of(&keys);
+    let (keys, offset) = prepared(a, b, opts)?;
     Ok(keys.along(&ArcMap::uniform(offset), opts))
 }
 
@@ -327,9 +341,7 @@ pub(super) fn correspond_turning(
     b: &[Point],
     opts: &CorrespondOptions,
 ) -> Result<Correspondence, CorrespondError> {
-    validate_both(a, b)?;
-    let keys = Keys::new(a, b, opts);
-    let offset = offset_of(&keys);
+    let (keys, offset) = prepared(a, b, opts)?;
     turning_candidate(&keys, offset, opts).ok_or(CorrespondError::NoPath)
 }
 
@@ -342,9 +354,7 @@ pub(super) fn correspond_auto(
     if !opts.pins.is_empty() {
         return correspond_least_work(a, b, opts);
     }
-    validate_both(a, b)?;
-    let keys = Keys::new(a, b, opts);
-    let offset = offset_of(&keys);
+    let (keys, offset) = prepared(a, b, opts)?;
     let near = ((offset * keys.b.len() as f64).round() as usize) % keys.b.len();
     let structural: Vec<Correspondence> = structure::structural_shifts(&keys.a, &keys.b, near)
         .into_iter()
@@ -355,10 +365,10 @@ pub(super) fn correspond_auto(
     if let Some(c) = turning_candidate(&keys, offset, opts) {
         others.push(c);
     }
-    let least = correspond_least_work(a, b, opts);
-    if let Ok(c) = &least {
-        others.push(c.clone());
-    }
+    let least = correspond_least_work(a, b, opts).ok().map(|c| {
+        others.push(c);
+        others.len() - 1
+    });
     // Least work with bending as change of turning angle (`--work limbs`): articulated limbs.
     let limbs = CorrespondOptions {
         work: opts.work.limbs_variant(),
@@ -384,8 +394,8 @@ pub(super) fn correspond_auto(
             }
         }
         // Near-ties (a limb symmetric end to end has several matchings that all close): the
-        // one nearest the uniform arc-length map.
-        // Deviations within DEVIATION_TIE of the nearest count as equal, and the score decides.
+        // one nearest the uniform arc-length map; deviations within DEVIATION_TIE of the
+        // nearest count as equal, and the score decides.
         let (top, _) = best?;
         let tied: Vec<(InBetweenQuality, usize, f64)> = judged
             .iter()
@@ -404,24 +414,22 @@ pub(super) fn correspond_auto(
         .map(|c| in_between_quality(&c.a, &c.b))
         .collect();
     let best_other = judge(&others);
-    for (k, q) in quality.iter().enumerate() {
-        let Some(q) = q else { continue };
-        let rivals = quality
-            .iter()
-            .skip(k + 1)
-            .flatten()
-            .chain(best_other.as_ref().map(|(o, _)| o));
-        if rivals.clone().all(|o| keeps_structure(q, o)) {
-            if let Some(c) = structural.into_iter().nth(k) {
-                return Ok(c);
-            }
-            break;
-        }
+    let kept = (0..structural.len()).find(|&k| {
+        quality[k].as_ref().is_some_and(|q| {
+            quality[k + 1..]
+                .iter()
+                .flatten()
+                .chain(best_other.as_ref().map(|(o, _)| o))
+                .all(|o| keeps_structure(q, o))
+        })
+    });
+    if let Some(c) = kept.and_then(|k| structural.into_iter().nth(k)) {
+        return Ok(c);
     }
-    match best_other {
-        Some((_, k)) => Ok(others.swap_remove(k)),
-        // No candidate can be blended (degenerate keys): least work's answer or its error.
-        None => least.or_else(|_| others.pop().ok_or(CorrespondError::NoPath)),
+    // No candidate can be blended (degenerate keys): least work's answer, else arc length's.
+    match best_other.map(|(_, k)| k).or(least) {
+        Some(k) => Ok(others.swap_remove(k)),
+        None => others.pop().ok_or(CorrespondError::NoPath),
     }
 }
 
@@ -445,15 +453,11 @@ pub const DEVIATION_TIE: f64 = 0.02;
 /// pairs, `u_i` the fraction of pair `i` along A and `v_i` along the working B.
 fn arc_deviation(c: &Correspondence, keys: &Keys, offset: f64) -> f64 {
     let fractions = |ring: &[Point]| -> Vec<f64> {
-        let n = ring.len();
-        let mut cum = Vec::with_capacity(n);
-        let mut s = 0.0;
-        for k in 0..n {
-            cum.push(s);
-            s += ring[k].distance(ring[(k + 1) % n]);
-        }
-        cum.iter()
-            .map(|x| if s > 0.0 { x / s } else { 0.0 })
+        let cum = cumulative_arc(ring);
+        let per = cum[ring.len()];
+        cum[..ring.len()]
+            .iter()
+            .map(|x| if per > 0.0 { x / per } else { 0.0 })
             .collect()
     };
     let (u, v) = (fractions(&c.a), fractions(&c.b));
@@ -469,7 +473,7 @@ fn arc_deviation(c: &Correspondence, keys: &Keys, offset: f64) -> f64 {
     let mut weight = 0.0;
     for i in 0..n {
         let w = c.a[i].distance(c.a[(i + 1) % n]);
-        let d = (v0 + v[i] * 1.0 - u0 - u[i] - offset).rem_euclid(1.0);
+        let d = (v0 + v[i] - u0 - u[i] - offset).rem_euclid(1.0);
         total += w * d.min(1.0 - d);
         weight += w;
     }
@@ -486,19 +490,12 @@ fn position_on(ring: &[Point], p: Point) -> f64 {
     let mut s = 0.0;
     let mut best = (f64::INFINITY, 0.0);
     for k in 0..n {
-        let (x, y) = (ring[k], ring[(k + 1) % n]);
-        let seg = y - x;
-        let len = seg.hypot();
-        let t = if len > 0.0 {
-            ((p - x).dot(seg) / (len * len)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let d = p.distance(x + seg * t);
-        if d < best.0 {
-            best = (d, s + t * len);
+        let edge = Line::new(ring[k], ring[(k + 1) % n]);
+        let near = edge.nearest(p, 0.0);
+        if near.distance_sq < best.0 {
+            best = (near.distance_sq, s + near.t * edge.length());
         }
-        s += len;
+        s += edge.length();
     }
     if s > 0.0 {
         best.1 / s

@@ -21,7 +21,9 @@
 
 use kurbo::Point;
 
+use super::ring::edge_lengths;
 use crate::intrinsic::wrap_angle;
+use crate::metrics::turning_angles;
 
 /// Largest difference of turning angles (radians) of a kept vertex.
 pub(crate) const ANGLE_KEPT: f64 = 0.05;
@@ -38,34 +40,33 @@ pub(crate) const SHIFT_TIE: f64 = 0.05;
 /// Up to this many vertices every shift is tried.
 pub(crate) const ALL_SHIFTS_UP_TO: usize = 4096;
 
-fn turns(ring: &[Point]) -> Vec<f64> {
-    let n = ring.len();
-    (0..n)
-        .map(|i| {
-            let back = ring[i] - ring[(i + n - 1) % n];
-            let ahead = ring[(i + 1) % n] - ring[i];
-            back.cross(ahead).atan2(back.dot(ahead))
-        })
-        .collect()
+/// What the kept test compares: each vertex's turning angle (eq. 1) and the log length of the
+/// edge after it.
+struct Profile {
+    turn: Vec<f64>,
+    log_length: Vec<f64>,
 }
 
-fn log_lengths(ring: &[Point]) -> Vec<f64> {
-    let n = ring.len();
-    (0..n)
-        .map(|i| (ring[(i + 1) % n] - ring[i]).hypot().ln())
-        .collect()
+impl Profile {
+    fn of(ring: &[Point]) -> Profile {
+        Profile {
+            turn: turning_angles(ring),
+            log_length: edge_lengths(ring).into_iter().map(f64::ln).collect(),
+        }
+    }
 }
 
 /// The fraction of vertices kept by shift `s` (see the module docs).
-fn kept(ta: &[f64], tb: &[f64], la: &[f64], lb: &[f64], s: usize) -> f64 {
+fn kept(a: &Profile, b: &Profile, s: usize) -> f64 {
+    let (ta, tb, la, lb) = (&a.turn, &b.turn, &a.log_length, &b.log_length);
     let n = ta.len();
     let mut ratios: Vec<f64> = (0..n).map(|i| lb[(i + s) % n] - la[i]).collect();
     let finite = ratios.iter().all(|r| r.is_finite());
     if !finite {
         return 0.0;
     }
-    ratios.sort_by(f64::total_cmp);
-    let rho = ratios[n / 2];
+    // The median ratio: the element a full sort would put at n / 2, in linear time.
+    let (_, &mut rho, _) = ratios.select_nth_unstable_by(n / 2, f64::total_cmp);
     let count = (0..n)
         .filter(|&i| {
             let j = (i + s) % n;
@@ -85,8 +86,7 @@ pub(crate) fn structural_shifts(a: &[Point], b: &[Point], near: usize) -> Vec<us
     if n < 3 || b.len() != n {
         return Vec::new();
     }
-    let (ta, tb) = (turns(a), turns(b));
-    let (la, lb) = (log_lengths(a), log_lengths(b));
+    let (pa, pb) = (Profile::of(a), Profile::of(b));
     let shifts: Vec<usize> = if n <= ALL_SHIFTS_UP_TO {
         (1..n).collect()
     } else {
@@ -95,14 +95,14 @@ pub(crate) fn structural_shifts(a: &[Point], b: &[Point], near: usize) -> Vec<us
             .filter(|&s| s != 0)
             .collect()
     };
-    let at_zero = kept(&ta, &tb, &la, &lb, 0);
-    let best = shifts
-        .iter()
-        .map(|&s| (s, kept(&ta, &tb, &la, &lb, s)))
-        .fold(None, |acc: Option<(usize, f64)>, x| match acc {
+    let at_zero = kept(&pa, &pb, 0);
+    let best = shifts.iter().map(|&s| (s, kept(&pa, &pb, s))).fold(
+        None,
+        |acc: Option<(usize, f64)>, x| match acc {
             Some(b) if b.1 >= x.1 => Some(b),
             _ => Some(x),
-        });
+        },
+    );
     match best {
         Some((s, k)) if k >= SAME_STRUCTURE && k > at_zero + SHIFT_TIE => vec![0, s],
         _ => vec![0],
@@ -126,9 +126,8 @@ mod tests {
             let s = structural_shifts(&a, &shifted, 0);
             assert_eq!((s.len(), s[0]), (2, 0), "{}", case.name);
             // n − k, or a shift that a symmetric limb cannot tell from it.
-            let (ta, tb) = (turns(&a), turns(&shifted));
-            let (la, lb) = (log_lengths(&a), log_lengths(&shifted));
-            assert_eq!(kept(&ta, &tb, &la, &lb, s[1]), 1.0, "{}: {s:?}", case.name);
+            let (pa, pb) = (Profile::of(&a), Profile::of(&shifted));
+            assert_eq!(kept(&pa, &pb, s[1]), 1.0, "{}: {s:?}", case.name);
             assert_eq!(structural_shifts(&a, &a, 0), vec![0], "{}", case.name);
         }
     }
