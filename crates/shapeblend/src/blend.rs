@@ -324,17 +324,14 @@ impl Blend {
             && distances.is_empty())
         .then(|| auto_probe(&tweak, &la, &lb, &da, &db, options.auto_threshold));
         let placement = match options.method {
-            Method::Intrinsic => {
-                let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
-                Some(Placement::new(
-                    a,
-                    b,
-                    options,
-                    mean_rotation,
-                    &rotation,
-                    contour,
-                )?)
-            }
+            Method::Intrinsic => Some(Placement::new(
+                a,
+                b,
+                options,
+                mean_rotation,
+                (&da, &db),
+                contour,
+            )?),
             Method::Linear => None,
         };
         let mut blend = Blend {

@@ -184,13 +184,13 @@ impl Placement {
     /// Precompute the placement of a blend of `a` into `b` with the anchor, angle line, turns
     /// and axis tolerance of `options`. `mean_rotation` is `ρ̄`, the
     /// length-weighted mean rotation of the edges in the interpolating frame, and
-    /// `frame_rotation[i]` the rotation `α̃_Bi − α̃_Ai` of edge `i` in that frame.
+    /// `frame_directions` the edge directions `(α̃_A, α̃_B)` of the two keys in that frame.
     pub(crate) fn new(
         a: &Ring,
         b: &Ring,
         options: &BlendOptions,
         mean_rotation: f64,
-        frame_rotation: &[f64],
+        frame_directions: (&[f64], &[f64]),
         contour: usize,
     ) -> Result<Placement> {
         let (anchor, line, axis_tolerance) =
@@ -237,7 +237,11 @@ impl Placement {
                     // The part's edges turn by the same angle in the interpolating frame up to
                     // 2π (they are rigid); take the line's rotation on their branch, so that
                     // the placement does not spin the frame by whole turns against them.
-                    let frame = frame_rotation.get(p.first).copied().unwrap_or(delta);
+                    let (da, db) = frame_directions;
+                    let frame = da
+                        .get(p.first)
+                        .zip(db.get(p.first))
+                        .map_or(delta, |(a, b)| b - a);
                     LinePlan::Directed {
                         from,
                         to,

@@ -36,6 +36,7 @@
 use kurbo::{Point, Vec2};
 
 use crate::intrinsic::wrap_angle;
+use crate::metrics::turning_angles;
 use crate::ring::Ring;
 
 /// Largest change of an edge's length, relative to the size of the keys (the larger diagonal
@@ -177,12 +178,9 @@ pub fn find_rigid_part(a: &Ring, b: &Ring) -> Option<RigidPart> {
         .map(|i| (la[i] - b.edge(i).hypot()).abs() <= length_tolerance)
         .collect();
     // Turning angle at vertex v, from edge v − 1 to edge v (eq. 1), kept?
-    let turn = |r: &Ring, v: usize| {
-        let (e0, e1) = (r.edge((v + n - 1) % n), r.edge(v));
-        e0.cross(e1).atan2(e0.dot(e1))
-    };
+    let (ta, tb) = (turning_angles(pa), turning_angles(pb));
     let joint: Vec<bool> = (0..n)
-        .map(|v| wrap_angle(turn(b, v) - turn(a, v)).abs() <= RIGID_ANGLE_TOLERANCE)
+        .map(|v| wrap_angle(tb[v] - ta[v]).abs() <= RIGID_ANGLE_TOLERANCE)
         .collect();
     // Edge i is joined to edge i + 1.
     let link = |i: usize| kept[i] && kept[(i + 1) % n] && joint[(i + 1) % n];
