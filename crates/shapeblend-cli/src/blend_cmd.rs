@@ -474,7 +474,8 @@ fn placement_summary(blend: &shapeblend::Blend) -> String {
             let n = blend.len();
             let last = p.vertices(n).last().unwrap_or(p.first);
             format!(
-                "rigid part: vertices {}..{last} ({} edges, length {:.6}, rotation {:.6} rad, fit residual {:.1e}), ",
+                "{} part: vertices {}..{last} ({} edges, length {:.6}, rotation {:.6} rad, fit residual {:.1e}), ",
+                if p.exact { "rigid" } else { "nearly rigid" },
                 p.first, p.edges, p.length, p.rotation, p.residual
             )
         }

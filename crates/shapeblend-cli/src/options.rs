@@ -88,10 +88,10 @@ pub struct BlendArgs {
     /// [default: auto; vertex:0 for open paths, where auto means vertex:0 too].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
-    /// Angle line: auto (the line through two far-apart vertices of the most rigid part; the
-    /// mean edge rotation when no part is rigid), edge:K, vertices:I,J, principal or mean
-    /// (the mean edge rotation) [default: auto; edge:0 for open paths, where auto means edge:0
-    /// too].
+    /// Angle line: auto (the line through two far-apart vertices of the most rigid part; fit
+    /// when no part is rigid), edge:K, vertices:I,J, principal, mean (the mean edge rotation)
+    /// or fit (the least-squares rotation of the vertices, closed contours only) [default:
+    /// auto; edge:0 for open paths, where auto means edge:0 too].
     #[arg(long = "angle-line", value_parser = parse_angle_line)]
     pub angle_line: Option<AngleLine>,
     /// Whole extra turns of the angle line from the first key to the second.
@@ -286,12 +286,13 @@ pub fn parse_anchor(s: &str) -> Result<Anchor, String> {
     }
 }
 
-/// `auto`, `edge:K`, `vertices:I,J`, `principal` or `mean`.
+/// `auto`, `edge:K`, `vertices:I,J`, `principal`, `mean` or `fit`.
 pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
     match s {
         "auto" => Ok(AngleLine::Auto),
         "principal" => Ok(AngleLine::PrincipalAxis),
         "mean" => Ok(AngleLine::MeanRotation),
+        "fit" => Ok(AngleLine::VertexFit),
         _ => {
             if let Some(k) = s.strip_prefix("edge:") {
                 Ok(AngleLine::Edge(index(k, "the angle-line edge")?))
@@ -305,7 +306,7 @@ pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
                 ))
             } else {
                 Err(format!(
-                    "unknown angle line '{s}'; use auto, edge:K, vertices:I,J, principal or mean"
+                    "unknown angle line '{s}'; use auto, edge:K, vertices:I,J, principal, mean or fit"
                 ))
             }
         }
@@ -378,6 +379,7 @@ mod tests {
             Ok(AngleLine::Vertices(1, 4))
         );
         assert_eq!(parse_angle_line("edge:0"), Ok(AngleLine::Edge(0)));
+        assert_eq!(parse_angle_line("fit"), Ok(AngleLine::VertexFit));
         assert!(parse_angle_line("vertices:1").is_err());
         assert!(parse_angle_line("axis").is_err());
     }

@@ -80,7 +80,7 @@ pub struct BlendOptions {
     /// on the arc of its rotation, else the area centroid).
     pub anchor: Anchor,
     /// Angle line (section 3; default [`AngleLine::Auto`]: a line of the most rigid part,
-    /// else the mean rotation).
+    /// else the vertex fit).
     pub angle_line: AngleLine,
     /// Whole extra turns added to the angle line's rotation from the first key to the second.
     pub turns: i32,
@@ -443,7 +443,7 @@ impl Blend {
 
     /// The rigid part of the outline that [`Anchor::Auto`] or [`AngleLine::Auto`] resolved
     /// to (see [`crate::placement::find_rigid_part`]); `None` when neither was asked for, no
-    /// part is rigid (the placement then falls back to the centroid and the mean rotation),
+    /// part is rigid (the placement then falls back to the centroid and the vertex fit),
     /// or the blend is linear.
     pub fn rigid_part(&self) -> Option<RigidPart> {
         self.placement.as_ref().and_then(Placement::rigid_part)
@@ -1611,7 +1611,8 @@ mod tests {
             (Anchor::Vertex(0), AngleLine::MeanRotation),
             (Anchor::Centroid, AngleLine::Edge(1)),
             (Anchor::Vertex(0), AngleLine::PrincipalAxis),
-            // No rigid part in these stars: the fallback, centroid and mean rotation.
+            // No rigid part in these stars: the fallback, centroid and vertex fit.
+            (Anchor::Centroid, AngleLine::VertexFit),
             (Anchor::Auto, AngleLine::Auto),
         ];
         let mut compared = 0;
@@ -1784,10 +1785,13 @@ mod tests {
 
     #[test]
     fn directions_beyond_the_fast_range_take_the_plain_path() {
-        // |α| > 10⁶ at t = 10⁶: the lane kernel declines and the plain path computes it.
+        // |α| > 10⁶ at t = 10⁶ (the mean rotation spins the frame's directions by 2π·t): the
+        // lane kernel declines and the plain path computes it.
         let (a, b) = (star(20, 0.3, 0.0, 1.0), star(20, 0.2, 1.3, 1.0));
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            anchor: Anchor::Centroid,
+            angle_line: AngleLine::MeanRotation,
             turns: 1,
             ..BlendOptions::default()
         };

@@ -191,6 +191,11 @@ impl OpenBlend {
                     "contour {contour} is an open polyline: it has no principal axis of area; use edge:K, vertices:I,J or mean"
                 )))
             }
+            AngleLine::VertexFit => {
+                return Err(Error::InvalidOption(format!(
+                    "contour {contour} is an open polyline: the vertex fit is for closed contours; use edge:K, vertices:I,J or mean"
+                )))
+            }
             AngleLine::Auto | AngleLine::MeanRotation => None,
         };
         Ok(OpenBlend {

@@ -25,8 +25,14 @@
 //! angle line's `Δ + 2π·turns` about a fixed centre ([`AnchorPath::Arc`]): that is exactly how
 //! a rigid part moves, so a rigid motion of the whole ring is reproduced at every `t`. When
 //! no part is rigid (two drawings in different poses), `Auto` is the area centroid on the
-//! chord and the mean rotation, exactly as [`Anchor::Centroid`] and
-//! [`AngleLine::MeanRotation`].
+//! chord and the vertex fit, exactly as [`Anchor::Centroid`] and [`AngleLine::VertexFit`].
+//!
+//! The **vertex fit** turns the in-between so that the least-squares (Procrustes) rotation
+//! of the first key onto it, vertex to vertex, is `t·ω`, `ω` being that rotation of the first
+//! key onto the second. It asks nothing of single edges, so it suits two drawings whose
+//! small edges turn every way between the keys: the mean edge rotation of such keys is a
+//! mean of that noise and can turn the in-between away from both keys (a tumble); the fit
+//! follows the whole outline, and the in-between's orientation never leaves `[0, ω]`.
 //!
 //! The principal axis is a line without a direction, so `Δ` is known only modulo π. The
 //! in-betweens are built in a frame whose edge directions interpolate those of the keys
@@ -53,12 +59,15 @@ use crate::blend::BlendOptions;
 use crate::closure::lanes::WalkSums;
 use crate::error::{Error, Key, Result};
 use crate::intrinsic::{nearest_branch, wrap_angle};
-use crate::ring::{area_moments, is_flat, vertex_mean, AreaMoments, Ring};
+use crate::ring::{
+    area_moments, is_flat, procrustes_rotation, procrustes_rotation_of, vertex_mean, AreaMoments,
+    Ring,
+};
 
 pub use anchor_path::{AnchorPath, ARC_MIN_SINE};
 pub use rigid_part::{
-    find_rigid_part, RigidPart, COLLINEAR_TOLERANCE, PART_TIE, RIGID_ANGLE_TOLERANCE,
-    RIGID_LENGTH_TOLERANCE, RIGID_RESIDUAL,
+    find_near_rigid_part, find_rigid_part, RigidPart, COLLINEAR_TOLERANCE, NEAR_RIGID_SHARE,
+    NEAR_RIGID_TOLERANCE, PART_TIE, RIGID_ANGLE_TOLERANCE, RIGID_LENGTH_TOLERANCE, RIGID_RESIDUAL,
 };
 
 /// The point whose path fixes translation.
@@ -82,7 +91,7 @@ pub enum Anchor {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum AngleLine {
     /// The line through two far-apart vertices of the most rigid part of the outline; the
-    /// mean rotation when no part is rigid (see the [module documentation](self)). The
+    /// vertex fit ([`AngleLine::VertexFit`]) when no part is rigid (see the [module documentation](self)). The
     /// default for rings; an open polyline ([`crate::OpenBlend`]) takes it as the mean
     /// rotation.
     #[default]
@@ -95,6 +104,13 @@ pub enum AngleLine {
     PrincipalAxis,
     /// The length-weighted mean rotation of the edges (index-free, always defined).
     MeanRotation,
+    /// The least-squares fit of the vertices: the in-between at `t` is turned so that the
+    /// Procrustes rotation of the first key onto it, vertex to vertex, is `t·ω`, where `ω` is
+    /// that rotation of the first key onto the second (index-free up to the correspondence,
+    /// always defined; `|ω| ≤ π`). Robust where the keys are two drawings whose small edges
+    /// turn every way: the mean edge rotation is then a mean of noise, the fit follows the
+    /// whole outline.
+    VertexFit,
 }
 
 /// What the walk of an in-between (eq. 18) learns about its vertices on the way, so that the
@@ -131,6 +147,10 @@ pub(crate) struct Placement {
     /// `t = k/(len − 1)` and unwrapped modulo π into a continuous track (empty when it could
     /// not be followed; see [`Placement::set_axis_track`]).
     axis_track: Vec<f64>,
+    /// For the vertex fit: the vertices fitted (every vertex, or a nearly rigid part's) and
+    /// their positions in the first key (both empty for other lines).
+    fit_indices: Vec<usize>,
+    fit_from: Vec<Point>,
 }
 
 /// Number of intervals at which [`Placement::set_axis_track`] samples the in-between's axis.
@@ -155,6 +175,10 @@ enum LinePlan {
         delta: f64,
     },
     Mean,
+    /// The vertex fit: Procrustes rotation `omega` of the first key onto the second.
+    Fit {
+        omega: f64,
+    },
 }
 
 fn check_index(contour: usize, what: &'static str, index: usize, len: usize) -> Result<()> {
@@ -203,8 +227,11 @@ impl Placement {
             None
         };
         // Section 3: Auto resolves to a vertex of the rigid part and the line through two of
-        // its vertices, or to the index-free centroid and mean rotation without one.
+        // its vertices, or to the centroid and the vertex fit without one.
         let (anchor, arc) = match (anchor, part) {
+            // A nearly rigid part that is the whole ring has no vertex better than another:
+            // its area centroid moves on the arc.
+            (Anchor::Auto, Some(p)) if !p.exact && p.edges >= n => (Anchor::Centroid, true),
             (Anchor::Auto, Some(p)) => (Anchor::Vertex(p.anchor_vertex(n)), true),
             (Anchor::Auto, None) => (Anchor::Centroid, false),
             (other, _) => (other, false),
@@ -229,6 +256,21 @@ impl Placement {
         };
         let line = match line {
             AngleLine::Auto => match part {
+                // A nearly rigid part is placed by the fit of its own vertices, on the branch
+                // of its edges in the interpolating frame (see below).
+                Some(p) if !p.exact => {
+                    let (da, db) = frame_directions;
+                    let omega = procrustes_rotation_of(
+                        p.vertices(n).map(|k| (a.points()[k], b.points()[k])),
+                    );
+                    let frame = da
+                        .get(p.first)
+                        .zip(db.get(p.first))
+                        .map_or(omega, |(a, b)| b - a);
+                    LinePlan::Fit {
+                        omega: nearest_branch(omega, frame),
+                    }
+                }
                 Some(p) => {
                     let (from, to) = p.line_vertices(a.points());
                     let LinePlan::Directed { phi_a, delta, .. } = directed(from, to) else {
@@ -249,7 +291,9 @@ impl Placement {
                         delta: nearest_branch(delta, frame),
                     }
                 }
-                None => LinePlan::Mean,
+                None => LinePlan::Fit {
+                    omega: procrustes_rotation(a.points(), b.points()),
+                },
             },
             AngleLine::Edge(k) => {
                 check_index(contour, "angle-line edge", k, n)?;
@@ -284,7 +328,18 @@ impl Placement {
                 }
             }
             AngleLine::MeanRotation => LinePlan::Mean,
+            AngleLine::VertexFit => LinePlan::Fit {
+                omega: procrustes_rotation(a.points(), b.points()),
+            },
         };
+        let fit_indices: Vec<usize> = match (line, part) {
+            (LinePlan::Fit { .. }, Some(p)) if options.angle_line == AngleLine::Auto => {
+                p.vertices(n).collect()
+            }
+            (LinePlan::Fit { .. }, _) => (0..n).collect(),
+            _ => Vec::new(),
+        };
+        let fit_from = fit_indices.iter().map(|&k| a.points()[k]).collect();
         let mut placement = Placement {
             contour,
             anchor,
@@ -299,6 +354,8 @@ impl Placement {
             spin: TAU * f64::from(options.turns),
             axis_tolerance,
             axis_track: Vec::new(),
+            fit_indices,
+            fit_from,
         };
         placement.renew_arc();
         Ok(placement)
@@ -310,6 +367,7 @@ impl Placement {
         let delta = match self.line {
             LinePlan::Directed { delta, .. } | LinePlan::Axis { delta, .. } => delta,
             LinePlan::Mean => self.mean_rotation,
+            LinePlan::Fit { omega } => omega,
         };
         delta + self.spin
     }
@@ -481,6 +539,12 @@ impl Placement {
                 let reference = self.tracked_axis(t).unwrap_or(predicted);
                 let side = nearest_axis_side(axis, reference);
                 predicted + t * self.spin - side
+            }
+            // The fit's rotation is interpolated like a line's: t·(ω + 2π·turns).
+            LinePlan::Fit { omega } => {
+                let fitted = self.fit_from.iter().zip(&self.fit_indices);
+                let turn = procrustes_rotation_of(fitted.map(|(&p, &k)| (p, q[k])));
+                t * (omega + self.spin) - turn
             }
         };
         let own_anchor = match self.anchor {

@@ -182,6 +182,41 @@ pub fn vertex_mean(points: &[Point]) -> Point {
     (s / points.len() as f64).to_point()
 }
 
+/// The least-squares (Procrustes) rotation taking `from` onto `to`, vertex to vertex, about
+/// their vertex means (radians in (−π, π]; 0 for empty or degenerate input).
+///
+/// ```
+/// use kurbo::Point;
+/// use shapeblend::ring::procrustes_rotation;
+/// let a = [Point::new(1.0, 0.0), Point::new(0.0, 1.0), Point::new(-1.0, 0.0)];
+/// let b: Vec<Point> = a.iter().map(|p| Point::new(-p.y, p.x)).collect(); // turned by 90°
+/// assert!((procrustes_rotation(&a, &b) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+pub fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
+    procrustes_rotation_of(from.iter().copied().zip(to.iter().copied()))
+}
+
+/// [`procrustes_rotation`] of the pairs `(from, to)` of an iterator (walked twice).
+pub fn procrustes_rotation_of(pairs: impl Iterator<Item = (Point, Point)> + Clone) -> f64 {
+    let (mut m, mut sa, mut sb) = (0.0, Vec2::ZERO, Vec2::ZERO);
+    for (p, q) in pairs.clone() {
+        m += 1.0;
+        sa += p.to_vec2();
+        sb += q.to_vec2();
+    }
+    if m == 0.0 {
+        return 0.0;
+    }
+    let (ma, mb) = (sa / m, sb / m);
+    let (mut dot, mut cross) = (0.0, 0.0);
+    for (p, q) in pairs {
+        let (u, v) = (p.to_vec2() - ma, q.to_vec2() - mb);
+        dot += u.dot(v);
+        cross += u.cross(v);
+    }
+    cross.atan2(dot)
+}
+
 /// Area moments of a closed polygon about its area centroid.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AreaMoments {

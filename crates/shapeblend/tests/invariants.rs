@@ -220,12 +220,12 @@ fn elongated_pair() -> impl Strategy<Value = (Vec<Point>, Vec<Point>, usize)> {
 /// about the size of the shape in one step, while the blend moves them by a few hundredths.
 /// Besides an absolute bound (0.25 × size per step) every step must be within 3× the larger of
 /// its two neighbours (a flip is an isolated jump; smooth motion changes its step by O(1/200)).
-fn relabel_check(line: AngleLine, random_pairs: bool) {
+fn relabel_check(anchor: Anchor, line: AngleLine, random_pairs: bool) {
     let (worst_same, worst_step, worst_ratio) = (Max::default(), Max::default(), Max::default());
     let run = |(a, b, k): (Vec<Point>, Vec<Point>, usize)| {
         let n = a.len();
         let (ra, rb) = (Ring::new(a.clone()).unwrap(), Ring::new(b.clone()).unwrap());
-        let opts = options(Anchor::Centroid, line);
+        let opts = options(anchor, line);
         let blend = Blend::new(&ra, &rb, &opts).unwrap();
         let relabelled = Blend::new(&ra.rotated_start(k), &rb.rotated_start(k), &opts).unwrap();
         let size = diameter(&a).max(diameter(&b));
@@ -275,13 +275,26 @@ fn relabel_check(line: AngleLine, random_pairs: bool) {
 
 #[test]
 fn start_vertex_invariance_principal_axis() {
-    relabel_check(AngleLine::PrincipalAxis, false);
+    relabel_check(Anchor::Centroid, AngleLine::PrincipalAxis, false);
 }
 
 #[test]
 fn start_vertex_invariance_mean_rotation() {
-    relabel_check(AngleLine::MeanRotation, false);
-    relabel_check(AngleLine::MeanRotation, true);
+    relabel_check(Anchor::Centroid, AngleLine::MeanRotation, false);
+    relabel_check(Anchor::Centroid, AngleLine::MeanRotation, true);
+}
+
+#[test]
+fn start_vertex_invariance_vertex_fit() {
+    relabel_check(Anchor::Centroid, AngleLine::VertexFit, false);
+    relabel_check(Anchor::Centroid, AngleLine::VertexFit, true);
+}
+
+#[test]
+fn start_vertex_invariance_automatic_placement() {
+    // The rigid-part searches (exact and near) find the same part whatever the labels.
+    relabel_check(Anchor::Auto, AngleLine::Auto, false);
+    relabel_check(Anchor::Auto, AngleLine::Auto, true);
 }
 
 /// A key turned by nearly half a turn: the principal axis is defined only modulo π, so this is

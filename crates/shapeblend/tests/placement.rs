@@ -6,6 +6,7 @@ use kurbo::{Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::articulated::{benchmark_cases, BenchmarkCase, BENCHMARK_TIMES};
 use shapeblend::placement::AnchorPath;
+use shapeblend::ring::procrustes_rotation;
 use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, OpenBlend, Polyline, Ring};
 
 fn with(anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
@@ -127,12 +128,12 @@ fn keys_are_reproduced() {
 }
 
 #[test]
-fn without_a_rigid_part_auto_is_centroid_and_mean_rotation() {
+fn without_a_rigid_part_auto_is_centroid_and_vertex_fit() {
     let a = Ring::new(star(37, 0.3, 0.0, Point::ZERO)).unwrap();
     let b = Ring::new(star(37, 0.25, 0.9, Point::new(3.0, -1.0))).unwrap();
     let auto = Blend::new(&a, &b, &BlendOptions::default()).unwrap();
     assert_eq!(auto.rigid_part(), None);
-    let old = Blend::new(&a, &b, &with(Anchor::Centroid, AngleLine::MeanRotation)).unwrap();
+    let old = Blend::new(&a, &b, &with(Anchor::Centroid, AngleLine::VertexFit)).unwrap();
     for t in [-0.5, 0.0, 0.3, 0.5, 1.0, 1.7] {
         assert_eq!(auto.at(t).unwrap(), old.at(t).unwrap(), "{t}");
     }
@@ -241,4 +242,92 @@ proptest! {
             prop_assert!((*p - want).hypot() < 1e-9, "{:?} vs {:?}", p, want);
         }
     }
+}
+
+/// Keys whose small edges turn every way: a ring of `n` vertices whose radius zigzags, and the
+/// same ring with the zigzag shifted by half a tooth, turned by `omega` and moved.
+fn noisy_pair(n: usize, omega: f64) -> (Ring, Ring) {
+    let tooth = |phase: f64| -> Vec<Point> {
+        (0..n)
+            .map(|i| {
+                let th = TAU * i as f64 / n as f64;
+                let r = 1.0 + 0.3 * (2.0 * th).cos() + 0.08 * ((i as f64 + phase) * 2.1).sin();
+                r * Vec2::from_angle(th)
+            })
+            .map(|v| v.to_point())
+            .collect()
+    };
+    let b: Vec<Point> = tooth(1.5)
+        .into_iter()
+        .map(|p| rotate(p, omega) + Vec2::new(2.0, 0.5))
+        .collect();
+    (Ring::new(tooth(0.0)).unwrap(), Ring::new(b).unwrap())
+}
+
+#[test]
+fn the_vertex_fit_turns_by_t_omega_and_reproduces_the_keys() {
+    // The fit's promise: the Procrustes rotation of the first key onto the frame at t is t·ω.
+    for omega in [0.0, 0.7, -2.5] {
+        let (a, b) = noisy_pair(64, omega);
+        let opts = with(Anchor::Centroid, AngleLine::VertexFit);
+        let blend = Blend::new(&a, &b, &opts).unwrap();
+        let w = procrustes_rotation(a.points(), b.points());
+        for t in [0.0, 0.25, 0.5, 0.75, 1.0, 1.3] {
+            let frame = blend.at(t).unwrap();
+            let turn = procrustes_rotation(a.points(), &frame.points);
+            let want = shapeblend::intrinsic::wrap_angle(t * w);
+            assert!(
+                shapeblend::intrinsic::wrap_angle(turn - want).abs() < 1e-9,
+                "ω {omega} t {t}: turned {turn}, want {want}"
+            );
+        }
+        for (t, key) in [(0.0, &a), (1.0, &b)] {
+            let frame = blend.at(t).unwrap();
+            for (p, q) in frame.points.iter().zip(key.points()) {
+                assert!((*p - *q).hypot() < 1e-9, "ω {omega} t {t}: {p:?} vs {q:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_vertex_fit_moves_a_rigid_ring_rigidly() {
+    // A ring turned by 100° about a far point: every frame is the ring turned by t·100°.
+    let a = star(29, 0.2, 0.3, Point::ZERO);
+    let angle = 100f64.to_radians();
+    let pivot = Vec2::new(4.0, 1.0);
+    let b: Vec<Point> = a
+        .iter()
+        .map(|&p| rotate(p - pivot, angle) + pivot)
+        .collect();
+    let (ra, rb) = (Ring::new(a.clone()).unwrap(), Ring::new(b).unwrap());
+    let blend = Blend::new(&ra, &rb, &with(Anchor::Centroid, AngleLine::VertexFit)).unwrap();
+    let centroid = |p: &[Point]| Ring::new(p.to_vec()).unwrap().centroid();
+    for t in [0.2, 0.5, 0.9] {
+        let frame = blend.at(t).unwrap();
+        let c = centroid(&frame.points);
+        let c0 = centroid(&a);
+        for (p, q) in frame.points.iter().zip(&a) {
+            let want = rotate((*q - c0).to_point(), t * angle) + c.to_vec2();
+            assert!((*p - want).hypot() < 1e-9, "t {t}: {p:?} vs {want:?}");
+        }
+    }
+}
+
+#[test]
+fn the_vertex_fit_is_refused_for_open_polylines() {
+    let a = Polyline::new(vec![
+        Point::ZERO,
+        Point::new(1.0, 0.0),
+        Point::new(2.0, 1.0),
+    ])
+    .unwrap();
+    let b = Polyline::new(vec![
+        Point::ZERO,
+        Point::new(1.0, 1.0),
+        Point::new(1.0, 2.0),
+    ])
+    .unwrap();
+    let err = OpenBlend::new(&a, &b, &with(Anchor::Auto, AngleLine::VertexFit), 0).unwrap_err();
+    assert!(err.to_string().contains("vertex fit"), "{err}");
 }

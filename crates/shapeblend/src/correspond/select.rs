@@ -51,6 +51,7 @@ use super::{
     CorrespondOptions, Correspondence, Key,
 };
 use crate::metrics::self_intersections_capped;
+pub use crate::ring::procrustes_rotation;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
 
 /// How [`correspond`](super::correspond) matches two closed rings.
@@ -107,21 +108,6 @@ impl InBetweenQuality {
             _ => self.score() < other.score(),
         }
     }
-}
-
-/// The least-squares rotation taking `from` onto `to`, vertex to vertex, about their vertex
-/// means (radians in (−π, π]).
-pub fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
-    let n = from.len().min(to.len()).max(1) as f64;
-    let mean = |p: &[Point]| p.iter().fold(kurbo::Vec2::ZERO, |s, q| s + q.to_vec2()) / n;
-    let (ma, mb) = (mean(from), mean(to));
-    let (mut dot, mut cross) = (0.0, 0.0);
-    for (p, q) in from.iter().zip(to) {
-        let (u, v) = (p.to_vec2() - ma, q.to_vec2() - mb);
-        dot += u.dot(v);
-        cross += u.cross(v);
-    }
-    cross.atan2(dot)
 }
 
 /// The guards of one in-between (see the module docs): its area against the interpolated area
