@@ -70,6 +70,8 @@ enum Came {
 
 /// The least cost of the closed path from `(0, start)` and, if asked, the cells its diagonal
 /// steps enter, as `(i, j)` with `j` counted from `start`.
+///
+/// The reference for [`programme_total`], which the start search uses.
 fn programme(
     cost: &dyn Fn(usize, usize) -> f64,
     m: usize,
@@ -141,6 +143,66 @@ fn programme(
     (total, cells)
 }
 
+/// The working memory of [`programme_total`]: B's column order, two rows of costs.
+#[derive(Default)]
+struct Buffers {
+    col: Vec<usize>,
+    prev: Vec<f64>,
+    cur: Vec<f64>,
+}
+
+/// The total of [`programme`] (equal to the last bit: the same sums in the same order) for the
+/// cost `c(i, j) = row(i mod m)[col(j)]` with `col(j) = (start + j mod m) mod m`, in two rows of
+/// `m + 1` cells instead of the whole grid, with reused buffers.
+fn programme_total(
+    table: &[f64],
+    m: usize,
+    start: usize,
+    h: (f64, f64),
+    buffers: &mut Buffers,
+) -> f64 {
+    let Buffers { col, prev, cur } = buffers;
+    col.clear();
+    col.extend((0..=m).map(|j| (start + j % m) % m));
+    prev.clear();
+    prev.resize(m + 1, f64::INFINITY);
+    cur.clear();
+    cur.resize(m + 1, f64::INFINITY);
+    let diagonal = h.0 + h.1;
+    for i in 0..=m {
+        let row = &table[(i % m) * m..(i % m + 1) * m];
+        let cost = |j: usize| row[col[j]];
+        if i == 0 {
+            cur[0] = 0.0;
+        } else {
+            // Only the step on A enters column 0.
+            let x = prev[0] + h.0 * cost(0) + STEP_PENALTY;
+            cur[0] = if x < f64::INFINITY { x } else { f64::INFINITY };
+        }
+        for j in 1..=m {
+            let c = cost(j);
+            let mut best = f64::INFINITY;
+            if i > 0 {
+                let x = prev[j - 1] + diagonal * c;
+                if x < best {
+                    best = x;
+                }
+                let x = prev[j] + h.0 * c + STEP_PENALTY;
+                if x < best {
+                    best = x;
+                }
+            }
+            let x = cur[j - 1] + h.1 * c + STEP_PENALTY;
+            if x < best {
+                best = x;
+            }
+            cur[j] = best;
+        }
+        std::mem::swap(prev, cur);
+    }
+    prev[m]
+}
+
 /// The turning-angle matching of the normalised, resampled rings `a` and `b` (same count
 /// [`SAMPLES`], same winding, spacings `h`), searched around the arc-length offset `prior`
 /// (fraction of B's perimeter that A's sample 0 goes to).
@@ -163,10 +225,10 @@ pub(crate) fn turning_map(a: &[Vec2], b: &[Vec2], h: (f64, f64), prior: f64) -> 
     let centre = (prior * m as f64).round() as isize;
     let window = START_WINDOW.min(m / 2) as isize;
     let mut best: Option<(f64, usize)> = None;
+    let mut buffers = Buffers::default();
     for s in centre - window..=centre + window {
         let start = s.rem_euclid(m as isize) as usize;
-        let cost = |i: usize, j: usize| table[i * m + (start + j) % m];
-        let (total, _) = programme(&cost, m, h, false);
+        let total = programme_total(&table, m, start, h, &mut buffers);
         if total.is_finite() && best.is_none_or(|(b, _)| total < b) {
             best = Some((total, start));
         }
@@ -211,6 +273,34 @@ mod tests {
             for (h, x) in SCALES.iter().zip(d) {
                 let expected = std::f64::consts::TAU * *h as f64 / m as f64;
                 assert!((x - expected).abs() < 1e-9, "{h}: {x}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_two_row_programme_equals_the_reference() {
+        let mut state = 7u64;
+        let mut rnd = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut buffers = Buffers::default();
+        for m in [4, 5, 17, 40] {
+            for _ in 0..5 {
+                // Costs with ties (few distinct values) and without.
+                let levels = if rnd() < 0.5 { 3.0 } else { 1e9 };
+                let table: Vec<f64> = (0..m * m).map(|_| (rnd() * levels).floor()).collect();
+                let h = (rnd(), rnd());
+                for start in 0..m {
+                    let cost = |i: usize, j: usize| table[i * m + (start + j) % m];
+                    let (reference, _) = programme(&cost, m, h, false);
+                    let (traced, _) = programme(&cost, m, h, true);
+                    let fast = programme_total(&table, m, start, h, &mut buffers);
+                    assert_eq!(fast.to_bits(), reference.to_bits(), "{m} {start}");
+                    assert_eq!(traced.to_bits(), reference.to_bits());
+                }
             }
         }
     }
