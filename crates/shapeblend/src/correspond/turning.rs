@@ -143,60 +143,68 @@ fn programme(
     (total, cells)
 }
 
-/// The working memory of [`programme_total`]: B's column order, two rows of costs.
-#[derive(Default)]
-struct Buffers {
-    col: Vec<usize>,
-    prev: Vec<f64>,
-    cur: Vec<f64>,
+/// The rows of the `m × m` cost table each written twice (`2m` values per row), so that the
+/// costs of row `i` from a start column on are one slice.
+fn doubled_rows(table: &[f64], m: usize) -> Vec<f64> {
+    table
+        .chunks(m.max(1))
+        .flat_map(|row| row.iter().chain(row))
+        .copied()
+        .collect()
 }
 
 /// The total of [`programme`] (equal to the last bit: the same sums in the same order) for the
-/// cost `c(i, j) = row(i mod m)[col(j)]` with `col(j) = (start + j mod m) mod m`, in two rows of
-/// `m + 1` cells instead of the whole grid, with reused buffers.
+/// cost `c(i, j) = table[(i mod m)·m + (start + j mod m) mod m]`, given as [`doubled_rows`] of
+/// the table (`start < m`), in two reused rows of `m + 1` cells instead of the whole grid.
 fn programme_total(
-    table: &[f64],
+    doubled: &[f64],
     m: usize,
     start: usize,
     h: (f64, f64),
-    buffers: &mut Buffers,
+    rows: &mut (Vec<f64>, Vec<f64>),
 ) -> f64 {
-    let Buffers { col, prev, cur } = buffers;
-    col.clear();
-    col.extend((0..=m).map(|j| (start + j % m) % m));
+    let (prev, cur) = rows;
     prev.clear();
     prev.resize(m + 1, f64::INFINITY);
     cur.clear();
     cur.resize(m + 1, f64::INFINITY);
     let diagonal = h.0 + h.1;
     for i in 0..=m {
-        let row = &table[(i % m) * m..(i % m + 1) * m];
-        let cost = |j: usize| row[col[j]];
-        if i == 0 {
-            cur[0] = 0.0;
+        // c(i, j) for j = 0 ..= m: column j is B's sample (start + j) mod m, and j = m is
+        // j = 0 again.
+        let row = i % m;
+        let costs = &doubled[2 * m * row + start..2 * m * row + start + m + 1];
+        let mut left = if i == 0 {
+            0.0
         } else {
             // Only the step on A enters column 0.
-            let x = prev[0] + h.0 * cost(0) + STEP_PENALTY;
-            cur[0] = if x < f64::INFINITY { x } else { f64::INFINITY };
-        }
-        for j in 1..=m {
-            let c = cost(j);
+            let x = prev[0] + h.0 * costs[0] + STEP_PENALTY;
+            if x < f64::INFINITY {
+                x
+            } else {
+                f64::INFINITY
+            }
+        };
+        cur[0] = left;
+        let cells = costs[1..].iter().zip(prev.windows(2)).zip(&mut cur[1..]);
+        for ((&c, up), out) in cells {
             let mut best = f64::INFINITY;
             if i > 0 {
-                let x = prev[j - 1] + diagonal * c;
+                let x = up[0] + diagonal * c;
                 if x < best {
                     best = x;
                 }
-                let x = prev[j] + h.0 * c + STEP_PENALTY;
+                let x = up[1] + h.0 * c + STEP_PENALTY;
                 if x < best {
                     best = x;
                 }
             }
-            let x = cur[j - 1] + h.1 * c + STEP_PENALTY;
+            let x = left + h.1 * c + STEP_PENALTY;
             if x < best {
                 best = x;
             }
-            cur[j] = best;
+            *out = best;
+            left = best;
         }
         std::mem::swap(prev, cur);
     }
@@ -225,10 +233,11 @@ pub(crate) fn turning_map(a: &[Vec2], b: &[Vec2], h: (f64, f64), prior: f64) -> 
     let centre = (prior * m as f64).round() as isize;
     let window = START_WINDOW.min(m / 2) as isize;
     let mut best: Option<(f64, usize)> = None;
-    let mut buffers = Buffers::default();
+    let doubled = doubled_rows(&table, m);
+    let mut rows = (Vec::new(), Vec::new());
     for s in centre - window..=centre + window {
         let start = s.rem_euclid(m as isize) as usize;
-        let total = programme_total(&table, m, start, h, &mut buffers);
+        let total = programme_total(&doubled, m, start, h, &mut rows);
         if total.is_finite() && best.is_none_or(|(b, _)| total < b) {
             best = Some((total, start));
         }
@@ -286,18 +295,19 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (state >> 11) as f64 / (1u64 << 53) as f64
         };
-        let mut buffers = Buffers::default();
+        let mut rows = (Vec::new(), Vec::new());
         for m in [4, 5, 17, 40] {
             for _ in 0..5 {
                 // Costs with ties (few distinct values) and without.
                 let levels = if rnd() < 0.5 { 3.0 } else { 1e9 };
                 let table: Vec<f64> = (0..m * m).map(|_| (rnd() * levels).floor()).collect();
                 let h = (rnd(), rnd());
+                let doubled = doubled_rows(&table, m);
                 for start in 0..m {
                     let cost = |i: usize, j: usize| table[i * m + (start + j) % m];
                     let (reference, _) = programme(&cost, m, h, false);
                     let (traced, _) = programme(&cost, m, h, true);
-                    let fast = programme_total(&table, m, start, h, &mut buffers);
+                    let fast = programme_total(&doubled, m, start, h, &mut rows);
                     assert_eq!(fast.to_bits(), reference.to_bits(), "{m} {start}");
                     assert_eq!(traced.to_bits(), reference.to_bits());
                 }
