@@ -156,14 +156,15 @@ const COARSE_ABOVE: usize = 1500;
 const COARSE_SIZE: usize = 500;
 
 /// Coarse to fine: the fast search on every `k`-th vertex of both rings, then the least-work
-/// path of the full rings in a band of half-width `w` around the coarse path mapped back.
+/// path of the full rings in a band of half-width `w` around the coarse path mapped back, with
+/// the diagonal costs it computed (row 0 is vertex 0 of A).
 fn coarse_guess(
     costs: &StepCosts,
     a: &[Point],
     b: &[Point],
     guesses: &[super::guess::Alignment],
     w: usize,
-) -> Option<Path> {
+) -> Option<(Path, DiagonalCache)> {
     let (m, n) = (a.len(), b.len());
     let (ka, kb) = (m.div_ceil(COARSE_SIZE), n.div_ceil(COARSE_SIZE));
     let sub_a: Vec<Point> = a.iter().step_by(ka).copied().collect();
@@ -192,15 +193,9 @@ fn coarse_guess(
         c += dc;
     }
     let band = Region { lo, hi }.normalized(w);
-    least_work_path(
-        costs,
-        &mut DiagonalCache::None,
-        0,
-        m,
-        start,
-        start + n,
-        &band,
-    )
+    let mut cache = DiagonalCache::band(band.clone());
+    let path = least_work_path(costs, &mut cache, 0, m, start, start + n, &band)?;
+    Some((path, cache))
 }
 
 /// The fast start search (see the module docs).
@@ -215,14 +210,21 @@ pub(crate) fn fast(
     if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 2 * w >= n {
         return exhaustive(costs);
     }
+    // The diagonal costs the first paths computed, in bands (memory O((m + n)·band)).
+    let mut first_costs: Vec<DiagonalCache> = Vec::new();
     let (mut best, candidates) = if m.max(n) > COARSE_ABOVE {
-        (coarse_guess(costs, a, b, guesses, w), &[][..])
+        let coarse = coarse_guess(costs, a, b, guesses, w).map(|(path, cache)| {
+            first_costs.push(cache);
+            path
+        });
+        (coarse, &[][..])
     } else {
         (None, guesses)
     };
-    // Small grids remember every diagonal cost from the start (at most 2 MB); larger ones only
-    // those of the band around the first path (memory O((m + n)·band)).
-    let mut cache = if m * n <= DENSE_IN_FAST_CELLS {
+    // Small grids remember every diagonal cost from the start (at most 2 MB); larger ones
+    // those of each guess's band, then those of the band around the first path.
+    let dense = m * n <= DENSE_IN_FAST_CELLS;
+    let mut cache = if dense {
         DiagonalCache::dense(costs)
     } else {
         DiagonalCache::None
@@ -232,7 +234,15 @@ pub(crate) fn fast(
         // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
         let start = (arc_to_position(&cum_b, guess.shift * cum_b[n]).round() as usize) % n + n;
         let band = arc_band(a, b, 0, m, start, n, w / 2);
-        if let Some(path) = least_work_path(costs, &mut cache, 0, m, start, start + n, &band) {
+        let path = if dense {
+            least_work_path(costs, &mut cache, 0, m, start, start + n, &band)
+        } else {
+            let mut own = DiagonalCache::band(band.clone());
+            let path = least_work_path(costs, &mut own, 0, m, start, start + n, &band);
+            first_costs.push(own);
+            path
+        };
+        if let Some(path) = path {
             if best.as_ref().is_none_or(|b| path.work < b.work) {
                 best = Some(path);
             }
@@ -240,9 +250,14 @@ pub(crate) fn fast(
     }
     let mut best = best?;
     let r = w / 2;
-    // Every later programme stays near this path: remember its diagonal costs.
-    if matches!(cache, DiagonalCache::None) {
+    // Every later programme stays near this path: remember its diagonal costs, starting with
+    // those the first paths computed.
+    if !dense {
         cache = DiagonalCache::band(best.spans(m).normalized(w + r));
+        for first in &first_costs {
+            cache.absorb(first);
+        }
+        drop(first_costs);
     }
     // Every start within ±r of the best one, exactly within the band; move while on the edge.
     for _ in 0..4 {

@@ -131,8 +131,78 @@ impl DiagonalCache {
         }
     }
 
-    /// The diagonal cost leaving cell `(r, c)` of vertices `(i, j)`.
+    /// Takes over the costs `other` has computed for cells that this cache also covers (both
+    /// band caches of grids whose row 0 is vertex 0 of A, columns counted alike). A cached
+    /// cost is the cost computed again, so this changes no result, only how often
+    /// [`StepCosts::step`] runs.
+    pub(crate) fn absorb(&mut self, other: &DiagonalCache) {
+        let (
+            DiagonalCache::Band {
+                region,
+                offsets,
+                values,
+            },
+            DiagonalCache::Band {
+                region: o_region,
+                offsets: o_offsets,
+                values: o_values,
+            },
+        ) = (self, other)
+        else {
+            return;
+        };
+        let rows = region.lo.len().min(o_region.lo.len());
+        for r in 0..rows {
+            let lo = region.lo[r].max(o_region.lo[r]);
+            let hi = region.hi[r].min(o_region.hi[r]);
+            if lo > hi {
+                continue;
+            }
+            let to = offsets[r] + lo - region.lo[r];
+            let from = o_offsets[r] + lo - o_region.lo[r];
+            let len = hi + 1 - lo;
+            if let (Some(dst), Some(src)) =
+                (values.get_mut(to..to + len), o_values.get(from..from + len))
+            {
+                for (d, s) in dst.iter_mut().zip(src) {
+                    if !s.is_nan() {
+                        *d = *s;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The cached diagonal costs of row `r` of the grid, vertex `i` of A: what
+    /// [`least_work_path`] looks up along one row.
     #[inline]
+    fn row(&mut self, r: usize, i: usize) -> RowCache<'_> {
+        match self {
+            DiagonalCache::None => RowCache::None,
+            DiagonalCache::Dense { n, values } => {
+                let n = *n;
+                match values.get_mut(i * n..(i + 1) * n) {
+                    Some(row) => RowCache::Vertices(row),
+                    None => RowCache::None,
+                }
+            }
+            DiagonalCache::Band {
+                region,
+                offsets,
+                values,
+            } => match (region.lo.get(r), region.hi.get(r), offsets.get(r)) {
+                (Some(&lo), Some(&hi), Some(&at)) => match values.get_mut(at..at + (hi + 1 - lo)) {
+                    Some(row) => RowCache::Columns { lo, values: row },
+                    None => RowCache::None,
+                },
+                _ => RowCache::None,
+            },
+        }
+    }
+
+    /// The diagonal cost leaving cell `(r, c)` of vertices `(i, j)` (the reference programme's
+    /// lookup, cell by cell).
+    #[cfg(test)]
     fn get(&mut self, costs: &StepCosts, r: usize, c: usize, i: usize, j: usize) -> f64 {
         let slot = match self {
             DiagonalCache::None => None,
@@ -157,6 +227,37 @@ impl DiagonalCache {
     }
 }
 
+/// One row of a [`DiagonalCache`].
+enum RowCache<'a> {
+    /// Nothing cached.
+    None,
+    /// Indexed by the vertex of B.
+    Vertices(&'a mut [f64]),
+    /// Indexed by the column minus `lo`.
+    Columns { lo: usize, values: &'a mut [f64] },
+}
+
+impl RowCache<'_> {
+    /// The diagonal cost leaving the cell of column `c`, vertices `(i, j)`, computed on first
+    /// use; the same value as `costs.step(Step::Diagonal, i, j)`.
+    #[inline]
+    fn get(&mut self, costs: &StepCosts, c: usize, i: usize, j: usize) -> f64 {
+        let slot = match self {
+            RowCache::None => None,
+            RowCache::Vertices(row) => row.get_mut(j),
+            RowCache::Columns { lo, values } => c.checked_sub(*lo).and_then(|k| values.get_mut(k)),
+        };
+        match slot {
+            Some(v) if !v.is_nan() => *v,
+            Some(v) => {
+                *v = costs.step(Step::Diagonal, i, j);
+                *v
+            }
+            None => costs.step(Step::Diagonal, i, j),
+        }
+    }
+}
+
 const FROM_START: u8 = 0;
 const FROM_DIAGONAL: u8 = 1;
 const FROM_ALONG_A: u8 = 2;
@@ -168,6 +269,11 @@ const UNREACHED: u8 = 4;
 ///
 /// Ties prefer the diagonal step, then [`Step::AlongA`], so results are deterministic. `cache`
 /// must have been built for the same `row0` (or be [`DiagonalCache::None`]).
+///
+/// Row by row: the costs that do not change along a row (collapsing A's edge, the row's
+/// cached diagonal costs) are looked up once per row, the cell to the left is carried in a
+/// register. The same sums and comparisons in the same order as the reference programme
+/// (`least_work_path_reference` in the tests), so the same path to the last bit.
 pub(crate) fn least_work_path(
     costs: &StepCosts,
     cache: &mut DiagonalCache,
@@ -178,7 +284,9 @@ pub(crate) fn least_work_path(
     region: &Region,
 ) -> Option<Path> {
     let (m, n) = (costs.m(), costs.n());
-    if region.lo[0] > start
+    if region.lo.len() <= rows
+        || region.hi.len() <= rows
+        || region.lo[0] > start
         || region.hi[0] < start
         || region.lo[rows] > end
         || region.hi[rows] < end
@@ -199,60 +307,82 @@ pub(crate) fn least_work_path(
         cur.clear();
         cur.resize(hi + 1 - lo, f64::INFINITY);
         let row_back = &mut back[offsets[r]..offsets[r] + (hi + 1 - lo)];
-        let prev_range = if r > 0 {
-            Some((region.lo[r - 1], region.hi[r - 1], (row0 + r - 1) % m))
-        } else {
-            None
-        };
         let a_here = (row0 + r) % m;
-        let mut b_col = lo % n; // B vertex of column `c`
-        for c in lo..=hi {
-            let k = c - lo;
-            let mut best = f64::INFINITY;
-            let mut from = UNREACHED;
-            if r == 0 && c == start {
-                best = 0.0;
-                from = FROM_START;
+        // B vertex of column `lo - 1` (the one before column `lo`'s).
+        let mut b_prev = (lo + n - 1) % n;
+        if r == 0 {
+            // Only the start cell and steps along B.
+            let mut left = f64::INFINITY;
+            for (k, (out, from)) in cur.iter_mut().zip(row_back.iter_mut()).enumerate() {
+                let c = lo + k;
+                let mut best = f64::INFINITY;
+                let mut how = UNREACHED;
+                if c == start {
+                    best = 0.0;
+                    how = FROM_START;
+                }
+                if k > 0 && left < best {
+                    let w = left + costs.step(Step::AlongB, a_here, b_prev);
+                    if w < best {
+                        best = w;
+                        how = FROM_ALONG_B;
+                    }
+                }
+                *out = best;
+                *from = how;
+                left = best;
+                b_prev += 1;
+                if b_prev == n {
+                    b_prev = 0;
+                }
             }
-            if let Some((plo, phi, a_prev)) = prev_range {
-                let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
+        } else {
+            let (plo, phi) = (region.lo[r - 1], region.hi[r - 1]);
+            let a_prev = (row0 + r - 1) % m;
+            let along_a = costs.step(Step::AlongA, a_prev, 0);
+            let mut diagonal = cache.row(r - 1, a_prev);
+            let mut left = f64::INFINITY;
+            for (k, (out, from)) in cur.iter_mut().zip(row_back.iter_mut()).enumerate() {
+                let c = lo + k;
+                let mut best = f64::INFINITY;
+                let mut how = UNREACHED;
+                // From (r − 1, c − 1).
                 if c > plo && c - 1 <= phi {
                     let w = prev[c - 1 - plo];
                     if w < best {
-                        let w = w + cache.get(costs, r - 1, c - 1, a_prev, b_prev);
+                        let w = w + diagonal.get(costs, c - 1, a_prev, b_prev);
                         if w < best {
                             best = w;
-                            from = FROM_DIAGONAL;
+                            how = FROM_DIAGONAL;
                         }
                     }
                 }
+                // From (r − 1, c).
                 if c >= plo && c <= phi {
                     let w = prev[c - plo];
                     if w < best {
-                        let w = w + costs.step(Step::AlongA, a_prev, b_col);
+                        let w = w + along_a;
                         if w < best {
                             best = w;
-                            from = FROM_ALONG_A;
+                            how = FROM_ALONG_A;
                         }
                     }
                 }
-            }
-            if k > 0 {
-                let w = cur[k - 1];
-                if w < best {
-                    let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
-                    let w = w + costs.step(Step::AlongB, a_here, b_prev);
+                // From (r, c − 1).
+                if k > 0 && left < best {
+                    let w = left + costs.step(Step::AlongB, a_here, b_prev);
                     if w < best {
                         best = w;
-                        from = FROM_ALONG_B;
+                        how = FROM_ALONG_B;
                     }
                 }
-            }
-            cur[k] = best;
-            row_back[k] = from;
-            b_col += 1;
-            if b_col == n {
-                b_col = 0;
+                *out = best;
+                *from = how;
+                left = best;
+                b_prev += 1;
+                if b_prev == n {
+                    b_prev = 0;
+                }
             }
         }
         std::mem::swap(&mut prev, &mut cur);
@@ -261,22 +391,35 @@ pub(crate) fn least_work_path(
     if !work.is_finite() {
         return None;
     }
-    // Trace back from the end cell.
+    trace_back(&back, &offsets, region, rows, start, end, work)
+}
+
+/// The path into cell `(rows, end)` of work `work`, followed back through `back` (the step
+/// that entered each cell of `region`, rows at `offsets`).
+fn trace_back(
+    back: &[u8],
+    offsets: &[usize],
+    region: &Region,
+    rows: usize,
+    start: usize,
+    end: usize,
+    work: f64,
+) -> Option<Path> {
     let mut steps = Vec::with_capacity(rows + end - start);
     let (mut r, mut c) = (rows, end);
     loop {
-        match back[offsets[r] + c - region.lo[r]] {
-            FROM_START => break,
-            FROM_DIAGONAL => {
+        match back.get(offsets[r] + c - region.lo[r]) {
+            Some(&FROM_START) => break,
+            Some(&FROM_DIAGONAL) => {
                 steps.push(Step::Diagonal);
                 r -= 1;
                 c -= 1;
             }
-            FROM_ALONG_A => {
+            Some(&FROM_ALONG_A) => {
                 steps.push(Step::AlongA);
                 r -= 1;
             }
-            FROM_ALONG_B => {
+            Some(&FROM_ALONG_B) => {
                 steps.push(Step::AlongB);
                 c -= 1;
             }
@@ -308,6 +451,126 @@ mod tests {
     use super::*;
     use kurbo::Point;
 
+    /// [`least_work_path`] cell by cell, as first written: the reference it is compared with.
+    fn least_work_path_reference(
+        costs: &StepCosts,
+        cache: &mut DiagonalCache,
+        row0: usize,
+        rows: usize,
+        start: usize,
+        end: usize,
+        region: &Region,
+    ) -> Option<Path> {
+        let (m, n) = (costs.m(), costs.n());
+        if region.lo[0] > start
+            || region.hi[0] < start
+            || region.lo[rows] > end
+            || region.hi[rows] < end
+        {
+            return None;
+        }
+        let mut offsets = Vec::with_capacity(rows + 2);
+        let mut total = 0;
+        for r in 0..=rows {
+            offsets.push(total);
+            total += region.hi[r] + 1 - region.lo[r];
+        }
+        let mut back = vec![UNREACHED; total];
+        let mut prev: Vec<f64> = Vec::new();
+        let mut cur: Vec<f64> = Vec::new();
+        for r in 0..=rows {
+            let (lo, hi) = (region.lo[r], region.hi[r]);
+            cur.clear();
+            cur.resize(hi + 1 - lo, f64::INFINITY);
+            let row_back = &mut back[offsets[r]..offsets[r] + (hi + 1 - lo)];
+            let prev_range = if r > 0 {
+                Some((region.lo[r - 1], region.hi[r - 1], (row0 + r - 1) % m))
+            } else {
+                None
+            };
+            let a_here = (row0 + r) % m;
+            let mut b_col = lo % n; // B vertex of column `c`
+            for c in lo..=hi {
+                let k = c - lo;
+                let mut best = f64::INFINITY;
+                let mut from = UNREACHED;
+                if r == 0 && c == start {
+                    best = 0.0;
+                    from = FROM_START;
+                }
+                if let Some((plo, phi, a_prev)) = prev_range {
+                    let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
+                    if c > plo && c - 1 <= phi {
+                        let w = prev[c - 1 - plo];
+                        if w < best {
+                            let w = w + cache.get(costs, r - 1, c - 1, a_prev, b_prev);
+                            if w < best {
+                                best = w;
+                                from = FROM_DIAGONAL;
+                            }
+                        }
+                    }
+                    if c >= plo && c <= phi {
+                        let w = prev[c - plo];
+                        if w < best {
+                            let w = w + costs.step(Step::AlongA, a_prev, b_col);
+                            if w < best {
+                                best = w;
+                                from = FROM_ALONG_A;
+                            }
+                        }
+                    }
+                }
+                if k > 0 {
+                    let w = cur[k - 1];
+                    if w < best {
+                        let b_prev = if b_col == 0 { n - 1 } else { b_col - 1 };
+                        let w = w + costs.step(Step::AlongB, a_here, b_prev);
+                        if w < best {
+                            best = w;
+                            from = FROM_ALONG_B;
+                        }
+                    }
+                }
+                cur[k] = best;
+                row_back[k] = from;
+                b_col += 1;
+                if b_col == n {
+                    b_col = 0;
+                }
+            }
+            std::mem::swap(&mut prev, &mut cur);
+        }
+        let work = prev[end - region.lo[rows]];
+        if !work.is_finite() {
+            return None;
+        }
+        // Trace back from the end cell.
+        let mut steps = Vec::with_capacity(rows + end - start);
+        let (mut r, mut c) = (rows, end);
+        loop {
+            match back[offsets[r] + c - region.lo[r]] {
+                FROM_START => break,
+                FROM_DIAGONAL => {
+                    steps.push(Step::Diagonal);
+                    r -= 1;
+                    c -= 1;
+                }
+                FROM_ALONG_A => {
+                    steps.push(Step::AlongA);
+                    r -= 1;
+                }
+                FROM_ALONG_B => {
+                    steps.push(Step::AlongB);
+                    c -= 1;
+                }
+                _ => return None,
+            }
+        }
+        steps.reverse();
+        Some(Path { start, steps, work })
+    }
+
     fn ring(n: usize, wobble: f64) -> Vec<Point> {
         (0..n)
             .map(|k| {
@@ -316,6 +579,117 @@ mod tests {
                 Point::new(r * t.cos(), r * t.sin())
             })
             .collect()
+    }
+
+    /// A deterministic generator in [0, 1).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    #[test]
+    fn the_row_programme_equals_the_reference() {
+        let mut rnd = uniform(3);
+        let mut found = [0, 0];
+        for seed in 0..40 {
+            let (m, n) = (5 + seed % 13, 4 + (seed * 7) % 17);
+            let (a, b) = (ring(m, 0.1 + 0.3 * rnd()), ring(n, 0.4 * rnd()));
+            // Ties: a ring against itself, and whole-number constants.
+            let b = if seed % 5 == 0 { a.clone() } else { b };
+            let n = b.len();
+            let params = if seed % 2 == 0 {
+                WorkParams::default()
+            } else {
+                WorkParams::default().limbs_variant()
+            };
+            let costs = StepCosts::new(&a, &b, rnd() - 0.5, &params);
+            let row0 = seed % m;
+            let start = (seed * 3) % n + n;
+            let rows = m;
+            // Regions: full, a band, ragged (not monotone) rows, some cut off.
+            let full = Region::full(rows, start, start + n);
+            let band = Region {
+                lo: (0..=rows)
+                    .map(|r| (start + r * n / rows).saturating_sub(2 + seed % 3))
+                    .collect(),
+                hi: (0..=rows).map(|r| start + r * n / rows + 2).collect(),
+            }
+            .normalized(0);
+            let ragged = Region {
+                lo: (0..=rows)
+                    .map(|r| start - (rnd() * 3.0) as usize + r * n / rows / 2)
+                    .collect(),
+                hi: (0..=rows)
+                    .map(|r| start + r * n / rows + (rnd() * 4.0) as usize)
+                    .collect(),
+            };
+            let mut ends = ragged.clone();
+            ends.lo[rows] = start + n;
+            ends.hi[rows] = start + n;
+            for region in [&full, &band, &ragged, &ends] {
+                let end = start + n;
+                let reference = least_work_path_reference(
+                    &costs,
+                    &mut DiagonalCache::None,
+                    row0,
+                    rows,
+                    start,
+                    end,
+                    region,
+                );
+                found[usize::from(reference.is_some())] += 1;
+                let mut caches = vec![DiagonalCache::None];
+                if row0 == 0 {
+                    caches.push(DiagonalCache::dense(&costs));
+                    caches.push(DiagonalCache::band(band.clone()));
+                }
+                for mut cache in caches {
+                    // Twice: filling the cache, then reading it.
+                    for _ in 0..2 {
+                        let fast =
+                            least_work_path(&costs, &mut cache, row0, rows, start, end, region);
+                        assert_eq!(fast, reference, "seed {seed}");
+                        if let (Some(f), Some(r)) = (&fast, &reference) {
+                            assert_eq!(f.work.to_bits(), r.work.to_bits());
+                        }
+                    }
+                }
+            }
+        }
+        // Connected regions and cut-off ones both occur.
+        assert!(found[0] > 0 && found[1] > 40, "{found:?}");
+    }
+
+    #[test]
+    fn an_absorbed_cache_gives_the_same_paths() {
+        let (a, b) = (ring(23, 0.2), ring(31, 0.35));
+        let costs = StepCosts::new(&a, &b, 0.0, &WorkParams::default());
+        let (start, end) = (31 + 5, 31 + 36);
+        let full = Region::full(23, start, end);
+        let plain = least_work_path(&costs, &mut DiagonalCache::None, 0, 23, start, end, &full);
+        // Fill one band, absorb it into another that overlaps it in part.
+        let first = Region {
+            lo: (0..=23).map(|r| start + r).collect(),
+            hi: (0..=23).map(|r| start + r + 9).collect(),
+        };
+        let mut filled = DiagonalCache::band(first.clone());
+        let p = least_work_path(&costs, &mut filled, 0, 23, start, end, &first);
+        let second = Region::full(23, start + 3, end + 4);
+        let mut cache = DiagonalCache::band(second);
+        cache.absorb(&filled);
+        if let DiagonalCache::Band { values, .. } = &cache {
+            assert!(values.iter().any(|v| !v.is_nan()));
+        }
+        assert_eq!(
+            least_work_path(&costs, &mut cache, 0, 23, start, end, &full),
+            plain
+        );
+        assert!(p.is_some());
     }
 
     #[test]
