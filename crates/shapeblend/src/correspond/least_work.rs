@@ -302,96 +302,127 @@ pub(crate) fn least_work_path(
     let mut back = vec![UNREACHED; total];
     let mut prev: Vec<f64> = Vec::new();
     let mut cur: Vec<f64> = Vec::new();
+    // Vertex of A of the previous row and of this one.
+    let (mut a_prev, mut a_here) = (0, row0 % m);
     for r in 0..=rows {
         let (lo, hi) = (region.lo[r], region.hi[r]);
-        cur.clear();
+        // Every cell of the row is written below.
         cur.resize(hi + 1 - lo, f64::INFINITY);
         let row_back = &mut back[offsets[r]..offsets[r] + (hi + 1 - lo)];
-        let a_here = (row0 + r) % m;
-        // B vertex of column `lo - 1` (the one before column `lo`'s).
+        // B vertex of column `c - 1`, for `c` from `lo` on.
         let mut b_prev = (lo + n - 1) % n;
+        // The cell to the left; infinite before the first one, so that no step along B
+        // enters column `lo` (`left < best` never holds for an infinite `left`).
+        let mut left = f64::INFINITY;
         if r == 0 {
             // Only the start cell and steps along B.
-            let mut left = f64::INFINITY;
             for (k, (out, from)) in cur.iter_mut().zip(row_back.iter_mut()).enumerate() {
-                let c = lo + k;
                 let mut best = f64::INFINITY;
                 let mut how = UNREACHED;
-                if c == start {
+                if lo + k == start {
                     best = 0.0;
                     how = FROM_START;
                 }
-                if k > 0 && left < best {
-                    let w = left + costs.step(Step::AlongB, a_here, b_prev);
-                    if w < best {
-                        best = w;
-                        how = FROM_ALONG_B;
-                    }
-                }
+                relax(&mut best, &mut how, left, FROM_ALONG_B, || {
+                    costs.step(Step::AlongB, a_here, b_prev)
+                });
                 *out = best;
                 *from = how;
                 left = best;
-                b_prev += 1;
-                if b_prev == n {
-                    b_prev = 0;
-                }
+                b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
             }
         } else {
             let (plo, phi) = (region.lo[r - 1], region.hi[r - 1]);
-            let a_prev = (row0 + r - 1) % m;
             let along_a = costs.step(Step::AlongA, a_prev, 0);
             let mut diagonal = cache.row(r - 1, a_prev);
-            let mut left = f64::INFINITY;
-            for (k, (out, from)) in cur.iter_mut().zip(row_back.iter_mut()).enumerate() {
-                let c = lo + k;
+            // Columns `mid_lo ..= mid_hi` have both cells above (`c − 1` and `c`) in the
+            // previous row; those before and after have one or none.
+            let mid_lo = lo.max(plo + 1);
+            let mid_hi = hi.min(phi);
+            // A cell outside the middle: the steps whose cells exist.
+            let cell = |diagonal: &mut RowCache, c: usize, left: f64, b_prev: usize| {
                 let mut best = f64::INFINITY;
                 let mut how = UNREACHED;
-                // From (r − 1, c − 1).
                 if c > plo && c - 1 <= phi {
-                    let w = prev[c - 1 - plo];
-                    if w < best {
-                        let w = w + diagonal.get(costs, c - 1, a_prev, b_prev);
-                        if w < best {
-                            best = w;
-                            how = FROM_DIAGONAL;
-                        }
-                    }
+                    relax(
+                        &mut best,
+                        &mut how,
+                        prev[c - 1 - plo],
+                        FROM_DIAGONAL,
+                        || diagonal.get(costs, c - 1, a_prev, b_prev),
+                    );
                 }
-                // From (r − 1, c).
                 if c >= plo && c <= phi {
-                    let w = prev[c - plo];
-                    if w < best {
-                        let w = w + along_a;
-                        if w < best {
-                            best = w;
-                            how = FROM_ALONG_A;
-                        }
-                    }
+                    relax(&mut best, &mut how, prev[c - plo], FROM_ALONG_A, || along_a);
                 }
-                // From (r, c − 1).
-                if k > 0 && left < best {
-                    let w = left + costs.step(Step::AlongB, a_here, b_prev);
-                    if w < best {
-                        best = w;
-                        how = FROM_ALONG_B;
-                    }
+                relax(&mut best, &mut how, left, FROM_ALONG_B, || {
+                    costs.step(Step::AlongB, a_here, b_prev)
+                });
+                (best, how)
+            };
+            let mut c = lo;
+            while c <= hi && c < mid_lo {
+                let (best, how) = cell(&mut diagonal, c, left, b_prev);
+                (cur[c - lo], row_back[c - lo], left) = (best, how, best);
+                b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
+                c += 1;
+            }
+            if mid_lo <= mid_hi {
+                // The same three relaxations without the bounds tests.
+                let len = mid_hi + 1 - mid_lo;
+                let above = &prev[mid_lo - 1 - plo..mid_hi + 1 - plo];
+                let k0 = mid_lo - lo;
+                let cells = above
+                    .windows(2)
+                    .zip(&mut cur[k0..k0 + len])
+                    .zip(&mut row_back[k0..k0 + len]);
+                for (i, ((up, out), from)) in cells.enumerate() {
+                    let mut best = f64::INFINITY;
+                    let mut how = UNREACHED;
+                    relax(&mut best, &mut how, up[0], FROM_DIAGONAL, || {
+                        diagonal.get(costs, mid_lo + i - 1, a_prev, b_prev)
+                    });
+                    relax(&mut best, &mut how, up[1], FROM_ALONG_A, || along_a);
+                    relax(&mut best, &mut how, left, FROM_ALONG_B, || {
+                        costs.step(Step::AlongB, a_here, b_prev)
+                    });
+                    *out = best;
+                    *from = how;
+                    left = best;
+                    b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
                 }
-                *out = best;
-                *from = how;
-                left = best;
-                b_prev += 1;
-                if b_prev == n {
-                    b_prev = 0;
-                }
+                c = mid_hi + 1;
+            }
+            while c <= hi {
+                let (best, how) = cell(&mut diagonal, c, left, b_prev);
+                (cur[c - lo], row_back[c - lo], left) = (best, how, best);
+                b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
+                c += 1;
             }
         }
         std::mem::swap(&mut prev, &mut cur);
+        a_prev = a_here;
+        a_here = if a_here + 1 == m { 0 } else { a_here + 1 };
     }
     let work = prev[end - region.lo[rows]];
     if !work.is_finite() {
         return None;
     }
     trace_back(&back, &offsets, region, rows, start, end, work)
+}
+
+/// One relaxation of the programme: a step from a cell of work `from` that costs `cost()`,
+/// tried only when `from` alone beats `best` (so a step out of an unreached cell costs
+/// nothing to evaluate), kept when the sum does.
+#[inline(always)]
+fn relax(best: &mut f64, how: &mut u8, from: f64, code: u8, cost: impl FnOnce() -> f64) {
+    if from < *best {
+        let w = from + cost();
+        if w < *best {
+            *best = w;
+            *how = code;
+        }
+    }
 }
 
 /// The path into cell `(rows, end)` of work `work`, followed back through `back` (the step
