@@ -29,7 +29,7 @@
 use kurbo::Point;
 
 use super::costs::StepCosts;
-use super::least_work::{least_work_path, region_between, DiagonalCache, Path, Region};
+use super::least_work::{least_work_path, DiagonalCache, Path, Region};
 use super::ring::{arc_to_position, cumulative_arc};
 
 /// How the starting pair of two closed rings is searched.
@@ -56,19 +56,25 @@ pub(crate) fn exhaustive(costs: &StepCosts) -> Option<Path> {
     let first = least_work_path(costs, &mut cache, 0, m, 0, n, &Region::full(m, 0, n))?;
     let last = first.shifted(n);
     let mut best = first.clone();
-    bisect_starts(costs, &mut cache, 0, n, &first, &last, &mut best);
+    let (first_spans, last_spans) = (first.spans(m), last.spans(m));
+    bisect_starts(
+        costs,
+        &mut cache,
+        (0, &first_spans),
+        (n, &last_spans),
+        &mut best,
+    );
     Some(best)
 }
 
 /// Maes' recursion: the best path of every start strictly between `lo` and `hi`, whose paths
-/// `lo_path` and `hi_path` bound the strip.
+/// bound the strip; `lo_spans` and `hi_spans` are their [`Path::spans`] (each path's computed
+/// once).
 fn bisect_starts(
     costs: &StepCosts,
     cache: &mut DiagonalCache,
-    lo: usize,
-    hi: usize,
-    lo_path: &Path,
-    hi_path: &Path,
+    (lo, lo_spans): (usize, &Region),
+    (hi, hi_spans): (usize, &Region),
     best: &mut Path,
 ) {
     if hi - lo < 2 {
@@ -76,13 +82,15 @@ fn bisect_starts(
     }
     let (m, n) = (costs.m(), costs.n());
     let mid = lo + (hi - lo) / 2;
-    let strip = region_between(lo_path, hi_path, m);
+    let strip = lo_spans.between(hi_spans);
     if let Some(path) = least_work_path(costs, cache, 0, m, mid, mid + n, &strip) {
+        drop(strip);
+        let spans = path.spans(m);
         if path.work < best.work {
-            *best = path.clone();
+            *best = path;
         }
-        bisect_starts(costs, cache, lo, mid, lo_path, &path, best);
-        bisect_starts(costs, cache, mid, hi, &path, hi_path, best);
+        bisect_starts(costs, cache, (lo, lo_spans), (mid, &spans), best);
+        bisect_starts(costs, cache, (mid, &spans), (hi, hi_spans), best);
     }
 }
 
@@ -274,13 +282,12 @@ pub(crate) fn fast(
                 best = p.clone();
             }
         }
+        let (lo_spans, hi_spans) = (lo_path.spans(m), hi_path.spans(m));
         bisect_starts(
             costs,
             &mut cache,
-            s - r,
-            s + r,
-            &lo_path,
-            &hi_path,
+            (s - r, &lo_spans),
+            (s + r, &hi_spans),
             &mut best,
         );
         if best.start != s - r && best.start != s + r {

@@ -81,13 +81,24 @@ impl Path {
     }
 }
 
-/// The region between two paths of the same grid: in each row, from the leftmost to the
-/// rightmost column either path uses.
-pub(crate) fn region_between(left: &Path, right: &Path, rows: usize) -> Region {
-    let (l, r) = (left.spans(rows), right.spans(rows));
-    Region {
-        lo: l.lo.iter().zip(&r.lo).map(|(a, b)| *a.min(b)).collect(),
-        hi: l.hi.iter().zip(&r.hi).map(|(a, b)| *a.max(b)).collect(),
+impl Region {
+    /// The region between two paths of the same grid given by their [`Path::spans`]: in each
+    /// row, from the leftmost to the rightmost column either path uses.
+    pub(crate) fn between(&self, other: &Region) -> Region {
+        Region {
+            lo: self
+                .lo
+                .iter()
+                .zip(&other.lo)
+                .map(|(a, b)| *a.min(b))
+                .collect(),
+            hi: self
+                .hi
+                .iter()
+                .zip(&other.hi)
+                .map(|(a, b)| *a.max(b))
+                .collect(),
+        }
     }
 }
 
@@ -295,22 +306,29 @@ pub(crate) fn least_work_path(
     }
     let mut offsets = Vec::with_capacity(rows + 2);
     let mut total = 0;
+    let mut widest = 0;
     for r in 0..=rows {
         offsets.push(total);
-        total += region.hi[r] + 1 - region.lo[r];
+        let width = region.hi[r] + 1 - region.lo[r];
+        total += width;
+        widest = widest.max(width);
     }
     let mut back = vec![UNREACHED; total];
-    let mut prev: Vec<f64> = Vec::new();
-    let mut cur: Vec<f64> = Vec::new();
+    // Two rows of works; every cell of a row is written before it is read.
+    let mut prev_row = vec![f64::INFINITY; widest];
+    let mut cur_row = vec![f64::INFINITY; widest];
     // Vertex of A of the previous row and of this one.
     let (mut a_prev, mut a_here) = (0, row0 % m);
     for r in 0..=rows {
         let (lo, hi) = (region.lo[r], region.hi[r]);
-        // Every cell of the row is written below.
-        cur.resize(hi + 1 - lo, f64::INFINITY);
+        let cur = &mut cur_row[..hi + 1 - lo];
+        let prev = &prev_row[..];
         let row_back = &mut back[offsets[r]..offsets[r] + (hi + 1 - lo)];
-        // B vertex of column `c - 1`, for `c` from `lo` on.
-        let mut b_prev = (lo + n - 1) % n;
+        // B vertex of column `c - 1`, for `c` from `lo` on (columns run over a few laps).
+        let mut b_prev = lo + n - 1;
+        while b_prev >= n {
+            b_prev -= n;
+        }
         // The cell to the left; infinite before the first one, so that no step along B
         // enters column `lo` (`left < best` never holds for an infinite `left`).
         let mut left = f64::INFINITY;
@@ -339,30 +357,16 @@ pub(crate) fn least_work_path(
             // previous row; those before and after have one or none.
             let mid_lo = lo.max(plo + 1);
             let mid_hi = hi.min(phi);
-            // A cell outside the middle: the steps whose cells exist.
-            let cell = |diagonal: &mut RowCache, c: usize, left: f64, b_prev: usize| {
-                let mut best = f64::INFINITY;
-                let mut how = UNREACHED;
-                if c > plo && c - 1 <= phi {
-                    relax(
-                        &mut best,
-                        &mut how,
-                        prev[c - 1 - plo],
-                        FROM_DIAGONAL,
-                        || diagonal.get(costs, c - 1, a_prev, b_prev),
-                    );
-                }
-                if c >= plo && c <= phi {
-                    relax(&mut best, &mut how, prev[c - plo], FROM_ALONG_A, || along_a);
-                }
-                relax(&mut best, &mut how, left, FROM_ALONG_B, || {
-                    costs.step(Step::AlongB, a_here, b_prev)
-                });
-                (best, how)
+            let above = Above {
+                prev: &prev[..phi + 1 - plo],
+                plo,
+                phi,
+                a_prev,
+                along_a,
             };
             let mut c = lo;
             while c <= hi && c < mid_lo {
-                let (best, how) = cell(&mut diagonal, c, left, b_prev);
+                let (best, how) = above.cell(costs, &mut diagonal, c, (a_here, b_prev), left);
                 (cur[c - lo], row_back[c - lo], left) = (best, how, best);
                 b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
                 c += 1;
@@ -394,21 +398,72 @@ pub(crate) fn least_work_path(
                 c = mid_hi + 1;
             }
             while c <= hi {
-                let (best, how) = cell(&mut diagonal, c, left, b_prev);
+                let (best, how) = above.cell(costs, &mut diagonal, c, (a_here, b_prev), left);
                 (cur[c - lo], row_back[c - lo], left) = (best, how, best);
                 b_prev = if b_prev + 1 == n { 0 } else { b_prev + 1 };
                 c += 1;
             }
         }
-        std::mem::swap(&mut prev, &mut cur);
+        std::mem::swap(&mut prev_row, &mut cur_row);
         a_prev = a_here;
         a_here = if a_here + 1 == m { 0 } else { a_here + 1 };
     }
-    let work = prev[end - region.lo[rows]];
+    let work = prev_row[end - region.lo[rows]];
     if !work.is_finite() {
         return None;
     }
     trace_back(&back, &offsets, region, rows, start, end, work)
+}
+
+/// The previous row of the programme as a cell of the next row sees it: its works from column
+/// `plo` to `phi`, its vertex of A and the cost of collapsing that vertex's edge.
+struct Above<'a> {
+    prev: &'a [f64],
+    plo: usize,
+    phi: usize,
+    a_prev: usize,
+    along_a: f64,
+}
+
+impl Above<'_> {
+    /// The work and the entering step of the cell of column `c` (vertex `b_prev` of B before
+    /// it, vertex `a_here` of A) with `left` the work of the cell to its left: the steps whose
+    /// cells exist, in the order diagonal, along A, along B.
+    #[inline(always)]
+    fn cell(
+        &self,
+        costs: &StepCosts,
+        diagonal: &mut RowCache,
+        c: usize,
+        (a_here, b_prev): (usize, usize),
+        left: f64,
+    ) -> (f64, u8) {
+        let (plo, phi) = (self.plo, self.phi);
+        let mut best = f64::INFINITY;
+        let mut how = UNREACHED;
+        if c > plo && c - 1 <= phi {
+            relax(
+                &mut best,
+                &mut how,
+                self.prev[c - 1 - plo],
+                FROM_DIAGONAL,
+                || diagonal.get(costs, c - 1, self.a_prev, b_prev),
+            );
+        }
+        if c >= plo && c <= phi {
+            relax(
+                &mut best,
+                &mut how,
+                self.prev[c - plo],
+                FROM_ALONG_A,
+                || self.along_a,
+            );
+        }
+        relax(&mut best, &mut how, left, FROM_ALONG_B, || {
+            costs.step(Step::AlongB, a_here, b_prev)
+        });
+        (best, how)
+    }
 }
 
 /// One relaxation of the programme: a step from a cell of work `from` that costs `cost()`,
