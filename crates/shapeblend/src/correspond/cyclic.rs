@@ -29,7 +29,7 @@
 use kurbo::Point;
 
 use super::costs::StepCosts;
-use super::least_work::{least_work_path, region_between, DiagonalCache, Path, Region};
+use super::least_work::{least_work_path, DiagonalCache, Path, Region};
 use super::ring::{arc_to_position, cumulative_arc};
 
 /// How the starting pair of two closed rings is searched.
@@ -56,19 +56,25 @@ pub(crate) fn exhaustive(costs: &StepCosts) -> Option<Path> {
     let first = least_work_path(costs, &mut cache, 0, m, 0, n, &Region::full(m, 0, n))?;
     let last = first.shifted(n);
     let mut best = first.clone();
-    bisect_starts(costs, &mut cache, 0, n, &first, &last, &mut best);
+    let (first_spans, last_spans) = (first.spans(m), last.spans(m));
+    bisect_starts(
+        costs,
+        &mut cache,
+        (0, &first_spans),
+        (n, &last_spans),
+        &mut best,
+    );
     Some(best)
 }
 
 /// Maes' recursion: the best path of every start strictly between `lo` and `hi`, whose paths
-/// `lo_path` and `hi_path` bound the strip.
+/// bound the strip; `lo_spans` and `hi_spans` are their [`Path::spans`] (each path's computed
+/// once).
 fn bisect_starts(
     costs: &StepCosts,
     cache: &mut DiagonalCache,
-    lo: usize,
-    hi: usize,
-    lo_path: &Path,
-    hi_path: &Path,
+    (lo, lo_spans): (usize, &Region),
+    (hi, hi_spans): (usize, &Region),
     best: &mut Path,
 ) {
     if hi - lo < 2 {
@@ -76,13 +82,15 @@ fn bisect_starts(
     }
     let (m, n) = (costs.m(), costs.n());
     let mid = lo + (hi - lo) / 2;
-    let strip = region_between(lo_path, hi_path, m);
+    let strip = lo_spans.between(hi_spans);
     if let Some(path) = least_work_path(costs, cache, 0, m, mid, mid + n, &strip) {
+        drop(strip);
+        let spans = path.spans(m);
         if path.work < best.work {
-            *best = path.clone();
+            *best = path;
         }
-        bisect_starts(costs, cache, lo, mid, lo_path, &path, best);
-        bisect_starts(costs, cache, mid, hi, &path, hi_path, best);
+        bisect_starts(costs, cache, (lo, lo_spans), (mid, &spans), best);
+        bisect_starts(costs, cache, (mid, &spans), (hi, hi_spans), best);
     }
 }
 
@@ -156,14 +164,15 @@ const COARSE_ABOVE: usize = 1500;
 const COARSE_SIZE: usize = 500;
 
 /// Coarse to fine: the fast search on every `k`-th vertex of both rings, then the least-work
-/// path of the full rings in a band of half-width `w` around the coarse path mapped back.
+/// path of the full rings in a band of half-width `w` around the coarse path mapped back, with
+/// the diagonal costs it computed (row 0 is vertex 0 of A).
 fn coarse_guess(
     costs: &StepCosts,
     a: &[Point],
     b: &[Point],
     guesses: &[super::guess::Alignment],
     w: usize,
-) -> Option<Path> {
+) -> Option<(Path, DiagonalCache)> {
     let (m, n) = (a.len(), b.len());
     let (ka, kb) = (m.div_ceil(COARSE_SIZE), n.div_ceil(COARSE_SIZE));
     let sub_a: Vec<Point> = a.iter().step_by(ka).copied().collect();
@@ -192,15 +201,9 @@ fn coarse_guess(
         c += dc;
     }
     let band = Region { lo, hi }.normalized(w);
-    least_work_path(
-        costs,
-        &mut DiagonalCache::None,
-        0,
-        m,
-        start,
-        start + n,
-        &band,
-    )
+    let mut cache = DiagonalCache::band(band.clone());
+    let path = least_work_path(costs, &mut cache, 0, m, start, start + n, &band)?;
+    Some((path, cache))
 }
 
 /// The fast start search (see the module docs).
@@ -215,14 +218,21 @@ pub(crate) fn fast(
     if (m * n) as f64 * ((n as f64).log2() + 1.0) <= EXACT_BELOW || 2 * w >= n {
         return exhaustive(costs);
     }
+    // The diagonal costs the first paths computed, in bands (memory O((m + n)·band)).
+    let mut first_costs: Vec<DiagonalCache> = Vec::new();
     let (mut best, candidates) = if m.max(n) > COARSE_ABOVE {
-        (coarse_guess(costs, a, b, guesses, w), &[][..])
+        let coarse = coarse_guess(costs, a, b, guesses, w).map(|(path, cache)| {
+            first_costs.push(cache);
+            path
+        });
+        (coarse, &[][..])
     } else {
         (None, guesses)
     };
-    // Small grids remember every diagonal cost from the start (at most 2 MB); larger ones only
-    // those of the band around the first path (memory O((m + n)·band)).
-    let mut cache = if m * n <= DENSE_IN_FAST_CELLS {
+    // Small grids remember every diagonal cost from the start (at most 2 MB); larger ones
+    // those of each guess's band, then those of the band around the first path.
+    let dense = m * n <= DENSE_IN_FAST_CELLS;
+    let mut cache = if dense {
         DiagonalCache::dense(costs)
     } else {
         DiagonalCache::None
@@ -232,7 +242,15 @@ pub(crate) fn fast(
         // Start columns live in [n, 2n) so that windows reaching left stay non-negative.
         let start = (arc_to_position(&cum_b, guess.shift * cum_b[n]).round() as usize) % n + n;
         let band = arc_band(a, b, 0, m, start, n, w / 2);
-        if let Some(path) = least_work_path(costs, &mut cache, 0, m, start, start + n, &band) {
+        let path = if dense {
+            least_work_path(costs, &mut cache, 0, m, start, start + n, &band)
+        } else {
+            let mut own = DiagonalCache::band(band.clone());
+            let path = least_work_path(costs, &mut own, 0, m, start, start + n, &band);
+            first_costs.push(own);
+            path
+        };
+        if let Some(path) = path {
             if best.as_ref().is_none_or(|b| path.work < b.work) {
                 best = Some(path);
             }
@@ -240,9 +258,14 @@ pub(crate) fn fast(
     }
     let mut best = best?;
     let r = w / 2;
-    // Every later programme stays near this path: remember its diagonal costs.
-    if matches!(cache, DiagonalCache::None) {
+    // Every later programme stays near this path: remember its diagonal costs, starting with
+    // those the first paths computed.
+    if !dense {
         cache = DiagonalCache::band(best.spans(m).normalized(w + r));
+        for first in &first_costs {
+            cache.absorb(first);
+        }
+        drop(first_costs);
     }
     // Every start within ±r of the best one, exactly within the band; move while on the edge.
     for _ in 0..4 {
@@ -259,13 +282,12 @@ pub(crate) fn fast(
                 best = p.clone();
             }
         }
+        let (lo_spans, hi_spans) = (lo_path.spans(m), hi_path.spans(m));
         bisect_starts(
             costs,
             &mut cache,
-            s - r,
-            s + r,
-            &lo_path,
-            &hi_path,
+            (s - r, &lo_spans),
+            (s + r, &hi_spans),
             &mut best,
         );
         if best.start != s - r && best.start != s + r {
