@@ -166,6 +166,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         method: crate::options::MethodArg::Intrinsic,
         closure: crate::options::ClosureArg::Auto,
         bend_weight: None,
+        rotation_window: None,
         keep_area: false,
         distances: Vec::new(),
         anchor: None,

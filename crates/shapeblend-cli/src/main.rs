@@ -36,7 +36,7 @@ enum Command {
     /// Blend built-in keys and write example outputs into a folder.
     Demo(demo::DemoCmd),
     /// Measure every method on two keys: area, lengths, self-intersections, angles.
-    Report(report::ReportCmd),
+    Report(Box<report::ReportCmd>),
     /// Time one frame of each method against the linear floor.
     Bench(bench::BenchCmd),
 }

@@ -75,6 +75,12 @@ pub struct BlendArgs {
     /// DEFAULT_BEND_WEIGHT].
     #[arg(long = "bend-weight")]
     pub bend_weight: Option<f64>,
+    /// Window of the rotation field, either side of each edge, in mean perimeters: the part
+    /// of an edge's turn that its neighbourhood does not share is blended like a straight
+    /// path (two drawings whose corners do not match); 0 interpolates every edge's direction
+    /// (the paper's eq. 3-4) [default: 0.06].
+    #[arg(long = "rotation-window")]
+    pub rotation_window: Option<f64>,
     /// Keep each in-between's area at the interpolated area of the keys (uses the wire).
     #[arg(long = "keep-area")]
     pub keep_area: bool,
@@ -241,6 +247,9 @@ impl BlendArgs {
             bend_weight: self
                 .bend_weight
                 .unwrap_or(shapeblend::closure::DEFAULT_BEND_WEIGHT),
+            rotation_window: self
+                .rotation_window
+                .unwrap_or(shapeblend::rotation_field::DEFAULT_ROTATION_WINDOW),
             keep_area: self.keep_area,
             distances: self
                 .distances
@@ -447,6 +456,7 @@ mod tests {
             method: MethodArg::Intrinsic,
             closure: ClosureArg::Auto,
             bend_weight: None,
+            rotation_window: None,
             keep_area: false,
             distances: ["0,5", "1:2,3", "4,6"]
                 .iter()

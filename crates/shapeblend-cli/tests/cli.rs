@@ -70,7 +70,7 @@ fn every_placement_flag_is_accepted() {
     write(d.path(), "a.json", "[[0,0],[3,0],[3,1],[0,1.5]]");
     write(d.path(), "b.json", "[[0,0],[2,-2],[3,-1],[1,1]]");
     for anchor in ["vertex:2", "centroid", "mean"] {
-        for line in ["edge:1", "vertices:0,2", "principal", "mean"] {
+        for line in ["edge:1", "vertices:0,2", "principal", "mean", "fit"] {
             let o = run(
                 d.path(),
                 &[
@@ -310,6 +310,13 @@ fn bad_usage_exits_2() {
         2,
         "not both",
     );
+    for w in [
+        "--rotation-window=0.7",
+        "--rotation-window=-0.1",
+        "--rotation-window=nan",
+    ] {
+        assert_fails(p, &["blend", "a.json", "a.json", w], 2, "rotation window");
+    }
     let o = run(p, &["blend", "a.json", "a.json", "--anchor", "elbow"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(o.stdout.is_empty());

@@ -35,6 +35,7 @@ use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
 use crate::placement::{Anchor, AnchorPath, AngleLine, Placement, RigidPart, WalkStats};
 use crate::ring::Ring;
+use crate::rotation_field::{corrected, shape_turns, DEFAULT_ROTATION_WINDOW};
 
 /// How vertices travel between the keys.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -87,6 +88,12 @@ pub struct BlendOptions {
     /// The principal axis is undefined when `(λ_max − λ_min)/(λ_max + λ_min)` of the area
     /// second moment is at most this.
     pub axis_tolerance: f64,
+    /// Window of the rotation field on either side of each edge, in mean perimeters (default
+    /// [`DEFAULT_ROTATION_WINDOW`]): the part of an edge's change of direction that its
+    /// neighbourhood does not share is blended as straight lines blend it, not as a rotation
+    /// (see [`crate::rotation_field`]). 0 interpolates every direction (the paper's eq. 3–4).
+    /// Must be in [0, 0.5].
+    pub rotation_window: f64,
 }
 
 impl Default for BlendOptions {
@@ -103,6 +110,7 @@ impl Default for BlendOptions {
             angle_line: AngleLine::Auto,
             turns: 0,
             axis_tolerance: AXIS_TOLERANCE,
+            rotation_window: DEFAULT_ROTATION_WINDOW,
         }
     }
 }
@@ -206,6 +214,9 @@ pub struct Blend {
     placement: Option<Placement>,
     branch_moves: usize,
     mean_rotation: f64,
+    /// The rotation field's shape turns `δ_i` ([`crate::rotation_field`]); `None` when every
+    /// edge rotates with the field (the paper's interpolation).
+    shape_turn: Option<Vec<f64>>,
 }
 
 impl Blend {
@@ -273,6 +284,20 @@ impl Blend {
         let mean_rotation = rho + shift;
         let la = fa.lengths().to_vec();
         let lb = fb.lengths().to_vec();
+        if !(0.0..=0.5).contains(&options.rotation_window) {
+            return Err(Error::InvalidOption(format!(
+                "rotation window {} is outside [0, 0.5]",
+                options.rotation_window
+            )));
+        }
+        let shape_turn = match options.method {
+            Method::Intrinsic => {
+                let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+                let weights: Vec<f64> = la.iter().zip(&lb).map(|(a, b)| 0.5 * (a + b)).collect();
+                shape_turns(&rotation, &weights, options.rotation_window)
+            }
+            Method::Linear => None,
+        };
         let tweak = EdgeTweak::new(&la, &lb);
         if options.bend_weight.is_nan() || options.bend_weight <= 0.0 {
             return Err(Error::InvalidOption(format!(
@@ -322,7 +347,16 @@ impl Blend {
             && options.method == Method::Intrinsic
             && area.is_none()
             && distances.is_empty())
-        .then(|| auto_probe(&tweak, &la, &lb, &da, &db, options.auto_threshold));
+        .then(|| {
+            let targets = Targets {
+                la: &la,
+                lb: &lb,
+                da: &da,
+                db: &db,
+                shape_turn: shape_turn.as_deref(),
+            };
+            auto_probe(&tweak, &targets, options.auto_threshold)
+        });
         let placement = match options.method {
             Method::Intrinsic => Some(Placement::new(
                 a,
@@ -356,9 +390,12 @@ impl Blend {
             placement,
             branch_moves,
             mean_rotation,
+            shape_turn,
         };
         if let (Some(placement), Method::Intrinsic) = (&blend.placement, blend.method) {
-            if blend.effective_closure() == Closure::EdgeTweak {
+            // The lane kernel interpolates eq. 3–5 only; with shape turns the plain path
+            // computes every frame.
+            if blend.effective_closure() == Closure::EdgeTweak && blend.shape_turn.is_none() {
                 blend.lanes = LaneTweak::new(
                     &blend.la,
                     &blend.lb,
@@ -455,23 +492,31 @@ impl Blend {
         self.placement.as_ref().map(Placement::anchor_path)
     }
 
-    /// Interpolated lengths `L̄_i` (eq. 5).
+    /// Interpolated lengths `L̄_i` (eq. 5, with the rotation field's shape turns).
     pub fn interpolated_lengths(&self, t: f64) -> Vec<f64> {
-        self.la
-            .iter()
-            .zip(&self.lb)
-            .map(|(a, b)| a + t * (b - a))
+        let targets = self.targets();
+        (0..self.len()).map(|i| targets.length(i, t)).collect()
+    }
+
+    /// Interpolated directions `α_i` (eq. 3, 4 and 8, with the rotation field's shape
+    /// turns), in the interpolating frame.
+    pub fn interpolated_directions(&self, t: f64) -> Vec<f64> {
+        let spin = self.placement.as_ref().map_or(0.0, |p| p.frame_spin(t));
+        let targets = self.targets();
+        (0..self.len())
+            .map(|i| targets.direction(i, t) + spin)
             .collect()
     }
 
-    /// Interpolated directions `α_i` (eq. 3, 4 and 8), in the interpolating frame.
-    pub fn interpolated_directions(&self, t: f64) -> Vec<f64> {
-        let spin = self.placement.as_ref().map_or(0.0, |p| p.frame_spin(t));
-        self.da
-            .iter()
-            .zip(&self.db)
-            .map(|(a, b)| a + t * (b - a) + spin)
-            .collect()
+    /// The keys' intrinsic variables and the shape turns, for the targets of a frame.
+    fn targets(&self) -> Targets<'_> {
+        Targets {
+            la: &self.la,
+            lb: &self.lb,
+            da: &self.da,
+            db: &self.db,
+            shape_turn: self.shape_turn.as_deref(),
+        }
     }
 
     /// The in-between at `t` (`t` = 0 and 1 give the keys; other values extrapolate).
@@ -683,6 +728,14 @@ impl Blend {
         let dirs = &mut scratch.dirs;
         // Every entry is overwritten below.
         dirs.resize(n, Vec2::ZERO);
+        if self.shape_turn.is_some() {
+            let targets = self.targets();
+            for (i, d) in dirs.iter_mut().enumerate() {
+                let (s, c) = (targets.direction(i, t) + spin).sin_cos();
+                *d = Vec2::new(c, s);
+            }
+            return;
+        }
         let (da, db, dirs) = (&self.da[..n], &self.db[..n], &mut dirs[..n]);
         let mut far = false;
         for i in 0..n {
@@ -725,9 +778,14 @@ impl Blend {
         let n = self.len();
         // Eq. 5.
         scratch.lbar.clear();
-        scratch
-            .lbar
-            .extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
+        if self.shape_turn.is_some() {
+            let targets = self.targets();
+            scratch.lbar.extend((0..n).map(|i| targets.length(i, t)));
+        } else {
+            scratch
+                .lbar
+                .extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
+        }
         if self.effective_closure() == Closure::EdgeTweak {
             return self.tweak_and_walk(t, scratch, points);
         }
@@ -977,25 +1035,51 @@ fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Optio
 }
 
 /// Auto's decision for a blend: the largest excess of the edge tweak over the probe times.
-fn auto_probe(
-    tweak: &EdgeTweak,
-    la: &[f64],
-    lb: &[f64],
-    da: &[f64],
-    db: &[f64],
-    threshold: f64,
-) -> (AutoChoice, f64) {
+/// The targets of a frame: the keys' lengths and directions in the interpolating frame and
+/// the rotation field's shape turns (eq. 3–5 where there are none; see
+/// [`crate::rotation_field`]).
+struct Targets<'a> {
+    la: &'a [f64],
+    lb: &'a [f64],
+    da: &'a [f64],
+    db: &'a [f64],
+    shape_turn: Option<&'a [f64]>,
+}
+
+impl Targets<'_> {
+    /// `L̄_i(t)`.
+    fn length(&self, i: usize, t: f64) -> f64 {
+        let (a, b) = (self.la[i], self.lb[i]);
+        match self.shape_turn.map(|d| d[i]) {
+            Some(delta) if delta != 0.0 => corrected(a, b, delta, t).0,
+            _ => a + t * (b - a),
+        }
+    }
+
+    /// `α_i(t)`, without the frame spin.
+    fn direction(&self, i: usize, t: f64) -> f64 {
+        let (a, b) = (self.da[i], self.db[i]);
+        match self.shape_turn.map(|d| d[i]) {
+            // α_Ai + t·ρ̄_i + arg((1 − t)·L_Ai + t·L_Bi·e^{iδ_i}), ρ̄_i = ρ_i − δ_i.
+            Some(delta) if delta != 0.0 => {
+                a + t * (b - a - delta) + corrected(self.la[i], self.lb[i], delta, t).1
+            }
+            _ => a + t * (b - a),
+        }
+    }
+}
+
+fn auto_probe(tweak: &EdgeTweak, targets: &Targets<'_>, threshold: f64) -> (AutoChoice, f64) {
+    let (la, lb) = (targets.la, targets.lb);
     let n = la.len();
     let mut worst = 0.0_f64;
     let mut lengths = vec![0.0; n];
     for &t in &auto::AUTO_PROBES {
-        let lbar: Vec<f64> = la.iter().zip(lb).map(|(a, b)| a + t * (b - a)).collect();
+        let lbar: Vec<f64> = (0..n).map(|i| targets.length(i, t)).collect();
         // A rotation of all directions does not change the tweak, so the frame spin is
         // left out.
-        let dirs: Vec<Vec2> = da
-            .iter()
-            .zip(db)
-            .map(|(a, b)| Vec2::from_angle(a + t * (b - a)))
+        let dirs: Vec<Vec2> = (0..n)
+            .map(|i| Vec2::from_angle(targets.direction(i, t)))
             .collect();
         match tweak.close(&lbar, &dirs, &mut lengths) {
             Some(report) if report.non_positive == 0 => {
@@ -1082,6 +1166,9 @@ impl<'a> Sequence<'a> {
             .map(|lanes| lanes.steps(1.0 / (count - 1) as f64));
         let step = match (&blend.placement, blend.method) {
             _ if blend.lanes.is_some() => Vec::new(),
+            // Directions that are not linear in t (shape turns) cannot be stepped by a
+            // rotation: every frame is computed exactly.
+            _ if blend.shape_turn.is_some() => Vec::new(),
             (Some(placement), Method::Intrinsic) if count > 2 => {
                 let dt = 1.0 / (count - 1) as f64;
                 let spin = placement.spin_rate();
@@ -1261,6 +1348,8 @@ mod tests {
     fn edge_tweak_arm() -> Blend {
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            // The paper's interpolation: the lane kernel's domain.
+            rotation_window: 0.0,
             anchor: Anchor::Centroid,
             angle_line: AngleLine::MeanRotation,
             ..BlendOptions::default()
@@ -1301,6 +1390,8 @@ mod tests {
             BlendOptions {
                 anchor: Anchor::Vertex(0),
                 closure: Closure::EdgeTweak,
+                // The paper's interpolation: the lane kernel's domain.
+                rotation_window: 0.0,
                 ..BlendOptions::default()
             },
             BlendOptions {
@@ -1309,6 +1400,8 @@ mod tests {
             },
             BlendOptions {
                 closure: Closure::EdgeTweak,
+                // The paper's interpolation: the lane kernel's domain.
+                rotation_window: 0.0,
                 ..BlendOptions::default()
             },
             BlendOptions {
@@ -1383,6 +1476,8 @@ mod tests {
             (
                 BlendOptions {
                     closure: Closure::EdgeTweak,
+                    // The paper's interpolation: the lane kernel's domain.
+                    rotation_window: 0.0,
                     turns: 1,
                     ..BlendOptions::default()
                 },
@@ -1546,6 +1641,8 @@ mod tests {
         // lengths.
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            // The paper's interpolation: the lane kernel's domain.
+            rotation_window: 0.0,
             ..BlendOptions::default()
         };
         let blend = arm_blend(&options, 3);
@@ -1622,6 +1719,8 @@ mod tests {
                 for &(anchor, angle_line) in &placements {
                     let options = BlendOptions {
                         closure: Closure::EdgeTweak,
+                        // The paper's interpolation: the lane kernel's domain.
+                        rotation_window: 0.0,
                         anchor,
                         angle_line,
                         ..BlendOptions::default()
@@ -1679,6 +1778,8 @@ mod tests {
         let (a, b) = (star(61, 0.3, 0.0, 1.0), star(61, 0.45, 2.0, 0.5));
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            // The paper's interpolation: the lane kernel's domain.
+            rotation_window: 0.0,
             ..BlendOptions::default()
         };
         Blend::new(&a, &b, &options).unwrap()
@@ -1699,6 +1800,8 @@ mod tests {
         for (anchor, angle_line, turns) in placements {
             let options = BlendOptions {
                 closure: Closure::EdgeTweak,
+                // The paper's interpolation: the lane kernel's domain.
+                rotation_window: 0.0,
                 anchor,
                 angle_line,
                 turns,
@@ -1790,6 +1893,8 @@ mod tests {
         let (a, b) = (star(20, 0.3, 0.0, 1.0), star(20, 0.2, 1.3, 1.0));
         let options = BlendOptions {
             closure: Closure::EdgeTweak,
+            // The paper's interpolation: the lane kernel's domain.
+            rotation_window: 0.0,
             anchor: Anchor::Centroid,
             angle_line: AngleLine::MeanRotation,
             turns: 1,

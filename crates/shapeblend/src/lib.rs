@@ -21,6 +21,9 @@
 //! * [`Blend`]: the blend of two compatible rings (same vertex count, vertex `i` travels to
 //!   vertex `i`), by the intrinsic method or by linear paths ([`Method`]); [`OpenBlend`] for
 //!   open polylines (no closure needed); [`ShapeBlend`] for several contours;
+//! * [`rotation_field`]: which part of each edge's change of direction is the rotation of
+//!   its part (interpolated as the paper does) and which is shape change between two
+//!   drawings (blended like straight paths);
 //! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
 //! * [`articulated`]: limbs of rigid segments whose true in-betweens are known, and the
 //!   benchmark built from them ([`articulated::benchmark_cases`]).
@@ -74,6 +77,7 @@ pub mod metrics;
 mod open;
 pub mod placement;
 pub mod ring;
+pub mod rotation_field;
 mod shape;
 mod trig;
 

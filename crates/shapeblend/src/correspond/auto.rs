@@ -41,8 +41,11 @@ pub fn blend_closure_score(a: &[Point], b: &[Point]) -> f64 {
     let (Ok(ra), Ok(rb)) = (Ring::new(a.to_vec()), Ring::new(b.to_vec())) else {
         return f64::INFINITY;
     };
+    // The closure gap of the paper's interpolation (eq. 3–5) is the signal: the rotation
+    // field would blend a wrong matching's jumps of direction as shape and hide them.
     let opts = BlendOptions {
         closure: Closure::EdgeTweak,
+        rotation_window: 0.0,
         ..BlendOptions::default()
     };
     let Ok(blend) = Blend::new(&ra, &rb, &opts) else {
