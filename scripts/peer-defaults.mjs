@@ -259,7 +259,7 @@ const METHODS = [
   [`MorphSVG ${gsapVersion}`, (A, B, ts) => morphFrames(A, B, ts, null)],
   ["MorphSVG rotational", (A, B, ts) => morphFrames(A, B, ts, "rotational")],
 ];
-const HAND = ["--correspond", "index", "--anchor", "vertex:0", "--angle-line", "edge:0"];
+const HAND = ["--correspond", "index", "--anchor", "vertex:0", "--angle-line", "edge:0", "--rotation-window", "0"];
 const lines = [];
 const say = (s = "") => lines.push(s);
 // FAMILIES=1,3 runs only those tables (all by default).

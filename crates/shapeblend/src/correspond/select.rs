@@ -10,9 +10,10 @@
 //! 2. Otherwise three **candidates** are built — the turning-angle programme (`turning.rs`),
 //!    least work (the rest of this module) and uniform arc length with the best offset
 //!    (`arc_length.rs`) — and each is judged by its **intrinsic in-betweens** at
-//!    `t = ¼, ½, ¾` ([`InBetweenQuality`], edge tweak with the default rotation field — the
-//!    in-betweens a user gets — placed at the area centroid by the mean edge rotation, so
-//!    the judgement depends on the matching only):
+//!    `t = ¼, ½, ¾` ([`InBetweenQuality`], edge tweak on the paper's interpolation, eq. 3–5,
+//!    without the rotation field, which would blend a wrong matching's jumps of direction as
+//!    shape and hide them; placed at the area centroid by the mean edge rotation, so the
+//!    judgement depends on the matching only):
 //!    * the **closure gap** `G`: the largest `|Σ L̄_i·(cos α_i, sin α_i)|` over the mean
 //!      perimeter — a right matching of two poses interpolates lengths and angles into
 //!      polygons that nearly close by themselves, a wrong one does not;
@@ -174,6 +175,7 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
         closure: Closure::EdgeTweak,
         anchor: Anchor::Centroid,
         angle_line: AngleLine::MeanRotation,
+        rotation_window: 0.0,
         ..BlendOptions::default()
     };
     let blend = Blend::new(&ra, &rb, &opts).ok()?;
