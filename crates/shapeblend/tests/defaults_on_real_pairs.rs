@@ -1,0 +1,147 @@
+//! The defaults on real drawings (issue 14): the default correspondence
+//! ([`Strategy::Auto`](shapeblend::correspond::Strategy)) sends head, hands and feet of one
+//! pose of the Kimia figure near their partners, and the default blend of real pairs stays
+//! within the guards (area within [0.7, 1.4]× the interpolated area, no tumble).
+
+mod common;
+
+use common::rings::{data_path, silhouette};
+use kurbo::Point;
+use shapeblend::correspond::{
+    correspond, CorrespondOptions, Correspondence, FrameGuard, KeyGuards, Origin,
+};
+use shapeblend::{Blend, BlendOptions, Ring};
+
+/// Arc length from vertex 0 to each vertex of `ring`, and the perimeter.
+fn arcs(ring: &[Point]) -> (Vec<f64>, f64) {
+    let mut cum = vec![0.0];
+    for i in 0..ring.len() {
+        let d = (ring[(i + 1) % ring.len()] - ring[i]).hypot();
+        cum.push(cum[i] + d);
+    }
+    let per = cum[ring.len()];
+    (cum, per)
+}
+
+/// Where a matched point lies along its input ring (arc length from vertex 0).
+fn arc_of(origin: &Origin, ring: &[Point], cum: &[f64]) -> f64 {
+    match *origin {
+        Origin::Vertex(k) => cum[k],
+        Origin::OnEdge { from, to, t } => {
+            let len = (ring[to] - ring[from]).hypot();
+            // The segment runs from `from` to `to` along the ring in one direction or the
+            // other (a reversed key): measure from `from` either way.
+            if to == (from + 1) % ring.len() {
+                cum[from] + t * len
+            } else {
+                cum[from] - t * len
+            }
+        }
+    }
+}
+
+/// The landmarks of `pose` (`figure-01` …) from the committed JSON.
+fn landmarks(pose: &str) -> Vec<(String, usize)> {
+    let text = std::fs::read_to_string(data_path("kimia-landmarks.json")).expect("landmarks");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("landmarks JSON");
+    let p = &json["poses"][pose];
+    ["head", "left_hand", "right_hand", "left_foot", "right_foot"]
+        .iter()
+        .map(|k| (k.to_string(), p[*k].as_u64().expect("an index") as usize))
+        .collect()
+}
+
+/// For each landmark of A: the distance along B's outline, over B's perimeter, from where the
+/// correspondence sends it to B's own landmark, and to the nearest *other* landmark of B.
+fn landmark_errors(a_name: &str, b_name: &str) -> Vec<(String, f64, f64)> {
+    let (a, b) = (
+        silhouette(&format!("{a_name}.json")),
+        silhouette(&format!("{b_name}.json")),
+    );
+    let c: Correspondence = correspond(&a, &b, &CorrespondOptions::default()).unwrap();
+    let (cum_b, per_b) = arcs(&b);
+    let along = |x: f64, y: f64| {
+        let d = (x - y).rem_euclid(per_b);
+        d.min(per_b - d) / per_b
+    };
+    let of_b = landmarks(b_name);
+    landmarks(a_name)
+        .into_iter()
+        .map(|(name, va)| {
+            let k = c
+                .origin_a
+                .iter()
+                .position(|o| *o == Origin::Vertex(va))
+                .expect("every vertex of A is kept");
+            let at = arc_of(&c.origin_b[k], &b, &cum_b);
+            let mut own = f64::INFINITY;
+            let mut other = f64::INFINITY;
+            for (n, vb) in &of_b {
+                let d = along(at, cum_b[*vb]);
+                if *n == name {
+                    own = d;
+                } else {
+                    other = other.min(d);
+                }
+            }
+            (name, own, other)
+        })
+        .collect()
+}
+
+#[test]
+fn head_hands_and_feet_land_near_their_partners() {
+    // The committed poses 1, 2, 3 and 5 (the benchmark measures 14 pairs of all 11 poses:
+    // mean 1.0 %, largest 2.5 % of the perimeter; flubber 2.0 / 4.3 %). Every landmark lands
+    // nearer its own partner than any other landmark of the second key (no line joins a hand
+    // to a foot), and the mean is small.
+    let mut sum = 0.0;
+    let mut count = 0;
+    for (a, b) in [
+        ("figure-01", "figure-02"),
+        ("figure-02", "figure-03"),
+        ("figure-01", "figure-03"),
+        ("figure-03", "figure-05"),
+        ("figure-05", "figure-01"),
+    ] {
+        for (name, own, other) in landmark_errors(a, b) {
+            assert!(
+                own < other,
+                "{a} → {b}: {name} lands {:.1} % from its partner, {:.1} % from another landmark",
+                100.0 * own,
+                100.0 * other
+            );
+            sum += own;
+            count += 1;
+        }
+    }
+    let mean = sum / count as f64;
+    assert!(mean <= 0.025, "mean {:.2} %", 100.0 * mean);
+}
+
+#[test]
+fn default_blends_of_real_pairs_keep_the_guards() {
+    for (a, b) in [
+        ("figure-01.json", "figure-03.json"),
+        ("figure-02.json", "figure-05.json"),
+        ("horse-01.json", "horse-02.json"),
+        ("horse-03.json", "horse-04.json"),
+    ] {
+        let (ra, rb) = (silhouette(a), silhouette(b));
+        let c = correspond(&ra, &rb, &CorrespondOptions::default()).unwrap();
+        let (ka, kb) = (
+            Ring::new(c.a.clone()).unwrap(),
+            Ring::new(c.b.clone()).unwrap(),
+        );
+        let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+        let guards = KeyGuards::new(&c.a, &c.b);
+        for t in [0.25, 0.5, 0.75] {
+            let frame = blend.at(t).unwrap();
+            let g: FrameGuard = guards.check(&frame.points, t);
+            assert!(
+                !g.area_tripped() && g.turn_excess == 0.0,
+                "{a} → {b} at t = {t}: {g:?}"
+            );
+        }
+    }
+}
