@@ -23,7 +23,7 @@ pub struct BlendCmd {
     /// Number of evenly spaced frames, t = k/(N−1) [default: 11 when no --t is given].
     #[arg(long)]
     pub frames: Option<usize>,
-    /// Allow --t outside [0, 1] (within [−MAX_EXTRAPOLATION, 1 + MAX_EXTRAPOLATION]).
+    /// Allow --t outside [0, 1] (within [−100, 101]).
     #[arg(long)]
     pub extrapolate: bool,
     #[command(flatten)]

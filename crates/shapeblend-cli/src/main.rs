@@ -64,3 +64,58 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// The long help of every subcommand.
+    fn helps() -> Vec<(String, String)> {
+        let mut cli = super::Cli::command();
+        cli.build();
+        cli.get_subcommands_mut()
+            .map(|c| (c.get_name().to_string(), c.render_long_help().to_string()))
+            .collect()
+    }
+
+    #[test]
+    fn help_shows_values_not_constant_names() {
+        for (name, help) in helps() {
+            // Value placeholders (`<BEND_WEIGHT>`) are clap's, not constants.
+            let mut text = String::new();
+            let mut inside = false;
+            for c in help.chars() {
+                match c {
+                    '<' => inside = true,
+                    '>' => inside = false,
+                    _ if !inside => text.push(c),
+                    _ => {}
+                }
+            }
+            for word in text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')) {
+                let constant = word.len() > 3
+                    && word.contains('_')
+                    && word.chars().all(|c| c.is_ascii_uppercase() || c == '_');
+                assert!(!constant, "{name} --help names the constant {word}");
+            }
+        }
+        // The values it shows are the constants' own.
+        let blend = helps()
+            .into_iter()
+            .find(|(n, _)| n == "blend")
+            .map(|(_, h)| h)
+            .unwrap_or_default();
+        let limit = crate::blend_cmd::MAX_EXTRAPOLATION;
+        assert!(
+            blend.contains(&format!("[−{limit}, {}]", 1.0 + limit)),
+            "{blend}"
+        );
+        let bend = shapeblend::closure::DEFAULT_BEND_WEIGHT;
+        assert!(
+            blend.contains(&format!("stiffer) [default: {bend}]")),
+            "{blend}"
+        );
+        let window = shapeblend::rotation_field::DEFAULT_ROTATION_WINDOW;
+        assert!(blend.contains(&format!("[default: {window}]")), "{blend}");
+    }
+}

@@ -71,8 +71,7 @@ pub struct BlendArgs {
     /// Closure of intrinsic in-betweens.
     #[arg(long, value_enum, default_value = "auto")]
     pub closure: ClosureArg,
-    /// The wire's bending weight (larger: angles stiffer) [default: shapeblend's
-    /// DEFAULT_BEND_WEIGHT].
+    /// The wire's bending weight (larger: angles stiffer) [default: 1].
     #[arg(long = "bend-weight")]
     pub bend_weight: Option<f64>,
     /// Window of the rotation field, either side of each edge, in mean perimeters: the part
