@@ -337,7 +337,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         }
     }
     let frames = blend_frames(&blend, &times, &context)?;
-    report(cmd, &frames, warnings);
+    report(cmd, &pairs, &frames, warnings);
     warnings.extend(guard_warnings(&pairs, &matched.contours, &frames));
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
@@ -495,18 +495,36 @@ fn placement_summary(blend: &shapeblend::Blend) -> String {
     format!("{part}{anchor}")
 }
 
-fn report(cmd: &BlendCmd, frames: &[ShapeFrame], warnings: &mut Vec<String>) {
+fn report(
+    cmd: &BlendCmd,
+    pairs: &[ContourPair],
+    frames: &[ShapeFrame],
+    warnings: &mut Vec<String>,
+) {
     for f in frames {
         for (k, c) in f.contours.iter().enumerate() {
             let d = &c.diagnostics;
             if cmd.verbose {
+                // How far the frame has turned from the first key (least squares, vertex to
+                // vertex), beside the turn the placement step applied to the unplaced frame.
+                let turned = match pairs.get(k) {
+                    Some(ContourPair::Matched(Outline::Closed(ra), _))
+                        if ra.len() == c.points.len() =>
+                    {
+                        format!(
+                            ", turned {:.6} rad from the first key",
+                            shapeblend::ring::procrustes_rotation(ra.points(), &c.points)
+                        )
+                    }
+                    _ => String::new(),
+                };
                 let closure = match d.closure {
                     Some(shapeblend::Closure::Wire) => "wire",
                     Some(_) => "edges",
                     None => "none",
                 };
                 eprintln!(
-                    "t={:.6} contour {k}: closure {closure} ({} iterations{}), gap before {:.3e}, max relative length change {:.3e}, max length change {:.3e}, max angle change {:.3e} rad, rotation {:.6} rad",
+                    "t={:.6} contour {k}: closure {closure} ({} iterations{}), gap before {:.3e}, max relative length change {:.3e}, max length change {:.3e}, max angle change {:.3e} rad{turned}, placement turn {:.6} rad",
                     f.t,
                     d.iterations,
                     if d.wire_failed { ", wire failed" } else { "" },

@@ -427,3 +427,28 @@ fn json_coordinates_round_trip_exactly() {
         );
     }
 }
+
+#[test]
+fn verbose_says_how_far_the_frame_turned() {
+    // The README's library example: a 4 × 1 rectangle stood up by 90°. Halfway it has turned
+    // by 45° from the first key, whatever turn the placement step itself applied.
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", "[[0,0],[4,0],[4,1],[0,1]]");
+    write(d.path(), "b.json", "[[0,0],[0,4],[-1,4],[-1,0]]");
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "--t",
+            "0.5",
+            "--verbose",
+            "-o",
+            "f.json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("turned 0.785398 rad from the first key"), "{e}");
+}
