@@ -535,9 +535,114 @@ fn report(
                     d.rotation
                 );
             }
-            if let Some(w) = d.warning() {
-                warnings.push(format!("t={} contour {k}: {w}", f.t));
+        }
+    }
+    warnings.extend(frame_warnings(frames));
+}
+
+/// The frames' own warnings (folded edges, a wire that did not converge), once per contour
+/// with the frames they concern, not once per frame.
+pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
+    let contours = frames.iter().map(|f| f.contours.len()).max().unwrap_or(0);
+    let mut out = Vec::new();
+    for k in 0..contours {
+        // (t, folded edges, first folded edge) and the t of frames whose wire failed.
+        let mut folds: Vec<(f64, usize, Option<usize>)> = Vec::new();
+        let mut failed: Vec<f64> = Vec::new();
+        for f in frames {
+            let Some(d) = f.contours.get(k).map(|c| &c.diagnostics) else {
+                continue;
+            };
+            if d.non_positive_edges > 0 {
+                folds.push((f.t, d.non_positive_edges, d.first_non_positive_edge));
+            }
+            if d.wire_failed {
+                failed.push(f.t);
             }
         }
+        let span = |ts: &[f64]| {
+            let (lo, hi) = ts
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &t| {
+                    (l.min(t), h.max(t))
+                });
+            if ts.len() == 1 {
+                format!("the frame at t = {lo:.3}")
+            } else {
+                format!(
+                    "{} of {} frames, t = {lo:.3}–{hi:.3},",
+                    ts.len(),
+                    frames.len()
+                )
+            }
+        };
+        if let Some(&(t0, _, first)) = folds.first() {
+            let most = folds.iter().map(|x| x.1).max().unwrap_or(0);
+            let ts: Vec<f64> = folds.iter().map(|x| x.0).collect();
+            let at = first.map_or(String::new(), |e| {
+                format!("; first at edge {e}, t = {t0:.3}")
+            });
+            out.push(format!(
+                "contour {k}: {} {} (up to {most} tweaked edge length(s) not positive{at}); try --closure wire or another --correspond",
+                span(&ts),
+                if ts.len() == 1 { "folds" } else { "fold" }
+            ));
+        }
+        if !failed.is_empty() {
+            out.push(format!(
+                "contour {k}: the wire closure did not converge for {}; the edge tweak was kept there",
+                span(&failed)
+            ));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use shapeblend::{Frame, FrameDiagnostics};
+
+    fn frames(count: usize, fold: impl Fn(usize) -> bool) -> Vec<ShapeFrame> {
+        (0..count)
+            .map(|k| {
+                let t = k as f64 / (count - 1) as f64;
+                let folded = fold(k);
+                ShapeFrame {
+                    t,
+                    contours: vec![Frame {
+                        t,
+                        points: Vec::new(),
+                        diagnostics: FrameDiagnostics {
+                            non_positive_edges: if folded { 1 + k % 3 } else { 0 },
+                            first_non_positive_edge: folded.then_some(7),
+                            wire_failed: k == 5,
+                            ..FrameDiagnostics::default()
+                        },
+                    }],
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn frame_warnings_are_said_once_per_contour_with_their_frames() {
+        // 24 frames, t = k/23: frames 3..=20 fold, frame 5's wire failed.
+        let w = frame_warnings(&frames(24, |k| (3..=20).contains(&k)));
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert_eq!(
+            w[0],
+            "contour 0: 18 of 24 frames, t = 0.130–0.870, fold (up to 3 tweaked edge length(s) not positive; first at edge 7, t = 0.130); try --closure wire or another --correspond"
+        );
+        assert!(
+            w[1].contains("did not converge for the frame at t = 0.217"),
+            "{}",
+            w[1]
+        );
+        // Full-precision parameters are gone.
+        assert!(!w.iter().any(|s| s.contains("0.13043478")), "{w:?}");
+        assert!(frame_warnings(&frames(5, |_| false))
+            .iter()
+            .all(|s| !s.contains("fold")));
     }
 }
