@@ -51,10 +51,13 @@ pub fn write_panels(
     if !name.ends_with('/') && !name.ends_with(std::path::MAIN_SEPARATOR) {
         if let Some(dir) = std::path::Path::new(name).parent() {
             if !dir.as_os_str().is_empty() && !dir.is_dir() {
-                return Err(Failure::input(format!(
-                    "{name}: the folder {} does not exist",
-                    dir.display()
-                )));
+                // Name what stands in the way: a file where a folder is needed, or nothing.
+                let msg = if dir.exists() {
+                    format!("{name}: {} is a file, not a folder", dir.display())
+                } else {
+                    format!("{name}: the folder {} does not exist", dir.display())
+                };
+                return Err(Failure::input(msg));
             }
         }
     }

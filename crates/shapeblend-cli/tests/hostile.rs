@@ -1230,7 +1230,30 @@ fn unknown_output_format() {
     d.refuses(
         &["blend", "a.json", "a.json", "-o", "out.txt"],
         2,
-        "out.txt: unknown format: cannot write \"txt\"; use .svg, .gif, .png, .json, a folder/ or frame-%03d.png",
+        "out.txt: unknown format: cannot write \"txt\"; use .svg, .gif, .png (or .apng), .json, a folder/ or frame-%03d.png",
+    );
+}
+
+#[test]
+fn output_without_extension() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &["blend", "a.json", "a.json", "-o", "out"],
+        2,
+        "out: unknown format: no extension: name the format with .svg, .gif, .png (or .apng), .json, a folder/ or frame-%03d.png",
+    );
+}
+
+#[test]
+fn output_under_a_file() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.file("some.gif", "not a folder");
+    d.refuses(
+        &["blend", "a.json", "a.json", "-o", "some.gif/x.gif"],
+        1,
+        "some.gif/x.gif: some.gif is a file, not a folder",
     );
 }
 

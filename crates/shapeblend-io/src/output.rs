@@ -156,10 +156,14 @@ impl OutputKind {
             "gif" => Ok(OutputKind::Gif),
             "png" | "apng" => Ok(OutputKind::Apng),
             "json" => Ok(OutputKind::Json),
+            "" => Err(IoError::Format {
+                path: name.to_string(),
+                msg: "no extension: name the format with .svg, .gif, .png (or .apng), .json, a folder/ or frame-%03d.png".into(),
+            }),
             other => Err(IoError::Format {
                 path: name.to_string(),
                 msg: format!(
-                    "cannot write \"{other}\"; use .svg, .gif, .png, .json, a folder/ or frame-%03d.png"
+                    "cannot write \"{other}\"; use .svg, .gif, .png (or .apng), .json, a folder/ or frame-%03d.png"
                 ),
             }),
         }
