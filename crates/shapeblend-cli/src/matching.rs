@@ -396,6 +396,32 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         correspond_contours_pinned(&ra, &rb, by, &options, &pins)
             .map_err(|e| pair_failure(&ctx, e, &ca, &cb))?
     };
+    // A contour of the second key that grows from a point belongs to the shape (path) of that
+    // key's contours it was drawn with: draw it in the shape of the first key that those
+    // contours were matched to, so that a hole the second key adds is cut out of the same
+    // fill, under the same fill rule, instead of being filled on its own layer.
+    let mut shape_for_b: Vec<(usize, usize)> = Vec::new();
+    for item in &matches {
+        if let ContourMatch::Matched { a: i, b: j, .. } = item {
+            let sb = b
+                .drawing
+                .styling
+                .shape_of
+                .get(cb[*j].0)
+                .copied()
+                .unwrap_or(0);
+            if !shape_for_b.iter().any(|(s, _)| *s == sb) {
+                shape_for_b.push((sb, style_a(ca[*i].0)));
+            }
+        }
+    }
+    let style_grown = |jb: usize| {
+        let sb = b.drawing.styling.shape_of.get(jb).copied().unwrap_or(0);
+        shape_for_b
+            .iter()
+            .find(|(s, _)| *s == sb)
+            .map_or_else(|| style_b(jb), |(_, sa)| *sa)
+    };
     for item in matches {
         let k = m.pairs.len();
         match item {
@@ -429,7 +455,7 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     to: ring(pair.ring, k, &ctx)?,
                     from: pair.point,
                 });
-                m.styling.shape_of.push(style_b(jb));
+                m.styling.shape_of.push(style_grown(jb));
                 m.contours.push((None, Some(jb)));
             }
             ContourMatch::ShrinksTo { a: i, pair, .. } => {

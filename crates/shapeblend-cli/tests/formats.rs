@@ -271,3 +271,96 @@ fn arm_keeps_its_area_with(work: &str) {
         );
     }
 }
+
+/// A disc, and the same disc with a hole (a ring): the hole is a contour only the second key
+/// has, so it grows from a point.
+fn disc_and_ring(dir: &Path) {
+    let svg = |d: &str| {
+        format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 24 24\"><path d=\"{d}\"/></svg>")
+    };
+    let outer = "M12,2A10,10 0 1,0 12,22A10,10 0 1,0 12,2Z";
+    std::fs::write(dir.join("disc.svg"), svg(outer)).unwrap();
+    let ring = format!("{outer}M12,4A8,8 0 1,1 12,20A8,8 0 1,1 12,4Z");
+    std::fs::write(dir.join("ring.svg"), svg(&ring)).unwrap();
+}
+
+/// The frames of a PNG or animated PNG: width, height, 8-bit samples and channels.
+fn png_frames(path: &Path) -> Vec<(u32, u32, Vec<u8>, usize)> {
+    let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = dec.read_info().unwrap();
+    let mut out = Vec::new();
+    loop {
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let Ok(info) = reader.next_frame(&mut buf) else {
+            break;
+        };
+        let channels = info.color_type.samples();
+        buf.truncate(info.buffer_size());
+        out.push((info.width, info.height, buf, channels));
+        if reader.info().animation_control.is_none() {
+            break;
+        }
+    }
+    out
+}
+
+fn centre(frame: &(u32, u32, Vec<u8>, usize)) -> u8 {
+    let (w, h, px, ch) = frame;
+    px[((h / 2) * w + w / 2) as usize * ch]
+}
+
+#[test]
+fn a_hole_only_the_second_key_has_is_cut_out_at_t_1_in_every_format() {
+    // Before the fix the growing hole was its own filled path (SVG) or layer (rasters), black
+    // on black: the last frame was a disc, not the ring.
+    let d = tempfile::tempdir().unwrap();
+    disc_and_ring(d.path());
+    let blend = |b: &str, out: &str| {
+        run(
+            d.path(),
+            &[
+                "blend", "disc.svg", b, "--frames", "2", "--size", "64", "-o", out,
+            ],
+        );
+    };
+    // PNG frames: the t = 1 frame is pixel for pixel the ring's own (same extent, same code).
+    blend("ring.svg", "ab/");
+    run(
+        d.path(),
+        &[
+            "blend", "ring.svg", "ring.svg", "--frames", "2", "--size", "64", "-o", "bb/",
+        ],
+    );
+    let last = png_frames(&d.path().join("ab/frame-001.png"));
+    let own = png_frames(&d.path().join("bb/frame-000.png"));
+    assert!(last[0] == own[0], "the t = 1 frame is not the ring");
+    assert!(centre(&last[0]) > 200, "the hole is filled");
+    let first = png_frames(&d.path().join("ab/frame-000.png"));
+    assert!(centre(&first[0]) < 50, "t = 0 is the disc");
+    // Animated PNG: the last frame shows the hole.
+    blend("ring.svg", "a.png");
+    let frames = png_frames(&d.path().join("a.png"));
+    assert_eq!(frames.len(), 2);
+    assert!(centre(&frames[1]) > 200, "APNG: the hole is filled");
+    assert!(centre(&frames[0]) < 50);
+    // GIF: the same.
+    blend("ring.svg", "a.gif");
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts
+        .read_info(std::fs::File::open(d.path().join("a.gif")).unwrap())
+        .unwrap();
+    let mut centres = Vec::new();
+    while let Some(f) = dec.read_next_frame().unwrap() {
+        let (w, h) = (f.width as usize, f.height as usize);
+        centres.push(f.buffer[((h / 2) * w + w / 2) * 4]);
+    }
+    assert_eq!(centres.len(), 2);
+    assert!(centres[1] > 200, "GIF: the hole is filled");
+    assert!(centres[0] < 50);
+    // Animated SVG: one path per frame, the hole inside it.
+    blend("ring.svg", "a.svg");
+    let svg = std::fs::read_to_string(d.path().join("a.svg")).unwrap();
+    let filled = svg.matches("<path fill=").count();
+    assert_eq!(filled, 1, "one filled path, not one per contour: {svg}");
+}
