@@ -358,6 +358,15 @@ fn a_hole_only_the_second_key_has_is_cut_out_at_t_1_in_every_format() {
     assert_eq!(centres.len(), 2);
     assert!(centres[1] > 200, "GIF: the hole is filled");
     assert!(centres[0] < 50);
+    // The other way round, a hole only the first key has: t = 0 is the ring's own raster.
+    run(
+        d.path(),
+        &[
+            "blend", "ring.svg", "disc.svg", "--frames", "2", "--size", "64", "-o", "ba/",
+        ],
+    );
+    let first = png_frames(&d.path().join("ba/frame-000.png"));
+    assert!(first[0] == own[0], "the t = 0 frame is not the ring");
     // Animated SVG: one path per frame, the hole inside it.
     blend("ring.svg", "a.svg");
     let svg = std::fs::read_to_string(d.path().join("a.svg")).unwrap();
