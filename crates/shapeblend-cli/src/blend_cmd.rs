@@ -243,6 +243,60 @@ pub fn output_options(
     })
 }
 
+/// Options that the run could not honour are usage errors naming both sides, never ignored.
+pub fn refuse_ignored_combinations(cmd: &BlendCmd) -> Result<(), Failure> {
+    use shapeblend_io::OutputKind;
+    let out = cmd.output.as_deref().filter(|o| *o != "-");
+    let kind = match out {
+        Some(o) => Some(OutputKind::from_name(o).map_err(|e| Failure::usage(e.to_string()))?),
+        None => None,
+    };
+    let target = out.map_or("JSON on standard output".to_string(), |o| format!("-o {o}"));
+    let json = matches!(kind, None | Some(OutputKind::Json));
+    let io = &cmd.io;
+    if json {
+        // JSON holds the frames' coordinates: nothing is drawn.
+        let drawn = [
+            (io.sheet.is_some(), "--sheet"),
+            (io.paths.is_some(), "--paths"),
+            (io.show_keys, "--show-keys"),
+            (io.columns.is_some(), "--columns"),
+        ];
+        if let Some((_, flag)) = drawn.iter().find(|(on, _)| *on) {
+            return Err(Failure::usage(format!(
+                "{flag} draws on a picture, but {target} writes JSON frames; write .svg, .png, .gif or a folder/"
+            )));
+        }
+        if io.compare.is_some() {
+            return Err(Failure::usage(format!(
+                "--compare draws a second blend beside this one, but {target} holds one sequence of frames; write .svg, .png, .gif or a folder/, or run --method linear on its own"
+            )));
+        }
+    }
+    if io.sheet.is_some() && !matches!(kind, Some(OutputKind::Svg) | Some(OutputKind::Apng)) {
+        return Err(Failure::usage(format!(
+            "--sheet draws one static picture, into .svg or .png; {target} cannot hold it"
+        )));
+    }
+    if io.columns.is_some() && !matches!(io.sheet, Some(crate::options::SheetArg::Grid)) {
+        return Err(Failure::usage(
+            "--columns lays out a grid sheet; add --sheet (or --sheet grid)",
+        ));
+    }
+    let wants_wire = cmd.blend.keep_area || !cmd.blend.distances.is_empty();
+    if wants_wire && cmd.blend.closure == crate::options::ClosureArg::Edges {
+        let what = if cmd.blend.keep_area {
+            "--keep-area"
+        } else {
+            "--distance"
+        };
+        return Err(Failure::usage(format!(
+            "{what} is kept by the wire closure, but --closure edges changes edge lengths only; drop --closure edges (or use --closure wire)"
+        )));
+    }
+    Ok(())
+}
+
 fn pair_len(p: &ContourPair) -> usize {
     match p {
         ContourPair::Matched(a, _) => a.points().len(),
@@ -277,6 +331,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     // Check the drawing options and the output's name before any work, even when the options
     // end up unused (JSON output).
     output_options(&cmd.io, None)?;
+    refuse_ignored_combinations(cmd)?;
     if let Some(out) = cmd.output.as_deref().filter(|o| *o != "-") {
         let kind =
             shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;

@@ -1258,6 +1258,77 @@ fn output_under_a_file() {
 }
 
 #[test]
+fn sheet_into_a_gif() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses_starting(
+        &["blend", "a.json", "a.json", "--sheet", "-o", "x.gif"],
+        2,
+        "--sheet draws one static picture, into .svg or .png; -o x.gif cannot hold it",
+    );
+}
+
+#[test]
+fn drawing_options_with_json() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    for flag in ["--sheet", "--paths", "--show-keys"] {
+        d.refuses_starting(
+            &["blend", "a.json", "a.json", flag, "-o", "x.json"],
+            2,
+            &format!(
+                "{flag} draws on a picture, but -o x.json writes JSON frames; write .svg, .png, .gif or a folder/"
+            ),
+        );
+    }
+    d.refuses_starting(
+        &["blend", "a.json", "a.json", "--paths"],
+        2,
+        "--paths draws on a picture, but JSON on standard output writes JSON frames",
+    );
+}
+
+#[test]
+fn compare_with_json() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses_starting(
+        &["blend", "a.json", "a.json", "--compare", "linear", "-o", "x.json"],
+        2,
+        "--compare draws a second blend beside this one, but -o x.json holds one sequence of frames",
+    );
+}
+
+#[test]
+fn columns_without_a_sheet() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses_starting(
+        &["blend", "a.json", "a.json", "--columns", "3", "-o", "x.png"],
+        2,
+        "--columns lays out a grid sheet; add --sheet (or --sheet grid)",
+    );
+}
+
+#[test]
+fn keep_area_with_edge_closure() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses_starting(
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--keep-area",
+            "--closure",
+            "edges",
+        ],
+        2,
+        "--keep-area is kept by the wire closure, but --closure edges changes edge lengths only",
+    );
+}
+
+#[test]
 fn output_pattern_too_wide() {
     let d = Dir::new();
     d.file("a.json", SQUARE);
