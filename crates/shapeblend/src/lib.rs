@@ -79,6 +79,8 @@ pub mod placement;
 pub mod ring;
 pub mod rotation_field;
 mod shape;
+#[cfg(test)]
+mod test_rng;
 mod trig;
 
 pub use blend::{

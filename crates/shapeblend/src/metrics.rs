@@ -708,17 +708,7 @@ impl FrameMetrics {
 mod tests {
     use super::*;
 
-    /// A small deterministic generator (64-bit LCG, top bits), so the tests need no crate.
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::test_rng::Lcg;
 
     /// Plain floating-point segment test (random inputs are never degenerate).
     fn cross(a: Point, b: Point, c: Point, d: Point) -> bool {

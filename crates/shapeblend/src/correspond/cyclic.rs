@@ -303,13 +303,7 @@ mod tests {
     use super::*;
 
     fn wobbly(n: usize, seed: u64, phase: f64) -> Vec<Point> {
-        let mut state = seed;
-        let mut rnd = move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(seed);
         let amps: Vec<f64> = (0..4).map(|_| 0.3 * rnd()).collect();
         (0..n)
             .map(|k| {

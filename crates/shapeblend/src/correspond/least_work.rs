@@ -535,6 +535,7 @@ pub(crate) fn path_work(costs: &StepCosts, row0: usize, start: usize, steps: &[S
 mod tests {
     use super::super::work::WorkParams;
     use super::*;
+    use crate::test_rng::uniform;
     use kurbo::Point;
 
     /// [`least_work_path`] cell by cell, as first written: the reference it is compared with.
@@ -665,17 +666,6 @@ mod tests {
                 Point::new(r * t.cos(), r * t.sin())
             })
             .collect()
-    }
-
-    /// A deterministic generator in [0, 1).
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        }
     }
 
     #[test]

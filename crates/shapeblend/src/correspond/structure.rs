@@ -221,6 +221,7 @@ pub(crate) fn structural_shifts(a: &[Point], b: &[Point], near: usize) -> Vec<us
 mod tests {
     use super::*;
     use crate::articulated::benchmark_cases;
+    use crate::test_rng::uniform;
 
     /// The plain search: every shift's exact count, the first of the best kept if offered.
     fn structural_shifts_reference(a: &[Point], b: &[Point], near: usize) -> Vec<usize> {
@@ -240,17 +241,6 @@ mod tests {
         match best {
             Some((s, k)) if offered(k, at_zero) => vec![0, s],
             _ => vec![0],
-        }
-    }
-
-    /// A deterministic generator in [0, 1).
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
         }
     }
 

@@ -288,13 +288,7 @@ mod tests {
 
     #[test]
     fn the_two_row_programme_equals_the_reference() {
-        let mut state = 7u64;
-        let mut rnd = move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_rng::uniform(7);
         let mut rows = (Vec::new(), Vec::new());
         for m in [4, 5, 17, 40] {
             for _ in 0..5 {
