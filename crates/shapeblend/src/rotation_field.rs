@@ -59,6 +59,11 @@ pub const DEFAULT_ROTATION_WINDOW: f64 = 0.06;
 pub(crate) fn shape_turns(rho: &[f64], weights: &[f64], window: f64) -> Option<Vec<f64>> {
     let reach = reach(rho, weights, window)?;
     let n = rho.len();
+    // Edges in rigid runs keep their rotation: when every edge is in one, nothing is left
+    // to compute (articulated keys, rigid motions).
+    if (0..n).all(|i| in_run(rho, i)) {
+        return None;
+    }
     let mut sorted: Vec<Entry> = Vec::with_capacity(2 * MAX_WINDOW_EDGES + 1);
     // The window of edge i is the unrolled positions lo..=hi (edge p mod n at position p).
     let (mut lo, mut hi) = (0_isize, -1_isize);

@@ -49,7 +49,7 @@
 //! `D = Σ a·b − Σa·Σb/m`, `C = Σ a×b − Σa×Σb/m`, `Σ|a′|² = Σ|a|² − |Σa|²/m` (the optimal
 //! rotation is `atan2(C, D)`): six running sums per run, updated as it grows or shrinks.
 
-use kurbo::{Point, Vec2};
+use kurbo::{Point, Rect, Vec2};
 
 use crate::intrinsic::wrap_angle;
 use crate::metrics::turning_angles;
@@ -140,12 +140,9 @@ impl RigidPart {
 /// The larger diagonal of the two keys' bounding boxes.
 fn size(a: &[Point], b: &[Point]) -> f64 {
     let diagonal = |p: &[Point]| {
-        let (mut lo, mut hi) = (p[0], p[0]);
-        for q in p {
-            lo = Point::new(lo.x.min(q.x), lo.y.min(q.y));
-            hi = Point::new(hi.x.max(q.x), hi.y.max(q.y));
-        }
-        (hi - lo).hypot()
+        let first = Rect::from_points(p[0], p[0]);
+        let bounds = p.iter().fold(first, |r, q| r.union_pt(*q));
+        bounds.size().to_vec2().hypot()
     };
     diagonal(a).max(diagonal(b))
 }
