@@ -244,13 +244,13 @@ pub fn output_options(
 }
 
 /// Options that the run could not honour are usage errors naming both sides, never ignored.
-pub fn refuse_ignored_combinations(cmd: &BlendCmd) -> Result<(), Failure> {
+/// `kind` is the output's, `None` for JSON on standard output.
+pub fn refuse_ignored_combinations(
+    cmd: &BlendCmd,
+    kind: Option<&shapeblend_io::OutputKind>,
+) -> Result<(), Failure> {
     use shapeblend_io::OutputKind;
     let out = cmd.output.as_deref().filter(|o| *o != "-");
-    let kind = match out {
-        Some(o) => Some(OutputKind::from_name(o).map_err(|e| Failure::usage(e.to_string()))?),
-        None => None,
-    };
     let target = out.map_or("JSON on standard output".to_string(), |o| format!("-o {o}"));
     let json = matches!(kind, None | Some(OutputKind::Json));
     let io = &cmd.io;
@@ -331,10 +331,14 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     // Check the drawing options and the output's name before any work, even when the options
     // end up unused (JSON output).
     output_options(&cmd.io, None)?;
-    refuse_ignored_combinations(cmd)?;
-    if let Some(out) = cmd.output.as_deref().filter(|o| *o != "-") {
-        let kind =
-            shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;
+    let kind = match cmd.output.as_deref().filter(|o| *o != "-") {
+        Some(out) => Some(
+            shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?,
+        ),
+        None => None,
+    };
+    refuse_ignored_combinations(cmd, kind.as_ref())?;
+    if let Some(kind) = &kind {
         let raster = !matches!(
             kind,
             shapeblend_io::OutputKind::Svg | shapeblend_io::OutputKind::Json
@@ -484,13 +488,8 @@ pub fn guard_warnings(
         }
         let judged = frames.iter().filter(|f| f.t > 0.0 && f.t < 1.0).count();
         let range = |v: &[(f64, f64)]| {
-            let lo = v.iter().map(|x| x.0).fold(f64::INFINITY, f64::min);
-            let hi = v.iter().map(|x| x.0).fold(f64::NEG_INFINITY, f64::max);
-            if v.len() == 1 {
-                format!("the in-between at t = {lo:.3}")
-            } else {
-                format!("{} of {judged} in-betweens, t = {lo:.3}–{hi:.3},", v.len())
-            }
+            let ts: Vec<f64> = v.iter().map(|x| x.0).collect();
+            frames_span(&ts, judged, ("in-between", "in-betweens"))
         };
         if !area.is_empty() {
             let worst = area.iter().map(|x| x.1).fold(1.0, |w: f64, r| {
@@ -595,6 +594,21 @@ fn report(
     warnings.extend(frame_warnings(frames));
 }
 
+/// Which of `total` frames (`noun`: singular, plural) a warning concerns, for their
+/// parameters `ts`: "the frame at t = 0.250", or "18 of 24 frames, t = 0.130–0.870,".
+fn frames_span(ts: &[f64], total: usize, noun: (&str, &str)) -> String {
+    let (lo, hi) = ts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &t| {
+            (l.min(t), h.max(t))
+        });
+    if ts.len() == 1 {
+        format!("the {} at t = {lo:.3}", noun.0)
+    } else {
+        format!("{} of {total} {}, t = {lo:.3}–{hi:.3},", ts.len(), noun.1)
+    }
+}
+
 /// The frames' own warnings (folded edges, a wire that did not converge), once per contour
 /// with the frames they concern, not once per frame.
 pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
@@ -615,22 +629,7 @@ pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
                 failed.push(f.t);
             }
         }
-        let span = |ts: &[f64]| {
-            let (lo, hi) = ts
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &t| {
-                    (l.min(t), h.max(t))
-                });
-            if ts.len() == 1 {
-                format!("the frame at t = {lo:.3}")
-            } else {
-                format!(
-                    "{} of {} frames, t = {lo:.3}–{hi:.3},",
-                    ts.len(),
-                    frames.len()
-                )
-            }
-        };
+        let span = |ts: &[f64]| frames_span(ts, frames.len(), ("frame", "frames"));
         if let Some(&(t0, _, first)) = folds.first() {
             let most = folds.iter().map(|x| x.1).max().unwrap_or(0);
             let ts: Vec<f64> = folds.iter().map(|x| x.0).collect();
