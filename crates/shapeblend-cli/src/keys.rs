@@ -2,7 +2,9 @@
 //! into the core's outlines.
 //!
 //! Repairs are reported, never silent: consecutive repeated vertices (and a closing vertex that
-//! repeats the first) are dropped with a warning. A ring that crosses itself is blended with a
+//! repeats the first) are dropped with a warning, and so are the filled contours with no area
+//! that the SVG and font readers leave out ([`shapeblend_io::Drawing::dropped`]; JSON is taken
+//! exactly as given, so a flat ring there is an error). A ring that crosses itself is blended with a
 //! warning ([`crate::crossing`]). Warnings are collected in [`Key::warnings`] and printed by
 //! the command only when it succeeds, so a failing run prints exactly one line. Everything else
 //! the core refuses is an error naming the file, the contour and the vertex.
@@ -70,6 +72,9 @@ pub fn key_from_drawing(spec: &str, drawing: Drawing) -> Result<Key, Failure> {
     }
     let mut outlines = Vec::with_capacity(drawing.contours.len());
     let mut warnings = Vec::new();
+    if let Some(w) = no_area_warning(spec, &drawing.dropped) {
+        warnings.push(w);
+    }
     for (k, c) in drawing.contours.iter().enumerate() {
         let (points, dropped) = drop_repeats(&c.points, c.closed);
         let needed = if c.closed { 3 } else { 2 };
@@ -110,6 +115,30 @@ pub fn key_from_drawing(spec: &str, drawing: Drawing) -> Result<Key, Failure> {
         drawing,
         outlines,
         warnings,
+    })
+}
+
+/// Most left-out contours a warning names one by one.
+const NAMED_NO_AREA: usize = 4;
+
+/// One warning for every filled contour the reader left out because it has no area (SVG and
+/// font input; see [`shapeblend_io::NoArea`]), `None` when there are none.
+fn no_area_warning(spec: &str, dropped: &[shapeblend_io::NoArea]) -> Option<String> {
+    let n = dropped.len();
+    let mut named: Vec<String> = dropped
+        .iter()
+        .take(NAMED_NO_AREA)
+        .map(|d| d.to_string())
+        .collect();
+    if n > NAMED_NO_AREA {
+        named.push(format!("and {} more", n - NAMED_NO_AREA));
+    }
+    (n > 0).then(|| {
+        format!(
+            "{spec}: left out {n} filled {} with no area, which draw nothing: {}",
+            if n == 1 { "subpath" } else { "subpaths" },
+            named.join(", ")
+        )
     })
 }
 

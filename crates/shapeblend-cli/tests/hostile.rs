@@ -352,6 +352,27 @@ fn collinear_ring() {
     );
 }
 
+/// A real icon with one zero-width sliver (the kind drawing tools leave, `… l0 .6z`) is read
+/// without it, with one warning naming it; JSON, taken exactly as given, still refuses a flat
+/// ring (`collinear_ring`).
+#[test]
+fn sliver_subpath_in_an_svg() {
+    let d = Dir::new();
+    d.svg("a.svg", "<path d=\"M10 10h60v60h-60z\"/>").svg(
+        "b.svg",
+        "<path id=\"icon\" d=\"M20 20h60v60h-60z M51.2 7.23c0-.1 0-.2 0-.3l0 .6z\"/>",
+    );
+    let e = d.succeeds(&["blend", "a.svg", "b.svg", "--t", "1", "-o", "out.json"]);
+    assert_eq!(
+        e,
+        "shapeblend: warning: b.svg: left out 1 filled subpath with no area, which draw nothing: \
+         path \"icon\" subpath 2 at (51.2, 7.23)\n"
+    );
+    let out = std::fs::read_to_string(d.path().join("out.json")).expect("the frames");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["frames"][0]["contours"].as_array().map(Vec::len), Some(1));
+}
+
 #[test]
 fn self_intersecting_key() {
     let d = Dir::new();

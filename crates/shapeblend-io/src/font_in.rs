@@ -25,10 +25,15 @@
 //!
 //! The default tolerance is [`crate::svg_in::DEFAULT_RELATIVE_TOLERANCE`] × the diagonal of the
 //! em square (about 2.9 units for a 2048-unit em).
+//!
+//! A contour with no area in the instance read (fewer than 3 distinct points, or flat within
+//! the merge distance `tolerance × 10⁻³`, see [`crate::geom::has_no_area`]) fills nothing and is
+//! left out, listed in [`Drawing::dropped`]. An instance may then have fewer contours than
+//! another (a counter that closes at the heaviest weight); the contours are paired as usual.
 
 use crate::error::IoError;
 use crate::geom;
-use crate::model::{Contour, Drawing, Style, Styling};
+use crate::model::{Contour, Drawing, NoArea, Style, Styling};
 use crate::output::ReadOptions;
 use kurbo::{CubicBez, ParamCurve, Point, QuadBez, Rect};
 
@@ -336,7 +341,8 @@ pub fn read_glyph(
         .unwrap_or(upem);
 
     let mut contours = Vec::new();
-    for ((rs, rsegs), (ts, tsegs)) in refc.contours.iter().zip(&target.contours) {
+    let mut dropped = Vec::new();
+    for (k, ((rs, rsegs), (ts, tsegs))) in refc.contours.iter().zip(&target.contours).enumerate() {
         let mut p0 = *rs;
         let mut counts = Vec::with_capacity(rsegs.len());
         for s in rsegs {
@@ -354,7 +360,15 @@ pub fn read_glyph(
             .filter(|(_, keep)| *keep)
             .map(|(p, _)| Point::new(p.x, ascender - p.y))
             .collect();
-        if points.len() >= 3 {
+        // A contour with no area (a point, a zero-width sliver) fills nothing: left out.
+        if geom::has_no_area(&points, eps) {
+            if let Some(&at) = points.first() {
+                dropped.push(NoArea {
+                    place: format!("contour {}", k + 1),
+                    at,
+                });
+            }
+        } else {
             contours.push(Contour::closed(points));
         }
     }
@@ -374,5 +388,6 @@ pub fn read_glyph(
         contours,
         styling,
         view_box,
+        dropped,
     })
 }

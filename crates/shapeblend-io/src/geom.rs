@@ -94,6 +94,34 @@ pub fn dedup_mask(points: &[Point], closed: bool, eps: f64) -> Vec<bool> {
     mask
 }
 
+/// Whether the closed contour `points` encloses no area: fewer than 3 points, or every point
+/// within `eps` of the line through the two points farthest apart (found as the farthest
+/// point from the first, then the farthest from that one). A figure eight whose signed area
+/// cancels is *not* flat: its points are far from any one line.
+pub fn has_no_area(points: &[Point], eps: f64) -> bool {
+    if points.len() < 3 {
+        return true;
+    }
+    let far = |from: Point| {
+        points
+            .iter()
+            .copied()
+            .max_by(|a, b| {
+                a.distance_squared(from)
+                    .total_cmp(&b.distance_squared(from))
+            })
+            .unwrap_or(from)
+    };
+    let a = far(points[0]);
+    let b = far(a);
+    let d = b - a;
+    let len = d.hypot();
+    if len <= eps {
+        return true;
+    }
+    points.iter().all(|q| (d.cross(*q - a) / len).abs() <= eps)
+}
+
 /// Reverses a ring keeping its first point first: `[p0, pn-1, …, p1]`.
 pub fn reverse_ring(points: &mut [Point]) {
     if points.len() > 2 {
@@ -194,5 +222,31 @@ mod tests {
         assert_eq!(rev[0], sq[0]);
         assert_eq!(winding(&rev, Point::new(0.5, 0.5)), -1);
         assert_eq!(winding(&sq, Point::new(2.0, 0.5)), 0);
+    }
+
+    #[test]
+    fn no_area_means_flat_within_eps() {
+        let p = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
+        // On one line, in any order (a sliver that goes out and back).
+        assert!(has_no_area(&p(&[(0.0, 0.0), (0.0, 2.0), (0.0, 1.0)]), 1e-9));
+        // Fewer than 3 points, or all within eps of one point.
+        assert!(has_no_area(&p(&[(0.0, 0.0), (1.0, 1.0)]), 1e-9));
+        assert!(has_no_area(
+            &p(&[(0.0, 0.0), (1e-10, 0.0), (0.0, 1e-10)]),
+            1e-9
+        ));
+        // Off the line by more than eps: an area, however thin.
+        assert!(!has_no_area(
+            &p(&[(0.0, 0.0), (10.0, 0.0), (5.0, 1e-6)]),
+            1e-9
+        ));
+        assert!(has_no_area(
+            &p(&[(0.0, 0.0), (10.0, 0.0), (5.0, 1e-10)]),
+            1e-9
+        ));
+        // A figure eight: signed area 0, two filled lobes.
+        let eight = p(&[(0.0, 0.0), (2.0, 2.0), (2.0, 0.0), (0.0, 2.0)]);
+        assert_eq!(signed_area(&eight), 0.0);
+        assert!(!has_no_area(&eight, 1e-9));
     }
 }

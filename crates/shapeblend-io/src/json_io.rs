@@ -157,6 +157,7 @@ pub fn read_json(text: &str, label: &str) -> Result<Drawing, IoError> {
         contours,
         styling,
         view_box,
+        dropped: Vec::new(),
     })
 }
 

@@ -53,7 +53,7 @@ pub mod svg_out;
 pub use atomic::write_atomic;
 pub use error::IoError;
 pub use model::{
-    Color, Contour, Drawing, FillRule, FrameData, Overlays, Paint, Shape, Style, Styling,
+    Color, Contour, Drawing, FillRule, FrameData, NoArea, Overlays, Paint, Shape, Style, Styling,
 };
 pub use output::{read_input, write_output, OutputKind, OutputOptions, ReadOptions};
 pub use scene::{Panel, SheetLayout};

@@ -261,6 +261,45 @@ pub struct Drawing {
     /// `width`×`height` without one), the glyph's advance × (ascender − descender) for fonts,
     /// the bounding box for JSON.
     pub view_box: Rect,
+    /// Filled contours the reader left out because they enclose no area (see [`NoArea`]);
+    /// always empty for JSON, which is taken exactly as given.
+    pub dropped: Vec<NoArea>,
+}
+
+/// A filled contour with no area, left out by the SVG and font readers: fewer than 3 distinct
+/// points, or every point within the reader's merge distance of one line (the zero-width
+/// slivers drawing tools leave behind, which a browser draws as nothing; see
+/// [`crate::geom::has_no_area`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NoArea {
+    /// Where it was: `path "id" subpath 2` (SVG; an element without an id is named by its
+    /// number in document order) or `contour 3` (fonts), counting from 1.
+    pub place: String,
+    /// Its first point, in the drawing's user units.
+    pub at: kurbo::Point,
+}
+
+impl std::fmt::Display for NoArea {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} at ({}, {})",
+            self.place,
+            round(self.at.x),
+            round(self.at.y)
+        )
+    }
+}
+
+/// A coordinate as a message shows it: at most 3 decimals, no trailing zeros.
+fn round(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
 }
 
 impl Drawing {

@@ -19,8 +19,11 @@
 //! * a path with only a stroke: a subpath with `Z` is a closed contour, one without is an open
 //!   polyline (`closed: false`);
 //! * a path with neither is skipped;
-//! * a filled subpath with fewer than 3 distinct points (no area) is kept as an open polyline if
-//!   the path has a stroke (e.g. `<line>`), dropped otherwise.
+//! * a filled subpath with no area — fewer than 3 distinct points, or every point within the
+//!   merge distance (`tolerance × 10⁻³`) of one line ([`geom::has_no_area`]) — is kept as an
+//!   open polyline if the path has a stroke (e.g. `<line>`); otherwise it draws nothing in a
+//!   browser and is left out, listed in [`Drawing::dropped`] (the zero-width slivers that
+//!   drawing tools leave behind would otherwise make the whole icon unusable).
 //!
 //! Consecutive duplicate points and the closing repeat are dropped; then, per path, the fill
 //! rule decides which closed contours are holes and [`crate::geom::orient_for_fill`] makes outer
@@ -30,7 +33,7 @@
 
 use crate::error::IoError;
 use crate::geom;
-use crate::model::{Color, Contour, Drawing, FillRule, Paint, Shape, Style, Styling};
+use crate::model::{Color, Contour, Drawing, FillRule, NoArea, Paint, Shape, Style, Styling};
 use crate::output::ReadOptions;
 use kurbo::{Affine, BezPath, ParamCurve, PathEl, Point, Rect};
 use usvg::tiny_skia_path::PathSegment;
@@ -108,19 +111,22 @@ pub fn read_svg(
     let mut contours = Vec::new();
     let mut styling = Styling::default();
     let mut budget = MAX_FLATTENED_POINTS as f64;
+    let mut dropped = Vec::new();
     for (k, p) in paths.into_iter().enumerate() {
-        let (mut cs, style) =
+        let name = if p.id().is_empty() {
+            format!("#{k} (in document order)")
+        } else {
+            format!("\"{}\"", p.id())
+        };
+        let (mut cs, style, flat) =
             convert_path(p, undo, tolerance, &mut budget).map_err(|why| IoError::Invalid {
                 path: label.to_string(),
-                msg: format!(
-                    "path {}: {why}",
-                    if p.id().is_empty() {
-                        format!("#{k} (in document order)")
-                    } else {
-                        format!("\"{}\"", p.id())
-                    }
-                ),
+                msg: format!("path {name}: {why}"),
             })?;
+        dropped.extend(flat.into_iter().map(|(subpath, at)| NoArea {
+            place: format!("path {name} subpath {}", subpath + 1),
+            at,
+        }));
         if cs.is_empty() {
             continue;
         }
@@ -153,6 +159,7 @@ pub fn read_svg(
         contours,
         styling,
         view_box,
+        dropped,
     })
 }
 
@@ -435,13 +442,13 @@ fn convert_path(
     undo: Affine,
     tolerance: f64,
     budget: &mut f64,
-) -> Result<(Vec<Contour>, Style), String> {
+) -> Result<(Vec<Contour>, Style, Vec<(usize, Point)>), String> {
     let mut style = Style {
         fill: None,
         ..Style::default()
     };
     if !p.is_visible() || (p.fill().is_none() && p.stroke().is_none()) {
-        return Ok((Vec::new(), style));
+        return Ok((Vec::new(), style, Vec::new()));
     }
     let affine = undo * to_affine(p.abs_transform());
     if let Some(f) = p.fill() {
@@ -483,16 +490,26 @@ fn convert_path(
     })?;
 
     let mut contours = Vec::new();
+    // Filled subpaths with no area that no stroke draws: (subpath number, first point).
+    let mut no_area = Vec::new();
+    let mut subpath = 0;
     let mut current: Vec<Point> = Vec::new();
     let eps = tolerance * 1e-3;
-    let finish = |points: &mut Vec<Point>, closed: bool, out: &mut Vec<Contour>| {
+    let mut finish = |points: &mut Vec<Point>, closed: bool, out: &mut Vec<Contour>| {
         let mut pts = std::mem::take(points);
+        let first = pts.first().copied();
         let mut closed = closed || filled;
         geom::dedup(&mut pts, closed, eps);
-        if closed && pts.len() < 3 && stroked {
-            // A filled line (e.g. `<line>`) has no area; its stroke is an open polyline.
-            closed = false;
+        if closed && geom::has_no_area(&pts, eps) {
+            if stroked {
+                // A filled line (e.g. `<line>`) has no area; its stroke is an open polyline.
+                closed = false;
+            } else if let Some(at) = first {
+                no_area.push((subpath, at));
+                pts.clear();
+            }
         }
+        subpath += 1;
         let min = if closed { 3 } else { 2 };
         if pts.len() >= min {
             out.push(Contour {
@@ -518,5 +535,5 @@ fn convert_path(
     if !current.is_empty() {
         finish(&mut current, false, &mut contours);
     }
-    Ok((contours, style))
+    Ok((contours, style, no_area))
 }

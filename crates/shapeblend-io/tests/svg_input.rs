@@ -394,3 +394,38 @@ fn crc32(data: &[u8]) -> u32 {
     }
     !crc
 }
+
+/// A zero-width sliver of the kind drawing tools leave behind (`c0-.1 … l0 .6z`: every point
+/// on one vertical line) fills nothing in a browser: it is left out and listed, the rest of
+/// the path is read as usual.
+#[test]
+fn filled_subpaths_with_no_area_are_left_out_and_listed() {
+    let d = read(
+        "<path id=\"icon\" d=\"M10 10h60v60h-60z M51.2 7.23c0-.1 0-.2 0-.3l0 .6z M80 80h5v5h-5z\"/>\
+         <path d=\"M20 90h0.5z\"/>",
+    );
+    assert_eq!(d.contours.len(), 2, "the square and the small square stay");
+    assert_eq!(d.styling.shape_of, vec![0, 0]);
+    let places: Vec<String> = d.dropped.iter().map(|x| x.to_string()).collect();
+    assert_eq!(
+        places,
+        vec![
+            "path \"icon\" subpath 2 at (51.2, 7.23)".to_string(),
+            "path #1 (in document order) subpath 1 at (20, 90)".to_string(),
+        ]
+    );
+}
+
+/// A figure eight whose signed area cancels still fills two lobes: it is kept. So is a
+/// stroked line (an open polyline), and nothing is listed.
+#[test]
+fn figure_eights_and_stroked_lines_are_not_dropped() {
+    let d = read(
+        "<path d=\"M10 10L30 30L30 10L10 30z\"/>\
+         <line x1=\"0\" y1=\"50\" x2=\"40\" y2=\"50\" stroke=\"black\" fill=\"black\"/>",
+    );
+    assert_eq!(d.contours.len(), 2);
+    assert!(d.contours[0].closed);
+    assert!(!d.contours[1].closed);
+    assert!(d.dropped.is_empty());
+}
