@@ -426,8 +426,9 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         crate::options::MethodArg::Intrinsic => "intrinsic",
         crate::options::MethodArg::Linear => "linear",
     };
+    // Captions only where there is something to compare.
     let mut panels = vec![Panel {
-        label: Some(label),
+        label: compare.is_some().then_some(label),
         frames: &data,
     }];
     if let Some(c) = &compare {

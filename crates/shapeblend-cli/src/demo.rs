@@ -89,6 +89,8 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         label: Some("linear"),
         frames: &sequences[1],
     };
+    // Captions only where there is something to compare.
+    let (alone, linear_alone) = (uncaptioned(intrinsic), uncaptioned(linear));
     let base = OutputOptions::default();
     // Eight evenly spaced frames, both keys included, for the static sheet.
     let every_third: Vec<_> = sequences
@@ -110,17 +112,13 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         },
     ];
     let jobs: Vec<(String, Vec<Panel>, OutputOptions)> = vec![
-        (
-            file(&cmd.output, "arm.json")?,
-            vec![intrinsic],
-            base.clone(),
-        ),
+        (file(&cmd.output, "arm.json")?, vec![alone], base.clone()),
         (
             file(&cmd.output, "arm-linear.json")?,
-            vec![linear],
+            vec![linear_alone],
             base.clone(),
         ),
-        (file(&cmd.output, "arm.svg")?, vec![intrinsic], base.clone()),
+        (file(&cmd.output, "arm.svg")?, vec![alone], base.clone()),
         (
             file(&cmd.output, "arm-compare.gif")?,
             vec![intrinsic, linear],
@@ -146,8 +144,68 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
             println!("wrote {}", path.display());
         }
     }
+    // The keys themselves, for the README's examples.
+    let (a, b) = demo_arm();
+    write_key(
+        &cmd.output,
+        "a",
+        &[shapeblend_io::Contour::closed(a)],
+        &styling,
+    )?;
+    write_key(
+        &cmd.output,
+        "b",
+        &[shapeblend_io::Contour::closed(b)],
+        &styling,
+    )?;
+    for (name, bytes) in [("walk.svg", WALK), ("run.svg", RUN)] {
+        let path = cmd.output.join(name);
+        shapeblend_io::write_atomic(&path, bytes).map_err(|e| Failure::input(e.to_string()))?;
+        println!("wrote {}", path.display());
+    }
     icons(cmd, &times)?;
     println!("the icons are Material Design Icons (Pictogrammers Free License), see https://pictogrammers.com");
+    Ok(())
+}
+
+/// The same panel without its caption (a single sequence has nothing to compare).
+fn uncaptioned(p: Panel<'_>) -> Panel<'_> {
+    Panel { label: None, ..p }
+}
+
+/// A key of the demo as the README's examples take it: `name.json` (a shape, as `blend`
+/// reads it) and `name.svg` (one filled path).
+fn write_key(
+    dir: &Path,
+    name: &str,
+    contours: &[shapeblend_io::Contour],
+    styling: &Styling,
+) -> Result<(), Failure> {
+    let fail = |e: shapeblend_io::IoError| Failure::input(e.to_string());
+    let json = serde_json::json!({
+        "contours": contours.iter().map(|c| c.points.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>()).collect::<Vec<_>>()
+    });
+    let text = serde_json::to_string_pretty(&json)
+        .map_err(|e| Failure::input(format!("{name}.json: {e}")))?;
+    let mut view = shapeblend_io::geom::bounds(contours.iter()).unwrap_or(kurbo::Rect::ZERO);
+    view = view.inflate(
+        0.1 * view.width().max(view.height()),
+        0.1 * view.width().max(view.height()),
+    );
+    let scene = shapeblend_io::scene::Scene {
+        view,
+        items: vec![shapeblend_io::scene::Item::Shapes {
+            offset: kurbo::Vec2::ZERO,
+            contours,
+            alpha: 1.0,
+        }],
+    };
+    let svg = shapeblend_io::svg_out::scene_to_svg(&scene, styling, None, None);
+    for (file, bytes) in [("json", text.into_bytes()), ("svg", svg.into_bytes())] {
+        let path = dir.join(format!("{name}.{file}"));
+        shapeblend_io::write_atomic(&path, &bytes).map_err(fail)?;
+        println!("wrote {}", path.display());
+    }
     Ok(())
 }
 
@@ -204,8 +262,8 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
     };
     let base = OutputOptions::default();
     for (name, panels, opts) in [
-        ("walk-run.gif", vec![intrinsic], base.clone()),
-        ("walk-run.svg", vec![intrinsic], base.clone()),
+        ("walk-run.gif", vec![uncaptioned(intrinsic)], base.clone()),
+        ("walk-run.svg", vec![uncaptioned(intrinsic)], base.clone()),
         (
             "walk-run-compare.svg",
             vec![intrinsic, linear],

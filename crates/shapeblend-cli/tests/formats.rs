@@ -373,3 +373,93 @@ fn a_hole_only_the_second_key_has_is_cut_out_at_t_1_in_every_format() {
     let filled = svg.matches("<path fill=").count();
     assert_eq!(filled, 1, "one filled path, not one per contour: {svg}");
 }
+
+/// How many dark, opaque pixels the top `rows` rows of an RGBA frame hold.
+fn dark_in_top_rows(w: usize, px: &[u8], channels: usize, rows: usize) -> usize {
+    px.chunks(channels)
+        .take(w * rows)
+        .filter(|p| p[0] < 128 && (channels < 4 || p[3] > 128))
+        .count()
+}
+
+/// Captions only where there is something to compare, and then in every format: before, every
+/// animated SVG said `intrinsic` even alone, and the rasters had no captions at all.
+#[test]
+fn captions_only_with_compare_in_every_format() {
+    let d = tempfile::tempdir().unwrap();
+    let (a, b) = (walk(), run_icon());
+    let blend = |extra: &[&str]| {
+        let mut args = vec!["blend", &a, &b, "--frames", "3"];
+        args.extend_from_slice(extra);
+        if !extra.contains(&"--size") {
+            args.extend_from_slice(&["--size", "200"]);
+        }
+        run(d.path(), &args);
+    };
+    // SVG: no <text> alone; one caption per panel with --compare (animation and sheet).
+    blend(&["-o", "alone.svg"]);
+    blend(&["-o", "sheet-alone.svg", "--sheet"]);
+    blend(&["-o", "both.svg", "--compare", "linear"]);
+    let text = |f: &str| std::fs::read_to_string(d.path().join(f)).unwrap();
+    assert!(
+        !text("alone.svg").contains("<text"),
+        "{}",
+        text("alone.svg")
+    );
+    assert!(!text("sheet-alone.svg").contains("<text"));
+    for label in [">intrinsic</text>", ">linear</text>"] {
+        assert_eq!(text("both.svg").matches(label).count(), 1, "{label}");
+    }
+    // Rasters: the caption band above the panels is drawn (glyph outlines); alone there is
+    // none, and the top rows are as empty as the icon's own margin.
+    blend(&["-o", "both.gif", "--compare", "linear"]);
+    blend(&["-o", "alone.gif"]);
+    let gif_first = |f: &str| {
+        let mut opts = gif::DecodeOptions::new();
+        opts.set_color_output(gif::ColorOutput::RGBA);
+        let mut dec = opts
+            .read_info(std::fs::File::open(d.path().join(f)).unwrap())
+            .unwrap();
+        let fr = dec.read_next_frame().unwrap().unwrap();
+        (fr.width as usize, fr.height as usize, fr.buffer.to_vec())
+    };
+    let (w, h, px) = gif_first("both.gif");
+    let band = h / 12;
+    let left = |px: &[u8], w: usize, from: usize, to: usize| {
+        (0..band)
+            .flat_map(|r| (from..to).map(move |c| (r, c)))
+            .filter(|&(r, c)| px[(r * w + c) * 4] < 128 && px[(r * w + c) * 4 + 3] > 128)
+            .count()
+    };
+    assert!(
+        left(&px, w, 0, w / 2) > 20,
+        "GIF: no caption over the first panel"
+    );
+    assert!(
+        left(&px, w, w / 2, w) > 20,
+        "GIF: no caption over the second panel"
+    );
+    let (w1, h1, px1) = gif_first("alone.gif");
+    assert_eq!(
+        dark_in_top_rows(w1, &px1, 4, h1 / 40),
+        0,
+        "GIF alone: a caption"
+    );
+    // Animated PNG and a PNG sheet: the same band.
+    blend(&["-o", "both.png", "--compare", "linear"]);
+    blend(&[
+        "-o",
+        "sheet.png",
+        "--sheet",
+        "--compare",
+        "linear",
+        "--size",
+        "800",
+    ]);
+    for f in ["both.png", "sheet.png"] {
+        let frames = png_frames(&d.path().join(f));
+        let (w, h, px, ch) = &frames[0];
+        let n = dark_in_top_rows(*w as usize, px, *ch, *h as usize / 12);
+        assert!(n > 40, "{f}: no captions ({n} dark pixels on top)");
+    }
+}

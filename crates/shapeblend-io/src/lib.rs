@@ -37,6 +37,7 @@
 
 pub mod apng_out;
 pub mod atomic;
+pub mod caption;
 pub mod error;
 pub mod fit;
 pub mod font_in;

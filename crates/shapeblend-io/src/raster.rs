@@ -3,8 +3,9 @@
 //! The scene's view is fitted into the image with [`Fit`] (uniform scale, centred, y down like
 //! the user units, so nothing is flipped). Shapes are filled with their style's colour, opacity
 //! and fill rule, all contours of one shape in one path so holes stay holes; strokes use the
-//! style's width scaled to pixels (at least half a pixel). Everything is anti-aliased. Text
-//! labels are not drawn (tiny-skia has no text).
+//! style's width scaled to pixels (at least half a pixel). Everything is anti-aliased.
+//! Captions are filled from glyph outlines ([`crate::caption`]; tiny-skia has no text), in the
+//! same grey as the SVG writer's `<text>`.
 
 use crate::fit::Fit;
 use crate::model::{Color, Contour, Paint, Styling};
@@ -31,6 +32,9 @@ pub fn render_scene(
     }
     Some(pm)
 }
+
+/// The colour of captions (`#444`, as the SVG writer's).
+const CAPTION: Color = Color::rgb(0x44, 0x44, 0x44);
 
 fn ts_paint(c: Color, opacity: f64) -> tiny_skia::Paint<'static> {
     let mut p = tiny_skia::Paint::default();
@@ -124,7 +128,19 @@ fn draw_item(pm: &mut Pixmap, item: &Item, styling: &Styling, base: Affine, scal
                 );
             }
         }
-        Item::Label { .. } => {}
+        Item::Label { at, text, size } => {
+            let cs = crate::caption::caption_outline(text, *at, *size);
+            let refs: Vec<&Contour> = cs.iter().collect();
+            if let Some(path) = build(&refs, base) {
+                pm.fill_path(
+                    &path,
+                    &ts_paint(CAPTION, 1.0),
+                    FillRule::Winding,
+                    Transform::identity(),
+                    None,
+                );
+            }
+        }
     }
 }
 

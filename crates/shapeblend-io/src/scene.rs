@@ -58,7 +58,7 @@ pub enum Item<'a> {
         /// Colour.
         color: Color,
     },
-    /// A caption (SVG only).
+    /// A caption: `<text>` in SVG, glyph outlines in raster output ([`crate::caption`]).
     Label {
         /// Baseline start.
         at: Point,

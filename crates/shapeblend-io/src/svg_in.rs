@@ -437,12 +437,16 @@ fn flatten_bounded(bez: &BezPath, tolerance: f64, budget: &mut f64) -> Result<Ve
 /// Converts one usvg path to contours (in absolute coordinates) and its style. `Err` (why)
 /// when its transformed coordinates are not finite, or when it would flatten to more points
 /// than are left in `budget` (which is reduced by the estimate otherwise).
+/// One path's contours, its style, and its filled subpaths with no area that no stroke draws
+/// (their number in the path, from 0, and their first point).
+type ConvertedPath = (Vec<Contour>, Style, Vec<(usize, Point)>);
+
 fn convert_path(
     p: &usvg::Path,
     undo: Affine,
     tolerance: f64,
     budget: &mut f64,
-) -> Result<(Vec<Contour>, Style, Vec<(usize, Point)>), String> {
+) -> Result<ConvertedPath, String> {
     let mut style = Style {
         fill: None,
         ..Style::default()
