@@ -359,8 +359,8 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let read = ReadOptions {
         tolerance: cmd.io.tolerance,
     };
-    let a = read_key(&cmd.a, &read)?;
-    let b = read_key(&cmd.b, &read)?;
+    let a = read_key(&cmd.a, &read, cmd.io.resolve_crossings)?;
+    let b = read_key(&cmd.b, &read, cmd.io.resolve_crossings)?;
     let context = format!("{}, {}", a.name, b.name);
     let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     let pairs = matched.pairs;

@@ -39,7 +39,7 @@ fn capped_warning(
     };
     let n = points.len();
     Some(format!(
-        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too",
+        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too; --resolve-crossings splits it as its fill rule fills it",
         (i + 1) % n,
         (j + 1) % n,
         if c.complete { "" } else { "at least " },
@@ -64,7 +64,7 @@ mod tests {
         assert_eq!(
             warning("bow.json", 0, &bow).as_deref(),
             Some(
-                "bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too"
+                "bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too; --resolve-crossings splits it as its fill rule fills it"
             )
         );
         // The last edge wraps round to vertex 0.

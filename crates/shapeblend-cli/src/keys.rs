@@ -33,8 +33,10 @@ pub struct Key {
     pub warnings: Vec<String>,
 }
 
-/// Read and validate a key (`file.json`, `file.svg[#id]`, `font.ttf#glyph[@axis=value]`).
-pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
+/// Read and validate a key (`file.json`, `file.svg[#id]`, `font.ttf#glyph[@axis=value]`);
+/// with `resolve`, shapes with a contour that crosses itself are first replaced by the simple
+/// contours their fill rule fills ([`resolve_crossings`]).
+pub fn read_key(spec: &str, read: &ReadOptions, resolve: bool) -> Result<Key, Failure> {
     let (file, _) = shapeblend_io::output::split_selector(spec);
     match std::fs::metadata(file) {
         Err(e) => {
@@ -59,7 +61,61 @@ pub fn read_key(spec: &str, read: &ReadOptions) -> Result<Key, Failure> {
     }
     let drawing =
         shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
-    key_from_drawing(spec, drawing)
+    if !resolve {
+        return key_from_drawing(spec, drawing);
+    }
+    let (drawing, note) = resolve_crossings(spec, drawing);
+    let mut key = key_from_drawing(spec, drawing)?;
+    key.warnings.extend(note);
+    Ok(key)
+}
+
+/// `--resolve-crossings`: every shape of `drawing` with a closed contour that crosses itself
+/// (the check of [`crate::crossing`]) is replaced by the simple contours its fill rule fills
+/// ([`shapeblend_io::fill::resolve_shapes`]); the note says which contours and what they
+/// became. Shapes without a crossing are left exactly as read.
+pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<String>) {
+    let mut crossing: Vec<usize> = Vec::new();
+    for (k, c) in drawing.contours.iter().enumerate() {
+        let (points, _) = drop_repeats(&c.points, c.closed);
+        let crosses = || {
+            shapeblend::metrics::self_intersections_capped(&points, crate::crossing::MAX_PAIR_TESTS)
+                .count
+                > 0
+        };
+        if c.closed && points.len() >= 4 && crosses() {
+            crossing.push(k);
+        }
+    }
+    let mut shapes: Vec<usize> = crossing
+        .iter()
+        .map(|&k| drawing.styling.shape_of[k])
+        .collect();
+    shapes.dedup();
+    if shapes.is_empty() {
+        return (drawing, None);
+    }
+    let (resolved, report) = shapeblend_io::fill::resolve_shapes(&drawing, &shapes);
+    if report.is_empty() {
+        return (drawing, None);
+    }
+    let list = |v: &[usize]| {
+        v.iter()
+            .map(usize::to_string)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (before, after) = report
+        .iter()
+        .fold((0, 0), |(b, a), &(_, was, is)| (b + was, a + is));
+    let note = format!(
+        "{spec}: contour{} {} crossed {}; resolved by the fill rule (--resolve-crossings): {before} contour(s) of {} shape(s) became {after} simple contour(s)",
+        if crossing.len() == 1 { "" } else { "s" },
+        list(&crossing),
+        if crossing.len() == 1 { "itself" } else { "themselves" },
+        report.len()
+    );
+    (resolved, Some(note))
 }
 
 /// Check a drawing read elsewhere (e.g. embedded bytes) and turn it into a key.

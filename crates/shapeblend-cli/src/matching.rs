@@ -555,7 +555,7 @@ mod tests {
     fn figures() -> (Key, Key) {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shapeblend/tests/data");
         let read = |f: &str| {
-            keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default())
+            keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default(), false)
                 .unwrap_or_else(|e| panic!("{f}: {e}"))
         };
         (read("figure-01.json"), read("figure-05.json"))

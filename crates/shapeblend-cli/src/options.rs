@@ -344,6 +344,10 @@ pub struct IoArgs {
     /// diagonal].
     #[arg(long, allow_hyphen_values = true)]
     pub tolerance: Option<f64>,
+    /// Split a key contour that crosses itself into simple contours by its fill rule, as a
+    /// renderer fills it (Inter's `e` is one such contour), instead of blending it as it is.
+    #[arg(long = "resolve-crossings")]
+    pub resolve_crossings: bool,
     /// Write a static sheet of all frames instead of an animation (.svg, .png).
     #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "grid")]
     pub sheet: Option<SheetArg>,

@@ -463,3 +463,56 @@ fn captions_only_with_compare_in_every_format() {
         assert!(n > 40, "{f}: no captions ({n} dark pixels on top)");
     }
 }
+
+/// Inter's `e` is one contour whose bar crosses its bowl. The warning names
+/// `--resolve-crossings`; with it the key becomes the outline and the counter that the nonzero
+/// rule fills — the same picture as the glyph itself, now two simple contours.
+#[test]
+fn resolve_crossings_splits_a_self_crossing_glyph_by_its_fill_rule() {
+    let d = tempfile::tempdir().unwrap();
+    let e = format!("{}#e", inter());
+    let o = run(d.path(), &["blend", &e, &e, "--t", "0", "-o", "plain.json"]);
+    let warning = String::from_utf8_lossy(&o.stderr);
+    assert!(warning.contains("crosses itself"), "{warning}");
+    assert!(warning.contains("--resolve-crossings"), "{warning}");
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            &e,
+            &e,
+            "--t",
+            "0",
+            "-o",
+            "resolved.json",
+            "--resolve-crossings",
+        ],
+    );
+    let note = String::from_utf8_lossy(&o.stderr);
+    assert!(note.contains("became 2 simple contour(s)"), "{note}");
+    assert!(!note.contains("crosses itself"), "{note}");
+    let frames = |f: &str| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(d.path().join(f)).unwrap()).unwrap()
+    };
+    let contours = |v: &Value| v["frames"][0]["contours"].as_array().unwrap().len();
+    assert_eq!(contours(&frames("plain.json")), 1);
+    assert_eq!(contours(&frames("resolved.json")), 2);
+    // The same picture: the raster of the resolved key against the glyph's own.
+    for (out, extra) in [("plain/", None), ("resolved/", Some("--resolve-crossings"))] {
+        let mut args = vec!["blend", &e, &e, "--frames", "2", "--size", "128", "-o", out];
+        args.extend(extra);
+        run(d.path(), &args);
+    }
+    let a = png_frames(&d.path().join("plain/frame-000.png"));
+    let b = png_frames(&d.path().join("resolved/frame-000.png"));
+    let (w, h, pa, ch) = &a[0];
+    assert_eq!((w, h), (&b[0].0, &b[0].1));
+    let differ = pa
+        .chunks(*ch)
+        .zip(b[0].2.chunks(*ch))
+        .filter(|(x, y)| x[0].abs_diff(y[0]) > 64)
+        .count();
+    let dark = pa.chunks(*ch).filter(|x| x[0] < 128).count();
+    assert!(dark > 1000, "the glyph is drawn");
+    assert!(differ * 200 < dark, "{differ} of {dark} pixels differ");
+}

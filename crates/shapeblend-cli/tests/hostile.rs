@@ -384,7 +384,7 @@ fn self_intersecting_key() {
     let mut lines = e.lines();
     assert_eq!(
         lines.next(),
-        Some("shapeblend: warning: bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too")
+        Some("shapeblend: warning: bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too; --resolve-crossings splits it as its fill rule fills it")
     );
     // A key of zero area: the in-between's guards may speak too, once each, about contour 0.
     for l in lines {
@@ -395,6 +395,25 @@ fn self_intersecting_key() {
     }
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON frames");
     assert_eq!(v["frames"].as_array().map(Vec::len), Some(3));
+}
+
+/// The bow tie with `--resolve-crossings`: its two triangles, as the nonzero rule fills it, one
+/// note, and the square blends into both (the second grows from a point).
+#[test]
+fn self_intersecting_key_resolved() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE)
+        .file("bow.json", "[[0,0],[2,2],[2,0],[0,2]]");
+    let e = d.succeeds(&[
+        "blend", "a.json", "bow.json", "--t", "1", "-o", "out.json", "--resolve-crossings",
+    ]);
+    assert!(
+        e.starts_with("shapeblend: warning: bow.json: contour 0 crossed itself; resolved by the fill rule (--resolve-crossings): 1 contour(s) of 1 shape(s) became 2 simple contour(s)\n"),
+        "{e}"
+    );
+    let out = std::fs::read_to_string(d.path().join("out.json")).expect("the frames");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["frames"][0]["contours"].as_array().map(Vec::len), Some(2));
 }
 
 #[test]
