@@ -618,6 +618,8 @@ pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
     for k in 0..contours {
         // (t, folded edges, first folded edge) and the t of frames whose wire failed.
         let mut folds: Vec<(f64, usize, Option<usize>)> = Vec::new();
+        // Whether a folded frame was closed by the wire (then "try the wire" is no advice).
+        let mut wire_folds = false;
         let mut failed: Vec<f64> = Vec::new();
         for f in frames {
             let Some(d) = f.contours.get(k).map(|c| &c.diagnostics) else {
@@ -625,6 +627,7 @@ pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
             };
             if d.non_positive_edges > 0 {
                 folds.push((f.t, d.non_positive_edges, d.first_non_positive_edge));
+                wire_folds |= d.closure == Some(shapeblend::Closure::Wire);
             }
             if d.wire_failed {
                 failed.push(f.t);
@@ -637,8 +640,16 @@ pub fn frame_warnings(frames: &[ShapeFrame]) -> Vec<String> {
             let at = first.map_or(String::new(), |e| {
                 format!("; first at edge {e}, t = {t0:.3}")
             });
+            let (which, advice) = if wire_folds {
+                ("closed edge length(s)", "try another --correspond or --pin")
+            } else {
+                (
+                    "tweaked edge length(s)",
+                    "try --closure wire or another --correspond",
+                )
+            };
             out.push(format!(
-                "contour {k}: {} {} (up to {most} tweaked edge length(s) not positive{at}); try --closure wire or another --correspond",
+                "contour {k}: {} {} (up to {most} {which} not positive{at}); {advice}",
                 span(&ts),
                 if ts.len() == 1 { "folds" } else { "fold" }
             ));

@@ -516,3 +516,38 @@ fn resolve_crossings_splits_a_self_crossing_glyph_by_its_fill_rule() {
     assert!(dark > 1000, "the glyph is drawn");
     assert!(differ * 200 < dark, "{differ} of {dark} pixels differ");
 }
+
+/// `--keep-area` on two different letters: the wire meets the area at every frame. These
+/// pairs did not converge before (`the wire closure … did not converge`); see
+/// `scripts/wire-glyphs.sh` for the sweep over 1 260 pairs.
+#[test]
+fn keep_area_converges_on_glyph_pairs() {
+    let d = tempfile::tempdir().unwrap();
+    let area = |c: &Value| {
+        let p = contour_points(c);
+        let n = p.len();
+        0.5 * (0..n)
+            .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
+            .sum::<f64>()
+    };
+    for (x, y) in [("k", "h"), ("h", "b"), ("v", "y"), ("l", "r"), ("m", "n")] {
+        let (a, b) = (format!("{}#{x}", inter()), format!("{}#{y}", inter()));
+        let o = run(
+            d.path(),
+            &["blend", &a, &b, "--keep-area", "--frames", "11"],
+        );
+        let fs = frames(&o);
+        assert_eq!(fs.len(), 11);
+        // Single-contour glyphs: the frame's area against the keys' (t = 0 and 1), linearly.
+        let (a0, a1) = (area(&fs[0]["contours"][0]), area(&fs[10]["contours"][0]));
+        for f in &fs {
+            let t = f["t"].as_f64().unwrap();
+            let want = (1.0 - t) * a0 + t * a1;
+            let got = area(&f["contours"][0]);
+            assert!(
+                (got - want).abs() <= 1e-6 * want.abs(),
+                "{x} → {y}, t = {t}: area {got} vs {want}"
+            );
+        }
+    }
+}

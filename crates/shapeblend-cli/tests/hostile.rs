@@ -405,7 +405,14 @@ fn self_intersecting_key_resolved() {
     d.file("a.json", SQUARE)
         .file("bow.json", "[[0,0],[2,2],[2,0],[0,2]]");
     let e = d.succeeds(&[
-        "blend", "a.json", "bow.json", "--t", "1", "-o", "out.json", "--resolve-crossings",
+        "blend",
+        "a.json",
+        "bow.json",
+        "--t",
+        "1",
+        "-o",
+        "out.json",
+        "--resolve-crossings",
     ]);
     assert!(
         e.starts_with("shapeblend: warning: bow.json: contour 0 crossed itself; resolved by the fill rule (--resolve-crossings): 1 contour(s) of 1 shape(s) became 2 simple contour(s)\n"),

@@ -982,11 +982,13 @@ impl Blend {
                 WireFailure::NotConverged {
                     iterations,
                     residual,
+                    unmet,
                 } => Error::WireNotConverged {
                     contour,
                     t,
                     iterations,
                     residual,
+                    unmet,
                 },
                 WireFailure::Singular { .. } => Error::WireSingular { contour, t },
                 WireFailure::BadConstraint { index } => Error::InvalidOption(format!(

@@ -161,7 +161,7 @@ pub enum Error {
         t: f64,
     },
     /// The wire closure (section 2.2) did not converge in the allowed number of steps.
-    #[error("contour {contour}: the wire closure at t = {t} did not converge in {iterations} steps (residual {residual:.3e} × tolerance); try the edge tweak or a larger bend weight")]
+    #[error("contour {contour}: the wire closure at t = {t} did not converge in {iterations} steps: {unmet} (residual {residual:.1e} × tolerance); a larger bend weight, or fewer constraints, may let it converge")]
     WireNotConverged {
         /// Contour index.
         contour: usize,
@@ -171,6 +171,8 @@ pub enum Error {
         iterations: usize,
         /// Largest residual divided by its tolerance.
         residual: f64,
+        /// What is left unmet, and by how much.
+        unmet: crate::closure::Unmet,
     },
     /// The wire's constraint system is singular: its constraints are dependent or cannot be
     /// met by the compliant edges and vertices.

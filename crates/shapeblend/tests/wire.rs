@@ -411,10 +411,13 @@ fn area_and_distances_together() {
     }
 }
 
+/// Six vertices, almost rigid, asked to keep its area and three distances that the true
+/// motion does not keep. The constraints fight the stiff edges and the steps crawl (this was a
+/// `WireNotConverged` before the exact-penalty line search and the restart from the closed
+/// wire); the rows are met to 1e-9 all the same. (`unreachable_constraints_fail_with_a_typed_error`
+/// has the rows that cannot be met.)
 #[test]
-fn overconstrained_rigid_arm_fails_with_a_typed_error() {
-    // Six vertices, almost rigid, asked to keep its area and three distances that the true
-    // motion does not keep: the wire cannot meet all rows to tolerance and says so.
+fn heavily_constrained_rigid_arm_meets_every_row() {
     let c = case("arm2-flat");
     let (a, b) = rings(&c);
     let n = a.len();
@@ -423,17 +426,12 @@ fn overconstrained_rigid_arm_fails_with_a_typed_error() {
         keep_area: true,
         ..BlendOptions::default()
     };
-    let err = Blend::new(&a, &b, &opts)
-        .expect("compatible")
-        .at(0.5)
-        .expect_err("over-constrained");
-    assert!(
-        matches!(
-            err,
-            Error::WireNotConverged { .. } | Error::WireSingular { .. }
-        ),
-        "{err:?}"
-    );
+    let blend = Blend::new(&a, &b, &opts).expect("compatible");
+    for t in [0.25, 0.5, 0.75] {
+        let f = blend.at(t).expect("met");
+        assert_eq!(f.diagnostics.closure, Some(Closure::Wire));
+        check_constraints(&a, &b, &f, &opts.distances, true, "arm2-flat");
+    }
 }
 
 #[test]

@@ -21,8 +21,8 @@ mod wire;
 pub use auto::{AutoChoice, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};
 pub use edge_tweak::{EdgeTweak, TweakReport, RIGID_TOL, TOL_FRACTION};
 pub use wire::{
-    Constraint, Wire, WireFailure, WireReport, WireScratch, WireSettings, ANGLE_RIGID_TOL,
-    EXTRA_TOL, GAP_TOL, MAX_HALVINGS, MAX_ITERATIONS, PIVOT_TOL, STEP_TOL,
+    Constraint, Unmet, Wire, WireFailure, WireReport, WireScratch, WireSettings, ANGLE_RIGID_TOL,
+    EXTRA_TOL, GAP_TOL, LOOSE_FACTOR, MAX_HALVINGS, MAX_ITERATIONS, PIVOT_TOL, STEP_TOL,
 };
 
 /// Which closure to use for intrinsic in-betweens.

@@ -45,7 +45,7 @@
 use kurbo::{Point, Vec2};
 
 use super::wire::{
-    merit_of, remaining, solve_spd, solve_spd_in_place, turn, Constraint, WireFailure,
+    merit_of, remaining, solve_spd, solve_spd_in_place, turn, unmet_of, Constraint, WireFailure,
     MAX_HALVINGS, PIVOT_TOL,
 };
 
@@ -471,10 +471,17 @@ fn converged(pr: &Problem<'_>, merit: f64, iterations: usize, steps: (f64, f64))
 
 /// The failure of a solve that stops after `iterations` steps: its residual is the larger of
 /// the merit and the last step in units of `pr.step_tol`.
-fn not_converged(pr: &Problem<'_>, iterations: usize, merit: f64, last_step: f64) -> WireFailure {
+fn not_converged(
+    pr: &Problem<'_>,
+    it: &Iterate,
+    iterations: usize,
+    merit: f64,
+    last_step: f64,
+) -> WireFailure {
     WireFailure::NotConverged {
         iterations,
         residual: merit.max(last_step / pr.step_tol),
+        unmet: unmet_of(&it.resid, pr.tols, pr.extra, false, pr.perimeter),
     }
 }
 
@@ -587,7 +594,7 @@ fn solve_closed(
     let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
     while !converged(pr, merit, iterations, (last_step, prev_step)) {
         if iterations >= pr.max_iterations {
-            return Err(not_converged(pr, iterations, merit, last_step));
+            return Err(not_converged(pr, it, iterations, merit, last_step));
         }
         let (ds, dp) = CURVATURE_FRACTIONS
             .iter()
@@ -617,7 +624,7 @@ fn solve_closed(
                 }
             }
             if halvings >= MAX_HALVINGS {
-                return Err(not_converged(pr, iterations, merit, last_step));
+                return Err(not_converged(pr, it, iterations, merit, last_step));
             }
             halvings += 1;
             tau *= 0.5;
@@ -631,6 +638,32 @@ fn solve_closed(
         last_step = step_size(pr, &old_s, &old_p, 1.0);
     }
     Ok(iterations)
+}
+
+/// Each penalty weight is at least this times its row's multiplier: the exact penalty
+/// `f + Σ μ_a |g_a|` has the constrained minimum as its own when `μ_a > |λ_a|`, and the SQP
+/// step of a positive definite model descends it.
+const PENALTY_MARGIN: f64 = 2.0;
+
+/// An accepted step of the infeasible phase that leaves more than this fraction of the
+/// largest scaled residual is followed by shorter trial steps ([`MAX_SHORTENINGS`] at most).
+const SLOW_REDUCTION: f64 = 0.5;
+
+/// Feasible plain steps whose size is more than this fraction of the previous one's are
+/// followed by a half step.
+const STALL_RATIO: f64 = 0.8;
+
+/// Most halvings tried after a slow step.
+const MAX_SHORTENINGS: usize = 6;
+
+/// `Σ μ_a |g_a|` at `it` (its residuals).
+fn infeasibility(it: &Iterate, mu: &[f64]) -> f64 {
+    it.resid.iter().zip(mu).map(|(r, m)| m * r.abs()).sum()
+}
+
+/// The exact (ℓ1) penalty `f + Σ μ_a |g_a|` at `it`.
+fn penalty(pr: &Problem<'_>, it: &Iterate, mu: &[f64]) -> f64 {
+    objective(pr, it) + infeasibility(it, mu)
 }
 
 /// Iterate from `it` (already evaluated) until converged. Returns the number of steps.
@@ -648,28 +681,52 @@ pub(crate) fn solve(
     let mut last_step = f64::INFINITY;
     let mut prev_step = f64::INFINITY;
     let mut nu: Option<Vec<f64>> = None;
+    // Weights of the exact penalty, per row, never decreasing (see `penalty`).
+    let mut mu = vec![0.0_f64; it.resid.len()];
+    let mut plain_only = false;
     let (mut old_s, mut old_p) = (vec![0.0; n], vec![0.0; n]);
     while !converged(pr, merit, iterations, (last_step, prev_step)) {
         if iterations >= pr.max_iterations {
-            return Err(not_converged(pr, iterations, merit, last_step));
+            return Err(not_converged(pr, it, iterations, merit, last_step));
         }
         let singular = WireFailure::Singular {
             iteration: iterations,
         };
         old_s.copy_from_slice(&it.s);
         old_p.copy_from_slice(&it.phi);
-        // With curvature when a multiplier estimate exists, else (or if that fails) without.
-        let mut curved = nu.is_some();
-        let (mut ds, mut dp, mut nu_new) = match step(pr, it, nu.as_deref(), false) {
-            Some(r) => r,
-            None if curved => {
-                curved = false;
-                step(pr, it, None, false).ok_or(singular)?
-            }
-            None => return Err(singular),
-        };
+        // With curvature when a multiplier estimate exists and curved steps still contract,
+        // else (or if that fails) without.
+        let mut curved = nu.is_some() && !plain_only;
+        let (mut ds, mut dp, mut nu_new) =
+            match step(pr, it, nu.as_deref().filter(|_| curved), false) {
+                Some(r) => r,
+                None if curved => {
+                    curved = false;
+                    step(pr, it, None, false).ok_or(singular)?
+                }
+                None => return Err(singular),
+            };
         iterations += 1;
-        let mut tau = 1.0;
+        // Feasible (every row within its tolerance): a step must lower the exact penalty
+        // `f + Σ μ_a |g_a|` by Armijo's rule, so that steps that stay feasible cannot wander
+        // (the area's curvature, left out of H, can make full steps oscillate with growing
+        // amplitude); infeasible: it must not raise the largest scaled residual.
+        let feasible = merit <= 1.0;
+        let mut psi = 0.0;
+        let mut descent = 0.0;
+        if feasible {
+            for (m, l) in mu.iter_mut().zip(&nu_new) {
+                *m = (*m).max(PENALTY_MARGIN * l.abs());
+            }
+            psi = penalty(pr, it, &mu);
+            descent = slope(pr, it, &ds, &dp) - infeasibility(it, &mu);
+        }
+        // Feasible steps that no longer contract swing about the equilibrium: half steps.
+        let mut tau = if feasible && !curved && last_step > STALL_RATIO * prev_step {
+            0.5
+        } else {
+            1.0
+        };
         let mut halvings = 0;
         loop {
             for i in 0..n {
@@ -678,7 +735,41 @@ pub(crate) fn solve(
             }
             it.evaluate(pr);
             let m = merit_of(&it.resid, pr.tols);
-            if m <= merit.max(1.0) {
+            let accepted = if feasible {
+                let p = penalty(pr, it, &mu);
+                p.is_finite()
+                    && p <= psi + ARMIJO * tau * descent.min(0.0) + OBJECTIVE_SLACK * psi.abs()
+            } else {
+                m <= merit.max(1.0)
+            };
+            if accepted && !feasible && m > SLOW_REDUCTION * merit {
+                // Accepted but slow (a step that overshoots, then one back: plain steps can
+                // swing in two-cycles when the neglected curvature is large): shorter steps,
+                // while each does better than the last.
+                let mut best = (m, tau);
+                for _ in 0..MAX_SHORTENINGS {
+                    let t = 0.5 * best.1;
+                    for i in 0..n {
+                        it.s[i] = old_s[i] + t * ds[i];
+                        it.phi[i] = old_p[i] + t * dp[i];
+                    }
+                    it.evaluate(pr);
+                    let mt = merit_of(&it.resid, pr.tols);
+                    if mt >= best.0 {
+                        break;
+                    }
+                    best = (mt, t);
+                }
+                tau = best.1;
+                for i in 0..n {
+                    it.s[i] = old_s[i] + tau * ds[i];
+                    it.phi[i] = old_p[i] + tau * dp[i];
+                }
+                it.evaluate(pr);
+                merit = best.0;
+                break;
+            }
+            if accepted {
                 merit = m;
                 break;
             }
@@ -689,12 +780,20 @@ pub(crate) fn solve(
                 it.phi.copy_from_slice(&old_p);
                 it.evaluate(pr);
                 (ds, dp, nu_new) = step(pr, it, None, false).ok_or(singular)?;
+                if feasible {
+                    for (m, l) in mu.iter_mut().zip(&nu_new) {
+                        *m = (*m).max(PENALTY_MARGIN * l.abs());
+                    }
+                    psi = penalty(pr, it, &mu);
+                    descent = slope(pr, it, &ds, &dp) - infeasibility(it, &mu);
+                }
                 continue;
             }
             if halvings >= MAX_HALVINGS || !m.is_finite() {
                 return Err(WireFailure::NotConverged {
                     iterations,
                     residual: m,
+                    unmet: unmet_of(&it.resid, pr.tols, pr.extra, false, pr.perimeter),
                 });
             }
             halvings += 1;
@@ -702,6 +801,9 @@ pub(crate) fn solve(
         }
         prev_step = last_step;
         last_step = step_size(pr, &ds, &dp, tau);
+        if curved && feasible && last_step > prev_step {
+            plain_only = true;
+        }
         nu = Some(nu_new);
     }
     Ok(iterations)

@@ -123,10 +123,21 @@
 //! distance is estimated from the last two steps: a step bounds how far any vertex moved
 //! (`Σ|Δs_i| + ½ Σ L̄ · Σ|Δδ_i|`), and with the observed contraction `ρ` (the ratio of the
 //! last two step bounds) the rest of the way is at most `step · ρ/(1 − ρ)`.
-//! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`]. Heavily constrained,
-//! nearly rigid shapes (a six-vertex arm asked to keep its area and three distances) can end
-//! there: the constraints then fight the stiff edges, the multipliers grow to 10⁶ and the
-//! residual stalls above the tolerance.
+//! With extra rows two things keep the steps honest. Once every row is within its tolerance,
+//! a step must lower the exact penalty `f + Σ μ_a |g_a|` (`μ_a` twice the row's multiplier),
+//! not merely stay feasible: the area's curvature, left out of the step, can otherwise make
+//! feasible full steps swing about the equilibrium with growing amplitude (glyph pairs such as
+//! Inter's `k` → `h` under `keep_area` did), and once a curved step fails to contract only plain
+//! ones follow, halved when they stall. Before that, an accepted step that leaves more than half
+//! of the largest scaled residual is followed by shorter trial steps while they do better (plain
+//! steps can swing in two-cycles). And when the solve from the interpolated polygon runs out of
+//! steps, the wire is closed without the extra rows (the robust solve) and the rows are met
+//! from there.
+//!
+//! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`], which says which row is
+//! left unmet and by how much ([`Unmet`]) — unless every row is within [`LOOSE_FACTOR`] times
+//! its tolerance, and then the nearer of the two iterates is kept (how often each happens on
+//! glyph pairs: `BENCHMARKS.md`, *The wire on glyph pairs*).
 //!
 //! # Frame
 //!
@@ -156,8 +167,14 @@ pub const STEP_TOL: f64 = 1e-10;
 /// Turning-angle differences between the keys up to this (radians) count as zero.
 pub const ANGLE_RIGID_TOL: f64 = 1e-12;
 
+/// A solve with extra rows that runs out of steps (from the interpolated polygon and again
+/// from the closed wire) keeps its iterate when every row is within this many times its
+/// tolerance — a gap of at most `10⁴ · GAP_TOL` of the perimeter, extra rows within
+/// `10⁴ · EXTRA_TOL` of their targets, far below any visible difference — instead of failing.
+pub const LOOSE_FACTOR: f64 = 1e4;
+
 /// Default bound on the number of Newton steps.
-pub const MAX_ITERATIONS: usize = 60;
+pub const MAX_ITERATIONS: usize = 200;
 
 /// Gauss–Newton steps (cheap, linearly convergent) before switching to Newton steps with
 /// the closure's curvature (quadratically convergent), when there are no extra rows.
@@ -237,6 +254,8 @@ pub enum WireFailure {
         iterations: usize,
         /// Largest residual divided by its tolerance (1 would pass).
         residual: f64,
+        /// What is left unmet, and by how much.
+        unmet: Unmet,
     },
     /// The `k × k` system is singular: the constraints are dependent or cannot be met by
     /// the compliant edges and vertices.
@@ -251,6 +270,95 @@ pub enum WireFailure {
     },
     /// The inputs have mismatched lengths.
     Mismatch,
+}
+
+/// What a wire solve that did not converge left unmet: the row with the largest scaled
+/// residual, in the row's own relative terms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Unmet {
+    /// The polygon stays open by `relative_gap` of its perimeter.
+    Closure {
+        /// `|Σ ℓ_i e_i|` over the perimeter.
+        relative_gap: f64,
+    },
+    /// The signed area stays `relative` (of the target) away from it.
+    Area {
+        /// `|area − target| / |target|`.
+        relative: f64,
+    },
+    /// Distance constraint `index` (in the order given) stays `relative` away from its target.
+    Distance {
+        /// Position of the constraint in the list.
+        index: usize,
+        /// `|distance − target| / target`.
+        relative: f64,
+    },
+    /// Every row is within its tolerance, but the vertices did not settle at the equilibrium
+    /// (the steps did not shrink below [`STEP_TOL`] of the perimeter).
+    Equilibrium,
+}
+
+impl std::fmt::Display for Unmet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Unmet::Closure { relative_gap } => {
+                write!(
+                    f,
+                    "the polygon stays open by {relative_gap:.1e} of its perimeter"
+                )
+            }
+            Unmet::Area { relative } => {
+                write!(f, "the area stays {relative:.1e} (relative) off its target")
+            }
+            Unmet::Distance { index, relative } => {
+                write!(
+                    f,
+                    "distance {index} stays {relative:.1e} (relative) off its target"
+                )
+            }
+            Unmet::Equilibrium => write!(
+                f,
+                "every constraint is met but the wire did not settle at its equilibrium"
+            ),
+        }
+    }
+}
+
+/// The row of `resid` (scaled by `tols`) that is furthest from met, described: rows are the
+/// closure's two, then the turning row when `turning`, then `extra`'s.
+pub(crate) fn unmet_of(
+    resid: &[f64],
+    tols: &[f64],
+    extra: &[Constraint],
+    turning: bool,
+    perimeter: f64,
+) -> Unmet {
+    let first_extra = 2 + usize::from(turning);
+    let mut worst = (resid[0].hypot(resid[1]) / tols[0], 0);
+    for a in 2..resid.len() {
+        let m = resid[a].abs() / tols[a];
+        if m > worst.0 || m.is_nan() {
+            worst = (m, a);
+        }
+    }
+    if worst.0 <= 1.0 {
+        return Unmet::Equilibrium;
+    }
+    match worst.1 {
+        0 => Unmet::Closure {
+            relative_gap: resid[0].hypot(resid[1]) / perimeter,
+        },
+        a if a < first_extra => Unmet::Equilibrium,
+        a => match extra[a - first_extra] {
+            Constraint::Area { target } => Unmet::Area {
+                relative: resid[a].abs() / target.abs(),
+            },
+            Constraint::Distance { target, .. } => Unmet::Distance {
+                index: a - first_extra,
+                relative: resid[a].abs() / target.abs(),
+            },
+        },
+    }
 }
 
 /// The wire closure of one pair of keys: compliances of edges and vertices, computed once.
@@ -568,6 +676,7 @@ impl Wire {
                 None if budget >= settings.max_iterations => Err(WireFailure::NotConverged {
                     iterations: budget,
                     residual: merit_of(resid, &tols),
+                    unmet: unmet_of(resid, &tols, extra, turning, perimeter),
                 }),
                 None => {
                     // Slow: continue from here with Newton steps that include the curvature.
@@ -610,7 +719,48 @@ impl Wire {
             let mut it = newton::Iterate::new(n, 2 + extra.len());
             it.evaluate(&pr);
             let gap0 = it.p[n].to_vec2();
-            let iterations = newton::solve(&pr, &mut it, 0)?;
+            let iterations = match newton::solve(&pr, &mut it, 0) {
+                Ok(iterations) => iterations,
+                Err(direct) => {
+                    // From the interpolated polygon, far from closed, the extra rows' curvature
+                    // (left out of the step) can hold the steps to a crawl. Close the wire
+                    // first (no extra rows: a robust solve), then meet the rows from there.
+                    let mut again = None;
+                    if let Ok(free) =
+                        self.close_with(lbar, dirs, &[], settings, lengths, out_dirs, scratch)
+                    {
+                        let mut from_closed =
+                            iterate_from(lbar, dirs, lengths, out_dirs, 2 + extra.len());
+                        from_closed.evaluate(&pr);
+                        let r = newton::solve(&pr, &mut from_closed, free.iterations);
+                        again = Some((from_closed, r));
+                    }
+                    match again {
+                        Some((done, Ok(iterations))) => {
+                            it = done;
+                            iterations
+                        }
+                        // Out of steps both ways: the nearer iterate is kept if every row is
+                        // within LOOSE_FACTOR of its tolerance (the step's curvature, left out,
+                        // can make the last digits crawl), else the direct solve's failure.
+                        other => {
+                            if let Some((done, _)) = other {
+                                if merit_of(&done.resid, &tols) < merit_of(&it.resid, &tols) {
+                                    it = done;
+                                }
+                            }
+                            match direct {
+                                WireFailure::NotConverged { iterations, .. }
+                                    if merit_of(&it.resid, &tols) <= LOOSE_FACTOR =>
+                                {
+                                    iterations
+                                }
+                                _ => return Err(direct),
+                            }
+                        }
+                    }
+                }
+            };
             Ok(finish(
                 lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
             ))
@@ -661,6 +811,7 @@ impl Wire {
                         return Err(WireFailure::NotConverged {
                             iterations,
                             residual: m,
+                            unmet: unmet_of(resid, tols, &[], rows.turning, perimeter),
                         });
                     }
                     merit = m;
@@ -943,6 +1094,33 @@ impl Wire {
     }
 }
 
+/// The Newton iterate (`k` rows) of a closed wire given by its `lengths` and unit directions
+/// `out_dirs`: `s_i = ℓ_i − L̄_i` and `φ_i` the change of edge `i`'s direction from `dirs[i]`,
+/// less edge 0's (the Newton variables fix `φ_0 = 0`; a common turn is a rigid rotation),
+/// unwrapped edge by edge.
+fn iterate_from(
+    lbar: &[f64],
+    dirs: &[Vec2],
+    lengths: &[f64],
+    out_dirs: &[Vec2],
+    k: usize,
+) -> newton::Iterate {
+    let n = lbar.len();
+    let mut it = newton::Iterate::new(n, k);
+    let angle = |i: usize| dirs[i].cross(out_dirs[i]).atan2(dirs[i].dot(out_dirs[i]));
+    let first = angle(0);
+    let mut prev = 0.0;
+    for i in 0..n {
+        it.s[i] = lengths[i] - lbar[i];
+        let raw = angle(i) - first;
+        // The nearest branch to the previous edge's change.
+        let phi = raw - TAU * ((raw - prev) / TAU).round();
+        it.phi[i] = if i == 0 { 0.0 } else { phi };
+        prev = it.phi[i];
+    }
+    it
+}
+
 /// Direction changes `φ_i = δ_1 + … + δ_i` (`φ_0 = 0`) from turn changes, into `phi`
 /// (resized to match).
 fn directions_into(delta: &[f64], phi: &mut Vec<f64>) {
@@ -1147,4 +1325,53 @@ pub(crate) fn solve_spd_in_place(m: &mut [f64], rhs: &mut [f64], k: usize) -> bo
         rhs[a] *= scale[a];
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The unmet row is the one furthest from its tolerance, in its own relative terms.
+    #[test]
+    fn unmet_names_the_worst_row() {
+        let extra = [
+            Constraint::Area { target: 50.0 },
+            Constraint::Distance {
+                i: 0,
+                j: 2,
+                target: 4.0,
+            },
+        ];
+        let tols = tolerances(&extra, false, 40.0);
+        // The area 1e-3 off (scaled: far above the rest).
+        let resid = [0.0, 0.0, 0.05, 0.0];
+        let u = unmet_of(&resid, &tols, &extra, false, 40.0);
+        assert_eq!(u, Unmet::Area { relative: 1e-3 });
+        assert_eq!(
+            u.to_string(),
+            "the area stays 1.0e-3 (relative) off its target"
+        );
+        // The gap.
+        let resid = [3e-6, 4e-6, 0.0, 0.0];
+        let Unmet::Closure { relative_gap } = unmet_of(&resid, &tols, &extra, false, 40.0) else {
+            panic!("not the closure");
+        };
+        assert!((relative_gap - 1.25e-7).abs() < 1e-20);
+        // The second distance, with a turning row before the extra rows.
+        let tols = tolerances(&extra, true, 40.0);
+        let resid = [0.0, 0.0, 0.0, 0.0, -0.2];
+        assert_eq!(
+            unmet_of(&resid, &tols, &extra, true, 40.0),
+            Unmet::Distance {
+                index: 1,
+                relative: 0.05
+            }
+        );
+        // Everything within tolerance: only the equilibrium is missing.
+        let resid = [0.0; 5];
+        assert_eq!(
+            unmet_of(&resid, &tols, &extra, true, 40.0),
+            Unmet::Equilibrium
+        );
+    }
 }
