@@ -5,9 +5,8 @@
 //! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
 //! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
 //! reused buffers ([`shapeblend::Blend::at_into_slice`]) over and over (so the edge tweak is
-//! timed after its kernel has built what it keeps for frames near `t`: the power series of
-//! its sums and, anchored at the area centroid, the centroid predictor, which it builds once
-//! 32 frames have asked). A batch runs at least
+//! timed after its kernel has built the power series of its sums near `t`, which depend on
+//! the reference alone). A batch runs at least
 //! 2 ms; batches of all methods are run in turn, 32 rounds, and the time reported is the
 //! fastest batch of each divided by its frames and by the vertex count (the minimum, because
 //! on a shared machine noise only adds time; taking turns puts every method under the same

@@ -1029,10 +1029,7 @@ impl Blend {
 fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Option<Vec2> + '_> {
     match placement.translation_before_walk(t) {
         Some(shift) => Placing::Known(shift),
-        None => Placing::FromSums(
-            move |sums: &WalkSums| placement.translation_from_sums(t, sums),
-            placement.centroid_target(t),
-        ),
+        None => Placing::FromSums(move |sums: &WalkSums| placement.translation_from_sums(t, sums)),
     }
 }
 
@@ -1839,18 +1836,21 @@ mod tests {
     }
 
     #[test]
-    fn frames_placed_by_predicted_centroids_are_the_plain_paths() {
-        // Enough frames near every reference that their centroid predictors are built and
-        // used: every frame is the plain path's to 10⁻¹³ of its size, its area centroid on
-        // the anchor path.
+    fn lane_frames_are_a_function_of_t_alone() {
+        // A frame is the same, bit for bit, whether the blend is fresh or has made 240 frames
+        // near every reference before (a centroid predictor built after 32 frames once
+        // changed the last digits), and it is the plain path's to 10⁻¹³ of its size.
         let blend = edge_tweak_arm();
-        let (lanes, placement) = lane_parts(&blend);
+        let (_, placement) = lane_parts(&blend);
         let mut scratch = Scratch::default();
         let mut points = Vec::new();
         let mut worst = 0.0_f64;
-        for k in 0..=240 {
-            let t = k as f64 / 240.0;
-            let lane = blend.at(t).unwrap();
+        let times: Vec<f64> = (0..=240).map(|k| k as f64 / 240.0).collect();
+        let warm: Vec<Frame> = times.iter().map(|&t| blend.at(t).unwrap()).collect();
+        for (&t, lane) in times.iter().zip(&warm) {
+            let fresh = edge_tweak_arm().at(t).unwrap();
+            assert_eq!(fresh.points, lane.points, "t = {t}");
+            assert_eq!(blend.at(t).unwrap().points, lane.points, "t = {t}, again");
             blend.fill_directions(t, placement.frame_spin(t), &mut scratch);
             blend
                 .close_walk_place(t, placement, &mut scratch, &mut points)
@@ -1860,10 +1860,6 @@ mod tests {
                 worst = worst.max((*p - *q).hypot() / size);
             }
         }
-        assert!(
-            lanes.predictors_built() > 0,
-            "no predictor: the test does not test"
-        );
         assert!(worst <= 1e-13, "{worst:e}");
     }
 

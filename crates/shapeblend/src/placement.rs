@@ -479,13 +479,6 @@ impl Placement {
         .then(|| self.path.at(t).to_vec2())
     }
 
-    /// Where the area centroid of the in-between at `t` goes, when the anchor is the area
-    /// centroid and the angle line turns no vertex (`mean`); `None` otherwise.
-    pub(crate) fn centroid_target(&self, t: f64) -> Option<Point> {
-        matches!((self.line, self.anchor), (LinePlan::Mean, Anchor::Centroid))
-            .then(|| self.path.at(t))
-    }
-
     /// The translation that places an in-between walked from the origin, read off the sums
     /// of its walk, when the angle line turns no vertex (`mean`, whose rotation is in the
     /// frame spin); `None` for other lines, which need [`Placement::place`]. The anchor rules

@@ -32,11 +32,12 @@
 //!    and the diagnostics.
 //! 4. **Place.** When the angle line turns no vertex (`mean`: its rotation is already in
 //!    the spin, section 3) and the anchor is not `P_0`, the anchor follows from the sums,
-//!    and a last pass moves the vertices into place. A frame alone (not of a sequence)
-//!    anchored at the area centroid near a reference needs no last pass: its walk writes the
-//!    vertices where a predicted centroid puts them ([`CentroidPredictor`]) and sums the
-//!    moments that check the prediction. Other angle lines take the vertices unplaced, and
-//!    [`crate::placement`] places them as after the plain walk.
+//!    and a last pass moves the vertices into place. Other angle lines take the vertices
+//!    unplaced, and [`crate::placement`] places them as after the plain walk.
+//!
+//! Nothing a frame computes is kept for the next: a frame is a function of `t` alone, bit
+//! for bit, whatever frames came before (the power series of a reference are built once,
+//! from the reference alone, by whichever frame first needs them).
 //!
 //! **The weights are folded into the data.** With `u_i = √w_i` (the scaled weight of
 //! eq. 7), the kernel keeps every direction as `u_i·d_i` and every length as `L/u_i`. Then
@@ -233,37 +234,16 @@ const MAX_REFERENCES: usize = 4;
 const REFERENCE_MAX_EDGES: usize = 24_576;
 
 /// Every direction at one reference time, row by row, and the sums of step 1 near it.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 struct Reference {
     at: f64,
     c: PageSlot,
     s: PageSlot,
-    /// Summed by the first frame that uses them (sequences never do).
+    /// Summed by the first frame that uses them (sequences never do): a function of the
+    /// reference alone, so it is the same whichever frame builds it.
     series: std::sync::OnceLock<SumSeries>,
-    /// Built once [`PREDICTOR_AFTER`](predictor::PREDICTOR_AFTER) frames placed at the area centroid have used this
-    /// reference (`None` inside: some frame of the interval is flat, or not computed by the
-    /// kernel).
-    predictor: std::sync::OnceLock<Option<CentroidPredictor>>,
-    /// Frames placed at the area centroid that used this reference, up to
-    /// [`PREDICTOR_AFTER`](predictor::PREDICTOR_AFTER).
-    centroid_frames: std::sync::atomic::AtomicUsize,
 }
 
-impl Clone for Reference {
-    fn clone(&self) -> Reference {
-        let frames = self
-            .centroid_frames
-            .load(std::sync::atomic::Ordering::Relaxed);
-        Reference {
-            at: self.at,
-            c: self.c.clone(),
-            s: self.s.clone(),
-            series: self.series.clone(),
-            predictor: self.predictor.clone(),
-            centroid_frames: frames.into(),
-        }
-    }
-}
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
 /// lanes with pads.
@@ -378,10 +358,8 @@ pub(crate) enum Placing<F> {
     /// starts): the walk writes every vertex in place, and no pass follows.
     Known(Vec2),
     /// By the translation that `F` reads off the walk's sums (`None`: leave the vertices
-    /// unplaced, `P_0` at the origin); with `Some(target)` when that translation puts the
-    /// area centroid at `target` (then a frame near a reference may be placed as it is
-    /// walked, by a predicted centroid: see [`CentroidPredictor`]).
-    FromSums(F, Option<Point>),
+    /// unplaced, `P_0` at the origin).
+    FromSums(F),
 }
 
 impl LaneTweak {
@@ -481,14 +459,11 @@ impl LaneTweak {
                         (*c, *s) = (u * cos, u * sin);
                     }
                 }
-                let (series, predictor) = (std::sync::OnceLock::new(), std::sync::OnceLock::new());
                 Reference {
                     at,
                     c,
                     s,
-                    series,
-                    predictor,
-                    centroid_frames: 0.into(),
+                    series: std::sync::OnceLock::new(),
                 }
             })
             .collect();
@@ -546,19 +521,11 @@ impl LaneTweak {
             let dt = t - r.at;
             let series = r.series.get_or_init(|| SumSeries::new(self, &r.c, &r.s));
             let sums = series.sums(t, dt);
-            // Placed at the area centroid: by the predicted one, as the walk writes.
-            let guess = match placing {
-                Placing::FromSums(_, Some(target)) => r
-                    .predictor(self)
-                    .and_then(|p| p.at(t))
-                    .map(|c| (*target, c)),
-                _ => None,
-            };
             let rows = (&r.c[..], &r.s[..], &self.rot[..]);
             let (c, s) = (&mut scratch.c, &mut scratch.s);
             reference_directions(rows, dt, c, s);
             scratch.directions_at = Some(t);
-            let from = SumsFrom::Series { guess };
+            let from = SumsFrom::Series;
             if let Some(outcome) = self.finish(t, &sums, from, scratch, points, placing, None) {
                 return outcome;
             }
@@ -655,9 +622,8 @@ impl LaneTweak {
 
     /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`
     /// (from `from`). `None` (only for [`SumsFrom::Series`]) when the series' system is
-    /// singular, the lanes do not meet within `10⁻¹²` of the frame's size, or the frame's
-    /// centroid is not within [`PREDICTOR_TOL`] of the predicted one: the frame must then be
-    /// computed in passes.
+    /// singular or the lanes do not meet within `10⁻¹²` of the frame's size: the frame must
+    /// then be computed in passes.
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &self,
@@ -684,7 +650,7 @@ impl LaneTweak {
         else {
             return match from {
                 SumsFrom::Pass => Some(LaneOutcome::Singular),
-                SumsFrom::Series { .. } => None,
+                SumsFrom::Series => None,
             };
         };
         // Eq. 17 is S_i = w_i·(μ₁ cos α_i + μ₂ sin α_i) with μ = −λ/2.
@@ -710,21 +676,15 @@ impl LaneTweak {
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
-        let guess = match from {
-            SumsFrom::Series { guess } => guess,
-            SumsFrom::Pass => None,
+        let (placed_before, place) = match placing {
+            Placing::Known(shift) => (true, (self.scale, *shift)),
+            Placing::FromSums(..) => (false, (1.0, Vec2::ZERO)),
         };
-        let (placed_before, place) = match (placing, guess) {
-            (Placing::Known(shift), _) => (true, (self.scale, *shift)),
-            (Placing::FromSums(..), Some((target, c))) => (true, (self.scale, target - c)),
-            (Placing::FromSums(..), None) => (false, (1.0, Vec2::ZERO)),
-        };
-        let walk_rows = match (ahead.is_some(), placed_before, guess.is_some()) {
-            (false, false, _) => walk,
-            (false, true, false) => walk_placed,
-            (false, true, true) => walk_placed_with_moments,
-            (true, false, _) => walk_turning_ahead,
-            (true, true, _) => walk_placed_turning_ahead,
+        let walk_rows = match (ahead.is_some(), placed_before) {
+            (false, false) => walk,
+            (false, true) => walk_placed,
+            (true, false) => walk_turning_ahead,
+            (true, true) => walk_placed_turning_ahead,
         };
         // Without looking ahead there are no steps, and `t.1` is unused.
         let (steps, t_next): ((&[f64], &[f64]), f64) = match ahead {
@@ -744,7 +704,7 @@ impl LaneTweak {
             place,
             out,
         );
-        if matches!(from, SumsFrom::Series { .. }) {
+        if matches!(from, SumsFrom::Series) {
             // The lanes must meet where the sums put their starts, and the last end at the
             // first start (the origin): else the series were not accurate enough.
             let tol = 1e-12 * size;
@@ -799,19 +759,9 @@ impl LaneTweak {
             unplaced: points,
             scale,
         };
-        let placed = match (placing, guess) {
-            (Placing::Known(_), _) => true,
-            (Placing::FromSums(..), Some((_, predicted))) => {
-                // Walked into the place of the predicted centroid: kept when the frame's own
-                // (clearly not flat) is within the tolerance of it.
-                let clear = !is_flat(0.5 * sums.area2, sums.perimeter_bound, || f64::INFINITY);
-                let own = (sums.moment / (3.0 * sums.area2) * scale).to_point();
-                if !(clear && (own - predicted).hypot() <= PREDICTOR_TOL * size * scale) {
-                    return None;
-                }
-                true
-            }
-            (Placing::FromSums(translate, _), None) => {
+        let placed = match placing {
+            Placing::Known(_) => true,
+            Placing::FromSums(translate) => {
                 let shift = translate(&sums);
                 scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
                 shift.is_some()
@@ -850,10 +800,8 @@ fn turn<const FMA: bool>(c: f64, s: f64, p: f64, q: f64) -> (f64, f64) {
 enum SumsFrom {
     /// The pass over the edges that computed the directions.
     Pass,
-    /// A reference's [`SumSeries`]; with `guess = Some((target, predicted))` the frame is
-    /// placed as it is walked, by the [`CentroidPredictor`]'s centroid `predicted` (a frame
-    /// placed at the area centroid, which goes to `target`).
-    Series { guess: Option<(Point, Point)> },
+    /// A reference's [`SumSeries`].
+    Series,
 }
 
 /// Per-lane sums of step 1.
@@ -1106,10 +1054,8 @@ macro_rules! walk_variant {
     };
 }
 
-mod predictor;
 mod series;
 
-use predictor::{CentroidPredictor, PREDICTOR_TOL};
 use series::SumSeries;
 
 walk_variant!(
@@ -1130,11 +1076,6 @@ walk_variant!(
 walk_variant!(
     /// [`walk_turning_ahead`] for frames placed before the walk, as [`walk_placed`].
     walk_placed_turning_ahead, ahead: true, placed: true, moments: false
-);
-walk_variant!(
-    /// [`walk_placed`] with the area moments (a frame placed by a predicted centroid, which
-    /// the moments check).
-    walk_placed_with_moments, ahead: false, placed: true, moments: true
 );
 
 /// The body of the walks: the edges' rows `la`, `dl` and directions `c`, `s` (all over or
@@ -1324,7 +1265,6 @@ fn non_positive_body<const FMA: bool>(
 
 #[cfg(test)]
 mod tests {
-    use super::predictor::PREDICTOR_AFTER;
     use super::*;
     use crate::ring::DEGENERATE_AREA;
 
@@ -1688,7 +1628,7 @@ mod tests {
         // A series off by 10⁻⁶ in one lane's Σ L̄·d: the lanes of its walk do not meet, so
         // the frame is the one whose sums the pass took, to the last bit.
         let mut p = plan(200);
-        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None, None));
+        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None));
         let r = p.reference_for(t).map(|r| r.at).unwrap();
         let k = p.references.iter().position(|x| x.at == r).unwrap();
         let mut wrong = SumSeries::new(&p, &p.references[k].c, &p.references[k].s);
@@ -1700,7 +1640,7 @@ mod tests {
         p.size_scratch(&mut scratch);
         let rows = (&p.references[k].c[..], &p.references[k].s[..], &p.rot[..]);
         reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
-        let series = SumsFrom::Series { guess: None };
+        let series = SumsFrom::Series;
         assert!(p
             .finish(t, &sums, series, &mut scratch, &mut out, &none, None)
             .is_none());
@@ -1718,85 +1658,6 @@ mod tests {
             p.frame(t, &mut scratch, &mut out, &none, None),
             LaneOutcome::Done(_)
         ));
-        assert_eq!(out, by_pass);
-    }
-
-    /// The unplaced area centroid of the frame at `t`, computed in passes.
-    fn centroid_by_pass(p: &LaneTweak, t: f64) -> Point {
-        let mut scratch = LaneScratch::default();
-        p.size_scratch(&mut scratch);
-        let mut out = vec![Point::ZERO; p.n];
-        p.unplaced_centroid(t, &mut scratch, &mut out).unwrap()
-    }
-
-    #[test]
-    fn predicted_centroids_are_the_frames_own() {
-        // Over every reference's interval, between and beside the Chebyshev nodes, the
-        // predicted centroid is the frame's own to far below the tolerance. Not at the very
-        // ends: within about 10⁻⁴ of t = 0 the frames of this plan (keys' directions taken
-        // as they are, not unwrapped as `Blend` does; not at t = 1/3, 2/3 or 1) lie up to
-        // 2·10⁻¹² of their size off the smooth curve through the nodes (seen, not
-        // explained; a `Blend` of the arm shows no such kink), and those frames are
-        // computed in passes.
-        let p = plan(1000);
-        let mut worst_seen = 0.0_f64;
-        for r in &p.references {
-            let predictor = p.centroid_predictor(r).unwrap();
-            for k in 0..=24 {
-                let u = 0.99 * (k as f64 / 12.0 - 1.0);
-                let t = r.at + predictor.half * u;
-                let size = p.frame_size(t) * p.scale;
-                let d = (predictor.at(t).unwrap() - centroid_by_pass(&p, t)).hypot();
-                worst_seen = worst_seen.max(d / size);
-            }
-            assert!(predictor.at(r.at + 1.001 * predictor.half).is_none());
-            assert!(predictor.at(f64::NAN).is_none());
-        }
-        assert!(worst_seen <= 0.25 * PREDICTOR_TOL, "{worst_seen:e}");
-    }
-
-    #[test]
-    fn frames_placed_by_a_wrong_prediction_are_computed_again() {
-        // Placed at the area centroid, by the predicted one (once enough frames asked):
-        // within the tolerance of the frame computed in passes; with a prediction off by
-        // 10⁻⁶, exactly that frame.
-        let mut p = plan(200);
-        let t = 0.4;
-        let target = Point::new(3.0, -1.0);
-        let translate = |sums: &WalkSums| sums.centroid().map(|c| target - c);
-        let placing = Placing::FromSums(translate, Some(target));
-        let mut scratch = LaneScratch::default();
-        p.size_scratch(&mut scratch);
-        let mut by_pass = vec![Point::ZERO; p.n];
-        p.frame_by_pass(t, &mut scratch, &mut by_pass, &placing, None);
-        let size = p.frame_size(t) * p.scale;
-        let mut out = vec![Point::ZERO; p.n];
-        let k = p
-            .references
-            .iter()
-            .position(|r| p.reference_for(t).unwrap().at == r.at);
-        let k = k.unwrap();
-        // The first PREDICTOR_AFTER frames are computed in passes; the next builds it.
-        let farthest = |a: &[Point], b: &[Point]| {
-            let far = a.iter().zip(b).map(|(a, b)| (*a - *b).hypot());
-            far.fold(0.0, f64::max)
-        };
-        for _ in 0..PREDICTOR_AFTER {
-            p.frame(t, &mut scratch, &mut out, &placing, None);
-            // Placed in passes; the sums of step 1 from the series.
-            assert!(farthest(&out, &by_pass) <= 1e-14 * size);
-        }
-        assert!(p.references[k].predictor.get().is_none());
-        assert!(matches!(
-            p.frame(t, &mut scratch, &mut out, &placing, None),
-            LaneOutcome::Done(r) if r.placed
-        ));
-        assert!(p.references[k].predictor.get().is_some_and(|p| p.is_some()));
-        assert!(farthest(&out, &by_pass) <= PREDICTOR_TOL * size);
-        let mut wrong = p.centroid_predictor(&p.references[k]).unwrap();
-        wrong.x[0] += 1e-6;
-        p.references[k].predictor = std::sync::OnceLock::from(Some(wrong));
-        p.frame(t, &mut scratch, &mut out, &placing, None);
         assert_eq!(out, by_pass);
     }
 
@@ -1848,7 +1709,7 @@ mod tests {
         let p = plan(200);
         let mut scratch = LaneScratch::default();
         let mut out = vec![Point::ZERO; p.n];
-        let none = Placing::FromSums(|_: &WalkSums| None, None);
+        let none = Placing::FromSums(|_: &WalkSums| None);
         assert!(matches!(
             p.frame(3.0, &mut scratch, &mut out, &none, None),
             LaneOutcome::Done(_)
