@@ -589,3 +589,44 @@ fn principal_axis_never_flips_on_random_pairs() {
         worst.get()
     );
 }
+
+/// A frame is a function of the blend and `t` alone: 200 frames of a 1 004-vertex blend,
+/// computed twice on one blend (and once more on a fresh one, and from another thread), are
+/// the same bit for bit, for the default placement and for the area centroid with the mean
+/// rotation (where a centroid predictor built after 32 frames once changed the last digits
+/// of later frames: 96 of 200 differed by up to 4.4·10⁻¹⁴).
+#[test]
+fn frames_do_not_depend_on_what_was_computed_before() {
+    let (limb, pa, pb) = shapeblend::articulated::timing_limb(1004);
+    let (a, b) = (
+        Ring::new(limb.outline(&pa)).unwrap(),
+        Ring::new(limb.outline(&pb)).unwrap(),
+    );
+    let times: Vec<f64> = (0..200).map(|k| (k as f64 + 0.5) / 200.0).collect();
+    for opts in [
+        BlendOptions::default(),
+        options(Anchor::Centroid, AngleLine::MeanRotation),
+    ] {
+        let blend = Blend::new(&a, &b, &opts).unwrap();
+        let first: Vec<Vec<Point>> = times.iter().map(|&t| blend.at(t).unwrap().points).collect();
+        let second: Vec<Vec<Point>> = times.iter().map(|&t| blend.at(t).unwrap().points).collect();
+        assert_eq!(first, second);
+        let fresh = Blend::new(&a, &b, &opts).unwrap();
+        assert_eq!(
+            fresh.at(0.7495).unwrap().points,
+            blend.at(0.7495).unwrap().points
+        );
+        let other = std::thread::scope(|s| {
+            s.spawn(|| {
+                times
+                    .iter()
+                    .rev()
+                    .map(|&t| blend.at(t).unwrap().points)
+                    .collect::<Vec<_>>()
+            })
+            .join()
+            .unwrap()
+        });
+        assert!(other.into_iter().rev().eq(first));
+    }
+}
