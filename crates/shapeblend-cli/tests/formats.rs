@@ -530,7 +530,16 @@ fn keep_area_converges_on_glyph_pairs() {
             .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
             .sum::<f64>()
     };
-    for (x, y) in [("k", "h"), ("h", "b"), ("v", "y"), ("l", "r"), ("m", "n")] {
+    for (x, y) in [
+        ("k", "h"),
+        ("h", "b"),
+        ("v", "y"),
+        ("l", "r"),
+        ("m", "n"),
+        ("c", "x"),
+        ("x", "c"),
+        ("j", "y"),
+    ] {
         let (a, b) = (format!("{}#{x}", inter()), format!("{}#{y}", inter()));
         let o = run(
             d.path(),

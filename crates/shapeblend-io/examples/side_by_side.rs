@@ -67,7 +67,9 @@ fn last_frame(path: &str, height: u32) -> Result<(u32, u32, Vec<u8>), Box<dyn st
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let (out, inputs) = args.split_first().ok_or("usage: side_by_side out.png inputs…")?;
+    let (out, inputs) = args
+        .split_first()
+        .ok_or("usage: side_by_side out.png inputs…")?;
     let first = last_frame(&inputs[0], 200)?;
     let frames: Vec<(u32, u32, Vec<u8>)> = std::iter::once(Ok(first.clone()))
         .chain(inputs[1..].iter().map(|p| last_frame(p, first.1)))
@@ -76,12 +78,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // than a quarter of the range.
     for (k, f) in frames.iter().enumerate().skip(1) {
         if (f.0, f.1) == (frames[0].0, frames[0].1) {
-            let differ = f
-                .2
-                .chunks(4)
-                .zip(frames[0].2.chunks(4))
-                .filter(|(a, b)| a[0].abs_diff(b[0]) > 64 || a[3].abs_diff(b[3]) > 64)
-                .count();
+            let differ =
+                f.2.chunks(4)
+                    .zip(frames[0].2.chunks(4))
+                    .filter(|(a, b)| a[0].abs_diff(b[0]) > 64 || a[3].abs_diff(b[3]) > 64)
+                    .count();
             println!("{}: {differ} pixels differ from {}", inputs[k], inputs[0]);
         } else {
             println!("{}: {}×{} (not the first's size)", inputs[k], f.0, f.1);

@@ -244,7 +244,6 @@ struct Reference {
     series: std::sync::OnceLock<SumSeries>,
 }
 
-
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
 /// lanes with pads.
 #[derive(Clone, Debug, Default)]

@@ -13,6 +13,7 @@
 //!   which case the wire.
 
 pub mod auto;
+mod dense;
 mod edge_tweak;
 pub(crate) mod lanes;
 mod newton;

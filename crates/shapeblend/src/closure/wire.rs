@@ -132,12 +132,14 @@
 //! of the largest scaled residual is followed by shorter trial steps while they do better (plain
 //! steps can swing in two-cycles). And when the solve from the interpolated polygon runs out of
 //! steps, the wire is closed without the extra rows (the robust solve) and the rows are met
-//! from there.
+//! from there; and if that runs out too, a ring of at most `DENSE_MAX_EDGES` (400) edges is
+//! solved by Newton's method on the full Hessian, every row's curvature included (the dense
+//! reference, `closure/dense.rs`), from the interpolated polygon.
 //!
 //! Otherwise, after `max_iterations`, [`WireFailure::NotConverged`], which says which row is
 //! left unmet and by how much ([`Unmet`]) — unless every row is within [`LOOSE_FACTOR`] times
-//! its tolerance, and then the nearer of the two iterates is kept (how often each happens on
-//! glyph pairs: `BENCHMARKS.md`, *The wire on glyph pairs*).
+//! its tolerance, and then the nearer iterate is kept (how often each happens on glyph pairs:
+//! `BENCHMARKS.md`, *The wire on glyph pairs*).
 //!
 //! # Frame
 //!
@@ -740,13 +742,27 @@ impl Wire {
                             it = done;
                             iterations
                         }
-                        // Out of steps both ways: the nearer iterate is kept if every row is
-                        // within LOOSE_FACTOR of its tolerance (the step's curvature, left out,
-                        // can make the last digits crawl), else the direct solve's failure.
+                        // Out of steps both ways. A small ring: Newton on the full Hessian
+                        // ([`super::dense`]) from the nearer iterate. Else, or if that fails
+                        // too, the nearer iterate is kept if every row is within LOOSE_FACTOR
+                        // of its tolerance (the step's curvature, left out, can make the last
+                        // digits crawl), else the direct solve's failure.
                         other => {
                             if let Some((done, _)) = other {
                                 if merit_of(&done.resid, &tols) < merit_of(&it.resid, &tols) {
                                     it = done;
+                                }
+                            }
+                            if n <= super::dense::DENSE_MAX_EDGES {
+                                // From the interpolated polygon: the iterates of a solve that
+                                // ran out may have wandered far (edges wound round).
+                                let mut fresh = newton::Iterate::new(n, 2 + extra.len());
+                                fresh.evaluate(&pr);
+                                if let Ok(iterations) = super::dense::solve(&pr, &mut fresh, 0) {
+                                    return Ok(finish(
+                                        lbar, &fresh.s, &fresh.phi, &fresh.e, gap0, iterations,
+                                        perimeter, lengths, out_dirs,
+                                    ));
                                 }
                             }
                             match direct {
@@ -1330,6 +1346,60 @@ pub(crate) fn solve_spd_in_place(m: &mut [f64], rhs: &mut [f64], k: usize) -> bo
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The dense Newton solver (the reference: every row's curvature in its step) and the
+    /// structured one reach the same equilibrium when both converge: a wobbly 12-gon asked to
+    /// keep an area 8 % above its own and a distance.
+    #[test]
+    fn dense_reference_agrees_with_the_structured_solver() {
+        let n = 12;
+        let la: Vec<f64> = (0..n).map(|i| 1.0 + 0.2 * ((i * 7) % 5) as f64).collect();
+        let lb: Vec<f64> = (0..n).map(|i| 1.1 + 0.15 * ((i * 3) % 4) as f64).collect();
+        let rotation: Vec<f64> = (0..n).map(|i| 0.1 * ((i * 5) % 3) as f64 - 0.1).collect();
+        let wire = Wire::new(&la, &lb, &rotation, 1.0).expect("valid");
+        let lbar: Vec<f64> = la.iter().zip(&lb).map(|(a, b)| 0.5 * (a + b)).collect();
+        let dirs: Vec<Vec2> = (0..n)
+            .map(|i| Vec2::from_angle(TAU * i as f64 / n as f64 + 0.08 * ((i * 2) % 3) as f64))
+            .collect();
+        // The area of the regular 12-gon of mean side, and more.
+        let side = lbar.iter().sum::<f64>() / n as f64;
+        let regular = 3.0 * (2.0 + 3f64.sqrt()) * side * side;
+        let extra = [
+            Constraint::Area {
+                target: 1.08 * regular,
+            },
+            Constraint::Distance {
+                i: 0,
+                j: 6,
+                target: 3.6 * side,
+            },
+        ];
+        let settings = WireSettings::default();
+        let (mut lengths, mut out) = (vec![0.0; n], vec![Vec2::ZERO; n]);
+        wire.close(&lbar, &dirs, &extra, &settings, &mut lengths, &mut out)
+            .expect("the structured solver converges");
+        let perimeter: f64 = lbar.iter().sum();
+        let tols = tolerances(&extra, false, perimeter);
+        let pr = newton::Problem {
+            lbar: &lbar,
+            dirs: &dirs,
+            extra: &extra,
+            cl: wire.length_compliance(),
+            ct: wire.angle_compliance(),
+            tols: &tols,
+            perimeter,
+            step_tol: STEP_TOL * perimeter,
+            max_iterations: 200,
+        };
+        let mut it = newton::Iterate::new(n, 2 + extra.len());
+        it.evaluate(&pr);
+        super::super::dense::solve(&pr, &mut it, 0).expect("the dense solver converges");
+        let structured = iterate_from(&lbar, &dirs, &lengths, &out, 2 + extra.len());
+        for i in 0..n {
+            assert!((it.s[i] - structured.s[i]).abs() < 1e-8, "s_{i}");
+            assert!((it.phi[i] - structured.phi[i]).abs() < 1e-8, "φ_{i}");
+        }
+    }
 
     /// The unmet row is the one furthest from its tolerance, in its own relative terms.
     #[test]
