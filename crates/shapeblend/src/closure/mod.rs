@@ -8,7 +8,8 @@
 //!   amount, in closed form by Lagrange multipliers (eq. 6–17);
 //! * [`Wire`] (section 2.2): change lengths *and* turning angles, each with a stiffness from
 //!   the keys, by a Newton iteration whose linear system is `k × k` (`k` = 2 closure rows, one
-//!   turning row and one per extra [`Constraint`]: area, distances);
+//!   turning row and one per extra [`Constraint`]: area, distances); for small rings whose
+//!   extra rows the structured step cannot meet, Newton on the full Hessian (`dense.rs`);
 //! * [`Closure::Auto`] ([`auto`]): the edge tweak, unless it changes some length too much, in
 //!   which case the wire.
 
