@@ -2,20 +2,20 @@
 
 use thiserror::Error;
 
-/// Which key of a blend a message is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which of the two keys a message is about (of a blend, or of a correspondence).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Key {
-    /// The first key (t = 0).
-    A,
-    /// The second key (t = 1).
-    B,
+    /// The first key, `a`: the shape the blend starts from (t = 0).
+    First,
+    /// The second key, `b`: the shape the blend ends at (t = 1).
+    Second,
 }
 
 impl std::fmt::Display for Key {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Key::A => f.write_str("the first key"),
-            Key::B => f.write_str("the second key"),
+            Key::First => f.write_str("the first key"),
+            Key::Second => f.write_str("the second key"),
         }
     }
 }

@@ -313,12 +313,12 @@ impl Placement {
                 let (phi_a, _) =
                     axis_of(a.points(), axis_tolerance).ok_or(Error::UndefinedAxis {
                         contour,
-                        key: Key::A,
+                        key: Key::First,
                     })?;
                 let (axis_b, _) =
                     axis_of(b.points(), axis_tolerance).ok_or(Error::UndefinedAxis {
                         contour,
-                        key: Key::B,
+                        key: Key::Second,
                     })?;
                 // Δ ≡ axis_b − φ_A (mod π), nearest the mean edge rotation ρ̄.
                 let phi_b = axis_b + PI * ((phi_a + mean_rotation - axis_b) / PI).round();

@@ -2,6 +2,7 @@
 
 mod common;
 
+use shapeblend::ring::signed_area;
 use std::time::{Duration, Instant};
 
 use common::rings::{
@@ -10,8 +11,8 @@ use common::rings::{
 use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
-    correspond, correspond_by_index, signed_area, CorrespondError, CorrespondOptions,
-    Correspondence, Key, Origin, StartSearch, WorkModel,
+    correspond, correspond_by_index, CorrespondError, CorrespondOptions, Correspondence, Key,
+    Origin, StartSearch, WorkModel,
 };
 
 // ---------- data ----------

@@ -253,7 +253,7 @@ fn principal_axis_undefined() {
         e,
         Error::UndefinedAxis {
             contour: 2,
-            key: Key::A
+            key: Key::First
         }
     );
     assert!(e
@@ -264,7 +264,7 @@ fn principal_axis_undefined() {
         e,
         Error::UndefinedAxis {
             contour: 0,
-            key: Key::B
+            key: Key::Second
         }
     );
     assert!(e.to_string().contains("the second key"), "{e}");
@@ -284,7 +284,10 @@ fn principal_axis_undefined() {
         let r = ring(&round);
         assert!(matches!(
             Blend::new(&r, &r.rotated_start(1), &axis),
-            Err(Error::UndefinedAxis { key: Key::A, .. })
+            Err(Error::UndefinedAxis {
+                key: Key::First,
+                ..
+            })
         ));
     }
     // A wide bar into a tall one (same vertex layout): the in-between at t = 1/2 is a square.

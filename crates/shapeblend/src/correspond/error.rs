@@ -1,24 +1,6 @@
 //! The errors of vertex correspondence.
 
-use std::fmt;
-
-/// Which of the two keys a message is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Key {
-    /// The first key, `a`: the shape the blend starts from.
-    First,
-    /// The second key, `b`: the shape the blend ends at.
-    Second,
-}
-
-impl fmt::Display for Key {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Key::First => f.write_str("the first key"),
-            Key::Second => f.write_str("the second key"),
-        }
-    }
-}
+pub use crate::error::Key;
 
 /// Why a correspondence could not be computed.
 ///

@@ -150,7 +150,7 @@ pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPa
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
-pub use ring::{centroid, signed_area};
+use ring::signed_area;
 pub use select::{
     in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, KeyGuards, Strategy,
     AREA_GUARD, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,

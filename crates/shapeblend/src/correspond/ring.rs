@@ -32,11 +32,7 @@ pub(crate) fn validate(ring: &[Point], key: Key) -> Result<(), CorrespondError> 
     Ok(())
 }
 
-/// The shoelace signed area. Positive when the ring turns counter-clockwise in
-/// y-up axes (clockwise on a y-down screen such as SVG).
-pub fn signed_area(ring: &[Point]) -> f64 {
-    crate::ring::signed_area(ring)
-}
+pub(crate) use crate::ring::signed_area;
 
 /// The perimeter of the closed ring.
 pub(crate) fn perimeter(ring: &[Point]) -> f64 {
@@ -101,10 +97,7 @@ pub(crate) fn arc_samples(ring: &[Point], count: usize) -> Vec<Point> {
         .collect()
 }
 
-/// The area centroid of the ring (the vertex mean if its area is zero).
-pub fn centroid(ring: &[Point]) -> Point {
-    crate::ring::area_centroid(ring)
-}
+pub(crate) use crate::ring::area_centroid as centroid;
 
 /// Whether `p` lies inside the ring (even-odd rule).
 pub(crate) fn contains(ring: &[Point], p: Point) -> bool {
