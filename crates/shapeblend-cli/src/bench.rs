@@ -13,7 +13,7 @@
 //! load). The rounds cycle through eight [`PLACEMENTS`] of the output within a memory page,
 //! because at some of them a frame runs up to twice as slowly for reasons of address
 //! arithmetic alone (most likely 4K aliasing of loads with earlier stores); the fastest placement is the method's time, and the
-//! slowest is reported beside it. The incremental path of [`shapeblend::Blend::sequence`] is
+//! slowest is reported beside it. [`shapeblend::Blend::sequence`] (the same frames, buffers reused) is
 //! timed too, per frame of a 101-frame sequence, as `edges_sequence_ns_per_vertex`. Besides
 //! the default placement (anchor: the area centroid), the edge tweak is timed anchored at
 //! `P_0`, the paper's own choice (`edges_p0_…`), whose frames need no pass after the walk.

@@ -1,6 +1,6 @@
 //! Criterion benchmarks: one frame by linear paths (the floor) and by the edge tweak, at 230,
-//! 10⁴ and 10⁶ vertices, and whole 101-frame sequences by independent frames and by the
-//! incremental [`Blend::sequence`] path. The linear baseline is always in the same run, so
+//! 10⁴ and 10⁶ vertices, and whole 101-frame sequences by independent frames and by
+//! [`Blend::sequence`] (the same frames, with its buffers reused). The linear baseline is always in the same run, so
 //! ratios are measured under the same machine load.
 //!
 //! Inputs: the two poses of [`shapeblend::articulated::timing_limb`]. Run with

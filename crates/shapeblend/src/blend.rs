@@ -26,7 +26,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
-use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneSteps, LaneTweak, Placing, WalkSums};
+use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneTweak, Placing, WalkSums};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
     AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
@@ -592,7 +592,7 @@ impl Blend {
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
                 if let Some(lanes) = &self.lanes {
-                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out, None) {
+                    if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out) {
                         return r;
                     }
                 }
@@ -609,8 +609,7 @@ impl Blend {
         }
     }
 
-    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]), looking `ahead`
-    /// to the next frame of a sequence when asked (see [`LaneTweak::frame`]); `None` when the
+    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]); `None` when the
     /// kernel does not take the frame ([`LaneOutcome::OutOfRange`]: a direction beyond the
     /// range of its sine and cosine, or a frame beyond the range of its stored units), and
     /// the plain path then computes it.
@@ -621,31 +620,8 @@ impl Blend {
         placement: &Placement,
         scratch: &mut Scratch,
         points: &mut [Point],
-        ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<Result<FrameDiagnostics>> {
-        match lanes.frame(t, &mut scratch.lanes, points, &placing(placement, t), ahead) {
-            // Folded, and its directions were turned ahead: again without looking ahead.
-            LaneOutcome::Recompute => self.lane_frame(lanes, t, placement, scratch, points, None),
-            outcome => self.lane_diagnostics(outcome, t, placement, points),
-        }
-    }
-
-    /// [`Blend::lane_frame`] from the previous frame of a sequence, its directions turned by
-    /// `steps`; `None` when `scratch` holds no such frame, or when the frame folds after its
-    /// directions were turned `ahead`.
-    #[allow(clippy::too_many_arguments)]
-    fn lane_frame_stepped(
-        &self,
-        lanes: &LaneTweak,
-        steps: &LaneSteps,
-        t: f64,
-        placement: &Placement,
-        scratch: &mut Scratch,
-        points: &mut [Point],
-        ahead: Option<(&LaneSteps, f64)>,
-    ) -> Option<Result<FrameDiagnostics>> {
-        let placing = placing(placement, t);
-        let outcome = lanes.frame_stepped(t, steps, &mut scratch.lanes, points, &placing, ahead)?;
+        let outcome = lanes.frame(t, &mut scratch.lanes, points, &placing(placement, t));
         self.lane_diagnostics(outcome, t, placement, points)
     }
 
@@ -658,7 +634,7 @@ impl Blend {
         points: &mut [Point],
     ) -> Option<Result<FrameDiagnostics>> {
         let report = match outcome {
-            LaneOutcome::OutOfRange | LaneOutcome::Recompute => return None,
+            LaneOutcome::OutOfRange => return None,
             LaneOutcome::Singular => {
                 return Some(Err(Error::ClosureSingular {
                     contour: self.contour,
@@ -1012,8 +988,8 @@ impl Blend {
         Ok(())
     }
 
-    /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, computed incrementally (see
-    /// [`Sequence`]); the same frames as [`Blend::frames`] to about 10⁻¹⁴ relative.
+    /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, with reused buffers (see
+    /// [`Sequence`]); the same frames as [`Blend::frames`], bit for bit.
     pub fn sequence(&self, count: usize) -> Sequence<'_> {
         Sequence::new(self, count)
     }
@@ -1107,28 +1083,12 @@ pub struct Scratch {
     frame: Vec<Point>,
 }
 
-/// Frames between exact re-syncs of the incremental directions of a [`Sequence`].
+/// Evenly spaced in-betweens of a [`Blend`], one after another.
 ///
-/// Each step multiplies a unit vector by a unit rotation, adding about one rounding error
-/// (≈ 1.1·10⁻¹⁶ relative) to its direction and modulus; after this many steps the drift is
-/// below 10⁻¹⁴, and the next frame recomputes every direction with `sin_cos`.
-pub const RESYNC_PERIOD: usize = 32;
-
-/// Evenly spaced in-betweens of a [`Blend`], computed incrementally.
-///
-/// The directions of the interpolating frame change linearly with `t`:
-/// `α_i(t) = α̃_Ai + t·ρ_i` with `ρ_i = α̃_Bi − α̃_Ai` (plus the frame spin of extra turns). For
-/// frames a step `Δt` apart, each unit direction is therefore the previous one turned by the
-/// fixed angle `Δt·ρ_i`: one complex multiplication by a precomputed `e^{iΔt·ρ_i}` instead of
-/// a sine and a cosine. Every [`RESYNC_PERIOD`] frames, and at the last frame (`t = 1`), the
-/// directions are recomputed exactly, which bounds the drift. Lengths, closure, walk and
-/// placement are as in [`Blend::at`]. For edge-tweak blends the eight-lane kernel goes
-/// further: the walk of each frame turns the directions it has just used and sums eq. 10–14
-/// for the next frame, so a frame of a sequence takes two passes over the edges instead of
-/// three (a frame that folds is computed again, exactly, to name its first folded edge),
-/// and one with the anchor `P_0` and the `mean` angle line, whose walk writes the vertices in
-/// place.
-/// Linear blends gain nothing and are computed directly.
+/// Each frame is [`Blend::at`]'s at its `t`, bit for bit (a frame is a function of the blend
+/// and `t` alone, however it is asked for); the sequence reuses its buffers, so
+/// [`Sequence::next_into`] and [`Sequence::next_into_slice`] make a whole sequence without
+/// allocating.
 ///
 /// ```
 /// use shapeblend::{Blend, BlendOptions, Ring};
@@ -1138,10 +1098,7 @@ pub const RESYNC_PERIOD: usize = 32;
 /// let blend = Blend::new(&a, &b, &BlendOptions::default())?;
 /// for frame in blend.sequence(50) {
 ///     let frame = frame?;
-///     let exact = blend.at(frame.t)?;
-///     for (p, q) in frame.points.iter().zip(&exact.points) {
-///         assert!((*p - *q).hypot() < 1e-12);
-///     }
+///     assert_eq!(frame.points, blend.at(frame.t)?.points);
 /// }
 /// # Ok::<(), shapeblend::Error>(())
 /// ```
@@ -1151,52 +1108,16 @@ pub struct Sequence<'a> {
     count: usize,
     next: usize,
     scratch: Scratch,
-    step: Vec<Vec2>,
-    /// The same steps for the lane kernel (edge-tweak blends).
-    lane_steps: Option<LaneSteps>,
 }
 
 impl<'a> Sequence<'a> {
     fn new(blend: &'a Blend, count: usize) -> Sequence<'a> {
-        let lane_steps = blend
-            .lanes
-            .as_ref()
-            .filter(|_| count > 2)
-            .map(|lanes| lanes.steps(1.0 / (count - 1) as f64));
-        let step = match (&blend.placement, blend.method) {
-            _ if blend.lanes.is_some() => Vec::new(),
-            // Directions that are not linear in t (shape turns) cannot be stepped by a
-            // rotation: every frame is computed exactly.
-            _ if blend.shape_turn.is_some() => Vec::new(),
-            (Some(placement), Method::Intrinsic) if count > 2 => {
-                let dt = 1.0 / (count - 1) as f64;
-                let spin = placement.spin_rate();
-                blend
-                    .da
-                    .iter()
-                    .zip(&blend.db)
-                    .map(|(a, b)| {
-                        let (s, c) = (dt * ((b - a) + spin)).sin_cos();
-                        Vec2::new(c, s)
-                    })
-                    .collect()
-            }
-            _ => Vec::new(),
-        };
         Sequence {
             blend,
             count,
             next: 0,
             scratch: Scratch::default(),
-            step,
-            lane_steps,
         }
-    }
-
-    /// Whether frame `k` recomputes its directions exactly (every [`RESYNC_PERIOD`] frames
-    /// and the last).
-    fn resyncs(&self, k: usize) -> bool {
-        k.is_multiple_of(RESYNC_PERIOD) || k + 1 == self.count
     }
 
     /// The parameter of frame `k`, as [`frame_times`] gives it.
@@ -1239,48 +1160,11 @@ impl<'a> Sequence<'a> {
         if self.next >= self.count {
             return None;
         }
-        let k = self.next;
+        let t = self.time(self.next);
         self.next += 1;
-        let t = self.time(k);
-        let blend = self.blend;
-        if out.len() != blend.len() {
-            return Some(Err(Error::OutputLength {
-                expected: blend.len(),
-                found: out.len(),
-            }));
-        }
-        let resync = self.resyncs(k);
-        if let (Some(steps), Some(lanes), Some(placement)) =
-            (&self.lane_steps, &blend.lanes, &blend.placement)
-        {
-            // The walk of this frame sums step 1 of the next one, unless that one re-syncs.
-            let next = k + 1;
-            let ahead =
-                (next < self.count && !self.resyncs(next)).then(|| (steps, self.time(next)));
-            let scratch = &mut self.scratch;
-            let r = if resync {
-                blend.lane_frame(lanes, t, placement, scratch, out, ahead)
-            } else {
-                blend.lane_frame_stepped(lanes, steps, t, placement, scratch, out, ahead)
-            };
-            if let Some(r) = r {
-                return Some(r.map(|d| (t, d)));
-            }
-        }
-        let exact = self.step.is_empty() || resync;
-        let Some(placement) = blend.placement.as_ref().filter(|_| !exact) else {
-            return Some(
-                blend
-                    .at_into_slice(t, &mut self.scratch, out)
-                    .map(|d| (t, d)),
-            );
-        };
-        for (d, r) in self.scratch.dirs.iter_mut().zip(&self.step) {
-            *d = Vec2::new(d.x * r.x - d.y * r.y, d.x * r.y + d.y * r.x);
-        }
         Some(
-            blend
-                .close_walk_place_into(t, placement, &mut self.scratch, out)
+            self.blend
+                .at_into_slice(t, &mut self.scratch, out)
                 .map(|d| (t, d)),
         )
     }
@@ -1905,7 +1789,7 @@ mod tests {
         let mut scratch = Scratch::default();
         let mut points = vec![Point::ZERO; 20];
         assert!(blend
-            .lane_frame(lanes, t, placement, &mut scratch, &mut points, None)
+            .lane_frame(lanes, t, placement, &mut scratch, &mut points)
             .is_none());
         let frame = blend.at(t).unwrap();
         assert_eq!(frame.points.len(), 20);
@@ -1916,143 +1800,38 @@ mod tests {
     }
 
     #[test]
-    fn edge_tweak_sequences_turn_the_previous_frames_directions() {
-        let blend = edge_tweak_arm();
-        let (lanes, placement) = lane_parts(&blend);
-        let steps = lanes.steps(0.01);
-        let mut scratch = Scratch::default();
-        let mut points = Vec::new();
-        // No previous frame, or one at the wrong t: refused.
-        assert!(blend
-            .lane_frame_stepped(
-                lanes,
-                &steps,
-                0.31,
-                placement,
-                &mut scratch,
-                &mut points,
-                None
-            )
-            .is_none());
-        blend.at_with(0.3, &mut scratch, &mut points).unwrap();
-        assert!(blend
-            .lane_frame_stepped(
-                lanes,
-                &steps,
-                0.5,
-                placement,
-                &mut scratch,
-                &mut points,
-                None
-            )
-            .is_none());
-        // Thirty steps from t = 0.3, each against an independent frame.
-        for k in 1..=30 {
-            let t = 0.3 + 0.01 * k as f64;
-            let d = blend
-                .lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut points, None)
-                .expect("the previous frame is in the scratch")
-                .unwrap();
-            let exact = blend.at(t).unwrap();
-            let size = diameter(&exact.points);
-            for (p, q) in points.iter().zip(&exact.points) {
-                assert!(
-                    (*p - *q).hypot() <= 1e-13 * size,
-                    "step {k}: {p:?} vs {q:?}"
+    fn sequences_are_the_frames_alone() {
+        // Every frame of a sequence is the frame alone at its t, bit for bit: edge tweak
+        // (lane kernel), with a rigid-part anchor (default) and the area centroid, and the
+        // wire.
+        for opts in [
+            BlendOptions::default(),
+            BlendOptions {
+                anchor: Anchor::Centroid,
+                angle_line: AngleLine::MeanRotation,
+                ..BlendOptions::default()
+            },
+            BlendOptions {
+                closure: Closure::Wire,
+                ..BlendOptions::default()
+            },
+        ] {
+            let blend = arm_blend(
+                &BlendOptions {
+                    rotation_window: 0.0,
+                    ..opts
+                },
+                3,
+            );
+            for frame in blend.sequence(70) {
+                let frame = frame.unwrap();
+                assert_eq!(
+                    frame.points,
+                    blend.at(frame.t).unwrap().points,
+                    "t = {}",
+                    frame.t
                 );
             }
-            assert!((d.closure_gap - exact.diagnostics.closure_gap).abs() <= 1e-12 * size);
-            assert_eq!(d.non_positive_edges, exact.diagnostics.non_positive_edges);
         }
-    }
-
-    #[test]
-    fn sequences_looking_ahead_give_the_frames_of_separate_passes() {
-        let blend = edge_tweak_arm();
-        let (lanes, placement) = lane_parts(&blend);
-        // 70 frames: re-syncs at 0, 32, 64 and 69, looked-ahead frames between them.
-        let count = 70;
-        let steps = lanes.steps(1.0 / (count - 1) as f64);
-        let mut seq = blend.sequence(count);
-        let mut scratch = Scratch::default();
-        let n = blend.len();
-        let (mut got, mut want) = (vec![Point::ZERO; n], vec![Point::ZERO; n]);
-        for k in 0..count {
-            let (t, d) = seq.next_into_slice(&mut got).unwrap().unwrap();
-            // The same frame in separate passes: exact directions at the re-syncs, else the
-            // previous frame's turned in their own pass.
-            let resync = k % RESYNC_PERIOD == 0 || k + 1 == count;
-            let r = if resync {
-                blend.lane_frame(lanes, t, placement, &mut scratch, &mut want, None)
-            } else {
-                blend.lane_frame_stepped(lanes, &steps, t, placement, &mut scratch, &mut want, None)
-            };
-            let r = r.unwrap().unwrap();
-            if resync {
-                // A frame alone takes the sums of step 1 from the references' series (the
-                // same directions, sums that differ in the last bits); the sequence sums them
-                // in the pass, to look ahead.
-                let size = diameter(&want);
-                let far = got.iter().zip(&want).map(|(p, q)| (*p - *q).hypot());
-                assert!(far.fold(0.0, f64::max) <= 1e-13 * size, "frame {k}");
-                assert!(
-                    (r.closure_gap - d.closure_gap).abs() <= 1e-13 * size,
-                    "frame {k}"
-                );
-                assert_eq!(r.non_positive_edges, d.non_positive_edges);
-            } else {
-                assert_eq!(r, d, "frame {k}");
-                assert_eq!(got, want, "frame {k}");
-            }
-        }
-    }
-
-    #[test]
-    fn a_folded_frame_that_looked_ahead_is_computed_again() {
-        // t = 3 folds edges (see above); looking ahead loses the directions the first
-        // folded edge is found by, so the kernel asks for the frame again.
-        let blend = folding_stars();
-        let (lanes, placement) = lane_parts(&blend);
-        let steps = lanes.steps(0.01);
-        let t = 3.0;
-        let mut scratch = Scratch::default();
-        let mut points = vec![Point::ZERO; blend.len()];
-        let outcome = lanes.frame(
-            t,
-            &mut scratch.lanes,
-            &mut points,
-            &placing(placement, t),
-            Some((&steps, t + 0.01)),
-        );
-        assert!(matches!(outcome, LaneOutcome::Recompute));
-        let ahead = blend
-            .lane_frame(
-                lanes,
-                t,
-                placement,
-                &mut scratch,
-                &mut points,
-                Some((&steps, t + 0.01)),
-            )
-            .unwrap()
-            .unwrap();
-        let mut plain = vec![Point::ZERO; blend.len()];
-        let d = blend
-            .lane_frame(
-                lanes,
-                t,
-                placement,
-                &mut Scratch::default(),
-                &mut plain,
-                None,
-            )
-            .unwrap()
-            .unwrap();
-        assert!(
-            d.non_positive_edges > 0,
-            "no folded edge: the test does not test"
-        );
-        assert_eq!(ahead, d);
-        assert_eq!(points, plain);
     }
 }

@@ -85,7 +85,7 @@ mod trig;
 
 pub use blend::{
     frame_times, Blend, BlendOptions, Frame, FrameDiagnostics, Method, Scratch, Sequence,
-    AXIS_TOLERANCE, RESYNC_PERIOD,
+    AXIS_TOLERANCE,
 };
 pub use closure::{Closure, Constraint, EdgeTweak, Wire};
 pub use error::{Error, Key, Result};

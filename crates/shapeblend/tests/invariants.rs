@@ -630,3 +630,47 @@ fn frames_do_not_depend_on_what_was_computed_before() {
         assert!(other.into_iter().rev().eq(first));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Determinism, as a property: for limbs of 20–3 000 vertices, every closure and a few
+    /// placements, frames asked for in a random order, again, and as a sequence are the same
+    /// bit for bit.
+    #[test]
+    fn frames_are_the_same_in_any_order_and_in_a_sequence(
+        n in 20usize..3000,
+        closure in prop::sample::select(vec![Closure::Auto, Closure::EdgeTweak, Closure::Wire]),
+        place in 0usize..3,
+        count in 3usize..40,
+        seed in any::<u64>(),
+    ) {
+        let (limb, pa, pb) = shapeblend::articulated::timing_limb(n);
+        let (a, b) = (
+            Ring::new(limb.outline(&pa)).unwrap(),
+            Ring::new(limb.outline(&pb)).unwrap(),
+        );
+        let (anchor, angle_line) = [
+            (Anchor::Auto, AngleLine::Auto),
+            (Anchor::Centroid, AngleLine::MeanRotation),
+            (Anchor::Vertex(0), AngleLine::Edge(0)),
+        ][place];
+        let opts = BlendOptions { closure, anchor, angle_line, ..BlendOptions::default() };
+        let blend = Blend::new(&a, &b, &opts).unwrap();
+        let in_order: Vec<_> = blend.sequence(count).map(|f| f.unwrap()).collect();
+        // A random order of the same times (a Fisher–Yates shuffle by a small LCG).
+        let mut order: Vec<usize> = (0..count).collect();
+        let mut x = seed | 1;
+        for i in (1..count).rev() {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            order.swap(i, (x >> 33) as usize % (i + 1));
+        }
+        for &k in &order {
+            let f = blend.at(in_order[k].t).unwrap();
+            prop_assert_eq!(&f.points, &in_order[k].points);
+        }
+        let fresh = Blend::new(&a, &b, &opts).unwrap();
+        let k = order[0];
+        prop_assert_eq!(&fresh.at(in_order[k].t).unwrap().points, &in_order[k].points);
+    }
+}

@@ -19,7 +19,7 @@
 //!    `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
 //!    `Σ L̄_i·d_i` (half of eq. 13–14). Near a reference these sums are analytic in
-//!    `t − t_r`: a frame that is not part of a sequence takes them from power series kept
+//!    `t − t_r`: a frame takes them from power series kept
 //!    with the reference ([`SumSeries`], a few hundred operations whatever `n`), and the
 //!    pass only turns the directions.
 //! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
@@ -239,7 +239,7 @@ struct Reference {
     at: f64,
     c: PageSlot,
     s: PageSlot,
-    /// Summed by the first frame that uses them (sequences never do): a function of the
+    /// Summed by the first frame that uses them: a function of the
     /// reference alone, so it is the same whichever frame builds it.
     series: std::sync::OnceLock<SumSeries>,
 }
@@ -252,19 +252,6 @@ pub(crate) struct LaneScratch {
     s: PageSlot,
     /// The vertices of the lanes that hold pads (the last ones), `m` per lane.
     tail: Vec<Point>,
-    /// The `t` of the directions in `c` and `s`, when they are those of a frame.
-    directions_at: Option<f64>,
-    /// The step-1 sums of the next frame of a sequence, at the `t` given, when the last walk
-    /// turned the directions ahead to it (see [`LaneTweak::frame_stepped`]).
-    ahead: Option<(f64, DirectionSums)>,
-}
-
-/// Per-edge unit rotations for a sequence of frames `dt` apart, row by row.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct LaneSteps {
-    dt: f64,
-    c: PageSlot,
-    s: PageSlot,
 }
 
 /// What the walk of a frame summed, and the unplaced vertices, for the placement.
@@ -344,9 +331,6 @@ pub(crate) enum LaneOutcome {
     OutOfRange,
     /// Eq. 9 is singular.
     Singular,
-    /// The frame folds and was walked with the directions turned ahead to the next frame,
-    /// so its first folded edge cannot be found: compute it again without looking ahead.
-    Recompute,
     /// The frame is written.
     Done(LaneReport),
 }
@@ -495,25 +479,17 @@ impl LaneTweak {
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
     /// vertex count; not reached otherwise), placed as `placing` says: the vertices are then
-    /// `P_i + translation`, or unplaced, starting at the origin.
-    ///
-    /// With `ahead = Some((steps, t_next))` the walk also turns every direction by its step
-    /// and sums step 1 of the frame at `t_next` (the next frame of a sequence, `steps.dt`
-    /// later), which [`LaneTweak::frame_stepped`] then starts from: one pass over the edges
-    /// fewer per frame. Without, near a reference, the sums of step 1 come from its
-    /// [`SumSeries`], and the first pass only turns the directions.
+    /// `P_i + translation`, or unplaced, starting at the origin. Near a reference the sums
+    /// of step 1 come from its [`SumSeries`], and the first pass only turns the directions.
     pub(crate) fn frame(
         &self,
         t: f64,
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-        ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         self.size_scratch(scratch);
-        scratch.directions_at = None;
-        scratch.ahead = None;
-        if let (Some(r), None) = (self.reference_for(t), ahead) {
+        if let Some(r) = self.reference_for(t) {
             // Step 1's sums from the reference's series, and a pass that only turns the
             // directions. When the lanes do not meet (`SumSeries`), or the series' system is
             // singular, the pass sums them.
@@ -523,13 +499,12 @@ impl LaneTweak {
             let rows = (&r.c[..], &r.s[..], &self.rot[..]);
             let (c, s) = (&mut scratch.c, &mut scratch.s);
             reference_directions(rows, dt, c, s);
-            scratch.directions_at = Some(t);
-            let from = SumsFrom::Series;
-            if let Some(outcome) = self.finish(t, &sums, from, scratch, points, placing, None) {
+            if let Some(outcome) = self.finish(t, &sums, SumsFrom::Series, scratch, points, placing)
+            {
                 return outcome;
             }
         }
-        self.frame_by_pass(t, scratch, points, placing, ahead)
+        self.frame_by_pass(t, scratch, points, placing)
     }
 
     /// [`LaneTweak::frame`] with the sums of step 1 taken by the pass over the edges that
@@ -540,7 +515,6 @@ impl LaneTweak {
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-        ahead: Option<(&LaneSteps, f64)>,
     ) -> LaneOutcome {
         // Step 1: from the nearest reference when it is near enough, else from α̃_A.
         let (c, s) = (&mut scratch.c, &mut scratch.s);
@@ -557,66 +531,8 @@ impl LaneTweak {
         if sums.far {
             return LaneOutcome::OutOfRange;
         }
-        scratch.directions_at = Some(t);
-        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
+        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing)
             .unwrap_or(LaneOutcome::OutOfRange)
-    }
-
-    /// The unit rotations `e^{iΔt·(ρ_i + σ)}` that advance every direction by a step `dt`
-    /// of `t`, for [`LaneTweak::frame_stepped`] (computed with `f64::sin_cos`).
-    pub(crate) fn steps(&self, dt: f64) -> LaneSteps {
-        let (mut c, mut s) = (
-            PageSlot::zeros(self.rot.len(), Slot::StepC),
-            PageSlot::zeros(self.rot.len(), Slot::StepS),
-        );
-        for ((c, s), r) in c.iter_mut().zip(s.iter_mut()).zip(self.rot.iter()) {
-            (*s, *c) = (dt * r).sin_cos();
-        }
-        LaneSteps { dt, c, s }
-    }
-
-    /// [`LaneTweak::frame`] at `t` from the directions of the previous frame of a sequence
-    /// (at `t − steps.dt`, left in `scratch` by the last call), each turned by its step: a
-    /// complex multiplication per edge instead of a sine and a cosine (each step adds about
-    /// one rounding error to a direction; [`crate::Sequence`] recomputes them every
-    /// [`crate::RESYNC_PERIOD`] frames). When the last call looked ahead to `t`, its walk
-    /// already turned them and summed step 1, and this frame starts at step 2. `None` when
-    /// `scratch` holds no directions at `t − steps.dt` (within 10⁻⁹) or at `t`. `ahead` is
-    /// as for [`LaneTweak::frame`].
-    pub(crate) fn frame_stepped(
-        &self,
-        t: f64,
-        steps: &LaneSteps,
-        scratch: &mut LaneScratch,
-        points: &mut [Point],
-        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-        ahead: Option<(&LaneSteps, f64)>,
-    ) -> Option<LaneOutcome> {
-        let len = self.m * LANES;
-        if scratch.c.len() != len || steps.c.len() != len {
-            return None;
-        }
-        let sums = match scratch.ahead.take() {
-            Some((at, sums)) if at == t && scratch.directions_at == Some(t) => sums,
-            _ => {
-                let previous = scratch.directions_at?;
-                if (previous + steps.dt - t).abs() > 1e-9 {
-                    return None;
-                }
-                scratch.directions_at = None;
-                let sums = turned_directions_and_sums(
-                    (&steps.c, &steps.s, &steps.c),
-                    &self.la,
-                    &self.dl,
-                    (t, 0.0),
-                    &mut scratch.c,
-                    &mut scratch.s,
-                );
-                scratch.directions_at = Some(t);
-                sums
-            }
-        };
-        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing, ahead)
     }
 
     /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`
@@ -632,7 +548,6 @@ impl LaneTweak {
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-        ahead: Option<(&LaneSteps, f64)>,
     ) -> Option<LaneOutcome> {
         // The walk's moments are cubic in the frame's size in stored units, which is about 1
         // for frames between keys of like sizes, but not for keys of sizes far apart near the
@@ -679,25 +594,14 @@ impl LaneTweak {
             Placing::Known(shift) => (true, (self.scale, *shift)),
             Placing::FromSums(..) => (false, (1.0, Vec2::ZERO)),
         };
-        let walk_rows = match (ahead.is_some(), placed_before) {
-            (false, false) => walk,
-            (false, true) => walk_placed,
-            (true, false) => walk_turning_ahead,
-            (true, true) => walk_placed_turning_ahead,
-        };
-        // Without looking ahead there are no steps, and `t.1` is unused.
-        let (steps, t_next): ((&[f64], &[f64]), f64) = match ahead {
-            Some((steps, t_next)) => ((&steps.c, &steps.s), t_next),
-            None => ((&[], &[]), t),
-        };
+        let walk_rows = if placed_before { walk_placed } else { walk };
         let lanes = walk_rows(
             &self.la,
             &self.dl,
             &self.u,
-            &mut scratch.c,
-            &mut scratch.s,
-            steps,
-            (t, t_next),
+            &scratch.c,
+            &scratch.s,
+            t,
             mu,
             (sx, sy),
             place,
@@ -719,10 +623,6 @@ impl LaneTweak {
                 return None;
             }
         }
-        if ahead.is_some() {
-            scratch.directions_at = Some(t_next);
-            scratch.ahead = Some((t_next, lanes.ahead));
-        }
         let valid = self.n - full * m;
         points[full * m..].copy_from_slice(&scratch.tail[..valid]);
         let mut max_relative = 0.0_f64;
@@ -739,11 +639,6 @@ impl LaneTweak {
         let (non_positive, first_non_positive) =
             if shortest > 0.0 && ends.into_iter().all(|x| x.is_finite()) {
                 (0, None)
-            } else if ahead.is_some() {
-                // The directions of this frame are gone (turned ahead).
-                scratch.directions_at = None;
-                scratch.ahead = None;
-                return Some(LaneOutcome::Recompute);
             } else {
                 let rows = (&self.la[..], &self.dl[..], &scratch.c[..], &scratch.s[..]);
                 non_positive_lengths(rows, (t, mu), self.n)
@@ -886,11 +781,6 @@ step_one_variant!(
     directions_and_sums, from: from::ANGLES
 );
 step_one_variant!(
-    /// Step 1 for a sequence: every direction in `c`, `s` turned by its step,
-    /// `rows = (cos, sin, _)` of the steps; then the sums of [`directions_and_sums`] at `t.0`.
-    turned_directions_and_sums, from: from::TURNED
-);
-step_one_variant!(
     /// Step 1 near a reference: every direction of `rows = (c_r, s_r, ρ + σ)` turned by
     /// `dt·(ρ_i + σ)`, `|dt·(ρ_i + σ)| ≤ π/4`, into `c`, `s`; then the sums of
     /// [`directions_and_sums`] at `t`, where `(t, dt) = t`.
@@ -932,8 +822,6 @@ fn reference_directions_body<const FMA: bool>(
 mod from {
     /// The sine and cosine of `α = α̃_A + t·(ρ + σ)`, reduced.
     pub(super) const ANGLES: u8 = 0;
-    /// The directions left in `c`, `s`, turned by a step.
-    pub(super) const TURNED: u8 = 1;
     /// A reference's directions turned by `dt·(ρ + σ)`.
     pub(super) const REFERENCE: u8 = 2;
 }
@@ -944,15 +832,12 @@ mod from {
 /// * `FROM = from::ANGLES` ([`directions_and_sums`]): `(p, q, r) = (α̃_A, ρ + σ, u)`, the sine
 ///   and cosine of `t·q + p` times `r` (eq. 3–4 with eq. 8; `far` when some angle is beyond
 ///   their range);
-/// * `from::TURNED` ([`turned_directions_and_sums`]): `(p, q)` the steps' cosines and sines,
-///   the directions in `c`, `s` turned by them;
 /// * `from::REFERENCE` ([`reference_directions_and_sums`]): `(p, q)` a reference's
 ///   directions and `r` the rates `ρ + σ`, turned by the sine and cosine of `dt·r`
 ///   (`|dt·r| ≤ π/4`: no range reduction, quadrant or range check, 14 of 39 vector
 ///   operations a row, for a complex multiplication, 4);
 ///
-/// then the sums of eq. 10–14 at `t`. `r` is unused for `from::TURNED` (any slice of the row
-/// count will do), and `dt` but for `from::REFERENCE`.
+/// then the sums of eq. 10–14 at `t`. `dt` is unused but for `from::REFERENCE`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn direction_pass_body<const FMA: bool, const FROM: u8>(
@@ -976,7 +861,6 @@ fn direction_pass_body<const FMA: bool, const FROM: u8>(
     for (((((p, q), r), la), dl), (c, s)) in rows.zip(c.iter_mut().zip(s.iter_mut())) {
         for j in 0..LANES {
             let (sn, cs) = match FROM {
-                from::TURNED => turn::<FMA>(c[j], s[j], p[j], q[j]),
                 from::REFERENCE => {
                     // Eq. 3–4 with eq. 8: α_i(t) = α_i(t_r) + dt·(ρ_i + σ).
                     let x = dt * r[j];
@@ -1023,16 +907,14 @@ struct LaneWalk {
     shortest: [f64; LANES],
     /// Where the lanes end (not finite once a length is not).
     end: ([f64; LANES], [f64; LANES]),
-    /// Step 1 of the next frame, when the walk turned the directions ahead.
-    ahead: DirectionSums,
 }
 
 /// The walk of step 3 as a `lane_kernel!` (see [`walk_body`] for the arguments), for one
-/// choice of `AHEAD` and `PLACED`.
+/// choice of `PLACED`.
 macro_rules! walk_variant {
     (
         $(#[doc = $doc:literal])* $name:ident,
-        ahead: $ahead:literal, placed: $placed:literal, moments: $moments:literal
+        placed: $placed:literal, moments: $moments:literal
     ) => {
         lane_kernel! {
             $(#[doc = $doc])*
@@ -1040,15 +922,14 @@ macro_rules! walk_variant {
                 la: &[f64],
                 dl: &[f64],
                 u: &[f64],
-                c: &mut [f64],
-                s: &mut [f64],
-                steps: (&[f64], &[f64]),
-                t: (f64, f64),
+                c: &[f64],
+                s: &[f64],
+                t: f64,
                 mu: (f64, f64),
                 start: ([f64; LANES], [f64; LANES]),
                 place: (f64, Vec2),
                 out: [&mut [Point]; LANES],
-            ) -> LaneWalk = walk_body::<FMA, $ahead, $placed, $moments>;
+            ) -> LaneWalk = walk_body::<FMA, $placed, $moments>;
         }
     };
 }
@@ -1060,39 +941,27 @@ use series::SumSeries;
 walk_variant!(
     /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
     /// stored units, with the area moments.
-    walk, ahead: false, placed: false, moments: true
-);
-walk_variant!(
-    /// [`walk`], and each direction in `c`, `s` turned by its step `steps` once it is used,
-    /// with the sums of step 1 at `t.1` (the next frame of a sequence).
-    walk_turning_ahead, ahead: true, placed: false, moments: true
+    walk, placed: false, moments: true
 );
 walk_variant!(
     /// [`walk`] for frames placed before the walk: the vertices written as
     /// `P·scale + shift` (`place`), no area moments.
-    walk_placed, ahead: false, placed: true, moments: false
-);
-walk_variant!(
-    /// [`walk_turning_ahead`] for frames placed before the walk, as [`walk_placed`].
-    walk_placed_turning_ahead, ahead: true, placed: true, moments: false
+    walk_placed, placed: true, moments: false
 );
 
 /// The body of the walks: the edges' rows `la`, `dl` and directions `c`, `s` (all over or
-/// times `u_i`: see [`LaneTweak::new`]; with
-/// `AHEAD`, turned by `steps` once used, and step 1 summed at `t.1`; else `steps` and `t.1`
-/// are unused), the frame at `t.0` with multipliers `mu`, the lanes' starts; the vertices
-/// written into `out` as they are, with the area moments, or with `PLACED` as
-/// `P·scale + shift` (`place`), without; with or without fused multiply-adds.
+/// times `u_i`: see [`LaneTweak::new`]), the frame at `t` with multipliers `mu`, the lanes'
+/// starts; the vertices written into `out` as they are, with the area moments, or with
+/// `PLACED` as `P·scale + shift` (`place`), without; with or without fused multiply-adds.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMENTS: bool>(
+fn walk_body<const FMA: bool, const PLACED: bool, const MOMENTS: bool>(
     la: &[f64],
     dl: &[f64],
     u: &[f64],
-    c: &mut [f64],
-    s: &mut [f64],
-    (sc, ss): (&[f64], &[f64]),
-    (t, t_next): (f64, f64),
+    c: &[f64],
+    s: &[f64],
+    t: f64,
     mu: (f64, f64),
     start: ([f64; LANES], [f64; LANES]),
     (scale, shift): (f64, Vec2),
@@ -1101,19 +970,14 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMEN
     let (la, _) = la.as_chunks::<LANES>();
     let (dl, _) = dl.as_chunks::<LANES>();
     let (u, _) = u.as_chunks::<LANES>();
-    let (c, _) = c.as_chunks_mut::<LANES>();
-    let (s, _) = s.as_chunks_mut::<LANES>();
-    let (sc, _) = sc.as_chunks::<LANES>();
-    let (ss, _) = ss.as_chunks::<LANES>();
+    let (c, _) = c.as_chunks::<LANES>();
+    let (s, _) = s.as_chunks::<LANES>();
     let m = la.len();
     // One entry per row in every buffer (checked once here, so that the loop below needs no
     // bounds checks; not reached otherwise).
     let [o0, o1, o2, o3, o4, o5, o6, o7] = out;
     for len in [dl.len(), u.len(), c.len(), s.len()] {
         assert_eq!(len, m);
-    }
-    if AHEAD {
-        assert!(sc.len() == m && ss.len() == m);
     }
     assert!(o0.len() == m && o1.len() == m && o2.len() == m && o3.len() == m);
     assert!(o4.len() == m && o5.len() == m && o6.len() == m && o7.len() == m);
@@ -1124,7 +988,6 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMEN
     let (mut area2, mut moment_x, mut moment_y) = (zero, zero, zero);
     let (mut rel_num, mut rel_den) = (zero, [1.0; LANES]);
     let (mut max_change, mut shortest) = (zero, [f64::INFINITY; LANES]);
-    let mut ahead = DirectionSums::new();
     // The vertices as written: real units, and in place when the translation is known
     // (computed in the walk's loop below, which the compiler keeps in vectors).
     let (mut qx, mut qy) = (px, py);
@@ -1135,7 +998,7 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMEN
         }
     }
     for k in 0..m {
-        let (la, dl, u, c, s) = (&la[k], &dl[k], &u[k], &mut c[k], &mut s[k]);
+        let (la, dl, u, c, s) = (&la[k], &dl[k], &u[k], &c[k], &s[k]);
         for (o, j) in [
             &mut *o0, &mut *o1, &mut *o2, &mut *o3, &mut *o4, &mut *o5, &mut *o6, &mut *o7,
         ]
@@ -1190,13 +1053,6 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMEN
             } else {
                 (nx, ny)
             };
-            if AHEAD {
-                // Step 1 of the next frame, as `turned_directions_and_sums` computes it.
-                let (sn, cs) = turn::<FMA>(cj, sj, sc[k][j], ss[k][j]);
-                c[j] = cs;
-                s[j] = sn;
-                ahead.add::<FMA>(j, madd::<FMA>(t_next, dl[j], la[j]), cs, sn);
-            }
         }
     }
     LaneWalk {
@@ -1208,7 +1064,6 @@ fn walk_body<const FMA: bool, const AHEAD: bool, const PLACED: bool, const MOMEN
         max_change,
         shortest,
         end: (px, py),
-        ahead,
     }
 }
 
@@ -1312,14 +1167,6 @@ mod tests {
         ] {
             assert!(worst(&x, &y) <= 1e-12, "{x:?} vs {y:?}");
         }
-        let steps = p.steps(0.01);
-        let turns = (&steps.c[..], &steps.s[..], &steps.c[..]);
-        let plain =
-            direction_pass_body::<false, { from::TURNED }>(turns, la, dl, (0.38, 0.0), c0, s0);
-        let fused =
-            direction_pass_body::<true, { from::TURNED }>(turns, la, dl, (0.38, 0.0), c1, s1);
-        assert!(worst(c0, c1) <= 1e-15 && worst(s0, s1) <= 1e-15);
-        assert!(worst(&plain.f, &fused.f) <= 1e-12 && worst(&plain.g, &fused.g) <= 1e-12);
         // The walk, each lane from the origin.
         let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [v0, v1] = &mut vertices;
@@ -1329,16 +1176,11 @@ mod tests {
         }
         let start = ([0.0; LANES], [0.0; LANES]);
         let mu = (0.01, -0.02);
-        let no_steps: (&[f64], &[f64]) = (&[], &[]);
         let (lw, ld, lu) = (&p.la, &p.dl, &p.u);
-        let (t, out0, out1) = ((0.38, 0.38), lanes(v0, p.m), lanes(v1, p.m));
+        let (t, out0, out1) = (0.37, lanes(v0, p.m), lanes(v1, p.m));
         let unused = (1.0, Vec2::ZERO);
-        let plain = walk_body::<false, false, false, true>(
-            lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out0,
-        );
-        let fused = walk_body::<true, false, false, true>(
-            lw, ld, lu, c0, s0, no_steps, t, mu, start, unused, out1,
-        );
+        let plain = walk_body::<false, false, true>(lw, ld, lu, c0, s0, t, mu, start, unused, out0);
+        let fused = walk_body::<true, false, true>(lw, ld, lu, c0, s0, t, mu, start, unused, out1);
         let far = v0.iter().zip(v1.iter()).map(|(a, b)| (*a - *b).hypot());
         assert!(far.fold(0.0, f64::max) <= 1e-13);
         assert!(worst(&plain.area2, &fused.area2) <= 1e-13);
@@ -1349,88 +1191,13 @@ mod tests {
         let mut placed = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
         let [w0, w1] = &mut placed;
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
-        walk_body::<false, false, true, false>(
-            lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out0,
-        );
-        walk_body::<true, false, true, false>(
-            lw, ld, lu, c0, s0, no_steps, t, mu, start, place, out1,
-        );
+        walk_body::<false, true, false>(lw, ld, lu, c0, s0, t, mu, start, place, out0);
+        walk_body::<true, true, false>(lw, ld, lu, c0, s0, t, mu, start, place, out1);
         scale_and_shift_body::<false>(v0, place.0, place.1);
         scale_and_shift_body::<true>(v1, place.0, place.1);
         assert_eq!((&v0, &v1), (&w0, &w1));
         // Lane 0 starts at P_0 = the shift.
         assert_eq!(w0[0], Point::new(1.0, -2.0));
-    }
-
-    #[test]
-    fn walks_that_turn_ahead_walk_alike_and_sum_the_next_frame() {
-        // Looking ahead changes nothing in the walk, and leaves exactly the directions and
-        // sums of the separate turning pass at the next t.
-        let p = plan(300);
-        let len = p.m * LANES;
-        let steps = p.steps(0.01);
-        let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let angles = (&p.da[..], &p.rot[..], &p.u[..]);
-        directions_and_sums(angles, &p.la, &p.dl, (0.4, 0.0), &mut c, &mut s);
-        fn lanes(v: &mut [Point], m: usize) -> [&mut [Point]; LANES] {
-            let mut it = v.chunks_exact_mut(m);
-            std::array::from_fn(|_| it.next().unwrap())
-        }
-        fn check<const FMA: bool>(p: &LaneTweak, steps: &LaneSteps, cs: (&[f64], &[f64])) {
-            let (t, t_next, mu) = (0.4, 0.41, (0.01, -0.02));
-            let start = ([0.5; LANES], [-0.25; LANES]);
-            let len = p.m * LANES;
-            let (mut c0, mut s0) = (cs.0.to_vec(), cs.1.to_vec());
-            let (mut c1, mut s1) = (cs.0.to_vec(), cs.1.to_vec());
-            let mut vertices = [vec![Point::ZERO; len], vec![Point::ZERO; len]];
-            let [v0, v1] = &mut vertices;
-            let (la, dl) = (&p.la, &p.dl);
-            let sep = walk_body::<FMA, false, false, true>(
-                la,
-                dl,
-                &p.u,
-                &mut c0,
-                &mut s0,
-                (&[], &[]),
-                (t, t),
-                mu,
-                start,
-                (1.0, Vec2::ZERO),
-                lanes(v0, p.m),
-            );
-            let turns = (&steps.c[..], &steps.s[..], &steps.c[..]);
-            let next = direction_pass_body::<FMA, { from::TURNED }>(
-                turns,
-                la,
-                dl,
-                (t_next, 0.0),
-                &mut c0,
-                &mut s0,
-            );
-            let fused = walk_body::<FMA, true, false, true>(
-                la,
-                dl,
-                &p.u,
-                &mut c1,
-                &mut s1,
-                (&steps.c, &steps.s),
-                (t, t_next),
-                mu,
-                start,
-                (1.0, Vec2::ZERO),
-                lanes(v1, p.m),
-            );
-            assert_eq!(v0, v1);
-            assert_eq!((sep.area2, sep.moment_x), (fused.area2, fused.moment_x));
-            assert_eq!((sep.rel_num, sep.rel_den), (fused.rel_num, fused.rel_den));
-            assert_eq!((sep.shortest, sep.end), (fused.shortest, fused.end));
-            assert_eq!((c0, s0), (c1, s1));
-            let a = &fused.ahead;
-            assert_eq!((next.e, next.f, next.g), (a.e, a.f, a.g));
-            assert_eq!((next.gx, next.gy), (a.gx, a.gy));
-        }
-        check::<false>(&p, &steps, (&c, &s));
-        check::<true>(&p, &steps, (&c, &s));
     }
 
     #[test]
@@ -1489,7 +1256,7 @@ mod tests {
             Slot::RefS,
         ];
         // Distinct offsets within a page for the arrays of each pass: step 1 from α̃_A, from
-        // a reference, turned; the walks (with the steps when they look ahead).
+        // a reference; the walks.
         use Slot::*;
         for pass in [
             &[Da, Rot, La, Dl, U, C, S][..],
@@ -1641,20 +1408,20 @@ mod tests {
         reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
         let series = SumsFrom::Series;
         assert!(p
-            .finish(t, &sums, series, &mut scratch, &mut out, &none, None)
+            .finish(t, &sums, series, &mut scratch, &mut out, &none)
             .is_none());
         // An exact series meets: this is what the test perturbs.
         let exact = plan(200);
         let sums = SumSeries::new(&exact, &exact.references[k].c, &exact.references[k].s);
         let sums = sums.sums(t, t - r);
-        let done = exact.finish(t, &sums, series, &mut scratch, &mut out, &none, None);
+        let done = exact.finish(t, &sums, series, &mut scratch, &mut out, &none);
         assert!(matches!(done, Some(LaneOutcome::Done(_))));
         let mut by_pass = vec![Point::ZERO; p.n];
         let mut scratch2 = LaneScratch::default();
         p.size_scratch(&mut scratch2);
-        p.frame_by_pass(t, &mut scratch2, &mut by_pass, &none, None);
+        p.frame_by_pass(t, &mut scratch2, &mut by_pass, &none);
         assert!(matches!(
-            p.frame(t, &mut scratch, &mut out, &none, None),
+            p.frame(t, &mut scratch, &mut out, &none),
             LaneOutcome::Done(_)
         ));
         assert_eq!(out, by_pass);
@@ -1710,7 +1477,7 @@ mod tests {
         let mut out = vec![Point::ZERO; p.n];
         let none = Placing::FromSums(|_: &WalkSums| None);
         assert!(matches!(
-            p.frame(3.0, &mut scratch, &mut out, &none, None),
+            p.frame(3.0, &mut scratch, &mut out, &none),
             LaneOutcome::Done(_)
         ));
         let len = p.m * LANES;

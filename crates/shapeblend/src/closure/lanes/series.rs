@@ -37,7 +37,7 @@ pub(super) type LaneComplex = [[f64; LANES]; 2];
 /// (complex numbers for vectors), and eq. 10–12 follow from `(u d)² = u²(cos 2α + i sin 2α)`:
 /// `E = (Σu² + Re)/2`, `G = (Σu² − Re)/2`, `F = Im/2`; eq. 13–14 are the first sum. The
 /// coefficients are summed by the first frame that uses the reference (about 25 vector
-/// operations an edge, once; sequences never need them); then a frame evaluates them
+/// operations an edge, once); then a frame evaluates them
 /// (Horner, about 170 vector operations whatever the ring's size) instead of summing over
 /// the edges, and its first pass only turns the directions. The series are truncated where
 /// the terms left out are below `2·10⁻¹⁸` of the sum of the terms' sizes (see
