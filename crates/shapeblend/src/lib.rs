@@ -29,12 +29,11 @@
 //!   benchmark built from them ([`articulated::benchmark_cases`]).
 //!
 //! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
-//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (about 1.8 ns
-//! per vertex at 10⁴ vertices on the 2-core Xeon of `BENCHMARKS.md`, about 4 times a linear
-//! frame; a frame of a [`Blend::sequence`] about 1.5 ns, 3.3 times; with the paper's anchor
-//! `P_0`, [`Anchor::Vertex`]`(0)`, 1.37 and 1.07 ns, 3.1 and 2.4 times). Frames are
-//! reproducible on one machine; between processors with and without FMA
-//! they differ in the last bits (well below 10⁻¹² of the shape's size).
+//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (figures:
+//! `BENCHMARKS.md`). A frame is a function of the blend and `t` alone: the same `t` gives the
+//! same frame, bit for bit, whatever was computed before, alone or in a [`Blend::sequence`],
+//! on one thread or several (tested). Between processors with and without FMA frames differ
+//! in the last bits (well below 10⁻¹² of the shape's size).
 //!
 //! ```
 //! use shapeblend::{Blend, BlendOptions, Method, Ring};
