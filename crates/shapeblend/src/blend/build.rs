@@ -1,0 +1,229 @@
+//! Building a blend: everything that depends on the keys alone, computed once.
+
+use super::*;
+
+impl Blend {
+    /// Precompute the blend of `a` into `b`; errors name contour `contour`.
+    pub fn for_contour(
+        a: &Ring,
+        b: &Ring,
+        options: &BlendOptions,
+        contour: usize,
+    ) -> Result<Blend> {
+        if a.len() != b.len() {
+            return Err(Error::VertexCountMismatch {
+                contour,
+                a: a.len(),
+                b: b.len(),
+            });
+        }
+        if !(options.axis_tolerance >= 0.0 && options.axis_tolerance < 1.0) {
+            return Err(Error::InvalidOption(format!(
+                "axis tolerance {} is outside [0, 1)",
+                options.axis_tolerance
+            )));
+        }
+        let fa = IntrinsicForm::new(a);
+        let fb = IntrinsicForm::new(b);
+        if fa.signed_area() * fb.signed_area() < 0.0 {
+            return Err(Error::OppositeOrientation {
+                contour,
+                area_a: fa.signed_area(),
+                area_b: fb.signed_area(),
+            });
+        }
+        // Turning-angle branches (item 4): make Σθ_A = Σθ_B with the fewest 2π moves.
+        let mut theta_b = fb.turning().to_vec();
+        let branch_moves = branches::reconcile(
+            fa.turning(),
+            &mut theta_b,
+            fa.turning_number(),
+            fb.turning_number(),
+        );
+        let da = fa.directions().to_vec();
+        let mut db = if branch_moves == 0 {
+            fb.directions().to_vec()
+        } else {
+            let raw: Vec<f64> = fb.directions().to_vec();
+            crate::intrinsic::unwrap_directions(&raw, &theta_b)
+        };
+        // Branch of the second key: length-weighted mean rotation ρ̄ in [−π, π].
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..a.len() {
+            let w = fa.lengths()[i] + fb.lengths()[i];
+            num += w * (db[i] - da[i]);
+            den += w;
+        }
+        let rho = num / den;
+        let shift = -TAU * (rho / TAU).round();
+        for d in &mut db {
+            *d += shift;
+        }
+        let mean_rotation = rho + shift;
+        let la = fa.lengths().to_vec();
+        let lb = fb.lengths().to_vec();
+        if !(0.0..=0.5).contains(&options.rotation_window) {
+            return Err(Error::InvalidOption(format!(
+                "rotation window {} is outside [0, 0.5]",
+                options.rotation_window
+            )));
+        }
+        let shape_turn = match options.method {
+            Method::Intrinsic => {
+                let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+                let weights: Vec<f64> = la.iter().zip(&lb).map(|(a, b)| 0.5 * (a + b)).collect();
+                shape_turns(&rotation, &weights, options.rotation_window)
+            }
+            Method::Linear => None,
+        };
+        let tweak = EdgeTweak::new(&la, &lb);
+        if options.bend_weight.is_nan() || options.bend_weight <= 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "bend weight {} is not positive",
+                options.bend_weight
+            )));
+        }
+        if options.auto_threshold.is_nan() || options.auto_threshold < 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "auto threshold {} is negative or not a number",
+                options.auto_threshold
+            )));
+        }
+        let n = a.len();
+        let mut distances = Vec::with_capacity(options.distances.len());
+        for &(i, j) in &options.distances {
+            for k in [i, j] {
+                if k >= n {
+                    return Err(Error::IndexOutOfRange {
+                        contour,
+                        what: "distance vertex",
+                        index: k,
+                        len: n,
+                    });
+                }
+            }
+            if i == j {
+                return Err(Error::InvalidOption(format!(
+                    "contour {contour}: a distance needs two different vertices, got {i} and {j}"
+                )));
+            }
+            let d = |r: &Ring| (r.points()[j] - r.points()[i]).hypot();
+            distances.push((i, j, d(a), d(b)));
+        }
+        let area = options
+            .keep_area
+            .then(|| (fa.signed_area(), fb.signed_area()));
+        let wants_wire =
+            options.closure != Closure::EdgeTweak || area.is_some() || !distances.is_empty();
+        let wire = if wants_wire && options.method == Method::Intrinsic {
+            let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+            Wire::new(&la, &lb, &rotation, options.bend_weight)
+        } else {
+            None
+        };
+        let auto = (options.closure == Closure::Auto
+            && options.method == Method::Intrinsic
+            && area.is_none()
+            && distances.is_empty())
+        .then(|| {
+            let targets = Targets {
+                la: &la,
+                lb: &lb,
+                da: &da,
+                db: &db,
+                shape_turn: shape_turn.as_deref(),
+            };
+            auto_probe(&tweak, &targets, options.auto_threshold)
+        });
+        let placement = match options.method {
+            Method::Intrinsic => Some(Placement::new(
+                a,
+                b,
+                options,
+                mean_rotation,
+                (&da, &db),
+                contour,
+            )?),
+            Method::Linear => None,
+        };
+        let mut blend = Blend {
+            contour,
+            a: a.clone(),
+            b: b.clone(),
+            method: options.method,
+            la,
+            lb,
+            da,
+            db,
+            tweak,
+            lanes: None,
+            wire,
+            closure: options.closure,
+            auto,
+            settings: WireSettings {
+                max_iterations: options.wire_max_iterations,
+            },
+            area,
+            distances,
+            placement,
+            branch_moves,
+            mean_rotation,
+            shape_turn,
+        };
+        if let (Some(placement), Method::Intrinsic) = (&blend.placement, blend.method) {
+            // The lane kernel interpolates eq. 3–5 only; with shape turns the plain path
+            // computes every frame.
+            if blend.effective_closure() == Closure::EdgeTweak && blend.shape_turn.is_none() {
+                blend.lanes = LaneTweak::new(
+                    &blend.la,
+                    &blend.lb,
+                    (&blend.da, &blend.db),
+                    &blend.tweak,
+                    placement.spin_rate(),
+                );
+            }
+        }
+        // A principal-axis line follows the axis of the unplaced in-between through the
+        // blend (see `Placement::set_axis_track`): sample it once here.
+        if let Some(placement) = &blend.placement {
+            if placement.wants_axis_track() {
+                let mut q = Vec::with_capacity(blend.len());
+                let samples: Vec<Option<f64>> = crate::placement::axis_track_times()
+                    .map(|t| {
+                        blend
+                            .walk(t, 0.0, &mut q)
+                            .ok()
+                            .and_then(|_| placement.axis_of(&q))
+                    })
+                    .collect();
+                if let Some(p) = blend.placement.as_mut() {
+                    p.set_axis_track(&samples);
+                }
+            }
+        }
+        Ok(blend)
+    }
+}
+
+fn auto_probe(tweak: &EdgeTweak, targets: &Targets<'_>, threshold: f64) -> (AutoChoice, f64) {
+    let (la, lb) = (targets.la, targets.lb);
+    let n = la.len();
+    let mut worst = 0.0_f64;
+    let mut lengths = vec![0.0; n];
+    for &t in &auto::AUTO_PROBES {
+        let lbar: Vec<f64> = (0..n).map(|i| targets.length(i, t)).collect();
+        // A rotation of all directions does not change the tweak, so the frame spin is
+        // left out.
+        let dirs: Vec<Vec2> = (0..n)
+            .map(|i| Vec2::from_angle(targets.direction(i, t)))
+            .collect();
+        match tweak.close(&lbar, &dirs, &mut lengths) {
+            Some(report) if report.non_positive == 0 => {
+                worst = worst.max(auto::excess(la, lb, &lbar, &lengths));
+            }
+            // Folded or singular: the edge tweak cannot be trusted here.
+            _ => worst = f64::INFINITY,
+        }
+    }
+    (auto::choose(worst, 0, threshold), worst)
+}
