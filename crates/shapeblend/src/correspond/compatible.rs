@@ -15,7 +15,10 @@
 //!
 //! A match is a cell *left* by a diagonal step: that is where the programme compares the two
 //! corners (a run of collapsed edges ends there), so corners matched by the bending work stay
-//! matched in the output. The reported work is that of the path (the model of the notes), not
+//! matched in the output — unless one of the two vertices is no corner (its outline goes
+//! straight on, [`STRAIGHT_SINE`]): such a point, which drawing tools insert anywhere along a
+//! side, is spread by arc length instead, so a key with points added on its sides blends as
+//! the key without them. The reported work is that of the path (the model of the notes), not
 //! of this spreading.
 
 use kurbo::Point;
@@ -102,6 +105,41 @@ fn fractions(cum: &[f64], first: usize, count: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Turns at most this (as the sine of the turning angle) count as going straight on.
+pub(crate) const STRAIGHT_SINE: f64 = 1e-9;
+
+/// Whether the outline of `ring` goes straight on at vertex `k`: both edges there have
+/// length, point the same way, and turn by less than [`STRAIGHT_SINE`].
+fn straight(ring: &[Point], k: usize) -> bool {
+    let n = ring.len();
+    let (prev, here, next) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
+    let (e1, e2) = (here - prev, next - here);
+    let size = e1.hypot() * e2.hypot();
+    size > 0.0 && e1.dot(e2) > 0.0 && e1.cross(e2).abs() <= STRAIGHT_SINE * size
+}
+
+/// Whether the span between corner matches at cells `from` and `to` (a lap further on when
+/// `to` is not after `from`) advances by different numbers of vertices on the two keys, whose
+/// laps are `lap`: then its straight vertices are spread by arc length. With no corner match
+/// at all, every span is the whole lap.
+fn spread_span(
+    adv: &[(usize, usize)],
+    from: Option<usize>,
+    to: Option<usize>,
+    lap: (usize, usize),
+) -> bool {
+    let (Some(from), Some(to)) = (from, to) else {
+        return lap.0 != lap.1;
+    };
+    let (fa, fb) = adv[from];
+    let (ta, tb) = if to > from {
+        adv[to]
+    } else {
+        (adv[to].0 + lap.0, adv[to].1 + lap.1)
+    };
+    ta - fa != tb - fb
+}
+
 /// Builds the compatible rings along `path`.
 pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Compatible {
     let len = path.steps.len();
@@ -120,10 +158,41 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
         forced[k % len] = true;
     }
     let left_by_diagonal = |k: usize| path.steps[k] == Step::Diagonal;
+    // A vertex where its key's outline goes straight on is no corner: its place along a side
+    // is the drawing's accident (tools insert such points), so where the two keys have
+    // different numbers of vertices between the same two corner matches, a match with such a
+    // vertex anchors nothing and its vertices are spread by arc length like unmatched ones.
+    // (With equal numbers, the points of one drawing moved into another pose, the path's
+    // matches stand.)
+    let (na, nb) = (a.ring.len(), b.ring.len());
+    let straight_at = |k: usize| {
+        straight(a.ring, (path.start.0 + adv[k].0) % na)
+            || straight(b.ring, (path.start.1 + adv[k].1) % nb)
+    };
+    let anchors: Vec<usize> = (0..len)
+        .filter(|&k| forced[k] || (left_by_diagonal(k) && !straight_at(k)))
+        .collect();
+    let spread = |k: usize| -> bool {
+        // The corner matches before and after cell k (cyclically, a lap further on).
+        let Some(after) = anchors.iter().position(|&c| c > k) else {
+            return spread_span(
+                &adv,
+                anchors.last().copied(),
+                anchors.first().copied(),
+                (da, db),
+            );
+        };
+        let before = after
+            .checked_sub(1)
+            .map(|i| anchors[i])
+            .or(anchors.last().copied());
+        spread_span(&adv, before, Some(anchors[after]), (da, db))
+    };
     // Candidate matches, then drop the diagonal ones that share a vertex with a pin.
     let mut matches: Vec<usize> = Vec::new();
     for k in 0..len {
-        if !(forced[k] || left_by_diagonal(k)) {
+        let keep = forced[k] || (left_by_diagonal(k) && !(straight_at(k) && spread(k)));
+        if !keep {
             continue;
         }
         if let Some(&top) = matches.last() {

@@ -1,0 +1,85 @@
+//! The defaults on the articulated benchmark keyed as users key it: the second key resampled
+//! (points added on its sides, its start moved), as `BENCHMARKS.md`'s *Articulated limbs,
+//! second key resampled* (`examples/default_cases.rs` builds the same keys). Floors are below
+//! the figures measured on 2026-12-22, not derived from the code.
+
+use kurbo::{Line, ParamCurveNearest, Point};
+use shapeblend::articulated::{benchmark_cases, BenchmarkCase};
+use shapeblend::correspond::{correspond, CorrespondOptions};
+use shapeblend::{Blend, BlendOptions, Ring};
+
+/// A point added in the middle of every third edge and two on every fifth, the start moved by
+/// a third of the ring (the keys of `examples/default_cases.rs`).
+fn resample(ring: &[Point]) -> Vec<Point> {
+    let n = ring.len();
+    let mut out = Vec::with_capacity(2 * n);
+    for i in 0..n {
+        let (p, q) = (ring[i], ring[(i + 1) % n]);
+        out.push(p);
+        if i % 5 == 4 {
+            out.push(p.lerp(q, 1.0 / 3.0));
+            out.push(p.lerp(q, 2.0 / 3.0));
+        } else if i % 3 == 1 {
+            out.push(p.lerp(q, 0.5));
+        }
+    }
+    let shift = out.len() / 3;
+    out.rotate_left(shift);
+    out
+}
+
+/// Hausdorff distance between two outlines, their edges sampled every `step`.
+fn hausdorff(p: &[Point], q: &[Point], step: f64) -> f64 {
+    let edges = |r: &[Point]| -> Vec<Line> {
+        (0..r.len())
+            .map(|i| Line::new(r[i], r[(i + 1) % r.len()]))
+            .collect()
+    };
+    let one_way = |from: &[Point], to: &[Point]| {
+        let targets = edges(to);
+        let mut worst = 0.0_f64;
+        for e in edges(from) {
+            let k = (e.length() / step).ceil().max(1.0) as usize;
+            for j in 0..k {
+                let s = e.p0.lerp(e.p1, j as f64 / k as f64);
+                let d = targets
+                    .iter()
+                    .map(|t| t.nearest(s, 1e-12).distance_sq)
+                    .fold(f64::INFINITY, f64::min);
+                worst = worst.max(d.sqrt());
+            }
+        }
+        worst
+    };
+    one_way(p, q).max(one_way(q, p))
+}
+
+/// The error of the defaults at t = ½, in limb lengths.
+fn default_error(case: &BenchmarkCase) -> f64 {
+    let (a, b) = (case.key_a(), resample(&case.key_b()));
+    let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid keys");
+    let (ra, rb) = (Ring::new(c.a).unwrap(), Ring::new(c.b).unwrap());
+    let frame = Blend::new(&ra, &rb, &BlendOptions::default())
+        .unwrap()
+        .at(0.5)
+        .unwrap();
+    hausdorff(&frame.points, &case.truth(0.5), case.scale() / 200.0) / case.scale()
+}
+
+#[test]
+fn defaults_follow_the_limbs_through_resampled_keys() {
+    let errors: Vec<(&str, f64)> = benchmark_cases()
+        .iter()
+        .map(|c| (c.name, default_error(c)))
+        .collect();
+    let of = |name: &str| errors.iter().find(|e| e.0 == name).map(|e| e.1).unwrap();
+    // Measured 0.0051 and 0.0061 (0.56 and 0.016 before side points were spread by arc length
+    // rather than matched to corners): the flat and the round two-segment arms.
+    assert!(of("arm2-flat") <= 0.02, "{errors:?}");
+    assert!(of("arm2-round") <= 0.012, "{errors:?}");
+    // Measured 0.052 (0.46 before).
+    assert!(of("zigzag3-wide") <= 0.08, "{errors:?}");
+    // Measured mean 0.139 (0.185 before).
+    let mean = errors.iter().map(|e| e.1).sum::<f64>() / errors.len() as f64;
+    assert!(mean <= 0.15, "mean {mean}: {errors:?}");
+}
