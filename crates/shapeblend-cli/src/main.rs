@@ -4,6 +4,7 @@
 //! through the formats crate, the library matches, blends and places, [`output`] writes.
 //! Failures print one line on standard error and exit with 1 (bad input) or 2 (bad usage);
 //! nothing is written on failure.
+#![forbid(unsafe_code)]
 
 mod bench;
 mod blend_cmd;

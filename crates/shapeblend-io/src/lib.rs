@@ -34,6 +34,7 @@
 //! [`atomic::write_atomic`], so a failure never leaves a partial file.
 
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod apng_out;
 pub mod atomic;

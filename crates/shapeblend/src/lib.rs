@@ -64,6 +64,7 @@
 //! [`closure::PIVOT_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
 
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod articulated;
 mod blend;

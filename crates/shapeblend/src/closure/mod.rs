@@ -24,7 +24,7 @@ pub use auto::{AutoChoice, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};
 pub use edge_tweak::{EdgeTweak, TweakReport, RIGID_TOL, TOL_FRACTION};
 pub use wire::{
     Constraint, Unmet, Wire, WireFailure, WireReport, WireScratch, WireSettings, ANGLE_RIGID_TOL,
-    EXTRA_TOL, GAP_TOL, LOOSE_FACTOR, MAX_HALVINGS, MAX_ITERATIONS, PIVOT_TOL, STEP_TOL,
+    EXTRA_TOL, GAP_TOL, LOOSE_FACTOR, MAX_ITERATIONS, STEP_TOL,
 };
 
 /// Which closure to use for intrinsic in-betweens.

@@ -92,7 +92,7 @@
 //! branches, then vertices and moments — in edge order, so the sums are those of one pass).
 //!
 //! Gauss–Newton converges only linearly (the neglected curvature `ν·∇²g` sets the rate).
-//! After [`GN_STEPS`] steps, and from the start when there are extra rows, the solver
+//! After `GN_STEPS` (5) steps, and from the start when there are extra rows, the solver
 //! switches to Newton steps that include the closure's curvature. In *direction* variables
 //! (`φ_i`, the change of edge `i`'s direction, `δ_i = φ_i − φ_{i−1}`) the closure is separable,
 //! so its curvature is block diagonal and the Hessian of the Lagrangian is block tridiagonal:
@@ -103,9 +103,9 @@
 //! module for the formulas.
 //!
 //! `k × k` systems are solved by Cholesky after symmetric diagonal scaling; a pivot below
-//! [`PIVOT_TOL`] is reported as [`WireFailure::Singular`] (for instance, contradictory
+//! `PIVOT_TOL` (10⁻¹³) is reported as [`WireFailure::Singular`] (for instance, contradictory
 //! distances). With extra rows, when a step increases the largest scaled residual it is
-//! halved (at most [`MAX_HALVINGS`] times); a curved Newton step that does so, or whose
+//! halved (at most `MAX_HALVINGS` (30) times); a curved Newton step that does so, or whose
 //! Hessian is not positive definite, is replaced by the plain one. Without them (Newton after
 //! slow Gauss–Newton) every iterate is closed exactly by the lengths — for given directions
 //! the closure is linear in them, and the cheapest closing lengths are the edge tweak's,
@@ -180,17 +180,17 @@ pub const MAX_ITERATIONS: usize = 200;
 
 /// Gauss–Newton steps (cheap, linearly convergent) before switching to Newton steps with
 /// the closure's curvature (quadratically convergent), when there are no extra rows.
-pub const GN_STEPS: usize = 5;
+pub(crate) const GN_STEPS: usize = 5;
 
 /// Edges per block of the Gauss–Newton step's passes: small enough that a block's data stay in
 /// the first-level cache between them.
 const STEP_BLOCK: usize = 256;
 
 /// Most step halvings per Newton step.
-pub const MAX_HALVINGS: usize = 30;
+pub(crate) const MAX_HALVINGS: usize = 30;
 
 /// Smallest pivot (relative, after diagonal scaling) of the `k × k` system.
-pub const PIVOT_TOL: f64 = 1e-13;
+pub(crate) const PIVOT_TOL: f64 = 1e-13;
 
 /// An extra equality constraint on the closed in-between.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1275,13 +1275,13 @@ pub(crate) fn merit_of(resid: &[f64], tols: &[f64]) -> f64 {
 }
 
 /// Solve the symmetric positive semi-definite `k × k` system `m x = rhs` by Cholesky after
-/// scaling to a unit diagonal. `None` when a pivot is below [`PIVOT_TOL`].
+/// scaling to a unit diagonal. `None` when a pivot is below `PIVOT_TOL` (10⁻¹³).
 pub(crate) fn solve_spd(m: &mut [f64], mut rhs: Vec<f64>, k: usize) -> Option<Vec<f64>> {
     solve_spd_in_place(m, &mut rhs, k).then_some(rhs)
 }
 
 /// [`solve_spd`] with the solution written over `rhs`; `false` when a pivot is below
-/// [`PIVOT_TOL`]. Allocates nothing for `k ≤ 8`.
+/// `PIVOT_TOL` (10⁻¹³). Allocates nothing for `k ≤ 8`.
 pub(crate) fn solve_spd_in_place(m: &mut [f64], rhs: &mut [f64], k: usize) -> bool {
     let mut small = [0.0; 8];
     let mut large = Vec::new();
