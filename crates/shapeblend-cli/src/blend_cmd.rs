@@ -1,6 +1,8 @@
 //! `shapeblend blend`: read two keys, match their contours, blend, write.
 
-use shapeblend::{frame_times, BlendOptions, ContourPair, Method, Outline, ShapeBlend, ShapeFrame};
+use shapeblend::{
+    frame_times, BlendOptions, ContourPair, Easing, Method, Outline, ShapeBlend, ShapeFrame,
+};
 use shapeblend_io::{
     Color, Contour, FrameData, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout,
 };
@@ -26,6 +28,15 @@ pub struct BlendCmd {
     /// Allow --t outside [0, 1] (within [−100, 101]).
     #[arg(long)]
     pub extrapolate: bool,
+    /// Timing of the frames, as CSS: linear, ease, ease-in, ease-out, ease-in-out,
+    /// cubic-bezier(x1,y1,x2,y2), steps(n[,position]), step-start, step-end (one per segment
+    /// between keys; two keys have one). Frame k of N shows t = easing(k/(N−1)).
+    #[arg(long, default_value = "linear")]
+    pub ease: String,
+    /// Length of the animation in seconds: round(duration × fps) frames, both keys included
+    /// (instead of --frames).
+    #[arg(long, allow_hyphen_values = true)]
+    pub duration: Option<f64>,
     #[command(flatten)]
     pub blend: BlendArgs,
     #[command(flatten)]
@@ -60,20 +71,87 @@ pub const MAX_OUTPUT_POINTS: usize = 4_000_000;
 /// default 480 × 480, or 15 frames at 16 384 × 16 384).
 pub const MAX_RASTER_PIXELS: f64 = 4.0e9;
 
-fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
-    if !cmd.t.is_empty() && cmd.frames.is_some() {
-        return Err(Failure::usage("give either --t or --frames, not both"));
+/// The easings of `--ease`, one per segment between keys: split at the commas outside
+/// parentheses.
+fn easings(text: &str) -> Result<Vec<Easing>, Failure> {
+    let mut parts = Vec::new();
+    let (mut depth, mut start) = (0usize, 0);
+    for (i, ch) in text.char_indices() {
+        match ch {
+            '(' => depth += 1,
+            ')' => depth = depth.saturating_sub(1),
+            ',' if depth == 0 => {
+                parts.push(&text[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
     }
-    if let Some(n) = cmd.frames {
+    parts.push(&text[start..]);
+    parts
+        .into_iter()
+        .map(|p| Easing::parse(p).map_err(|e| Failure::usage(format!("--ease: {e}"))))
+        .collect()
+}
+
+fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
+    let given: Vec<&str> = [
+        (!cmd.t.is_empty(), "--t"),
+        (cmd.frames.is_some(), "--frames"),
+        (cmd.duration.is_some(), "--duration"),
+    ]
+    .into_iter()
+    .filter_map(|(g, name)| g.then_some(name))
+    .collect();
+    match given[..] {
+        [x, y] => return Err(Failure::usage(format!("give either {x} or {y}, not both"))),
+        [_, _, _] => {
+            return Err(Failure::usage(
+                "give one of --t, --frames and --duration, not all three",
+            ))
+        }
+        _ => {}
+    }
+    let ease = easings(&cmd.ease)?;
+    // Two keys: one segment.
+    let [ease] = ease[..] else {
+        return Err(Failure::usage(format!(
+            "--ease gives {} easings, but two keys have one segment between them",
+            ease.len()
+        )));
+    };
+    if !cmd.t.is_empty() && ease != Easing::Linear {
+        return Err(Failure::usage(
+            "--ease times --frames or --duration; --t gives the blend parameters themselves",
+        ));
+    }
+    let count = match (cmd.frames, cmd.duration) {
+        (Some(n), _) => Some(n),
+        (None, Some(d)) => {
+            if !(d.is_finite() && d > 0.0) {
+                return Err(Failure::usage(format!(
+                    "--duration must be a positive number of seconds, got {d}"
+                )));
+            }
+            let n = (d * cmd.io.fps).round();
+            if n > MAX_FRAMES as f64 {
+                return Err(Failure::usage(format!(
+                    "--duration {d} at --fps {} is {n} frames, more than {MAX_FRAMES}",
+                    cmd.io.fps
+                )));
+            }
+            Some((n as usize).max(2))
+        }
+        (None, None) if cmd.t.is_empty() => Some(11),
+        (None, None) => None,
+    };
+    if let Some(n) = count {
         if n == 0 || n > MAX_FRAMES {
             return Err(Failure::usage(format!(
                 "--frames must be between 1 and {MAX_FRAMES}, got {n}"
             )));
         }
-        return Ok(frame_times(n).collect());
-    }
-    if cmd.t.is_empty() {
-        return Ok(frame_times(11).collect());
+        return Ok(frame_times(n).map(|x| ease.at(x)).collect());
     }
     for &t in &cmd.t {
         if !t.is_finite() {

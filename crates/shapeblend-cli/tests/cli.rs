@@ -32,6 +32,60 @@ fn frames_come_out_as_json() {
     }
 }
 
+/// `--ease` times the frames as CSS does (frame k of N shows t = easing(k/(N−1)); reference
+/// values of `ease-in` computed independently, by bisection), and `--duration` with `--fps`
+/// gives round(duration × fps) frames.
+#[test]
+fn ease_and_duration_time_the_frames() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", SQUARE);
+    write(d.path(), "b.json", BAR);
+    let ts = |args: &[&str]| -> Vec<f64> {
+        let mut all = vec!["blend", "a.json", "b.json"];
+        all.extend_from_slice(args);
+        let o = run(d.path(), &all);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["frames"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f["t"].as_f64().unwrap())
+            .collect()
+    };
+    let eased = ts(&["--frames", "5", "--ease", "ease-in"]);
+    let want = [
+        0.0,
+        0.093_464_650_718_824_84,
+        0.315_356_812_572_539_45,
+        0.621_861_869_174_89,
+        1.0,
+    ];
+    for (t, w) in eased.iter().zip(want) {
+        assert!((t - w).abs() < 1e-11, "{eased:?}");
+    }
+    assert_eq!(
+        ts(&["--frames", "5", "--ease", "steps(2)"]),
+        vec![0.0, 0.0, 0.5, 0.5, 1.0]
+    );
+    assert_eq!(
+        ts(&["--frames", "3"]),
+        ts(&["--frames", "3", "--ease", "linear"])
+    );
+    assert_eq!(ts(&["--duration", "0.5", "--fps", "10"]).len(), 5);
+    let cb = ts(&[
+        "--duration",
+        "1",
+        "--fps",
+        "4",
+        "--ease",
+        "cubic-bezier(0.1, 0.7, 1, 0.1)",
+    ]);
+    assert_eq!(cb.len(), 4);
+    // Frame 1 of 4 is at a third of the time: B_x solved by bisection in Python.
+    assert!((cb[1] - 0.379_394_146_589_811_4).abs() < 1e-11, "{cb:?}");
+}
+
 #[test]
 fn explicit_t_and_output_file() {
     let d = tempfile::tempdir().unwrap();

@@ -423,6 +423,74 @@ fn self_intersecting_key_resolved() {
     assert_eq!(v["frames"][0]["contours"].as_array().map(Vec::len), Some(2));
 }
 
+/// `--ease` times frames; explicit `--t` values are the blend parameters themselves.
+#[test]
+fn ease_with_explicit_t() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &["blend", "a.json", "a.json", "--t", "0.5", "--ease", "ease"],
+        2,
+        "--ease times --frames or --duration; --t gives the blend parameters themselves",
+    );
+}
+
+/// Two keys have one segment between them: one easing.
+#[test]
+fn ease_list_longer_than_the_segments() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--ease",
+            "ease, cubic-bezier(0, 0, 1, 1)",
+        ],
+        2,
+        "--ease gives 2 easings, but two keys have one segment between them",
+    );
+}
+
+/// A Bézier whose x would run backwards is not a timing function (CSS refuses it too).
+#[test]
+fn easing_out_of_its_domain() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--ease",
+            "cubic-bezier(1.5, 0, 0, 1)",
+        ],
+        2,
+        "--ease: easing \"cubic-bezier(1.5, 0, 0, 1)\": x1 and x2 must be between 0 and 1",
+    );
+}
+
+/// `--duration` fixes the frame count as `--frames` does: not both.
+#[test]
+fn duration_and_frames() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--frames",
+            "3",
+            "--duration",
+            "1",
+        ],
+        2,
+        "give either --frames or --duration, not both",
+    );
+}
+
 #[test]
 fn opposite_orientation() {
     let d = Dir::new();

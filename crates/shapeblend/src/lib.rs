@@ -71,6 +71,7 @@ mod blend;
 mod branches;
 pub mod closure;
 pub mod correspond;
+mod easing;
 mod error;
 pub mod intrinsic;
 pub mod metrics;
@@ -88,6 +89,7 @@ pub use blend::{
     AXIS_TOLERANCE,
 };
 pub use closure::{Closure, Constraint, EdgeTweak, Wire};
+pub use easing::{Easing, StepPosition, BEZIER_TOLERANCE};
 pub use error::{Error, Key, Result};
 pub use intrinsic::IntrinsicForm;
 pub use open::{OpenBlend, Polyline};
