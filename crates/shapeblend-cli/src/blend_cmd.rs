@@ -623,6 +623,10 @@ fn placement_summary(blend: &shapeblend::Blend) -> String {
             None => format!("anchor {anchor:?} on the arc of {rotation:.3e} rad (the chord)"),
         },
         Some((anchor, AnchorPath::Chord { .. })) => format!("anchor {anchor:?} on the chord"),
+        Some((anchor, AnchorPath::Parabola { gravity, .. })) => format!(
+            "anchor {anchor:?} on the parabola of gravity ({:.6}, {:.6})",
+            gravity.x, gravity.y
+        ),
         None => "linear".to_string(),
     };
     format!("{part}{anchor}")

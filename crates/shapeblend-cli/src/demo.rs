@@ -230,6 +230,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         anchor: None,
         angle_line: None,
         turns: 0,
+        anchor_path: None,
         correspond: crate::options::CorrespondArg::Auto,
         pins: Vec::new(),
         pair_by: crate::options::PairByArg::Area,

@@ -102,6 +102,11 @@ pub struct BlendArgs {
     /// Whole extra turns of the angle line from the first key to the second.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub turns: i32,
+    /// The anchor's path: auto (the chord, or the arc of the rigid part's rotation) or
+    /// gravity:G, the parabola of free fall with acceleration G user units per (animation)²,
+    /// down the screen for G > 0 (SVG's y points down) [default: auto].
+    #[arg(long = "anchor-path", value_parser = parse_anchor_path, allow_hyphen_values = true)]
+    pub anchor_path: Option<AnchorPathArg>,
     /// Vertex correspondence.
     #[arg(long, value_enum, default_value = "auto")]
     pub correspond: CorrespondArg,
@@ -259,6 +264,10 @@ impl BlendArgs {
             anchor: self.anchor.unwrap_or(anchor),
             angle_line: self.angle_line.unwrap_or(angle_line),
             turns: self.turns,
+            anchor_gravity: match self.anchor_path {
+                Some(AnchorPathArg::Gravity(g)) => Some(kurbo::Vec2::new(0.0, g)),
+                Some(AnchorPathArg::Auto) | None => None,
+            },
             ..BlendOptions::default()
         }
     }
@@ -277,6 +286,31 @@ fn contour_index(s: &str, what: &str) -> Result<usize, String> {
 
 fn index(s: &str, what: &str) -> Result<usize, String> {
     index_of(s, what, "vertex")
+}
+
+/// What `--anchor-path` asks for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AnchorPathArg {
+    /// The chord, or the arc of the rigid part's rotation.
+    Auto,
+    /// Free fall with this acceleration along y.
+    Gravity(f64),
+}
+
+/// Parses `--anchor-path`: `auto` or `gravity:G`.
+pub fn parse_anchor_path(s: &str) -> Result<AnchorPathArg, String> {
+    if s == "auto" {
+        return Ok(AnchorPathArg::Auto);
+    }
+    let Some(g) = s.strip_prefix("gravity:") else {
+        return Err(format!(
+            "'{s}' is not an anchor path; use auto or gravity:G (G in user units per animation squared)"
+        ));
+    };
+    match g.trim().parse::<f64>() {
+        Ok(g) if g.is_finite() => Ok(AnchorPathArg::Gravity(g)),
+        _ => Err(format!("gravity:{g}: G must be a finite number")),
+    }
 }
 
 /// `auto`, `vertex:K`, `centroid` or `mean`.
@@ -468,6 +502,7 @@ mod tests {
             anchor: None,
             angle_line: None,
             turns: 0,
+            anchor_path: None,
             correspond: CorrespondArg::Auto,
             pins: Vec::new(),
             pair_by: PairByArg::Area,

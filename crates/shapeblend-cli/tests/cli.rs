@@ -86,6 +86,46 @@ fn ease_and_duration_time_the_frames() {
     assert!((cb[1] - 0.379_394_146_589_811_4).abs() < 1e-11, "{cb:?}");
 }
 
+/// `--anchor-path gravity:G` moves the anchor on the parabola of free fall, G down the
+/// screen (SVG's y points down): at t = ½ the centroid is G/8 above the chord's midpoint.
+#[test]
+fn gravity_moves_the_anchor_on_a_parabola() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", SQUARE);
+    write(d.path(), "b.json", "[[10,0],[12,0],[12,2],[10,2]]");
+    let centroid_at_half = |extra: &[&str]| {
+        let mut args = vec![
+            "blend", "a.json", "b.json", "--t", "0.5", "--anchor", "centroid",
+        ];
+        args.extend_from_slice(extra);
+        let o = run(d.path(), &args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let p: Vec<(f64, f64)> = v["frames"][0]["contours"][0]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|q| (q[0].as_f64().unwrap(), q[1].as_f64().unwrap()))
+            .collect();
+        let n = p.len() as f64;
+        // A square: the vertex mean is the area centroid.
+        (
+            p.iter().map(|q| q.0).sum::<f64>() / n,
+            p.iter().map(|q| q.1).sum::<f64>() / n,
+        )
+    };
+    let (x, y) = centroid_at_half(&["--anchor-path", "gravity:16"]);
+    assert!(
+        (x - 6.0).abs() < 1e-9 && (y - (1.0 - 2.0)).abs() < 1e-9,
+        "({x}, {y})"
+    );
+    let (x, y) = centroid_at_half(&[]);
+    assert!(
+        (x - 6.0).abs() < 1e-9 && (y - 1.0).abs() < 1e-9,
+        "({x}, {y})"
+    );
+}
+
 #[test]
 fn explicit_t_and_output_file() {
     let d = tempfile::tempdir().unwrap();

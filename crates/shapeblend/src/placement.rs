@@ -357,6 +357,15 @@ impl Placement {
             fit_indices,
             fit_from,
         };
+        if let Some(gravity) = options.anchor_gravity {
+            // The parabola replaces the chord or the arc; the anchor stays the one chosen.
+            placement.arc = false;
+            placement.path = AnchorPath::Parabola {
+                from: anchor_a,
+                to: anchor_b,
+                gravity,
+            };
+        }
         placement.renew_arc();
         Ok(placement)
     }
@@ -376,7 +385,9 @@ impl Placement {
     fn renew_arc(&mut self) {
         if self.arc {
             let (from, to) = match self.path {
-                AnchorPath::Chord { from, to } | AnchorPath::Arc { from, to, .. } => (from, to),
+                AnchorPath::Chord { from, to }
+                | AnchorPath::Arc { from, to, .. }
+                | AnchorPath::Parabola { from, to, .. } => (from, to),
             };
             self.path = AnchorPath::arc(from, to, self.line_rotation());
         }

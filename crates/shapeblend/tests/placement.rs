@@ -331,3 +331,58 @@ fn the_vertex_fit_is_refused_for_open_polylines() {
     let err = OpenBlend::new(&a, &b, &with(Anchor::Auto, AngleLine::VertexFit), 0).unwrap_err();
     assert!(err.to_string().contains("vertex fit"), "{err}");
 }
+
+/// The paper's diver (section 3): with `anchor_gravity` the anchor falls on the parabola
+/// `(1 − t)·a_A + t·a_B + ½·g·t·(t − 1)` — the keys at both ends, the second difference of
+/// the path the acceleration — while the shape itself blends as before.
+#[test]
+fn the_divers_anchor_lies_on_its_parabola() {
+    let case = benchmark_cases()
+        .into_iter()
+        .find(|c| c.name == "leg3")
+        .expect("a benchmark case");
+    let (a, b) = keys(&case);
+    let gravity = Vec2::new(0.0, 9.81);
+    let plain = with(Anchor::Centroid, AngleLine::MeanRotation);
+    let falling = BlendOptions {
+        anchor_gravity: Some(gravity),
+        ..plain.clone()
+    };
+    let (bp, bf) = (
+        Blend::new(&a, &b, &plain).unwrap(),
+        Blend::new(&a, &b, &falling).unwrap(),
+    );
+    let (ca, cb) = (a.centroid(), b.centroid());
+    let size = a
+        .points()
+        .iter()
+        .map(|p| (*p - ca).hypot())
+        .fold(0.0, f64::max);
+    for k in 0..=20 {
+        let t = k as f64 / 20.0;
+        let f = bf.at(t).unwrap();
+        let centroid = shapeblend::ring::area_centroid(&f.points);
+        let want = ca.lerp(cb, t) + gravity * (0.5 * t * (t - 1.0));
+        assert!(
+            (centroid - want).hypot() < 1e-9 * size,
+            "t = {t}: {centroid:?} vs {want:?}"
+        );
+        // The same shape as without gravity, moved by the parabola's offset.
+        let p = bp.at(t).unwrap();
+        let shift = gravity * (0.5 * t * (t - 1.0));
+        for (q, r) in f.points.iter().zip(&p.points) {
+            assert!((*q - (*r + shift)).hypot() < 1e-9 * size, "t = {t}");
+        }
+    }
+    let path = AnchorPath::Parabola {
+        from: ca,
+        to: cb,
+        gravity,
+    };
+    let h = 1e-3;
+    let second = (path.at(0.5 + h) - 2.0 * path.at(0.5).to_vec2() + path.at(0.5 - h).to_vec2())
+        .to_vec2()
+        / (h * h);
+    assert!((second - gravity).hypot() < 1e-6, "{second:?}");
+    assert_eq!((path.at(0.0), path.at(1.0)), (ca, cb));
+}

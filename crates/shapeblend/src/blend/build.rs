@@ -62,6 +62,14 @@ impl Blend {
         let mean_rotation = rho + shift;
         let la = fa.lengths().to_vec();
         let lb = fb.lengths().to_vec();
+        if options
+            .anchor_gravity
+            .is_some_and(|g| !(g.x.is_finite() && g.y.is_finite()))
+        {
+            return Err(Error::InvalidOption(
+                "the anchor's gravity must be finite".to_string(),
+            ));
+        }
         if !(0.0..=0.5).contains(&options.rotation_window) {
             return Err(Error::InvalidOption(format!(
                 "rotation window {} is outside [0, 0.5]",

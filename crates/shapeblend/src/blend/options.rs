@@ -59,6 +59,10 @@ pub struct BlendOptions {
     /// (see [`crate::rotation_field`]). 0 interpolates every direction (the paper's eq. 3–4).
     /// Must be in [0, 0.5].
     pub rotation_window: f64,
+    /// Move the anchor on the parabola of free fall under this acceleration (user units per
+    /// unit of `t` squared; y down in SVG, so `(0, g)` with `g > 0` falls down the screen)
+    /// instead of the chord or the arc ([`crate::placement::AnchorPath::Parabola`]).
+    pub anchor_gravity: Option<Vec2>,
 }
 
 impl Default for BlendOptions {
@@ -76,6 +80,7 @@ impl Default for BlendOptions {
             turns: 0,
             axis_tolerance: AXIS_TOLERANCE,
             rotation_window: DEFAULT_ROTATION_WINDOW,
+            anchor_gravity: None,
         }
     }
 }

@@ -1,10 +1,12 @@
 //! Anchor point paths: the straight chord and the arc of a rigid motion (section 3).
 //!
 //! Section 3 of the paper leaves the anchor point's path free ("a parabolic anchor path
-//! simulates the effects of gravity"). Two paths are offered here, both from the anchor's
+//! simulates the effects of gravity"). Three paths are offered here, all from the anchor's
 //! position `a_A` in the first key to `a_B` in the second:
 //!
 //! * the **chord**, `a(t) = (1 − t)·a_A + t·a_B`;
+//! * the **parabola** of free fall under an acceleration `g` (the paper's diver):
+//!   `a(t) = (1 − t)·a_A + t·a_B + ½·g·t·(t − 1)`;
 //! * the **arc** of a rotation by `Δ` about a fixed centre `c`: when the part of the outline
 //!   that carries the anchor moves rigidly, `p_B = c + R(Δ)·(p_A − c)` for each of its points,
 //!   and the in-between of that part is the same rotation by `t·Δ`, so the anchor lies on
@@ -48,6 +50,17 @@ pub enum AnchorPath {
         /// Position in the second key.
         to: Point,
     },
+    /// The parabola of a body thrown from `from` that falls to `to` in one unit of `t` under
+    /// the constant acceleration `gravity` (section 3: "a parabolic anchor path simulates the
+    /// effects of gravity"): `a(t) = (1 − t)·from + t·to + ½·gravity·t·(t − 1)`.
+    Parabola {
+        /// Position in the first key.
+        from: Point,
+        /// Position in the second key.
+        to: Point,
+        /// The acceleration, user units per unit of `t` squared.
+        gravity: Vec2,
+    },
     /// The arc of a rotation by `rotation` about a fixed centre,
     /// `a(t) = c + R(t·rotation)·(from − c)`, with `c` the centre that takes `from` to `to`.
     Arc {
@@ -87,6 +100,11 @@ impl AnchorPath {
     pub fn at(&self, t: f64) -> Point {
         match *self {
             AnchorPath::Chord { from, to } => from.lerp(to, t),
+            // Free fall from `from` to `to` in one unit of t: a(t) = a_A + v·t + ½·g·t² with
+            // v = d − ½·g, that is the chord plus ½·g·t·(t − 1).
+            AnchorPath::Parabola { from, to, gravity } => {
+                from.lerp(to, t) + gravity * (0.5 * t * (t - 1.0))
+            }
             AnchorPath::Arc { from, to, rotation } => {
                 // a(t) = a_A + s(t)·R((t − 1)Δ/2)·d, s(t) = t·sinc(tΔ/2)/sinc(Δ/2).
                 let half = 0.5 * rotation;
