@@ -491,6 +491,50 @@ fn duration_and_frames() {
     );
 }
 
+/// `--resolve-crossings` at the ends of the f64 range: bow ties of size 1e±150 are split
+/// (the overlay runs on a unit-sized copy); at 1e300, whose lengths overflow, and 1e-300,
+/// whose lengths underflow, the key is refused as without the option (before, the overlay
+/// panicked or never returned).
+#[test]
+fn resolve_crossings_at_extreme_scales() {
+    let d = Dir::new();
+    for (name, s) in [("big", "1e150"), ("small", "1e-150")] {
+        d.file(
+            &format!("{name}.json"),
+            format!("[[0,0],[{s},{s}],[{s},0],[0,{s}]]"),
+        );
+        d.succeeds(&[
+            "blend",
+            &format!("{name}.json"),
+            &format!("{name}.json"),
+            "--t",
+            "0.5",
+            "-o",
+            &format!("{name}-out.json"),
+            "--resolve-crossings",
+        ]);
+        let out = std::fs::read_to_string(d.path().join(format!("{name}-out.json"))).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(
+            v["frames"][0]["contours"].as_array().map(Vec::len),
+            Some(2),
+            "{name}"
+        );
+    }
+    d.file("huge.json", "[[0,0],[1e300,1e300],[1e300,0],[0,1e300]]")
+        .file("tiny.json", "[[0,0],[1e-300,1e-300],[1e-300,0],[0,1e-300]]");
+    d.refuses(
+        &["blend", "huge.json", "huge.json", "--resolve-crossings"],
+        1,
+        "huge.json: contour 0, vertex 0: coordinates are too large (lengths overflow); scale the shape down",
+    );
+    d.refuses(
+        &["blend", "tiny.json", "tiny.json", "--resolve-crossings"],
+        1,
+        "tiny.json: contour 0: edge from vertex 0 to vertex 1 has zero length",
+    );
+}
+
 #[test]
 fn opposite_orientation() {
     let d = Dir::new();

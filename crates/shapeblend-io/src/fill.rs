@@ -32,14 +32,30 @@ use crate::model::{Contour, Drawing, FillRule, Styling};
 /// assert!(simple.iter().all(|c| c.points.len() == 3 && c.signed_area() > 0.0));
 /// ```
 pub fn filled_region(contours: &[Contour], rule: FillRule) -> Vec<Contour> {
-    let paths: Vec<Vec<[f64; 2]>> = contours
+    let closed: Vec<&Contour> = contours
         .iter()
         .filter(|c| c.closed && c.points.len() >= 3)
-        .map(|c| c.points.iter().map(|p| [p.x, p.y]).collect())
         .collect();
-    if paths.is_empty() {
+    // The overlay runs on a unit-sized copy (centred, scaled by the largest extent), so that
+    // coordinates of any magnitude map onto its integer grid alike; an empty or non-finite
+    // extent resolves nothing.
+    let Some(bounds) = geom::bounds(closed.iter().copied()) else {
+        return Vec::new();
+    };
+    let extent = bounds.width().max(bounds.height());
+    let centre = bounds.center();
+    if !(extent.is_finite() && extent > 0.0 && centre.x.is_finite() && centre.y.is_finite()) {
         return Vec::new();
     }
+    let paths: Vec<Vec<[f64; 2]>> = closed
+        .iter()
+        .map(|c| {
+            c.points
+                .iter()
+                .map(|p| [(p.x - centre.x) / extent, (p.y - centre.y) / extent])
+                .collect()
+        })
+        .collect();
     let rule = match rule {
         FillRule::NonZero => OverlayRule::NonZero,
         FillRule::EvenOdd => OverlayRule::EvenOdd,
@@ -50,7 +66,11 @@ pub fn filled_region(contours: &[Contour], rule: FillRule) -> Vec<Contour> {
     let mut out = Vec::new();
     for shape in shapes {
         for (k, path) in shape.into_iter().enumerate() {
-            let mut c = Contour::closed(path.into_iter().map(|[x, y]| Point::new(x, y)).collect());
+            let mut c = Contour::closed(
+                path.into_iter()
+                    .map(|[x, y]| Point::new(centre.x + x * extent, centre.y + y * extent))
+                    .collect(),
+            );
             if c.points.len() < 3 {
                 continue;
             }
