@@ -721,65 +721,64 @@ impl Wire {
             let mut it = newton::Iterate::new(n, 2 + extra.len());
             it.evaluate(&pr);
             let gap0 = it.p[n].to_vec2();
-            let iterations = match newton::solve(&pr, &mut it, 0) {
-                Ok(iterations) => iterations,
+            let (it, iterations) = match newton::solve(&pr, &mut it, 0) {
+                Ok(iterations) => (it, iterations),
                 Err(direct) => {
-                    // From the interpolated polygon, far from closed, the extra rows' curvature
-                    // (left out of the step) can hold the steps to a crawl. Close the wire
-                    // first (no extra rows: a robust solve), then meet the rows from there.
-                    let mut again = None;
-                    if let Ok(free) =
-                        self.close_with(lbar, dirs, &[], settings, lengths, out_dirs, scratch)
-                    {
-                        let mut from_closed =
-                            iterate_from(lbar, dirs, lengths, out_dirs, 2 + extra.len());
-                        from_closed.evaluate(&pr);
-                        let r = newton::solve(&pr, &mut from_closed, free.iterations);
-                        again = Some((from_closed, r));
-                    }
-                    match again {
-                        Some((done, Ok(iterations))) => {
-                            it = done;
-                            iterations
-                        }
-                        // Out of steps both ways. A small ring: Newton on the full Hessian
-                        // ([`super::dense`]) from the nearer iterate. Else, or if that fails
-                        // too, the nearer iterate is kept if every row is within LOOSE_FACTOR
-                        // of its tolerance (the step's curvature, left out, can make the last
-                        // digits crawl), else the direct solve's failure.
-                        other => {
-                            if let Some((done, _)) = other {
-                                if merit_of(&done.resid, &tols) < merit_of(&it.resid, &tols) {
-                                    it = done;
-                                }
-                            }
-                            if n <= super::dense::DENSE_MAX_EDGES {
-                                // From the interpolated polygon: the iterates of a solve that
-                                // ran out may have wandered far (edges wound round).
-                                let mut fresh = newton::Iterate::new(n, 2 + extra.len());
-                                fresh.evaluate(&pr);
-                                if let Ok(iterations) = super::dense::solve(&pr, &mut fresh, 0) {
-                                    return Ok(finish(
-                                        lbar, &fresh.s, &fresh.phi, &fresh.e, gap0, iterations,
-                                        perimeter, lengths, out_dirs,
-                                    ));
-                                }
-                            }
-                            match direct {
-                                WireFailure::NotConverged { iterations, .. }
-                                    if merit_of(&it.resid, &tols) <= LOOSE_FACTOR =>
-                                {
-                                    iterations
-                                }
-                                _ => return Err(direct),
-                            }
-                        }
-                    }
+                    self.rescue(&pr, settings, (lengths, out_dirs, scratch), it, direct)?
                 }
             };
             Ok(finish(
                 lbar, &it.s, &it.phi, &it.e, gap0, iterations, perimeter, lengths, out_dirs,
             ))
+        }
+    }
+
+    /// After the solve with extra rows from the interpolated polygon ran out (`failed`, its
+    /// last iterate, and `direct`, its failure), in this order: close the wire without the
+    /// extra rows (the robust solve) and meet the rows from there; for a ring of at most
+    /// `DENSE_MAX_EDGES` edges, Newton on the full Hessian from the interpolated polygon (the
+    /// iterates of a solve that ran out may have wandered far, edges wound round); else keep
+    /// the nearer of the two iterates if every row is within [`LOOSE_FACTOR`] of its
+    /// tolerance (the step's curvature, left out, can make the last digits crawl), or fail
+    /// as the direct solve did. `lengths`, `out_dirs` and `scratch` are working space.
+    fn rescue(
+        &self,
+        pr: &newton::Problem<'_>,
+        settings: &WireSettings,
+        (lengths, out_dirs, scratch): (&mut [f64], &mut [Vec2], &mut WireScratch),
+        failed: newton::Iterate,
+        direct: WireFailure,
+    ) -> Result<(newton::Iterate, usize), WireFailure> {
+        let (n, rows) = (pr.lbar.len(), 2 + pr.extra.len());
+        let mut restarted = None;
+        if let Ok(free) =
+            self.close_with(pr.lbar, pr.dirs, &[], settings, lengths, out_dirs, scratch)
+        {
+            let mut from_closed = iterate_from(pr.lbar, pr.dirs, lengths, out_dirs, rows);
+            from_closed.evaluate(pr);
+            match newton::solve(pr, &mut from_closed, free.iterations) {
+                Ok(iterations) => return Ok((from_closed, iterations)),
+                Err(_) => restarted = Some(from_closed),
+            }
+        }
+        if n <= super::dense::DENSE_MAX_EDGES {
+            let mut fresh = newton::Iterate::new(n, rows);
+            fresh.evaluate(pr);
+            if let Ok(iterations) = super::dense::solve(pr, &mut fresh, 0) {
+                return Ok((fresh, iterations));
+            }
+        }
+        let nearer = match restarted {
+            Some(r) if merit_of(&r.resid, pr.tols) < merit_of(&failed.resid, pr.tols) => r,
+            _ => failed,
+        };
+        match direct {
+            WireFailure::NotConverged { iterations, .. }
+                if merit_of(&nearer.resid, pr.tols) <= LOOSE_FACTOR =>
+            {
+                Ok((nearer, iterations))
+            }
+            _ => Err(direct),
         }
     }
 
