@@ -656,6 +656,39 @@ const STALL_RATIO: f64 = 0.8;
 /// Most halvings tried after a slow step.
 const MAX_SHORTENINGS: usize = 6;
 
+/// `it` moved to `old + tau·d` (lengths and directions) and evaluated.
+fn move_along(
+    pr: &Problem<'_>,
+    it: &mut Iterate,
+    (old_s, old_p): (&[f64], &[f64]),
+    (ds, dp): (&[f64], &[f64]),
+    tau: f64,
+) {
+    for i in 0..pr.lbar.len() {
+        it.s[i] = old_s[i] + tau * ds[i];
+        it.phi[i] = old_p[i] + tau * dp[i];
+    }
+    it.evaluate(pr);
+}
+
+/// The exact penalty at `it` and its slope along the step `d`, after raising each weight
+/// `mu_a` to at least [`PENALTY_MARGIN`] times the step's multiplier `nu_a`.
+fn penalty_model(
+    pr: &Problem<'_>,
+    it: &Iterate,
+    mu: &mut [f64],
+    nu: &[f64],
+    (ds, dp): (&[f64], &[f64]),
+) -> (f64, f64) {
+    for (m, l) in mu.iter_mut().zip(nu) {
+        *m = m.max(PENALTY_MARGIN * l.abs());
+    }
+    (
+        penalty(pr, it, mu),
+        slope(pr, it, ds, dp) - infeasibility(it, mu),
+    )
+}
+
 /// `Σ μ_a |g_a|` at `it` (its residuals).
 fn infeasibility(it: &Iterate, mu: &[f64]) -> f64 {
     it.resid.iter().zip(mu).map(|(r, m)| m * r.abs()).sum()
@@ -712,15 +745,11 @@ pub(crate) fn solve(
         // (the area's curvature, left out of H, can make full steps oscillate with growing
         // amplitude); infeasible: it must not raise the largest scaled residual.
         let feasible = merit <= 1.0;
-        let mut psi = 0.0;
-        let mut descent = 0.0;
-        if feasible {
-            for (m, l) in mu.iter_mut().zip(&nu_new) {
-                *m = (*m).max(PENALTY_MARGIN * l.abs());
-            }
-            psi = penalty(pr, it, &mu);
-            descent = slope(pr, it, &ds, &dp) - infeasibility(it, &mu);
-        }
+        let (mut psi, mut descent) = if feasible {
+            penalty_model(pr, it, &mut mu, &nu_new, (&ds, &dp))
+        } else {
+            (0.0, 0.0)
+        };
         // Feasible steps that no longer contract swing about the equilibrium: half steps.
         let mut tau = if feasible && !curved && last_step > STALL_RATIO * prev_step {
             0.5
@@ -729,11 +758,7 @@ pub(crate) fn solve(
         };
         let mut halvings = 0;
         loop {
-            for i in 0..n {
-                it.s[i] = old_s[i] + tau * ds[i];
-                it.phi[i] = old_p[i] + tau * dp[i];
-            }
-            it.evaluate(pr);
+            move_along(pr, it, (&old_s, &old_p), (&ds, &dp), tau);
             let m = merit_of(&it.resid, pr.tols);
             let accepted = if feasible {
                 let p = penalty(pr, it, &mu);
@@ -749,11 +774,7 @@ pub(crate) fn solve(
                 let mut best = (m, tau);
                 for _ in 0..MAX_SHORTENINGS {
                     let t = 0.5 * best.1;
-                    for i in 0..n {
-                        it.s[i] = old_s[i] + t * ds[i];
-                        it.phi[i] = old_p[i] + t * dp[i];
-                    }
-                    it.evaluate(pr);
+                    move_along(pr, it, (&old_s, &old_p), (&ds, &dp), t);
                     let mt = merit_of(&it.resid, pr.tols);
                     if mt >= best.0 {
                         break;
@@ -761,11 +782,7 @@ pub(crate) fn solve(
                     best = (mt, t);
                 }
                 tau = best.1;
-                for i in 0..n {
-                    it.s[i] = old_s[i] + tau * ds[i];
-                    it.phi[i] = old_p[i] + tau * dp[i];
-                }
-                it.evaluate(pr);
+                move_along(pr, it, (&old_s, &old_p), (&ds, &dp), tau);
                 merit = best.0;
                 break;
             }
@@ -781,11 +798,7 @@ pub(crate) fn solve(
                 it.evaluate(pr);
                 (ds, dp, nu_new) = step(pr, it, None, false).ok_or(singular)?;
                 if feasible {
-                    for (m, l) in mu.iter_mut().zip(&nu_new) {
-                        *m = (*m).max(PENALTY_MARGIN * l.abs());
-                    }
-                    psi = penalty(pr, it, &mu);
-                    descent = slope(pr, it, &ds, &dp) - infeasibility(it, &mu);
+                    (psi, descent) = penalty_model(pr, it, &mut mu, &nu_new, (&ds, &dp));
                 }
                 continue;
             }
