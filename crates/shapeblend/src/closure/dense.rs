@@ -31,7 +31,7 @@
 
 use kurbo::Vec2;
 
-use super::newton::{Iterate, Problem};
+use super::newton::{infeasibility, not_converged, penalty, step_size, Iterate, Problem};
 use super::wire::{merit_of, remaining, Constraint, WireFailure, MAX_HALVINGS};
 
 /// Largest ring the dense solver takes: `(2n + k)²` numbers and `(2n)³/3` operations a step.
@@ -243,14 +243,14 @@ fn solve_dense(a: &mut [f64], b: &mut [f64], size: usize) -> bool {
 }
 
 /// The KKT step from `it` with multipliers `lambda` and `h` regularised by `reg` times the
-/// objective's Hessian: `(dx, λ_new)`, or `None` when the system is singular.
+/// objective's Hessian: `(dx, λ_new, ∇f)`, or `None` when the system is singular.
 fn kkt_step(
     pr: &Problem<'_>,
     it: &Iterate,
     lay: &Layout,
     lambda: &[f64],
     reg: f64,
-) -> Option<(Vec<f64>, Vec<f64>)> {
+) -> Option<(Vec<f64>, Vec<f64>, Vec<f64>)> {
     let m = lay.len();
     let k = 2 + pr.extra.len();
     let (_, grad, hf) = objective(pr, it, lay);
@@ -273,19 +273,8 @@ fn kkt_step(
     solve_dense(&mut a, &mut b, size).then(|| {
         let lambda_new = b[m..].to_vec();
         b.truncate(m);
-        (b, lambda_new)
+        (b, lambda_new, grad)
     })
-}
-
-/// The exact penalty `f + Σ μ_a |g_a|`.
-fn penalty(pr: &Problem<'_>, it: &Iterate, lay: &Layout, mu: &[f64]) -> f64 {
-    let (f, _, _) = objective(pr, it, lay);
-    f + it
-        .resid
-        .iter()
-        .zip(mu)
-        .map(|(r, w)| w * r.abs())
-        .sum::<f64>()
 }
 
 /// Move `it` to `base + tau·dx` (variables in [`Layout`] order) and evaluate it.
@@ -332,11 +321,7 @@ pub(crate) fn solve(
     };
     while !converged(merit, iterations, (last_step, prev_step)) {
         if iterations >= pr.max_iterations {
-            return Err(WireFailure::NotConverged {
-                iterations,
-                residual: merit.max(last_step / pr.step_tol),
-                unmet: super::wire::unmet_of(&it.resid, pr.tols, pr.extra, false, pr.perimeter),
-            });
+            return Err(not_converged(pr, it, iterations, merit, last_step));
         }
         let singular = WireFailure::Singular {
             iteration: iterations,
@@ -347,21 +332,16 @@ pub(crate) fn solve(
         let mut reg = 0.0;
         let mut accepted = None;
         for _ in 0..8 {
-            let Some((dx, lambda_new)) = kkt_step(pr, it, &lay, &lambda, reg) else {
+            let Some((dx, lambda_new, grad)) = kkt_step(pr, it, &lay, &lambda, reg) else {
                 reg = if reg == 0.0 { 1e-3 } else { 10.0 * reg };
                 continue;
             };
             for (w, l) in mu.iter_mut().zip(&lambda_new) {
                 *w = w.max(2.0 * l.abs());
             }
-            let psi = penalty(pr, it, &lay, &mu);
-            let (_, grad, _) = objective(pr, it, &lay);
-            let slope: f64 = grad.iter().zip(&dx).map(|(g, x)| g * x).sum::<f64>()
-                - it.resid
-                    .iter()
-                    .zip(&mu)
-                    .map(|(r, w)| w * r.abs())
-                    .sum::<f64>();
+            let psi = penalty(pr, it, &mu);
+            let slope: f64 =
+                grad.iter().zip(&dx).map(|(g, x)| g * x).sum::<f64>() - infeasibility(it, &mu);
             if slope > SLACK * psi.abs() {
                 reg = if reg == 0.0 { 1e-3 } else { 10.0 * reg };
                 continue;
@@ -385,7 +365,7 @@ pub(crate) fn solve(
         let mut halvings = 0;
         loop {
             apply(pr, it, &lay, &base, &dx, tau);
-            let p = penalty(pr, it, &lay, &mu);
+            let p = penalty(pr, it, &mu);
             if p.is_finite() && p <= psi + ARMIJO * tau * slope.min(0.0) + SLACK * psi.abs() {
                 break;
             }
@@ -404,14 +384,9 @@ pub(crate) fn solve(
         merit = merit_of(&it.resid, pr.tols);
         prev_step = last_step;
         // A bound on how far a vertex moved: Σ|Δs| + (P/2)·Σ|Δδ|.
-        let ds: f64 = (0..n).map(|i| (it.s[i] - base.0[i]).abs()).sum();
-        let dp: f64 = (0..n)
-            .map(|i| {
-                let j = (i + n - 1) % n;
-                ((it.phi[i] - base.1[i]) - (it.phi[j] - base.1[j])).abs()
-            })
-            .sum();
-        last_step = ds + 0.5 * pr.perimeter * dp;
+        let ds: Vec<f64> = (0..n).map(|i| it.s[i] - base.0[i]).collect();
+        let dp: Vec<f64> = (0..n).map(|i| it.phi[i] - base.1[i]).collect();
+        last_step = step_size(pr, &ds, &dp, 1.0);
     }
     Ok(iterations)
 }

@@ -471,7 +471,7 @@ fn converged(pr: &Problem<'_>, merit: f64, iterations: usize, steps: (f64, f64))
 
 /// The failure of a solve that stops after `iterations` steps: its residual is the larger of
 /// the merit and the last step in units of `pr.step_tol`.
-fn not_converged(
+pub(super) fn not_converged(
     pr: &Problem<'_>,
     it: &Iterate,
     iterations: usize,
@@ -486,7 +486,7 @@ fn not_converged(
 }
 
 /// Bound on how far a vertex moved: `Σ|Δs_i| + (P/2)·Σ|Δδ_i|`.
-fn step_size(pr: &Problem<'_>, ds: &[f64], dp: &[f64], tau: f64) -> f64 {
+pub(super) fn step_size(pr: &Problem<'_>, ds: &[f64], dp: &[f64], tau: f64) -> f64 {
     let n = ds.len();
     let s: f64 = ds.iter().map(|x| x.abs()).sum();
     let d: f64 = (0..n).map(|i| (dp[i] - dp[(i + n - 1) % n]).abs()).sum();
@@ -537,7 +537,7 @@ fn project(pr: &Problem<'_>, it: &mut Iterate) -> Option<Vec2> {
 }
 
 /// The wire objective `f = Σ s_i²/c_Li + Σ δ_i²/c_θi` at `it` (rigid vertices do not turn).
-fn objective(pr: &Problem<'_>, it: &Iterate) -> f64 {
+pub(super) fn objective(pr: &Problem<'_>, it: &Iterate) -> f64 {
     let n = pr.lbar.len();
     let mut f = 0.0;
     for i in 0..n {
@@ -690,12 +690,12 @@ fn penalty_model(
 }
 
 /// `Σ μ_a |g_a|` at `it` (its residuals).
-fn infeasibility(it: &Iterate, mu: &[f64]) -> f64 {
+pub(super) fn infeasibility(it: &Iterate, mu: &[f64]) -> f64 {
     it.resid.iter().zip(mu).map(|(r, m)| m * r.abs()).sum()
 }
 
 /// The exact (ℓ1) penalty `f + Σ μ_a |g_a|` at `it`.
-fn penalty(pr: &Problem<'_>, it: &Iterate, mu: &[f64]) -> f64 {
+pub(super) fn penalty(pr: &Problem<'_>, it: &Iterate, mu: &[f64]) -> f64 {
     objective(pr, it) + infeasibility(it, mu)
 }
 
