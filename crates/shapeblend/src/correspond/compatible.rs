@@ -173,20 +173,17 @@ pub(crate) fn build(path: &CyclicPath, a: &Working<'_>, b: &Working<'_>) -> Comp
         .filter(|&k| forced[k] || (left_by_diagonal(k) && !straight_at(k)))
         .collect();
     let spread = |k: usize| -> bool {
-        // The corner matches before and after cell k (cyclically, a lap further on).
-        let Some(after) = anchors.iter().position(|&c| c > k) else {
-            return spread_span(
-                &adv,
-                anchors.last().copied(),
-                anchors.first().copied(),
-                (da, db),
-            );
-        };
-        let before = after
-            .checked_sub(1)
-            .map(|i| anchors[i])
-            .or(anchors.last().copied());
-        spread_span(&adv, before, Some(anchors[after]), (da, db))
+        // The corner matches before and after cell k (cyclically, a lap further on); the
+        // anchors are in cell order, so a binary search finds them.
+        let after = anchors.partition_point(|&c| c <= k);
+        let before = after.checked_sub(1).or(anchors.len().checked_sub(1));
+        let next = if after < anchors.len() { after } else { 0 };
+        spread_span(
+            &adv,
+            before.map(|i| anchors[i]),
+            anchors.get(next).copied(),
+            (da, db),
+        )
     };
     // Candidate matches, then drop the diagonal ones that share a vertex with a pin.
     let mut matches: Vec<usize> = Vec::new();
