@@ -18,24 +18,6 @@ use shapeblend::articulated::{benchmark_cases, BenchmarkCase};
 const TIMES: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// The same outline with other vertices: points inserted on some edges, start shifted.
-fn resample(ring: &[Point]) -> Vec<Point> {
-    let n = ring.len();
-    let mut out = Vec::with_capacity(2 * n);
-    for i in 0..n {
-        let (p, q) = (ring[i], ring[(i + 1) % n]);
-        out.push(p);
-        if i % 5 == 4 {
-            out.push(p.lerp(q, 1.0 / 3.0));
-            out.push(p.lerp(q, 2.0 / 3.0));
-        } else if i % 3 == 1 {
-            out.push(p.lerp(q, 0.5));
-        }
-    }
-    let shift = out.len() / 3;
-    out.rotate_left(shift);
-    out
-}
-
 fn ring_json(ring: &[Point]) -> serde_json::Value {
     ring.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>().into()
 }
@@ -49,7 +31,7 @@ fn case_json(case: &BenchmarkCase) -> serde_json::Value {
         "name": case.name,
         "scale": case.scale(),
         "a": ring_json(&case.key_a()),
-        "b": ring_json(&resample(&case.key_b())),
+        "b": ring_json(&case.key_b_resampled()),
         "b0": ring_json(&case.key_b()),
         "truth": truth,
     })
@@ -75,7 +57,7 @@ mod tests {
     #[test]
     fn resampling_keeps_the_outline_and_changes_the_count() {
         let ring = benchmark_cases()[0].key_b();
-        let r = resample(&ring);
+        let r = shapeblend::articulated::resampled(&ring);
         assert!(r.len() > ring.len());
         // Every original vertex is still there.
         assert!(ring.iter().all(|p| r.contains(p)));

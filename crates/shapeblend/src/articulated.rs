@@ -217,6 +217,12 @@ impl BenchmarkCase {
         self.limb.outline(&self.b)
     }
 
+    /// The second key as users give it: [`resampled`] (points added on its sides, its start
+    /// moved), so that no vertex correspondence is given.
+    pub fn key_b_resampled(&self) -> Vec<Point> {
+        resampled(&self.key_b())
+    }
+
     /// The true in-between at `t`: the outline of the interpolated pose.
     pub fn truth(&self, t: f64) -> Vec<Point> {
         self.limb.outline(&self.a.lerp(&self.b, t))
@@ -234,6 +240,27 @@ impl BenchmarkCase {
         let truth = self.truth(t);
         shape_error(points, &truth) / self.scale()
     }
+}
+
+/// `ring` with a point added in the middle of every third edge and two (at a third and two
+/// thirds) on every fifth, its start moved by a third of the new vertex count: the same
+/// outline as drawing tools would key it, with no vertex correspondence to the original.
+pub fn resampled(ring: &[Point]) -> Vec<Point> {
+    let n = ring.len();
+    let mut out = Vec::with_capacity(2 * n);
+    for i in 0..n {
+        let (p, q) = (ring[i], ring[(i + 1) % n]);
+        out.push(p);
+        if i % 5 == 4 {
+            out.push(p.lerp(q, 1.0 / 3.0));
+            out.push(p.lerp(q, 2.0 / 3.0));
+        } else if i % 3 == 1 {
+            out.push(p.lerp(q, 0.5));
+        }
+    }
+    let shift = out.len() / 3;
+    out.rotate_left(shift);
+    out
 }
 
 /// Largest vertex distance between two outlines with the same vertex count after moving both

@@ -8,26 +8,6 @@ use shapeblend::articulated::{benchmark_cases, BenchmarkCase};
 use shapeblend::correspond::{correspond, CorrespondOptions};
 use shapeblend::{Blend, BlendOptions, Ring};
 
-/// A point added in the middle of every third edge and two on every fifth, the start moved by
-/// a third of the ring (the keys of `examples/default_cases.rs`).
-fn resample(ring: &[Point]) -> Vec<Point> {
-    let n = ring.len();
-    let mut out = Vec::with_capacity(2 * n);
-    for i in 0..n {
-        let (p, q) = (ring[i], ring[(i + 1) % n]);
-        out.push(p);
-        if i % 5 == 4 {
-            out.push(p.lerp(q, 1.0 / 3.0));
-            out.push(p.lerp(q, 2.0 / 3.0));
-        } else if i % 3 == 1 {
-            out.push(p.lerp(q, 0.5));
-        }
-    }
-    let shift = out.len() / 3;
-    out.rotate_left(shift);
-    out
-}
-
 /// Hausdorff distance between two outlines, their edges sampled every `step`.
 fn hausdorff(p: &[Point], q: &[Point], step: f64) -> f64 {
     let edges = |r: &[Point]| -> Vec<Line> {
@@ -56,7 +36,7 @@ fn hausdorff(p: &[Point], q: &[Point], step: f64) -> f64 {
 
 /// The error of the defaults at t = ½, in limb lengths.
 fn default_error(case: &BenchmarkCase) -> f64 {
-    let (a, b) = (case.key_a(), resample(&case.key_b()));
+    let (a, b) = (case.key_a(), case.key_b_resampled());
     let c = correspond(&a, &b, &CorrespondOptions::default()).expect("valid keys");
     let (ra, rb) = (Ring::new(c.a).unwrap(), Ring::new(c.b).unwrap());
     let frame = Blend::new(&ra, &rb, &BlendOptions::default())
