@@ -50,6 +50,15 @@ fn contour_points(c: &Value) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The signed area (shoelace) of a contour of the JSON frames.
+fn contour_area(c: &Value) -> f64 {
+    let p = contour_points(c);
+    let n = p.len();
+    0.5 * (0..n)
+        .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
+        .sum::<f64>()
+}
+
 #[test]
 fn walk_to_run_gif_has_every_frame_and_loops() {
     let d = tempfile::tempdir().unwrap();
@@ -247,15 +256,9 @@ fn arm_keeps_its_area_with(work: &str) {
     let d = tempfile::tempdir().unwrap();
     std::fs::write(d.path().join("a.json"), json(&a)).unwrap();
     std::fs::write(d.path().join("b.json"), json(&b)).unwrap();
-    let area = |c: &Value| {
-        let p = contour_points(c);
-        let n = p.len();
-        0.5 * (0..n)
-            .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
-            .sum::<f64>()
-    };
-    let key_area =
-        area(&serde_json::to_value(a.iter().map(|q| [q.x, q.y]).collect::<Vec<_>>()).unwrap());
+    let key_area = contour_area(
+        &serde_json::to_value(a.iter().map(|q| [q.x, q.y]).collect::<Vec<_>>()).unwrap(),
+    );
     let o = run(
         d.path(),
         &["blend", "a.json", "b.json", "--frames", "5", "--work", work],
@@ -264,10 +267,10 @@ fn arm_keeps_its_area_with(work: &str) {
         let c = &f["contours"][0];
         assert_eq!(c.as_array().unwrap().len(), a.len());
         assert!(
-            (area(c) - key_area).abs() < 1e-6 * key_area.abs(),
+            (contour_area(c) - key_area).abs() < 1e-6 * key_area.abs(),
             "--work {work}, t={}: {} vs {key_area}",
             f["t"],
-            area(c)
+            contour_area(c)
         );
     }
 }
@@ -523,13 +526,6 @@ fn resolve_crossings_splits_a_self_crossing_glyph_by_its_fill_rule() {
 #[test]
 fn keep_area_converges_on_glyph_pairs() {
     let d = tempfile::tempdir().unwrap();
-    let area = |c: &Value| {
-        let p = contour_points(c);
-        let n = p.len();
-        0.5 * (0..n)
-            .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
-            .sum::<f64>()
-    };
     for (x, y) in [
         ("k", "h"),
         ("h", "b"),
@@ -548,11 +544,14 @@ fn keep_area_converges_on_glyph_pairs() {
         let fs = frames(&o);
         assert_eq!(fs.len(), 11);
         // Single-contour glyphs: the frame's area against the keys' (t = 0 and 1), linearly.
-        let (a0, a1) = (area(&fs[0]["contours"][0]), area(&fs[10]["contours"][0]));
+        let (a0, a1) = (
+            contour_area(&fs[0]["contours"][0]),
+            contour_area(&fs[10]["contours"][0]),
+        );
         for f in &fs {
             let t = f["t"].as_f64().unwrap();
             let want = (1.0 - t) * a0 + t * a1;
-            let got = area(&f["contours"][0]);
+            let got = contour_area(&f["contours"][0]);
             assert!(
                 (got - want).abs() <= 1e-6 * want.abs(),
                 "{x} → {y}, t = {t}: area {got} vs {want}"
