@@ -20,6 +20,11 @@ pub fn warning(name: &str, contour: usize, points: &[Point]) -> Option<String> {
     capped_warning(name, contour, points, MAX_PAIR_TESTS)
 }
 
+/// Whether the ring `points` crosses itself (some pair found within [`MAX_PAIR_TESTS`]).
+pub fn crosses(points: &[Point]) -> bool {
+    self_intersections_capped(points, MAX_PAIR_TESTS).count > 0
+}
+
 /// [`warning`] with the cap as a parameter. A check cut short before any pair was found says
 /// so (the points are those of a validated ring, all finite, so an incomplete count means the
 /// cap was reached).

@@ -80,15 +80,7 @@ pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<Strin
         let (points, _) = drop_repeats(&c.points, c.closed);
         // Only rings the core accepts are checked (the others are refused, with their
         // reason, when the key is made): the crossing check needs edges of finite length.
-        if !c.closed || Ring::new(points.clone()).is_err() {
-            continue;
-        }
-        let crosses = || {
-            shapeblend::metrics::self_intersections_capped(&points, crate::crossing::MAX_PAIR_TESTS)
-                .count
-                > 0
-        };
-        if c.closed && points.len() >= 4 && crosses() {
+        if c.closed && Ring::new(points.clone()).is_ok() && crate::crossing::crosses(&points) {
             crossing.push(k);
         }
     }
