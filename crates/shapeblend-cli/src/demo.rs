@@ -187,11 +187,9 @@ fn write_key(
     });
     let text = serde_json::to_string_pretty(&json)
         .map_err(|e| Failure::input(format!("{name}.json: {e}")))?;
-    let mut view = shapeblend_io::geom::bounds(contours.iter()).unwrap_or(kurbo::Rect::ZERO);
-    view = view.inflate(
-        0.1 * view.width().max(view.height()),
-        0.1 * view.width().max(view.height()),
-    );
+    let bounds = shapeblend_io::geom::bounds(contours.iter()).unwrap_or(kurbo::Rect::ZERO);
+    let margin = 0.1 * bounds.width().max(bounds.height());
+    let view = bounds.inflate(margin, margin);
     let scene = shapeblend_io::scene::Scene {
         view,
         items: vec![shapeblend_io::scene::Item::Shapes {

@@ -117,23 +117,15 @@ enum Slot {
     U,
     C,
     S,
-    StepC,
-    StepS,
     RefC,
     RefS,
 }
 
 impl Slot {
     /// The page offset of the slot, bytes: `SLOT_SPACING` apart for the arrays that one pass
-    /// streams together. The reference directions share the offsets of the steps, which no
-    /// pass streams beside them.
+    /// streams together.
     fn offset(self) -> usize {
-        let place = match self {
-            Slot::RefC => Slot::StepC,
-            Slot::RefS => Slot::StepS,
-            other => other,
-        };
-        place as usize * SLOT_SPACING
+        self as usize * SLOT_SPACING
     }
 }
 
@@ -1250,8 +1242,6 @@ mod tests {
             Slot::U,
             Slot::C,
             Slot::S,
-            Slot::StepC,
-            Slot::StepS,
             Slot::RefC,
             Slot::RefS,
         ];
@@ -1261,7 +1251,6 @@ mod tests {
         for pass in [
             &[Da, Rot, La, Dl, U, C, S][..],
             &[RefC, RefS, Rot, La, Dl, U, C, S],
-            &[StepC, StepS, La, Dl, U, C, S],
         ] {
             let mut offsets: Vec<usize> = pass.iter().map(|s| s.offset()).collect();
             offsets.sort();
