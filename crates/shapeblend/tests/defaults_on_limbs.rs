@@ -59,7 +59,10 @@ fn defaults_follow_the_limbs_through_resampled_keys() {
     assert!(of("arm2-round") <= 0.012, "{errors:?}");
     // Measured 0.052 (0.46 before).
     assert!(of("zigzag3-wide") <= 0.08, "{errors:?}");
-    // Measured mean 0.139 (0.185 before).
+    // Measured 0.0019 (0.396 when the twin matchings from the two ends of the uniform coil were
+    // decided by the arc-length map, which picked the tip's end).
+    assert!(of("coil9") <= 0.01, "{errors:?}");
+    // Measured mean 0.109 (0.139 before the twins were told apart, 0.185 before the side points).
     let mean = errors.iter().map(|e| e.1).sum::<f64>() / errors.len() as f64;
-    assert!(mean <= 0.15, "mean {mean}: {errors:?}");
+    assert!(mean <= 0.12, "mean {mean}: {errors:?}");
 }

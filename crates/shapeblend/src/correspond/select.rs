@@ -33,8 +33,13 @@
 //!    the best score that trip the same guards, as the several matchings of a limb symmetric
 //!    end to end that all close — go to the one nearest the uniform arc-length map (its mean
 //!    distance from it, [`DEVIATION_TIE`] apart or more; closer than that the score decides).
-//!    Exact ties go to the earlier candidate in the order turning, least work (the notes'
-//!    bending), least work (turning-angle bending, the CLI's `--work limbs`), arc length.
+//!    **Twins** — near-tied candidates with the winner's score to rounding
+//!    ([`TWIN_TOLERANCE`]), matchings that differ by a symmetry of the keys such as the two
+//!    ends of a uniform limb — are told apart by where the keys are: the one whose rigid part
+//!    moves least (the root of a limb, which stays about its joint) wins, the choice the
+//!    placement makes between equally long rigid parts. Remaining exact ties go to the
+//!    earlier candidate in the order turning, least work (the notes' bending), least work
+//!    (turning-angle bending, the CLI's `--work limbs`), arc length.
 //!
 //! Pins name vertices for the least-work programme, so with pins [`Strategy::Auto`] is least
 //! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
@@ -392,9 +397,25 @@ pub(super) fn correspond_auto(
             .map(|&(q, k)| (q, k, arc_deviation(&list[k], &keys, offset)))
             .collect();
         let nearest = tied.iter().map(|x| x.2).fold(f64::INFINITY, f64::min);
-        tied.iter()
+        let (q, k, _) = *tied
+            .iter()
             .filter(|x| x.2 <= nearest + DEVIATION_TIE)
-            .min_by(|x, y| x.0.score().total_cmp(&y.0.score()))
+            .min_by(|x, y| x.0.score().total_cmp(&y.0.score()))?;
+        // Twins (the same score to rounding: matchings that differ by a symmetry of the
+        // keys, as the two ends of a uniform limb) are told apart by where the keys are,
+        // not by the arc-length map, which is as ambiguous as they are.
+        let twins: Vec<(InBetweenQuality, usize)> = tied
+            .iter()
+            .filter(|x| is_twin(&x.0, &q))
+            .map(|x| (x.0, x.1))
+            .collect();
+        if twins.len() < 2 {
+            return Some((q, k));
+        }
+        twins
+            .into_iter()
+            .map(|(q, k)| (q, k, rigid_displacement(&list[k])))
+            .min_by(|x, y| x.2.total_cmp(&y.2))
             .map(|x| (x.0, x.1))
     };
     // The given labelling first: kept against everything else, the shifted one included.
@@ -491,6 +512,30 @@ fn position_on(ring: &[Point], p: Point) -> f64 {
     } else {
         0.0
     }
+}
+
+/// Whether two qualities are the same to rounding ([`TWIN_TOLERANCE`]): twins.
+fn is_twin(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
+    q.guard == o.guard
+        && q.folds == o.folds
+        && (q.score() - o.score()).abs() <= TWIN_TOLERANCE * q.score().abs().max(o.score().abs())
+}
+
+/// Scores within this relative difference are the same to rounding: [`Strategy::Auto`] then
+/// keeps the twin whose rigid part moves least ([`rigid_displacement`]).
+pub const TWIN_TOLERANCE: f64 = 1e-9;
+
+/// The root-mean-square displacement of the rigid part of a matching
+/// ([`find_rigid_part`](crate::placement::find_rigid_part)), from the first key to the second;
+/// infinite when the matching has none. Of two matchings that are equally good by their
+/// in-betweens, the one that leaves some part in place (the root of a limb about its fixed
+/// joint) is the one the keys' positions tell: the placement makes the same choice between
+/// equally long rigid parts.
+fn rigid_displacement(c: &Correspondence) -> f64 {
+    let (Ok(a), Ok(b)) = (Ring::new(c.a.clone()), Ring::new(c.b.clone())) else {
+        return f64::INFINITY;
+    };
+    crate::placement::find_rigid_part(&a, &b).map_or(f64::INFINITY, |p| p.displacement)
 }
 
 /// The absolute slack of [`keeps_structure`].
