@@ -25,8 +25,8 @@
 //!   its part (interpolated as the paper does) and which is shape change between two
 //!   drawings (blended like straight paths);
 //! * [`closure`]: closing the interpolated polygon; [`placement`]: anchor and angle line;
-//! * [`articulated`]: limbs of rigid segments whose true in-betweens are known, and the
-//!   benchmark built from them ([`articulated::benchmark_cases`]).
+//! * `articulated` (feature `articulated`, off by default): limbs of rigid segments whose true
+//!   in-betweens are known, and the benchmark built from them, for tests, benchmarks and demos.
 //!
 //! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
 //! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (figures:
@@ -35,7 +35,10 @@
 //! on one thread or several (tested). Between processors with and without FMA frames differ
 //! in the last bits (well below 10⁻¹² of the shape's size).
 //!
+//! The example builds its keys with the `articulated` feature:
+//!
 //! ```
+//! # #[cfg(feature = "articulated")] {
 //! use shapeblend::{Blend, BlendOptions, Method, Ring};
 //! use shapeblend::articulated::{Limb, Pose};
 //!
@@ -55,17 +58,18 @@
 //! };
 //! assert!(error(&intrinsic.points) < 1e-6);
 //! assert!(error(&linear.points) > 1.0);
+//! # }
 //! # Ok::<(), shapeblend::Error>(())
 //! ```
 //!
 //! Tolerances are stated where they are used: [`ring::COLLINEAR_TOL`],
 //! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`], the
-//! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`], [`closure::STEP_TOL`] and
-//! [`closure::PIVOT_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
+//! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`] and [`closure::STEP_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
 
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+#[cfg(any(test, feature = "articulated"))]
 pub mod articulated;
 mod blend;
 mod branches;

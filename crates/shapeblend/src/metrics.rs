@@ -26,7 +26,7 @@
 //!   [`ANGLE_TOL`]. Intrinsic in-betweens interpolate the angles linearly, so they are monotone
 //!   by construction; linear paths need not be (section 4).
 //! * **Error against the truth** ([`truth_error`]): for articulated limbs
-//!   ([`crate::articulated`]) the true in-between is known. After moving both polygons so that
+//!   (`articulated`, a feature) the true in-between is known. After moving both polygons so that
 //!   their area centroids coincide (the anchor of the default placement), the error is the
 //!   largest distance between corresponding vertices divided by a reference length (the
 //!   benchmark uses the limb's total segment length). Rotation is *not* aligned: turning the

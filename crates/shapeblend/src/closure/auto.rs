@@ -21,7 +21,7 @@
 //!
 //! Both were measured on random articulated limbs (`examples/auto_tune.rs`: 60 000 draws,
 //! of which 11 508 are valid limbs with some relative tweak above 0.05) and on the benchmark
-//! of [`crate::articulated::benchmark_cases`]. A length that the truth changes a lot — the
+//! of `articulated::benchmark_cases` (feature `articulated`). A length that the truth changes a lot — the
 //! inner side of a sharply bending joint — gets a large relative tweak, and there the edge
 //! tweak is right: for a limb with one joint it reproduces the true in-between to rounding
 //! error, with `|S_i| / L̄_i` up to 0.66. Switching on `|S_i| / L̄_i > 0.5` sent 55 limbs to the

@@ -451,10 +451,10 @@ fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
 }
 
 /// Candidates whose scores are within this of the best (and that trip the same guards) are
-/// near-ties, decided by their distance from the uniform arc-length map ([`arc_deviation`]).
+/// near-ties, decided by their distance from the uniform arc-length map (the mean distance from it in fractions of a lap).
 pub const SCORE_TIE: f64 = 0.02;
 
-/// Arc deviations ([`arc_deviation`], fractions of a lap) within this of the nearest count as
+/// Arc deviations (the mean distance from the uniform arc-length map, in fractions of a lap) within this of the nearest count as
 /// equal among near-ties.
 pub const DEVIATION_TIE: f64 = 0.02;
 
@@ -538,7 +538,8 @@ fn rigid_displacement(c: &Correspondence) -> f64 {
     crate::placement::find_rigid_part(&a, &b).map_or(f64::INFINITY, |p| p.displacement)
 }
 
-/// The absolute slack of [`keeps_structure`].
+/// The absolute slack of the rule that keeps a structural candidate: kept unless its score exceeds
+/// twice the best other's plus this.
 pub const STRUCTURE_SLACK: f64 = 0.1;
 
 #[cfg(test)]

@@ -187,7 +187,7 @@ fn procrustes(a: &[Point], b: &[Point], vertices: &[usize]) -> (f64, f64, f64, b
 }
 
 /// The part of the outline that moves most rigidly from `a` to `b` (vertex `i` ↔ vertex `i`),
-/// as described in the [module documentation](self): an exactly rigid part, else a nearly
+/// as described in the [module documentation](crate::placement): an exactly rigid part, else a nearly
 /// rigid one ([`find_near_rigid_part`]); `None` when neither exists or the keys differ in
 /// vertex count.
 pub fn find_rigid_part(a: &Ring, b: &Ring) -> Option<RigidPart> {
@@ -260,7 +260,7 @@ impl FitSums {
     }
 }
 
-/// The longest nearly rigid part of `a` → `b` (see the [module documentation](self)), or
+/// The longest nearly rigid part of `a` → `b` (see the [module documentation](crate::placement)), or
 /// `None`. Runs are grown from each start while the sum of their squared residuals stays
 /// within `(τ·size)²·n·share` (τ = [`NEAR_RIGID_TOLERANCE`], size the keys' size, n the
 /// vertex count, share [`NEAR_RIGID_SHARE`]), so that a run spanning that share of the ring
@@ -352,7 +352,7 @@ pub fn find_near_rigid_part(a: &Ring, b: &Ring) -> Option<RigidPart> {
     })
 }
 
-/// The first search of the [module documentation](self): runs of edges that keep their
+/// The first search of the [module documentation](crate::placement): runs of edges that keep their
 /// lengths and turning angles, verified by their fit.
 fn find_exact_part(a: &Ring, b: &Ring) -> Option<RigidPart> {
     let (pa, pb) = (a.points(), b.points());
