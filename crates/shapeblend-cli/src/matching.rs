@@ -17,13 +17,12 @@
 
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, correspond_contours_pinned, correspond_open, ContourMatch, CorrespondError,
-    CorrespondOptions, PairBy, Strategy, WorkModel, WorkParams,
+    correspond_outlines, CorrespondOptions, PairBy, Strategy, WorkModel, WorkParams,
 };
-use shapeblend::{BlendOptions, ContourPair, Outline, Polyline, Ring};
+use shapeblend::{BlendOptions, ContourPair, Outline};
 use shapeblend_io::{Shape, Styling};
 
-use crate::fail::{from_correspond, from_lib, Failure};
+use crate::fail::{from_correspond, Failure};
 use crate::keys::Key;
 use crate::options::{BlendArgs, CorrespondArg, DistanceArg, PairByArg, WorkArg};
 
@@ -58,18 +57,6 @@ fn closed_points(o: &Outline) -> Option<&[Point]> {
     }
 }
 
-fn ring(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure> {
-    Ring::with_contour(points, k)
-        .map(Outline::Closed)
-        .map_err(|e| from_lib(ctx, e))
-}
-
-fn polyline(points: Vec<Point>, k: usize, ctx: &str) -> Result<Outline, Failure> {
-    Polyline::with_contour(points, k)
-        .map(Outline::Open)
-        .map_err(|e| from_lib(ctx, e))
-}
-
 /// The least-work options the flags ask for: `--work`, `--simplify`. Without pins: those go to
 /// their contour pair (see [`contour_pins`]).
 fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
@@ -96,15 +83,14 @@ fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     }
 }
 
-/// The pins of the flags as `(closed contour, I, J)`, the closed contour an index into `closed`
-/// (the first key's closed contours with their numbers in the key). `I:J` is for keys of one
-/// contour each (a usage error otherwise, exit 2); a contour that does not exist or is an open
-/// path is bad input (exit 1, as a pin vertex out of range is).
+/// The pins of the flags as `(contour, I, J)`, the contour numbered in the first key's file
+/// order. `I:J` is for keys of one contour each (a usage error otherwise, exit 2); a contour
+/// that does not exist or is an open path is bad input (exit 1, as a pin vertex out of range
+/// is), said here in the flag's own words.
 fn contour_pins(
     a: &Key,
     b: &Key,
     args: &BlendArgs,
-    closed: &[(usize, Vec<Point>)],
     ctx: &str,
 ) -> Result<Vec<(usize, usize, usize)>, Failure> {
     let single = a.outlines.len() == 1 && b.outlines.len() == 1;
@@ -121,7 +107,7 @@ fn contour_pins(
                 )))
             }
         };
-        let Some(k) = closed.iter().position(|(n, _)| *n == c) else {
+        if !matches!(a.outlines.get(c), Some(Outline::Closed(_))) {
             let n = a.outlines.len();
             return Err(Failure::input(if c >= n {
                 format!(
@@ -135,31 +121,10 @@ fn contour_pins(
                     a.name
                 )
             }));
-        };
-        pins.push((k, p.a, p.b));
+        }
+        pins.push((c, p.a, p.b));
     }
     Ok(pins)
-}
-
-/// An error of `correspond_contours_pinned` on the closed contours `ca`, `cb` (with their
-/// numbers in the keys), as a failure naming contours by those numbers.
-fn pair_failure(
-    ctx: &str,
-    e: CorrespondError,
-    ca: &[(usize, Vec<Point>)],
-    cb: &[(usize, Vec<Point>)],
-) -> Failure {
-    let first = |k: usize| ca.get(k).map_or(k, |c| c.0);
-    let second = |k: usize| cb.get(k).map_or(k, |c| c.0);
-    if let CorrespondError::KindMismatch { index } = e {
-        // One index among the closed contours of both keys: the keys' numbers may differ.
-        return Failure::input(format!(
-            "{ctx}: contour {} of the first key / contour {} of the second key: an outer contour cannot pair with a hole (pairing by order)",
-            first(index),
-            second(index)
-        ));
-    }
-    from_correspond(ctx, e.renumber_contours(&first, &second))
 }
 
 /// The `--distance` flags checked against the matched contours: for each output contour, the
@@ -368,162 +333,91 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             }
         }
     }
-    let single = a.outlines.len() == 1 && b.outlines.len() == 1;
-    let pins = contour_pins(a, b, args, &ca, &ctx)?;
-    let by = pair_by(args);
-    let ra: Vec<Vec<Point>> = ca.iter().map(|(_, p)| p.clone()).collect();
-    let rb: Vec<Vec<Point>> = cb.iter().map(|(_, p)| p.clone()).collect();
-    let matches = if ra.is_empty() && rb.is_empty() {
-        Vec::new()
-    } else if single && ra.len() == 1 && rb.len() == 1 {
-        // One contour each, closed: match directly. `correspond_contours_pinned` would pair them
-        // the same way (a lone contour is never a hole, so it is matched whatever `--pair-by`)
-        // and match them with the same options and pins, so a match comes out the same; but its
-        // errors name the pair ("contour 0 of the first key / contour 0 of the second key: …"),
-        // which for keys of one contour says nothing. Kept for those messages. (Beside open
-        // contours the pair is named, as the key's contour numbers then tell something.)
-        let options = CorrespondOptions {
-            pins: pins.iter().map(|&(_, i, j)| (i, j)).collect(),
-            ..options
-        };
-        let c = correspond(&ra[0], &rb[0], &options).map_err(|e| from_correspond(&ctx, e))?;
-        vec![ContourMatch::Matched {
-            a: 0,
-            b: 0,
-            correspondence: c,
-        }]
-    } else {
-        correspond_contours_pinned(&ra, &rb, by, &options, &pins)
-            .map_err(|e| pair_failure(&ctx, e, &ca, &cb))?
-    };
+    let pins = contour_pins(a, b, args, &ctx)?;
+    let matches = correspond_outlines(&a.outlines, &b.outlines, pair_by(args), &options, &pins)
+        .map_err(|e| from_correspond(&ctx, e))?;
     // A contour of the second key that grows from a point belongs to the shape (path) of that
     // key's contours it was drawn with: draw it in the shape of the first key that those
     // contours were matched to, so that a hole the second key adds is cut out of the same
     // fill, under the same fill rule, instead of being filled on its own layer.
+    let shape_of_b = |jb: usize| b.drawing.styling.shape_of.get(jb).copied().unwrap_or(0);
     let mut shape_for_b: Vec<(usize, usize)> = Vec::new();
-    for item in &matches {
-        if let ContourMatch::Matched { a: i, b: j, .. } = item {
-            let sb = b
-                .drawing
-                .styling
-                .shape_of
-                .get(cb[*j].0)
-                .copied()
-                .unwrap_or(0);
+    for x in &matches {
+        if let (Some(ia), Some(jb), Some(_)) = (x.from.0, x.from.1, &x.correspondence) {
+            let sb = shape_of_b(jb);
             if !shape_for_b.iter().any(|(s, _)| *s == sb) {
-                shape_for_b.push((sb, style_a(ca[*i].0)));
+                shape_for_b.push((sb, style_a(ia)));
             }
         }
     }
     let style_grown = |jb: usize| {
-        let sb = b.drawing.styling.shape_of.get(jb).copied().unwrap_or(0);
+        let sb = shape_of_b(jb);
         shape_for_b
             .iter()
             .find(|(s, _)| *s == sb)
             .map_or_else(|| style_b(jb), |(_, sa)| *sa)
     };
-    for item in matches {
-        let k = m.pairs.len();
-        match item {
-            ContourMatch::Matched {
-                a: i,
-                b: j,
-                correspondence: c,
-            } => {
-                let (ia, jb) = (ca[i].0, cb[j].0);
-                if c.reversed_b {
-                    m.notes.push(format!(
-                        "contour {jb} of {} runs the other way; it was reversed to match contour {ia} of {}",
-                        b.name, a.name
-                    ));
+    for x in matches {
+        let open = matches!(
+            x.pair,
+            ContourPair::Matched(Outline::Open(_), _)
+                | ContourPair::Grows {
+                    to: Outline::Open(_),
+                    ..
                 }
-                m.lines.push((c.a.clone(), c.b.clone()));
-                m.pairs.push(ContourPair::Matched(
-                    ring(c.a, k, &ctx)?,
-                    ring(c.b, k, &ctx)?,
-                ));
+                | ContourPair::Shrinks {
+                    from: Outline::Open(_),
+                    ..
+                }
+        );
+        let kind = if open { "open contour" } else { "contour" };
+        match (&x.pair, x.from) {
+            (ContourPair::Matched(..), (Some(ia), Some(jb))) => {
+                if let Some(c) = &x.correspondence {
+                    if c.reversed_b {
+                        m.notes.push(format!(
+                            "contour {jb} of {} runs the other way; it was reversed to match contour {ia} of {}",
+                            b.name, a.name
+                        ));
+                    }
+                    m.lines.push((c.a.clone(), c.b.clone()));
+                }
                 m.styling.shape_of.push(style_a(ia));
-                m.contours.push((Some(ia), Some(jb)));
             }
-            ContourMatch::GrowsFrom { b: j, pair, .. } => {
-                let jb = cb[j].0;
-                m.notes.push(format!(
-                    "contour {jb} of {} has no partner; it grows from ({:.4}, {:.4})",
-                    b.name, pair.point.x, pair.point.y
-                ));
-                m.pairs.push(ContourPair::Grows {
-                    to: ring(pair.ring, k, &ctx)?,
-                    from: pair.point,
+            (ContourPair::Grows { from, .. }, (_, Some(jb))) => {
+                m.notes.push(if open {
+                    format!(
+                        "{kind} {jb} of {} has no partner; it grows from its first point",
+                        b.name
+                    )
+                } else {
+                    format!(
+                        "{kind} {jb} of {} has no partner; it grows from ({:.4}, {:.4})",
+                        b.name, from.x, from.y
+                    )
                 });
-                m.styling.shape_of.push(style_grown(jb));
-                m.contours.push((None, Some(jb)));
+                m.styling
+                    .shape_of
+                    .push(if open { style_b(jb) } else { style_grown(jb) });
             }
-            ContourMatch::ShrinksTo { a: i, pair, .. } => {
-                let ia = ca[i].0;
-                m.notes.push(format!(
-                    "contour {ia} of {} has no partner; it shrinks to ({:.4}, {:.4})",
-                    a.name, pair.point.x, pair.point.y
-                ));
-                m.pairs.push(ContourPair::Shrinks {
-                    from: ring(pair.ring, k, &ctx)?,
-                    to: pair.point,
+            (ContourPair::Shrinks { to, .. }, (Some(ia), _)) => {
+                m.notes.push(if open {
+                    format!(
+                        "{kind} {ia} of {} has no partner; it shrinks to its first point",
+                        a.name
+                    )
+                } else {
+                    format!(
+                        "{kind} {ia} of {} has no partner; it shrinks to ({:.4}, {:.4})",
+                        a.name, to.x, to.y
+                    )
                 });
                 m.styling.shape_of.push(style_a(ia));
-                m.contours.push((Some(ia), None));
             }
+            _ => m.styling.shape_of.push(0),
         }
-    }
-    // Open polylines: paired by order, matched by arc length; extras grow or shrink at their
-    // first point.
-    let open = |key: &Key| -> Vec<(usize, Vec<Point>)> {
-        key.outlines
-            .iter()
-            .enumerate()
-            .filter(|(_, o)| matches!(o, Outline::Open(_)))
-            .map(|(k, o)| (k, o.points().to_vec()))
-            .collect()
-    };
-    let (oa, ob) = (open(a), open(b));
-    for idx in 0..oa.len().max(ob.len()) {
-        let k = m.pairs.len();
-        match (oa.get(idx), ob.get(idx)) {
-            (Some((ia, pa)), Some((jb, pb))) => {
-                let (x, y) = correspond_open(pa, pb).ok_or_else(|| {
-                    Failure::input(format!("{ctx}: open contour {ia} has zero length"))
-                })?;
-                m.pairs.push(ContourPair::Matched(
-                    polyline(x, k, &ctx)?,
-                    polyline(y, k, &ctx)?,
-                ));
-                m.styling.shape_of.push(style_a(*ia));
-                m.contours.push((Some(*ia), Some(*jb)));
-            }
-            (Some((ia, pa)), None) => {
-                m.notes.push(format!(
-                    "open contour {ia} of {} has no partner; it shrinks to its first point",
-                    a.name
-                ));
-                m.pairs.push(ContourPair::Shrinks {
-                    from: polyline(pa.clone(), k, &ctx)?,
-                    to: pa[0],
-                });
-                m.styling.shape_of.push(style_a(*ia));
-                m.contours.push((Some(*ia), None));
-            }
-            (None, Some((jb, pb))) => {
-                m.notes.push(format!(
-                    "open contour {jb} of {} has no partner; it grows from its first point",
-                    b.name
-                ));
-                m.pairs.push(ContourPair::Grows {
-                    to: polyline(pb.clone(), k, &ctx)?,
-                    from: pb[0],
-                });
-                m.styling.shape_of.push(style_b(*jb));
-                m.contours.push((None, Some(*jb)));
-            }
-            (None, None) => {}
-        }
+        m.contours.push(x.from);
+        m.pairs.push(x.pair);
     }
     Ok(m)
 }
@@ -533,7 +427,7 @@ mod tests {
     use super::*;
     use crate::keys;
     use clap::Parser;
-    use shapeblend::correspond::correspond_contours;
+    use shapeblend::correspond::{correspond_contours, correspond_contours_pinned, ContourMatch};
     use shapeblend_io::ReadOptions;
 
     /// The matching flags as parsed from a command line.

@@ -32,9 +32,10 @@ pub enum PairBy {
     Order,
 }
 
-/// One entry of a contour pairing.
+/// One entry of a contour pairing ([`pair_contours`]): which contour goes to which (the blend's
+/// own pair of outlines is [`crate::ContourPair`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ContourPair {
+pub enum Pairing {
     /// Contour `a` of the first key travels to contour `b` of the second.
     Matched {
         /// Contour index in the first key.
@@ -56,7 +57,7 @@ pub enum ContourPair {
     GrowsFrom {
         /// Contour index in the second key.
         b: usize,
-        /// The nearest contour of the first key (as in [`ContourPair::ShrinksTo`]).
+        /// The nearest contour of the first key (as in [`Pairing::ShrinksTo`]).
         near: Option<usize>,
         /// Where it grows from.
         point: Point,
@@ -143,19 +144,19 @@ fn nearest_partner(c: Point, others: &[Vec<Point>], feats: &[Features]) -> (Opti
 ///
 /// ```
 /// use kurbo::Point;
-/// use shapeblend::correspond::{pair_contours, ContourPair, PairBy};
+/// use shapeblend::correspond::{pair_contours, Pairing, PairBy};
 /// let square = |x: f64, s: f64| vec![Point::new(x, 0.), Point::new(x + s, 0.), Point::new(x + s, s), Point::new(x, s)];
 /// // Key a: a big square and a small one on its right; key b: the same, listed the other way round.
 /// let a = vec![square(0., 4.), square(6., 1.)];
 /// let b = vec![square(6., 1.2), square(0., 4.2)];
 /// let pairs = pair_contours(&a, &b, PairBy::AreaAndPosition).unwrap();
-/// assert_eq!(pairs, vec![ContourPair::Matched { a: 0, b: 1 }, ContourPair::Matched { a: 1, b: 0 }]);
+/// assert_eq!(pairs, vec![Pairing::Matched { a: 0, b: 1 }, Pairing::Matched { a: 1, b: 0 }]);
 /// ```
 pub fn pair_contours(
     a: &[Vec<Point>],
     b: &[Vec<Point>],
     by: PairBy,
-) -> Result<Vec<ContourPair>, CorrespondError> {
+) -> Result<Vec<Pairing>, CorrespondError> {
     let fa = features(a, Key::First)?;
     let fb = features(b, Key::Second)?;
     let mut partner_of_a: Vec<Option<usize>> = vec![None; a.len()];
@@ -164,7 +165,7 @@ pub fn pair_contours(
         PairBy::Order => {
             for k in 0..a.len().min(b.len()) {
                 if fa[k].hole != fb[k].hole {
-                    return Err(CorrespondError::KindMismatch { index: k });
+                    return Err(CorrespondError::KindMismatch { a: k, b: k });
                 }
                 partner_of_a[k] = Some(k);
                 taken_b[k] = true;
@@ -190,21 +191,21 @@ pub fn pair_contours(
             }
         }
     }
-    let mut out: Vec<ContourPair> = partner_of_a
+    let mut out: Vec<Pairing> = partner_of_a
         .iter()
         .enumerate()
-        .filter_map(|(i, p)| p.map(|j| ContourPair::Matched { a: i, b: j }))
+        .filter_map(|(i, p)| p.map(|j| Pairing::Matched { a: i, b: j }))
         .collect();
     for (i, p) in partner_of_a.iter().enumerate() {
         if p.is_none() {
             let (near, point) = nearest_partner(fa[i].centroid, b, &fb);
-            out.push(ContourPair::ShrinksTo { a: i, near, point });
+            out.push(Pairing::ShrinksTo { a: i, near, point });
         }
     }
     for (j, taken) in taken_b.iter().enumerate() {
         if !taken {
             let (near, point) = nearest_partner(fb[j].centroid, a, &fa);
-            out.push(ContourPair::GrowsFrom { b: j, near, point });
+            out.push(Pairing::GrowsFrom { b: j, near, point });
         }
     }
     Ok(out)
@@ -271,12 +272,12 @@ mod tests {
             square(2., 2., 2.2, false),
         ];
         let pairs = pair_contours(&a, &b, PairBy::AreaAndPosition).unwrap();
-        assert_eq!(pairs[0], ContourPair::Matched { a: 0, b: 1 });
-        assert_eq!(pairs[1], ContourPair::Matched { a: 1, b: 2 });
+        assert_eq!(pairs[0], Pairing::Matched { a: 0, b: 1 });
+        assert_eq!(pairs[1], Pairing::Matched { a: 1, b: 2 });
         // The new hole grows from its own centroid, inside a's outer contour.
         assert_eq!(
             pairs[2],
-            ContourPair::GrowsFrom {
+            Pairing::GrowsFrom {
                 b: 0,
                 near: Some(0),
                 point: Point::new(7., 7.)
@@ -291,7 +292,7 @@ mod tests {
         let err = pair_contours(&a, &b, PairBy::Order).unwrap_err();
         assert_eq!(
             err.to_string(),
-            "contour 0: an outer contour cannot pair with a hole (pairing by order)"
+            "contour 0 of the first key / contour 0 of the second key: an outer contour cannot pair with a hole (pairing by order)"
         );
     }
 
@@ -302,7 +303,7 @@ mod tests {
         let pairs = pair_contours(&a, &b, PairBy::AreaAndPosition).unwrap();
         assert_eq!(
             pairs[1],
-            ContourPair::ShrinksTo {
+            Pairing::ShrinksTo {
                 a: 1,
                 near: Some(0),
                 point: Point::new(4., 0.)

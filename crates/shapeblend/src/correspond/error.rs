@@ -30,7 +30,9 @@ pub use crate::error::Key;
 ///         | E::InContour { .. }
 ///         | E::InPair { .. }
 ///         | E::PinContourOutOfRange { .. }
-///         | E::PinnedContourUnpaired { .. } => 1,
+///         | E::PinnedContourUnpaired { .. }
+///         | E::PinOnOpenPath { .. }
+///         | E::Unblendable(_) => 1,
 ///         // Without `_ => …` this does not compile, even with every variant listed.
 ///     }
 /// }
@@ -130,10 +132,12 @@ pub enum CorrespondError {
         b: usize,
     },
     /// Contours paired by order have different kinds (an outer contour against a hole).
-    #[error("contour {index}: an outer contour cannot pair with a hole (pairing by order)")]
+    #[error("contour {a} of the first key / contour {b} of the second key: an outer contour cannot pair with a hole (pairing by order)")]
     KindMismatch {
-        /// The contour index in both keys.
-        index: usize,
+        /// The contour index in the first key.
+        a: usize,
+        /// The contour index in the second key (the same as `a` until renumbered).
+        b: usize,
     },
     /// The least work is too large for an `f64` (huge work constants or exponents, or large
     /// lengths measured in [`LengthUnit::Input`](super::LengthUnit::Input)).
@@ -177,6 +181,17 @@ pub enum CorrespondError {
         /// The pin as given, `(contour of a, vertex of that contour, vertex of its partner)`.
         pin: (usize, usize, usize),
     },
+    /// A contour pin `C:I:J` names an open path of the first key
+    /// ([`correspond_outlines`](super::correspond_outlines)): pins apply to closed contours, open
+    /// paths are matched by arc length.
+    #[error("pin {}:{}:{}: contour {} of the first key is an open path; pins apply to closed contours (open paths are matched by arc length)", pin.0, pin.1, pin.2, pin.0)]
+    PinOnOpenPath {
+        /// The pin as given.
+        pin: (usize, usize, usize),
+    },
+    /// A matched contour does not make a valid outline (a zero-length edge, say).
+    #[error("the matched contours cannot be blended: {0}")]
+    Unblendable(Box<crate::Error>),
 }
 
 impl CorrespondError {
@@ -205,8 +220,8 @@ impl CorrespondError {
     /// Renumbered: both indices of [`InPair`](Self::InPair), the contour of
     /// [`PinnedContourUnpaired`](Self::PinnedContourUnpaired), and that of
     /// [`InContour`](Self::InContour) by the key its inner error names (the first key when it
-    /// names none). [`PinContourOutOfRange`](Self::PinContourOutOfRange) and
-    /// [`KindMismatch`](Self::KindMismatch) (one index for both keys) are kept as they are.
+    /// names none), and both of [`KindMismatch`](Self::KindMismatch).
+    /// [`PinContourOutOfRange`](Self::PinContourOutOfRange) is kept as it is.
     ///
     /// ```
     /// use shapeblend::correspond::{CorrespondError, Key};
@@ -228,6 +243,10 @@ impl CorrespondError {
                 a: first(a),
                 b: second(b),
                 source,
+            },
+            CorrespondError::KindMismatch { a, b } => CorrespondError::KindMismatch {
+                a: first(a),
+                b: second(b),
             },
             CorrespondError::PinnedContourUnpaired { pin } => {
                 CorrespondError::PinnedContourUnpaired {
@@ -300,7 +319,7 @@ mod tests {
             },
             CorrespondError::InvalidTolerance(-1.0),
             CorrespondError::CountMismatch { a: 3, b: 4 },
-            CorrespondError::KindMismatch { index: 1 },
+            CorrespondError::KindMismatch { a: 1, b: 1 },
             CorrespondError::WorkOverflow,
             CorrespondError::NoPath,
             CorrespondError::ZeroPerimeter { key: Key::Second }.in_contour(2),
@@ -310,6 +329,8 @@ mod tests {
                 count: 2,
             },
             CorrespondError::PinnedContourUnpaired { pin: (1, 0, 1) },
+            CorrespondError::PinOnOpenPath { pin: (0, 1, 2) },
+            CorrespondError::Unblendable(Box::new(crate::Error::NonFiniteT(f64::NAN))),
         ];
         for e in &all {
             match e {
@@ -329,7 +350,9 @@ mod tests {
                 | CorrespondError::InContour { .. }
                 | CorrespondError::InPair { .. }
                 | CorrespondError::PinContourOutOfRange { .. }
-                | CorrespondError::PinnedContourUnpaired { .. } => {}
+                | CorrespondError::PinnedContourUnpaired { .. }
+                | CorrespondError::PinOnOpenPath { .. }
+                | CorrespondError::Unblendable(_) => {}
             }
         }
         all
@@ -338,7 +361,7 @@ mod tests {
     #[test]
     fn messages_are_one_lower_case_line() {
         let all = one_of_each();
-        assert_eq!(all.len(), 17);
+        assert_eq!(all.len(), 19);
         for e in all {
             let m = e.to_string();
             assert!(!m.contains('\n'), "{m}");
@@ -370,7 +393,10 @@ mod tests {
             unpaired.renumber_contours(&first, &second),
             CorrespondError::PinnedContourUnpaired { pin: (104, 5, 6) }
         );
-        let kind = CorrespondError::KindMismatch { index: 1 };
-        assert_eq!(kind.clone().renumber_contours(&first, &second), kind);
+        let kind = CorrespondError::KindMismatch { a: 1, b: 1 };
+        assert_eq!(
+            kind.renumber_contours(&first, &second),
+            CorrespondError::KindMismatch { a: 101, b: 201 }
+        );
     }
 }

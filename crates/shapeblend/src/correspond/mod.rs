@@ -75,8 +75,8 @@
 //!   [`CorrespondError::renumber_contours`] if the contours passed were a selection).
 //! * Several contours: [`correspond_contours`] does all of the following in one call.
 //! * `--pair-by area|order`: [`PairBy`] for [`pair_contours`]; then `correspond` each
-//!   [`ContourPair::Matched`] pair, and for [`ContourPair::GrowsFrom`] /
-//!   [`ContourPair::ShrinksTo`] build [`collapsed_partner`] and blend it *linearly* (a ring of zero
+//!   [`Pairing::Matched`] pair, and for [`Pairing::GrowsFrom`] /
+//!   [`Pairing::ShrinksTo`] build [`collapsed_partner`] and blend it *linearly* (a ring of zero
 //!   size cannot go through the intrinsic blend).
 //! * `--simplify TOL`: [`CorrespondOptions::simplify`].
 //! * `--export-matched DIR`: write [`Correspondence::a`] and [`Correspondence::b`] (same count,
@@ -133,6 +133,7 @@ mod error;
 mod guess;
 mod least_work;
 mod open;
+mod outlines;
 mod pins;
 mod ring;
 mod select;
@@ -146,10 +147,11 @@ use kurbo::Point;
 
 pub use auto::{blend_closure_score, WorkModel};
 pub use compatible::Origin;
-pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPair, PairBy};
+pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, PairBy, Pairing};
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use open::correspond_open;
+pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
     in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, KeyGuards, Strategy,

@@ -2,7 +2,7 @@
 
 use kurbo::Point;
 
-use super::contours::{collapsed_partner, pair_contours, CollapsedPartner, ContourPair, PairBy};
+use super::contours::{collapsed_partner, pair_contours, CollapsedPartner, PairBy, Pairing};
 use super::error::CorrespondError;
 use super::{correspond, CorrespondOptions, Correspondence};
 
@@ -22,7 +22,7 @@ pub enum ContourMatch {
     ShrinksTo {
         /// Contour index in the first shape.
         a: usize,
-        /// The nearest contour of the second shape (see [`ContourPair::ShrinksTo`]).
+        /// The nearest contour of the second shape (see [`Pairing::ShrinksTo`]).
         near: Option<usize>,
         /// The contour and its collapsed copy (`pair.ring` is the first key).
         pair: CollapsedPartner,
@@ -107,7 +107,7 @@ pub fn correspond_contours_pinned(
     let paired = |c: usize| {
         pairs
             .iter()
-            .any(|p| matches!(p, ContourPair::Matched { a: i, .. } if *i == c))
+            .any(|p| matches!(p, Pairing::Matched { a: i, .. } if *i == c))
     };
     if let Some(&pin) = pins.iter().find(|p| !paired(p.0)) {
         return Err(CorrespondError::PinnedContourUnpaired { pin });
@@ -115,7 +115,7 @@ pub fn correspond_contours_pinned(
     pairs
         .into_iter()
         .map(|pair| match pair {
-            ContourPair::Matched { a: i, b: j } => {
+            Pairing::Matched { a: i, b: j } => {
                 let mut options = per_pair.clone();
                 let own = pins.iter().filter(|p| p.0 == i).map(|p| (p.1, p.2));
                 options.pins.extend(own);
@@ -127,12 +127,12 @@ pub fn correspond_contours_pinned(
                     })
                     .map_err(|e| e.in_pair(i, j))
             }
-            ContourPair::ShrinksTo { a: i, near, point } => Ok(ContourMatch::ShrinksTo {
+            Pairing::ShrinksTo { a: i, near, point } => Ok(ContourMatch::ShrinksTo {
                 a: i,
                 near,
                 pair: collapsed_partner(&a[i], point),
             }),
-            ContourPair::GrowsFrom { b: j, near, point } => Ok(ContourMatch::GrowsFrom {
+            Pairing::GrowsFrom { b: j, near, point } => Ok(ContourMatch::GrowsFrom {
                 b: j,
                 near,
                 pair: collapsed_partner(&b[j], point),
