@@ -4,7 +4,7 @@
 //! Bits 4–5 of the first byte choose the closure (edge tweak, wire, auto). With its top bit
 //! clear, one pair of rings goes through [`Blend`]; with it set, a [`ShapeBlend`] of three
 //! contour pairs — a matched pair of rings or of open polylines, a contour that grows, and one
-//! that shrinks — goes through the command line's path ([`ShapeBlend::from_pairs_with_open`]).
+//! that shrinks — goes through the command line's path ([`ShapeBlend::new`], open polylines with their own options).
 #![no_main]
 
 use kurbo::Point;
@@ -148,7 +148,13 @@ fn shape(options: &BlendOptions, open: bool, a: Vec<Point>, b: Vec<Point>, t: f6
         },
         ..options.clone()
     };
-    let Ok(blend) = ShapeBlend::from_pairs_with_open(&pairs, options, &open_options) else {
+    let Ok(blend) = ShapeBlend::new(&pairs, |k| {
+        if pairs[k].is_open() {
+            open_options.clone()
+        } else {
+            options.clone()
+        }
+    }) else {
         return;
     };
     if let Ok(frame) = blend.at(t) {

@@ -64,10 +64,11 @@ mod generated_ring;
 use generated_ring::generated_ring;
 use shapeblend::correspond::{
     angle_travel, correspond, correspond_by_index, correspond_contours, correspond_open,
-    pair_contours, signed_area, simplify, AngleUnit, BendMeasure, ContourMatch, ContourPair,
-    Corner, CorrespondError, CorrespondOptions, Correspondence, LengthUnit, Origin, PairBy,
-    StartSearch, WorkModel, WorkParams,
+    pair_contours, simplify, AngleUnit, BendMeasure, ContourMatch, Corner, CorrespondError,
+    CorrespondOptions, Correspondence, LengthUnit, Origin, PairBy, Pairing, StartSearch, Strategy,
+    WorkModel, WorkParams,
 };
+use shapeblend::ring::signed_area;
 
 /// Above this many cells (`m·n`) the exhaustive search is replaced by the fast one.
 const EXHAUSTIVE_CELLS: usize = 40_000;
@@ -242,6 +243,8 @@ fuzz_target!(|data: &[u8]| {
         },
         allow_reverse: h[1] & 2 == 0,
         model: WorkModel::Given,
+        // The properties below are those of the least-work programme.
+        strategy: Strategy::LeastWork,
     };
     let by = if h[1] & 128 != 0 {
         PairBy::Order
@@ -343,7 +346,10 @@ fuzz_target!(|data: &[u8]| {
                         assert!(c.work.is_finite() && c.work >= 0.0, "{c:?}");
                     }
                     Err(e) => {
-                        assert!(given.is_err(), "auto failed where the given model did not: {e}");
+                        assert!(
+                            given.is_err(),
+                            "auto failed where the given model did not: {e}"
+                        );
                         check_error(&e, &auto);
                     }
                 }
@@ -612,13 +618,13 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
     let mut stage = 0;
     for pair in &pairs {
         match *pair {
-            ContourPair::Matched { a: i, b: j } => {
+            Pairing::Matched { a: i, b: j } => {
                 assert!(stage == 0 && last_matched < Some(i), "{pairs:?}");
                 last_matched = Some(i);
                 seen_a[i] += 1;
                 seen_b[j] += 1;
             }
-            ContourPair::ShrinksTo { a: i, near, point } => {
+            Pairing::ShrinksTo { a: i, near, point } => {
                 assert!(stage <= 1, "{pairs:?}");
                 stage = 1;
                 seen_a[i] += 1;
@@ -626,7 +632,7 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
                 assert!(near.is_none_or(|k| k < b.len()));
                 assert!(finite(&[point]));
             }
-            ContourPair::GrowsFrom { b: j, near, point } => {
+            Pairing::GrowsFrom { b: j, near, point } => {
                 stage = 2;
                 seen_b[j] += 1;
                 assert!(near.is_some_and(|k| k < a.len()));
@@ -647,14 +653,14 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
                             b: j,
                             correspondence,
                         },
-                        ContourPair::Matched { a: pi, b: pj },
+                        Pairing::Matched { a: pi, b: pj },
                     ) => {
                         assert_eq!((*i, *j), (pi, pj));
                         check(&a[pi], &b[pj], &per_pair, correspondence);
                     }
                     (
                         ContourMatch::ShrinksTo { a: i, pair, .. },
-                        ContourPair::ShrinksTo { a: pi, point, .. },
+                        Pairing::ShrinksTo { a: pi, point, .. },
                     ) => {
                         assert_eq!(*i, pi);
                         assert_eq!(pair.ring, a[pi]);
@@ -665,7 +671,7 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
                     }
                     (
                         ContourMatch::GrowsFrom { b: j, pair, .. },
-                        ContourPair::GrowsFrom { b: pj, point, .. },
+                        Pairing::GrowsFrom { b: pj, point, .. },
                     ) => {
                         assert_eq!(*j, pj);
                         assert_eq!(pair.ring, b[pj]);
@@ -685,7 +691,7 @@ fn contours(data: &mut Bytes, coords: Coords, h: &[u8], by: PairBy, opts: &Corre
         }) => {
             assert!(pairs
                 .iter()
-                .any(|p| matches!(p, ContourPair::Matched { a: i, b: j } if (*i, *j) == (ea, eb))));
+                .any(|p| matches!(p, Pairing::Matched { a: i, b: j } if (*i, *j) == (ea, eb))));
             check_error(&source, &per_pair);
         }
         Err(e) => panic!("{e:?}"),

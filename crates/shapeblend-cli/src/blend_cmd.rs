@@ -228,8 +228,14 @@ pub fn shape_blend(
     distances: &[Vec<(usize, usize)>],
     context: &str,
 ) -> Result<ShapeBlend, Failure> {
-    let closed = |k| crate::matching::with_contour_distances(options, distances, k);
-    ShapeBlend::from_pairs_by_contour(pairs, closed, open).map_err(|e| from_lib(context, e))
+    ShapeBlend::new(pairs, |k| {
+        if pairs[k].is_open() {
+            open.clone()
+        } else {
+            crate::matching::with_contour_distances(options, distances, k)
+        }
+    })
+    .map_err(|e| from_lib(context, e))
 }
 
 /// The frames of `pairs` blended by `method` with the other settings of `options` (for rings,

@@ -199,7 +199,19 @@ fn measure_capped(
     context: &str,
     max_pair_tests: u64,
 ) -> Result<MethodReport, Failure> {
-    let blend = ShapeBlend::new_by_contour(a, b, |k| {
+    if a.len() != b.len() {
+        return Err(Failure::input(format!(
+            "{context}: the keys have {} and {} contours; pairing by order needs equal counts",
+            a.len(),
+            b.len()
+        )));
+    }
+    let pairs: Vec<ContourPair> = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| ContourPair::Matched(Outline::Closed(x.clone()), Outline::Closed(y.clone())))
+        .collect();
+    let blend = ShapeBlend::new(&pairs, |k| {
         crate::matching::with_contour_distances(options, distances, k)
     });
     let blend = blend.map_err(|e| from_lib(context, e))?;

@@ -91,14 +91,6 @@ pub enum Error {
         /// Count in the second key.
         b: usize,
     },
-    /// The two keys have different numbers of contours.
-    #[error("the keys have {a} and {b} contours; pairing by order needs equal counts")]
-    ContourCountMismatch {
-        /// Count in the first key.
-        a: usize,
-        /// Count in the second key.
-        b: usize,
-    },
     /// The keys wind in opposite directions (one clockwise, one counter-clockwise).
     #[error("contour {contour}: the keys have opposite orientation (signed areas {area_a:.6e} and {area_b:.6e}); reverse one of them")]
     OppositeOrientation {

@@ -80,54 +80,31 @@ pub struct ShapeFrame {
     pub contours: Vec<Frame>,
 }
 
+impl ContourPair {
+    /// Whether the pair's contours are open polylines (the options they take differ: a
+    /// polyline is placed by a vertex and an edge).
+    pub fn is_open(&self) -> bool {
+        matches!(
+            self,
+            ContourPair::Matched(Outline::Open(_), _)
+                | ContourPair::Grows {
+                    to: Outline::Open(_),
+                    ..
+                }
+                | ContourPair::Shrinks {
+                    from: Outline::Open(_),
+                    ..
+                }
+        )
+    }
+}
+
 impl ShapeBlend {
-    /// Pair closed contours by order and precompute each blend.
-    pub fn new(a: &[Ring], b: &[Ring], options: &BlendOptions) -> Result<ShapeBlend> {
-        ShapeBlend::new_by_contour(a, b, |_| options.clone())
-    }
-
-    /// As [`ShapeBlend::new`], with the options of contour pair `k` from `closed(k)` (as
-    /// [`ShapeBlend::from_pairs_by_contour`] for rings).
-    pub fn new_by_contour(
-        a: &[Ring],
-        b: &[Ring],
-        closed: impl Fn(usize) -> BlendOptions,
-    ) -> Result<ShapeBlend> {
-        if a.len() != b.len() {
-            return Err(Error::ContourCountMismatch {
-                a: a.len(),
-                b: b.len(),
-            });
-        }
-        let pairs: Vec<ContourPair> = a
-            .iter()
-            .zip(b)
-            .map(|(ra, rb)| {
-                ContourPair::Matched(Outline::Closed(ra.clone()), Outline::Closed(rb.clone()))
-            })
-            .collect();
-        let open = closed(0);
-        ShapeBlend::from_pairs_by_contour(&pairs, closed, &open)
-    }
-
-    /// Precompute the blend of contour pairs (contour `k` in messages is `pairs[k]`).
-    pub fn from_pairs(pairs: &[ContourPair], options: &BlendOptions) -> Result<ShapeBlend> {
-        ShapeBlend::from_pairs_with_open(pairs, options, options)
-    }
-
-    /// As [`ShapeBlend::from_pairs`], with other options (typically the anchor and angle line)
-    /// for open polylines.
-    pub fn from_pairs_with_open(
-        pairs: &[ContourPair],
-        options: &BlendOptions,
-        open: &BlendOptions,
-    ) -> Result<ShapeBlend> {
-        ShapeBlend::build(pairs, &|_| std::borrow::Cow::Borrowed(options), open)
-    }
-
-    /// As [`ShapeBlend::from_pairs_with_open`], with the options of each matched pair of rings
-    /// given by its index: `closed(k)` for `pairs[k]`. For settings that belong to one contour,
-    /// such as [`BlendOptions::distances`], which name vertices of that contour.
+    /// Precompute the blend of contour pairs, `pairs[k]` blended with `options(k)` (contour `k`
+    /// in messages). Options per pair serve settings that belong to one contour, such as
+    /// [`BlendOptions::distances`], which name its vertices, and those of open polylines
+    /// ([`ContourPair::is_open`]); `|_| options.clone()` blends every pair alike. Pairs that
+    /// grow or shrink are scaled linearly about their point and take no options.
     ///
     /// ```
     /// use kurbo::Point;
@@ -142,29 +119,15 @@ impl ShapeBlend {
     /// ];
     /// // Keep the diagonal 0–2 of the first contour only.
     /// let keep = BlendOptions { distances: vec![(0, 2)], ..BlendOptions::default() };
-    /// let plain = BlendOptions::default();
-    /// let blend = ShapeBlend::from_pairs_by_contour(
-    ///     &pairs,
-    ///     |k| if k == 0 { keep.clone() } else { plain.clone() },
-    ///     &plain,
-    /// )?;
+    /// let blend = ShapeBlend::new(&pairs, |k| if k == 0 { keep.clone() } else { BlendOptions::default() })?;
     /// let mid = blend.at(0.5)?;
     /// let d = (mid.contours[0].points[2] - mid.contours[0].points[0]).hypot();
     /// assert!((d - 3.0 * 2f64.sqrt()).abs() < 1e-6);
     /// # Ok::<(), shapeblend::Error>(())
     /// ```
-    pub fn from_pairs_by_contour(
+    pub fn new(
         pairs: &[ContourPair],
-        closed: impl Fn(usize) -> BlendOptions,
-        open: &BlendOptions,
-    ) -> Result<ShapeBlend> {
-        ShapeBlend::build(pairs, &|k| std::borrow::Cow::Owned(closed(k)), open)
-    }
-
-    fn build<'a>(
-        pairs: &[ContourPair],
-        closed: &dyn Fn(usize) -> std::borrow::Cow<'a, BlendOptions>,
-        open: &BlendOptions,
+        options: impl Fn(usize) -> BlendOptions,
     ) -> Result<ShapeBlend> {
         let parts = pairs
             .iter()
@@ -172,10 +135,10 @@ impl ShapeBlend {
             .map(|(k, pair)| {
                 Ok(match pair {
                     ContourPair::Matched(Outline::Closed(a), Outline::Closed(b)) => {
-                        Part::Closed(Box::new(Blend::for_contour(a, b, &closed(k), k)?))
+                        Part::Closed(Box::new(Blend::for_contour(a, b, &options(k), k)?))
                     }
                     ContourPair::Matched(Outline::Open(a), Outline::Open(b)) => {
-                        Part::Open(Box::new(OpenBlend::new(a, b, open, k)?))
+                        Part::Open(Box::new(OpenBlend::new(a, b, &options(k), k)?))
                     }
                     ContourPair::Matched(..) => {
                         return Err(Error::ClosedOpenMismatch { contour: k })

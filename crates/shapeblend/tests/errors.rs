@@ -5,7 +5,10 @@ mod common;
 
 use common::pts;
 use kurbo::Point;
-use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, Error, Key, Method, Ring, ShapeBlend};
+use shapeblend::{
+    Anchor, AngleLine, Blend, BlendOptions, ContourPair, Error, Key, Method, Outline, Ring,
+    ShapeBlend,
+};
 
 fn ring(v: &[(f64, f64)]) -> Ring {
     Ring::new(pts(v)).unwrap()
@@ -157,20 +160,12 @@ fn mismatched_counts() {
         Blend::new(&a, &b, &lin),
         Err(Error::VertexCountMismatch { .. })
     ));
-    // Shapes: contour counts, and the contour index of a mismatch inside.
-    let e = ShapeBlend::new(
-        std::slice::from_ref(&a),
-        &[a.clone(), b.clone()],
-        &BlendOptions::default(),
-    )
-    .unwrap_err();
-    assert_eq!(e, Error::ContourCountMismatch { a: 1, b: 2 });
-    let e = ShapeBlend::new(
-        &[a.clone(), a.clone()],
-        &[a.clone(), b],
-        &BlendOptions::default(),
-    )
-    .unwrap_err();
+    // Shapes: the contour index of a mismatch inside.
+    let pair = |x: &Ring, y: &Ring| {
+        ContourPair::Matched(Outline::Closed(x.clone()), Outline::Closed(y.clone()))
+    };
+    let e =
+        ShapeBlend::new(&[pair(&a, &a), pair(&a, &b)], |_| BlendOptions::default()).unwrap_err();
     assert!(
         matches!(e, Error::VertexCountMismatch { contour: 1, .. }),
         "{e:?}"

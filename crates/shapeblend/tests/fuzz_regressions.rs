@@ -79,7 +79,7 @@ fn fuzzing_test_case_03() {
         ..BlendOptions::default()
     };
     let pairs = [ContourPair::Matched(Outline::Open(a), Outline::Open(b))];
-    if let Ok(blend) = ShapeBlend::from_pairs(&pairs, &options) {
+    if let Ok(blend) = ShapeBlend::new(&pairs, |_| options.clone()) {
         for t in [2.121995791e-314, 0.0, 0.5, 1.0] {
             if let Ok(f) = blend.at(t) {
                 assert!(

@@ -58,7 +58,7 @@ fn open_polylines_come_back_and_interpolate_lengths() {
             return Err(TestCaseError::fail("walks are valid polylines"));
         };
         let pairs = [ContourPair::Matched(Outline::Open(pa), Outline::Open(pb))];
-        let blend = ShapeBlend::from_pairs(&pairs, &open_options())
+        let blend = ShapeBlend::new(&pairs, |_| open_options())
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let size = diameter(&a).max(diameter(&b)).max(1.0);
         for (s, key) in [(0.0, &a), (1.0, &b)] {
@@ -120,9 +120,14 @@ fn growing_and_shrinking_contours_are_finite_scaled_copies() {
                 to: centre,
             },
         ];
-        let blend =
-            ShapeBlend::from_pairs_with_open(&pairs, &BlendOptions::default(), &open_options())
-                .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let blend = ShapeBlend::new(&pairs, |k| {
+            if pairs[k].is_open() {
+                open_options()
+            } else {
+                BlendOptions::default()
+            }
+        })
+        .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let f = blend
             .at(t)
             .map_err(|e| TestCaseError::fail(e.to_string()))?;
@@ -194,7 +199,7 @@ fn validation_lets_no_non_finite_frame_through() {
         // Open: the same.
         if let (Ok(pa), Ok(pb)) = (Polyline::new(a), Polyline::new(b)) {
             let pairs = [ContourPair::Matched(Outline::Open(pa), Outline::Open(pb))];
-            if let Ok(blend) = ShapeBlend::from_pairs(&pairs, &open_options()) {
+            if let Ok(blend) = ShapeBlend::new(&pairs, |_| open_options()) {
                 if let Ok(f) = blend.at(t) {
                     prop_assert!(f.contours[0]
                         .points

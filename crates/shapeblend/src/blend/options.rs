@@ -36,9 +36,8 @@ pub struct BlendOptions {
     pub keep_area: bool,
     /// Pairs of vertices `(I, J)` whose distance in each in-between is
     /// `(1 − t)·|P_AI − P_AJ| + t·|P_BI − P_BJ|` (section 4; implies the wire). In a
-    /// [`ShapeBlend`](crate::ShapeBlend) built with one set of options the pairs apply to
-    /// every contour; [`ShapeBlend::from_pairs_by_contour`](crate::ShapeBlend::from_pairs_by_contour)
-    /// gives each contour pair options of its own.
+    /// [`ShapeBlend`](crate::ShapeBlend) the options are per contour pair
+    /// ([`ShapeBlend::new`](crate::ShapeBlend::new)), so the pairs name vertices of one contour.
     pub distances: Vec<(usize, usize)>,
     /// Most Newton steps of the wire per in-between.
     pub wire_max_iterations: usize,
