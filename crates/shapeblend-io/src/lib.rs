@@ -39,6 +39,7 @@
 pub mod apng_out;
 pub mod atomic;
 pub mod caption;
+pub mod chart;
 pub mod error;
 pub mod fill;
 pub mod fit;
