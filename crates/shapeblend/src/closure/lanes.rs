@@ -18,10 +18,7 @@
 //!    branch-free sine and cosine of [`crate::trig`] of `α_i` itself. Then
 //!    `L̄_i = L_Ai + t·(L_Bi − L_Ai)` (eq. 5), and per lane the sums
 //!    `E_j, F_j, G_j` (eq. 10–12, with the scaled weights of [`EdgeTweak`]) and
-//!    `Σ L̄_i·d_i` (half of eq. 13–14). Near a reference these sums are analytic in
-//!    `t − t_r`: a frame takes them from power series kept
-//!    with the reference ([`SumSeries`], a few hundred operations whatever `n`), and the
-//!    pass only turns the directions.
+//!    `Σ L̄_i·d_i` (half of eq. 13–14), all in the one pass that computes the directions.
 //! 2. **Multipliers and lane starts.** The lanes' sums add up to eq. 9, solved by eq. 15–16.
 //!    Eq. 17 is linear in the direction, so the closed edges of lane `j` sum to
 //!    `Σ L̄_i·d_i − ½·(λ₁E_j + λ₂F_j, λ₁F_j + λ₂G_j)` without another pass: lane `j` starts
@@ -36,8 +33,8 @@
 //!    unplaced, and [`crate::placement`] places them as after the plain walk.
 //!
 //! Nothing a frame computes is kept for the next: a frame is a function of `t` alone, bit
-//! for bit, whatever frames came before (the power series of a reference are built once,
-//! from the reference alone, by whichever frame first needs them).
+//! for bit, whatever frames came before: the blend keeps only what depends on the keys (the
+//! rows and the references' directions), and nothing is cached.
 //!
 //! **The weights are folded into the data.** With `u_i = √w_i` (the scaled weight of
 //! eq. 7), the kernel keeps every direction as `u_i·d_i` and every length as `L/u_i`. Then
@@ -231,9 +228,6 @@ struct Reference {
     at: f64,
     c: PageSlot,
     s: PageSlot,
-    /// Summed by the first frame that uses them: a function of the
-    /// reference alone, so it is the same whichever frame builds it.
-    series: std::sync::OnceLock<SumSeries>,
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
@@ -434,12 +428,7 @@ impl LaneTweak {
                         (*c, *s) = (u * cos, u * sin);
                     }
                 }
-                Reference {
-                    at,
-                    c,
-                    s,
-                    series: std::sync::OnceLock::new(),
-                }
+                Reference { at, c, s }
             })
             .collect();
         Some(plan)
@@ -471,8 +460,7 @@ impl LaneTweak {
 
     /// The edge-tweak in-between at `t`, written into `points` (which must hold exactly the
     /// vertex count; not reached otherwise), placed as `placing` says: the vertices are then
-    /// `P_i + translation`, or unplaced, starting at the origin. Near a reference the sums
-    /// of step 1 come from its [`SumSeries`], and the first pass only turns the directions.
+    /// `P_i + translation`, or unplaced, starting at the origin.
     pub(crate) fn frame(
         &self,
         t: f64,
@@ -481,33 +469,6 @@ impl LaneTweak {
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
     ) -> LaneOutcome {
         self.size_scratch(scratch);
-        if let Some(r) = self.reference_for(t) {
-            // Step 1's sums from the reference's series, and a pass that only turns the
-            // directions. When the lanes do not meet (`SumSeries`), or the series' system is
-            // singular, the pass sums them.
-            let dt = t - r.at;
-            let series = r.series.get_or_init(|| SumSeries::new(self, &r.c, &r.s));
-            let sums = series.sums(t, dt);
-            let rows = (&r.c[..], &r.s[..], &self.rot[..]);
-            let (c, s) = (&mut scratch.c, &mut scratch.s);
-            reference_directions(rows, dt, c, s);
-            if let Some(outcome) = self.finish(t, &sums, SumsFrom::Series, scratch, points, placing)
-            {
-                return outcome;
-            }
-        }
-        self.frame_by_pass(t, scratch, points, placing)
-    }
-
-    /// [`LaneTweak::frame`] with the sums of step 1 taken by the pass over the edges that
-    /// computes the directions (`scratch` sized for them).
-    fn frame_by_pass(
-        &self,
-        t: f64,
-        scratch: &mut LaneScratch,
-        points: &mut [Point],
-        placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-    ) -> LaneOutcome {
         // Step 1: from the nearest reference when it is near enough, else from α̃_A.
         let (c, s) = (&mut scratch.c, &mut scratch.s);
         let sums = match self.reference_for(t) {
@@ -523,30 +484,24 @@ impl LaneTweak {
         if sums.far {
             return LaneOutcome::OutOfRange;
         }
-        self.finish(t, &sums, SumsFrom::Pass, scratch, points, placing)
-            .unwrap_or(LaneOutcome::OutOfRange)
+        self.finish(t, &sums, scratch, points, placing)
     }
 
-    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`
-    /// (from `from`). `None` (only for [`SumsFrom::Series`]) when the series' system is
-    /// singular or the lanes do not meet within `10⁻¹²` of the frame's size: the frame must
-    /// then be computed in passes.
-    #[allow(clippy::too_many_arguments)]
+    /// Steps 2–4 after step 1 left the directions in `scratch` and their sums in `sums`.
     fn finish(
         &self,
         t: f64,
         sums: &DirectionSums,
-        from: SumsFrom,
         scratch: &mut LaneScratch,
         points: &mut [Point],
         placing: &Placing<impl Fn(&WalkSums) -> Option<Vec2>>,
-    ) -> Option<LaneOutcome> {
+    ) -> LaneOutcome {
         // The walk's moments are cubic in the frame's size in stored units, which is about 1
         // for frames between keys of like sizes, but not for keys of sizes far apart near the
         // smaller key's end (keys of 10⁻¹³⁰ and 10⁴⁷, t = 10⁻¹³⁰: the moments underflowed).
         let size = self.frame_size(t);
         if !(STORED_SIZE_RANGE.0..=STORED_SIZE_RANGE.1).contains(&size) {
-            return Some(LaneOutcome::OutOfRange);
+            return LaneOutcome::OutOfRange;
         }
         // Step 2: eq. 9–16 from the lanes' sums, added in lane order.
         let total = |a: &[f64; LANES]| a.iter().sum::<f64>();
@@ -554,10 +509,7 @@ impl LaneTweak {
         let Some(multipliers) =
             Multipliers::solve(total(&sums.e), total(&sums.f), total(&sums.g), gap)
         else {
-            return match from {
-                SumsFrom::Pass => Some(LaneOutcome::Singular),
-                SumsFrom::Series => None,
-            };
+            return LaneOutcome::Singular;
         };
         // Eq. 17 is S_i = w_i·(μ₁ cos α_i + μ₂ sin α_i) with μ = −λ/2.
         let (l1, l2) = multipliers.lambdas();
@@ -599,22 +551,6 @@ impl LaneTweak {
             place,
             out,
         );
-        if matches!(from, SumsFrom::Series) {
-            // The lanes must meet where the sums put their starts, and the last end at the
-            // first start (the origin): else the series were not accurate enough.
-            let tol = 1e-12 * size;
-            let meets = (0..LANES).all(|j| {
-                let (x, y) = if j + 1 < LANES {
-                    (sx[j + 1], sy[j + 1])
-                } else {
-                    (0.0, 0.0)
-                };
-                (lanes.end.0[j] - x).abs() <= tol && (lanes.end.1[j] - y).abs() <= tol
-            });
-            if !meets {
-                return None;
-            }
-        }
         let valid = self.n - full * m;
         points[full * m..].copy_from_slice(&scratch.tail[..valid]);
         let mut max_relative = 0.0_f64;
@@ -653,14 +589,14 @@ impl LaneTweak {
                 shift.is_some()
             }
         };
-        Some(LaneOutcome::Done(LaneReport {
+        LaneOutcome::Done(LaneReport {
             gap: gap * scale,
             max_relative,
             max_change: max_change * scale,
             non_positive,
             first_non_positive,
             placed,
-        }))
+        })
     }
 }
 
@@ -679,15 +615,6 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
 #[inline(always)]
 fn turn<const FMA: bool>(c: f64, s: f64, p: f64, q: f64) -> (f64, f64) {
     (madd::<FMA>(c, q, s * p), madd::<FMA>(c, p, -(s * q)))
-}
-
-/// Where the sums of step 1 that [`LaneTweak::finish`] takes come from.
-#[derive(Clone, Copy)]
-enum SumsFrom {
-    /// The pass over the edges that computed the directions.
-    Pass,
-    /// A reference's [`SumSeries`].
-    Series,
 }
 
 /// Per-lane sums of step 1.
@@ -778,37 +705,6 @@ step_one_variant!(
     /// [`directions_and_sums`] at `t`, where `(t, dt) = t`.
     reference_directions_and_sums, from: from::REFERENCE
 );
-lane_kernel! {
-    /// The directions of [`reference_directions_and_sums`] without its sums, for a frame that
-    /// takes them from the reference's [`SumSeries`]: `rows = (c_r, s_r, ρ + σ)`, every
-    /// direction turned by `dt·(ρ_i + σ)` into `c`, `s` (element by element: no lanes).
-    fn reference_directions(
-        rows: (&[f64], &[f64], &[f64]),
-        dt: f64,
-        c: &mut [f64],
-        s: &mut [f64],
-    ) = reference_directions_body::<FMA>;
-}
-
-/// The body of [`reference_directions`], with or without fused multiply-adds.
-#[inline(always)]
-fn reference_directions_body<const FMA: bool>(
-    (p, q, r): (&[f64], &[f64], &[f64]),
-    dt: f64,
-    c: &mut [f64],
-    s: &mut [f64],
-) {
-    for ((c, s), ((p, q), r)) in c.iter_mut().zip(s.iter_mut()).zip(p.iter().zip(q).zip(r)) {
-        // Eq. 3–4 with eq. 8, as `direction_pass_body` turns a reference.
-        let x = dt * r;
-        let (sin, cos) = if FMA {
-            trig::sin_cos_quarter_fused(x)
-        } else {
-            trig::sin_cos_quarter(x)
-        };
-        (*s, *c) = turn::<FMA>(*p, *q, cos, sin);
-    }
-}
 
 /// Where step 1 takes the directions from (the `FROM` of [`direction_pass_body`]).
 mod from {
@@ -925,10 +821,6 @@ macro_rules! walk_variant {
         }
     };
 }
-
-mod series;
-
-use series::SumSeries;
 
 walk_variant!(
     /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
@@ -1333,87 +1225,6 @@ mod tests {
                 assert!(!turned.far);
             }
         }
-    }
-
-    #[test]
-    fn series_sums_match_the_pass() {
-        // Every lane's sums of step 1 from the reference's series and from the pass agree
-        // to 10⁻¹⁴ of the sums' sizes (Σ u², Σ |L̄|), out to the references' reach.
-        let p = plan(1000);
-        let len = p.m * LANES;
-        let reach = std::f64::consts::FRAC_PI_4 / p.max_rate;
-        let mut worst_seen = 0.0_f64;
-        for r in &p.references {
-            for f in [-1.0, -0.999, -0.7, -0.3, -1e-9, 0.0, 0.2, 0.55, 0.9, 1.0] {
-                let dt = f * reach;
-                let t = r.at + dt;
-                let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-                let rows = (&r.c[..], &r.s[..], &p.rot[..]);
-                let pass =
-                    reference_directions_and_sums(rows, &p.la, &p.dl, (t, dt), &mut c, &mut s);
-                let series = SumSeries::new(&p, &r.c, &r.s).sums(t, dt);
-                // The sizes: Σ u² per lane for eq. 10–12, Σ |L̄/u|·u for eq. 13–14.
-                let (mut weight, mut length) = ([0.0; LANES], [0.0; LANES]);
-                for (i, u) in p.u.iter().enumerate() {
-                    weight[i % LANES] += u * u;
-                    length[i % LANES] += (p.la[i] + t * p.dl[i]).abs() * u;
-                }
-                for (x, y, size) in [
-                    (pass.e, series.e, weight),
-                    (pass.f, series.f, weight),
-                    (pass.g, series.g, weight),
-                    (pass.gx, series.gx, length),
-                    (pass.gy, series.gy, length),
-                ] {
-                    for j in 0..LANES {
-                        worst_seen = worst_seen.max((x[j] - y[j]).abs() / size[j]);
-                    }
-                }
-                // The pass that only turns the directions turns them as step 1 does.
-                let (mut c2, mut s2) = (vec![0.0; len], vec![0.0; len]);
-                reference_directions(rows, dt, &mut c2, &mut s2);
-                assert_eq!((&c, &s), (&c2, &s2));
-            }
-        }
-        assert!(worst_seen <= 1e-14, "{worst_seen:e}");
-    }
-
-    #[test]
-    fn frames_whose_lanes_do_not_meet_take_the_pass() {
-        // A series off by 10⁻⁶ in one lane's Σ L̄·d: the lanes of its walk do not meet, so
-        // the frame is the one whose sums the pass took, to the last bit.
-        let mut p = plan(200);
-        let (t, none) = (0.4, Placing::FromSums(|_: &WalkSums| None));
-        let r = p.reference_for(t).map(|r| r.at).unwrap();
-        let k = p.references.iter().position(|x| x.at == r).unwrap();
-        let mut wrong = SumSeries::new(&p, &p.references[k].c, &p.references[k].s);
-        wrong.la[0][0][3] += 1e-6;
-        let sums = wrong.sums(t, t - r);
-        p.references[k].series = std::sync::OnceLock::from(wrong);
-        let mut scratch = LaneScratch::default();
-        let mut out = vec![Point::ZERO; p.n];
-        p.size_scratch(&mut scratch);
-        let rows = (&p.references[k].c[..], &p.references[k].s[..], &p.rot[..]);
-        reference_directions(rows, t - r, &mut scratch.c, &mut scratch.s);
-        let series = SumsFrom::Series;
-        assert!(p
-            .finish(t, &sums, series, &mut scratch, &mut out, &none)
-            .is_none());
-        // An exact series meets: this is what the test perturbs.
-        let exact = plan(200);
-        let sums = SumSeries::new(&exact, &exact.references[k].c, &exact.references[k].s);
-        let sums = sums.sums(t, t - r);
-        let done = exact.finish(t, &sums, series, &mut scratch, &mut out, &none);
-        assert!(matches!(done, Some(LaneOutcome::Done(_))));
-        let mut by_pass = vec![Point::ZERO; p.n];
-        let mut scratch2 = LaneScratch::default();
-        p.size_scratch(&mut scratch2);
-        p.frame_by_pass(t, &mut scratch2, &mut by_pass, &none);
-        assert!(matches!(
-            p.frame(t, &mut scratch, &mut out, &none),
-            LaneOutcome::Done(_)
-        ));
-        assert_eq!(out, by_pass);
     }
 
     #[test]
