@@ -82,16 +82,16 @@ pub(crate) struct LaneTweak {
     /// The power of two the stored lengths are divided by.
     scale: f64,
     /// `α̃_Ai`, row by row.
-    da: PageSlot,
+    da: Vec<f64>,
     /// `ρ_i + σ = α̃_Bi − α̃_Ai + σ`.
-    rot: PageSlot,
+    rot: Vec<f64>,
     /// `L_Ai / (scale·u_i)`.
-    la: PageSlot,
+    la: Vec<f64>,
     /// `(L_Bi − L_Ai) / (scale·u_i)`.
-    dl: PageSlot,
+    dl: Vec<f64>,
     /// `u_i = L_ABi / max L_AB`, the square roots of the scaled weights of eq. 7 (see
     /// [`LaneTweak::new`]; pads: 0).
-    u: PageSlot,
+    u: Vec<f64>,
     /// The directions at `K` reference times `(2j + 1)/(2K)`, times `u_i`, for step 1
     /// without range reduction (see [`MAX_REFERENCES`]).
     references: Vec<Reference>,
@@ -100,100 +100,6 @@ pub(crate) struct LaneTweak {
     /// The keys' perimeters `Σ L_A`, `Σ L_B`, stored units.
     perimeter_a: f64,
     perimeter_b: f64,
-}
-
-/// The per-edge arrays of the kernel, each of which starts at its own offset within a 4 KiB
-/// page (see [`PageSlot`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-enum Slot {
-    #[default]
-    Da,
-    Rot,
-    La,
-    Dl,
-    U,
-    C,
-    S,
-    RefC,
-    RefS,
-}
-
-impl Slot {
-    /// The page offset of the slot, bytes: `SLOT_SPACING` apart for the arrays that one pass
-    /// streams together.
-    fn offset(self) -> usize {
-        self as usize * SLOT_SPACING
-    }
-}
-
-/// Bytes between the page offsets of consecutive [`Slot`]s: 6 rows of a lane array, and
-/// nine slots fit in a page.
-const SLOT_SPACING: usize = 384;
-
-/// `f64`s per page.
-const PAGE_F64: usize = 4096 / std::mem::size_of::<f64>();
-
-/// A zero-initialised array of `f64` whose first element sits at the page offset of its
-/// [`Slot`] ([`Slot::offset`]).
-///
-/// The passes stream up to nine of these arrays at once, a row of each per step, loading
-/// some while storing others. A load whose address matches that of a store still in flight
-/// in its low 12 bits waits for it (4K aliasing), so arrays that started at nearly the same
-/// page offset slowed a frame by up to 10 % — depending on where the allocator happened to
-/// put them. Offsets at least 6 rows apart rule that out whatever the allocator does.
-#[derive(Debug, Default)]
-pub(crate) struct PageSlot {
-    buf: Vec<f64>,
-    start: usize,
-    len: usize,
-    slot: Slot,
-}
-
-impl Clone for PageSlot {
-    /// The same numbers, at the same page offset in the new buffer.
-    fn clone(&self) -> PageSlot {
-        let mut a = PageSlot::zeros(self.len, self.slot);
-        a.copy_from_slice(self);
-        a
-    }
-}
-
-impl PageSlot {
-    /// `len` zeros at the offset of `slot`.
-    fn zeros(len: usize, slot: Slot) -> PageSlot {
-        let mut a = PageSlot::default();
-        a.resize(len, slot);
-        a
-    }
-
-    /// Resize to `len` at the offset of `slot`: zeros, unless the length and the slot stay
-    /// the same (then the contents are kept).
-    fn resize(&mut self, len: usize, slot: Slot) {
-        if self.len == len && self.slot == slot && !self.buf.is_empty() {
-            return;
-        }
-        self.buf.clear();
-        self.buf.resize(len + PAGE_F64, 0.0);
-        let addr = self.buf.as_ptr() as usize;
-        let target = slot.offset();
-        self.start = (target + 4096 - addr % 4096) % 4096 / std::mem::size_of::<f64>();
-        self.len = len;
-        self.slot = slot;
-    }
-}
-
-impl std::ops::Deref for PageSlot {
-    type Target = [f64];
-
-    fn deref(&self) -> &[f64] {
-        &self.buf[self.start..self.start + self.len]
-    }
-}
-
-impl std::ops::DerefMut for PageSlot {
-    fn deref_mut(&mut self) -> &mut [f64] {
-        &mut self.buf[self.start..self.start + self.len]
-    }
 }
 
 /// The sizes `|1 − t|·Σ L_A + |t|·Σ L_B` of a frame, in stored units, that the lane kernel
@@ -226,16 +132,16 @@ const REFERENCE_MAX_EDGES: usize = 24_576;
 #[derive(Clone, Debug)]
 struct Reference {
     at: f64,
-    c: PageSlot,
-    s: PageSlot,
+    c: Vec<f64>,
+    s: Vec<f64>,
 }
 
 /// Working buffers of [`LaneTweak::frame`]: directions, row by row, and the vertices of
 /// lanes with pads.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct LaneScratch {
-    c: PageSlot,
-    s: PageSlot,
+    c: Vec<f64>,
+    s: Vec<f64>,
     /// The vertices of the lanes that hold pads (the last ones), `m` per lane.
     tail: Vec<Point>,
 }
@@ -359,11 +265,11 @@ impl LaneTweak {
             n,
             m,
             scale,
-            da: PageSlot::zeros(m * LANES, Slot::Da),
-            rot: PageSlot::zeros(m * LANES, Slot::Rot),
-            la: PageSlot::zeros(m * LANES, Slot::La),
-            dl: PageSlot::zeros(m * LANES, Slot::Dl),
-            u: PageSlot::zeros(m * LANES, Slot::U),
+            da: vec![0.0; m * LANES],
+            rot: vec![0.0; m * LANES],
+            la: vec![0.0; m * LANES],
+            dl: vec![0.0; m * LANES],
+            u: vec![0.0; m * LANES],
             references: Vec::new(),
             max_rate: 0.0,
             perimeter_a: la.iter().map(|l| l.abs() * inv).sum(),
@@ -410,8 +316,8 @@ impl LaneTweak {
             .map(|j| {
                 let at = (2 * j + 1) as f64 / (2 * k) as f64;
                 let (mut c, mut s) = (
-                    PageSlot::zeros(m * LANES, Slot::RefC),
-                    PageSlot::zeros(m * LANES, Slot::RefS),
+                    vec![0.0; m * LANES],
+                    vec![0.0; m * LANES],
                 );
                 // Eq. 3–4 with eq. 8 at t_r, times u_i (pads: 0), by step 1 of a frame, or
                 // by the library when some angle is beyond its range.
@@ -443,8 +349,8 @@ impl LaneTweak {
     /// `scratch` with room for this plan's directions.
     fn size_scratch(&self, scratch: &mut LaneScratch) {
         let len = self.m * LANES;
-        scratch.c.resize(len, Slot::C);
-        scratch.s.resize(len, Slot::S);
+        scratch.c.resize(len, 0.0);
+        scratch.s.resize(len, 0.0);
     }
 
     /// The reference to start a frame at `t` from: the nearest, when it is near enough that
@@ -1122,54 +1028,6 @@ mod tests {
         assert!(sums(h, per(h), &rect(h)).is_none());
         assert!(sums(h, 3.0 * per(h), &rect(h)).is_none());
         assert!(sums(f64::NAN, 1.0, &rect(1.0)).is_none());
-    }
-
-    #[test]
-    fn page_slots_start_at_their_offsets() {
-        let slots = [
-            Slot::Da,
-            Slot::Rot,
-            Slot::La,
-            Slot::Dl,
-            Slot::U,
-            Slot::C,
-            Slot::S,
-            Slot::RefC,
-            Slot::RefS,
-        ];
-        // Distinct offsets within a page for the arrays of each pass: step 1 from α̃_A, from
-        // a reference; the walks.
-        use Slot::*;
-        for pass in [
-            &[Da, Rot, La, Dl, U, C, S][..],
-            &[RefC, RefS, Rot, La, Dl, U, C, S],
-        ] {
-            let mut offsets: Vec<usize> = pass.iter().map(|s| s.offset()).collect();
-            offsets.sort();
-            assert!(offsets.windows(2).all(|w| w[1] - w[0] >= SLOT_SPACING));
-            assert!(offsets[offsets.len() - 1] + SLOT_SPACING <= 4096);
-        }
-        for &slot in &slots {
-            let k = slot.offset() / SLOT_SPACING;
-            for len in [0, 1, 7, 1000, 80_000] {
-                let mut a = PageSlot::zeros(len, slot);
-                assert_eq!(a.len(), len);
-                assert!(a.iter().all(|&x| x == 0.0));
-                if len > 0 {
-                    assert_eq!(a.as_ptr() as usize % 4096, k * SLOT_SPACING);
-                    a[len - 1] = 3.0;
-                    // The same length again keeps the contents and the place.
-                    let at = a.as_ptr();
-                    a.resize(len, slot);
-                    assert_eq!((a[len - 1], a.as_ptr()), (3.0, at));
-                    let b = a.clone();
-                    assert_eq!((&*b, b.as_ptr() as usize % 4096), (&*a, k * SLOT_SPACING));
-                    a.resize(len + 1, slot);
-                    assert_eq!(a.len(), len + 1);
-                    assert_eq!(a.as_ptr() as usize % 4096, k * SLOT_SPACING);
-                }
-            }
-        }
     }
 
     #[test]
