@@ -28,9 +28,10 @@
 //! * `articulated` (feature `articulated`, off by default): limbs of rigid segments whose true
 //!   in-betweens are known, and the benchmark built from them, for tests, benchmarks and demos.
 //!
-//! **Speed and reproducibility.** An edge-tweak frame runs eight edges at a time in a kernel
-//! compiled for AVX-512, AVX2 + FMA and the target's baseline, picked at run time (figures:
-//! `BENCHMARKS.md`). A frame is a function of the blend and `t` alone: the same `t` gives the
+//! **Speed and reproducibility.** With the feature `simd` (on by default) an edge-tweak frame
+//! runs eight edges at a time in a kernel compiled for AVX-512, AVX2 + FMA and the target's
+//! baseline, picked at run time; without it, and for the frames the kernel does not take, the
+//! reference path computes the frame, and the tests check that the two agree. A frame is a function of the blend and `t` alone: the same `t` gives the
 //! same frame, bit for bit, whatever was computed before, alone or in a [`Blend::sequence`],
 //! on one thread or several (tested). Between processors with and without FMA frames differ
 //! in the last bits (well below 10⁻¹² of the shape's size).

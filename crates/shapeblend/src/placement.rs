@@ -56,6 +56,7 @@ use std::f64::consts::{PI, TAU};
 use kurbo::{Affine, Point, Vec2};
 
 use crate::blend::BlendOptions;
+#[cfg(feature = "simd")]
 use crate::closure::lanes::WalkSums;
 use crate::error::{Error, Key, Result};
 use crate::intrinsic::{nearest_branch, wrap_angle};
@@ -472,6 +473,7 @@ impl Placement {
     }
 
     /// The rate of [`Placement::frame_spin`]: `frame_spin(t) = t · spin_rate()`.
+    #[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
     pub(crate) fn spin_rate(&self) -> f64 {
         match self.line {
             LinePlan::Mean => self.spin,
@@ -482,6 +484,7 @@ impl Placement {
     /// The translation that places an in-between walked from the origin before it is walked:
     /// known when the angle line turns no vertex (`mean`) and the anchor is `P_0`, the
     /// paper's choice, which the walk starts at; `None` otherwise.
+    #[cfg(feature = "simd")]
     pub(crate) fn translation_before_walk(&self, t: f64) -> Option<Vec2> {
         matches!(
             (self.line, self.anchor),
@@ -495,6 +498,7 @@ impl Placement {
     /// frame spin); `None` for other lines, which need [`Placement::place`]. The anchor rules
     /// are those of `place`: the area centroid falls back to the vertex mean for a flat
     /// polygon.
+    #[cfg(feature = "simd")]
     pub(crate) fn translation_from_sums(&self, t: f64, sums: &WalkSums) -> Option<Vec2> {
         if !matches!(self.line, LinePlan::Mean) {
             return None;

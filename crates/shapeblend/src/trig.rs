@@ -29,7 +29,9 @@ const PIO2_3: f64 = 2.022_266_248_711_166_455_8e-21;
 const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
 /// `π/2` rounded to double, and the rest `π/2 − PIO2_HI` rounded (the two-part split of
 /// [`sin_cos_fused`]).
+#[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
 const PIO2_HI: f64 = std::f64::consts::FRAC_PI_2;
+#[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
 const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
 const ROUNDER: f64 = 6_755_399_441_055_744.0; // 1.5·2⁵²
 
@@ -104,6 +106,7 @@ pub(crate) fn sin_cos_quarter(r: f64) -> (f64, f64) {
 /// polynomial in `z = r²` (fdlibm's extra-precision step for `1 − z/2` is dropped, at a
 /// cost of at most one ulp). The tests check it against the library like the others.
 #[inline(always)]
+#[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
 pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
     let shifted = x.mul_add(FRAC_2_PI, ROUNDER);
     let k = shifted - ROUNDER;
@@ -116,6 +119,7 @@ pub(crate) fn sin_cos_fused(x: f64) -> (f64, f64) {
 /// [`sin_cos_quarter`] with fused multiply-adds and the plain Horner cosine of
 /// [`sin_cos_fused`] (for targets with FMA only, as that is).
 #[inline(always)]
+#[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
 pub(crate) fn sin_cos_quarter_fused(r: f64) -> (f64, f64) {
     let z = r * r;
     let ps = z.mul_add(

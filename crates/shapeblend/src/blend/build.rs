@@ -164,6 +164,7 @@ impl Blend {
             da,
             db,
             tweak,
+            #[cfg(feature = "simd")]
             lanes: None,
             wire,
             closure: options.closure,
@@ -178,6 +179,7 @@ impl Blend {
             mean_rotation,
             shape_turn,
         };
+        #[cfg(feature = "simd")]
         if let (Some(placement), Method::Intrinsic) = (&blend.placement, blend.method) {
             // The lane kernel interpolates eq. 3–5 only; with shape turns the plain path
             // computes every frame.

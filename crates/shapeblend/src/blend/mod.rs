@@ -26,6 +26,7 @@ use kurbo::{Point, Vec2};
 
 use crate::branches;
 use crate::closure::auto::{self, AutoChoice};
+#[cfg(feature = "simd")]
 use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneTweak, Placing, WalkSums};
 use crate::closure::{
     Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
@@ -74,6 +75,7 @@ pub struct Blend {
     db: Vec<f64>,
     tweak: EdgeTweak,
     /// The edge tweak's data dealt into SIMD lanes, when frames are edge-tweak frames.
+    #[cfg(feature = "simd")]
     lanes: Option<LaneTweak>,
     wire: Option<Wire>,
     closure: Closure,
@@ -260,6 +262,7 @@ impl Blend {
         }
         match (&self.placement, self.method) {
             (Some(placement), Method::Intrinsic) => {
+                #[cfg(feature = "simd")]
                 if let Some(lanes) = &self.lanes {
                     if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out) {
                         return r;
@@ -278,10 +281,11 @@ impl Blend {
         }
     }
 
-    /// An edge-tweak frame by the lane kernel ([`crate::closure::lanes`]); `None` when the
+    /// An edge-tweak frame by the lane kernel (`closure/lanes.rs`); `None` when the
     /// kernel does not take the frame ([`LaneOutcome::OutOfRange`]: a direction beyond the
     /// range of its sine and cosine, or a frame beyond the range of its stored units), and
     /// the plain path then computes it.
+    #[cfg(feature = "simd")]
     fn lane_frame(
         &self,
         lanes: &LaneTweak,
@@ -295,6 +299,7 @@ impl Blend {
     }
 
     /// The diagnostics of a lane-kernel frame, placing it first when the kernel could not.
+    #[cfg(feature = "simd")]
     fn lane_diagnostics(
         &self,
         outcome: LaneOutcome,
@@ -671,6 +676,7 @@ impl Blend {
 
 /// How the lane kernel places a frame at `t`: by the translation known before the walk when
 /// there is one (the anchor `P_0`), else by the one read off the walk's sums.
+#[cfg(feature = "simd")]
 fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Option<Vec2> + '_> {
     match placement.translation_before_walk(t) {
         Some(shift) => Placing::Known(shift),
@@ -724,6 +730,7 @@ pub struct Scratch {
     wire_dirs: Vec<Vec2>,
     wire: WireScratch,
     stats: Option<WalkStats>,
+    #[cfg(feature = "simd")]
     lanes: LaneScratch,
     /// The plain path's vertices for [`Blend::at_into_slice`].
     frame: Vec<Point>,

@@ -22,6 +22,7 @@ fn arm_blend(options: &BlendOptions, joints: usize) -> Blend {
     Blend::new(&a, &b, options).unwrap()
 }
 
+#[cfg(feature = "simd")]
 /// The three-joint arm blended by the edge tweak (the lane kernel), placed by the area
 /// centroid (whose target the lane kernel predicts) and the mean rotation.
 fn edge_tweak_arm() -> Blend {
@@ -36,6 +37,7 @@ fn edge_tweak_arm() -> Blend {
     arm_blend(&options, 3)
 }
 
+#[cfg(feature = "simd")]
 /// The lane kernel and placement of an edge-tweak blend.
 fn lane_parts(blend: &Blend) -> (&LaneTweak, &Placement) {
     (
@@ -359,6 +361,7 @@ fn fused_edge_tweak_reports_what_the_closure_reports() {
     }
 }
 
+#[cfg(feature = "simd")]
 /// A star-shaped ring of `n` vertices: radius `1 + a·sin(2θ + φ) + 0.1·sin 5θ` (an
 /// elongated shape, so its principal axis is defined), scaled by `size`.
 fn star(n: usize, a: f64, phi: f64, size: f64) -> Ring {
@@ -374,6 +377,7 @@ fn star(n: usize, a: f64, phi: f64, size: f64) -> Ring {
     .unwrap()
 }
 
+#[cfg(feature = "simd")]
 #[test]
 fn lane_kernel_matches_the_plain_path() {
     // Every lane layout (n < 8 with empty lanes, n = 8m exactly, one pad, seven pads),
@@ -451,6 +455,7 @@ fn lane_kernel_matches_the_plain_path() {
     assert!(compared > 1500, "{compared}");
 }
 
+#[cfg(feature = "simd")]
 /// Two 61-pointed stars blended by the edge tweak, whose far extrapolations (t = 2 … 5,
 /// −2, −4) fold edges.
 fn folding_stars() -> Blend {
@@ -464,6 +469,7 @@ fn folding_stars() -> Blend {
     Blend::new(&a, &b, &options).unwrap()
 }
 
+#[cfg(feature = "simd")]
 #[test]
 fn auto_placement_agrees_between_the_lane_kernel_and_the_plain_path() {
     // Automatic placement on an arm (a rigid base cap: a directed line and the arc
@@ -515,6 +521,7 @@ fn auto_placement_agrees_between_the_lane_kernel_and_the_plain_path() {
     }
 }
 
+#[cfg(feature = "simd")]
 #[test]
 fn lane_frames_are_a_function_of_t_alone() {
     // A frame is the same, bit for bit, whether the blend is fresh or has made 240 frames
@@ -543,6 +550,7 @@ fn lane_frames_are_a_function_of_t_alone() {
     assert!(worst <= 1e-13, "{worst:e}");
 }
 
+#[cfg(feature = "simd")]
 #[test]
 fn lane_kernel_counts_folded_edges_like_the_plain_path() {
     // Far extrapolation folds edges: the count and the first folded edge agree.
@@ -564,6 +572,7 @@ fn lane_kernel_counts_folded_edges_like_the_plain_path() {
     assert!(folded > 0, "no folded edge: the test does not test");
 }
 
+#[cfg(feature = "simd")]
 #[test]
 fn directions_beyond_the_fast_range_take_the_plain_path() {
     // |α| > 10⁶ at t = 10⁶ (the mean rotation spins the frame's directions by 2π·t): the

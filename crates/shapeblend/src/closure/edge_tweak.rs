@@ -97,6 +97,7 @@ impl Multipliers {
     }
 
     /// `(λ₁, λ₂)` of eq. 15–16.
+    #[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
     pub(crate) fn lambdas(&self) -> (f64, f64) {
         (self.l1, self.l2)
     }
@@ -217,6 +218,7 @@ impl EdgeTweak {
 
     /// The weights divided by their largest (see `inv_max_weight`): the `w_i` of
     /// [`EdgeTweak::tweak`] as it uses them.
+    #[cfg_attr(not(feature = "simd"), allow(dead_code))] // used by the lane kernel only
     pub(crate) fn scaled_weights(&self) -> impl Iterator<Item = f64> + '_ {
         let k = self.inv_max_weight;
         self.weights.iter().map(move |w| w * k)

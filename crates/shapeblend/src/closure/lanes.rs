@@ -315,10 +315,7 @@ impl LaneTweak {
         plan.references = (0..k)
             .map(|j| {
                 let at = (2 * j + 1) as f64 / (2 * k) as f64;
-                let (mut c, mut s) = (
-                    vec![0.0; m * LANES],
-                    vec![0.0; m * LANES],
-                );
+                let (mut c, mut s) = (vec![0.0; m * LANES], vec![0.0; m * LANES]);
                 // Eq. 3–4 with eq. 8 at t_r, times u_i (pads: 0), by step 1 of a frame, or
                 // by the library when some angle is beyond its range.
                 let rows = (&plan.da[..], &plan.rot[..], &plan.u[..]);

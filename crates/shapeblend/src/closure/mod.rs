@@ -16,6 +16,7 @@
 pub mod auto;
 mod dense;
 mod edge_tweak;
+#[cfg(feature = "simd")]
 pub(crate) mod lanes;
 mod newton;
 mod wire;
