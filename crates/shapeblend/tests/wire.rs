@@ -501,7 +501,7 @@ fn the_two_segment_arm_keeps_the_edge_tweak() {
         blend.auto_choice().map(|c| c.0),
         Some(AutoChoice::KeepEdgeTweak)
     );
-    assert_eq!(blend.effective_closure(), Closure::EdgeTweak);
+    assert_eq!(blend.effective_closure(), Some(Closure::EdgeTweak));
     let f = blend.at(0.5).expect("closes");
     assert_eq!(f.diagnostics.closure, Some(Closure::EdgeTweak));
     assert_eq!(f.diagnostics.iterations, 0);
@@ -512,7 +512,7 @@ fn over_stretch_is_detected_and_the_wire_bends() {
     let c = case("stretch6-d");
     let (a, b) = rings(&c);
     let blend = Blend::new(&a, &b, &BlendOptions::default()).expect("compatible");
-    assert_eq!(blend.effective_closure(), Closure::Wire);
+    assert_eq!(blend.effective_closure(), Some(Closure::Wire));
     let f = blend.at(0.5).expect("converges");
     let d = f.diagnostics;
     assert_eq!(d.closure, Some(Closure::Wire));

@@ -121,14 +121,6 @@ impl Blend {
         let area = options
             .keep_area
             .then(|| (fa.signed_area(), fb.signed_area()));
-        let wants_wire =
-            options.closure != Closure::EdgeTweak || area.is_some() || !distances.is_empty();
-        let wire = if wants_wire && options.method == Method::Intrinsic {
-            let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
-            Wire::new(&la, &lb, &rotation, options.bend_weight)
-        } else {
-            None
-        };
         let auto = (options.closure == Closure::Auto
             && options.method == Method::Intrinsic
             && area.is_none()
@@ -154,45 +146,61 @@ impl Blend {
             )?),
             Method::Linear => None,
         };
+        // The plan: constraints imply the wire, auto resolves to its choice.
+        let constrained = area.is_some() || !distances.is_empty();
+        let wants_wire = match (options.closure, auto) {
+            _ if constrained => true,
+            (Closure::Auto, Some((AutoChoice::UseWire, _))) | (Closure::Wire, _) => true,
+            _ => false,
+        };
+        let plan = match options.method {
+            Method::Linear => Plan::Linear,
+            Method::Intrinsic if wants_wire => {
+                let rotation: Vec<f64> = da.iter().zip(&db).map(|(a, b)| b - a).collect();
+                let wire =
+                    Wire::new(&la, &lb, &rotation, options.bend_weight).ok_or_else(|| {
+                        Error::InvalidOption(format!(
+                            "contour {contour}: the wire closure cannot be prepared"
+                        ))
+                    })?;
+                Plan::Wire(Box::new(WirePlan {
+                    wire,
+                    settings: WireSettings {
+                        max_iterations: options.wire_max_iterations,
+                    },
+                    area,
+                    distances,
+                    falls_back: matches!(auto, Some((AutoChoice::UseWire, _))),
+                }))
+            }
+            Method::Intrinsic => Plan::Tweak {
+                // The lane kernel interpolates eq. 3–5 only; with shape turns the reference
+                // path computes every frame.
+                #[cfg(feature = "simd")]
+                lanes: match (&placement, &shape_turn) {
+                    (Some(placement), None) => {
+                        LaneTweak::new(&la, &lb, (&da, &db), &tweak, placement.spin_rate())
+                    }
+                    _ => None,
+                },
+            },
+        };
         let mut blend = Blend {
             contour,
             a: a.clone(),
             b: b.clone(),
-            method: options.method,
+            plan,
             la,
             lb,
             da,
             db,
             tweak,
-            #[cfg(feature = "simd")]
-            lanes: None,
-            wire,
-            closure: options.closure,
             auto,
-            settings: WireSettings {
-                max_iterations: options.wire_max_iterations,
-            },
-            area,
-            distances,
             placement,
             branch_moves,
             mean_rotation,
             shape_turn,
         };
-        #[cfg(feature = "simd")]
-        if let (Some(placement), Method::Intrinsic) = (&blend.placement, blend.method) {
-            // The lane kernel interpolates eq. 3–5 only; with shape turns the plain path
-            // computes every frame.
-            if blend.effective_closure() == Closure::EdgeTweak && blend.shape_turn.is_none() {
-                blend.lanes = LaneTweak::new(
-                    &blend.la,
-                    &blend.lb,
-                    (&blend.da, &blend.db),
-                    &blend.tweak,
-                    placement.spin_rate(),
-                );
-            }
-        }
         // A principal-axis line follows the axis of the unplaced in-between through the
         // blend (see `Placement::set_axis_track`): sample it once here.
         if let Some(placement) = &blend.placement {

@@ -29,8 +29,8 @@ use crate::closure::auto::{self, AutoChoice};
 #[cfg(feature = "simd")]
 use crate::closure::lanes::{LaneOutcome, LaneScratch, LaneTweak, Placing, WalkSums};
 use crate::closure::{
-    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireScratch, WireSettings,
-    AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
+    Closure, Constraint, EdgeTweak, TweakReport, Wire, WireFailure, WireReport, WireScratch,
+    WireSettings, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT, MAX_ITERATIONS,
 };
 use crate::error::{Error, Result};
 use crate::intrinsic::IntrinsicForm;
@@ -41,12 +41,14 @@ use crate::rotation_field::{corrected, shape_turns, DEFAULT_ROTATION_WINDOW};
 mod build;
 mod frame;
 mod options;
+mod plan;
 mod sequence;
 #[cfg(test)]
 mod tests;
 
 pub use frame::{Frame, FrameDiagnostics};
 pub use options::{BlendOptions, Method, AXIS_TOLERANCE};
+use plan::{Plan, WirePlan};
 pub use sequence::{frame_times, Sequence};
 
 /// The precomputed blend of two compatible rings.
@@ -68,21 +70,13 @@ pub struct Blend {
     contour: usize,
     a: Ring,
     b: Ring,
-    method: Method,
+    plan: Plan,
     la: Vec<f64>,
     lb: Vec<f64>,
     da: Vec<f64>,
     db: Vec<f64>,
     tweak: EdgeTweak,
-    /// The edge tweak's data dealt into SIMD lanes, when frames are edge-tweak frames.
-    #[cfg(feature = "simd")]
-    lanes: Option<LaneTweak>,
-    wire: Option<Wire>,
-    closure: Closure,
     auto: Option<(AutoChoice, f64)>,
-    settings: WireSettings,
-    area: Option<(f64, f64)>,
-    distances: Vec<(usize, usize, f64, f64)>,
     placement: Option<Placement>,
     branch_moves: usize,
     mean_rotation: f64,
@@ -105,16 +99,9 @@ impl Blend {
     }
 
     /// The closure every frame of this blend uses first: constraints imply the wire, auto
-    /// resolves to its choice.
-    pub fn effective_closure(&self) -> Closure {
-        if self.area.is_some() || !self.distances.is_empty() {
-            return Closure::Wire;
-        }
-        match (self.closure, self.auto) {
-            (Closure::Auto, Some((AutoChoice::UseWire, _))) => Closure::Wire,
-            (Closure::Auto, _) => Closure::EdgeTweak,
-            (c, _) => c,
-        }
+    /// resolves to its choice; `None` for linear blends.
+    pub fn effective_closure(&self) -> Option<Closure> {
+        self.plan.closure()
     }
 
     /// Number of vertices.
@@ -260,10 +247,10 @@ impl Blend {
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
-        match (&self.placement, self.method) {
-            (Some(placement), Method::Intrinsic) => {
+        match (&self.placement, &self.plan) {
+            (Some(placement), Plan::Tweak { .. } | Plan::Wire(_)) => {
                 #[cfg(feature = "simd")]
-                if let Some(lanes) = &self.lanes {
+                if let Plan::Tweak { lanes: Some(lanes) } = &self.plan {
                     if let Some(r) = self.lane_frame(lanes, t, placement, scratch, out) {
                         return r;
                     }
@@ -317,17 +304,13 @@ impl Blend {
             }
             LaneOutcome::Done(report) => report,
         };
-        let mut diag = FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            closure: Some(Closure::EdgeTweak),
-            iterations: 0,
-            max_relative_tweak: report.max_relative,
-            max_length_change: report.max_change,
-            max_angle_change: 0.0,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            ..FrameDiagnostics::default()
+        let tweak = TweakReport {
+            gap: report.gap,
+            max_relative: report.max_relative,
+            non_positive: report.non_positive,
+            first_non_positive: report.first_non_positive,
         };
+        let mut diag = FrameDiagnostics::edge_tweak(&tweak, report.max_change);
         if !report.placed {
             match placement.place(t, points, None) {
                 Ok(rotation) => diag.rotation = rotation,
@@ -436,9 +419,9 @@ impl Blend {
                 .lbar
                 .extend(self.la.iter().zip(&self.lb).map(|(a, b)| a + t * (b - a)));
         }
-        if self.effective_closure() == Closure::EdgeTweak {
+        let Plan::Wire(plan) = &self.plan else {
             return self.tweak_and_walk(t, scratch, points);
-        }
+        };
         let Scratch {
             lbar,
             dirs,
@@ -450,29 +433,12 @@ impl Blend {
         } = scratch;
         // Step 2: close (section 2.2, or eq. 6–17 when auto's wire fails).
         lengths.resize(n, 0.0);
-        let mut diag = FrameDiagnostics::default();
-        let extra = self.constraints_at(t);
-        let mut wired = false;
-        let effective = self.effective_closure();
-        // Only auto's own choice of the wire may fall back to the edge tweak; an explicit
-        // request, and the constraints, report the wire's failure.
-        let auto_wire = matches!(self.auto, Some((AutoChoice::UseWire, _)));
-        if effective == Closure::Wire && !auto_wire {
-            self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)?;
-            wired = true;
-        } else {
-            if effective == Closure::Wire {
-                // Auto chose the wire; keep the edge tweak only if the wire fails.
-                match self.close_by_wire(t, lbar, dirs, &extra, lengths, wire_dirs, wire, &mut diag)
-                {
-                    Ok(()) => wired = true,
-                    Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) => {
-                        diag.wire_failed = true;
-                    }
-                    Err(e) => return Err(e),
-                }
-            }
-            if !wired {
+        let extra = plan.constraints_at(t);
+        let solved = self.close_by_wire(t, plan, lbar, dirs, &extra, lengths, wire_dirs, wire);
+        let (diag, wired) = match solved {
+            Ok(report) => (FrameDiagnostics::wire(&report), true),
+            // Only auto's own choice of the wire may fall back to the edge tweak.
+            Err(Error::WireNotConverged { .. } | Error::WireSingular { .. }) if plan.falls_back => {
                 let report =
                     self.tweak
                         .close(lbar, dirs, lengths)
@@ -480,20 +446,19 @@ impl Blend {
                             contour: self.contour,
                             t,
                         })?;
-                diag.closure = Some(Closure::EdgeTweak);
-                diag.iterations = 0;
-                diag.closure_gap = report.gap.hypot();
-                diag.max_relative_tweak = report.max_relative;
-                diag.max_length_change = lengths
+                let change = lengths
                     .iter()
                     .zip(lbar.iter())
                     .map(|(l, b)| (l - b).abs())
                     .fold(0.0, f64::max);
-                diag.max_angle_change = 0.0;
-                diag.non_positive_edges = report.non_positive;
-                diag.first_non_positive_edge = report.first_non_positive;
+                let diag = FrameDiagnostics {
+                    wire_failed: true,
+                    ..FrameDiagnostics::edge_tweak(&report, change)
+                };
+                (diag, false)
             }
-        }
+            Err(e) => return Err(e),
+        };
         let walk = if wired { &wire_dirs[..n] } else { &dirs[..n] };
         // Step 3: eq. 18, recording the vertex sum and bounding box for the placement as
         // the fused edge-tweak walk does.
@@ -573,61 +538,28 @@ impl Blend {
             }
         }
         scratch.stats = Some(WalkStats { sum, lo, hi });
-        Ok(FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            closure: Some(Closure::EdgeTweak),
-            iterations: 0,
-            max_relative_tweak: report.max_relative,
-            max_length_change: max_change,
-            max_angle_change: 0.0,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            ..FrameDiagnostics::default()
-        })
+        Ok(FrameDiagnostics::edge_tweak(&report, max_change))
     }
 
-    /// The extra constraints at `t`: area and distances interpolated between the keys.
-    fn constraints_at(&self, t: f64) -> Vec<Constraint> {
-        let lerp = |a: f64, b: f64| a + t * (b - a);
-        self.area
-            .iter()
-            .map(|&(a, b)| Constraint::Area { target: lerp(a, b) })
-            .chain(
-                self.distances
-                    .iter()
-                    .map(|&(i, j, a, b)| Constraint::Distance {
-                        i,
-                        j,
-                        target: lerp(a, b),
-                    }),
-            )
-            .collect()
-    }
-
-    /// Close by the wire, writing the closed polygon's lengths into `lengths` and its
-    /// directions into `out` (both resized to the vertex count).
+    /// Close by the wire of `plan`, writing the closed polygon's lengths into `lengths` and
+    /// its directions into `out` (both resized to the vertex count).
     #[allow(clippy::too_many_arguments)]
     fn close_by_wire(
         &self,
         t: f64,
+        plan: &WirePlan,
         lbar: &[f64],
         dirs: &[Vec2],
         extra: &[Constraint],
         lengths: &mut [f64],
         out: &mut Vec<Vec2>,
         scratch: &mut WireScratch,
-        diag: &mut FrameDiagnostics,
-    ) -> Result<()> {
+    ) -> Result<WireReport> {
         let contour = self.contour;
-        let wire = self.wire.as_ref().ok_or_else(|| {
-            Error::InvalidOption(format!(
-                "contour {contour}: the wire closure was not prepared"
-            ))
-        })?;
         // Every entry is overwritten by a successful solve.
         out.resize(dirs.len(), Vec2::ZERO);
-        let report = wire
-            .close_with(lbar, dirs, extra, &self.settings, lengths, out, scratch)
+        plan.wire
+            .close_with(lbar, dirs, extra, &plan.settings, lengths, out, scratch)
             .map_err(|f| match f {
                 WireFailure::NotConverged {
                     iterations,
@@ -647,19 +579,7 @@ impl Blend {
                 WireFailure::Mismatch => Error::InvalidOption(format!(
                     "contour {contour}: the wire's inputs have mismatched lengths"
                 )),
-            })?;
-        *diag = FrameDiagnostics {
-            closure_gap: report.gap.hypot(),
-            closure: Some(Closure::Wire),
-            iterations: report.iterations,
-            max_relative_tweak: report.max_relative,
-            max_length_change: report.max_length_change,
-            max_angle_change: report.max_angle_change,
-            non_positive_edges: report.non_positive,
-            first_non_positive_edge: report.first_non_positive,
-            ..FrameDiagnostics::default()
-        };
-        Ok(())
+            })
     }
 
     /// `count` evenly spaced in-betweens, `t = k/(count − 1)`, with reused buffers (see

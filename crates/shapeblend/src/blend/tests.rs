@@ -40,10 +40,7 @@ fn edge_tweak_arm() -> Blend {
 #[cfg(feature = "simd")]
 /// The lane kernel and placement of an edge-tweak blend.
 fn lane_parts(blend: &Blend) -> (&LaneTweak, &Placement) {
-    (
-        blend.lanes.as_ref().unwrap(),
-        blend.placement.as_ref().unwrap(),
-    )
+    (blend.lanes().unwrap(), blend.placement.as_ref().unwrap())
 }
 
 fn diameter(points: &[Point]) -> f64 {
@@ -259,7 +256,10 @@ fn wire_frames_with_reused_buffers_match_a_plain_reference() {
                 arm_blend(options, joints)
             };
             let other = arm_blend(options, joints + 2);
-            let wire = blend.wire.as_ref().unwrap();
+            let Plan::Wire(plan) = &blend.plan else {
+                panic!("case {c}: a wire blend");
+            };
+            let wire = &plan.wire;
             let placement = blend.placement.as_ref().unwrap();
             for t in [0.0, 0.15, 0.37, 0.5, 0.8, 1.0, 1.2] {
                 let Ok(d) = blend.at_with(t, &mut scratch, &mut points) else {
@@ -274,16 +274,9 @@ fn wire_frames_with_reused_buffers_match_a_plain_reference() {
                     .collect();
                 let n = lbar.len();
                 let (mut lengths, mut out) = (vec![0.0; n], vec![Vec2::ZERO; n]);
-                let extra = blend.constraints_at(t);
+                let extra = plan.constraints_at(t);
                 let r = wire
-                    .close(
-                        &lbar,
-                        &dirs,
-                        &extra,
-                        &blend.settings,
-                        &mut lengths,
-                        &mut out,
-                    )
+                    .close(&lbar, &dirs, &extra, &plan.settings, &mut lengths, &mut out)
                     .unwrap();
                 let mut q = vec![Point::ZERO];
                 for i in 0..n - 1 {
@@ -409,7 +402,7 @@ fn lane_kernel_matches_the_plain_path() {
                     ..BlendOptions::default()
                 };
                 let blend = Blend::new(&a, &b, &options).unwrap();
-                assert!(blend.lanes.is_some());
+                assert!(blend.lanes().is_some());
                 let placement = blend.placement.as_ref().unwrap();
                 for t in [-0.6, 0.0, 0.3, 0.5, 1.0, 1.8] {
                     let mut scratch = Scratch::default();
@@ -493,7 +486,7 @@ fn auto_placement_agrees_between_the_lane_kernel_and_the_plain_path() {
             ..BlendOptions::default()
         };
         let blend = arm_blend(&options, 3);
-        assert!(blend.lanes.is_some() && blend.rigid_part().is_some());
+        assert!(blend.lanes().is_some() && blend.rigid_part().is_some());
         let placement = blend.placement.as_ref().unwrap();
         let count = 41;
         let sequence: Vec<Frame> = blend.sequence(count).map(|f| f.unwrap()).collect();
@@ -588,7 +581,7 @@ fn directions_beyond_the_fast_range_take_the_plain_path() {
         ..BlendOptions::default()
     };
     let blend = Blend::new(&a, &b, &options).unwrap();
-    let lanes = blend.lanes.as_ref().unwrap();
+    let lanes = blend.lanes().unwrap();
     let placement = blend.placement.as_ref().unwrap();
     let t = 1e6;
     let mut scratch = Scratch::default();
