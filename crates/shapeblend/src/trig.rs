@@ -1,9 +1,8 @@
 //! Sine and cosine for the directions of a frame, without a library call per edge.
 //!
 //! Every intrinsic in-between needs `(cos α_i, sin α_i)` for each of its `n` edges (eq. 18),
-//! and the library `sin_cos` (two calls into libm, with branches for every range) was the
-//! largest cost of a frame under callgrind (≈ 45 % of its instructions at 10⁴ vertices). This
-//! is the classical fdlibm method written without branches or calls, so that the compiler can
+//! and the library `sin_cos` (two calls into libm, with branches for every range) is the
+//! largest cost of a frame that calls it per edge. This is the classical fdlibm method written without branches or calls, so that the compiler can
 //! run it over many edges at once:
 //!
 //! 1. reduce `x = k·π/2 + r`, `|r| ≤ π/4`, with `k` rounded by adding and subtracting

@@ -19,26 +19,21 @@
 //!
 //! # Why the excess and not `|S_i| / L̄_i`
 //!
-//! Both were measured on random articulated limbs (`examples/auto_tune.rs`: 60 000 draws,
-//! of which 11 508 are valid limbs with some relative tweak above 0.05) and on the benchmark
-//! of `articulated::benchmark_cases` (feature `articulated`). A length that the truth changes a lot — the
-//! inner side of a sharply bending joint — gets a large relative tweak, and there the edge
-//! tweak is right: for a limb with one joint it reproduces the true in-between to rounding
-//! error, with `|S_i| / L̄_i` up to 0.66. Switching on `|S_i| / L̄_i > 0.5` sent 55 limbs to the
-//! wire, 36 of them got worse, up to 6·10⁷ times. A side of a rigid-segment limb moves
+//! A length that the truth changes a lot — the inner side of a sharply bending joint — gets
+//! a large relative tweak, and there the edge tweak is right: for a limb with one joint it
+//! reproduces the true in-between to rounding error. A side of a rigid-segment limb moves
 //! monotonically between its key lengths as the joint angle does, so a closed length
-//! *outside* the keys' range is the sign that the edge tweak is forcing the closure.
-//! Switching at an excess above 0.1 sent 4 limbs to the wire, and the wire was better on all
-//! of them (by 6–55 %); at 0.05 it sent 13 and lost on 2 (by up to 2 %). With the shipped
-//! values auto is worse than the edge tweak on none of the 11 508 limbs.
+//! *outside* the keys' range is the sign that the edge tweak is forcing the closure. The
+//! threshold and the bending weight were chosen on random articulated limbs
+//! (`examples/auto_tune.rs`) and the articulated benchmark; the figures are in
+//! `BENCHMARKS.md` (*Closure: the automatic choice*).
 
 /// Largest excess `excess_i` (see the module documentation) that auto accepts.
 pub const AUTO_THRESHOLD: f64 = 0.1;
 
 /// Default `bend_weight` of the wire (see [`Wire`](super::Wire)): with it a turn and a
-/// stretch are charged by the displacement they cause. Where auto switches (excess > 0.1) on
-/// the random limbs above, weights 0.5 to 3 never lost to the edge tweak and 0.3 did; on the
-/// benchmark's over-stretch cases 1 cut the error by 53–73 %, 0.5 by 46–82 %, 2 by 16–55 %.
+/// stretch are charged by the displacement they cause (how it was chosen: `BENCHMARKS.md`,
+/// *Closure: the automatic choice*).
 pub const DEFAULT_BEND_WEIGHT: f64 = 1.0;
 
 /// Blend parameters at which auto probes the edge tweak.

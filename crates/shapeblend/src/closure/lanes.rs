@@ -121,11 +121,9 @@ const MAX_REFERENCES: usize = 4;
 ///
 /// Turning a reference reads 8 bytes an edge more than reducing the angles (a cosine and a
 /// sine instead of an angle), and saves a quarter of the arithmetic. While a frame's arrays
-/// stay in the L2 cache (2 MB a core on the machine of `BENCHMARKS.md`) the arithmetic is
-/// what costs; beyond, the bytes are: `shapeblend bench` measured an edge-tweak frame
-/// 2–20 % faster with references up to 25 000 edges (1.77 against 2.05–2.15 ns/vertex at
-/// 20 000) and 5–15 % slower from 30 000 (4.28 against 3.72–3.81 at 50 000). Larger rings
-/// reduce the angles, and keep no references (which also saves their memory).
+/// stay in the L2 cache the arithmetic is what costs; beyond, the bytes are (the crossing
+/// point, measured with `shapeblend bench`: `BENCHMARKS.md`, *Speed: notes by date*). Larger
+/// rings reduce the angles, and keep no references (which also saves their memory).
 const REFERENCE_MAX_EDGES: usize = 24_576;
 
 /// Every direction at one reference time, row by row, and the sums of step 1 near it.

@@ -94,9 +94,9 @@
 //! * Bending is measured on the linear blend of edge vectors after turning B onto A, as in the
 //!   notes; the intrinsic blend of the project interpolates angles instead, so a fold the model
 //!   penalises may not occur in the intrinsic blend and vice versa.
-//! * **Articulated shapes** (limbs whose parts turn by different amounts) are matched badly by
-//!   the defaults: on the limb benchmark 50.7% of the vertices find their true partner, and the
-//!   least work found is below the true correspondence's, so no search can help. Measuring
+//! * **Articulated shapes** (limbs whose parts turn by different amounts) are matched badly by the
+//!   notes' bending model: on the limb benchmark the least work found is below the true
+//!   correspondence's, so no search can help (`correspond/LIMBS.md` has the figures). Measuring
 //!   bending as the intrinsic blend does ([`BendMeasure::TurningAngle`]) in
 //!   [`AngleUnit::Radians`] recovers most limbs (the CLI's demo arm exactly), plus one pin for
 //!   limbs that are symmetric end to end; it is not the default because the fast search then
