@@ -1,5 +1,8 @@
 //! Quality measures of in-betweens: what the paper argues by, as numbers.
 //!
+//! *Why one long file:* each measure is short, but the crossing counts need their grid and
+//! exact predicates (a third of the code), and two fifths of the file are the tests.
+//!
 //! The paper's claims about intrinsic blending are qualitative — a rotating arm does not wither
 //! (figure 1), angles change more nearly monotonically than under linear paths (figure 6,
 //! section 4), and the outline does not fold. This module turns each claim into a measure that

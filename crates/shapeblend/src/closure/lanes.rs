@@ -1,6 +1,10 @@
 //! The edge-tweak frame in eight lanes: eq. 3–5, 9–18 and the placement in two or three
 //! passes that the compiler runs eight edges at a time.
 //!
+//! *Why one long file:* the passes below share the layout of the rows (lanes, pads, stored
+//! units) and are written against each other; a fifth of the file is the tests that compare
+//! them with the reference path.
+//!
 //! A frame of the edge tweak is a few sums and a walk. The sums of eq. 10–14 can be split
 //! any way; the walk `P_{i+1} = P_i + L_i·d_i` (eq. 18) is a prefix sum, one long chain of
 //! dependent additions. Both split the same way: deal the `n` edges into [`LANES`] lanes of

@@ -1,5 +1,8 @@
 //! The wire's Newton–Lagrange solver in direction variables (see [`super::Wire`]).
 //!
+//! *Why one long file:* one solver (its system, step and convergence test read the same
+//! variables); an eighth of the file is its tests.
+//!
 //! Variables: the length changes `s_i` and the *direction* changes `φ_i` of the edges, with
 //! `φ_0 = 0` fixing the free rotation; the turn changes are the cyclic differences
 //! `δ_i = φ_i − φ_{i−1}` (`δ_0 = −φ_{n−1}`), so `Σ δ_i = 0` holds identically and needs no

@@ -1,5 +1,11 @@
 //! The wire model (section 2.2): close the polygon by changing lengths *and* turning angles.
 //!
+//! *Why one long file:* the model's derivation (below) is the spec the code is checked
+//! against, and the solver's pieces — the structured step, the line search, the rescue paths —
+//! share one iteration's state (`State`, `Rows`, `Moments`); split apart they would pass it
+//! all around. The dense Newton step lives in `dense.rs`, the direction-variable solver in
+//! `newton.rs`; the last hundred lines are its tests.
+//!
 //! The paper treats the unclosed interpolated polygon "as a piece of wire which can possibly
 //! stretch, but which can only bend at polygon vertices", with stiffness inversely
 //! proportional to how much each edge length and each vertex angle changes between the keys,

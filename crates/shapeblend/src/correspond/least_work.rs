@@ -1,5 +1,8 @@
 //! The least-work dynamic programme over a region of the correspondence grid.
 //!
+//! *Why one long file:* the programme's recurrence, its banded and full grids and the path
+//! read-back share the cell layout; a third of the file is its tests.
+//!
 //! Rows are the vertices of key A (relative to a first row `row0`, so row `r` is vertex
 //! `(row0 + r) mod m`), columns are the vertices of key B *unrolled*: column `c` is vertex
 //! `c mod n`, so a closed ring's path from `(0, s)` to `(m, s + n)` is an ordinary monotone
