@@ -10,7 +10,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use shapeblend_io::font_in::{read_glyph, GlyphSelector};
+use shapeblend_io::{read_glyph, GlyphSelector};
 use shapeblend_io::ReadOptions;
 
 static INTER: &[u8] = include_bytes!("../../crates/shapeblend-io/tests/data/Inter.var.ttf");

@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use shapeblend_io::{svg_in::read_svg, ReadOptions};
+use shapeblend_io::{read_svg, ReadOptions};
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")

@@ -502,7 +502,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
                 "--compare draws pictures; give -o with .svg, .gif or .png",
             ));
         }
-        let json = shapeblend_io::json_io::frames_to_json(&data);
+        let json = shapeblend_io::frames_to_json(&data);
         return write_stdout(json.as_bytes());
     }
     let opts = output_options(&cmd.io, Some((&pairs, cmd.io.show_keys)))?;

@@ -187,18 +187,18 @@ fn write_key(
     });
     let text = serde_json::to_string_pretty(&json)
         .map_err(|e| Failure::input(format!("{name}.json: {e}")))?;
-    let bounds = shapeblend_io::geom::bounds(contours.iter()).unwrap_or(kurbo::Rect::ZERO);
+    let bounds = shapeblend_io::bounds(contours.iter()).unwrap_or(kurbo::Rect::ZERO);
     let margin = 0.1 * bounds.width().max(bounds.height());
     let view = bounds.inflate(margin, margin);
-    let scene = shapeblend_io::scene::Scene {
+    let scene = shapeblend_io::Scene {
         view,
-        items: vec![shapeblend_io::scene::Item::Shapes {
+        items: vec![shapeblend_io::Item::Shapes {
             offset: kurbo::Vec2::ZERO,
             contours,
             alpha: 1.0,
         }],
     };
-    let svg = shapeblend_io::svg_out::scene_to_svg(&scene, styling, None, None);
+    let svg = shapeblend_io::scene_to_svg(&scene, styling, None, None);
     for (file, bytes) in [("json", text.into_bytes()), ("svg", svg.into_bytes())] {
         let path = dir.join(format!("{name}.{file}"));
         shapeblend_io::write_atomic(&path, &bytes).map_err(fail)?;
@@ -213,7 +213,7 @@ const RUN: &[u8] = include_bytes!("../assets/mdi/run.svg");
 /// The real icon pair: MDI `walk` into `run`, matched by least work.
 fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
     let read = |bytes: &[u8], name: &str| -> Result<crate::keys::Key, Failure> {
-        let d = shapeblend_io::svg_in::read_svg(bytes, name, None, &Default::default())
+        let d = shapeblend_io::read_svg(bytes, name, None, &Default::default())
             .map_err(|e| Failure::input(e.to_string()))?;
         crate::keys::key_from_drawing(name, d)
     };

@@ -37,7 +37,7 @@ pub struct Key {
 /// with `resolve`, shapes with a contour that crosses itself are first replaced by the simple
 /// contours their fill rule fills ([`resolve_crossings`]).
 pub fn read_key(spec: &str, read: &ReadOptions, resolve: bool) -> Result<Key, Failure> {
-    let (file, _) = shapeblend_io::output::split_selector(spec);
+    let (file, _) = shapeblend_io::split_selector(spec);
     match std::fs::metadata(file) {
         Err(e) => {
             let why = match e.kind() {
@@ -72,7 +72,7 @@ pub fn read_key(spec: &str, read: &ReadOptions, resolve: bool) -> Result<Key, Fa
 
 /// `--resolve-crossings`: every shape of `drawing` with a closed contour that crosses itself
 /// (the check of [`crate::crossing`]) is replaced by the simple contours its fill rule fills
-/// ([`shapeblend_io::fill::resolve_shapes`]); the note says which contours and what they
+/// ([`shapeblend_io::resolve_shapes`]); the note says which contours and what they
 /// became. Shapes without a crossing are left exactly as read.
 pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<String>) {
     let mut crossing: Vec<usize> = Vec::new();
@@ -92,7 +92,7 @@ pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<Strin
     if shapes.is_empty() {
         return (drawing, None);
     }
-    let (resolved, report) = shapeblend_io::fill::resolve_shapes(&drawing, &shapes);
+    let (resolved, report) = shapeblend_io::resolve_shapes(&drawing, &shapes);
     if report.is_empty() {
         return (drawing, None);
     }

@@ -51,8 +51,8 @@ use crate::keys;
 use crate::options::BlendArgs;
 use crate::output;
 use shapeblend::{ContourPair, Outline, Ring};
-use shapeblend_io::chart::{charts_svg, Chart, Legend, Mark, MarkKind, Series};
 use shapeblend_io::ReadOptions;
+use shapeblend_io::{charts_svg, Chart, Legend, Mark, MarkKind, Series};
 
 /// Output formats of the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]

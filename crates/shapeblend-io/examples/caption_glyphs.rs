@@ -5,8 +5,8 @@
 //!
 //! `cargo run -p shapeblend-io --example caption_glyphs -- path/to/Inter.var.ttf > crates/shapeblend-io/src/caption_glyphs.txt`
 
-use shapeblend_io::font_in::{read_glyph, GlyphSelector};
 use shapeblend_io::ReadOptions;
+use shapeblend_io::{read_glyph, GlyphSelector};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()

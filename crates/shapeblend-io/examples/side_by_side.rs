@@ -5,7 +5,7 @@
 //! `cargo run -p shapeblend-io --example side_by_side -- out.png a.png b.gif c.svg …` (prints,
 //! for each picture of the first's size, how many pixels differ from the first).
 
-use shapeblend_io::scene::{Item, Scene};
+use shapeblend_io::{Item, Scene};
 
 /// Width, height and RGBA pixels of the last frame of `path`.
 fn last_frame(path: &str, height: u32) -> Result<(u32, u32, Vec<u8>), Box<dyn std::error::Error>> {
@@ -30,14 +30,14 @@ fn last_frame(path: &str, height: u32) -> Result<(u32, u32, Vec<u8>), Box<dyn st
                 alpha: 1.0,
             }],
         };
-        let pm = shapeblend_io::raster::render_scene(
+        let pm = shapeblend_io::render_scene(
             &scene,
             &d.styling,
             height,
             Some(shapeblend_io::Color::WHITE),
         )
         .ok_or("cannot render")?;
-        return Ok((pm.width(), pm.height(), shapeblend_io::raster::rgba(&pm)));
+        return Ok((pm.width(), pm.height(), shapeblend_io::rgba(&pm)));
     }
     let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path)?));
     let mut reader = dec.read_info()?;

@@ -74,7 +74,7 @@ pub fn caption_width(text: &str, size: f64) -> f64 {
 ///
 /// ```
 /// use kurbo::Point;
-/// let o = shapeblend_io::caption::caption_outline("o", Point::new(10.0, 20.0), 12.0);
+/// let o = shapeblend_io::caption_outline("o", Point::new(10.0, 20.0), 12.0);
 /// assert_eq!(o.len(), 2); // the bowl and its counter
 /// assert!(o.iter().flat_map(|c| &c.points).all(|p| p.y <= 20.5 && p.y > 20.0 - 12.0));
 /// ```

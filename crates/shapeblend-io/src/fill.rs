@@ -24,7 +24,7 @@ use crate::model::{Contour, Drawing, FillRule, Styling};
 ///
 /// ```
 /// use kurbo::Point;
-/// use shapeblend_io::{fill::filled_region, Contour, FillRule};
+/// use shapeblend_io::{filled_region, Contour, FillRule};
 /// // A bow tie: one contour crossing itself at (1, 1), two triangles filled.
 /// let tie = Contour::closed([(0., 0.), (2., 2.), (2., 0.), (0., 2.)].map(Point::from).to_vec());
 /// let simple = filled_region(&[tie], FillRule::NonZero);

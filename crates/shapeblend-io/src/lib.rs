@@ -11,14 +11,14 @@
 //! # Coordinates and orientation
 //!
 //! All coordinates are in the input's *user units, y down* (as in SVG; font glyphs are flipped on
-//! reading so they are y down too, see [`font_in`]). Outputs that write SVG keep these coordinates
+//! reading so they are y down too, see [`read_glyph`]). Outputs that write SVG keep these coordinates
 //! as they are, so a round trip is exact up to the printed precision; raster outputs map them
-//! into the image with [`fit`] (y down in the picture too, so nothing is upside down).
+//! into the image with [`Fit`] (y down in the picture too, so nothing is upside down).
 //!
 //! The orientation of a closed contour is the sign of its signed area computed with the usual
 //! math formula `A = ½ Σ (xᵢ yᵢ₊₁ − xᵢ₊₁ yᵢ)` on the raw coordinates. Readers normalise every
 //! closed contour so that **outer boundaries have positive area and holes negative area**
-//! (see [`geom::orient_for_fill`]); on screen (y down) a positive contour therefore runs
+//! (by the sign of the area, and for holes by their nesting); on screen (y down) a positive contour therefore runs
 //! clockwise. Open polylines keep the direction they were drawn in.
 //!
 //! # Reading
@@ -36,28 +36,46 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
-pub mod apng_out;
-pub mod atomic;
-pub mod caption;
-pub mod chart;
-pub mod error;
-pub mod fill;
-pub mod fit;
-pub mod font_in;
-pub mod geom;
-pub mod gif_out;
-pub mod json_io;
-pub mod model;
-pub mod output;
-pub mod raster;
-pub mod scene;
-pub mod svg_in;
-pub mod svg_out;
+mod apng_out;
+mod atomic;
+mod caption;
+mod chart;
+mod error;
+mod fill;
+mod fit;
+mod font_in;
+mod geom;
+mod gif_out;
+mod json_io;
+mod model;
+mod output;
+mod raster;
+mod scene;
+mod svg_in;
+mod svg_out;
 
+pub use apng_out::encode_apng;
 pub use atomic::write_atomic;
+pub use caption::{caption_outline, caption_width};
+pub use chart::{charts_svg, Chart, Legend, Mark, MarkKind, Series, COLOURS};
 pub use error::IoError;
+pub use fill::{filled_region, resolve_shapes};
+pub use fit::{Fit, DEFAULT_MARGIN};
+pub use font_in::{parse_glyph_selector, read_glyph, read_glyph_file, GlyphSelector};
+pub use geom::bounds;
+pub use gif_out::encode_gif;
+pub use json_io::{frames_from_json, frames_to_json, read_json, read_json_file};
 pub use model::{
     Color, Contour, Drawing, FillRule, FrameData, NoArea, Overlays, Paint, Shape, Style, Styling,
 };
-pub use output::{read_input, write_output, OutputKind, OutputOptions, ReadOptions};
-pub use scene::{Panel, SheetLayout};
+pub use output::{
+    read_input, split_selector, write_output, OutputKind, OutputOptions, ReadOptions,
+    MAX_PATTERN_WIDTH,
+};
+pub use raster::{encode_png, render_scene, rgba, to_pixels};
+pub use scene::{animation_frame, cell_view, Item, Panel, Scene, SheetLayout};
+pub use svg_in::{
+    read_svg, read_svg_file, DEFAULT_RELATIVE_TOLERANCE, MAX_ARC_PIECES, MAX_FLATTENED_POINTS,
+    MAX_PIECES_PER_ARC,
+};
+pub use svg_out::{animated_svg, precision_for, scene_to_svg};

@@ -268,8 +268,7 @@ pub struct Drawing {
 
 /// A filled contour with no area, left out by the SVG and font readers: fewer than 3 distinct
 /// points, or every point within the reader's merge distance of one line (the zero-width
-/// slivers drawing tools leave behind, which a browser draws as nothing; see
-/// [`crate::geom::has_no_area`]).
+/// slivers drawing tools leave behind, which a browser draws as nothing).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NoArea {
     /// Where it was: `path "id" subpath 2` (SVG; an element without an id is named by its

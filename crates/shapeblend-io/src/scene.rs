@@ -58,7 +58,7 @@ pub enum Item<'a> {
         /// Colour.
         color: Color,
     },
-    /// A caption: `<text>` in SVG, glyph outlines in raster output ([`crate::caption`]).
+    /// A caption: `<text>` in SVG, glyph outlines in raster output ([`caption_outline`](crate::caption_outline)).
     Label {
         /// Baseline start.
         at: Point,

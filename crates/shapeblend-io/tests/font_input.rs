@@ -3,7 +3,7 @@
 //! The font is `tests/data/Inter.var.ttf` (SIL OFL 1.1, `tests/data/Inter-COPYRIGHT.txt`).
 
 mod common;
-use shapeblend_io::font_in::{parse_glyph_selector, GlyphSelector};
+use shapeblend_io::{parse_glyph_selector, GlyphSelector};
 use shapeblend_io::{read_input, IoError, ReadOptions};
 
 fn font() -> Option<String> {

@@ -2,9 +2,9 @@
 //! regression tests. The numbers run across the project, in the order found (case 01 is the
 //! core's, in `crates/shapeblend/tests/fuzz_regressions.rs`).
 
-use shapeblend_io::font_in::{read_glyph, GlyphSelector};
-use shapeblend_io::svg_in::read_svg;
+use shapeblend_io::read_svg;
 use shapeblend_io::ReadOptions;
+use shapeblend_io::{read_glyph, GlyphSelector};
 
 /// Inter with the fuzz target's byte patches applied (see `fuzz/fuzz_targets/font.rs`): each
 /// 4-byte patch is a 24-bit offset scaled over the file and the byte to write there.

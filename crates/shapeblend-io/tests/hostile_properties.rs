@@ -4,8 +4,8 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
-use shapeblend_io::json_io::read_json;
-use shapeblend_io::svg_in::read_svg;
+use shapeblend_io::read_json;
+use shapeblend_io::read_svg;
 use shapeblend_io::{Drawing, ReadOptions};
 
 fn config() -> Config {

@@ -2,7 +2,7 @@
 
 mod common;
 use kurbo::Point;
-use shapeblend_io::json_io::{frames_from_json, frames_to_json, read_json};
+use shapeblend_io::{frames_from_json, frames_to_json, read_json};
 use shapeblend_io::{Contour, FrameData, IoError};
 
 fn err(text: &str) -> String {

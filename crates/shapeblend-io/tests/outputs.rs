@@ -87,7 +87,7 @@ fn animated_svg_round_trip_within_the_printed_precision() {
     let structure = commands(&values[0]);
     assert!(values.iter().all(|v| commands(v) == structure));
     // Precision: 24-unit icon → 3 decimals → within 0.0005.
-    let view = shapeblend_io::scene::cell_view(
+    let view = shapeblend_io::cell_view(
         &[Panel {
             label: None,
             frames: &frames,
@@ -95,7 +95,7 @@ fn animated_svg_round_trip_within_the_printed_precision() {
         &Overlays::default(),
         opts.margin,
     );
-    let decimals = shapeblend_io::svg_out::precision_for(view);
+    let decimals = shapeblend_io::precision_for(view);
     assert_eq!(decimals, 3);
     let half_step = 0.5 * 10f64.powi(-(decimals as i32)) + 1e-12;
     for (f, v) in frames.iter().zip(values) {
@@ -151,11 +151,9 @@ fn open_polylines_stay_open_through_read_and_write() {
     // Both keys come back: first and last frame of the JSON output.
     let json = tmp.path().join("out.json");
     write(&json, &frames, &d.styling, &OutputOptions::default());
-    let fr = shapeblend_io::json_io::frames_from_json(
-        &std::fs::read_to_string(&json).expect("json"),
-        "out.json",
-    )
-    .expect("frames");
+    let fr =
+        shapeblend_io::frames_from_json(&std::fs::read_to_string(&json).expect("json"), "out.json")
+            .expect("frames");
     assert_eq!(fr, frames);
     assert!(!fr[0].contours[0].closed && !fr[4].contours[0].closed);
 }

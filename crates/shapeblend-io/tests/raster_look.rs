@@ -2,7 +2,7 @@
 
 mod common;
 use kurbo::Point;
-use shapeblend_io::scene::{animation_frame, cell_view, Panel};
+use shapeblend_io::{animation_frame, cell_view, Panel};
 use shapeblend_io::{read_input, FrameData, Overlays, ReadOptions};
 
 fn luma(pm: &tiny_skia::Pixmap, p: Point) -> u8 {
@@ -31,15 +31,11 @@ fn ring_icon_renders_filled_with_an_empty_hole_and_the_right_way_up() {
     let ov = Overlays::default();
     let cell = cell_view(&panels, &ov, 0.05);
     let scene = animation_frame(&panels, 0, &ov, cell);
-    let pm = shapeblend_io::raster::render_scene(
-        &scene,
-        &d.styling,
-        200,
-        Some(shapeblend_io::Color::WHITE),
-    )
-    .expect("render");
+    let pm =
+        shapeblend_io::render_scene(&scene, &d.styling, 200, Some(shapeblend_io::Color::WHITE))
+            .expect("render");
     assert_eq!((pm.width(), pm.height()), (200, 200));
-    let px = |x, y| shapeblend_io::raster::to_pixels(&scene, 200, Point::new(x, y));
+    let px = |x, y| shapeblend_io::to_pixels(&scene, 200, Point::new(x, y));
     // Centre of the hole (12, 12) is background; the ring at radius 9 is ink.
     assert!(luma(&pm, px(12.0, 12.0)) > 240, "hole is filled");
     assert!(luma(&pm, px(12.0, 3.0)) < 20, "ring top missing");
@@ -53,7 +49,7 @@ fn ring_icon_renders_filled_with_an_empty_hole_and_the_right_way_up() {
         "left edge at {left:?}"
     );
     std::fs::create_dir_all(concat!(env!("CARGO_TARGET_TMPDIR"), "/look")).expect("dir");
-    let png = shapeblend_io::raster::encode_png(&pm).expect("png");
+    let png = shapeblend_io::encode_png(&pm).expect("png");
     std::fs::write(concat!(env!("CARGO_TARGET_TMPDIR"), "/look/ring.png"), png).expect("write");
 }
 
@@ -71,14 +67,10 @@ fn walk_icon_has_its_head_at_the_top() {
     let ov = Overlays::default();
     let cell = cell_view(&panels, &ov, 0.05);
     let scene = animation_frame(&panels, 0, &ov, cell);
-    let pm = shapeblend_io::raster::render_scene(
-        &scene,
-        &d.styling,
-        240,
-        Some(shapeblend_io::Color::WHITE),
-    )
-    .expect("render");
-    let px = |x, y| shapeblend_io::raster::to_pixels(&scene, 240, Point::new(x, y));
+    let pm =
+        shapeblend_io::render_scene(&scene, &d.styling, 240, Some(shapeblend_io::Color::WHITE))
+            .expect("render");
+    let px = |x, y| shapeblend_io::to_pixels(&scene, 240, Point::new(x, y));
     // The head is the circle centred at (14, 2) in SVG units: near the top of the image.
     let head = px(14.0, 2.0);
     assert!(head.y < 40.0, "head at {head:?}");
@@ -90,7 +82,7 @@ fn walk_icon_has_its_head_at_the_top() {
         foot.y > 200.0 && luma(&pm, Point::new(foot.x, foot.y - 1.0)) < 60,
         "foot at {foot:?}"
     );
-    let png = shapeblend_io::raster::encode_png(&pm).expect("png");
+    let png = shapeblend_io::encode_png(&pm).expect("png");
     std::fs::create_dir_all(concat!(env!("CARGO_TARGET_TMPDIR"), "/look")).expect("dir");
     std::fs::write(concat!(env!("CARGO_TARGET_TMPDIR"), "/look/walk.png"), png).expect("write");
 }

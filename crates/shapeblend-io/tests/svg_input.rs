@@ -2,7 +2,7 @@
 
 mod common;
 use kurbo::Point;
-use shapeblend_io::svg_in::read_svg;
+use shapeblend_io::read_svg;
 use shapeblend_io::{read_input, FillRule, IoError, ReadOptions};
 
 fn svg(body: &str) -> String {
@@ -114,7 +114,7 @@ fn transforms_groups_and_use_are_applied() {
          <use xlink:href=\"#r\" x=\"20\" y=\"30\"/>",
     );
     assert_eq!(d.contours.len(), 2);
-    let b0 = shapeblend_io::geom::bounds(d.contours[..1].iter()).expect("bounds");
+    let b0 = shapeblend_io::bounds(d.contours[..1].iter()).expect("bounds");
     assert!(
         (b0.x0 - 52.0).abs() < 1e-4 && (b0.x1 - 62.0).abs() < 1e-4,
         "{b0:?}"
@@ -123,7 +123,7 @@ fn transforms_groups_and_use_are_applied() {
         (b0.y0 - 2.0).abs() < 1e-4 && (b0.y1 - 12.0).abs() < 1e-4,
         "{b0:?}"
     );
-    let b1 = shapeblend_io::geom::bounds(d.contours[1..].iter()).expect("bounds");
+    let b1 = shapeblend_io::bounds(d.contours[1..].iter()).expect("bounds");
     assert!(
         (b1.x0 - 20.0).abs() < 1e-4 && (b1.y0 - 30.0).abs() < 1e-4,
         "{b1:?}"
