@@ -22,7 +22,7 @@ pub enum WorkModel {
     #[default]
     Given,
     /// Run the search twice, with the given constants and with their articulated variant
-    /// ([`WorkParams::limbs_variant`](super::WorkParams::limbs_variant), the CLI's `--work limbs`),
+    /// ([`WorkParams::limbs_variant`](super::WorkParams::limbs_variant)),
     /// and keep the result whose intrinsic in-betweens close best ([`blend_closure_score`]);
     /// ties keep the given constants. About twice the time of one search. The reported
     /// [`Correspondence::work`] is that of the model kept, so works of different pairs may be

@@ -61,29 +61,28 @@
 //! | `contours.rs` | pairing several contours ([`pair_contours`], [`collapsed_partner`]) |
 //! | `shapes.rs` | pairing and matching whole shapes ([`correspond_contours`]) |
 //!
-//! # Wiring the command line
+//! # Which call for which keys
 //!
-//! * `--work shapes|limbs|auto`: [`WorkParams::default()`], its turning-angle variant in
-//!   radians, or the default with [`CorrespondOptions::model`] = [`WorkModel::Auto`].
-//! * `--correspond least-work` (and `auto`): [`correspond`] with [`CorrespondOptions`];
-//!   `--correspond index`: [`correspond_by_index`] (equal counts, else
+//! * Two rings: [`correspond`] with [`CorrespondOptions`] (the default strategy keeps a given
+//!   structure, else picks the best candidate; [`Strategy`] names one); rings already in
+//!   correspondence: [`correspond_by_index`] (equal counts, else
 //!   [`CorrespondError::CountMismatch`]).
-//! * `--pin I:J` (repeatable): push `(I, J)` onto [`CorrespondOptions::pins`] (keys of one
-//!   contour each). `--pin C:I:J` on keys of several contours: pass `(C, I, J)` to
-//!   [`correspond_contours_pinned`], which gives each contour pair its own pins; errors about a
-//!   pair come wrapped in [`CorrespondError::InPair`] (renumber them with
+//! * Pins: `(I, J)` in [`CorrespondOptions::pins`] sends vertex `I` of the first ring to vertex
+//!   `J` of the second (least work only).
+//! * Several closed contours: [`correspond_contours`] pairs them ([`PairBy`],
+//!   [`pair_contours`]) and matches each [`Pairing::Matched`] pair; a contour without a
+//!   partner gets its [`collapsed_partner`], to be blended *linearly* (a ring of zero size
+//!   cannot go through the intrinsic blend). Pins per contour: [`correspond_contours_pinned`];
+//!   errors about a pair come wrapped in [`CorrespondError::InPair`] (renumber them with
 //!   [`CorrespondError::renumber_contours`] if the contours passed were a selection).
-//! * Several contours: [`correspond_contours`] does all of the following in one call.
-//! * `--pair-by area|order`: [`PairBy`] for [`pair_contours`]; then `correspond` each
-//!   [`Pairing::Matched`] pair, and for [`Pairing::GrowsFrom`] /
-//!   [`Pairing::ShrinksTo`] build [`collapsed_partner`] and blend it *linearly* (a ring of zero
-//!   size cannot go through the intrinsic blend).
-//! * `--simplify TOL`: [`CorrespondOptions::simplify`].
-//! * `--export-matched DIR`: write [`Correspondence::a`] and [`Correspondence::b`] (same count,
-//!   same command structure).
-//! * `--show-correspondence FILE.svg`: draw both keys and a line for each of
-//!   [`Correspondence::pairs`]; [`Correspondence::origin_a`]/[`origin_b`](Correspondence::origin_b)
-//!   tell input vertices from inserted points.
+//! * Keys as read from files, closed contours and open paths together:
+//!   [`correspond_outlines`], which returns the [`ContourPair`](crate::ContourPair)s a
+//!   [`ShapeBlend`](crate::ShapeBlend) takes.
+//! * Large rings: [`CorrespondOptions::simplify`].
+//! * What a matching did: [`Correspondence::a`] and [`Correspondence::b`] are the matched
+//!   rings (same count); [`Correspondence::pairs`] the matched points, and
+//!   [`Correspondence::origin_a`]/[`origin_b`](Correspondence::origin_b) tell input vertices
+//!   from inserted points.
 //!
 //! # Limits
 //!
@@ -496,8 +495,7 @@ fn pinned_path(
     })
 }
 
-/// The correspondence of two rings of equal vertex count taken index by index (`--correspond
-/// index`): no search, no reversal; the work is that of the all-diagonal path
+/// The correspondence of two rings of equal vertex count taken index by index: no search, no reversal; the work is that of the all-diagonal path
 /// ([`CorrespondError::WorkOverflow`] if it is too large for an `f64`).
 pub fn correspond_by_index(
     a: &[Point],

@@ -39,7 +39,7 @@
 //!    moves least (the root of a limb, which stays about its joint) wins, the choice the
 //!    placement makes between equally long rigid parts. Remaining exact ties go to the
 //!    earlier candidate in the order turning, least work (the notes' bending), least work
-//!    (turning-angle bending, the CLI's `--work limbs`), arc length.
+//!    (turning-angle bending), arc length.
 //!
 //! Pins name vertices for the least-work programme, so with pins [`Strategy::Auto`] is least
 //! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
@@ -363,7 +363,7 @@ pub(super) fn correspond_auto(
         others.push(c);
         others.len() - 1
     });
-    // Least work with bending as change of turning angle (`--work limbs`): articulated limbs.
+    // Least work with bending as change of turning angle: articulated limbs.
     let limbs = CorrespondOptions {
         work: opts.work.limbs_variant(),
         model: super::WorkModel::Given,

@@ -134,8 +134,8 @@ impl Default for WorkParams {
 
 impl WorkParams {
     /// The articulated variant of these constants: bending measured as the intrinsic blend
-    /// moves a corner ([`BendMeasure::TurningAngle`]), in [`AngleUnit::Radians`] (the CLI's
-    /// `--work limbs`; see `correspond/LIMBS.md`).
+    /// moves a corner ([`BendMeasure::TurningAngle`]), in [`AngleUnit::Radians`] (see
+    /// `correspond/LIMBS.md`).
     ///
     /// ```
     /// use shapeblend::correspond::{AngleUnit, BendMeasure, WorkParams};
