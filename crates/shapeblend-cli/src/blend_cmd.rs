@@ -17,8 +17,16 @@ use crate::output::{to_frame_data, write_panels, write_stdout};
 pub struct BlendCmd {
     /// First key (t = 0): `x.json`, `x.svg`, `x.svg#id`, `font.ttf#A`, `font.ttf#g@wght=900`.
     pub a: String,
-    /// Second key (t = 1).
+    /// Second key (t = 1, or the second of several).
     pub b: String,
+    /// Further keys: with three or more the in-betweens move through every key, smoothly (C¹),
+    /// the last at t = 1.
+    #[arg(value_name = "MORE")]
+    pub more: Vec<String>,
+    /// Times of the keys, comma-separated and increasing, e.g. 0,0.4,1 (scaled so that the
+    /// first is t = 0 and the last t = 1) [default: evenly spaced].
+    #[arg(long = "key-times")]
+    pub key_times: Option<String>,
     /// Blend parameter of one frame (repeatable).
     #[arg(long = "t", allow_hyphen_values = true)]
     pub t: Vec<f64>,
@@ -94,7 +102,53 @@ fn easings(text: &str) -> Result<Vec<Easing>, Failure> {
         .collect()
 }
 
-fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
+/// The key times of `--key-times` (or evenly spaced), scaled to run from 0 to 1.
+pub fn key_times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
+    let count = 2 + cmd.more.len();
+    let Some(text) = &cmd.key_times else {
+        return Ok((0..count).map(|k| k as f64 / (count - 1) as f64).collect());
+    };
+    let given: Vec<f64> = text
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| Failure::usage(format!("--key-times: {x:?} is not a number")))
+        })
+        .collect::<Result<_, _>>()?;
+    if given.len() != count {
+        return Err(Failure::usage(format!(
+            "--key-times gives {} times for {count} keys",
+            given.len()
+        )));
+    }
+    if given.iter().any(|t| !t.is_finite()) || given.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(Failure::usage(format!(
+            "--key-times must be finite and increasing, got {text}"
+        )));
+    }
+    let (lo, hi) = (given[0], given[count - 1]);
+    let mut scaled: Vec<f64> = given.iter().map(|t| (t - lo) / (hi - lo)).collect();
+    // Exactly 0 and 1 at the ends, whatever the rounding.
+    scaled[0] = 0.0;
+    scaled[count - 1] = 1.0;
+    Ok(scaled)
+}
+
+/// The time of frame position `x` (0 … 1, evenly spaced frames) with each segment between
+/// the keys (`keys`, from 0 to 1) eased by its own easing.
+fn eased(x: f64, keys: &[f64], ease: &[Easing]) -> f64 {
+    let k = keys[1..keys.len() - 1].partition_point(|&t| t <= x);
+    let (t0, t1) = (keys[k], keys[k + 1]);
+    let e = ease
+        .get(k)
+        .or(ease.first())
+        .copied()
+        .unwrap_or(Easing::Linear);
+    t0 + e.at((x - t0) / (t1 - t0)) * (t1 - t0)
+}
+
+fn times(cmd: &BlendCmd, keys: &[f64]) -> Result<Vec<f64>, Failure> {
     let given: Vec<&str> = [
         (!cmd.t.is_empty(), "--t"),
         (cmd.frames.is_some(), "--frames"),
@@ -113,14 +167,22 @@ fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
         _ => {}
     }
     let ease = easings(&cmd.ease)?;
-    // Two keys: one segment.
-    let [ease] = ease[..] else {
-        return Err(Failure::usage(format!(
-            "--ease gives {} easings, but two keys have one segment between them",
-            ease.len()
-        )));
-    };
-    if !cmd.t.is_empty() && ease != Easing::Linear {
+    let segments = keys.len() - 1;
+    if ease.len() != 1 && ease.len() != segments {
+        return Err(Failure::usage(if segments == 1 {
+            format!(
+                "--ease gives {} easings, but two keys have one segment between them",
+                ease.len()
+            )
+        } else {
+            format!(
+                "--ease gives {} easings, but {} keys have {segments} segments between them (give one, or one per segment)",
+                ease.len(),
+                keys.len()
+            )
+        }));
+    }
+    if !cmd.t.is_empty() && ease.iter().any(|e| *e != Easing::Linear) {
         return Err(Failure::usage(
             "--ease times --frames or --duration; --t gives the blend parameters themselves",
         ));
@@ -151,7 +213,7 @@ fn times(cmd: &BlendCmd) -> Result<Vec<f64>, Failure> {
                 "--frames must be between 1 and {MAX_FRAMES}, got {n}"
             )));
         }
-        return Ok(frame_times(n).map(|x| ease.at(x)).collect());
+        return Ok(frame_times(n).map(|x| eased(x, keys, &ease)).collect());
     }
     for &t in &cmd.t {
         if !t.is_finite() {
@@ -406,7 +468,8 @@ pub fn run(cmd: &BlendCmd) -> Result<(), Failure> {
 }
 
 fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Failure> {
-    let times = times(cmd)?;
+    let key_times = key_times(cmd)?;
+    let times = times(cmd, &key_times)?;
     if let Some(tol) = cmd.io.tolerance {
         if !(tol.is_finite() && tol > 0.0) {
             return Err(Failure::usage("--tolerance must be a positive number"));
@@ -439,6 +502,9 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
                 cmd.io.size
             )));
         }
+    }
+    if !cmd.more.is_empty() {
+        return crate::sequence_cmd::run(cmd, &times, &key_times, warnings);
     }
     let read = ReadOptions {
         tolerance: cmd.io.tolerance,

@@ -17,6 +17,7 @@ mod matching;
 mod options;
 mod output;
 mod report;
+mod sequence_cmd;
 
 use std::process::ExitCode;
 

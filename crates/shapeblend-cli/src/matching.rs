@@ -59,7 +59,7 @@ fn closed_points(o: &Outline) -> Option<&[Point]> {
 
 /// The least-work options the flags ask for: `--work`, `--simplify`. Without pins: those go to
 /// their contour pair (see [`contour_pins`]).
-fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
+pub fn correspond_options(args: &BlendArgs) -> CorrespondOptions {
     let work = match args.work {
         WorkArg::Shapes | WorkArg::Auto => WorkParams::default(),
         WorkArg::Limbs => WorkParams::default().limbs_variant(),
@@ -217,7 +217,7 @@ fn contour_distances(
 }
 
 /// How `--pair-by` pairs the contours of two keys.
-fn pair_by(args: &BlendArgs) -> PairBy {
+pub fn pair_by(args: &BlendArgs) -> PairBy {
     match args.pair_by {
         PairByArg::Area => PairBy::AreaAndPosition,
         PairByArg::Order => PairBy::Order,

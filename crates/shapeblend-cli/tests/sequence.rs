@@ -1,0 +1,150 @@
+//! `shapeblend blend k0 k1 k2 …`: a motion through three or more keys, as scripts see it.
+
+use serde_json::Value;
+
+mod common;
+use common::{run, stderr, write};
+
+/// The corners of an L (its long arm 4 units, no symmetry to confuse the matching).
+const L: [(f64, f64); 6] = [(0., 0.), (4., 0.), (4., 1.), (1., 1.), (1., 2.), (0., 2.)];
+
+/// The L turned by `deg` degrees about its first corner, drawn from vertex `start` and with
+/// `extra` points on its long side (other vertex counts, other starts, as users draw keys).
+fn bar(deg: f64, start: usize, extra: usize) -> String {
+    let mut pts = vec![L[0]];
+    for k in 1..=extra {
+        pts.push((4.0 * k as f64 / (extra + 1) as f64, 0.0));
+    }
+    pts.extend(&L[1..]);
+    let (s, c) = deg.to_radians().sin_cos();
+    let n = pts.len();
+    let turned: Vec<String> = (0..n)
+        .map(|k| {
+            let (x, y) = pts[(k + start) % n];
+            format!("[{},{}]", c * x - s * y, s * x + c * y)
+        })
+        .collect();
+    format!("[{}]", turned.join(","))
+}
+
+fn frames(stdout: &[u8]) -> Vec<Vec<(f64, f64)>> {
+    let v: Value = serde_json::from_slice(stdout).unwrap();
+    v["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            f["contours"][0]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                .collect()
+        })
+        .collect()
+}
+
+/// Three keys of different vertex counts: frames at the key times show each key's outline
+/// (every key corner on it), and the L stays rigid in between (it turns, it does not wither).
+#[test]
+fn three_keys_pass_through_every_key() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", &bar(0.0, 0, 0));
+    write(d.path(), "b.json", &bar(60.0, 2, 1));
+    write(d.path(), "c.json", &bar(150.0, 1, 2));
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "c.json",
+            "--key-times",
+            "0,0.25,1",
+            "--frames",
+            "9",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let f = frames(&o.stdout);
+    assert_eq!(f.len(), 9);
+    // Frame 2 of 9 is t = 0.25, the second key; frame 8 the third.
+    for (k, deg) in [(0, 0.0_f64), (2, 60.0), (8, 150.0)] {
+        let (s, c) = deg.to_radians().sin_cos();
+        for (x, y) in L {
+            let want = (c * x - s * y, s * x + c * y);
+            let near = f[k]
+                .iter()
+                .map(|p| (p.0 - want.0).hypot(p.1 - want.1))
+                .fold(f64::INFINITY, f64::min);
+            assert!(near < 1e-9, "frame {k}: corner {want:?} is {near:e} away");
+        }
+    }
+    // A rigid L turns: its perimeter (12) is kept in every frame.
+    for (k, frame) in f.iter().enumerate() {
+        let n = frame.len();
+        let per: f64 = (0..n)
+            .map(|i| {
+                let (p, q) = (frame[i], frame[(i + 1) % n]);
+                (q.0 - p.0).hypot(q.1 - p.1)
+            })
+            .sum();
+        assert!((per - 12.0).abs() < 1e-9, "frame {k}: perimeter {per}");
+    }
+}
+
+#[test]
+fn key_times_and_easings_are_checked() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, deg) in [("a.json", 0.0), ("b.json", 40.0), ("c.json", 90.0)] {
+        write(d.path(), name, &bar(deg, 0, 0));
+    }
+    let keys = ["blend", "a.json", "b.json", "c.json"];
+    for (extra, needle) in [
+        (
+            &["--key-times", "0,1"][..],
+            "--key-times gives 2 times for 3 keys",
+        ),
+        (
+            &["--key-times", "0,0.5,0.5"],
+            "must be finite and increasing",
+        ),
+        (&["--key-times", "0,x,1"], "is not a number"),
+        (
+            &["--ease", "ease,ease-in,linear"],
+            "3 keys have 2 segments between them",
+        ),
+        (&["--pin", "0:1"], "--pin works on two keys"),
+        (&["--closure", "wire"], "--closure wire works on two keys"),
+    ] {
+        let args: Vec<&str> = keys.iter().chain(extra).copied().collect();
+        let o = run(d.path(), &args);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{extra:?}: {}", stderr(&o));
+    }
+    // One easing per segment, CSS semantics within each: with `ease-in, linear` the first
+    // segment's middle frame lags behind its linear time.
+    let args = [
+        "blend",
+        "a.json",
+        "b.json",
+        "c.json",
+        "--ease",
+        "ease-in,linear",
+        "--frames",
+        "5",
+    ];
+    let o = run(d.path(), &args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ts: Vec<f64> = v["frames"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["t"].as_f64().unwrap())
+        .collect();
+    assert_eq!((ts[0], ts[2], ts[4]), (0.0, 0.5, 1.0));
+    // ease-in at 0.5 is 0.3153… (CSS), so t = 0.5·0.3153 in the first half.
+    assert!((ts[1] - 0.5 * 0.315_323).abs() < 1e-4, "{ts:?}");
+    assert!((ts[3] - 0.75).abs() < 1e-12, "{ts:?}");
+}
