@@ -158,7 +158,13 @@ pub fn run(cmd: &DemoCmd) -> Result<(), Failure> {
         &[shapeblend_io::Contour::closed(b)],
         &styling,
     )?;
-    for (name, bytes) in [("walk.svg", WALK), ("run.svg", RUN)] {
+    for (name, bytes) in [
+        ("walk.svg", WALK),
+        ("run.svg", RUN),
+        ("human-handsdown.svg", HANDS_DOWN),
+        ("human-greeting.svg", GREETING),
+        ("human-handsup.svg", HANDS_UP),
+    ] {
         let path = cmd.output.join(name);
         shapeblend_io::write_atomic(&path, bytes).map_err(|e| Failure::input(e.to_string()))?;
         println!("wrote {}", path.display());
@@ -209,6 +215,10 @@ fn write_key(
 
 const WALK: &[u8] = include_bytes!("../assets/mdi/walk.svg");
 const RUN: &[u8] = include_bytes!("../assets/mdi/run.svg");
+/// Three poses of one figure, for the README's motion through three keys.
+const HANDS_DOWN: &[u8] = include_bytes!("../assets/mdi/human-handsdown.svg");
+const GREETING: &[u8] = include_bytes!("../assets/mdi/human-greeting.svg");
+const HANDS_UP: &[u8] = include_bytes!("../assets/mdi/human-handsup.svg");
 
 /// The real icon pair: MDI `walk` into `run`, matched by least work.
 fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
