@@ -9,7 +9,7 @@ use shapeblend_io::{
 
 use crate::fail::{from_lib, Failure};
 use crate::keys::read_key;
-use crate::options::{BlendArgs, IoArgs, SheetArg};
+use crate::options::{BlendArgs, FormatArg, IoArgs, SheetArg};
 use crate::output::{to_frame_data, write_panels, write_stdout};
 
 /// Options of `shapeblend blend`.
@@ -328,6 +328,29 @@ pub fn method_frames(
     ))
 }
 
+/// The output's format: from its name, or `--format` (`None`: JSON on standard output).
+pub fn output_kind(cmd: &BlendCmd) -> Result<Option<shapeblend_io::OutputKind>, Failure> {
+    use shapeblend_io::OutputKind;
+    let Some(out) = cmd.output.as_deref().filter(|o| *o != "-") else {
+        if cmd.io.format.is_some() {
+            return Err(Failure::usage(
+                "--format lottie writes a file; give -o anim.json",
+            ));
+        }
+        return Ok(None);
+    };
+    let kind = OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?;
+    Ok(Some(match (cmd.io.format, kind) {
+        (None, kind) => kind,
+        (Some(FormatArg::Lottie), OutputKind::Json | OutputKind::Lottie) => OutputKind::Lottie,
+        (Some(FormatArg::Lottie), _) => {
+            return Err(Failure::usage(format!(
+                "--format lottie writes JSON; name the output .json or .lottie.json, not {out}"
+            )))
+        }
+    }))
+}
+
 /// Build the output options from the flags.
 pub fn output_options(
     io: &IoArgs,
@@ -385,6 +408,7 @@ pub fn output_options(
             SheetArg::Onion => SheetLayout::Onion,
         }),
         overlays,
+        lottie: io.format == Some(FormatArg::Lottie),
         ..OutputOptions::default()
     })
 }
@@ -398,7 +422,10 @@ pub fn refuse_ignored_combinations(
     use shapeblend_io::OutputKind;
     let out = cmd.output.as_deref().filter(|o| *o != "-");
     let target = out.map_or("JSON on standard output".to_string(), |o| format!("-o {o}"));
-    let json = matches!(kind, None | Some(OutputKind::Json));
+    let json = matches!(
+        kind,
+        None | Some(OutputKind::Json) | Some(OutputKind::Lottie)
+    );
     let io = &cmd.io;
     if json {
         // JSON holds the frames' coordinates: nothing is drawn.
@@ -478,17 +505,14 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     // Check the drawing options and the output's name before any work, even when the options
     // end up unused (JSON output).
     output_options(&cmd.io, None)?;
-    let kind = match cmd.output.as_deref().filter(|o| *o != "-") {
-        Some(out) => Some(
-            shapeblend_io::OutputKind::from_name(out).map_err(|e| Failure::usage(e.to_string()))?,
-        ),
-        None => None,
-    };
+    let kind = output_kind(cmd)?;
     refuse_ignored_combinations(cmd, kind.as_ref())?;
     if let Some(kind) = &kind {
         let raster = !matches!(
             kind,
-            shapeblend_io::OutputKind::Svg | shapeblend_io::OutputKind::Json
+            shapeblend_io::OutputKind::Svg
+                | shapeblend_io::OutputKind::Json
+                | shapeblend_io::OutputKind::Lottie
         );
         let frames = if cmd.io.sheet.is_some() {
             1

@@ -355,6 +355,13 @@ pub fn parse_angle_line(s: &str) -> Result<AngleLine, String> {
     }
 }
 
+/// Formats that an output name does not tell.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// A Lottie (Bodymovin) animation, for `-o anim.json` (`.lottie.json` needs no flag).
+    Lottie,
+}
+
 /// Static sheet layouts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum SheetArg {
@@ -374,6 +381,10 @@ pub enum CompareArg {
 /// Reading and writing options.
 #[derive(Args, Debug, Clone)]
 pub struct IoArgs {
+    /// Output format where the name does not tell it: `lottie` writes `-o anim.json` as a
+    /// Lottie animation.
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
     /// Curve flattening tolerance in the input's units [default: 1/1000 of the view-box
     /// diagonal].
     #[arg(long, allow_hyphen_values = true)]

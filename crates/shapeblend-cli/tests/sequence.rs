@@ -148,3 +148,47 @@ fn key_times_and_easings_are_checked() {
     assert!((ts[1] - 0.5 * 0.315_323).abs() < 1e-4, "{ts:?}");
     assert!((ts[3] - 0.75).abs() < 1e-12, "{ts:?}");
 }
+
+/// `-o x.lottie.json`, or `-o x.json --format lottie`, writes a Lottie animation: one keyframe
+/// per frame of every contour's path, at the frame rate asked for (`scripts/lottie-check.py`
+/// renders it with a Lottie player's code and compares the frames).
+#[test]
+fn lottie_out_by_name_or_format() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, deg) in [("a.json", 0.0), ("b.json", 40.0), ("c.json", 90.0)] {
+        write(d.path(), name, &bar(deg, 0, 0));
+    }
+    for out in [
+        &["-o", "anim.lottie.json"][..],
+        &["-o", "anim.json", "--format", "lottie"],
+    ] {
+        let mut args = vec![
+            "blend", "a.json", "b.json", "c.json", "--frames", "7", "--fps", "12",
+        ];
+        args.extend(out);
+        let o = run(d.path(), &args);
+        assert!(o.status.success(), "{out:?}: {}", stderr(&o));
+        let text = std::fs::read_to_string(d.path().join(out[1])).unwrap();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(
+            (v["fr"].as_f64(), v["op"].as_u64()),
+            (Some(12.0), Some(7)),
+            "{out:?}"
+        );
+        let path = &v["layers"][0]["shapes"][0]["it"][0];
+        assert_eq!(path["ty"], "sh");
+        assert_eq!(path["ks"]["k"].as_array().map(Vec::len), Some(7));
+    }
+    let o = run(
+        d.path(),
+        &[
+            "blend", "a.json", "b.json", "-o", "x.gif", "--format", "lottie",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--format lottie writes JSON"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -29,7 +29,7 @@
 //!
 //! # Writing
 //!
-//! [`write_output`] dispatches on the output name (`.svg`, `.gif`, `.png`, `.json`, a folder
+//! [`write_output`] dispatches on the output name (`.svg`, `.gif`, `.png`, `.json`, `.lottie.json`, a folder
 //! ending in `/`, or a `frame-%03d.png` pattern). Every file goes through
 //! [`atomic::write_atomic`], so a failure never leaves a partial file.
 
@@ -47,6 +47,7 @@ mod font_in;
 mod geom;
 mod gif_out;
 mod json_io;
+mod lottie_out;
 mod model;
 mod output;
 mod raster;
@@ -65,6 +66,7 @@ pub use font_in::{parse_glyph_selector, read_glyph, read_glyph_file, GlyphSelect
 pub use geom::bounds;
 pub use gif_out::encode_gif;
 pub use json_io::{frames_from_json, frames_to_json, read_json, read_json_file};
+pub use lottie_out::frames_to_lottie;
 pub use model::{
     Color, Contour, Drawing, FillRule, FrameData, NoArea, Overlays, Paint, Shape, Style, Styling,
 };

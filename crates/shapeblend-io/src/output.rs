@@ -99,6 +99,8 @@ pub enum OutputKind {
     Apng,
     /// `x.json`: frames as JSON.
     Json,
+    /// `x.lottie.json` (or `x.json` with [`OutputOptions::lottie`]): a Lottie animation.
+    Lottie,
     /// `dir/` (or an existing folder): `dir/frame-000.png`, …
     Folder(PathBuf),
     /// `frame-%03d.png`: one PNG per frame, the number formatted like C's `%d` / `%0Nd`.
@@ -150,6 +152,9 @@ impl OutputKind {
             || Path::new(name).is_dir()
         {
             return Ok(OutputKind::Folder(PathBuf::from(name)));
+        }
+        if name.to_ascii_lowercase().ends_with(".lottie.json") {
+            return Ok(OutputKind::Lottie);
         }
         match ext_of(name).as_str() {
             "svg" => Ok(OutputKind::Svg),
@@ -207,6 +212,8 @@ pub struct OutputOptions {
     pub overlays: Overlays,
     /// Let a write replace an existing file (default `true`; the replacement is atomic).
     pub overwrite: bool,
+    /// Write a `.json` output as a Lottie animation rather than as frames (`--format lottie`).
+    pub lottie: bool,
 }
 
 impl Default for OutputOptions {
@@ -221,6 +228,7 @@ impl Default for OutputOptions {
             view: None,
             overlays: Overlays::default(),
             overwrite: true,
+            lottie: false,
         }
     }
 }
@@ -262,7 +270,10 @@ pub fn write_output(
     opts: &OutputOptions,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Vec<PathBuf>, IoError> {
-    let kind = OutputKind::from_name(name)?;
+    let kind = match OutputKind::from_name(name)? {
+        OutputKind::Json if opts.lottie => OutputKind::Lottie,
+        kind => kind,
+    };
     let invalid = |msg: &str| IoError::Invalid {
         path: name.to_string(),
         msg: msg.to_string(),
@@ -332,6 +343,16 @@ pub fn write_output(
                 ));
             }
             let text = crate::json_io::frames_to_json(panels[0].frames);
+            put(&path, name, text.as_bytes(), opts)?;
+        }
+        (OutputKind::Lottie, _) => {
+            if panels.len() > 1 {
+                return Err(invalid(
+                    "a Lottie file holds one sequence of frames; write each panel on its own",
+                ));
+            }
+            let text =
+                crate::lottie_out::frames_to_lottie(panels[0].frames, styling, cell, opts.fps);
             put(&path, name, text.as_bytes(), opts)?;
         }
         (OutputKind::Apng, Some(layout)) => {

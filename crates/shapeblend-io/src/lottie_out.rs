@@ -1,0 +1,218 @@
+//! Lottie (Bodymovin) animations out: the format motion designers ship to the web, iOS and
+//! Android.
+//!
+//! One shape layer per shape of the styling (the shapes the keys' contours were drawn in,
+//! topmost first, as Lottie draws its first layer on top), each a group of one path per
+//! contour, its fill (colour, opacity, and the fill rule: 1 nonzero, 2 even-odd) and its stroke.
+//! Every contour's path is animated by one keyframe per frame, at frame numbers `0, 1, …`, the
+//! vertices as they are (straight edges: in and out tangents zero), linear between keyframes;
+//! the frame rate is the output's, and the canvas is the view box, moved to the origin. A
+//! player at that rate shows exactly the frames; at a higher rate it interpolates the vertices
+//! on straight lines between consecutive frames.
+
+use kurbo::{Point, Rect};
+use serde_json::{json, Value};
+
+use crate::model::{Contour, FillRule, FrameData, Styling};
+
+/// The Bodymovin version the file declares.
+const VERSION: &str = "5.7.4";
+
+/// A colour as Lottie writes it: red, green, blue and alpha in 0–1.
+fn rgba(c: crate::model::Color) -> Value {
+    json!([
+        f64::from(c.r) / 255.0,
+        f64::from(c.g) / 255.0,
+        f64::from(c.b) / 255.0,
+        1.0
+    ])
+}
+
+/// A static property.
+fn fixed(v: Value) -> Value {
+    json!({ "a": 0, "k": v })
+}
+
+/// A path of `contour`, moved by `-origin` (y down, as in SVG).
+fn path(contour: &Contour, origin: Point) -> Value {
+    let v: Vec<[f64; 2]> = contour
+        .points
+        .iter()
+        .map(|p| [p.x - origin.x, p.y - origin.y])
+        .collect();
+    let zero = vec![[0.0, 0.0]; v.len()];
+    json!({ "c": contour.closed, "v": v, "i": zero, "o": zero })
+}
+
+/// The Lottie animation of `frames` (every frame with the same contours, in the same order,
+/// as [`crate::write_output`] checks) in `view`, at `fps` frames per second.
+pub fn frames_to_lottie(frames: &[FrameData], styling: &Styling, view: Rect, fps: f64) -> String {
+    let count = frames.len();
+    let contours = frames.first().map_or(0, |f| f.contours.len());
+    let styling = match frames.first() {
+        Some(f) => styling.for_contours(&f.contours),
+        None => styling.clone(),
+    };
+    let origin = Point::new(view.x0, view.y0);
+    let animated = |c: usize| -> Value {
+        if count == 1 {
+            return fixed(path(&frames[0].contours[c], origin));
+        }
+        let keys: Vec<Value> = frames
+            .iter()
+            .enumerate()
+            .map(|(k, f)| {
+                let s = json!([path(&f.contours[c], origin)]);
+                if k + 1 < count {
+                    json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
+                } else {
+                    json!({ "t": k, "s": s })
+                }
+            })
+            .collect();
+        json!({ "a": 1, "k": keys })
+    };
+    let transform = json!({
+        "ty": "tr",
+        "p": fixed(json!([0, 0])),
+        "a": fixed(json!([0, 0])),
+        "s": fixed(json!([100, 100])),
+        "r": fixed(json!(0)),
+        "o": fixed(json!(100)),
+    });
+    let mut layers = Vec::new();
+    for (s, shape) in styling.shapes.iter().enumerate() {
+        let members: Vec<usize> = (0..contours)
+            .filter(|&c| styling.shape_of.get(c) == Some(&s))
+            .collect();
+        if members.is_empty() {
+            continue;
+        }
+        let mut items: Vec<Value> = members
+            .iter()
+            .map(|&c| json!({ "ty": "sh", "nm": format!("contour {c}"), "ks": animated(c) }))
+            .collect();
+        let style = &shape.style;
+        if let Some(fill) = style.fill {
+            let c = fill.color();
+            items.push(json!({
+                "ty": "fl",
+                "c": fixed(rgba(c)),
+                "o": fixed(json!(100.0 * style.fill_opacity * f64::from(c.a) / 255.0)),
+                "r": match style.fill_rule { FillRule::NonZero => 1, FillRule::EvenOdd => 2 },
+            }));
+        }
+        if let Some(stroke) = style.stroke {
+            let c = stroke.color();
+            items.push(json!({
+                "ty": "st",
+                "c": fixed(rgba(c)),
+                "o": fixed(json!(100.0 * style.stroke_opacity * f64::from(c.a) / 255.0)),
+                "w": fixed(json!(style.stroke_width)),
+                "lc": 2,
+                "lj": 2,
+            }));
+        }
+        items.push(transform.clone());
+        let name = shape.id.clone().unwrap_or_else(|| format!("shape {s}"));
+        layers.push(json!({
+            "ddd": 0,
+            "ind": s + 1,
+            "ty": 4,
+            "nm": name,
+            "sr": 1,
+            "ks": {
+                "o": fixed(json!(100)),
+                "r": fixed(json!(0)),
+                "p": fixed(json!([0, 0, 0])),
+                "a": fixed(json!([0, 0, 0])),
+                "s": fixed(json!([100, 100, 100])),
+            },
+            "ao": 0,
+            "shapes": [{ "ty": "gr", "nm": "contours", "it": items }],
+            "ip": 0,
+            "op": count,
+            "st": 0,
+            "bm": 0,
+        }));
+    }
+    // Lottie draws its first layer on top; SVG draws the last shape on top.
+    layers.reverse();
+    let doc = json!({
+        "v": VERSION,
+        "nm": "shapeblend",
+        "fr": fps,
+        "ip": 0,
+        "op": count,
+        "w": view.width().ceil().max(1.0),
+        "h": view.height().ceil().max(1.0),
+        "ddd": 0,
+        "assets": [],
+        "layers": layers,
+    });
+    doc.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Shape, Style};
+
+    fn frame(t: f64, s: f64) -> FrameData {
+        let square = |x: f64, size: f64| {
+            Contour::closed(vec![
+                Point::new(x, 0.0),
+                Point::new(x + size, 0.0),
+                Point::new(x + size, size),
+                Point::new(x, size),
+            ])
+        };
+        FrameData {
+            t,
+            contours: vec![square(0.0, s), square(10.0, 2.0)],
+        }
+    }
+
+    #[test]
+    fn one_layer_per_shape_one_keyframe_per_frame() {
+        let frames: Vec<FrameData> = (0..5)
+            .map(|k| frame(k as f64 / 4.0, 1.0 + k as f64))
+            .collect();
+        let styling = Styling {
+            shapes: vec![
+                Shape {
+                    id: Some("big".into()),
+                    style: Style::default(),
+                },
+                Shape {
+                    id: None,
+                    style: Style {
+                        fill_rule: FillRule::EvenOdd,
+                        ..Style::default()
+                    },
+                },
+            ],
+            shape_of: vec![0, 1],
+        };
+        let view = Rect::new(-1.0, -2.0, 13.0, 6.0);
+        let v: Value =
+            serde_json::from_str(&frames_to_lottie(&frames, &styling, view, 30.0)).unwrap();
+        assert_eq!((v["fr"].as_f64(), v["op"].as_u64()), (Some(30.0), Some(5)));
+        assert_eq!((v["w"].as_f64(), v["h"].as_f64()), (Some(14.0), Some(8.0)));
+        let layers = v["layers"].as_array().unwrap();
+        assert_eq!(layers.len(), 2);
+        // The last shape on top: first layer.
+        assert_eq!(layers[1]["nm"], "big");
+        let items = layers[0]["shapes"][0]["it"].as_array().unwrap();
+        assert_eq!(items[1]["ty"], "fl");
+        assert_eq!(items[1]["r"], 2);
+        let big = layers[1]["shapes"][0]["it"][0]["ks"]["k"]
+            .as_array()
+            .unwrap();
+        assert_eq!(big.len(), 5);
+        // Frame 3's square of side 4, moved by the view's corner (1, 2).
+        let v3 = &big[3]["s"][0]["v"];
+        assert_eq!(v3[2], json!([5.0, 6.0]));
+        assert_eq!(big[3]["t"], 3);
+    }
+}
