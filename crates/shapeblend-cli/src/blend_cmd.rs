@@ -328,6 +328,32 @@ pub fn method_frames(
     ))
 }
 
+/// `options` with the drawn route of `--anchor-path FILE`, if that is what it names: the first
+/// contour of the file (a closed one from its first vertex round to it again).
+pub fn with_route(
+    mut options: shapeblend::BlendOptions,
+    args: &BlendArgs,
+    read: &ReadOptions,
+) -> Result<shapeblend::BlendOptions, Failure> {
+    let Some(crate::options::AnchorPathArg::Route(spec)) = &args.anchor_path else {
+        return Ok(options);
+    };
+    let key = read_key(spec, read, false)?;
+    let Some(first) = key.outlines.first() else {
+        return Err(Failure::input(format!(
+            "{spec}: the route file has no contour"
+        )));
+    };
+    let mut points = first.points().to_vec();
+    if matches!(first, Outline::Closed(_)) {
+        points.push(points[0]);
+    }
+    let route = shapeblend::placement::Route::new(points)
+        .ok_or_else(|| Failure::input(format!("{spec}: the route has no length")))?;
+    options.anchor_route = Some(route);
+    Ok(options)
+}
+
 /// The output's format: from its name, or `--format` (`None`: JSON on standard output).
 pub fn output_kind(cmd: &BlendCmd) -> Result<Option<shapeblend_io::OutputKind>, Failure> {
     use shapeblend_io::OutputKind;
@@ -557,7 +583,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     if let Some(file) = &cmd.show_correspondence {
         crate::exports::show_correspondence(file, &pairs)?;
     }
-    let options = cmd.blend.options();
+    let options = with_route(cmd.blend.options(), &cmd.blend, &read)?;
     let open = cmd.blend.open_options();
     let blend = shape_blend(&pairs, &options, &open, &matched.distances, &context)?;
     if cmd.verbose {
@@ -711,7 +737,7 @@ fn placement_summary(blend: &shapeblend::Blend) -> String {
         None => String::new(),
     };
     let anchor = match blend.anchor_path() {
-        Some((anchor, path @ AnchorPath::Arc { rotation, .. })) => match path.centre() {
+        Some((anchor, ref path @ AnchorPath::Arc { rotation, .. })) => match path.centre() {
             Some(c) => format!(
                 "anchor {anchor:?} on the arc of {rotation:.6} rad about ({:.6}, {:.6})",
                 c.x, c.y
@@ -719,6 +745,7 @@ fn placement_summary(blend: &shapeblend::Blend) -> String {
             None => format!("anchor {anchor:?} on the arc of {rotation:.3e} rad (the chord)"),
         },
         Some((anchor, AnchorPath::Chord { .. })) => format!("anchor {anchor:?} on the chord"),
+        Some((anchor, AnchorPath::Route { .. })) => format!("anchor {anchor:?} on the drawn route"),
         Some((anchor, AnchorPath::Parabola { gravity, .. })) => format!(
             "anchor {anchor:?} on the parabola of gravity ({:.6}, {:.6})",
             gravity.x, gravity.y

@@ -102,9 +102,11 @@ pub struct BlendArgs {
     /// Whole extra turns of the angle line from the first key to the second.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub turns: i32,
-    /// The anchor's path: auto (the chord, or the arc of the rigid part's rotation) or
+    /// The anchor's path: auto (the chord, or the arc of the rigid part's rotation),
     /// gravity:G, the parabola of free fall with acceleration G user units per (animation)²,
-    /// down the screen for G > 0 (SVG's y points down) [default: auto].
+    /// down the screen for G > 0 (SVG's y points down), or a route drawn in a file
+    /// (route.svg, route.svg#id, route.json: its first contour, traversed at constant speed and
+    /// bent to start and end at the keys' anchors) [default: auto].
     #[arg(long = "anchor-path", value_parser = parse_anchor_path, allow_hyphen_values = true)]
     pub anchor_path: Option<AnchorPathArg>,
     /// Vertex correspondence.
@@ -266,7 +268,7 @@ impl BlendArgs {
             turns: self.turns,
             anchor_gravity: match self.anchor_path {
                 Some(AnchorPathArg::Gravity(g)) => Some(kurbo::Vec2::new(0.0, g)),
-                Some(AnchorPathArg::Auto) | None => None,
+                Some(AnchorPathArg::Auto | AnchorPathArg::Route(_)) | None => None,
             },
             ..BlendOptions::default()
         }
@@ -289,22 +291,32 @@ fn index(s: &str, what: &str) -> Result<usize, String> {
 }
 
 /// What `--anchor-path` asks for.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum AnchorPathArg {
     /// The chord, or the arc of the rigid part's rotation.
     Auto,
     /// Free fall with this acceleration along y.
     Gravity(f64),
+    /// A drawn route: the first contour of this file (`route.svg`, `route.svg#id`, `route.json`).
+    Route(String),
 }
 
-/// Parses `--anchor-path`: `auto` or `gravity:G`.
+/// Parses `--anchor-path`: `auto`, `gravity:G` or a file (`route.svg#id`, `route.json`).
 pub fn parse_anchor_path(s: &str) -> Result<AnchorPathArg, String> {
     if s == "auto" {
         return Ok(AnchorPathArg::Auto);
     }
     let Some(g) = s.strip_prefix("gravity:") else {
+        let (file, _) = shapeblend_io::split_selector(s);
+        let ext = std::path::Path::new(file)
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        if matches!(ext.as_deref(), Some("svg" | "svgz" | "json")) {
+            return Ok(AnchorPathArg::Route(s.to_string()));
+        }
         return Err(format!(
-            "'{s}' is not an anchor path; use auto or gravity:G (G in user units per animation squared)"
+            "'{s}' is not an anchor path; use auto, gravity:G (G in user units per animation squared) or a route drawn in a file (route.svg, route.svg#id, route.json)"
         ));
     };
     match g.trim().parse::<f64>() {

@@ -30,6 +30,10 @@ fn refuse_options(cmd: &BlendCmd) -> Result<(), Failure> {
         (cmd.show_correspondence.is_some(), "--show-correspondence"),
         (cmd.io.compare.is_some(), "--compare"),
         (b.simplify.is_some(), "--simplify"),
+        (
+            matches!(b.anchor_path, Some(crate::options::AnchorPathArg::Route(_))),
+            "--anchor-path FILE",
+        ),
     ];
     if let Some((_, flag)) = refused.iter().find(|(on, _)| *on) {
         return Err(Failure::usage(format!(

@@ -192,3 +192,58 @@ fn lottie_out_by_name_or_format() {
         stderr(&o)
     );
 }
+
+/// `--anchor-path route.svg`: the anchor follows the drawn route at constant speed, bent to
+/// start and end at the keys' anchors (section 3 of the paper leaves the path to the
+/// animator).
+#[test]
+fn the_anchor_follows_a_drawn_route() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", "[[0,0],[2,0],[2,2],[0,2]]");
+    write(d.path(), "b.json", "[[10,0],[12,0],[12,2],[10,2]]");
+    // A hop: up to (5, 5) and down again, drawn from (0, 0) to (10, 0).
+    write(
+        d.path(),
+        "hop.svg",
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 12 6"><path d="M0 0 L5 5 L10 0" fill="none" stroke="black"/></svg>"#,
+    );
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "--anchor",
+            "centroid",
+            "--anchor-path",
+            "hop.svg",
+            "--t",
+            "0.25",
+            "--t",
+            "0.5",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let f = frames(&o.stdout);
+    let centroid = |p: &[(f64, f64)]| {
+        let n = p.len() as f64;
+        (
+            p.iter().map(|q| q.0).sum::<f64>() / n,
+            p.iter().map(|q| q.1).sum::<f64>() / n,
+        )
+    };
+    // The route moved by the anchor's offset (1, 1) from its start: (3.5, 3.5) at a quarter,
+    // (6, 6) halfway (the square translates, so its vertex mean is its centroid).
+    for (frame, want) in f.iter().zip([(3.5, 3.5), (6.0, 6.0)]) {
+        let c = centroid(frame);
+        assert!(
+            (c.0 - want.0).abs() < 1e-9 && (c.1 - want.1).abs() < 1e-9,
+            "{c:?} vs {want:?}"
+        );
+    }
+    let bad = run(
+        d.path(),
+        &["blend", "a.json", "b.json", "--anchor-path", "hop.txt"],
+    );
+    assert_eq!(bad.status.code(), Some(2), "{}", stderr(&bad));
+}

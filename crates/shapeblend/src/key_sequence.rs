@@ -261,8 +261,9 @@ impl Splines {
         if options.closure == Closure::Wire {
             return refuse("the wire closure");
         }
-        if options.turns != 0 || options.anchor_gravity.is_some() {
-            return refuse("extra turns or a gravity anchor path");
+        if options.turns != 0 || options.anchor_gravity.is_some() || options.anchor_route.is_some()
+        {
+            return refuse("extra turns, a gravity anchor path or a drawn route");
         }
         if !matches!(
             options.angle_line,

@@ -65,7 +65,7 @@ use crate::ring::{
     Ring,
 };
 
-pub use anchor_path::{AnchorPath, ARC_MIN_SINE};
+pub use anchor_path::{AnchorPath, Route, ARC_MIN_SINE};
 pub use rigid_part::{
     find_near_rigid_part, find_rigid_part, RigidPart, COLLINEAR_TOLERANCE, NEAR_RIGID_SHARE,
     NEAR_RIGID_TOLERANCE, PART_TIE, RIGID_ANGLE_TOLERANCE, RIGID_LENGTH_TOLERANCE, RIGID_RESIDUAL,
@@ -358,6 +358,15 @@ impl Placement {
             fit_indices,
             fit_from,
         };
+        if let Some(route) = &options.anchor_route {
+            // The drawn route replaces the chord or the arc; the anchor stays the one chosen.
+            placement.arc = false;
+            placement.path = AnchorPath::Route {
+                from: anchor_a,
+                to: anchor_b,
+                route: route.clone(),
+            };
+        }
         if let Some(gravity) = options.anchor_gravity {
             // The parabola replaces the chord or the arc; the anchor stays the one chosen.
             placement.arc = false;
@@ -388,6 +397,7 @@ impl Placement {
             let (from, to) = match self.path {
                 AnchorPath::Chord { from, to }
                 | AnchorPath::Arc { from, to, .. }
+                | AnchorPath::Route { from, to, .. }
                 | AnchorPath::Parabola { from, to, .. } => (from, to),
             };
             self.path = AnchorPath::arc(from, to, self.line_rotation());
@@ -401,7 +411,7 @@ impl Placement {
 
     /// The anchor as resolved (never [`Anchor::Auto`]) and its path.
     pub(crate) fn anchor_path(&self) -> (Anchor, AnchorPath) {
-        (self.anchor, self.path)
+        (self.anchor, self.path.clone())
     }
 
     /// Whether [`Placement::set_axis_track`] should be called (principal-axis lines only).

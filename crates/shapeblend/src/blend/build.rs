@@ -70,6 +70,11 @@ impl Blend {
                 "the anchor's gravity must be finite".to_string(),
             ));
         }
+        if options.anchor_gravity.is_some() && options.anchor_route.is_some() {
+            return Err(Error::InvalidOption(
+                "the anchor moves on a parabola or along a route, not both".to_string(),
+            ));
+        }
         if !(0.0..=0.5).contains(&options.rotation_window) {
             return Err(Error::InvalidOption(format!(
                 "rotation window {} is outside [0, 0.5]",

@@ -62,6 +62,10 @@ pub struct BlendOptions {
     /// unit of `t` squared; y down in SVG, so `(0, g)` with `g > 0` falls down the screen)
     /// instead of the chord or the arc ([`crate::placement::AnchorPath::Parabola`]).
     pub anchor_gravity: Option<Vec2>,
+    /// Move the anchor along this drawn route instead of the chord or the arc, bent to start
+    /// at the first key's anchor and end at the second's
+    /// ([`crate::placement::AnchorPath::Route`]). Not with [`BlendOptions::anchor_gravity`].
+    pub anchor_route: Option<crate::placement::Route>,
 }
 
 impl Default for BlendOptions {
@@ -80,6 +84,7 @@ impl Default for BlendOptions {
             axis_tolerance: AXIS_TOLERANCE,
             rotation_window: DEFAULT_ROTATION_WINDOW,
             anchor_gravity: None,
+            anchor_route: None,
         }
     }
 }

@@ -1,12 +1,16 @@
 //! Anchor point paths: the straight chord and the arc of a rigid motion (section 3).
 //!
 //! Section 3 of the paper leaves the anchor point's path free ("a parabolic anchor path
-//! simulates the effects of gravity"). Three paths are offered here, all from the anchor's
+//! simulates the effects of gravity"). Four paths are offered here, all from the anchor's
 //! position `a_A` in the first key to `a_B` in the second:
 //!
 //! * the **chord**, `a(t) = (1 − t)·a_A + t·a_B`;
 //! * the **parabola** of free fall under an acceleration `g` (the paper's diver):
 //!   `a(t) = (1 − t)·a_A + t·a_B + ½·g·t·(t − 1)`;
+//! * a **route** the animator draws ([`Route`], a polyline `r(s)` traversed at constant speed,
+//!   `s` the fraction of its length): `a(t) = r(t) + (1 − t)·(a_A − r(0)) + t·(a_B − r(1))`,
+//!   the route's shape bent linearly so that it starts at the first key's anchor and ends at
+//!   the second's (a route drawn from anchor to anchor is followed exactly);
 //! * the **arc** of a rotation by `Δ` about a fixed centre `c`: when the part of the outline
 //!   that carries the anchor moves rigidly, `p_B = c + R(Δ)·(p_A − c)` for each of its points,
 //!   and the in-between of that part is the same rotation by `t·Δ`, so the anchor lies on
@@ -32,7 +36,61 @@
 //! `|sin(Δ/2)| < ARC_MIN_SINE` and `|Δ| > π` (the only place where the path jumps, and only
 //! for extra turns).
 
+use std::sync::Arc;
+
 use kurbo::{Point, Vec2};
+
+/// A path drawn for the anchor: a polyline traversed by arc length (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Route {
+    points: Arc<[Point]>,
+    /// Arc length from the first point to each point.
+    arc: Arc<[f64]>,
+}
+
+impl Route {
+    /// The route through `points` (at least two, finite, of positive length); `None` else.
+    /// Repeated points are fine (they add no length).
+    pub fn new(points: Vec<Point>) -> Option<Route> {
+        if points.len() < 2 || points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
+            return None;
+        }
+        let mut arc = Vec::with_capacity(points.len());
+        let mut s = 0.0;
+        arc.push(0.0);
+        for w in points.windows(2) {
+            s += w[0].distance(w[1]);
+            arc.push(s);
+        }
+        (s > 0.0 && s.is_finite()).then(|| Route {
+            points: points.into(),
+            arc: arc.into(),
+        })
+    }
+
+    /// The first point.
+    pub fn start(&self) -> Point {
+        self.points[0]
+    }
+
+    /// The last point.
+    pub fn end(&self) -> Point {
+        self.points[self.points.len() - 1]
+    }
+
+    /// The point at fraction `s` of the route's length (beyond [0, 1]: on the lines of the
+    /// end segments).
+    pub fn at(&self, s: f64) -> Point {
+        let total = self.arc[self.arc.len() - 1];
+        let x = s * total;
+        // The segment [arc[k], arc[k + 1]] that holds x, skipping zero-length ones.
+        let last = self.points.len() - 2;
+        let k = self.arc[1..=last].partition_point(|&a| a <= x).min(last);
+        let (a0, a1) = (self.arc[k], self.arc[k + 1]);
+        let f = if a1 > a0 { (x - a0) / (a1 - a0) } else { 0.0 };
+        self.points[k].lerp(self.points[k + 1], f)
+    }
+}
 
 /// Below this `|sin(Δ/2)|` a rotation of more than half a turn is taken as whole turns and
 /// [`AnchorPath::arc`] returns the chord: the centre would lie more than `|d|/(2·0.1) = 5·|d|`
@@ -41,7 +99,7 @@ use kurbo::{Point, Vec2};
 pub const ARC_MIN_SINE: f64 = 0.1;
 
 /// The path of the anchor point from the first key to the second.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum AnchorPath {
     /// The straight line `a(t) = (1 − t)·from + t·to`.
     Chord {
@@ -60,6 +118,15 @@ pub enum AnchorPath {
         to: Point,
         /// The acceleration, user units per unit of `t` squared.
         gravity: Vec2,
+    },
+    /// A drawn route, bent to run from `from` to `to` (see the module docs).
+    Route {
+        /// Position in the first key.
+        from: Point,
+        /// Position in the second key.
+        to: Point,
+        /// The route.
+        route: Route,
     },
     /// The arc of a rotation by `rotation` about a fixed centre,
     /// `a(t) = c + R(t·rotation)·(from − c)`, with `c` the centre that takes `from` to `to`.
@@ -100,6 +167,11 @@ impl AnchorPath {
     pub fn at(&self, t: f64) -> Point {
         match *self {
             AnchorPath::Chord { from, to } => from.lerp(to, t),
+            AnchorPath::Route {
+                from,
+                to,
+                ref route,
+            } => route.at(t) + (from - route.start()) * (1.0 - t) + (to - route.end()) * t,
             // Free fall from `from` to `to` in one unit of t: a(t) = a_A + v·t + ½·g·t² with
             // v = d − ½·g, that is the chord plus ½·g·t·(t − 1).
             AnchorPath::Parabola { from, to, gravity } => {
@@ -177,6 +249,37 @@ mod tests {
                 previous = gap;
             }
         }
+    }
+
+    #[test]
+    fn a_route_is_followed_by_arc_length_and_bent_to_the_anchors() {
+        let route = Route::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 0.0),
+            Point::new(3.0, 0.0),
+            Point::new(3.0, 1.0),
+        ])
+        .unwrap();
+        assert_eq!(route.at(0.0), Point::new(0.0, 0.0));
+        assert_eq!(route.at(0.75), Point::new(3.0, 0.0));
+        assert_eq!(route.at(0.875), Point::new(3.0, 0.5));
+        assert_eq!(route.at(1.0), Point::new(3.0, 1.0));
+        assert_eq!(route.at(1.5), Point::new(3.0, 3.0));
+        // Drawn from anchor to anchor: followed exactly.
+        let (from, to) = (route.start(), route.end());
+        let exact = AnchorPath::Route {
+            from,
+            to,
+            route: route.clone(),
+        };
+        assert_eq!(exact.at(0.5), route.at(0.5));
+        // Elsewhere: bent linearly, the ends on the anchors.
+        let (from, to) = (Point::new(1.0, 1.0), Point::new(5.0, 2.0));
+        let bent = AnchorPath::Route { from, to, route };
+        assert_eq!(bent.at(0.0), from);
+        assert!((bent.at(1.0) - to).hypot() < 1e-15);
+        assert!(Route::new(vec![Point::ZERO, Point::ZERO]).is_none());
+        assert!(Route::new(vec![Point::ZERO]).is_none());
     }
 
     #[test]
