@@ -1,19 +1,17 @@
 //! `shapeblend blend k0 k1 k2 …`: a motion through three or more keys.
 //!
-//! The contours of every key are paired with those of the first (as two-key blends pair
-//! them); each contour of the first key must find a partner in every key, and the keys must
-//! be closed contours (open paths, and contours that grow or shrink, belong to two-key blends
-//! for now). Each contour's keys get one structure ([`correspond_keys`]) and move through a
-//! [`KeySequence`]: lengths, directions and the anchor on C¹ splines through every key, closed
-//! by the edge tweak. Frame times are global (`t = 0` at the first key, `1` at the last, the
-//! keys at `--key-times`), eased per segment between keys.
+//! The keys' closed contours go through a [`ShapeSequence`]: each key's contours are paired
+//! with the next key's (as two-key blends pair them) into tracks, each track moves through the
+//! keys it is drawn in on C¹ splines (one structure for all its keys), and grows from or
+//! shrinks to a point where it appears or leaves. Open paths belong to two-key blends for now.
+//! Frame times are global (`t = 0` at the first key, `1` at the last, the keys at
+//! `--key-times`), eased per segment between keys.
 
-use shapeblend::correspond::{correspond_keys, correspond_outlines};
-use shapeblend::{ContourPair, KeySequence, Outline, Ring};
-use shapeblend_io::{Contour, FrameData, Panel, ReadOptions};
+use shapeblend::{Outline, Ring, ShapeSequence, Track};
+use shapeblend_io::{Contour, FrameData, Panel, ReadOptions, Styling};
 
 use crate::blend_cmd::{output_options, BlendCmd};
-use crate::fail::{from_correspond, from_lib, Failure};
+use crate::fail::{from_lib, Failure};
 use crate::keys::{read_key, Key};
 use crate::matching::{correspond_options, pair_by};
 use crate::output::{write_panels, write_stdout};
@@ -86,66 +84,51 @@ pub fn run(
     }
     let contours: Vec<Vec<Vec<kurbo::Point>>> =
         keys.iter().map(closed_contours).collect::<Result<_, _>>()?;
-    let options = correspond_options(&cmd.blend);
-    // The partner in key k of each contour of the first key: paired as two-key blends pair.
-    let first = &keys[0];
-    let mut partner: Vec<Vec<usize>> = vec![Vec::with_capacity(keys.len()); first.outlines.len()];
-    for (c, p) in partner.iter_mut().enumerate() {
-        p.push(c);
-    }
-    for key in &keys[1..] {
-        let ctx = format!("{}, {}", first.name, key.name);
-        let matches = correspond_outlines(
-            &first.outlines,
-            &key.outlines,
-            pair_by(&cmd.blend),
-            &options,
-            &[],
-        )
-        .map_err(|e| from_correspond(&ctx, e))?;
-        let mut found = vec![None; first.outlines.len()];
-        for m in &matches {
-            match (m.from, &m.pair) {
-                ((Some(i), Some(j)), ContourPair::Matched(..)) => found[i] = Some(j),
-                ((Some(i), None), _) => {
-                    return Err(Failure::input(format!(
-                        "{ctx}: contour {i} of {} has no partner in {}; a blend through more than two keys needs every contour in every key",
-                        first.name, key.name
-                    )))
-                }
-                ((None, Some(j)), _) => {
-                    return Err(Failure::input(format!(
-                        "{ctx}: contour {j} of {} has no partner in {}; a blend through more than two keys needs every contour in every key",
-                        key.name, first.name
-                    )))
-                }
-                _ => {}
-            }
+    let rings: Vec<Vec<Ring>> = keys
+        .iter()
+        .zip(&contours)
+        .map(|(key, cs)| {
+            cs.iter()
+                .enumerate()
+                .map(|(c, p)| Ring::with_contour(p.clone(), c).map_err(|e| from_lib(&key.name, e)))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<_, _>>()?;
+    let names: Vec<&str> = keys.iter().map(|k| k.name.as_str()).collect();
+    let seq = ShapeSequence::new(
+        &rings,
+        key_times,
+        pair_by(&cmd.blend),
+        &correspond_options(&cmd.blend),
+        &cmd.blend.options(),
+    )
+    .map_err(|e| from_lib(&names.join(", "), e))?;
+    let tracks = seq.tracks();
+    for t in tracks {
+        let (f, l) = (t.first_key, t.last_key());
+        if let Some(p) = t.grows_from {
+            warnings.push(format!(
+                "note: contour {} of {} has no partner in {}; it grows from ({:.4}, {:.4})",
+                t.contours[0],
+                names[f],
+                names[f - 1],
+                p.x,
+                p.y
+            ));
         }
-        for (c, f) in found.into_iter().enumerate() {
-            partner[c].push(f.unwrap_or(c));
+        if let Some(p) = t.shrinks_to {
+            warnings.push(format!(
+                "note: contour {} of {} has no partner in {}; it shrinks to ({:.4}, {:.4})",
+                t.contours[t.contours.len() - 1],
+                names[l],
+                names[l + 1],
+                p.x,
+                p.y
+            ));
         }
     }
-    let blend_options = cmd.blend.options();
-    let mut sequences = Vec::with_capacity(partner.len());
-    for (c, p) in partner.iter().enumerate() {
-        let ctx = format!("{}: contour {c}", first.name);
-        let rings: Vec<Vec<kurbo::Point>> = p
-            .iter()
-            .enumerate()
-            .map(|(k, &j)| contours[k][j].clone())
-            .collect();
-        let matched = correspond_keys(&rings, &options).map_err(|e| from_correspond(&ctx, e))?;
-        let rings: Vec<Ring> = matched
-            .into_iter()
-            .map(|r| Ring::with_contour(r, c))
-            .collect::<Result<_, _>>()
-            .map_err(|e| from_lib(&first.name, e))?;
-        let seq = KeySequence::for_contour(&rings, key_times, &blend_options, c)
-            .map_err(|e| from_lib(&first.name, e))?;
-        sequences.push(seq);
-    }
-    let vertices: usize = sequences.iter().map(KeySequence::len).sum();
+    let styling = track_styling(&keys, tracks);
+    let vertices: usize = seq.lens().sum();
     let points = vertices.saturating_mul(times.len());
     if points > crate::blend_cmd::MAX_OUTPUT_POINTS {
         return Err(Failure::usage(format!(
@@ -157,32 +140,29 @@ pub fn run(
     let mut data = Vec::with_capacity(times.len());
     let mut folded = Vec::new();
     for &t in times {
+        let contours = seq.at(t).map_err(|e| from_lib(&names.join(", "), e))?;
         let mut frame = FrameData {
             t,
-            contours: Vec::with_capacity(sequences.len()),
+            contours: Vec::with_capacity(contours.len()),
         };
-        for (c, seq) in sequences.iter().enumerate() {
-            let f = seq.at(t).map_err(|e| from_lib(&first.name, e))?;
-            if f.points
-                .iter()
-                .any(|p| !(p.x.is_finite() && p.y.is_finite()))
-            {
+        for (c, (points, diagnostics)) in contours.into_iter().enumerate() {
+            if points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
                 return Err(Failure::input(format!(
                     "{}: contour {c}: the in-between at t = {t} is not finite",
-                    first.name
+                    names.join(", ")
                 )));
             }
-            if f.diagnostics.non_positive_edges > 0 && !folded.contains(&c) {
+            if diagnostics.non_positive_edges > 0 && !folded.contains(&c) {
                 folded.push(c);
             }
             if cmd.verbose {
                 eprintln!(
-                    "t={t:.6} contour {c}: closure edges, gap before {:.3e}, max relative length change {:.3e}",
-                    f.diagnostics.closure_gap, f.diagnostics.max_relative_tweak
+                    "t={t:.6} contour {c}: gap before {:.3e}, max relative length change {:.3e}",
+                    diagnostics.closure_gap, diagnostics.max_relative_tweak
                 );
             }
             frame.contours.push(Contour {
-                points: f.points,
+                points,
                 closed: true,
             });
         }
@@ -215,12 +195,63 @@ pub fn run(
         label: None,
         frames: &data,
     }];
-    let styling = first.drawing.styling.for_contours(&data[0].contours);
-    let written = write_panels(out, &panels, &styling, &opts)?;
+    let written = write_panels(
+        out,
+        &panels,
+        &styling.for_contours(&data[0].contours),
+        &opts,
+    )?;
     if cmd.verbose {
         for w in written {
             eprintln!("wrote {}", w.display());
         }
     }
     Ok(())
+}
+
+/// The styling of the tracks: the shapes of every key, each track in the shape of the key it
+/// first appears in; a contour that appears later in a shape whose other contours were drawn
+/// before (a hole that opens) takes the style their track has, so it is cut out of the same
+/// fill under the same fill rule.
+fn track_styling(keys: &[Key], tracks: &[Track]) -> Styling {
+    let mut styling = Styling {
+        shapes: Vec::new(),
+        shape_of: Vec::with_capacity(tracks.len()),
+    };
+    let mut offsets = Vec::with_capacity(keys.len());
+    for key in keys {
+        offsets.push(styling.shapes.len());
+        styling
+            .shapes
+            .extend(key.drawing.styling.shapes.iter().cloned());
+    }
+    if styling.shapes.is_empty() {
+        styling.shapes.push(shapeblend_io::Shape {
+            id: None,
+            style: Default::default(),
+        });
+    }
+    let shape_in = |k: usize, c: usize| {
+        keys[k]
+            .drawing
+            .styling
+            .shape_of
+            .get(c)
+            .copied()
+            .unwrap_or(0)
+    };
+    for (id, t) in tracks.iter().enumerate() {
+        let (f, c) = (t.first_key, t.contours[0]);
+        let own = shape_in(f, c);
+        // An earlier track drawn in key f with a contour of the same shape.
+        let shared = tracks[..id].iter().enumerate().find_map(|(j, o)| {
+            let i = f.checked_sub(o.first_key)?;
+            let oc = *o.contours.get(i)?;
+            (o.first_key < f && shape_in(f, oc) == own).then(|| styling.shape_of[j])
+        });
+        styling
+            .shape_of
+            .push(shared.unwrap_or_else(|| (offsets[f] + own).min(styling.shapes.len() - 1)));
+    }
+    styling
 }

@@ -247,3 +247,53 @@ fn the_anchor_follows_a_drawn_route() {
     );
     assert_eq!(bad.status.code(), Some(2), "{}", stderr(&bad));
 }
+
+/// A contour that only the middle key has (a mark that appears and leaves): it grows in the
+/// first segment and shrinks in the second; every frame has the same two contours.
+#[test]
+fn contours_that_only_some_keys_have_grow_and_shrink() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", "[[0,0],[10,0],[10,10],[0,10]]");
+    write(
+        d.path(),
+        "b.json",
+        r#"{"contours": [[[1,0],[11,0],[11,10],[1,10]], [[20,0],[22,0],[22,2],[20,2]]]}"#,
+    );
+    write(d.path(), "c.json", "[[2,0],[12,0],[12,10],[2,10]]");
+    let o = run(
+        d.path(),
+        &["blend", "a.json", "b.json", "c.json", "--frames", "5"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("grows from"), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let area = |c: &Value| {
+        let p: Vec<(f64, f64)> = c
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|q| (q[0].as_f64().unwrap(), q[1].as_f64().unwrap()))
+            .collect();
+        let n = p.len();
+        0.5 * (0..n)
+            .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
+            .sum::<f64>()
+            .abs()
+    };
+    let frames = v["frames"].as_array().unwrap();
+    let mark: Vec<f64> = frames
+        .iter()
+        .map(|f| {
+            assert_eq!(f["contours"].as_array().unwrap().len(), 2);
+            area(&f["contours"][1])
+        })
+        .collect();
+    // Absent at the first and last keys, whole (2 × 2) at the middle one, a quarter of it at
+    // half its growth.
+    assert!(mark[0] < 1e-12 && mark[4] < 1e-12, "{mark:?}");
+    assert!((mark[2] - 4.0).abs() < 1e-9, "{mark:?}");
+    assert!(
+        (mark[1] - 1.0).abs() < 1e-9 && (mark[3] - 1.0).abs() < 1e-9,
+        "{mark:?}"
+    );
+}

@@ -86,6 +86,7 @@ pub mod placement;
 pub mod ring;
 pub mod rotation_field;
 mod shape;
+mod shape_sequence;
 #[cfg(test)]
 mod test_rng;
 mod trig;
@@ -103,3 +104,4 @@ pub use open::{OpenBlend, Polyline};
 pub use placement::{Anchor, AngleLine};
 pub use ring::Ring;
 pub use shape::{ContourPair, Outline, ShapeBlend, ShapeFrame};
+pub use shape_sequence::{ShapeSequence, Track};

@@ -1,0 +1,268 @@
+//! Shapes of several closed contours through more than two keys: contour tracks.
+//!
+//! Keys drawn as real drawings do not all have the same contours: a speed line appears, a
+//! crescent moon has one contour and a gibbous one another. The contours of each key are paired
+//! with those of the next ([`pair_contours`], by relative area and position or by order), and
+//! the pairs chain into **tracks**: a track is one contour of the character, drawn in a run of
+//! consecutive keys `f … l`. Within its run a track moves through its keys as a
+//! [`KeySequence`] does (one structure for all its keys by [`correspond_keys`], C¹ splines
+//! through them); in the segment before its first key it grows from a point (scaled about the
+//! point its pairing gives, as two-key blends grow an unpartnered contour), and in the segment
+//! after its last it shrinks to one; further away it is that point (it draws nothing). Every
+//! track has the same vertex count in every frame, so the frames animate.
+
+use kurbo::Point;
+
+use crate::correspond::{correspond_keys, pair_contours, CorrespondOptions, PairBy, Pairing};
+use crate::error::{Error, Result};
+use crate::ring::Ring;
+use crate::{BlendOptions, FrameDiagnostics, KeySequence};
+
+/// One contour of the character through a sequence of keys.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Track {
+    /// The first key it is drawn in.
+    pub first_key: usize,
+    /// Its contour in each key of its run: `contours[i]` in key `first_key + i`.
+    pub contours: Vec<usize>,
+    /// The point it grows from in the segment before its first key (`None` from key 0).
+    pub grows_from: Option<Point>,
+    /// The point it shrinks to in the segment after its last key (`None` to the last key).
+    pub shrinks_to: Option<Point>,
+}
+
+impl Track {
+    /// The last key it is drawn in.
+    pub fn last_key(&self) -> usize {
+        self.first_key + self.contours.len() - 1
+    }
+}
+
+#[derive(Clone, Debug)]
+enum Motion {
+    /// Drawn in two keys or more.
+    Keys(Box<KeySequence>),
+    /// Drawn in one key only.
+    Still(Vec<Point>),
+}
+
+/// Shapes of several closed contours through `N ≥ 2` keys at increasing times.
+#[derive(Clone, Debug)]
+pub struct ShapeSequence {
+    times: Vec<f64>,
+    tracks: Vec<Track>,
+    motions: Vec<Motion>,
+    /// Each track's ring at its first and its last key (the structured ones).
+    ends: Vec<(Vec<Point>, Vec<Point>)>,
+}
+
+impl ShapeSequence {
+    /// The tracks of `keys` (each a list of closed contours) at `times`: contours paired key to
+    /// key `by` their area and position or their order, matched with `correspond`, blended with
+    /// `blend` (the options of [`KeySequence`]). Errors name the track (its index in
+    /// [`ShapeSequence::tracks`]) as the contour.
+    pub fn new(
+        keys: &[Vec<Ring>],
+        times: &[f64],
+        by: PairBy,
+        correspond: &CorrespondOptions,
+        blend: &BlendOptions,
+    ) -> Result<ShapeSequence> {
+        if keys.len() < 2 || times.len() != keys.len() {
+            return Err(Error::InvalidOption(format!(
+                "a key sequence needs at least two keys and one time per key ({} keys, {} times)",
+                keys.len(),
+                times.len()
+            )));
+        }
+        let points =
+            |key: &[Ring]| -> Vec<Vec<Point>> { key.iter().map(|r| r.points().to_vec()).collect() };
+        let mut tracks: Vec<Track> = (0..keys[0].len())
+            .map(|c| Track {
+                first_key: 0,
+                contours: vec![c],
+                grows_from: None,
+                shrinks_to: None,
+            })
+            .collect();
+        let mut current: Vec<Option<usize>> = (0..keys[0].len()).map(Some).collect();
+        for k in 0..keys.len() - 1 {
+            let pairs = pair_contours(&points(&keys[k]), &points(&keys[k + 1]), by)
+                .map_err(|e| Error::InvalidOption(format!("keys {k} and {}: {e}", k + 1)))?;
+            let mut next = vec![None; keys[k + 1].len()];
+            for p in pairs {
+                match p {
+                    Pairing::Matched { a, b } => {
+                        if let Some(t) = current[a] {
+                            tracks[t].contours.push(b);
+                            next[b] = Some(t);
+                        }
+                    }
+                    Pairing::ShrinksTo { a, point, .. } => {
+                        if let Some(t) = current[a] {
+                            tracks[t].shrinks_to = Some(point);
+                        }
+                    }
+                    Pairing::GrowsFrom { b, point, .. } => {
+                        next[b] = Some(tracks.len());
+                        tracks.push(Track {
+                            first_key: k + 1,
+                            contours: vec![b],
+                            grows_from: Some(point),
+                            shrinks_to: None,
+                        });
+                    }
+                }
+            }
+            current = next;
+        }
+        let mut motions = Vec::with_capacity(tracks.len());
+        let mut ends = Vec::with_capacity(tracks.len());
+        for (id, track) in tracks.iter().enumerate() {
+            let rings: Vec<Vec<Point>> = track
+                .contours
+                .iter()
+                .enumerate()
+                .map(|(i, &c)| keys[track.first_key + i][c].points().to_vec())
+                .collect();
+            if rings.len() == 1 {
+                ends.push((rings[0].clone(), rings[0].clone()));
+                motions.push(Motion::Still(rings[0].clone()));
+                continue;
+            }
+            let matched = correspond_keys(&rings, correspond)
+                .map_err(|e| Error::InvalidOption(format!("contour {id}: {e}")))?;
+            let rings: Vec<Ring> = matched
+                .into_iter()
+                .map(|r| Ring::with_contour(r, id))
+                .collect::<Result<_>>()?;
+            let span = &times[track.first_key..=track.last_key()];
+            let seq = KeySequence::for_contour(&rings, span, blend, id)?;
+            ends.push((
+                rings[0].points().to_vec(),
+                rings[rings.len() - 1].points().to_vec(),
+            ));
+            motions.push(Motion::Keys(Box::new(seq)));
+        }
+        Ok(ShapeSequence {
+            times: times.to_vec(),
+            tracks,
+            motions,
+            ends,
+        })
+    }
+
+    /// The tracks, in the order of the frames' contours: first those of the first key's
+    /// contours, in its order, then the ones that appear later, in order of appearance.
+    pub fn tracks(&self) -> &[Track] {
+        &self.tracks
+    }
+
+    /// The key times.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// Every track's vertex count.
+    pub fn lens(&self) -> impl Iterator<Item = usize> + '_ {
+        self.ends.iter().map(|e| e.0.len())
+    }
+
+    /// The in-between at time `tau`: one contour per track, with its diagnostics (zero where
+    /// the track grows, shrinks or is absent).
+    pub fn at(&self, tau: f64) -> Result<Vec<(Vec<Point>, FrameDiagnostics)>> {
+        if !tau.is_finite() {
+            return Err(Error::NonFiniteT(tau));
+        }
+        let times = &self.times;
+        let mut out = Vec::with_capacity(self.tracks.len());
+        for ((track, motion), (first, last)) in
+            self.tracks.iter().zip(&self.motions).zip(&self.ends)
+        {
+            let (f, l) = (track.first_key, track.last_key());
+            let scaled = |ring: &[Point], about: Point, s: f64| -> Vec<Point> {
+                ring.iter().map(|p| about + (*p - about) * s).collect()
+            };
+            let frame = match (track.grows_from, track.shrinks_to) {
+                (Some(p), _) if tau < times[f] => {
+                    let u = (tau - times[f - 1]) / (times[f] - times[f - 1]);
+                    (
+                        scaled(first, p, u.clamp(0.0, 1.0)),
+                        FrameDiagnostics::default(),
+                    )
+                }
+                (_, Some(p)) if tau > times[l] => {
+                    let u = (tau - times[l]) / (times[l + 1] - times[l]);
+                    (
+                        scaled(last, p, 1.0 - u.clamp(0.0, 1.0)),
+                        FrameDiagnostics::default(),
+                    )
+                }
+                _ => match motion {
+                    Motion::Keys(seq) => {
+                        let f = seq.at(tau)?;
+                        (f.points, f.diagnostics)
+                    }
+                    Motion::Still(ring) => (ring.clone(), FrameDiagnostics::default()),
+                },
+            };
+            out.push(frame);
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, s: f64) -> Ring {
+        Ring::new(vec![
+            Point::new(x, 0.0),
+            Point::new(x + s, 0.0),
+            Point::new(x + s, s),
+            Point::new(x, s),
+        ])
+        .unwrap()
+    }
+
+    /// A body in every key, a mark that appears in the second key and leaves after it.
+    #[test]
+    fn contours_that_come_and_go_grow_and_shrink() {
+        let keys = vec![
+            vec![square(0.0, 10.0)],
+            vec![square(1.0, 10.0), square(20.0, 2.0)],
+            vec![square(2.0, 10.0)],
+        ];
+        let times = [0.0, 0.5, 1.0];
+        let seq = ShapeSequence::new(
+            &keys,
+            &times,
+            PairBy::AreaAndPosition,
+            &CorrespondOptions::default(),
+            &BlendOptions::default(),
+        )
+        .unwrap();
+        let tracks = seq.tracks();
+        assert_eq!(tracks.len(), 2);
+        assert_eq!((tracks[0].first_key, tracks[0].last_key()), (0, 2));
+        assert_eq!((tracks[1].first_key, tracks[1].last_key()), (1, 1));
+        let (grow, shrink) = (tracks[1].grows_from.unwrap(), tracks[1].shrinks_to.unwrap());
+        let area = |p: &[Point]| crate::ring::signed_area(p).abs();
+        // Absent at the first and last keys (all at its point), whole at the second, growing
+        // and shrinking in between.
+        let at = |t: f64| seq.at(t).unwrap();
+        assert!(at(0.0)[1].0.iter().all(|p| *p == grow));
+        assert!(at(1.0)[1].0.iter().all(|p| *p == shrink));
+        assert!((area(&at(0.5)[1].0) - 4.0).abs() < 1e-12);
+        assert!((area(&at(0.25)[1].0) - 1.0).abs() < 1e-12);
+        assert!((area(&at(0.75)[1].0) - 1.0).abs() < 1e-12);
+        // The body passes through all three keys.
+        for (k, &t) in times.iter().enumerate() {
+            let body = &at(t)[0].0;
+            for (p, q) in body.iter().zip(keys[k][0].points()) {
+                assert!(p.distance(*q) < 1e-9, "key {k}");
+            }
+        }
+    }
+}
