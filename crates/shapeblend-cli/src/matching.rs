@@ -216,6 +216,24 @@ fn contour_distances(
     Ok(out)
 }
 
+/// The note for `kind` (contour, open contour) `contour` of the key `of` that has no partner
+/// (in the key `partner`, when there are more than two): it `verb`s ("grows from", "shrinks
+/// to") the point `at`, or its own first point (`None`, for open paths).
+pub fn unpartnered(
+    kind: &str,
+    contour: usize,
+    of: &str,
+    partner: Option<&str>,
+    verb: &str,
+    at: Option<Point>,
+) -> String {
+    let partner = partner.map_or(String::new(), |p| format!(" in {p}"));
+    let at = at.map_or("its first point".to_string(), |p| {
+        format!("({:.4}, {:.4})", p.x, p.y)
+    });
+    format!("{kind} {contour} of {of} has no partner{partner}; it {verb} {at}")
+}
+
 /// How `--pair-by` pairs the contours of two keys.
 pub fn pair_by(args: &BlendArgs) -> PairBy {
     match args.pair_by {
@@ -385,33 +403,17 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                 m.styling.shape_of.push(style_a(ia));
             }
             (ContourPair::Grows { from, .. }, (_, Some(jb))) => {
-                m.notes.push(if open {
-                    format!(
-                        "{kind} {jb} of {} has no partner; it grows from its first point",
-                        b.name
-                    )
-                } else {
-                    format!(
-                        "{kind} {jb} of {} has no partner; it grows from ({:.4}, {:.4})",
-                        b.name, from.x, from.y
-                    )
-                });
+                let at = (!open).then_some(*from);
+                m.notes
+                    .push(unpartnered(kind, jb, &b.name, None, "grows from", at));
                 m.styling
                     .shape_of
                     .push(if open { style_b(jb) } else { style_grown(jb) });
             }
             (ContourPair::Shrinks { to, .. }, (Some(ia), _)) => {
-                m.notes.push(if open {
-                    format!(
-                        "{kind} {ia} of {} has no partner; it shrinks to its first point",
-                        a.name
-                    )
-                } else {
-                    format!(
-                        "{kind} {ia} of {} has no partner; it shrinks to ({:.4}, {:.4})",
-                        a.name, to.x, to.y
-                    )
-                });
+                let at = (!open).then_some(*to);
+                m.notes
+                    .push(unpartnered(kind, ia, &a.name, None, "shrinks to", at));
                 m.styling.shape_of.push(style_a(ia));
             }
             _ => m.styling.shape_of.push(0),

@@ -13,7 +13,7 @@ use shapeblend_io::{Contour, FrameData, Panel, ReadOptions, Styling};
 use crate::blend_cmd::{output_options, BlendCmd};
 use crate::fail::{from_lib, Failure};
 use crate::keys::{read_key, Key};
-use crate::matching::{correspond_options, pair_by};
+use crate::matching::{correspond_options, pair_by, unpartnered};
 use crate::output::{write_panels, write_stdout};
 
 /// Options of `blend` that a motion through three or more keys does not take: refused, never
@@ -107,24 +107,14 @@ pub fn run(
     for t in tracks {
         let (f, l) = (t.first_key, t.last_key());
         if let Some(p) = t.grows_from {
-            warnings.push(format!(
-                "note: contour {} of {} has no partner in {}; it grows from ({:.4}, {:.4})",
-                t.contours[0],
-                names[f],
-                names[f - 1],
-                p.x,
-                p.y
-            ));
+            let (c, before) = (t.contours[0], Some(names[f - 1]));
+            let note = unpartnered("contour", c, names[f], before, "grows from", Some(p));
+            warnings.push(format!("note: {note}"));
         }
         if let Some(p) = t.shrinks_to {
-            warnings.push(format!(
-                "note: contour {} of {} has no partner in {}; it shrinks to ({:.4}, {:.4})",
-                t.contours[t.contours.len() - 1],
-                names[l],
-                names[l + 1],
-                p.x,
-                p.y
-            ));
+            let (c, after) = (t.contours[t.contours.len() - 1], Some(names[l + 1]));
+            let note = unpartnered("contour", c, names[l], after, "shrinks to", Some(p));
+            warnings.push(format!("note: {note}"));
         }
     }
     let styling = track_styling(&keys, tracks);
