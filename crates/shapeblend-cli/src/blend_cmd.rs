@@ -446,6 +446,7 @@ pub fn refuse_ignored_combinations(
     kind: Option<&shapeblend_io::OutputKind>,
 ) -> Result<(), Failure> {
     use shapeblend_io::OutputKind;
+    cmd.blend.check_turns(1 + cmd.more.len())?;
     let out = cmd.output.as_deref().filter(|o| *o != "-");
     let target = out.map_or("JSON on standard output".to_string(), |o| format!("-o {o}"));
     let json = matches!(
@@ -597,7 +598,8 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     }
     let frames = blend_frames(&blend, &times, &context)?;
     report(cmd, &pairs, &frames, warnings);
-    warnings.extend(guard_warnings(&pairs, &matched.contours, &frames));
+    let turns = cmd.blend.turns.iter().any(|&k| k != 0);
+    warnings.extend(guard_warnings(&pairs, &matched.contours, &frames, turns));
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
     let compare = match cmd.io.compare {
@@ -651,11 +653,13 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
 /// and guard with the range of frames that trip it: an area outside 0.7–1.4× the interpolated
 /// area, or a turn outside the keys' own range of orientation. Frames at the keys (t = 0, 1)
 /// and beyond them are not judged. `numbers` gives each output contour's contour numbers in
-/// the two keys (`Matched::contours`), which the messages name.
+/// the two keys (`Matched::contours`), which the messages name. With `turns` (whole extra
+/// turns asked for), turning outside the keys' range is what was asked and is not judged.
 pub fn guard_warnings(
     pairs: &[ContourPair],
     numbers: &[(Option<usize>, Option<usize>)],
     frames: &[ShapeFrame],
+    turns: bool,
 ) -> Vec<String> {
     use shapeblend::correspond::{KeyGuards, AREA_GUARD};
     let mut out = Vec::new();
@@ -683,7 +687,7 @@ pub fn guard_warnings(
             if g.area_tripped() {
                 area.push((f.t, g.area_ratio));
             }
-            if g.turn_excess > 0.0 {
+            if g.turn_excess > 0.0 && !turns {
                 turn.push((f.t, g.turn_excess));
             }
         }

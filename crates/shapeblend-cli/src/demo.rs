@@ -237,7 +237,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         distances: Vec::new(),
         anchor: None,
         angle_line: None,
-        turns: 0,
+        turns: vec![0],
         anchor_path: None,
         correspond: crate::options::CorrespondArg::Auto,
         pins: Vec::new(),

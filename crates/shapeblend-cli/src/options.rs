@@ -99,9 +99,15 @@ pub struct BlendArgs {
     /// auto; edge:0 for open paths, where auto means edge:0 too].
     #[arg(long = "angle-line", value_parser = parse_angle_line)]
     pub angle_line: Option<AngleLine>,
-    /// Whole extra turns of the angle line from the first key to the second.
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    pub turns: i32,
+    /// Whole extra turns of the angle line from the first key to the second; with more keys,
+    /// one count per segment between keys (comma-separated, e.g. 1,0) or one for all.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0",
+        allow_hyphen_values = true
+    )]
+    pub turns: Vec<i32>,
     /// The anchor's path: auto (the chord, or the arc of the rigid part's rotation),
     /// gravity:G, the parabola of free fall with acceleration G user units per (animation)²,
     /// down the screen for G > 0 (SVG's y points down), or a route drawn in a file
@@ -225,6 +231,23 @@ impl BlendArgs {
         self.options_with(Anchor::Auto, AngleLine::Auto)
     }
 
+    /// `--turns` against the `segments` between the keys: one count, or one per segment (a
+    /// usage error otherwise).
+    pub fn check_turns(&self, segments: usize) -> Result<(), crate::fail::Failure> {
+        let n = self.turns.len();
+        if n <= 1 || n == segments {
+            return Ok(());
+        }
+        Err(crate::fail::Failure::usage(if segments == 1 {
+            format!("--turns gives {n} counts, but two keys have one segment between them")
+        } else {
+            format!(
+                "--turns gives {n} counts, but {} keys have {segments} segments between them (give one, or one per segment)",
+                segments + 1
+            )
+        }))
+    }
+
     /// The library options for open polylines: anchored at the first point and oriented by the
     /// first edge unless the flags say otherwise (`auto`, which finds rigid parts of rings,
     /// means this too).
@@ -265,7 +288,7 @@ impl BlendArgs {
                 .collect(),
             anchor: self.anchor.unwrap_or(anchor),
             angle_line: self.angle_line.unwrap_or(angle_line),
-            turns: self.turns,
+            turns: self.turns.first().copied().unwrap_or(0),
             anchor_gravity: match self.anchor_path {
                 Some(AnchorPathArg::Gravity(g)) => Some(kurbo::Vec2::new(0.0, g)),
                 Some(AnchorPathArg::Auto | AnchorPathArg::Route(_)) | None => None,
@@ -524,7 +547,7 @@ mod tests {
                 .collect(),
             anchor: None,
             angle_line: None,
-            turns: 0,
+            turns: vec![0],
             anchor_path: None,
             correspond: CorrespondArg::Auto,
             pins: Vec::new(),

@@ -567,6 +567,7 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
         .iter()
         .map(|&k| matched.distances.get(k).cloned().unwrap_or_default())
         .collect();
+    cmd.blend.check_turns(1)?;
     let base = cmd.blend.options();
     let reports = methods(&base)
         .into_iter()

@@ -47,6 +47,15 @@ fn refuse_options(cmd: &BlendCmd) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `--turns` per segment (empty: one count for every segment, in the options); checked
+/// against the segments by [`crate::options::BlendArgs::check_turns`] before the run.
+fn segment_turns(cmd: &BlendCmd) -> Vec<i32> {
+    match cmd.blend.turns.len() {
+        0 | 1 => Vec::new(),
+        _ => cmd.blend.turns.clone(),
+    }
+}
+
 /// The closed contours of `key`, or a failure naming its first open path.
 fn closed_contours(key: &Key) -> Result<Vec<Vec<kurbo::Point>>, Failure> {
     key.outlines
@@ -101,6 +110,7 @@ pub fn run(
         pair_by(&cmd.blend),
         &correspond_options(&cmd.blend),
         &cmd.blend.options(),
+        &segment_turns(cmd),
     )
     .map_err(|e| from_lib(&names.join(", "), e))?;
     let tracks = seq.tracks();

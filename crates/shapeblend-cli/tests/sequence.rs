@@ -297,3 +297,32 @@ fn contours_that_only_some_keys_have_grow_and_shrink() {
         "{mark:?}"
     );
 }
+
+#[test]
+fn turns_are_one_count_or_one_per_segment() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, deg) in [("a.json", 0.0), ("b.json", 40.0), ("c.json", 90.0)] {
+        write(d.path(), name, &bar(deg, 0, 0));
+    }
+    let ok = run(
+        d.path(),
+        &[
+            "blend", "a.json", "b.json", "c.json", "--turns", "1,0", "--frames", "5",
+        ],
+    );
+    assert!(ok.status.success(), "{}", stderr(&ok));
+    for (args, needle) in [
+        (
+            &["blend", "a.json", "b.json", "c.json", "--turns", "1,0,2"][..],
+            "3 keys have 2 segments",
+        ),
+        (
+            &["blend", "a.json", "b.json", "--turns", "1,2"],
+            "two keys have one segment",
+        ),
+    ] {
+        let o = run(d.path(), args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
+    }
+}

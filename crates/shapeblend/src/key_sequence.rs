@@ -26,7 +26,8 @@
 //! With two keys a sequence is exactly [`crate::Blend`] (every option of it), at
 //! `t = (τ − τ_0)/(τ_1 − τ_0)`. With more, the sequence takes the options that make sense for
 //! a motion through keys: [`Method`], the edge tweak (the default [`Closure::Auto`] means it),
-//! the anchor `auto`/`centroid`/`vertex:K` and the angle line `auto`/`mean`; the paper's
+//! the anchor `auto`/`centroid`/`vertex:K`, the angle line `auto`/`mean` and whole extra
+//! turns per segment ([`KeySequence::with_turns`]); the paper's
 //! interpolation of directions is used (no rotation field), and others are refused.
 //! [`Method::Linear`] moves every vertex on the straight lines between consecutive keys (what
 //! peers do).
@@ -111,11 +112,28 @@ impl KeySequence {
         KeySequence::for_contour(keys, times, options, 0)
     }
 
-    /// As [`KeySequence::new`]; errors name contour `contour`.
+    /// As [`KeySequence::new`]; errors name contour `contour`. [`BlendOptions::turns`] adds
+    /// that many whole turns to every segment between keys (see
+    /// [`KeySequence::with_turns`] for one count per segment).
     pub fn for_contour(
         keys: &[Ring],
         times: &[f64],
         options: &BlendOptions,
+        contour: usize,
+    ) -> Result<KeySequence> {
+        let turns = vec![options.turns; keys.len().saturating_sub(1)];
+        KeySequence::with_turns(keys, times, options, &turns, contour)
+    }
+
+    /// As [`KeySequence::for_contour`], with `turns[k]` whole extra turns of the outline's
+    /// orientation in the segment from key `k` to key `k + 1` (one count per segment; the
+    /// options' [`BlendOptions::turns`] is not used). The directions of each key are taken
+    /// on the branch that turns the shorter way from the key before it, plus these turns.
+    pub fn with_turns(
+        keys: &[Ring],
+        times: &[f64],
+        options: &BlendOptions,
+        turns: &[i32],
         contour: usize,
     ) -> Result<KeySequence> {
         if keys.len() < 2 || times.len() != keys.len() {
@@ -130,6 +148,13 @@ impl KeySequence {
                 "the key times must be finite and increasing, got {times:?}"
             )));
         }
+        if turns.len() + 1 != keys.len() {
+            return Err(Error::InvalidOption(format!(
+                "contour {contour}: {} turn counts for {} segments between keys",
+                turns.len(),
+                keys.len() - 1
+            )));
+        }
         let n = keys[0].len();
         if let Some(k) = keys.iter().find(|k| k.len() != n) {
             return Err(Error::VertexCountMismatch {
@@ -139,13 +164,19 @@ impl KeySequence {
             });
         }
         let motion = if keys.len() == 2 {
+            let options = BlendOptions {
+                turns: turns[0],
+                ..options.clone()
+            };
             Motion::Pair(Box::new(Blend::for_contour(
-                &keys[0], &keys[1], options, contour,
+                &keys[0], &keys[1], &options, contour,
             )?))
         } else if options.method == Method::Linear {
             Motion::Linear(keys.to_vec())
         } else {
-            Motion::Intrinsic(Box::new(Splines::new(keys, times, options, contour)?))
+            Motion::Intrinsic(Box::new(Splines::new(
+                keys, times, options, turns, contour,
+            )?))
         };
         Ok(KeySequence {
             times: times.to_vec(),
@@ -248,6 +279,7 @@ impl Splines {
         keys: &[Ring],
         times: &[f64],
         options: &BlendOptions,
+        turns: &[i32],
         contour: usize,
     ) -> Result<Splines> {
         let refuse = |what: &str| {
@@ -261,9 +293,8 @@ impl Splines {
         if options.closure == Closure::Wire {
             return refuse("the wire closure");
         }
-        if options.turns != 0 || options.anchor_gravity.is_some() || options.anchor_route.is_some()
-        {
-            return refuse("extra turns, a gravity anchor path or a drawn route");
+        if options.anchor_gravity.is_some() || options.anchor_route.is_some() {
+            return refuse("a gravity anchor path or a drawn route");
         }
         if !matches!(
             options.angle_line,
@@ -320,7 +351,8 @@ impl Splines {
                 num += w * (d[i] - prev[i]);
                 den += w;
             }
-            let shift = -TAU * (num / den / TAU).round();
+            // The shorter way round, plus the segment's whole turns.
+            let shift = -TAU * (num / den / TAU).round() + TAU * f64::from(turns[k - 1]);
             for x in &mut d {
                 *x += shift;
             }

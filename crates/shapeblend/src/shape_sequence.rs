@@ -59,20 +59,31 @@ pub struct ShapeSequence {
 impl ShapeSequence {
     /// The tracks of `keys` (each a list of closed contours) at `times`: contours paired key to
     /// key `by` their area and position or their order, matched with `correspond`, blended with
-    /// `blend` (the options of [`KeySequence`]). Errors name the track (its index in
-    /// [`ShapeSequence::tracks`]) as the contour.
+    /// `blend` (the options of [`KeySequence`]), with `turns[k]` whole extra turns in the
+    /// segment from key `k` to key `k + 1` (empty: [`BlendOptions::turns`] in every segment).
+    /// Errors name the track (its index in [`ShapeSequence::tracks`]) as the contour.
     pub fn new(
         keys: &[Vec<Ring>],
         times: &[f64],
         by: PairBy,
         correspond: &CorrespondOptions,
         blend: &BlendOptions,
+        turns: &[i32],
     ) -> Result<ShapeSequence> {
         if keys.len() < 2 || times.len() != keys.len() {
             return Err(Error::InvalidOption(format!(
                 "a key sequence needs at least two keys and one time per key ({} keys, {} times)",
                 keys.len(),
                 times.len()
+            )));
+        }
+        let every = vec![blend.turns; keys.len() - 1];
+        let turns = if turns.is_empty() { &every[..] } else { turns };
+        if turns.len() + 1 != keys.len() {
+            return Err(Error::InvalidOption(format!(
+                "{} turn counts for {} segments between keys",
+                turns.len(),
+                keys.len() - 1
             )));
         }
         let points =
@@ -137,7 +148,8 @@ impl ShapeSequence {
                 .map(|r| Ring::with_contour(r, id))
                 .collect::<Result<_>>()?;
             let span = &times[track.first_key..=track.last_key()];
-            let seq = KeySequence::for_contour(&rings, span, blend, id)?;
+            let own_turns = &turns[track.first_key..track.last_key()];
+            let seq = KeySequence::with_turns(&rings, span, blend, own_turns, id)?;
             ends.push((
                 rings[0].points().to_vec(),
                 rings[rings.len() - 1].points().to_vec(),
@@ -241,6 +253,7 @@ mod tests {
             PairBy::AreaAndPosition,
             &CorrespondOptions::default(),
             &BlendOptions::default(),
+            &[],
         )
         .unwrap();
         let tracks = seq.tracks();

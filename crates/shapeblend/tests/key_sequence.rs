@@ -198,3 +198,43 @@ fn differently_sampled_keys_get_one_structure() {
         assert_eq!(f.diagnostics.non_positive_edges, 0);
     }
 }
+
+/// Whole extra turns per segment: the outline spins once more in the first segment only, and
+/// still passes through every key.
+#[test]
+fn segments_take_their_own_whole_turns() {
+    let bar: Vec<Point> = [(0., 0.), (4., 0.), (4., 1.), (2., 1.5), (0., 1.)]
+        .map(|(x, y)| Point::new(x, y))
+        .to_vec();
+    let turned = |a: f64| Ring::new(bar.iter().map(|&p| Affine::rotate(a) * p).collect()).unwrap();
+    let keys = [turned(0.0), turned(0.5), turned(1.0)];
+    let times = [0.0, 0.5, 1.0];
+    let seq = KeySequence::with_turns(&keys, &times, &BlendOptions::default(), &[1, 0], 0).unwrap();
+    for (key, &t) in keys.iter().zip(&times) {
+        for (p, q) in seq.at(t).unwrap().points.iter().zip(key.points()) {
+            assert!(p.distance(*q) < 1e-9, "t = {t}");
+        }
+    }
+    // The direction of edge 0, followed through the frames: it turns by 0.5 + 2π in the first
+    // segment and by 0.5 in the second.
+    let angle = |t: f64| {
+        let p = seq.at(t).unwrap().points;
+        (p[1] - p[0]).atan2()
+    };
+    let mut turned_by = [0.0, 0.0];
+    for (s, range) in [(0, (0.0, 0.5)), (1, (0.5, 1.0))] {
+        let mut previous = angle(range.0);
+        for j in 1..=200 {
+            let a = angle(range.0 + (range.1 - range.0) * j as f64 / 200.0);
+            let mut d = a - previous;
+            d -= std::f64::consts::TAU * (d / std::f64::consts::TAU).round();
+            turned_by[s] += d;
+            previous = a;
+        }
+    }
+    let tau = std::f64::consts::TAU;
+    assert!((turned_by[0] - (0.5 + tau)).abs() < 1e-9, "{turned_by:?}");
+    assert!((turned_by[1] - 0.5).abs() < 1e-9, "{turned_by:?}");
+    // One count per segment, or refused.
+    assert!(KeySequence::with_turns(&keys, &times, &BlendOptions::default(), &[1], 0).is_err());
+}
