@@ -2,8 +2,9 @@
 """Lottie out, checked with a real Lottie consumer: the Python `lottie` package (0.7.1, PyPI,
 `scripts/requirements-lottie.txt`) loads the file that `shapeblend blend ... -o x.lottie.json`
 writes and renders frames of it to SVG; each rendered frame's filled area and vertices must
-match the frame that `shapeblend` computed (its JSON frames, moved by the Lottie canvas's
-origin, which is the first vertex's offset between the two).
+match the frame that `shapeblend` computed (its JSON frames, moved and scaled onto the Lottie
+canvas: the scale and offset are read off two vertices of frame 0, and every vertex of every
+frame checked must follow them).
 
 Chosen over lottie-web in headless Chromium because it needs no browser (only PyPI, which the
 CI machine reaches), and it parses the Bodymovin schema independently of this project.
@@ -81,20 +82,26 @@ def main():
                     print(f"{keys} frame {k}: {len(got)} paths rendered, {len(want)} computed")
                     failures += 1
                     continue
-                # The canvas origin: the offset of the first vertex (the same for all).
-                ox = want[0][0][0] - got[0][0][0]
-                oy = want[0][0][1] - got[0][0][1]
+                # The canvas: the computed frame moved and scaled (p ↦ s·p + o); s and o from
+                # two far-apart vertices, then every vertex must follow.
+                (p0, p1) = (want[0][0], max(want[0], key=lambda q: abs(q[0] - want[0][0][0]) + abs(q[1] - want[0][0][1])))
+                i1 = want[0].index(p1)
+                (g0, g1) = (got[0][0], got[0][i1])
+                s = ((g1[0] - g0[0]) ** 2 + (g1[1] - g0[1]) ** 2) ** 0.5 / (
+                    (p1[0] - p0[0]) ** 2 + (p1[1] - p0[1]) ** 2
+                ) ** 0.5
+                ox, oy = g0[0] - s * p0[0], g0[1] - s * p0[1]
                 a_got = sum(abs(area(c)) for c in got)
-                a_want = sum(abs(area(c)) for c in want)
+                a_want = s * s * sum(abs(area(c)) for c in want)
                 worst = max(
-                    max(abs(p[0] - q[0] - ox), abs(p[1] - q[1] - oy))
+                    max(abs(s * p[0] + ox - q[0]), abs(s * p[1] + oy - q[1]))
                     for g, w in zip(got, want)
                     for p, q in zip(w, g)
                 )
                 rel = abs(a_got - a_want) / a_want
                 ok = rel < 1e-9 and worst < 1e-9 * max(animation.width, animation.height)
                 print(
-                    f"{' -> '.join(keys)} frame {k}: area {a_got:.6f} rendered, {a_want:.6f} computed"
+                    f"{' -> '.join(keys)} frame {k}: area {a_got:.3f} rendered, {a_want:.3f} computed (scaled by {s:.4f})"
                     f" (relative difference {rel:.1e}), largest vertex difference {worst:.1e}"
                     f" {'ok' if ok else 'MISMATCH'}"
                 )

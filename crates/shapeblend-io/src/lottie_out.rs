@@ -6,9 +6,10 @@
 //! contour, its fill (colour, opacity, and the fill rule: 1 nonzero, 2 even-odd) and its stroke.
 //! Every contour's path is animated by one keyframe per frame, at frame numbers `0, 1, …`, the
 //! vertices as they are (straight edges: in and out tangents zero), linear between keyframes;
-//! the frame rate is the output's, and the canvas is the view box, moved to the origin. A
-//! player at that rate shows exactly the frames; at a higher rate it interpolates the vertices
-//! on straight lines between consecutive frames.
+//! the frame rate is the output's, and the canvas is the view box moved to the origin and
+//! scaled so that its larger side is the output's size in pixels (`--size`). A player at that
+//! rate shows exactly the frames; at a higher rate it interpolates the vertices on straight
+//! lines between consecutive frames.
 
 use kurbo::{Point, Rect};
 use serde_json::{json, Value};
@@ -33,20 +34,27 @@ fn fixed(v: Value) -> Value {
     json!({ "a": 0, "k": v })
 }
 
-/// A path of `contour`, moved by `-origin` (y down, as in SVG).
-fn path(contour: &Contour, origin: Point) -> Value {
+/// A path of `contour`, moved by `-origin` and scaled by `scale` (y down, as in SVG).
+fn path(contour: &Contour, origin: Point, scale: f64) -> Value {
     let v: Vec<[f64; 2]> = contour
         .points
         .iter()
-        .map(|p| [p.x - origin.x, p.y - origin.y])
+        .map(|p| [(p.x - origin.x) * scale, (p.y - origin.y) * scale])
         .collect();
     let zero = vec![[0.0, 0.0]; v.len()];
     json!({ "c": contour.closed, "v": v, "i": zero, "o": zero })
 }
 
 /// The Lottie animation of `frames` (every frame with the same contours, in the same order,
-/// as [`crate::write_output`] checks) in `view`, at `fps` frames per second.
-pub fn frames_to_lottie(frames: &[FrameData], styling: &Styling, view: Rect, fps: f64) -> String {
+/// as [`crate::write_output`] checks) in `view`, at `fps` frames per second, on a canvas whose
+/// larger side is `size` pixels.
+pub fn frames_to_lottie(
+    frames: &[FrameData],
+    styling: &Styling,
+    view: Rect,
+    fps: f64,
+    size: u32,
+) -> String {
     let count = frames.len();
     let contours = frames.first().map_or(0, |f| f.contours.len());
     let styling = match frames.first() {
@@ -54,15 +62,21 @@ pub fn frames_to_lottie(frames: &[FrameData], styling: &Styling, view: Rect, fps
         None => styling.clone(),
     };
     let origin = Point::new(view.x0, view.y0);
+    let longer = view.width().max(view.height());
+    let scale = if longer > 0.0 && longer.is_finite() {
+        f64::from(size.max(1)) / longer
+    } else {
+        1.0
+    };
     let animated = |c: usize| -> Value {
         if count == 1 {
-            return fixed(path(&frames[0].contours[c], origin));
+            return fixed(path(&frames[0].contours[c], origin, scale));
         }
         let keys: Vec<Value> = frames
             .iter()
             .enumerate()
             .map(|(k, f)| {
-                let s = json!([path(&f.contours[c], origin)]);
+                let s = json!([path(&f.contours[c], origin, scale)]);
                 if k + 1 < count {
                     json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
                 } else {
@@ -108,7 +122,7 @@ pub fn frames_to_lottie(frames: &[FrameData], styling: &Styling, view: Rect, fps
                 "ty": "st",
                 "c": fixed(rgba(c)),
                 "o": fixed(json!(100.0 * style.stroke_opacity * f64::from(c.a) / 255.0)),
-                "w": fixed(json!(style.stroke_width)),
+                "w": fixed(json!(style.stroke_width * scale)),
                 "lc": 2,
                 "lj": 2,
             }));
@@ -144,8 +158,8 @@ pub fn frames_to_lottie(frames: &[FrameData], styling: &Styling, view: Rect, fps
         "fr": fps,
         "ip": 0,
         "op": count,
-        "w": view.width().ceil().max(1.0),
-        "h": view.height().ceil().max(1.0),
+        "w": (view.width() * scale).round().max(1.0),
+        "h": (view.height() * scale).round().max(1.0),
         "ddd": 0,
         "assets": [],
         "layers": layers,
@@ -195,10 +209,11 @@ mod tests {
             shape_of: vec![0, 1],
         };
         let view = Rect::new(-1.0, -2.0, 13.0, 6.0);
-        let v: Value =
-            serde_json::from_str(&frames_to_lottie(&frames, &styling, view, 30.0)).unwrap();
+        let text = frames_to_lottie(&frames, &styling, view, 30.0, 28);
+        let v: Value = serde_json::from_str(&text).unwrap();
         assert_eq!((v["fr"].as_f64(), v["op"].as_u64()), (Some(30.0), Some(5)));
-        assert_eq!((v["w"].as_f64(), v["h"].as_f64()), (Some(14.0), Some(8.0)));
+        // The view (14 × 8) scaled by 2 to a larger side of 28 pixels.
+        assert_eq!((v["w"].as_f64(), v["h"].as_f64()), (Some(28.0), Some(16.0)));
         let layers = v["layers"].as_array().unwrap();
         assert_eq!(layers.len(), 2);
         // The last shape on top: first layer.
@@ -210,9 +225,9 @@ mod tests {
             .as_array()
             .unwrap();
         assert_eq!(big.len(), 5);
-        // Frame 3's square of side 4, moved by the view's corner (1, 2).
+        // Frame 3's square of side 4, moved by the view's corner (1, 2) and scaled by 2.
         let v3 = &big[3]["s"][0]["v"];
-        assert_eq!(v3[2], json!([5.0, 6.0]));
+        assert_eq!(v3[2], json!([10.0, 12.0]));
         assert_eq!(big[3]["t"], 3);
     }
 }

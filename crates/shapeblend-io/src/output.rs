@@ -351,8 +351,13 @@ pub fn write_output(
                     "a Lottie file holds one sequence of frames; write each panel on its own",
                 ));
             }
-            let text =
-                crate::lottie_out::frames_to_lottie(panels[0].frames, styling, cell, opts.fps);
+            let text = crate::lottie_out::frames_to_lottie(
+                panels[0].frames,
+                styling,
+                cell,
+                opts.fps,
+                opts.size,
+            );
             put(&path, name, text.as_bytes(), opts)?;
         }
         (OutputKind::Apng, Some(layout)) => {
