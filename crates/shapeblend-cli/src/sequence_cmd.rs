@@ -26,7 +26,6 @@ fn refuse_options(cmd: &BlendCmd) -> Result<(), Failure> {
         (b.keep_area, "--keep-area"),
         (cmd.export_matched.is_some(), "--export-matched"),
         (cmd.show_correspondence.is_some(), "--show-correspondence"),
-        (cmd.io.compare.is_some(), "--compare"),
         (b.simplify.is_some(), "--simplify"),
         (
             matches!(b.anchor_path, Some(crate::options::AnchorPathArg::Route(_))),
@@ -129,7 +128,8 @@ pub fn run(
     }
     let styling = track_styling(&keys, tracks);
     let vertices: usize = seq.lens().sum();
-    let points = vertices.saturating_mul(times.len());
+    let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
+    let points = vertices.saturating_mul(times.len()).saturating_mul(panels);
     if points > crate::blend_cmd::MAX_OUTPUT_POINTS {
         return Err(Failure::usage(format!(
             "{} frame(s) of {vertices} vertices make {points} points, more than the limit of {}; ask for fewer frames",
@@ -137,37 +137,7 @@ pub fn run(
             crate::blend_cmd::MAX_OUTPUT_POINTS
         )));
     }
-    let mut data = Vec::with_capacity(times.len());
-    let mut folded = Vec::new();
-    for &t in times {
-        let contours = seq.at(t).map_err(|e| from_lib(&names.join(", "), e))?;
-        let mut frame = FrameData {
-            t,
-            contours: Vec::with_capacity(contours.len()),
-        };
-        for (c, (points, diagnostics)) in contours.into_iter().enumerate() {
-            if points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
-                return Err(Failure::input(format!(
-                    "{}: contour {c}: the in-between at t = {t} is not finite",
-                    names.join(", ")
-                )));
-            }
-            if diagnostics.non_positive_edges > 0 && !folded.contains(&c) {
-                folded.push(c);
-            }
-            if cmd.verbose {
-                eprintln!(
-                    "t={t:.6} contour {c}: gap before {:.3e}, max relative length change {:.3e}",
-                    diagnostics.closure_gap, diagnostics.max_relative_tweak
-                );
-            }
-            frame.contours.push(Contour {
-                points,
-                closed: true,
-            });
-        }
-        data.push(frame);
-    }
+    let (data, folded) = frames_of(&seq, times, &names, cmd.verbose)?;
     for c in folded {
         warnings.push(format!(
             "contour {c}: some in-betweens have tweaked edge lengths that are not positive; they fold there"
@@ -191,10 +161,40 @@ pub fn run(
             })
             .collect();
     }
-    let panels = [Panel {
-        label: None,
+    // `--compare linear`: the same tracks on straight vertex paths between the keys.
+    let compare = match cmd.io.compare {
+        Some(_) => {
+            let linear = shapeblend::BlendOptions {
+                method: shapeblend::Method::Linear,
+                ..cmd.blend.options()
+            };
+            let lin = ShapeSequence::new(
+                &rings,
+                key_times,
+                pair_by(&cmd.blend),
+                &correspond_options(&cmd.blend),
+                &linear,
+                &segment_turns(cmd),
+            )
+            .map_err(|e| from_lib(&names.join(", "), e))?;
+            Some(frames_of(&lin, times, &names, false)?.0)
+        }
+        None => None,
+    };
+    let label = match cmd.blend.method {
+        crate::options::MethodArg::Intrinsic => "intrinsic",
+        crate::options::MethodArg::Linear => "linear",
+    };
+    let mut panels = vec![Panel {
+        label: compare.is_some().then_some(label),
         frames: &data,
     }];
+    if let Some(c) = &compare {
+        panels.push(Panel {
+            label: Some("linear"),
+            frames: c,
+        });
+    }
     let written = write_panels(
         out,
         &panels,
@@ -254,4 +254,46 @@ fn track_styling(keys: &[Key], tracks: &[Track]) -> Styling {
             .push(shared.unwrap_or_else(|| (offsets[f] + own).min(styling.shapes.len() - 1)));
     }
     styling
+}
+
+/// The frames of `seq` at `times`, checked finite, and the tracks whose tweaked lengths fold
+/// somewhere (`verbose`: each frame's closure on standard error).
+fn frames_of(
+    seq: &ShapeSequence,
+    times: &[f64],
+    names: &[&str],
+    verbose: bool,
+) -> Result<(Vec<FrameData>, Vec<usize>), Failure> {
+    let mut data = Vec::with_capacity(times.len());
+    let mut folded = Vec::new();
+    for &t in times {
+        let contours = seq.at(t).map_err(|e| from_lib(&names.join(", "), e))?;
+        let mut frame = FrameData {
+            t,
+            contours: Vec::with_capacity(contours.len()),
+        };
+        for (c, (points, diagnostics)) in contours.into_iter().enumerate() {
+            if points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
+                return Err(Failure::input(format!(
+                    "{}: contour {c}: the in-between at t = {t} is not finite",
+                    names.join(", ")
+                )));
+            }
+            if diagnostics.non_positive_edges > 0 && !folded.contains(&c) {
+                folded.push(c);
+            }
+            if verbose {
+                eprintln!(
+                    "t={t:.6} contour {c}: gap before {:.3e}, max relative length change {:.3e}",
+                    diagnostics.closure_gap, diagnostics.max_relative_tweak
+                );
+            }
+            frame.contours.push(Contour {
+                points,
+                closed: true,
+            });
+        }
+        data.push(frame);
+    }
+    Ok((data, folded))
 }

@@ -326,3 +326,36 @@ fn turns_are_one_count_or_one_per_segment() {
         assert!(stderr(&o).contains(needle), "{args:?}: {}", stderr(&o));
     }
 }
+
+/// `--compare linear` through three keys: a sheet with both panels, captioned.
+#[test]
+fn three_keys_compare_with_straight_paths() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, deg) in [("a.json", 0.0), ("b.json", 40.0), ("c.json", 90.0)] {
+        write(d.path(), name, &bar(deg, 0, 0));
+    }
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "c.json",
+            "--frames",
+            "5",
+            "--sheet",
+            "--compare",
+            "linear",
+            "-o",
+            "sheet.svg",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(d.path().join("sheet.svg")).unwrap();
+    assert!(
+        svg.contains(">intrinsic<") && svg.contains(">linear<"),
+        "{svg}"
+    );
+    // Ten cells: five frames in each panel.
+    assert_eq!(svg.matches("<path").count(), 10, "{svg}");
+}
