@@ -527,6 +527,21 @@ impl Placement {
     /// Returns the rotation applied, in radians.
     /// `stats`, when given, must be those of `q` (see [`WalkStats`]).
     pub(crate) fn place(&self, t: f64, q: &mut [Point], stats: Option<&WalkStats>) -> Result<f64> {
+        self.place_scaled(t, q, stats, 1.0)
+    }
+
+    /// [`Placement::place`] for an in-between `q` walked in units `scale` times smaller than
+    /// the keys' (the lane kernel's stored units): the rotation and the anchor are read off
+    /// `q` as they are (uniform scaling changes neither the angle line's direction nor where
+    /// the anchor sits on the shape), and the one pass over the vertices scales, turns and
+    /// moves them. With `scale` 1 it is `place`, to the bit.
+    pub(crate) fn place_scaled(
+        &self,
+        t: f64,
+        q: &mut [Point],
+        stats: Option<&WalkStats>,
+        scale: f64,
+    ) -> Result<f64> {
         let mut moments = None;
         let rotation = match self.line {
             LinePlan::Mean => 0.0,
@@ -579,6 +594,7 @@ impl Placement {
         let target = self.path.at(t);
         let map = Affine::translate(target.to_vec2())
             * Affine::rotate(rotation)
+            * Affine::scale(scale)
             * Affine::translate(-own_anchor.to_vec2());
         for p in q.iter_mut() {
             *p = map * *p;

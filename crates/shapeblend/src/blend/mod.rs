@@ -312,7 +312,7 @@ impl Blend {
         };
         let mut diag = FrameDiagnostics::edge_tweak(&tweak, report.max_change);
         if !report.placed {
-            match placement.place(t, points, None) {
+            match placement.place_scaled(t, points, None, report.scale) {
                 Ok(rotation) => diag.rotation = rotation,
                 Err(e) => return Some(Err(e)),
             }

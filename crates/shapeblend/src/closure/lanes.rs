@@ -214,8 +214,10 @@ pub(crate) struct LaneReport {
     pub(crate) non_positive: usize,
     /// The first of them.
     pub(crate) first_non_positive: Option<usize>,
-    /// Whether the vertices were placed (else they start at the origin).
+    /// Whether the vertices were placed (else they start at the origin, in stored units).
     pub(crate) placed: bool,
+    /// The stored units' size in real units (for vertices left unplaced).
+    pub(crate) scale: f64,
 }
 
 /// How [`LaneTweak::frame`] ended.
@@ -486,13 +488,17 @@ impl LaneTweak {
             unplaced: points,
             scale,
         };
+        // Placed here when the translation is known; else left in stored units for the
+        // placement, which takes the scale into its own pass.
         let placed = match placing {
             Placing::Known(_) => true,
-            Placing::FromSums(translate) => {
-                let shift = translate(&sums);
-                scale_and_shift(points, scale, shift.unwrap_or(Vec2::ZERO));
-                shift.is_some()
-            }
+            Placing::FromSums(translate) => match translate(&sums) {
+                Some(shift) => {
+                    scale_and_shift(points, scale, shift);
+                    true
+                }
+                None => false,
+            },
         };
         LaneOutcome::Done(LaneReport {
             gap: gap * scale,
@@ -501,6 +507,7 @@ impl LaneTweak {
             non_positive,
             first_non_positive,
             placed,
+            scale,
         })
     }
 }
