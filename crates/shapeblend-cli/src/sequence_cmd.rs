@@ -1,13 +1,13 @@
 //! `shapeblend blend k0 k1 k2 …`: a motion through three or more keys.
 //!
-//! The keys' closed contours go through a [`ShapeSequence`]: each key's contours are paired
+//! The keys' contours go through a [`ShapeSequence`]: each key's contours are paired
 //! with the next key's (as two-key blends pair them) into tracks, each track moves through the
 //! keys it is drawn in on C¹ splines (one structure for all its keys), and grows from or
-//! shrinks to a point where it appears or leaves. Open paths belong to two-key blends for now.
+//! shrinks to a point where it appears or leaves (open paths: by order, by arc length).
 //! Frame times are global (`t = 0` at the first key, `1` at the last, the keys at
 //! `--key-times`), eased per segment between keys.
 
-use shapeblend::{Outline, Ring, ShapeSequence, Track};
+use shapeblend::{Outline, ShapeSequence, Track};
 use shapeblend_io::{Contour, FrameData, Panel, ReadOptions, Styling};
 
 use crate::blend_cmd::{output_options, BlendCmd};
@@ -55,21 +55,6 @@ fn segment_turns(cmd: &BlendCmd) -> Vec<i32> {
     }
 }
 
-/// The closed contours of `key`, or a failure naming its first open path.
-fn closed_contours(key: &Key) -> Result<Vec<Vec<kurbo::Point>>, Failure> {
-    key.outlines
-        .iter()
-        .enumerate()
-        .map(|(k, o)| match o {
-            Outline::Closed(r) => Ok(r.points().to_vec()),
-            Outline::Open(_) => Err(Failure::input(format!(
-                "{}: contour {k} is an open path; a blend through more than two keys takes closed contours only",
-                key.name
-            ))),
-        })
-        .collect()
-}
-
 /// Run the blend through `cmd.a`, `cmd.b` and `cmd.more` at the frame times `times` (global,
 /// 0 at the first key and 1 at the last) with key times `key_times`.
 pub fn run(
@@ -90,25 +75,14 @@ pub fn run(
     for key in &keys {
         warnings.extend(key.warnings.iter().cloned());
     }
-    let contours: Vec<Vec<Vec<kurbo::Point>>> =
-        keys.iter().map(closed_contours).collect::<Result<_, _>>()?;
-    let rings: Vec<Vec<Ring>> = keys
-        .iter()
-        .zip(&contours)
-        .map(|(key, cs)| {
-            cs.iter()
-                .enumerate()
-                .map(|(c, p)| Ring::with_contour(p.clone(), c).map_err(|e| from_lib(&key.name, e)))
-                .collect::<Result<Vec<_>, _>>()
-        })
-        .collect::<Result<_, _>>()?;
+    let rings: Vec<Vec<Outline>> = keys.iter().map(|k| k.outlines.clone()).collect();
     let names: Vec<&str> = keys.iter().map(|k| k.name.as_str()).collect();
     let seq = ShapeSequence::new(
         &rings,
         key_times,
         pair_by(&cmd.blend),
         &correspond_options(&cmd.blend),
-        &cmd.blend.options(),
+        (&cmd.blend.options(), &cmd.blend.open_options()),
         &segment_turns(cmd),
     )
     .map_err(|e| from_lib(&names.join(", "), e))?;
@@ -149,13 +123,14 @@ pub fn run(
     }
     let mut opts = output_options(&cmd.io, None)?;
     if cmd.io.show_keys {
-        opts.overlays.keys = contours
+        opts.overlays.keys = keys
             .iter()
             .map(|key| {
-                key.iter()
-                    .map(|p| Contour {
-                        points: p.clone(),
-                        closed: true,
+                key.outlines
+                    .iter()
+                    .map(|o| Contour {
+                        points: o.points().to_vec(),
+                        closed: matches!(o, Outline::Closed(_)),
                     })
                     .collect()
             })
@@ -173,7 +148,7 @@ pub fn run(
                 key_times,
                 pair_by(&cmd.blend),
                 &correspond_options(&cmd.blend),
-                &linear,
+                (&linear, &linear),
                 &segment_turns(cmd),
             )
             .map_err(|e| from_lib(&names.join(", "), e))?;
@@ -272,7 +247,9 @@ fn frames_of(
             t,
             contours: Vec::with_capacity(contours.len()),
         };
-        for (c, (points, diagnostics)) in contours.into_iter().enumerate() {
+        for (c, ((points, diagnostics), track)) in
+            contours.into_iter().zip(seq.tracks()).enumerate()
+        {
             if points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
                 return Err(Failure::input(format!(
                     "{}: contour {c}: the in-between at t = {t} is not finite",
@@ -290,7 +267,7 @@ fn frames_of(
             }
             frame.contours.push(Contour {
                 points,
-                closed: true,
+                closed: track.closed,
             });
         }
         data.push(frame);

@@ -359,3 +359,49 @@ fn three_keys_compare_with_straight_paths() {
     // Ten cells: five frames in each panel.
     assert_eq!(svg.matches("<path").count(), 10, "{svg}");
 }
+
+/// Strokes (open paths) through three keys: matched by arc length, anchored at their first
+/// point as two-key blends anchor them; each key's stroke at its time, and the stroke keeps its
+/// length in between when the keys only turn it.
+#[test]
+fn strokes_pass_through_three_keys() {
+    let d = tempfile::tempdir().unwrap();
+    let svg = |deg: f64| {
+        let (s, c) = deg.to_radians().sin_cos();
+        let p = |x: f64, y: f64| format!("{} {}", c * x - s * y, s * x + c * y);
+        format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="-10 -10 20 20"><path d="M{} L{} L{}" fill="none" stroke="black"/></svg>"#,
+            p(0.0, 0.0),
+            p(4.0, 0.0),
+            p(4.0, 2.0)
+        )
+    };
+    for (name, deg) in [("a.svg", 0.0), ("b.svg", 50.0), ("c.svg", 120.0)] {
+        write(d.path(), name, &svg(deg));
+    }
+    let o = run(
+        d.path(),
+        &["blend", "a.svg", "b.svg", "c.svg", "--frames", "9"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let f = frames(&o.stdout);
+    for (k, frame) in f.iter().enumerate() {
+        let len: f64 = frame
+            .windows(2)
+            .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
+            .sum();
+        // SVG coordinates are read in single precision: lengths to 10⁻⁶.
+        assert!((len - 6.0).abs() < 1e-6, "frame {k}: length {len}");
+        // Anchored at the first point, which stays at the origin in every key.
+        assert!(
+            frame[0].0.abs() < 1e-6 && frame[0].1.abs() < 1e-6,
+            "frame {k}"
+        );
+    }
+    let last = &f[8];
+    let (s, c) = 120f64.to_radians().sin_cos();
+    let end = last[last.len() - 1];
+    assert!(
+        (end.0 - (c * 4.0 - s * 2.0)).abs() < 1e-5 && (end.1 - (s * 4.0 + c * 2.0)).abs() < 1e-5
+    );
+}

@@ -55,12 +55,13 @@ use std::f64::consts::TAU;
 
 use kurbo::{Point, Vec2};
 
-use crate::closure::{Closure, EdgeTweak};
+use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
 use crate::intrinsic::{unwrap_directions, IntrinsicForm};
+use crate::open::Polyline;
 use crate::placement::{Anchor, AngleLine};
-use crate::ring::{area_centroid, Ring};
-use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method};
+use crate::ring::{area_centroid, vertex_mean, Ring};
+use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method, OpenBlend};
 
 /// A blend through `N ≥ 2` compatible keys at increasing times.
 ///
@@ -81,7 +82,9 @@ enum Motion {
     /// Two keys: the pair's blend.
     Pair(Box<Blend>),
     /// Straight vertex paths between consecutive keys.
-    Linear(Vec<Ring>),
+    Linear(Vec<Vec<Point>>),
+    /// Two open polylines: the pair's blend.
+    OpenPair(Box<OpenBlend>),
     /// The intrinsic variables on splines through the keys.
     Intrinsic(Box<Splines>),
 }
@@ -99,9 +102,10 @@ struct Splines {
     /// The anchor of each key, and its tangents.
     anchors: Vec<Point>,
     anchor_slopes: Vec<Vec2>,
-    /// `None`: the area centroid; else this vertex.
+    /// `None`: the area centroid (the vertex mean of a polyline); else this vertex.
     anchor_vertex: Option<usize>,
-    tweak: EdgeTweak,
+    /// The edge tweak of a closed ring; `None` for an open polyline, which needs no closure.
+    tweak: Option<EdgeTweak>,
     contour: usize,
 }
 
@@ -136,33 +140,8 @@ impl KeySequence {
         turns: &[i32],
         contour: usize,
     ) -> Result<KeySequence> {
-        if keys.len() < 2 || times.len() != keys.len() {
-            return Err(Error::InvalidOption(format!(
-                "contour {contour}: a key sequence needs at least two keys and one time per key ({} keys, {} times)",
-                keys.len(),
-                times.len()
-            )));
-        }
-        if times.iter().any(|t| !t.is_finite()) || times.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(Error::InvalidOption(format!(
-                "the key times must be finite and increasing, got {times:?}"
-            )));
-        }
-        if turns.len() + 1 != keys.len() {
-            return Err(Error::InvalidOption(format!(
-                "contour {contour}: {} turn counts for {} segments between keys",
-                turns.len(),
-                keys.len() - 1
-            )));
-        }
-        let n = keys[0].len();
-        if let Some(k) = keys.iter().find(|k| k.len() != n) {
-            return Err(Error::VertexCountMismatch {
-                contour,
-                a: n,
-                b: k.len(),
-            });
-        }
+        check_times(keys.len(), times, contour)?;
+        check_counts(keys.iter().map(Ring::len), keys.len(), turns, contour)?;
         let motion = if keys.len() == 2 {
             let options = BlendOptions {
                 turns: turns[0],
@@ -172,9 +151,45 @@ impl KeySequence {
                 &keys[0], &keys[1], &options, contour,
             )?))
         } else if options.method == Method::Linear {
-            Motion::Linear(keys.to_vec())
+            Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect())
         } else {
             Motion::Intrinsic(Box::new(Splines::new(
+                keys, times, options, turns, contour,
+            )?))
+        };
+        Ok(KeySequence {
+            times: times.to_vec(),
+            motion,
+        })
+    }
+
+    /// The sequence through the open polylines `keys` (strokes; equal point counts, point `i`
+    /// of every key one point of the stroke, see
+    /// [`crate::correspond::correspond_open_keys`]) at `times`, with `turns[k]` whole extra
+    /// turns in segment `k`. Lengths and directions move on the same splines as a ring's, and
+    /// no closure is needed; the anchor is vertex `K` with [`Anchor::Vertex`], else the vertex
+    /// mean. Two keys give exactly [`OpenBlend`].
+    pub fn open(
+        keys: &[Polyline],
+        times: &[f64],
+        options: &BlendOptions,
+        turns: &[i32],
+        contour: usize,
+    ) -> Result<KeySequence> {
+        check_times(keys.len(), times, contour)?;
+        check_counts(keys.iter().map(Polyline::len), keys.len(), turns, contour)?;
+        let motion = if keys.len() == 2 {
+            let options = BlendOptions {
+                turns: turns[0],
+                ..options.clone()
+            };
+            Motion::OpenPair(Box::new(OpenBlend::new(
+                &keys[0], &keys[1], &options, contour,
+            )?))
+        } else if options.method == Method::Linear {
+            Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect())
+        } else {
+            Motion::Intrinsic(Box::new(Splines::open(
                 keys, times, options, turns, contour,
             )?))
         };
@@ -194,8 +209,9 @@ impl KeySequence {
     pub fn len(&self) -> usize {
         match &self.motion {
             Motion::Pair(b) => b.len(),
+            Motion::OpenPair(b) => b.len(),
             Motion::Linear(keys) => keys[0].len(),
-            Motion::Intrinsic(s) => s.lengths[0].len(),
+            Motion::Intrinsic(s) => s.lengths[0].len() + usize::from(s.tweak.is_none()),
         }
     }
 
@@ -212,8 +228,13 @@ impl KeySequence {
                 f.t = tau;
                 Ok(f)
             }
+            Motion::OpenPair(blend) => {
+                let mut f = blend.at(u)?;
+                f.t = tau;
+                Ok(f)
+            }
             Motion::Linear(keys) => {
-                let (a, b) = (keys[k].points(), keys[k + 1].points());
+                let (a, b) = (&keys[k], &keys[k + 1]);
                 Ok(Frame {
                     t: tau,
                     points: a.iter().zip(b).map(|(p, q)| p.lerp(*q, u)).collect(),
@@ -282,39 +303,8 @@ impl Splines {
         turns: &[i32],
         contour: usize,
     ) -> Result<Splines> {
-        let refuse = |what: &str| {
-            Err(Error::InvalidOption(format!(
-                "contour {contour}: {what} is not available with more than two keys"
-            )))
-        };
-        if options.keep_area || !options.distances.is_empty() {
-            return refuse("keeping the area or distances (the wire)");
-        }
-        if options.closure == Closure::Wire {
-            return refuse("the wire closure");
-        }
-        if options.anchor_gravity.is_some() || options.anchor_route.is_some() {
-            return refuse("a gravity anchor path or a drawn route");
-        }
-        if !matches!(
-            options.angle_line,
-            AngleLine::Auto | AngleLine::MeanRotation
-        ) {
-            return refuse("an angle line other than auto or mean");
-        }
-        let anchor_vertex = match options.anchor {
-            Anchor::Auto | Anchor::Centroid => None,
-            Anchor::Vertex(v) if v < keys[0].len() => Some(v),
-            Anchor::Vertex(v) => {
-                return Err(Error::IndexOutOfRange {
-                    contour,
-                    what: "anchor vertex",
-                    index: v,
-                    len: keys[0].len(),
-                })
-            }
-            Anchor::VertexMean => return refuse("the vertex-mean anchor"),
-        };
+        check_options(options, contour)?;
+        let anchor_vertex = checked_anchor(options, keys[0].len(), contour)?;
         let forms: Vec<IntrinsicForm> = keys.iter().map(IntrinsicForm::new).collect();
         if let Some(k) =
             (1..keys.len()).find(|&k| forms[k].signed_area() * forms[0].signed_area() < 0.0)
@@ -344,22 +334,85 @@ impl Splines {
             } else {
                 unwrap_directions(raw, &theta)
             };
-            let prev = &directions[k - 1];
-            let (mut num, mut den) = (0.0, 0.0);
-            for i in 0..d.len() {
-                let w = lengths[k - 1][i] + lengths[k][i];
-                num += w * (d[i] - prev[i]);
-                den += w;
-            }
-            // The shorter way round, plus the segment's whole turns.
-            let shift = -TAU * (num / den / TAU).round() + TAU * f64::from(turns[k - 1]);
-            for x in &mut d {
-                *x += shift;
-            }
+            shorter_way(
+                &directions[k - 1],
+                &mut d,
+                (&lengths[k - 1], &lengths[k]),
+                turns[k - 1],
+            );
             directions.push(d);
             turning = theta;
         }
+        let anchors = keys
+            .iter()
+            .map(|k| match anchor_vertex {
+                Some(v) => k.points()[v],
+                None => area_centroid(k.points()),
+            })
+            .collect();
+        Ok(Splines::build(
+            (lengths, directions),
+            anchors,
+            anchor_vertex,
+            times,
+            true,
+            contour,
+        ))
+    }
+
+    /// The splines through `N` open polylines (see [`KeySequence::open`]).
+    fn open(
+        keys: &[Polyline],
+        times: &[f64],
+        options: &BlendOptions,
+        turns: &[i32],
+        contour: usize,
+    ) -> Result<Splines> {
+        check_options(options, contour)?;
+        let anchor_vertex = checked_anchor(options, keys[0].len(), contour)?;
+        let (mut lengths, mut directions): (Vec<Vec<f64>>, Vec<Vec<f64>>) =
+            (Vec::new(), Vec::new());
+        for (k, key) in keys.iter().enumerate() {
+            let (l, mut d) = key.lengths_and_directions();
+            if k > 0 {
+                shorter_way(
+                    &directions[k - 1],
+                    &mut d,
+                    (&lengths[k - 1], &l),
+                    turns[k - 1],
+                );
+            }
+            lengths.push(l);
+            directions.push(d);
+        }
+        let anchors = keys
+            .iter()
+            .map(|k| match anchor_vertex {
+                Some(v) => k.points()[v],
+                None => vertex_mean(k.points()),
+            })
+            .collect();
+        Ok(Splines::build(
+            (lengths, directions),
+            anchors,
+            anchor_vertex,
+            times,
+            false,
+            contour,
+        ))
+    }
+
+    /// The tangents of every spline, and the tweak's weights for a ring.
+    fn build(
+        (lengths, directions): (Vec<Vec<f64>>, Vec<Vec<f64>>),
+        anchors: Vec<Point>,
+        anchor_vertex: Option<usize>,
+        times: &[f64],
+        closed: bool,
+        contour: usize,
+    ) -> Splines {
         let n = lengths[0].len();
+        let keys = lengths.len();
         let column =
             |data: &[Vec<f64>], i: usize| -> Vec<f64> { data.iter().map(|v| v[i]).collect() };
         let per_edge = |data: &[Vec<f64>]| -> Vec<Vec<f64>> {
@@ -367,39 +420,29 @@ impl Splines {
                 .map(|i| monotone_slopes(times, &column(data, i)))
                 .collect();
             // Transposed to per key.
-            (0..keys.len())
+            (0..keys)
                 .map(|k| slopes.iter().map(|s| s[k]).collect())
                 .collect()
         };
         let length_slopes = per_edge(&lengths);
         let direction_slopes = per_edge(&directions);
-        let anchors: Vec<Point> = keys
-            .iter()
-            .map(|k| match anchor_vertex {
-                Some(v) => k.points()[v],
-                None => area_centroid(k.points()),
-            })
-            .collect();
         let xs: Vec<f64> = anchors.iter().map(|p| p.x).collect();
         let ys: Vec<f64> = anchors.iter().map(|p| p.y).collect();
         let (mx, my) = (monotone_slopes(times, &xs), monotone_slopes(times, &ys));
         let anchor_slopes = mx.iter().zip(&my).map(|(x, y)| Vec2::new(*x, *y)).collect();
         // Eq. 7 with each edge's range of lengths over the keys.
-        let lo: Vec<f64> = (0..n)
-            .map(|i| {
-                column(&lengths, i)
-                    .into_iter()
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
-        let hi: Vec<f64> = (0..n)
-            .map(|i| {
-                column(&lengths, i)
-                    .into_iter()
-                    .fold(f64::NEG_INFINITY, f64::max)
-            })
-            .collect();
-        Ok(Splines {
+        let range = |fold: fn(f64, f64) -> f64, start: f64| -> Vec<f64> {
+            (0..n)
+                .map(|i| column(&lengths, i).into_iter().fold(start, fold))
+                .collect()
+        };
+        let tweak = closed.then(|| {
+            EdgeTweak::new(
+                &range(f64::min, f64::INFINITY),
+                &range(f64::max, f64::NEG_INFINITY),
+            )
+        });
+        Splines {
             lengths,
             directions,
             length_slopes,
@@ -407,9 +450,9 @@ impl Splines {
             anchors,
             anchor_slopes,
             anchor_vertex,
-            tweak: EdgeTweak::new(&lo, &hi),
+            tweak,
             contour,
-        })
+        }
     }
 
     fn at(&self, times: &[f64], tau: f64) -> Result<Frame> {
@@ -430,20 +473,28 @@ impl Splines {
         let dirs: Vec<Vec2> = (0..n)
             .map(|i| Vec2::from_angle(spline(&self.directions, &self.direction_slopes, i)))
             .collect();
-        // Eq. 6–17, then the walk (eq. 18).
-        let mut lengths = vec![0.0; n];
-        let report =
-            self.tweak
-                .close(&lbar, &dirs, &mut lengths)
-                .ok_or(Error::ClosureSingular {
-                    contour: self.contour,
-                    t: tau,
-                })?;
-        let mut points = Vec::with_capacity(n);
+        // Eq. 6–17 for a ring (a polyline needs no closure), then the walk (eq. 18).
+        let (lengths, report) = match &self.tweak {
+            Some(tweak) => {
+                let mut lengths = vec![0.0; n];
+                let report =
+                    tweak
+                        .close(&lbar, &dirs, &mut lengths)
+                        .ok_or(Error::ClosureSingular {
+                            contour: self.contour,
+                            t: tau,
+                        })?;
+                (lengths, report)
+            }
+            None => (lbar.clone(), TweakReport::default()),
+        };
+        let vertices = if self.tweak.is_some() { n } else { n + 1 };
+        let mut points = Vec::with_capacity(vertices);
         let mut p = Point::ZERO;
-        for i in 0..n {
-            points.push(p);
+        points.push(p);
+        for i in 0..vertices - 1 {
             p += lengths[i] * dirs[i];
+            points.push(p);
         }
         // Placement: the anchor on its spline.
         let (a0, a1) = (self.anchors[k], self.anchors[k + 1]);
@@ -452,9 +503,10 @@ impl Splines {
             hermite(u, h, (a0.x, a1.x), (m0.x, m1.x)),
             hermite(u, h, (a0.y, a1.y), (m0.y, m1.y)),
         );
-        let own = match self.anchor_vertex {
-            Some(v) => points[v],
-            None => area_centroid(&points),
+        let own = match (self.anchor_vertex, &self.tweak) {
+            (Some(v), _) => points[v],
+            (None, Some(_)) => area_centroid(&points),
+            (None, None) => vertex_mean(&points),
         };
         let shift = anchor - own;
         for q in &mut points {
@@ -470,7 +522,7 @@ impl Splines {
             points,
             diagnostics: FrameDiagnostics {
                 closure_gap: report.gap.hypot(),
-                closure: Some(Closure::EdgeTweak),
+                closure: self.tweak.as_ref().map(|_| Closure::EdgeTweak),
                 max_relative_tweak: report.max_relative,
                 max_length_change,
                 non_positive_edges: report.non_positive,
@@ -479,6 +531,108 @@ impl Splines {
             },
         })
     }
+}
+
+/// The options a sequence of more than two keys takes (see [`KeySequence`]).
+fn check_options(options: &BlendOptions, contour: usize) -> Result<()> {
+    let refuse = |what: &str| {
+        Err(Error::InvalidOption(format!(
+            "contour {contour}: {what} is not available with more than two keys"
+        )))
+    };
+    if options.keep_area || !options.distances.is_empty() {
+        return refuse("keeping the area or distances (the wire)");
+    }
+    if options.closure == Closure::Wire {
+        return refuse("the wire closure");
+    }
+    if options.anchor_gravity.is_some() || options.anchor_route.is_some() {
+        return refuse("a gravity anchor path or a drawn route");
+    }
+    if !matches!(
+        options.angle_line,
+        AngleLine::Auto | AngleLine::MeanRotation | AngleLine::Edge(_)
+    ) {
+        // The edge tweak changes lengths only: every edge keeps its interpolated direction,
+        // so an edge's line is the mean rotation's.
+        return refuse("an angle line other than auto, mean or edge:K");
+    }
+    Ok(())
+}
+
+/// The anchor vertex of the options (`None`: the centroid), checked against `n` vertices.
+fn checked_anchor(options: &BlendOptions, n: usize, contour: usize) -> Result<Option<usize>> {
+    match options.anchor {
+        Anchor::Auto | Anchor::Centroid => Ok(None),
+        Anchor::Vertex(v) if v < n => Ok(Some(v)),
+        Anchor::Vertex(v) => Err(Error::IndexOutOfRange {
+            contour,
+            what: "anchor vertex",
+            index: v,
+            len: n,
+        }),
+        Anchor::VertexMean => Err(Error::InvalidOption(format!(
+            "contour {contour}: the vertex-mean anchor is not available with more than two keys"
+        ))),
+    }
+}
+
+/// `d` (a key's directions) moved by whole turns so that its length-weighted mean rotation from
+/// `prev` (the key before) lies in `[−π, π]` (the shorter way round, as for two keys), plus
+/// `turns` whole turns; the two keys' edge lengths weigh the edges.
+fn shorter_way(prev: &[f64], d: &mut [f64], (lp, lk): (&[f64], &[f64]), turns: i32) {
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..d.len() {
+        let w = lp[i] + lk[i];
+        num += w * (d[i] - prev[i]);
+        den += w;
+    }
+    let shift = -TAU * (num / den / TAU).round() + TAU * f64::from(turns);
+    for x in d.iter_mut() {
+        *x += shift;
+    }
+}
+
+/// At least two keys, one time per key, the times finite and increasing.
+fn check_times(keys: usize, times: &[f64], contour: usize) -> Result<()> {
+    if keys < 2 || times.len() != keys {
+        return Err(Error::InvalidOption(format!(
+                "contour {contour}: a key sequence needs at least two keys and one time per key ({} keys, {} times)",
+                keys,
+                times.len()
+            )));
+    }
+    if times.iter().any(|t| !t.is_finite()) || times.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(Error::InvalidOption(format!(
+            "the key times must be finite and increasing, got {times:?}"
+        )));
+    }
+    Ok(())
+}
+
+/// Every key of `n` vertices as the first, one turn count per segment.
+fn check_counts(
+    mut lens: impl Iterator<Item = usize>,
+    keys: usize,
+    turns: &[i32],
+    contour: usize,
+) -> Result<()> {
+    if turns.len() + 1 != keys {
+        return Err(Error::InvalidOption(format!(
+            "contour {contour}: {} turn counts for {} segments between keys",
+            turns.len(),
+            keys - 1
+        )));
+    }
+    let n = lens.next().unwrap_or(0);
+    if let Some(m) = lens.find(|&m| m != n) {
+        return Err(Error::VertexCountMismatch {
+            contour,
+            a: n,
+            b: m,
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]

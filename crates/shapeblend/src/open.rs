@@ -74,7 +74,9 @@ impl Polyline {
         self.points.len()
     }
 
-    fn lengths_and_directions(&self) -> (Vec<f64>, Vec<f64>) {
+    /// Edge lengths and directions unwrapped along the path (eq. 2, eq. 8 with the turns at
+    /// the inner vertices).
+    pub(crate) fn lengths_and_directions(&self) -> (Vec<f64>, Vec<f64>) {
         let edges: Vec<Vec2> = self.points.windows(2).map(|w| w[1] - w[0]).collect();
         let raw: Vec<f64> = edges.iter().map(|e| e.y.atan2(e.x)).collect();
         let turning: Vec<f64> = (0..raw.len())

@@ -1,22 +1,25 @@
-//! Shapes of several closed contours through more than two keys: contour tracks.
+//! Shapes of several contours through more than two keys: contour tracks.
 //!
 //! Keys drawn as real drawings do not all have the same contours: a speed line appears, a
 //! crescent moon has one contour and a gibbous one another. The contours of each key are paired
-//! with those of the next ([`pair_contours`], by relative area and position or by order), and
-//! the pairs chain into **tracks**: a track is one contour of the character, drawn in a run of
+//! with those of the next ([`pair_contours`], by relative area and position or by order; open
+//! paths by order), and the pairs chain into **tracks**: a track is one contour of the character, drawn in a run of
 //! consecutive keys `f … l`. Within its run a track moves through its keys as a
-//! [`KeySequence`] does (one structure for all its keys by [`correspond_keys`], C¹ splines
-//! through them); in the segment before its first key it grows from a point (scaled about the
-//! point its pairing gives, as two-key blends grow an unpartnered contour), and in the segment
-//! after its last it shrinks to one; further away it is that point (it draws nothing). Every
+//! [`KeySequence`] does (one structure for all its keys by [`correspond_keys`], or for open
+//! paths by arc length, [`correspond_open_keys`]; C¹ splines through them); in the segment
+//! before its first key it grows from a point (scaled about the point its pairing gives, as
+//! two-key blends grow an unpartnered contour; an open path about its first point), and in the
+//! segment after its last it shrinks to one; further away it is that point (it draws nothing). Every
 //! track has the same vertex count in every frame, so the frames animate.
 
 use kurbo::Point;
 
-use crate::correspond::{correspond_keys, pair_contours, CorrespondOptions, PairBy, Pairing};
+use crate::correspond::{
+    correspond_keys, correspond_open_keys, pair_contours, CorrespondOptions, PairBy, Pairing,
+};
 use crate::error::{Error, Result};
 use crate::ring::Ring;
-use crate::{BlendOptions, FrameDiagnostics, KeySequence};
+use crate::{BlendOptions, FrameDiagnostics, KeySequence, Outline, Polyline};
 
 /// One contour of the character through a sequence of keys.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,6 +32,8 @@ pub struct Track {
     pub grows_from: Option<Point>,
     /// The point it shrinks to in the segment after its last key (`None` to the last key).
     pub shrinks_to: Option<Point>,
+    /// Whether it is a closed contour (else an open path).
+    pub closed: bool,
 }
 
 impl Track {
@@ -57,17 +62,18 @@ pub struct ShapeSequence {
 }
 
 impl ShapeSequence {
-    /// The tracks of `keys` (each a list of closed contours) at `times`: contours paired key to
-    /// key `by` their area and position or their order, matched with `correspond`, blended with
-    /// `blend` (the options of [`KeySequence`]), with `turns[k]` whole extra turns in the
+    /// The tracks of `keys` (each a list of outlines) at `times`: closed contours paired key to
+    /// key `by` their area and position or their order and matched with `correspond`, open
+    /// paths paired by order and matched by arc length; rings blended with `blend` and open
+    /// paths with `open` (the options of [`KeySequence`]), with `turns[k]` whole extra turns in the
     /// segment from key `k` to key `k + 1` (empty: [`BlendOptions::turns`] in every segment).
     /// Errors name the track (its index in [`ShapeSequence::tracks`]) as the contour.
     pub fn new(
-        keys: &[Vec<Ring>],
+        keys: &[Vec<Outline>],
         times: &[f64],
         by: PairBy,
         correspond: &CorrespondOptions,
-        blend: &BlendOptions,
+        (blend, open): (&BlendOptions, &BlendOptions),
         turns: &[i32],
     ) -> Result<ShapeSequence> {
         if keys.len() < 2 || times.len() != keys.len() {
@@ -86,43 +92,76 @@ impl ShapeSequence {
                 keys.len() - 1
             )));
         }
-        let points =
-            |key: &[Ring]| -> Vec<Vec<Point>> { key.iter().map(|r| r.points().to_vec()).collect() };
-        let mut tracks: Vec<Track> = (0..keys[0].len())
-            .map(|c| Track {
+        // Each key's closed contours and open paths, by their index in the key.
+        let kinds = |key: &[Outline], closed: bool| -> Vec<usize> {
+            (0..key.len())
+                .filter(|&c| matches!(key[c], Outline::Closed(_)) == closed)
+                .collect()
+        };
+        let mut tracks: Vec<Track> = Vec::new();
+        let mut current: Vec<Option<usize>> = vec![None; keys[0].len()];
+        for (c, slot) in current.iter_mut().enumerate() {
+            *slot = Some(tracks.len());
+            tracks.push(Track {
                 first_key: 0,
                 contours: vec![c],
                 grows_from: None,
                 shrinks_to: None,
-            })
-            .collect();
-        let mut current: Vec<Option<usize>> = (0..keys[0].len()).map(Some).collect();
+                closed: matches!(keys[0][c], Outline::Closed(_)),
+            });
+        }
         for k in 0..keys.len() - 1 {
-            let pairs = pair_contours(&points(&keys[k]), &points(&keys[k + 1]), by)
+            let (a, b) = (&keys[k], &keys[k + 1]);
+            let mut next = vec![None; b.len()];
+            // Closed contours by the pairing, as indices into the key's outlines.
+            let (ca, cb) = (kinds(a, true), kinds(b, true));
+            let points = |key: &[Outline], list: &[usize]| -> Vec<Vec<Point>> {
+                list.iter().map(|&c| key[c].points().to_vec()).collect()
+            };
+            let pairs = pair_contours(&points(a, &ca), &points(b, &cb), by)
                 .map_err(|e| Error::InvalidOption(format!("keys {k} and {}: {e}", k + 1)))?;
-            let mut next = vec![None; keys[k + 1].len()];
-            for p in pairs {
-                match p {
-                    Pairing::Matched { a, b } => {
-                        if let Some(t) = current[a] {
-                            tracks[t].contours.push(b);
-                            next[b] = Some(t);
+            let mut moves: Vec<(Option<usize>, Option<usize>, Option<Point>)> = pairs
+                .into_iter()
+                .map(|p| match p {
+                    Pairing::Matched { a, b } => (Some(ca[a]), Some(cb[b]), None),
+                    Pairing::ShrinksTo { a, point, .. } => (Some(ca[a]), None, Some(point)),
+                    Pairing::GrowsFrom { b, point, .. } => (None, Some(cb[b]), Some(point)),
+                })
+                .collect();
+            // Open paths by order; an extra one grows from, or shrinks to, its first point.
+            let (oa, ob) = (kinds(a, false), kinds(b, false));
+            for i in 0..oa.len().max(ob.len()) {
+                moves.push(match (oa.get(i), ob.get(i)) {
+                    (Some(&x), Some(&y)) => (Some(x), Some(y), None),
+                    (Some(&x), None) => (Some(x), None, Some(a[x].points()[0])),
+                    (None, Some(&y)) => (None, Some(y), Some(b[y].points()[0])),
+                    (None, None) => continue,
+                });
+            }
+            for (from, to, point) in moves {
+                match (from, to) {
+                    (Some(x), Some(y)) => {
+                        if let Some(t) = current[x] {
+                            tracks[t].contours.push(y);
+                            next[y] = Some(t);
                         }
                     }
-                    Pairing::ShrinksTo { a, point, .. } => {
-                        if let Some(t) = current[a] {
-                            tracks[t].shrinks_to = Some(point);
+                    (Some(x), None) => {
+                        if let Some(t) = current[x] {
+                            tracks[t].shrinks_to = point;
                         }
                     }
-                    Pairing::GrowsFrom { b, point, .. } => {
-                        next[b] = Some(tracks.len());
+                    (None, Some(y)) => {
+                        next[y] = Some(tracks.len());
                         tracks.push(Track {
                             first_key: k + 1,
-                            contours: vec![b],
-                            grows_from: Some(point),
+                            contours: vec![y],
+                            grows_from: point,
                             shrinks_to: None,
+                            closed: matches!(b[y], Outline::Closed(_)),
                         });
                     }
+                    (None, None) => {}
                 }
             }
             current = next;
@@ -141,19 +180,29 @@ impl ShapeSequence {
                 motions.push(Motion::Still(rings[0].clone()));
                 continue;
             }
-            let matched = correspond_keys(&rings, correspond)
-                .map_err(|e| Error::InvalidOption(format!("contour {id}: {e}")))?;
-            let rings: Vec<Ring> = matched
-                .into_iter()
-                .map(|r| Ring::with_contour(r, id))
-                .collect::<Result<_>>()?;
             let span = &times[track.first_key..=track.last_key()];
             let own_turns = &turns[track.first_key..track.last_key()];
-            let seq = KeySequence::with_turns(&rings, span, blend, own_turns, id)?;
-            ends.push((
-                rings[0].points().to_vec(),
-                rings[rings.len() - 1].points().to_vec(),
-            ));
+            let (seq, matched) = if track.closed {
+                let matched = correspond_keys(&rings, correspond)
+                    .map_err(|e| Error::InvalidOption(format!("contour {id}: {e}")))?;
+                let rings: Vec<Ring> = matched
+                    .iter()
+                    .map(|r| Ring::with_contour(r.clone(), id))
+                    .collect::<Result<_>>()?;
+                let seq = KeySequence::with_turns(&rings, span, blend, own_turns, id)?;
+                (seq, matched)
+            } else {
+                let matched = correspond_open_keys(&rings).ok_or_else(|| {
+                    Error::InvalidOption(format!("contour {id}: an open path has no length"))
+                })?;
+                let lines: Vec<Polyline> = matched
+                    .iter()
+                    .map(|r| Polyline::with_contour(r.clone(), id))
+                    .collect::<Result<_>>()?;
+                let seq = KeySequence::open(&lines, span, open, own_turns, id)?;
+                (seq, matched)
+            };
+            ends.push((matched[0].clone(), matched[matched.len() - 1].clone()));
             motions.push(Motion::Keys(Box::new(seq)));
         }
         Ok(ShapeSequence {
@@ -228,14 +277,16 @@ impl ShapeSequence {
 mod tests {
     use super::*;
 
-    fn square(x: f64, s: f64) -> Ring {
-        Ring::new(vec![
-            Point::new(x, 0.0),
-            Point::new(x + s, 0.0),
-            Point::new(x + s, s),
-            Point::new(x, s),
-        ])
-        .unwrap()
+    fn square(x: f64, s: f64) -> Outline {
+        Outline::Closed(
+            Ring::new(vec![
+                Point::new(x, 0.0),
+                Point::new(x + s, 0.0),
+                Point::new(x + s, s),
+                Point::new(x, s),
+            ])
+            .unwrap(),
+        )
     }
 
     /// A body in every key, a mark that appears in the second key and leaves after it.
@@ -252,7 +303,7 @@ mod tests {
             &times,
             PairBy::AreaAndPosition,
             &CorrespondOptions::default(),
-            &BlendOptions::default(),
+            (&BlendOptions::default(), &BlendOptions::default()),
             &[],
         )
         .unwrap();

@@ -238,3 +238,43 @@ fn segments_take_their_own_whole_turns() {
     // One count per segment, or refused.
     assert!(KeySequence::with_turns(&keys, &times, &BlendOptions::default(), &[1], 0).is_err());
 }
+
+/// Open polylines through three keys: the keys at their times, no closure (lengths stay the
+/// interpolated ones), and two keys are exactly `OpenBlend`.
+#[test]
+fn strokes_move_through_their_keys() {
+    use shapeblend::{OpenBlend, Polyline};
+    let stroke = |a: f64, bend: f64| {
+        let m = Affine::rotate(a);
+        Polyline::new(vec![
+            m * Point::new(0.0, 0.0),
+            m * Point::new(3.0, 0.0),
+            m * (Point::new(3.0, 0.0) + 2.0 * kurbo::Vec2::from_angle(bend)),
+        ])
+        .unwrap()
+    };
+    let keys = [stroke(0.0, 0.0), stroke(0.4, 1.0), stroke(1.2, 0.3)];
+    let times = [0.0, 0.3, 1.0];
+    let options = BlendOptions {
+        anchor: shapeblend::Anchor::Vertex(0),
+        ..BlendOptions::default()
+    };
+    let seq = KeySequence::open(&keys, &times, &options, &[0, 0], 0).unwrap();
+    assert_eq!(seq.len(), 3);
+    for (key, &t) in keys.iter().zip(&times) {
+        for (p, q) in seq.at(t).unwrap().points.iter().zip(key.points()) {
+            assert!(p.distance(*q) < 1e-12, "t = {t}");
+        }
+    }
+    for k in 0..=20 {
+        let p = seq.at(k as f64 / 20.0).unwrap().points;
+        assert!(((p[1] - p[0]).hypot() - 3.0).abs() < 1e-12);
+        assert!(((p[2] - p[1]).hypot() - 2.0).abs() < 1e-12);
+    }
+    let pair = KeySequence::open(&keys[..2], &[0.0, 1.0], &options, &[0], 0).unwrap();
+    let blend = OpenBlend::new(&keys[0], &keys[1], &options, 0).unwrap();
+    for k in 0..=8 {
+        let u = k as f64 / 8.0;
+        assert_eq!(pair.at(u).unwrap().points, blend.at(u).unwrap().points);
+    }
+}

@@ -151,7 +151,7 @@ pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, PairBy, P
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use keys::correspond_keys;
-pub use open::correspond_open;
+pub use open::{correspond_open, correspond_open_keys};
 pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{

@@ -45,14 +45,28 @@ fn point_at(p: &[Point], s: &[f64], u: f64) -> Point {
 /// assert!((pa[1] - Point::new(0.5, 0.)).hypot() < 1e-12);
 /// ```
 pub fn correspond_open(a: &[Point], b: &[Point]) -> Option<(Vec<Point>, Vec<Point>)> {
-    if a.len() < 2 || b.len() < 2 {
+    let mut both = correspond_open_keys(&[a.to_vec(), b.to_vec()])?;
+    let pb = both.pop()?;
+    let pa = both.pop()?;
+    Some((pa, pb))
+}
+
+/// [`correspond_open`] for any number of polylines (keys of a sequence): each gets a point at
+/// every parameter where any of them has a vertex, so all keep their own vertices and vertex
+/// `i` of every output is the same place along the stroke. `None` when one has fewer than two
+/// points or zero length.
+pub fn correspond_open_keys(keys: &[Vec<Point>]) -> Option<Vec<Vec<Point>>> {
+    if keys.iter().any(|k| k.len() < 2) {
         return None;
     }
-    let (sa, sb) = (parameters(a)?, parameters(b)?);
-    let mut all: Vec<f64> = sa.iter().chain(&sb).copied().collect();
+    let params: Vec<Vec<f64>> = keys.iter().map(|k| parameters(k)).collect::<Option<_>>()?;
+    let mut all: Vec<f64> = params.iter().flatten().copied().collect();
     all.sort_by(f64::total_cmp);
     all.dedup_by(|x, y| (*x - *y).abs() < 1e-9);
-    let pa = all.iter().map(|&u| point_at(a, &sa, u)).collect();
-    let pb = all.iter().map(|&u| point_at(b, &sb, u)).collect();
-    Some((pa, pb))
+    Some(
+        keys.iter()
+            .zip(&params)
+            .map(|(k, s)| all.iter().map(|&u| point_at(k, s, u)).collect())
+            .collect(),
+    )
 }
