@@ -18,6 +18,7 @@ mod options;
 mod output;
 mod report;
 mod sequence_cmd;
+mod timing;
 
 use std::process::ExitCode;
 
