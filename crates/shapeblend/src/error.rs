@@ -186,6 +186,15 @@ pub enum Error {
         /// The buffer's length.
         found: usize,
     },
+    /// Pairing or matching the keys of a sequence failed ([`crate::ShapeSequence`]): `what`
+    /// names the keys or the contour.
+    #[error("{what}: {source}")]
+    Correspondence {
+        /// The keys (`keys 1 and 2`) or the contour (`contour 3`) concerned.
+        what: String,
+        /// What went wrong.
+        source: Box<crate::correspond::CorrespondError>,
+    },
 }
 
 /// The library's result type.

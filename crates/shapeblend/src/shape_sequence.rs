@@ -118,8 +118,12 @@ impl ShapeSequence {
             let points = |key: &[Outline], list: &[usize]| -> Vec<Vec<Point>> {
                 list.iter().map(|&c| key[c].points().to_vec()).collect()
             };
-            let pairs = pair_contours(&points(a, &ca), &points(b, &cb), by)
-                .map_err(|e| Error::InvalidOption(format!("keys {k} and {}: {e}", k + 1)))?;
+            let pairs = pair_contours(&points(a, &ca), &points(b, &cb), by).map_err(|e| {
+                Error::Correspondence {
+                    what: format!("keys {k} and {}", k + 1),
+                    source: Box::new(e),
+                }
+            })?;
             let mut moves: Vec<(Option<usize>, Option<usize>, Option<Point>)> = pairs
                 .into_iter()
                 .map(|p| match p {
@@ -183,8 +187,11 @@ impl ShapeSequence {
             let span = &times[track.first_key..=track.last_key()];
             let own_turns = &turns[track.first_key..track.last_key()];
             let (seq, matched) = if track.closed {
-                let matched = correspond_keys(&rings, correspond)
-                    .map_err(|e| Error::InvalidOption(format!("contour {id}: {e}")))?;
+                let matched =
+                    correspond_keys(&rings, correspond).map_err(|e| Error::Correspondence {
+                        what: format!("contour {id}"),
+                        source: Box::new(e),
+                    })?;
                 let rings: Vec<Ring> = matched
                     .iter()
                     .map(|r| Ring::with_contour(r.clone(), id))
@@ -192,9 +199,13 @@ impl ShapeSequence {
                 let seq = KeySequence::with_turns(&rings, span, blend, own_turns, id)?;
                 (seq, matched)
             } else {
-                let matched = correspond_open_keys(&rings).ok_or_else(|| {
-                    Error::InvalidOption(format!("contour {id}: an open path has no length"))
-                })?;
+                let matched =
+                    correspond_open_keys(&rings).ok_or_else(|| Error::Correspondence {
+                        what: format!("contour {id}"),
+                        source: Box::new(crate::correspond::CorrespondError::ZeroPerimeter {
+                            key: crate::Key::First,
+                        }),
+                    })?;
                 let lines: Vec<Polyline> = matched
                     .iter()
                     .map(|r| Polyline::with_contour(r.clone(), id))
@@ -328,5 +339,35 @@ mod tests {
                 assert!(p.distance(*q) < 1e-9, "key {k}");
             }
         }
+    }
+    /// Pairing by order that would pair a hole with an outer contour is a correspondence
+    /// error naming the keys, not an option error.
+    #[test]
+    fn pairing_errors_name_the_keys() {
+        let hole = |x: f64, s: f64| {
+            let Outline::Closed(r) = square(x, s) else {
+                unreachable!()
+            };
+            let mut p = r.points().to_vec();
+            p.reverse();
+            Outline::Closed(Ring::new(p).unwrap())
+        };
+        let keys = vec![
+            vec![square(0.0, 10.0), hole(2.0, 2.0)],
+            vec![hole(2.0, 2.0), square(0.0, 10.0)],
+            vec![square(0.0, 10.0), hole(2.0, 2.0)],
+        ];
+        let options = BlendOptions::default();
+        let e = ShapeSequence::new(
+            &keys,
+            &[0.0, 0.5, 1.0],
+            PairBy::Order,
+            &CorrespondOptions::default(),
+            (&options, &options),
+            &[],
+        )
+        .unwrap_err();
+        assert!(matches!(e, Error::Correspondence { .. }), "{e:?}");
+        assert!(e.to_string().starts_with("keys 0 and 1: "), "{e}");
     }
 }
