@@ -276,6 +276,15 @@ pub fn output_options(
         }),
         overlays,
         lottie: io.format == Some(FormatArg::Lottie),
+        keyframe_tolerance: match io.keyframe_tolerance {
+            Some(t) if !(t.is_finite() && t >= 0.0) => {
+                return Err(Failure::usage(format!(
+                    "--keyframe-tolerance must be a number of pixels, 0 or more, got {t}"
+                )))
+            }
+            Some(t) => t,
+            None => 0.0,
+        },
         ..OutputOptions::default()
     })
 }
@@ -313,6 +322,11 @@ pub fn refuse_ignored_combinations(
                 "--compare draws a second blend beside this one, but {target} holds one sequence of frames; write .svg, .png, .gif or a folder/, or run --method linear on its own"
             )));
         }
+    }
+    if io.keyframe_tolerance.is_some() && !matches!(kind, Some(OutputKind::Lottie)) {
+        return Err(Failure::usage(format!(
+            "--keyframe-tolerance thins Lottie keyframes, but {target} is not a Lottie file; write .lottie.json or add --format lottie"
+        )));
     }
     if io.sheet.is_some() && !matches!(kind, Some(OutputKind::Svg) | Some(OutputKind::Apng)) {
         return Err(Failure::usage(format!(

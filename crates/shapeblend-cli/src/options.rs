@@ -420,6 +420,10 @@ pub struct IoArgs {
     /// Lottie animation.
     #[arg(long, value_enum)]
     pub format: Option<FormatArg>,
+    /// Lottie output: leave out the keyframes that straight-line interpolation between the
+    /// ones kept reproduces within this many pixels (default 0: a keyframe per frame).
+    #[arg(long = "keyframe-tolerance")]
+    pub keyframe_tolerance: Option<f64>,
     /// Curve flattening tolerance in the input's units [default: 1/1000 of the view-box
     /// diagonal].
     #[arg(long, allow_hyphen_values = true)]

@@ -405,3 +405,47 @@ fn strokes_pass_through_three_keys() {
         (end.0 - (c * 4.0 - s * 2.0)).abs() < 1e-5 && (end.1 - (s * 4.0 + c * 2.0)).abs() < 1e-5
     );
 }
+
+/// `--keyframe-tolerance`: a slide at constant speed through three keys needs two keyframes
+/// per path; the option is refused for outputs that are not Lottie.
+#[test]
+fn lottie_keyframes_thin_at_a_tolerance() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, x) in [("a.json", 0), ("b.json", 5), ("c.json", 10)] {
+        write(
+            d.path(),
+            name,
+            &format!("[[{x},0],[{},0],[{},2],[{x},2]]", x + 2, x + 2),
+        );
+    }
+    let keys = ["blend", "a.json", "b.json", "c.json", "--frames", "11"];
+    let count = |extra: &[&str]| {
+        let args: Vec<&str> = keys.iter().chain(extra).copied().collect();
+        let o = run(d.path(), &args);
+        assert!(o.status.success(), "{extra:?}: {}", stderr(&o));
+        let v: Value =
+            serde_json::from_str(&std::fs::read_to_string(d.path().join("x.lottie.json")).unwrap())
+                .unwrap();
+        v["layers"][0]["shapes"][0]["it"][0]["ks"]["k"]
+            .as_array()
+            .map(Vec::len)
+    };
+    assert_eq!(count(&["-o", "x.lottie.json"]), Some(11));
+    assert_eq!(
+        count(&["-o", "x.lottie.json", "--keyframe-tolerance", "0.01"]),
+        Some(2)
+    );
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "-o",
+            "x.gif",
+            "--keyframe-tolerance",
+            "1",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

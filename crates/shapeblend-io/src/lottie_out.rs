@@ -10,6 +10,13 @@
 //! scaled so that its larger side is the output's size in pixels (`--size`). A player at that
 //! rate shows exactly the frames; at a higher rate it interpolates the vertices on straight
 //! lines between consecutive frames.
+//!
+//! **Fewer keyframes.** With a tolerance `ε > 0` (pixels of the canvas), a contour's keyframe is
+//! left out when the straight-line interpolation between the keyframes kept around it puts
+//! every vertex of every frame in between within `ε` of its computed place ([`kept_frames`]:
+//! greedy, from the first frame, each run as long as it stays within `ε`). A motion that is
+//! nearly linear in vertex positions (a slide, a slow turn) then takes a few keyframes; `ε = 0`
+//! keeps them all.
 
 use kurbo::{Point, Rect};
 use serde_json::{json, Value};
@@ -47,13 +54,14 @@ fn path(contour: &Contour, origin: Point, scale: f64) -> Value {
 
 /// The Lottie animation of `frames` (every frame with the same contours, in the same order,
 /// as [`crate::write_output`] checks) in `view`, at `fps` frames per second, on a canvas whose
-/// larger side is `size` pixels.
+/// larger side is `size` pixels, each contour's keyframes thinned at `tolerance` pixels (0:
+/// every frame a keyframe; see the module docs).
 pub fn frames_to_lottie(
     frames: &[FrameData],
     styling: &Styling,
     view: Rect,
-    fps: f64,
-    size: u32,
+    (fps, size): (f64, u32),
+    tolerance: f64,
 ) -> String {
     let count = frames.len();
     let contours = frames.first().map_or(0, |f| f.contours.len());
@@ -72,11 +80,11 @@ pub fn frames_to_lottie(
         if count == 1 {
             return fixed(path(&frames[0].contours[c], origin, scale));
         }
-        let keys: Vec<Value> = frames
+        let kept = kept_frames(frames, c, tolerance / scale);
+        let keys: Vec<Value> = kept
             .iter()
-            .enumerate()
-            .map(|(k, f)| {
-                let s = json!([path(&f.contours[c], origin, scale)]);
+            .map(|&k| {
+                let s = json!([path(&frames[k].contours[c], origin, scale)]);
                 if k + 1 < count {
                     json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
                 } else {
@@ -167,6 +175,39 @@ pub fn frames_to_lottie(
     doc.to_string()
 }
 
+/// The frames kept as keyframes of contour `c`: the first, the last, and the fewest between
+/// them (greedy) such that linear interpolation between consecutive kept frames puts every
+/// vertex of every frame within `tolerance` (user units) of its place.
+pub(crate) fn kept_frames(frames: &[FrameData], c: usize, tolerance: f64) -> Vec<usize> {
+    let n = frames.len();
+    if n <= 2 || !(tolerance > 0.0) {
+        return (0..n).collect();
+    }
+    let points = |k: usize| &frames[k].contours[c].points;
+    // Whether every frame strictly between i and j lies within the tolerance of the line.
+    let fits = |i: usize, j: usize| {
+        (i + 1..j).all(|k| {
+            let u = (k - i) as f64 / (j - i) as f64;
+            points(i)
+                .iter()
+                .zip(points(j))
+                .zip(points(k))
+                .all(|((a, b), p)| a.lerp(*b, u).distance(*p) <= tolerance)
+        })
+    };
+    let mut kept = vec![0];
+    let mut i = 0;
+    while i + 1 < n {
+        let mut j = i + 1;
+        while j + 1 < n && fits(i, j + 1) {
+            j += 1;
+        }
+        kept.push(j);
+        i = j;
+    }
+    kept
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -209,7 +250,7 @@ mod tests {
             shape_of: vec![0, 1],
         };
         let view = Rect::new(-1.0, -2.0, 13.0, 6.0);
-        let text = frames_to_lottie(&frames, &styling, view, 30.0, 28);
+        let text = frames_to_lottie(&frames, &styling, view, (30.0, 28), 0.0);
         let v: Value = serde_json::from_str(&text).unwrap();
         assert_eq!((v["fr"].as_f64(), v["op"].as_u64()), (Some(30.0), Some(5)));
         // The view (14 × 8) scaled by 2 to a larger side of 28 pixels.
@@ -229,5 +270,25 @@ mod tests {
         let v3 = &big[3]["s"][0]["v"];
         assert_eq!(v3[2], json!([10.0, 12.0]));
         assert_eq!(big[3]["t"], 3);
+    }
+
+    /// A square that slides at constant speed, then stops: two runs of keyframes, whatever the
+    /// number of frames, at a tolerance; all of them at 0.
+    #[test]
+    fn linear_runs_take_two_keyframes() {
+        let frames: Vec<FrameData> = (0..9)
+            .map(|k| {
+                let x = (k.min(5)) as f64;
+                let mut f = frame(k as f64 / 8.0, 1.0);
+                for p in &mut f.contours[0].points {
+                    p.x += x;
+                }
+                f
+            })
+            .collect();
+        assert_eq!(kept_frames(&frames, 0, 1e-9), vec![0, 5, 8]);
+        assert_eq!(kept_frames(&frames, 0, 0.0), (0..9).collect::<Vec<_>>());
+        // The second contour does not move: its first and last frames.
+        assert_eq!(kept_frames(&frames, 1, 1e-9), vec![0, 8]);
     }
 }

@@ -214,6 +214,9 @@ pub struct OutputOptions {
     pub overwrite: bool,
     /// Write a `.json` output as a Lottie animation rather than as frames (`--format lottie`).
     pub lottie: bool,
+    /// Lottie keyframes: leave out those that straight-line interpolation reproduces within
+    /// this many pixels (`--keyframe-tolerance`; 0, the default, keeps every frame).
+    pub keyframe_tolerance: f64,
 }
 
 impl Default for OutputOptions {
@@ -229,6 +232,7 @@ impl Default for OutputOptions {
             overlays: Overlays::default(),
             overwrite: true,
             lottie: false,
+            keyframe_tolerance: 0.0,
         }
     }
 }
@@ -355,8 +359,8 @@ pub fn write_output(
                 panels[0].frames,
                 styling,
                 cell,
-                opts.fps,
-                opts.size,
+                (opts.fps, opts.size),
+                opts.keyframe_tolerance,
             );
             put(&path, name, text.as_bytes(), opts)?;
         }
