@@ -180,7 +180,7 @@ pub fn frames_to_lottie(
 /// vertex of every frame within `tolerance` (user units) of its place.
 pub(crate) fn kept_frames(frames: &[FrameData], c: usize, tolerance: f64) -> Vec<usize> {
     let n = frames.len();
-    if n <= 2 || !(tolerance > 0.0) {
+    if n <= 2 || tolerance.is_nan() || tolerance <= 0.0 {
         return (0..n).collect();
     }
     let points = |k: usize| &frames[k].contours[c].points;
