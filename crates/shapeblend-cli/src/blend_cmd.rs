@@ -23,7 +23,7 @@ pub struct BlendCmd {
     pub more: Vec<String>,
     /// Times of the keys, comma-separated and increasing, e.g. 0,0.4,1 (scaled so that the
     /// first is t = 0 and the last t = 1) [default: evenly spaced].
-    #[arg(long = "key-times")]
+    #[arg(long = "key-times", allow_hyphen_values = true)]
     pub key_times: Option<String>,
     /// Blend parameter of one frame (repeatable).
     #[arg(long = "t", allow_hyphen_values = true)]

@@ -144,6 +144,21 @@ fn key_times_and_easings_are_checked() {
         .map(|f| f["t"].as_f64().unwrap())
         .collect();
     assert_eq!((ts[0], ts[2], ts[4]), (0.0, 0.5, 1.0));
+    // Key times are scaled to run from 0 to 1, negative ones too.
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.json",
+            "b.json",
+            "c.json",
+            "--key-times",
+            "-5,0,15",
+            "--frames",
+            "5",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
     // ease-in at 0.5 is 0.3153… (CSS), so t = 0.5·0.3153 in the first half.
     assert!((ts[1] - 0.5 * 0.315_323).abs() < 1e-4, "{ts:?}");
     assert!((ts[3] - 0.75).abs() < 1e-12, "{ts:?}");
