@@ -3,20 +3,21 @@
 use kurbo::Point;
 
 use super::compatible::Origin;
-use super::ring::cumulative_arc;
+use super::ring::{cumulative_arc, signed_area};
 use super::{correspond, CorrespondError, CorrespondOptions};
 
 /// Matches `N ≥ 2` rings so that vertex `i` of every output ring is one point of the character:
 /// the rings returned have equal vertex counts, and the first starts at vertex 0 of `keys[0]`.
 ///
-/// Each key `k ≥ 1` is matched with the first ([`correspond`], with `opts`); every matching
-/// keeps every vertex of both rings and adds points on the first key's edges. The output's
-/// first ring is the first key with the points of *all* the matchings (their union, by arc
-/// length along it; points within 10⁻¹² of the perimeter merged), and ring `k` puts each of
-/// them where matching `k` sends that place of the first key: on the segment between the
-/// partners of the two matched points around it, at the same fraction. So each matching's
-/// own pairs are kept, and the sequence has one structure. Two keys give [`correspond`]'s
-/// rings, from vertex 0 of the first.
+/// Consecutive keys are matched ([`correspond`] of key `k − 1` and key `k`, with `opts`), so
+/// each segment of the sequence is matched as a two-key blend of its keys would be. Every
+/// matching keeps every vertex of both rings and adds points on their edges; the chain carries
+/// them along: the points that matching `k` adds on key `k − 1` are added to the structure so
+/// far (to each earlier ring on the segment between the partners of the two points around it,
+/// at the same fraction of arc length along key `k − 1`), and ring `k` puts each point of the
+/// structure where matching `k` sends that place of key `k − 1`. Places closer than 10⁻¹² of
+/// the perimeter merge. Keys that wind the other way than the first are reversed first. Two
+/// keys give [`correspond`]'s rings, from vertex 0 of the first.
 ///
 /// ```
 /// use kurbo::Point;
@@ -39,78 +40,129 @@ pub fn correspond_keys(
     let Some(first) = keys.first() else {
         return Ok(Vec::new());
     };
-    let cum = cumulative_arc(first);
-    let n0 = first.len();
-    let per = cum[n0];
-    // The arc position along the first key of an output vertex of a matching.
-    let place = |o: &Origin| -> f64 {
-        match *o {
-            Origin::Vertex(i) => cum[i],
-            Origin::OnEdge { from, to, t } => {
-                let span = if to > from {
-                    cum[to] - cum[from]
-                } else {
-                    per - cum[from] + cum[to]
-                };
-                (cum[from] + t * span).rem_euclid(per)
+    // One winding for all (a reversed key would run its places backwards).
+    let sign = signed_area(first).signum();
+    let keys: Vec<Vec<Point>> = keys
+        .iter()
+        .map(|k| {
+            let mut k = k.clone();
+            if signed_area(&k).signum() * sign < 0.0 {
+                k.reverse();
+            }
+            k
+        })
+        .collect();
+    let first = &keys[0];
+    let mut rings = vec![first.clone()];
+    // The places of the structure's points along the last key, increasing from the first.
+    let mut places: Vec<f64> = cumulative_arc(first)[..first.len()].to_vec();
+    for k in 1..keys.len() {
+        let (prev, key) = (&keys[k - 1], &keys[k]);
+        let (cum_a, cum_b) = (cumulative_arc(prev), cumulative_arc(key));
+        let (per_a, per_b) = (cum_a[prev.len()], cum_b[key.len()]);
+        let c = correspond(prev, key, opts)?;
+        let eps = 1e-12 * per_a;
+        // The matched pairs in order of their place along the previous key, unwrapped to
+        // [p0, p0 + per_a); and each partner's place along this key.
+        let p0 = places[0];
+        let unwrap = |x: f64| if x < p0 - eps { x + per_a } else { x };
+        let mut matched: Vec<(f64, Point, f64)> = c
+            .origin_a
+            .iter()
+            .zip(&c.b)
+            .zip(&c.origin_b)
+            .map(|((oa, &q), ob)| (unwrap(place(&cum_a, oa)), q, place(&cum_b, ob)))
+            .collect();
+        matched.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mut union: Vec<f64> = places
+            .iter()
+            .copied()
+            .chain(matched.iter().map(|m| m.0))
+            .collect();
+        union.sort_by(f64::total_cmp);
+        let mut merged: Vec<f64> = Vec::with_capacity(union.len());
+        for x in union {
+            if merged.last().is_none_or(|&y| x - y > eps) && x < p0 + per_a - eps {
+                merged.push(x);
             }
         }
-    };
-    let mut matchings = Vec::with_capacity(keys.len().saturating_sub(1));
-    for key in &keys[1..] {
-        let c = correspond(first, key, opts)?;
-        let s: Vec<f64> = c.origin_a.iter().map(place).collect();
-        matchings.push((s, c.b));
-    }
-    // The union of the places, from vertex 0 of the first key.
-    let mut all: Vec<f64> = cum[..n0].to_vec();
-    for (s, _) in &matchings {
-        all.extend(s.iter().copied());
-    }
-    all.sort_by(f64::total_cmp);
-    let eps = 1e-12 * per;
-    let mut union: Vec<f64> = Vec::with_capacity(all.len());
-    for x in all {
-        if union.last().is_none_or(|&y| x - y > eps) && per - x > eps {
-            union.push(x);
+        // The segment of an increasing cyclic list of places (period `per`) that holds `x`,
+        // and the fraction along it.
+        let locate = |list: &[f64], x: f64, per: f64| -> (usize, usize, f64) {
+            let n = list.len();
+            let i = list.partition_point(|&p| p <= x + eps);
+            let (i, lo) = if i == 0 {
+                (n - 1, list[n - 1] - per)
+            } else {
+                (i - 1, list[i - 1])
+            };
+            let (j, hi) = if i + 1 < n {
+                (i + 1, list[i + 1])
+            } else {
+                (0, list[0] + per)
+            };
+            let f = if hi > lo {
+                ((x - lo) / (hi - lo)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (i, j, f)
+        };
+        // The structure so far, with the new places.
+        for ring in &mut rings {
+            let old = std::mem::take(ring);
+            *ring = merged
+                .iter()
+                .map(|&x| {
+                    let (i, j, f) = locate(&places, x, per_a);
+                    old[i].lerp(old[j], f)
+                })
+                .collect();
         }
-    }
-    let on_first = |x: f64| -> Point {
-        let i = cum[..n0].partition_point(|&c| c <= x).saturating_sub(1);
-        let len = cum[i + 1] - cum[i];
-        let f = if len > 0.0 { (x - cum[i]) / len } else { 0.0 };
-        first[i].lerp(first[(i + 1) % n0], f)
-    };
-    let mut out = vec![union.iter().map(|&x| on_first(x)).collect::<Vec<Point>>()];
-    for (s, b) in &matchings {
-        let m = s.len();
-        // The matched points in order of place: the matching's own order, turned to start at
-        // its smallest place.
-        let start = (0..m).min_by(|&i, &j| s[i].total_cmp(&s[j])).unwrap_or(0);
-        let order: Vec<usize> = (0..m).map(|k| (start + k) % m).collect();
-        let places: Vec<f64> = order.iter().map(|&k| s[k]).collect();
-        let ring = union
+        // This key: where the matching sends each place, and its place along this key.
+        let match_places: Vec<f64> = matched.iter().map(|m| m.0).collect();
+        let mut next_places = Vec::with_capacity(merged.len());
+        let ring: Vec<Point> = merged
             .iter()
             .map(|&x| {
-                // The last matched place at or before x (cyclically), and the next one.
-                let j = places.partition_point(|&p| p <= x + eps).saturating_sub(1);
-                let (p0, p1) = (
-                    places[j],
-                    places.get(j + 1).copied().unwrap_or(places[0] + per),
-                );
-                let (q0, q1) = (b[order[j]], b[order[(j + 1) % m]]);
-                let span = p1 - p0;
-                let f = if span > 0.0 {
-                    ((x - p0) / span).clamp(0.0, 1.0)
+                let (i, j, f) = locate(&match_places, x, per_a);
+                let (bi, bj) = (matched[i].2, matched[j].2);
+                let bj = if bj < bi - 1e-12 * per_b {
+                    bj + per_b
                 } else {
-                    0.0
+                    bj
                 };
-                q0.lerp(q1, f)
+                next_places.push(bi + f * (bj - bi));
+                matched[i].1.lerp(matched[j].1, f)
             })
             .collect();
-        out.push(ring);
+        // Increasing from the first, as the next step expects.
+        for i in 1..next_places.len() {
+            while next_places[i] < next_places[i - 1] {
+                next_places[i] += per_b;
+            }
+        }
+        rings.push(ring);
+        places = next_places;
     }
-    Ok(out)
+    Ok(rings)
+}
+
+/// The place (arc length from vertex 0) along a key, of cumulative arc lengths `cum`, of a
+/// point of a matching.
+fn place(cum: &[f64], o: &Origin) -> f64 {
+    let per = cum[cum.len() - 1];
+    match *o {
+        Origin::Vertex(i) => cum[i],
+        Origin::OnEdge { from, to, t } => {
+            let span = if to > from {
+                cum[to] - cum[from]
+            } else {
+                per - cum[from] + cum[to]
+            };
+            (cum[from] + t * span).rem_euclid(per)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -153,11 +205,15 @@ mod tests {
                 );
             }
         }
-        // The pairs of each matching with the first key are kept.
+        // The pairs of each consecutive matching are kept: a segment is matched as two keys
+        // would be.
         for k in 1..3 {
-            let c = correspond(&keys[0], &keys[k], &opts).unwrap();
+            let c = correspond(&keys[k - 1], &keys[k], &opts).unwrap();
             for (p, q) in c.pairs() {
-                let i = rings[0].iter().position(|x| x.distance(p) < 1e-9).unwrap();
+                let i = rings[k - 1]
+                    .iter()
+                    .position(|x| x.distance(p) < 1e-9)
+                    .unwrap_or_else(|| panic!("key {}: {p:?} lost", k - 1));
                 assert!(rings[k][i].distance(q) < 1e-9, "key {k}: {p:?} -> {q:?}");
             }
         }
