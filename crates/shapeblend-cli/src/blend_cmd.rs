@@ -1,9 +1,7 @@
 //! `shapeblend blend`: read two keys, match their contours, blend, write.
 
 use shapeblend::{BlendOptions, ContourPair, Method, Outline, ShapeBlend, ShapeFrame};
-use shapeblend_io::{
-    Color, Contour, FrameData, OutputOptions, Overlays, Panel, ReadOptions, SheetLayout,
-};
+use shapeblend_io::{Color, Contour, FrameData, OutputOptions, Overlays, ReadOptions, SheetLayout};
 
 use crate::fail::{from_lib, Failure};
 use crate::keys::read_key;
@@ -479,21 +477,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         return write_stdout(json.as_bytes());
     }
     let opts = output_options(&cmd.io, Some((&pairs, cmd.io.show_keys)))?;
-    let label = match cmd.blend.method {
-        crate::options::MethodArg::Intrinsic => "intrinsic",
-        crate::options::MethodArg::Linear => "linear",
-    };
-    // Captions only where there is something to compare.
-    let mut panels = vec![Panel {
-        label: compare.is_some().then_some(label),
-        frames: &data,
-    }];
-    if let Some(c) = &compare {
-        panels.push(Panel {
-            label: Some("linear"),
-            frames: c,
-        });
-    }
+    let panels = crate::output::panels(&cmd.blend, &data, compare.as_deref());
     let styling = matched.styling.for_contours(&data[0].contours);
     let written = write_panels(out, &panels, &styling, &opts)?;
     if cmd.verbose {

@@ -82,3 +82,27 @@ pub fn write_panels(
     }
     result.map_err(|e| Failure::input(e.to_string()))
 }
+
+/// The panels of a run: its frames, and with `--compare` the straight-path frames beside them,
+/// each captioned with its method (captions only where there is something to compare).
+pub fn panels<'a>(
+    args: &crate::options::BlendArgs,
+    frames: &'a [FrameData],
+    compare: Option<&'a [FrameData]>,
+) -> Vec<Panel<'a>> {
+    let label = match args.method {
+        crate::options::MethodArg::Intrinsic => "intrinsic",
+        crate::options::MethodArg::Linear => "linear",
+    };
+    let mut panels = vec![Panel {
+        label: compare.is_some().then_some(label),
+        frames,
+    }];
+    if let Some(c) = compare {
+        panels.push(Panel {
+            label: Some("linear"),
+            frames: c,
+        });
+    }
+    panels
+}

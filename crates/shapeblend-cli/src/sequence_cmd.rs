@@ -8,7 +8,7 @@
 //! `--key-times`), eased per segment between keys.
 
 use shapeblend::{Outline, ShapeSequence, Track};
-use shapeblend_io::{Contour, FrameData, Panel, ReadOptions, Styling};
+use shapeblend_io::{Contour, FrameData, ReadOptions, Styling};
 
 use crate::blend_cmd::{output_options, BlendCmd};
 use crate::fail::{from_lib, Failure};
@@ -156,20 +156,7 @@ pub fn run(
         }
         None => None,
     };
-    let label = match cmd.blend.method {
-        crate::options::MethodArg::Intrinsic => "intrinsic",
-        crate::options::MethodArg::Linear => "linear",
-    };
-    let mut panels = vec![Panel {
-        label: compare.is_some().then_some(label),
-        frames: &data,
-    }];
-    if let Some(c) = &compare {
-        panels.push(Panel {
-            label: Some("linear"),
-            frames: c,
-        });
-    }
+    let panels = crate::output::panels(&cmd.blend, &data, compare.as_deref());
     let written = write_panels(
         out,
         &panels,
