@@ -143,15 +143,10 @@ pub fn run(
                 method: shapeblend::Method::Linear,
                 ..cmd.blend.options()
             };
-            let lin = ShapeSequence::new(
-                &rings,
-                key_times,
-                pair_by(&cmd.blend),
-                &correspond_options(&cmd.blend),
-                (&linear, &linear),
-                &segment_turns(cmd),
-            )
-            .map_err(|e| from_lib(&names.join(", "), e))?;
+            // The same matching, not matched again.
+            let lin = seq
+                .with_options((&linear, &linear))
+                .map_err(|e| from_lib(&names.join(", "), e))?;
             Some(frames_of(&lin, times, &names, false)?.0)
         }
         None => None,

@@ -56,9 +56,12 @@ enum Motion {
 pub struct ShapeSequence {
     times: Vec<f64>,
     tracks: Vec<Track>,
+    /// Each track's keys, matched into one structure (one ring or polyline per key it is
+    /// drawn in).
+    matched: Vec<Vec<Vec<Point>>>,
+    /// Whole extra turns per segment between keys.
+    turns: Vec<i32>,
     motions: Vec<Motion>,
-    /// Each track's ring at its first and its last key (the structured ones).
-    ends: Vec<(Vec<Point>, Vec<Point>)>,
 }
 
 impl ShapeSequence {
@@ -170,8 +173,8 @@ impl ShapeSequence {
             }
             current = next;
         }
-        let mut motions = Vec::with_capacity(tracks.len());
-        let mut ends = Vec::with_capacity(tracks.len());
+        // One structure per track for all the keys it is drawn in.
+        let mut matched = Vec::with_capacity(tracks.len());
         for (id, track) in tracks.iter().enumerate() {
             let rings: Vec<Vec<Point>> = track
                 .contours
@@ -179,48 +182,47 @@ impl ShapeSequence {
                 .enumerate()
                 .map(|(i, &c)| keys[track.first_key + i][c].points().to_vec())
                 .collect();
-            if rings.len() == 1 {
-                ends.push((rings[0].clone(), rings[0].clone()));
-                motions.push(Motion::Still(rings[0].clone()));
-                continue;
-            }
-            let span = &times[track.first_key..=track.last_key()];
-            let own_turns = &turns[track.first_key..track.last_key()];
-            let (seq, matched) = if track.closed {
-                let matched =
-                    correspond_keys(&rings, correspond).map_err(|e| Error::Correspondence {
-                        what: format!("contour {id}"),
-                        source: Box::new(e),
-                    })?;
-                let rings: Vec<Ring> = matched
-                    .iter()
-                    .map(|r| Ring::with_contour(r.clone(), id))
-                    .collect::<Result<_>>()?;
-                let seq = KeySequence::with_turns(&rings, span, blend, own_turns, id)?;
-                (seq, matched)
-            } else {
-                let matched =
-                    correspond_open_keys(&rings).ok_or_else(|| Error::Correspondence {
-                        what: format!("contour {id}"),
-                        source: Box::new(crate::correspond::CorrespondError::ZeroPerimeter {
-                            key: crate::Key::First,
-                        }),
-                    })?;
-                let lines: Vec<Polyline> = matched
-                    .iter()
-                    .map(|r| Polyline::with_contour(r.clone(), id))
-                    .collect::<Result<_>>()?;
-                let seq = KeySequence::open(&lines, span, open, own_turns, id)?;
-                (seq, matched)
+            let fail = |source| Error::Correspondence {
+                what: format!("contour {id}"),
+                source: Box::new(source),
             };
-            ends.push((matched[0].clone(), matched[matched.len() - 1].clone()));
-            motions.push(Motion::Keys(Box::new(seq)));
+            matched.push(match (rings.len(), track.closed) {
+                (1, _) => rings,
+                (_, true) => correspond_keys(&rings, correspond).map_err(fail)?,
+                (_, false) => correspond_open_keys(&rings).ok_or_else(|| {
+                    fail(crate::correspond::CorrespondError::ZeroPerimeter {
+                        key: crate::Key::First,
+                    })
+                })?,
+            });
         }
+        let motions = motions(&tracks, &matched, times, turns, (blend, open))?;
         Ok(ShapeSequence {
             times: times.to_vec(),
             tracks,
+            matched,
+            turns: turns.to_vec(),
             motions,
-            ends,
+        })
+    }
+
+    /// The same tracks and matching blended with other options (`blend` for rings, `open`
+    /// for open paths): straight paths beside the intrinsic ones, say, without matching the
+    /// keys again.
+    pub fn with_options(
+        &self,
+        (blend, open): (&BlendOptions, &BlendOptions),
+    ) -> Result<ShapeSequence> {
+        let motions = motions(
+            &self.tracks,
+            &self.matched,
+            &self.times,
+            &self.turns,
+            (blend, open),
+        )?;
+        Ok(ShapeSequence {
+            motions,
+            ..self.clone()
         })
     }
 
@@ -237,7 +239,7 @@ impl ShapeSequence {
 
     /// Every track's vertex count.
     pub fn lens(&self) -> impl Iterator<Item = usize> + '_ {
-        self.ends.iter().map(|e| e.0.len())
+        self.matched.iter().map(|m| m[0].len())
     }
 
     /// The in-between at time `tau`: one contour per track, with its diagnostics (zero where
@@ -248,9 +250,8 @@ impl ShapeSequence {
         }
         let times = &self.times;
         let mut out = Vec::with_capacity(self.tracks.len());
-        for ((track, motion), (first, last)) in
-            self.tracks.iter().zip(&self.motions).zip(&self.ends)
-        {
+        for ((track, motion), rings) in self.tracks.iter().zip(&self.motions).zip(&self.matched) {
+            let (first, last) = (&rings[0], &rings[rings.len() - 1]);
             let (f, l) = (track.first_key, track.last_key());
             let scaled = |ring: &[Point], about: Point, s: f64| -> Vec<Point> {
                 ring.iter().map(|p| about + (*p - about) * s).collect()
@@ -282,6 +283,43 @@ impl ShapeSequence {
         }
         Ok(out)
     }
+}
+
+/// The motion of every track through its matched keys (`turns`: one count per segment of the
+/// whole sequence).
+fn motions(
+    tracks: &[Track],
+    matched: &[Vec<Vec<Point>>],
+    times: &[f64],
+    turns: &[i32],
+    (blend, open): (&BlendOptions, &BlendOptions),
+) -> Result<Vec<Motion>> {
+    tracks
+        .iter()
+        .zip(matched)
+        .enumerate()
+        .map(|(id, (track, rings))| {
+            if rings.len() == 1 {
+                return Ok(Motion::Still(rings[0].clone()));
+            }
+            let span = &times[track.first_key..=track.last_key()];
+            let own_turns = &turns[track.first_key..track.last_key()];
+            let seq = if track.closed {
+                let rings: Vec<Ring> = rings
+                    .iter()
+                    .map(|r| Ring::with_contour(r.clone(), id))
+                    .collect::<Result<_>>()?;
+                KeySequence::with_turns(&rings, span, blend, own_turns, id)?
+            } else {
+                let lines: Vec<Polyline> = rings
+                    .iter()
+                    .map(|r| Polyline::with_contour(r.clone(), id))
+                    .collect::<Result<_>>()?;
+                KeySequence::open(&lines, span, open, own_turns, id)?
+            };
+            Ok(Motion::Keys(Box::new(seq)))
+        })
+        .collect()
 }
 
 #[cfg(test)]
