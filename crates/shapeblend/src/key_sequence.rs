@@ -140,27 +140,17 @@ impl KeySequence {
         turns: &[i32],
         contour: usize,
     ) -> Result<KeySequence> {
-        check_times(keys.len(), times, contour)?;
-        check_counts(keys.iter().map(Ring::len), keys.len(), turns, contour)?;
-        let motion = if keys.len() == 2 {
-            let options = BlendOptions {
-                turns: turns[0],
-                ..options.clone()
-            };
-            Motion::Pair(Box::new(Blend::for_contour(
-                &keys[0], &keys[1], &options, contour,
-            )?))
-        } else if options.method == Method::Linear {
-            Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect())
-        } else {
-            Motion::Intrinsic(Box::new(Splines::new(
-                keys, times, options, turns, contour,
-            )?))
-        };
-        Ok(KeySequence {
-            times: times.to_vec(),
-            motion,
-        })
+        KeySequence::assemble(
+            times,
+            keys.iter().map(Ring::len).collect(),
+            (options, turns, contour),
+            |pair| {
+                let blend = Blend::for_contour(&keys[0], &keys[1], pair, contour)?;
+                Ok(Motion::Pair(Box::new(blend)))
+            },
+            || keys.iter().map(|k| k.points().to_vec()).collect(),
+            || Splines::new(keys, times, options, turns, contour),
+        )
     }
 
     /// The sequence through the open polylines `keys` (strokes; equal point counts, point `i`
@@ -176,22 +166,42 @@ impl KeySequence {
         turns: &[i32],
         contour: usize,
     ) -> Result<KeySequence> {
-        check_times(keys.len(), times, contour)?;
-        check_counts(keys.iter().map(Polyline::len), keys.len(), turns, contour)?;
-        let motion = if keys.len() == 2 {
-            let options = BlendOptions {
+        KeySequence::assemble(
+            times,
+            keys.iter().map(Polyline::len).collect(),
+            (options, turns, contour),
+            |pair| {
+                let blend = OpenBlend::new(&keys[0], &keys[1], pair, contour)?;
+                Ok(Motion::OpenPair(Box::new(blend)))
+            },
+            || keys.iter().map(|k| k.points().to_vec()).collect(),
+            || Splines::open(keys, times, options, turns, contour),
+        )
+    }
+
+    /// The sequence of keys with vertex counts `lens`, checked, with its motion: the pair's
+    /// blend (`pair`, given the options with the segment's turns) for two keys, straight paths
+    /// between the keys' `points` for [`Method::Linear`], else the `splines`.
+    fn assemble(
+        times: &[f64],
+        lens: Vec<usize>,
+        (options, turns, contour): (&BlendOptions, &[i32], usize),
+        pair: impl FnOnce(&BlendOptions) -> Result<Motion>,
+        points: impl FnOnce() -> Vec<Vec<Point>>,
+        splines: impl FnOnce() -> Result<Splines>,
+    ) -> Result<KeySequence> {
+        let keys = lens.len();
+        check_times(keys, times, contour)?;
+        check_counts(lens.into_iter(), keys, turns, contour)?;
+        let motion = if keys == 2 {
+            pair(&BlendOptions {
                 turns: turns[0],
                 ..options.clone()
-            };
-            Motion::OpenPair(Box::new(OpenBlend::new(
-                &keys[0], &keys[1], &options, contour,
-            )?))
+            })?
         } else if options.method == Method::Linear {
-            Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect())
+            Motion::Linear(points())
         } else {
-            Motion::Intrinsic(Box::new(Splines::open(
-                keys, times, options, turns, contour,
-            )?))
+            Motion::Intrinsic(Box::new(splines()?))
         };
         Ok(KeySequence {
             times: times.to_vec(),
