@@ -399,12 +399,7 @@ mod tests {
     #[test]
     fn derivatives_match_differences() {
         let n = 7;
-        let lbar: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64).collect();
-        let dirs: Vec<Vec2> = (0..n)
-            .map(|i| {
-                Vec2::from_angle(std::f64::consts::TAU * i as f64 / n as f64 + 0.05 * i as f64)
-            })
-            .collect();
+        let (lbar, dirs) = crate::closure::test_polygon(n);
         let cl: Vec<f64> = (0..n).map(|i| 0.5 + 0.07 * i as f64).collect();
         let ct: Vec<f64> = (0..n).map(|i| 0.3 + 0.05 * i as f64).collect();
         let extra = [

@@ -40,3 +40,16 @@ pub enum Closure {
     #[default]
     Auto,
 }
+
+/// A small open polygon for the solvers' derivative tests: `n` interpolated lengths
+/// `1 + 0.1·i` and directions a little off the regular `n`-gon's.
+#[cfg(test)]
+pub(crate) fn test_polygon(n: usize) -> (Vec<f64>, Vec<kurbo::Vec2>) {
+    let lbar = (0..n).map(|i| 1.0 + 0.1 * i as f64).collect();
+    let dirs = (0..n)
+        .map(|i| {
+            kurbo::Vec2::from_angle(std::f64::consts::TAU * i as f64 / n as f64 + 0.05 * i as f64)
+        })
+        .collect();
+    (lbar, dirs)
+}

@@ -880,12 +880,7 @@ mod tests {
     #[test]
     fn row_derivatives_match_differences() {
         let n = 7;
-        let lbar: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64).collect();
-        let dirs: Vec<Vec2> = (0..n)
-            .map(|i| {
-                Vec2::from_angle(std::f64::consts::TAU * i as f64 / n as f64 + 0.05 * i as f64)
-            })
-            .collect();
+        let (lbar, dirs) = crate::closure::test_polygon(n);
         let extra = [
             Constraint::Area { target: 1.0 },
             Constraint::Distance {
