@@ -193,6 +193,20 @@ pub fn with_route(
     Ok(options)
 }
 
+/// [`MAX_OUTPUT_POINTS`] against `frames` frames of `vertices` vertices (twice with
+/// `--compare`): a usage error beyond it.
+pub fn check_output_points(vertices: usize, frames: usize, compare: bool) -> Result<(), Failure> {
+    let panels = if compare { 2 } else { 1 };
+    let points = vertices.saturating_mul(frames).saturating_mul(panels);
+    if points > MAX_OUTPUT_POINTS {
+        return Err(Failure::usage(format!(
+            "{frames} frame(s) of {vertices} vertices{} make {points} points, more than the limit of {MAX_OUTPUT_POINTS}; ask for fewer frames",
+            if compare { ", twice (--compare)," } else { "" }
+        )));
+    }
+    Ok(())
+}
+
 /// The output's format: from its name, or `--format` (`None`: JSON on standard output).
 pub fn output_kind(cmd: &BlendCmd) -> Result<Option<shapeblend_io::OutputKind>, Failure> {
     use shapeblend_io::OutputKind;
@@ -419,15 +433,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     let pairs = matched.pairs;
     let vertices: usize = pairs.iter().map(pair_len).sum();
-    let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
-    let points = vertices.saturating_mul(times.len()).saturating_mul(panels);
-    if points > MAX_OUTPUT_POINTS {
-        return Err(Failure::usage(format!(
-            "{} frame(s) of {vertices} vertices{} make {points} points, more than the limit of {MAX_OUTPUT_POINTS}; ask for fewer frames",
-            times.len(),
-            if panels > 1 { ", twice (--compare)," } else { "" }
-        )));
-    }
+    check_output_points(vertices, times.len(), cmd.io.compare.is_some())?;
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(b.warnings.iter().cloned());
     warnings.extend(matched.notes.iter().map(|n| format!("note: {n}")));

@@ -102,15 +102,7 @@ pub fn run(
     }
     let styling = track_styling(&keys, tracks);
     let vertices: usize = seq.lens().sum();
-    let panels = if cmd.io.compare.is_some() { 2 } else { 1 };
-    let points = vertices.saturating_mul(times.len()).saturating_mul(panels);
-    if points > crate::blend_cmd::MAX_OUTPUT_POINTS {
-        return Err(Failure::usage(format!(
-            "{} frame(s) of {vertices} vertices make {points} points, more than the limit of {}; ask for fewer frames",
-            times.len(),
-            crate::blend_cmd::MAX_OUTPUT_POINTS
-        )));
-    }
+    crate::blend_cmd::check_output_points(vertices, times.len(), cmd.io.compare.is_some())?;
     let (data, folded) = frames_of(&seq, times, &names, cmd.verbose)?;
     for c in folded {
         warnings.push(format!(
