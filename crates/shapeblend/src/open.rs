@@ -20,6 +20,33 @@ use crate::intrinsic::{unwrap_directions, wrap_angle};
 use crate::placement::{Anchor, AngleLine};
 use crate::ring::vertex_mean;
 
+/// Normalised arc-length parameters of the points of `p` (0 at the first, 1 at the last);
+/// `None` for a total length that is zero or not finite.
+pub(crate) fn arc_parameters(p: &[Point]) -> Option<Vec<f64>> {
+    let mut s = Vec::with_capacity(p.len());
+    let mut acc = 0.0;
+    s.push(0.0);
+    for w in p.windows(2) {
+        acc += (w[1] - w[0]).hypot();
+        s.push(acc);
+    }
+    if !(acc > 0.0 && acc.is_finite()) {
+        return None;
+    }
+    s.iter_mut().for_each(|x| *x /= acc);
+    Some(s)
+}
+
+/// The point of the polyline `p` at normalised arc length `u` (`s`: its [`arc_parameters`]),
+/// on the segment that holds it (zero-length segments skipped). Beyond [0, 1] it is the end
+/// point, or with `extend` a point on the line of the end segment.
+pub(crate) fn at_parameter(p: &[Point], s: &[f64], u: f64, extend: bool) -> Point {
+    let k = s.partition_point(|&x| x <= u).clamp(1, p.len() - 1);
+    let (s0, s1) = (s[k - 1], s[k]);
+    let f = if s1 > s0 { (u - s0) / (s1 - s0) } else { 0.0 };
+    p[k - 1].lerp(p[k], if extend { f } else { f.clamp(0.0, 1.0) })
+}
+
 /// A validated open polyline: at least two points, finite, no zero-length edge.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polyline {

@@ -7,28 +7,7 @@
 
 use kurbo::Point;
 
-/// Normalised arc-length parameters of the vertices of `p` (`None` for zero total length).
-fn parameters(p: &[Point]) -> Option<Vec<f64>> {
-    let mut s = Vec::with_capacity(p.len());
-    let mut acc = 0.0;
-    s.push(0.0);
-    for w in p.windows(2) {
-        acc += (w[1] - w[0]).hypot();
-        s.push(acc);
-    }
-    if !(acc > 0.0 && acc.is_finite()) {
-        return None;
-    }
-    s.iter_mut().for_each(|x| *x /= acc);
-    Some(s)
-}
-
-fn point_at(p: &[Point], s: &[f64], u: f64) -> Point {
-    let k = s.partition_point(|&x| x <= u).clamp(1, p.len() - 1);
-    let (s0, s1) = (s[k - 1], s[k]);
-    let f = if s1 > s0 { (u - s0) / (s1 - s0) } else { 0.0 };
-    p[k - 1].lerp(p[k], f.clamp(0.0, 1.0))
-}
+use crate::open::{arc_parameters, at_parameter};
 
 /// Two compatible open polylines made from `a` and `b` (each with at least two points) by
 /// inserting points at the other's arc-length parameters. Parameters closer than `1e-9` merge.
@@ -59,14 +38,17 @@ pub fn correspond_open_keys(keys: &[Vec<Point>]) -> Option<Vec<Vec<Point>>> {
     if keys.iter().any(|k| k.len() < 2) {
         return None;
     }
-    let params: Vec<Vec<f64>> = keys.iter().map(|k| parameters(k)).collect::<Option<_>>()?;
+    let params: Vec<Vec<f64>> = keys
+        .iter()
+        .map(|k| arc_parameters(k))
+        .collect::<Option<_>>()?;
     let mut all: Vec<f64> = params.iter().flatten().copied().collect();
     all.sort_by(f64::total_cmp);
     all.dedup_by(|x, y| (*x - *y).abs() < 1e-9);
     Some(
         keys.iter()
             .zip(&params)
-            .map(|(k, s)| all.iter().map(|&u| point_at(k, s, u)).collect())
+            .map(|(k, s)| all.iter().map(|&u| at_parameter(k, s, u, false)).collect())
             .collect(),
     )
 }

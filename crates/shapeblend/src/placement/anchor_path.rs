@@ -44,8 +44,8 @@ use kurbo::{Point, Vec2};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Route {
     points: Arc<[Point]>,
-    /// Arc length from the first point to each point.
-    arc: Arc<[f64]>,
+    /// Normalised arc length of each point.
+    params: Arc<[f64]>,
 }
 
 impl Route {
@@ -55,16 +55,10 @@ impl Route {
         if points.len() < 2 || points.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
             return None;
         }
-        let mut arc = Vec::with_capacity(points.len());
-        let mut s = 0.0;
-        arc.push(0.0);
-        for w in points.windows(2) {
-            s += w[0].distance(w[1]);
-            arc.push(s);
-        }
-        (s > 0.0 && s.is_finite()).then(|| Route {
+        let params = crate::open::arc_parameters(&points)?;
+        Some(Route {
             points: points.into(),
-            arc: arc.into(),
+            params: params.into(),
         })
     }
 
@@ -81,14 +75,7 @@ impl Route {
     /// The point at fraction `s` of the route's length (beyond [0, 1]: on the lines of the
     /// end segments).
     pub fn at(&self, s: f64) -> Point {
-        let total = self.arc[self.arc.len() - 1];
-        let x = s * total;
-        // The segment [arc[k], arc[k + 1]] that holds x, skipping zero-length ones.
-        let last = self.points.len() - 2;
-        let k = self.arc[1..=last].partition_point(|&a| a <= x).min(last);
-        let (a0, a1) = (self.arc[k], self.arc[k + 1]);
-        let f = if a1 > a0 { (x - a0) / (a1 - a0) } else { 0.0 };
-        self.points[k].lerp(self.points[k + 1], f)
+        crate::open::at_parameter(&self.points, &self.params, s, true)
     }
 }
 
