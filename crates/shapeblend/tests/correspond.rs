@@ -6,9 +6,10 @@ use shapeblend::ring::signed_area;
 use std::time::{Duration, Instant};
 
 use common::rings::{
-    agreement_set, data_path, perimeter, random_ring, silhouette, transformed_copy, RingPair,
+    agreement_set, icon_contours, icon_outer, perimeter, random_ring, silhouette, transformed_copy,
+    RingPair,
 };
-use kurbo::{Affine, BezPath, PathEl, Point, Vec2};
+use kurbo::{Affine, Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::correspond::{
     correspond, correspond_by_index, CorrespondError, CorrespondOptions, Correspondence, Key,
@@ -16,39 +17,6 @@ use shapeblend::correspond::{
 };
 
 // ---------- data ----------
-
-/// The largest subpath of an MDI icon, flattened.
-fn icon_outer(name: &str) -> Vec<Point> {
-    icon_contours(name)
-        .into_iter()
-        .max_by(|a, b| signed_area(a).abs().total_cmp(&signed_area(b).abs()))
-        .expect("a subpath")
-}
-
-/// Every subpath of an MDI icon, flattened.
-fn icon_contours(name: &str) -> Vec<Vec<Point>> {
-    let text = std::fs::read_to_string(data_path(name)).expect("test data file");
-    let d = text.split(" d=\"").nth(1).and_then(|s| s.split('"').next());
-    let path = BezPath::from_svg(d.expect("a path")).expect("valid path data");
-    let mut rings: Vec<Vec<Point>> = Vec::new();
-    kurbo::flatten(&path, 0.02, |el| match el {
-        PathEl::MoveTo(p) => rings.push(vec![p]),
-        PathEl::LineTo(p) => {
-            if let Some(r) = rings.last_mut() {
-                if r.last() != Some(&p) {
-                    r.push(p);
-                }
-            }
-        }
-        _ => {}
-    });
-    for r in &mut rings {
-        if r.len() > 1 && r.first() == r.last() {
-            r.pop();
-        }
-    }
-    rings
-}
 
 fn check_compatible(c: &Correspondence) {
     assert_eq!(c.a.len(), c.b.len());

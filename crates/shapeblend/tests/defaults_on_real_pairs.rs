@@ -1,14 +1,17 @@
 //! The defaults on real drawings (issue 14): the default correspondence
 //! ([`Strategy::Auto`](shapeblend::correspond::Strategy)) sends head, hands and feet of one
 //! pose of the Kimia figure near their partners, and the default blend of real pairs stays
-//! within the guards (area within [0.7, 1.4]× the interpolated area, no tumble).
+//! within the guards (area within [0.7, 1.4]× the interpolated area, no tumble); two
+//! different drawings of an upright figure stay upright.
 
 mod common;
 
-use common::rings::{data_path, silhouette};
+use common::centroid;
+use common::rings::{data_path, icon_contours_within, silhouette};
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, CorrespondOptions, Correspondence, FrameGuard, KeyGuards, Origin,
+    correspond, procrustes_rotation, CorrespondOptions, Correspondence, FrameGuard, KeyGuards,
+    Origin, TURN_MARGIN,
 };
 use shapeblend::{Blend, BlendOptions, Ring};
 
@@ -143,5 +146,39 @@ fn default_blends_of_real_pairs_keep_the_guards() {
                 "{a} → {b} at t = {t}: {g:?}"
             );
         }
+    }
+}
+
+#[test]
+fn different_drawings_of_an_upright_figure_stay_upright() {
+    // MDI `account` (a head above a bust) and `human` (a standing figure), flattened as the
+    // command line does (1/1000 of the view box's diagonal): the bust and the body are
+    // different outlines, both upright. Least work matches them by a path that implies a turn
+    // of 130° and whose in-betweens close badly (the bust has no legs); its in-betweens
+    // turned by 66° at t = ½, which is what a user calls tumbling (the issue's tumbling icons
+    // turn 70–115°). No candidate's in-betweens are good here, and the one kept may lean a
+    // little beyond the guard's margin, but not tumble: within twice the margin.
+    let tolerance = 24.0 * std::f64::consts::SQRT_2 / 1000.0;
+    let lowest = |name: &str| {
+        icon_contours_within(name, tolerance)
+            .into_iter()
+            .max_by(|p, q| centroid(p).y.total_cmp(&centroid(q).y))
+            .expect("a contour")
+    };
+    let (bust, body) = (lowest("account.svg"), lowest("human.svg"));
+    let c = correspond(&bust, &body, &CorrespondOptions::default()).unwrap();
+    let (ka, kb) = (
+        Ring::new(c.a.clone()).unwrap(),
+        Ring::new(c.b.clone()).unwrap(),
+    );
+    let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+    for t in [0.25, 0.5, 0.75] {
+        let frame = blend.at(t).unwrap();
+        let turn = procrustes_rotation(&c.a, &frame.points);
+        assert!(
+            turn.abs() <= 2.0 * TURN_MARGIN,
+            "t = {t}: the in-between turned {:.0}° from the first key",
+            turn.to_degrees()
+        );
     }
 }

@@ -156,7 +156,7 @@ pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
     in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, KeyGuards, Strategy,
-    AREA_GUARD, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
+    AREA_GUARD, CREDIBLE_SCORE, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

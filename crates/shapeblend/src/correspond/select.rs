@@ -26,6 +26,15 @@
 //!      turns the edges by much more than it turns the points, and the in-between placed by
 //!      the mean edge rotation then tumbles away from both keys.
 //!
+//!      A matching found by a search vouches for the rotation `ω` it implies only when its
+//!      in-betweens are good: when `G + A / 4 + X / 50` exceeds [`CREDIBLE_SCORE`], the range
+//!      is the keys' own, `ω` taken from their uniform arc-length alignment instead (which
+//!      aligns without rotation: keys of one character are drawn upright). A given labelling
+//!      (step 1) always vouches for its own. A limb that swings by 135° is
+//!      matched by a least-work path whose in-betweens close and keep their area, and keeps
+//!      its swing; a head-and-shoulders bust matched to a standing figure by a path that
+//!      implies a turn of 130° does not close, and its in-betweens must stay upright.
+//!
 //!    A candidate **trips a guard** when some frame's area leaves
 //!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
 //!    candidates that trip no guard beat those that do; among equals the least
@@ -83,6 +92,13 @@ pub const AREA_GUARD: (f64, f64) = (0.7, 1.4);
 /// Radians by which the in-between may turn beyond the keys' own range of orientation.
 pub const TURN_MARGIN: f64 = 0.35;
 
+/// A matching whose in-betweens score above this (closure gap, area deviation and folds:
+/// `G + A / 4 + X / 50`) does not vouch for the rotation it implies; its tumble is measured
+/// against the rotation of the keys' uniform arc-length alignment (module docs). The right
+/// matchings of the articulated benchmark score 0.03 or less, a bust matched to a standing
+/// figure 0.2.
+pub const CREDIBLE_SCORE: f64 = 0.1;
+
 /// Most edge pairs tested for self-crossings per frame.
 const CROSSING_TESTS: u64 = 2_000_000;
 
@@ -104,7 +120,13 @@ pub struct InBetweenQuality {
 impl InBetweenQuality {
     /// The score of the rule (smaller is better).
     pub fn score(&self) -> f64 {
-        self.gap + 0.25 * self.area + self.folds as f64 / 50.0 + self.tumble
+        self.shape_score() + self.tumble
+    }
+
+    /// The score without the tumble, `G + A / 4 + X / 50`: how well the in-betweens close and
+    /// keep their area, whatever their orientation.
+    fn shape_score(&self) -> f64 {
+        self.gap + 0.25 * self.area + self.folds as f64 / 50.0
     }
 
     /// Whether `self` beats `other` by the rule (guards first, then the score).
@@ -140,13 +162,19 @@ pub struct KeyGuards<'a> {
 
 impl<'a> KeyGuards<'a> {
     /// The guards of the in-betweens of the compatible rings `a`, `b` (vertex `i` travels to
-    /// vertex `i`).
+    /// vertex `i`); the range of orientation is the one this matching implies.
     pub fn new(a: &'a [Point], b: &[Point]) -> KeyGuards<'a> {
+        KeyGuards::with_rotation(a, b, procrustes_rotation(a, b))
+    }
+
+    /// The same with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
+    /// [`TURN_MARGIN`]) for the given `ω`.
+    fn with_rotation(a: &'a [Point], b: &[Point], omega: f64) -> KeyGuards<'a> {
         KeyGuards {
             a,
             area_a: signed_area(a),
             area_b: signed_area(b),
-            omega: procrustes_rotation(a, b),
+            omega,
         }
     }
 
@@ -174,6 +202,22 @@ impl FrameGuard {
 /// The in-betweens of the compatible rings `a`, `b` judged by the rule; `None` when they
 /// cannot be blended.
 pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> {
+    judge_in_betweens(a, b, Labelling::Found)
+}
+
+/// Where a matching comes from, for the tumble (module docs).
+#[derive(Clone, Copy, PartialEq)]
+enum Labelling {
+    /// Given with the keys (vertex `i` to vertex `i`, or a cyclic shift of it): it vouches for
+    /// the rotation it implies, however good its in-betweens.
+    Given,
+    /// Found by a search: it vouches for its rotation only when its in-betweens score
+    /// [`CREDIBLE_SCORE`] or less.
+    Found,
+}
+
+/// [`in_between_quality`] of a matching from `source`.
+fn judge_in_betweens(a: &[Point], b: &[Point], source: Labelling) -> Option<InBetweenQuality> {
     let guards = KeyGuards::new(a, b);
     let (ra, rb) = (Ring::new(a.to_vec()).ok()?, Ring::new(b.to_vec()).ok()?);
     let opts = BlendOptions {
@@ -185,6 +229,7 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
     };
     let blend = Blend::new(&ra, &rb, &opts).ok()?;
     let per = 0.5 * (perimeter(a) + perimeter(b));
+    let mut middle = None;
     let mut q = InBetweenQuality {
         gap: largest_gap(&blend, per),
         area: 0.0,
@@ -206,10 +251,37 @@ pub fn in_between_quality(a: &[Point], b: &[Point]) -> Option<InBetweenQuality> 
         }
         if t == 0.5 {
             q.tumble = g.turn_excess;
-            q.guard |= g.turn_excess > 0.0;
+            middle = Some(frame.points);
         }
     }
+    if source == Labelling::Found && q.shape_score() > CREDIBLE_SCORE {
+        if let Some(frame) = &middle {
+            let own = KeyGuards::with_rotation(a, b, alignment_rotation(a, b));
+            q.tumble = own.check(frame, 0.5).turn_excess;
+        }
+    }
+    q.guard |= q.tumble > 0.0;
     (q.gap.is_finite()).then_some(q)
+}
+
+/// The keys' own rotation, whatever their matching: the least-squares rotation of A's uniform
+/// arc-length samples onto B's at the best offset (`arc_length.rs`, which aligns them without
+/// rotation).
+fn alignment_rotation(a: &[Point], b: &[Point]) -> f64 {
+    let (sa, sb) = (
+        normalized_samples(a, OFFSET_SAMPLES),
+        normalized_samples(b, OFFSET_SAMPLES),
+    );
+    let n = sa.len();
+    if n == 0 || sb.len() != n {
+        return 0.0;
+    }
+    let shift = (best_offset(&sa, &sb).0 * n as f64)
+        .round()
+        .rem_euclid(n as f64) as usize;
+    crate::ring::procrustes_rotation_of(
+        (0..n).map(|k| (sa[k].to_point(), sb[(k + shift) % n].to_point())),
+    )
 }
 
 /// The working rings of a map-based matching: A as given, B reversed when the orientations
@@ -421,7 +493,7 @@ pub(super) fn correspond_auto(
     // The given labelling first: kept against everything else, the shifted one included.
     let quality: Vec<Option<InBetweenQuality>> = structural
         .iter()
-        .map(|c| in_between_quality(&c.a, &c.b))
+        .map(|c| judge_in_betweens(&c.a, &c.b, Labelling::Given))
         .collect();
     let best_other = judge(&others);
     let kept = (0..structural.len()).find(|&k| {

@@ -3,11 +3,58 @@
 
 #![allow(dead_code)]
 
-use kurbo::{Affine, Point};
+use kurbo::{Affine, BezPath, PathEl, Point};
 
 /// A file of the crate's test data (`tests/data`).
 pub fn data_path(name: &str) -> String {
     format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The largest subpath of an MDI icon, flattened.
+pub fn icon_outer(name: &str) -> Vec<Point> {
+    icon_contours(name)
+        .into_iter()
+        .max_by(|a, b| shoelace(a).abs().total_cmp(&shoelace(b).abs()))
+        .expect("a subpath")
+}
+
+/// Every subpath of an MDI icon, flattened to within 0.02 of its 24-unit square.
+pub fn icon_contours(name: &str) -> Vec<Vec<Point>> {
+    icon_contours_within(name, 0.02)
+}
+
+/// Every subpath of an MDI icon, flattened to within `tolerance`.
+pub fn icon_contours_within(name: &str, tolerance: f64) -> Vec<Vec<Point>> {
+    let text = std::fs::read_to_string(data_path(name)).expect("test data file");
+    let d = text.split(" d=\"").nth(1).and_then(|s| s.split('"').next());
+    let path = BezPath::from_svg(d.expect("a path")).expect("valid path data");
+    let mut rings: Vec<Vec<Point>> = Vec::new();
+    kurbo::flatten(&path, tolerance, |el| match el {
+        PathEl::MoveTo(p) => rings.push(vec![p]),
+        PathEl::LineTo(p) => {
+            if let Some(r) = rings.last_mut() {
+                if r.last() != Some(&p) {
+                    r.push(p);
+                }
+            }
+        }
+        _ => {}
+    });
+    for r in &mut rings {
+        if r.len() > 1 && r.first() == r.last() {
+            r.pop();
+        }
+    }
+    rings
+}
+
+/// The signed area of a ring by the shoelace formula.
+fn shoelace(p: &[Point]) -> f64 {
+    let n = p.len();
+    (0..n)
+        .map(|i| p[i].to_vec2().cross(p[(i + 1) % n].to_vec2()))
+        .sum::<f64>()
+        / 2.0
 }
 
 /// The first contour of a silhouette JSON file at `path`.
