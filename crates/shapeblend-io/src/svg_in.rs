@@ -76,7 +76,16 @@ pub fn read_svg(
         path: label.to_string(),
         msg,
     })?;
-    let uopts = usvg::Options::default();
+    // Outlines come from paths only (images and text are skipped below), so an `<image>` is
+    // never resolved: no other file is read, whatever its `href` names (the studio serves
+    // uploaded SVGs and must not touch the file system for them).
+    let uopts = usvg::Options {
+        image_href_resolver: usvg::ImageHrefResolver {
+            resolve_data: Box::new(|_, _, _| None),
+            resolve_string: Box::new(|_, _| None),
+        },
+        ..usvg::Options::default()
+    };
     let tree = usvg::Tree::from_data(data, &uopts).map_err(|e| IoError::Svg {
         path: label.to_string(),
         msg: e.to_string(),

@@ -429,3 +429,31 @@ fn figure_eights_and_stroked_lines_are_not_dropped() {
     assert!(!d.contours[1].closed);
     assert!(d.dropped.is_empty());
 }
+
+#[cfg(unix)]
+#[test]
+fn an_image_never_reads_another_file() {
+    // A named pipe blocks whoever opens it for reading until a writer comes: a reader that
+    // resolved the `<image>` would hang on it. The read runs on a thread and must finish.
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.svg");
+    match std::process::Command::new("mkfifo").arg(&fifo).status() {
+        Ok(s) if s.success() => {}
+        _ => {
+            println!("skipped: mkfifo is not available");
+            return;
+        }
+    }
+    let body = format!(
+        "<image href=\"{0}\" width=\"4\" height=\"4\"/><image href=\"file://{0}\" width=\"4\" height=\"4\"/><path d=\"M0 0H4V4H0Z\"/>",
+        fifo.display()
+    );
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(read(&body).contours.len());
+    });
+    let contours = rx
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("the reader opened the file an <image> names");
+    assert_eq!(contours, 1);
+}
