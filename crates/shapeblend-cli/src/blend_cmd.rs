@@ -438,7 +438,11 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     warnings.extend(b.warnings.iter().cloned());
     warnings.extend(matched.notes.iter().map(|n| format!("note: {n}")));
     if let Some(dir) = &cmd.export_matched {
-        crate::exports::export_matched(dir, &pairs, &matched.styling)?;
+        let keys = crate::exports::KeysAsRead {
+            a: &a.outlines,
+            b: &b.outlines,
+        };
+        crate::exports::export_matched(dir, &pairs, &matched.contours, &keys, &matched.styling)?;
     }
     if let Some(file) = &cmd.show_correspondence {
         crate::exports::show_correspondence(file, &pairs)?;

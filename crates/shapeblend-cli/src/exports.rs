@@ -79,14 +79,64 @@ fn put(name: &str, text: &str) -> Result<(), Failure> {
         .map_err(|e| Failure::input(e.to_string()))
 }
 
+/// The keys as read, for `pairs.json`: every contour of each key, in file order.
+pub struct KeysAsRead<'a> {
+    /// The first key's contours.
+    pub a: &'a [Outline],
+    /// The second key's contours.
+    pub b: &'a [Outline],
+}
+
 /// `--export-matched DIR`: `a.json`, `b.json` (`{"contours": …}`, the blend's own input
 /// format) and `a.svg`, `b.svg`: one `<path>` per contour, the same `M … L … Z` structure in
-/// both files, so CSS, SMIL or Android vector drawables can animate between them.
-pub fn export_matched(dir: &Path, pairs: &[ContourPair], styling: &Styling) -> Result<(), Failure> {
+/// both files, so CSS, SMIL or Android vector drawables can animate between them; and
+/// `pairs.json`, where each output contour comes from:
+///
+/// ```text
+/// {"keys": {"a": [{"points": [[x, y], …], "closed": true}, …], "b": […]},
+///  "pairs": [{"from": [0, 1], "closed": true}, …]}
+/// ```
+///
+/// `keys` holds every contour of each key as read (flattened, in file order: the numbering
+/// of `--pin C:I:J` and of the messages); `pairs[k].from` names the contours of the first and
+/// second key that output contour `k` (contour `k` of `a.json` and `b.json`) comes from,
+/// `null` for the missing partner of a contour that grows or shrinks.
+pub fn export_matched(
+    dir: &Path,
+    pairs: &[ContourPair],
+    from: &[(Option<usize>, Option<usize>)],
+    keys: &KeysAsRead<'_>,
+    styling: &Styling,
+) -> Result<(), Failure> {
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::input(format!("{}: cannot create the folder: {e}", dir.display())))?;
     let (a, b) = sides(pairs);
     let view = view_of(&[&a, &b]);
+    let contours = |outlines: &[Outline]| {
+        outlines
+            .iter()
+            .map(|o| {
+                serde_json::json!({
+                    "points": o.points().iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+                    "closed": matches!(o, Outline::Closed(_)),
+                })
+            })
+            .collect::<Vec<_>>()
+    };
+    let listing = serde_json::json!({
+        "keys": {"a": contours(keys.a), "b": contours(keys.b)},
+        "pairs": from
+            .iter()
+            .zip(pairs)
+            .map(|(&(ca, cb), pair)| serde_json::json!({
+                "from": [ca, cb],
+                "closed": matches!(pair, ContourPair::Matched(Outline::Closed(_), _)
+                    | ContourPair::Grows { to: Outline::Closed(_), .. }
+                    | ContourPair::Shrinks { from: Outline::Closed(_), .. }),
+            }))
+            .collect::<Vec<_>>(),
+    });
+    put(&folder_file(dir, "pairs.json")?, &format!("{listing}\n"))?;
     for (name, contours) in [("a", &a), ("b", &b)] {
         let key = serde_json::json!({
             "contours": contours

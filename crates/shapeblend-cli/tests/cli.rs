@@ -330,6 +330,25 @@ fn least_work_matches_different_counts_and_orientations() {
     let svg_b = std::fs::read_to_string(d.path().join("m/b.svg")).unwrap();
     let commands = |s: &str| s.chars().filter(|c| "MLZ".contains(*c)).count();
     assert_eq!(commands(&svg), commands(&svg_b));
+    // pairs.json: the keys as read (file order, the pins' numbering) and where each output
+    // contour comes from.
+    let listing: Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("m/pairs.json")).unwrap()).unwrap();
+    assert_eq!(
+        listing["pairs"],
+        serde_json::json!([{"from": [0, 0], "closed": true}])
+    );
+    assert_eq!(
+        listing["keys"]["a"],
+        serde_json::json!([{"points": [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], "closed": true}])
+    );
+    let b_read = listing["keys"]["b"][0]["points"].as_array().unwrap();
+    assert_eq!(b_read.len(), 5, "the second key as read, not as matched");
+    assert_eq!(
+        b_read[3],
+        serde_json::json!([2.0, 2.0]),
+        "vertex 3, the pin's"
+    );
     assert_fails(
         d.path(),
         &["blend", "a.json", "cw.json", "--pin", "0:9"],
