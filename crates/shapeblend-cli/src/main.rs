@@ -18,6 +18,7 @@ mod options;
 mod output;
 mod report;
 mod sequence_cmd;
+mod studio;
 mod timing;
 
 use std::process::ExitCode;
@@ -42,6 +43,8 @@ enum Command {
     Report(Box<report::ReportCmd>),
     /// Time one frame of each method against the linear floor.
     Bench(bench::BenchCmd),
+    /// Serve a page on 127.0.0.1 to load keys, scrub, compare, pin and export.
+    Studio(studio::StudioCmd),
 }
 
 fn main() -> ExitCode {
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Command::Demo(cmd) => demo::run(cmd),
         Command::Report(cmd) => report::run(cmd),
         Command::Bench(cmd) => bench::run(cmd),
+        Command::Studio(cmd) => studio::run(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
