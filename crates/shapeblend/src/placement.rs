@@ -527,21 +527,26 @@ impl Placement {
     /// Returns the rotation applied, in radians.
     /// `stats`, when given, must be those of `q` (see [`WalkStats`]).
     pub(crate) fn place(&self, t: f64, q: &mut [Point], stats: Option<&WalkStats>) -> Result<f64> {
-        self.place_scaled(t, q, stats, 1.0)
+        let (map, rotation) = self.map_for(t, q, stats, 1.0)?;
+        for p in q.iter_mut() {
+            *p = map * *p;
+        }
+        Ok(rotation)
     }
 
-    /// [`Placement::place`] for an in-between `q` walked in units `scale` times smaller than
-    /// the keys' (the lane kernel's stored units): the rotation and the anchor are read off
-    /// `q` as they are (uniform scaling changes neither the angle line's direction nor where
-    /// the anchor sits on the shape), and the one pass over the vertices scales, turns and
-    /// moves them. With `scale` 1 it is `place`, to the bit.
-    pub(crate) fn place_scaled(
+    /// The map that places the in-between `q`, walked in units `scale` times smaller than the
+    /// keys' (1, or the lane kernel's stored units), and the rotation it applies: the
+    /// rotation and the anchor are read off `q` as it is (uniform scaling changes neither the
+    /// angle line's direction nor where the anchor sits on the shape), and the map scales,
+    /// turns and moves every vertex in one pass ([`Placement::place`] applies it).
+    /// `stats`, when given, must be those of `q` (see [`WalkStats`]).
+    pub(crate) fn map_for(
         &self,
         t: f64,
-        q: &mut [Point],
+        q: &[Point],
         stats: Option<&WalkStats>,
         scale: f64,
-    ) -> Result<f64> {
+    ) -> Result<(Affine, f64)> {
         let mut moments = None;
         let rotation = match self.line {
             LinePlan::Mean => 0.0,
@@ -596,10 +601,7 @@ impl Placement {
             * Affine::rotate(rotation)
             * Affine::scale(scale)
             * Affine::translate(-own_anchor.to_vec2());
-        for p in q.iter_mut() {
-            *p = map * *p;
-        }
-        Ok(rotation)
+        Ok((map, rotation))
     }
 }
 

@@ -312,8 +312,11 @@ impl Blend {
         };
         let mut diag = FrameDiagnostics::edge_tweak(&tweak, report.max_change);
         if !report.placed {
-            match placement.place_scaled(t, points, None, report.scale) {
-                Ok(rotation) => diag.rotation = rotation,
+            match placement.map_for(t, points, None, report.scale) {
+                Ok((map, rotation)) => {
+                    crate::closure::lanes::transform(points, map);
+                    diag.rotation = rotation;
+                }
                 Err(e) => return Some(Err(e)),
             }
         }

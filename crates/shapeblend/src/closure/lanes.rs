@@ -66,7 +66,7 @@
 //! plain path at 10⁻¹³ of the size); lanes are summed in a fixed order, so on one machine a
 //! frame is reproducible.
 
-use kurbo::{Point, Vec2};
+use kurbo::{Affine, Point, Vec2};
 use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
 
@@ -863,18 +863,32 @@ fn walk_body<const FMA: bool, const PLACED: bool, const MOMENTS: bool>(
     }
 }
 
-lane_kernel! {
-    /// Step 4: `p ← p·scale + shift` for every vertex.
-    fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) = scale_and_shift_body::<FMA>;
+/// Step 4: `p ← p·scale + shift` for every vertex.
+fn scale_and_shift(points: &mut [Point], scale: f64, shift: Vec2) {
+    transform(points, Affine::translate(shift) * Affine::scale(scale));
 }
 
-/// The body of [`scale_and_shift`], with or without fused multiply-adds.
+/// Step 4 for every placement: `p ← map·p` for every vertex (the placement's map, with
+/// fused multiply-adds where the processor has them).
+pub(crate) fn transform(points: &mut [Point], map: Affine) {
+    transform_pass(points, map.as_coeffs());
+}
+
+lane_kernel! {
+    /// [`transform`] with the map's coefficients `[a, b, c, d, e, f]`.
+    fn transform_pass(points: &mut [Point], m: [f64; 6]) = transform_body::<FMA>;
+}
+
+/// The body of [`transform_pass`]: `(a·x + (c·y + e), b·x + (d·y + f))`, with or without fused
+/// multiply-adds (a scale and shift, `c = b = 0`, is `a·x + e` exactly: `0·y + e = e`).
 #[inline(always)]
-fn scale_and_shift_body<const FMA: bool>(points: &mut [Point], scale: f64, shift: Vec2) {
+fn transform_body<const FMA: bool>(points: &mut [Point], m: [f64; 6]) {
+    let [a, b, c, d, e, f] = m;
     for p in points {
+        let (x, y) = (p.x, p.y);
         *p = Point::new(
-            madd::<FMA>(p.x, scale, shift.x),
-            madd::<FMA>(p.y, scale, shift.y),
+            madd::<FMA>(a, x, madd::<FMA>(c, y, e)),
+            madd::<FMA>(b, x, madd::<FMA>(d, y, f)),
         );
     }
 }
@@ -989,8 +1003,14 @@ mod tests {
         let (out0, out1) = (lanes(w0, p.m), lanes(w1, p.m));
         walk_body::<false, true, false>(lw, ld, lu, c0, s0, t, mu, start, place, out0);
         walk_body::<true, true, false>(lw, ld, lu, c0, s0, t, mu, start, place, out1);
-        scale_and_shift_body::<false>(v0, place.0, place.1);
-        scale_and_shift_body::<true>(v1, place.0, place.1);
+        transform_body::<false>(
+            v0,
+            (Affine::translate(place.1) * Affine::scale(place.0)).as_coeffs(),
+        );
+        transform_body::<true>(
+            v1,
+            (Affine::translate(place.1) * Affine::scale(place.0)).as_coeffs(),
+        );
         assert_eq!((&v0, &v1), (&w0, &w1));
         // Lane 0 starts at P_0 = the shift.
         assert_eq!(w0[0], Point::new(1.0, -2.0));
