@@ -503,6 +503,13 @@ impl Placement {
         .then(|| self.path.at(t).to_vec2())
     }
 
+    /// Whether placing an in-between reads its vertices (an angle line through some of them,
+    /// or a fit): its walk's sums cannot place it.
+    #[cfg(feature = "simd")]
+    pub(crate) fn reads_vertices(&self) -> bool {
+        !matches!(self.line, LinePlan::Mean)
+    }
+
     /// The translation that places an in-between walked from the origin, read off the sums
     /// of its walk, when the angle line turns no vertex (`mean`, whose rotation is in the
     /// frame spin); `None` for other lines, which need [`Placement::place`]. The anchor rules

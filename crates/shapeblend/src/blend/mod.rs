@@ -603,6 +603,7 @@ impl Blend {
 fn placing(placement: &Placement, t: f64) -> Placing<impl Fn(&WalkSums) -> Option<Vec2> + '_> {
     match placement.translation_before_walk(t) {
         Some(shift) => Placing::Known(shift),
+        None if placement.reads_vertices() => Placing::Later,
         None => Placing::FromSums(move |sums: &WalkSums| placement.translation_from_sums(t, sums)),
     }
 }

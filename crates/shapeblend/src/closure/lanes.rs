@@ -239,6 +239,9 @@ pub(crate) enum Placing<F> {
     /// By the translation that `F` reads off the walk's sums (`None`: leave the vertices
     /// unplaced, `P_0` at the origin).
     FromSums(F),
+    /// By a placement that reads the vertices (an angle line through some of them): the
+    /// vertices are left unplaced, and the walk sums no area moments.
+    Later,
 }
 
 impl LaneTweak {
@@ -441,11 +444,12 @@ impl LaneTweak {
             std::array::from_fn(|_| lanes_out.next().unwrap_or_default());
         // The vertices are written in place when the translation is known; otherwise in
         // stored units (`place` unused), for step 4.
-        let (placed_before, place) = match placing {
-            Placing::Known(shift) => (true, (self.scale, *shift)),
-            Placing::FromSums(..) => (false, (1.0, Vec2::ZERO)),
+        // The walk sums the area moments only when the placement reads them.
+        let (walk_rows, place) = match placing {
+            Placing::Known(shift) => (walk_placed as WalkFn, (self.scale, *shift)),
+            Placing::FromSums(_) => (walk as WalkFn, (1.0, Vec2::ZERO)),
+            Placing::Later => (walk_unplaced as WalkFn, (1.0, Vec2::ZERO)),
         };
-        let walk_rows = if placed_before { walk_placed } else { walk };
         let lanes = walk_rows(
             &self.la,
             &self.dl,
@@ -492,6 +496,7 @@ impl LaneTweak {
         // placement, which takes the scale into its own pass.
         let placed = match placing {
             Placing::Known(_) => true,
+            Placing::Later => false,
             Placing::FromSums(translate) => match translate(&sums) {
                 Some(shift) => {
                     scale_and_shift(points, scale, shift);
@@ -734,6 +739,20 @@ macro_rules! walk_variant {
     };
 }
 
+/// The signature of the walks.
+type WalkFn = fn(
+    &[f64],
+    &[f64],
+    &[f64],
+    &[f64],
+    &[f64],
+    f64,
+    (f64, f64),
+    ([f64; LANES], [f64; LANES]),
+    (f64, Vec2),
+    [&mut [Point]; LANES],
+) -> LaneWalk;
+
 walk_variant!(
     /// Step 3 over all rows: eq. 17 and 18 per lane from its start, vertices into `out` in
     /// stored units, with the area moments.
@@ -743,6 +762,10 @@ walk_variant!(
     /// [`walk`] for frames placed before the walk: the vertices written as
     /// `P·scale + shift` (`place`), no area moments.
     walk_placed, placed: true, moments: false
+);
+walk_variant!(
+    /// [`walk`] for frames placed after it by their own vertices: no area moments.
+    walk_unplaced, placed: false, moments: false
 );
 
 /// The body of the walks: the edges' rows `la`, `dl` and directions `c`, `s` (all over or
