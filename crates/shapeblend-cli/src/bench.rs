@@ -4,9 +4,8 @@
 //! floor every method is measured against. For each size the keys are the two poses of
 //! [`shapeblend::articulated::timing_limb`] (a three-segment arm with round caps, swinging by
 //! 90° while its joints bend), and for each method one frame at `t = 0.37` is computed into
-//! reused buffers ([`shapeblend::Blend::at_into_slice`]) over and over (so the edge tweak is
-//! timed after its kernel has built the power series of its sums near `t`, which depend on
-//! the reference alone). A batch runs at least
+//! reused buffers ([`shapeblend::Blend::at_into_slice`]) over and over (a frame is a pure
+//! function of the blend and `t`: nothing is cached between calls). A batch runs at least
 //! 2 ms; batches of all methods are run in turn, 32 rounds, and the time reported is the
 //! fastest batch of each divided by its frames and by the vertex count (the minimum, because
 //! on a shared machine noise only adds time; taking turns puts every method under the same
@@ -15,8 +14,10 @@
 //! arithmetic alone (most likely 4K aliasing of loads with earlier stores); the fastest placement is the method's time, and the
 //! slowest is reported beside it. [`shapeblend::Blend::sequence`] (the same frames, buffers reused) is
 //! timed too, per frame of a 101-frame sequence, as `edges_sequence_ns_per_vertex`. Besides
-//! the default placement (anchor: the area centroid), the edge tweak is timed anchored at
-//! `P_0`, the paper's own choice (`edges_p0_…`), whose frames need no pass after the walk.
+//! the index-free placement (anchor: the area centroid, angle line: the mean rotation), the
+//! edge tweak is timed anchored at `P_0`, the paper's own choice (`edges_p0_…`), whose frames
+//! need no pass after the walk, and with the default placement (`edges_auto_…`: the most
+//! rigid part's vertex and line, whose frames are turned and moved in a pass after the walk).
 //!
 //! JSON: `{"results": [{"n": …, "placements": 8, "linear_ns_per_vertex": …,
 //! "linear_slowest_placement_ns_per_vertex": …, "edges_ns_per_vertex": …, "edges_ratio": …,
@@ -51,8 +52,9 @@ pub const MAX_SIZE: usize = 20_000_000;
 
 /// Methods timed besides the linear floor, with their names: the edge tweak and the wire
 /// placed by the area centroid and the mean rotation (the index-free placement, and the
-/// fallback of the default automatic one), and the edge tweak anchored at `P_0`, the paper's
-/// choice, whose translation is known before the walk (one pass fewer).
+/// fallback of the default automatic one), the edge tweak anchored at `P_0`, the paper's
+/// choice, whose translation is known before the walk (one pass fewer), and the edge tweak
+/// with the default placement (the most rigid part).
 pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
     let with = |closure: Closure| BlendOptions {
         method: Method::Intrinsic,
@@ -69,6 +71,13 @@ pub fn timed_methods() -> Vec<(&'static str, BlendOptions)> {
             BlendOptions {
                 anchor: Anchor::Vertex(0),
                 ..with(Closure::EdgeTweak)
+            },
+        ),
+        (
+            "edges_auto",
+            BlendOptions {
+                closure: Closure::EdgeTweak,
+                ..BlendOptions::default()
             },
         ),
     ]

@@ -218,13 +218,14 @@ fn bench_reports_ratios_to_linear() {
         assert!(lin > 0.0 && edges > 0.0);
         assert!((r["edges_ratio"].as_f64().unwrap() - edges / lin).abs() < 1e-9 * edges / lin);
         // Every method at eight placements: the fastest is reported, the slowest beside it;
-        // sequences for the edge tweak with both anchors.
+        // sequences for the edge tweak with both anchors; the default placement too.
         assert_eq!(r["placements"].as_u64(), Some(8));
         for m in [
             "linear",
             "edges",
             "wire",
             "edges_p0",
+            "edges_auto",
             "edges_sequence",
             "edges_p0_sequence",
         ] {

@@ -1,10 +1,12 @@
-//! A driver for profiling the wire closure under callgrind: 50 wire frames (and, with `edges`
-//! as the first argument, 50 edge-tweak frames) of the bench's 10⁴-vertex timing limb at
-//! `t = 0.37`, through `Blend::at_with` with reused buffers, as `shapeblend bench` times them.
+//! A driver for profiling the closures under callgrind: 50 wire frames (with `edges` as the
+//! first argument, 50 edge-tweak frames; with `linear`, 50 frames of straight vertex paths,
+//! the floor) of the bench's 10⁴-vertex timing limb at `t = 0.37`, default placement, through
+//! `Blend::at_with` with reused buffers, as `shapeblend bench` times them. The cost of one
+//! frame is the difference of two runs with different frame counts.
 //!
 //! ```text
 //! cargo build --release -p shapeblend --example wire_profile
-//! valgrind --tool=callgrind target/release/examples/wire_profile [wire|edges] [frames] [n]
+//! valgrind --tool=callgrind target/release/examples/wire_profile [wire|edges|linear] [frames] [n]
 //! ```
 
 use std::hint::black_box;
@@ -74,9 +76,10 @@ fn main() -> Result<(), shapeblend::Error> {
     if args.get(1).map(String::as_str) == Some("dump") {
         return dump();
     }
-    let closure = match args.get(1).map(String::as_str) {
-        Some("edges") => Closure::EdgeTweak,
-        _ => Closure::Wire,
+    let (method, closure) = match args.get(1).map(String::as_str) {
+        Some("edges") => (Method::Intrinsic, Closure::EdgeTweak),
+        Some("linear") => (Method::Linear, Closure::EdgeTweak),
+        _ => (Method::Intrinsic, Closure::Wire),
     };
     let frames: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(50);
     let n: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(10_000);
@@ -84,7 +87,7 @@ fn main() -> Result<(), shapeblend::Error> {
     let a = Ring::new(limb.outline(&pa))?;
     let b = Ring::new(limb.outline(&pb))?;
     let options = BlendOptions {
-        method: Method::Intrinsic,
+        method,
         closure,
         ..BlendOptions::default()
     };
