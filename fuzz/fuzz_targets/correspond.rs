@@ -68,7 +68,7 @@ use shapeblend::correspond::{
     CorrespondOptions, Correspondence, LengthUnit, Origin, PairBy, Pairing, StartSearch, Strategy,
     WorkModel, WorkParams,
 };
-use shapeblend::ring::signed_area;
+use shapeblend::signed_area;
 
 /// Above this many cells (`m·n`) the exhaustive search is replaced by the fast one.
 const EXHAUSTIVE_CELLS: usize = 40_000;

@@ -626,7 +626,7 @@ fn report(
                     {
                         format!(
                             ", turned {:.6} rad from the first key",
-                            shapeblend::ring::procrustes_rotation(ra.points(), &c.points)
+                            shapeblend::procrustes_rotation(ra.points(), &c.points)
                         )
                     }
                     _ => String::new(),

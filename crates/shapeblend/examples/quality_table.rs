@@ -178,8 +178,8 @@ fn score(case: &Case, options: &BlendOptions) -> Result<Score, shapeblend::Error
             .error
             .max(metrics::truth_error(&frame.points, &truth, reference));
         let (area, true_area) = (
-            metrics::signed_area(&frame.points),
-            metrics::signed_area(&truth),
+            shapeblend::signed_area(&frame.points),
+            shapeblend::signed_area(&truth),
         );
         s.area = s.area.max((area - true_area).abs() / true_area.abs());
         if metrics::self_intersections(&frame.points).count > 0 {

@@ -54,7 +54,7 @@
 //! // centroid). The intrinsic in-between matches it; linear paths make the arm wither.
 //! let truth = arm.outline(&pa.lerp(&pb, 0.5));
 //! let error = |p: &[kurbo::Point]| {
-//!     let (c, ct) = (shapeblend::ring::area_centroid(p), shapeblend::ring::area_centroid(&truth));
+//!     let (c, ct) = (shapeblend::area_centroid(p), shapeblend::area_centroid(&truth));
 //!     p.iter().zip(&truth).map(|(p, q)| ((*p - c) - (*q - ct)).hypot()).fold(0.0, f64::max)
 //! };
 //! assert!(error(&intrinsic.points) < 1e-6);
@@ -63,7 +63,7 @@
 //! # Ok::<(), shapeblend::Error>(())
 //! ```
 //!
-//! Tolerances are stated where they are used: [`ring::COLLINEAR_TOL`],
+//! Tolerances are stated where they are used: [`COLLINEAR_TOL`],
 //! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`], the
 //! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`] and [`closure::STEP_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
 
@@ -78,12 +78,12 @@ pub mod closure;
 pub mod correspond;
 mod easing;
 mod error;
-pub mod intrinsic;
+mod intrinsic;
 mod key_sequence;
 pub mod metrics;
 mod open;
 pub mod placement;
-pub mod ring;
+mod ring;
 pub mod rotation_field;
 mod shape;
 mod shape_sequence;
@@ -98,10 +98,13 @@ pub use blend::{
 pub use closure::{Closure, Constraint, EdgeTweak, Wire};
 pub use easing::{Easing, StepPosition, BEZIER_TOLERANCE};
 pub use error::{Error, Key, Result};
-pub use intrinsic::IntrinsicForm;
+pub use intrinsic::{nearest_branch, unwrap_directions, wrap_angle, IntrinsicForm};
 pub use key_sequence::KeySequence;
 pub use open::{OpenBlend, Polyline};
 pub use placement::{Anchor, AngleLine};
-pub use ring::Ring;
+pub use ring::{
+    area_centroid, area_moments, procrustes_rotation, procrustes_rotation_of, signed_area,
+    vertex_mean, AreaMoments, Ring, COLLINEAR_TOL, DEGENERATE_AREA,
+};
 pub use shape::{ContourPair, Outline, ShapeBlend, ShapeFrame};
 pub use shape_sequence::{ShapeSequence, Track};

@@ -42,18 +42,13 @@ use kurbo::{Point, Vec2};
 use robust::{orient2d, Coord};
 
 use crate::intrinsic::{nearest_branch, wrap_angle};
-use crate::ring::area_centroid;
+use crate::ring::{area_centroid, signed_area};
 
 /// Tolerance, in radians, of [`non_monotonic_angles`]: a turning angle may move against its
 /// overall trend by up to this much and still count as monotone. Angles measured from `f64`
 /// coordinates carry rounding of about `1e-16 × |P| / L` (coordinate size over edge length),
 /// far below this for any sensible outline; real kinks move angles by 10⁻³ rad and more.
 pub const ANGLE_TOL: f64 = 1e-7;
-
-/// Signed area by the shoelace formula (positive counter-clockwise in a y-up frame).
-pub fn signed_area(points: &[Point]) -> f64 {
-    crate::ring::signed_area(points)
-}
 
 /// Sum of the edge lengths of the closed polygon.
 pub fn perimeter(points: &[Point]) -> f64 {

@@ -187,7 +187,7 @@ pub fn vertex_mean(points: &[Point]) -> Point {
 ///
 /// ```
 /// use kurbo::Point;
-/// use shapeblend::ring::procrustes_rotation;
+/// use shapeblend::procrustes_rotation;
 /// let a = [Point::new(1.0, 0.0), Point::new(0.0, 1.0), Point::new(-1.0, 0.0)];
 /// let b: Vec<Point> = a.iter().map(|p| Point::new(-p.y, p.x)).collect(); // turned by 90°
 /// assert!((procrustes_rotation(&a, &b) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);

@@ -2,7 +2,7 @@
 
 mod common;
 
-use shapeblend::ring::signed_area;
+use shapeblend::signed_area;
 use std::time::{Duration, Instant};
 
 use common::rings::{

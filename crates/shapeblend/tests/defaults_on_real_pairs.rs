@@ -10,10 +10,9 @@ use common::centroid;
 use common::rings::{data_path, icon_contours_within, silhouette};
 use kurbo::Point;
 use shapeblend::correspond::{
-    correspond, procrustes_rotation, CorrespondOptions, Correspondence, FrameGuard, KeyGuards,
-    Origin, TURN_MARGIN,
+    correspond, CorrespondOptions, Correspondence, FrameGuard, KeyGuards, Origin, TURN_MARGIN,
 };
-use shapeblend::{Blend, BlendOptions, Ring};
+use shapeblend::{procrustes_rotation, Blend, BlendOptions, Ring};
 
 /// Arc length from vertex 0 to each vertex of `ring`, and the perimeter.
 fn arcs(ring: &[Point]) -> (Vec<f64>, f64) {

@@ -496,7 +496,7 @@ fn rotation_steps(blend: &Blend) -> Option<(f64, f64, Vec<Vec<Point>>)> {
     let mut frames = Vec::new();
     for step in 0..=200 {
         let f = blend.at(f64::from(step) / 200.0).ok()?;
-        let (_, aniso) = shapeblend::ring::area_moments(&f.points)?.principal_axis();
+        let (_, aniso) = shapeblend::area_moments(&f.points)?.principal_axis();
         min_aniso = min_aniso.min(aniso);
         let rot = f.diagnostics.rotation;
         if let Some(p) = prev {

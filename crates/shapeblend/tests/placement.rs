@@ -6,7 +6,7 @@ use kurbo::{Point, Vec2};
 use proptest::prelude::*;
 use shapeblend::articulated::{benchmark_cases, BenchmarkCase, BENCHMARK_TIMES};
 use shapeblend::placement::AnchorPath;
-use shapeblend::ring::procrustes_rotation;
+use shapeblend::procrustes_rotation;
 use shapeblend::{Anchor, AngleLine, Blend, BlendOptions, OpenBlend, Polyline, Ring};
 
 fn with(anchor: Anchor, angle_line: AngleLine) -> BlendOptions {
@@ -275,9 +275,9 @@ fn the_vertex_fit_turns_by_t_omega_and_reproduces_the_keys() {
         for t in [0.0, 0.25, 0.5, 0.75, 1.0, 1.3] {
             let frame = blend.at(t).unwrap();
             let turn = procrustes_rotation(a.points(), &frame.points);
-            let want = shapeblend::intrinsic::wrap_angle(t * w);
+            let want = shapeblend::wrap_angle(t * w);
             assert!(
-                shapeblend::intrinsic::wrap_angle(turn - want).abs() < 1e-9,
+                shapeblend::wrap_angle(turn - want).abs() < 1e-9,
                 "ω {omega} t {t}: turned {turn}, want {want}"
             );
         }
@@ -361,7 +361,7 @@ fn the_divers_anchor_lies_on_its_parabola() {
     for k in 0..=20 {
         let t = k as f64 / 20.0;
         let f = bf.at(t).unwrap();
-        let centroid = shapeblend::ring::area_centroid(&f.points);
+        let centroid = shapeblend::area_centroid(&f.points);
         let want = ca.lerp(cb, t) + gravity * (0.5 * t * (t - 1.0));
         assert!(
             (centroid - want).hypot() < 1e-9 * size,

@@ -12,7 +12,7 @@ use shapeblend::articulated::{benchmark_cases, BenchmarkCase, BENCHMARK_TIMES};
 use shapeblend::closure::{
     AutoChoice, Constraint, EdgeTweak, Wire, WireFailure, WireSettings, AUTO_THRESHOLD,
 };
-use shapeblend::ring::signed_area;
+use shapeblend::signed_area;
 use shapeblend::{Blend, BlendOptions, Closure, Error, IntrinsicForm, Ring};
 
 /// A star-shaped ring: vertex `i` at angle `2πi/n + jitter_i`, radius `radii_i`.

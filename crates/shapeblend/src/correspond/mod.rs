@@ -155,8 +155,8 @@ pub use open::{correspond_open, correspond_open_keys};
 pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
-    in_between_quality, procrustes_rotation, FrameGuard, InBetweenQuality, KeyGuards, Strategy,
-    AREA_GUARD, CREDIBLE_SCORE, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
+    in_between_quality, FrameGuard, InBetweenQuality, KeyGuards, Strategy, AREA_GUARD,
+    CREDIBLE_SCORE, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

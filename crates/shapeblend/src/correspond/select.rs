@@ -67,7 +67,7 @@ use super::{
     CorrespondOptions, Correspondence, Key,
 };
 use crate::metrics::self_intersections_capped;
-pub use crate::ring::procrustes_rotation;
+use crate::ring::procrustes_rotation;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
 
 /// How [`correspond`](super::correspond) matches two closed rings.

@@ -15,11 +15,11 @@
 use std::f64::consts::FRAC_PI_2;
 
 use kurbo::Point;
+use shapeblend::area_centroid;
 use shapeblend::articulated::{
     benchmark_cases, timing_limb, BenchmarkCase, Cap, Limb, Pose, BENCHMARK_TIMES,
 };
 use shapeblend::correspond::{correspond, CorrespondOptions, Correspondence, Origin};
-use shapeblend::ring::area_centroid;
 use shapeblend::{Blend, BlendOptions, Ring};
 
 /// The benchmark cases plus the CLI's demo arm (`shapeblend-cli`'s `demo_arm`, unmirrored)
