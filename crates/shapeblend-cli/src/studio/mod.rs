@@ -50,8 +50,14 @@ fn preloaded(keys: &[String]) -> Result<Vec<serde_json::Value>, Failure> {
                     "{spec}: the studio opens .svg and .json keys (use `shapeblend blend` for fonts)"
                 )));
             }
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| Failure::input(format!("{spec}: {e}")))?;
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                let why = match e.kind() {
+                    std::io::ErrorKind::NotFound => "no such file".to_string(),
+                    std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+                    _ => e.to_string(),
+                };
+                Failure::input(format!("{spec}: {why}"))
+            })?;
             total += text.len();
             if total > guard::MAX_BODY_BYTES {
                 return Err(Failure::input(format!(

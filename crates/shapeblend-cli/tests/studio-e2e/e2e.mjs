@@ -6,7 +6,9 @@
 // two MDI icons, scrubbing (the drawn frame's pixel area against the frame's own shoelace
 // area), pinning a vertex in the correspondence view, an error shown in the messages, and
 // exporting a GIF. Prints one line per check and `N passed, N failed`; exits non-zero on any
-// failure. With a second argument, saves a full-page screenshot there (for the README).
+// failure. Then keeps a distance picked in the correspondence view's distance mode (the
+// in-between's distance against the interpolated one) and sees it cleared by a pin's removal.
+// With a second argument, saves a full-page screenshot there (for the README).
 // No browser is downloaded: CHROMIUM (default /usr/bin/chromium) is used as it is.
 
 import { spawn } from 'node:child_process';
@@ -164,18 +166,24 @@ const matchLines = (page) => page.$$eval('#corr-view line.match-line',
   (ls) => ls.map((l) => ['x1', 'y1', 'x2', 'y2'].map((a) => l.getAttribute(a)).join(',')).join(' '));
 const errorsShown = (page) => page.$$eval('#messages li.error', (ls) => ls.map((l) => l.textContent));
 
-/** Page coordinates of the centre of the vertex circle, if a click there lands on it. */
-async function clickableVertex(page, key, contour, index) {
-  return page.evaluate(([key, contour, index]) => {
-    const c = document.querySelector(`#corr-view circle.vertex[data-key="${key}"][data-contour="${contour}"][data-index="${index}"]`);
+/** Page coordinates of the centre of the element `selector`, if a click there lands on it. */
+async function clickable(page, selector) {
+  return page.evaluate((selector) => {
+    const c = document.querySelector(selector);
     if (!c) return null;
     c.scrollIntoView({ block: 'center' });
     const r = c.getBoundingClientRect();
     const x = r.left + r.width / 2;
     const y = r.top + r.height / 2;
     return document.elementFromPoint(x, y) === c ? { x, y } : null;
-  }, [key, contour, index]);
+  }, selector);
 }
+/** The same for a vertex circle of a key as read (pin mode). */
+const clickableVertex = (page, key, contour, index) =>
+  clickable(page, `#corr-view circle.vertex[data-key="${key}"][data-contour="${contour}"][data-index="${index}"]`);
+/** The same for a matched point of A (distance mode): point `index` of matched contour `contour`. */
+const clickableMatched = (page, contour, index) =>
+  clickable(page, `#corr-view circle.matched-vertex[data-contour="${contour}"][data-index="${index}"]`);
 
 // ---------------------------------------------------------------------- run
 
@@ -386,6 +394,109 @@ try {
   const errs2 = await errorsShown(page);
   const frames3 = await page.evaluate(() => window.studio.state.frames.intrinsic && window.studio.state.frames.intrinsic.frames.length);
   check(errs2.length === 0 && frames3 === 41, '3. fixed: the error is gone and the frames are back');
+
+  // 6. Keep a distance: two far-apart matched points of A's contour 0, in distance mode.
+  await page.click('#mode-distance');
+  await idle(page);
+  const s6 = await page.evaluate(() => ({
+    matched: window.studio.state.matched,
+    frames: window.studio.state.frames.intrinsic.frames,
+    markers: document.querySelectorAll('#corr-view circle.matched-vertex').length,
+    vertices: document.querySelectorAll('#corr-view circle.vertex').length,
+    pressed: document.querySelector('#mode-distance').getAttribute('aria-pressed'),
+  }));
+  const nMatched = s6.matched.a.contours.reduce((n, c) => n + c.length, 0);
+  check(s6.pressed === 'true' && s6.markers === nMatched && s6.vertices === 0,
+    '6. distance mode: the matched points of A are the clickable markers', `${s6.markers} markers (${s6.matched.a.contours.map((c) => c.length).join(' + ')})`);
+  // The distance of matched points i and j of contour 0 in a frame; the interpolated one at mid.
+  const gap = (fr, i, j) => Math.hypot(fr.contours[0][i][0] - fr.contours[0][j][0], fr.contours[0][i][1] - fr.contours[0][j][1]);
+  const lerpGap = (frs, i, j) => (1 - frs[mid].t) * gap(frs[0], i, j) + frs[mid].t * gap(frs[frs.length - 1], i, j);
+  const gapOff = (frs, i, j) => Math.abs(gap(frs[mid], i, j) - lerpGap(frs, i, j)) / lerpGap(frs, i, j);
+  // Far apart (half the contour round), and among those the pair the blend keeps least as it is.
+  const n0 = s6.matched.a.contours[0].length;
+  const pairs0 = Array.from({ length: n0 }, (_, i) => [i, (i + Math.floor(n0 / 2)) % n0])
+    .map(([i, j]) => [Math.min(i, j), Math.max(i, j)])
+    .sort((p, q) => gapOff(s6.frames, ...q) - gapOff(s6.frames, ...p));
+  let dpick = null;
+  for (const [i, j] of pairs0) {
+    if (await clickableMatched(page, 0, i) && await clickableMatched(page, 0, j)) { dpick = { i, j }; break; }
+  }
+  if (!check(!!dpick, '6. two clickable matched points of A\'s contour 0, far apart',
+    dpick ? `points ${dpick.i} and ${dpick.j} of ${n0}; without --distance the mid frame's distance is ${(100 * gapOff(s6.frames, dpick.i, dpick.j)).toFixed(3)} % off the interpolated one` : '')) {
+    throw new Error('cannot go on without matched points to click');
+  }
+  const clickMatched = async (contour, index) => {
+    const p = await clickableMatched(page, contour, index);
+    if (!p) throw new Error(`matched point ${contour}:${index} cannot be clicked`);
+    await page.mouse.click(p.x, p.y);
+  };
+  // A half-made pick: a point of another contour is refused with why; Escape drops the pick.
+  await clickMatched(0, dpick.i);
+  const selected = await page.$$eval('#corr-view circle.matched-vertex.selected', (cs) => cs.map((c) => `${c.dataset.contour}:${c.dataset.index}`));
+  check(selected.join() === `0:${dpick.i}`, '6. the first point is picked', selected.join());
+  let wrong1 = -1;
+  for (let j = 0; j < (s6.matched.a.contours[1] || []).length && wrong1 < 0; j++) {
+    if (await clickableMatched(page, 1, j)) wrong1 = j;
+  }
+  if (wrong1 >= 0) {
+    await clickMatched(1, wrong1);
+    const errs6 = await errorsShown(page);
+    const n6 = await page.locator('#distances li').count();
+    check(n6 === 0 && errs6.some((e) => /one contour/.test(e)), '6. a point of another contour is refused, with why', errs6.join(' | '));
+  }
+  await page.keyboard.press('Escape');
+  const escaped = await page.evaluate(() => ({
+    pending: window.studio.state.pendingDistance,
+    selected: document.querySelectorAll('#corr-view circle.matched-vertex.selected').length,
+  }));
+  check(escaped.pending === null && escaped.selected === 0, '6. Escape drops the half-made pick');
+  await clickMatched(0, dpick.i);
+  await clickMatched(0, dpick.j);
+  t1 = Date.now();
+  await idle(page);
+  const expectDistance = `0:${dpick.i},${dpick.j}`;
+  const s6b = await page.evaluate(() => ({
+    listed: Array.from(document.querySelectorAll('#distances li code')).map((l) => l.textContent),
+    command: document.querySelector('#command').textContent,
+    frames: window.studio.state.frames.intrinsic && window.studio.state.frames.intrinsic.frames,
+    drawn: !!document.querySelector('#view-intrinsic #frame-path.frame'),
+    lines: document.querySelectorAll('#corr-view line.distance-line.key-a').length,
+    errors: Array.from(document.querySelectorAll('#messages li.error')).map((l) => l.textContent),
+  }));
+  check(s6b.listed.length === 1 && s6b.listed[0] === `--distance ${expectDistance}`, '6. #distances gained one entry',
+    `${s6b.listed.join(', ')} (re-blended in ${Date.now() - t1} ms)`);
+  check(s6b.command.includes(`--distance ${expectDistance}`) && s6b.command.includes('--distance 0:'), '6. command line has --distance', s6b.command);
+  check(!!s6b.frames && s6b.frames.length === 41 && s6b.drawn && s6b.errors.length === 0, '6. the frames still render', s6b.errors.join(' | '));
+  check(s6b.lines === 1, '6. the kept distance is drawn as a dashed line on A');
+  if (s6b.frames) {
+    const rel = gapOff(s6b.frames, dpick.i, dpick.j);
+    check(rel < 1e-6, `6. at t = ${s6b.frames[mid].t} the distance of points ${dpick.i} and ${dpick.j} is the interpolated one`,
+      `${gap(s6b.frames[mid], dpick.i, dpick.j).toFixed(9)} vs (1 − t)·${gap(s6b.frames[0], dpick.i, dpick.j).toFixed(6)} + t·${gap(s6b.frames[s6b.frames.length - 1], dpick.i, dpick.j).toFixed(6)} = ${lerpGap(s6b.frames, dpick.i, dpick.j).toFixed(9)} (${rel.toExponential(2)} relative)`);
+  }
+  // Removed: gone from the list and the command line.
+  await page.click('#distances li button.remove');
+  await idle(page);
+  const s6c = await page.evaluate(() => ({
+    listed: document.querySelectorAll('#distances li').length,
+    command: document.querySelector('#command').textContent,
+  }));
+  check(s6c.listed === 0 && !s6c.command.includes('--distance'), '6. removed: the command line no longer has --distance', s6c.command);
+  // Kept again, then the pin removed: the matching changes, and the distance is cleared, said once.
+  await clickMatched(0, dpick.i);
+  await clickMatched(0, dpick.j);
+  await idle(page);
+  const again = await page.evaluate(() => document.querySelector('#command').textContent);
+  await page.click('#pins li button.remove');
+  await idle(page);
+  const s6d = await page.evaluate(() => ({
+    listed: document.querySelectorAll('#distances li').length,
+    command: document.querySelector('#command').textContent,
+    said: Array.from(document.querySelectorAll('#messages li')).map((l) => l.textContent).filter((t) => /kept distances cleared/.test(t)),
+  }));
+  check(again.includes(`--distance ${expectDistance}`) && s6d.listed === 0 && !/--distance|--pin/.test(s6d.command) && s6d.said.length === 1,
+    '6. a pin removed clears the kept distances, and says so once', s6d.said.join(' | '));
+  await page.click('#mode-pin');
+  await idle(page);
 
   // 4. Export a GIF.
   t1 = Date.now();

@@ -20,6 +20,14 @@
     limits: { body_bytes: 16777216, keys: 8 },
     version: '',
     pendingPin: null, // {contour, index} of A, waiting for B
+    // Kept distances (--distance C:I,J): {contour: k, c: C, i: I, j: J}, k the matched (output)
+    // contour, state.matched.a.contours[k], whose points I and J number; C the contour of A as
+    // read that k comes from (the flag's numbering, like a pin's). k and C differ when A has an
+    // open path before a closed contour: the closed pairs come first.
+    distances: [],
+    pendingDistance: null, // {contour: k, index: i} of A's matched points, waiting for the second
+    corrMode: 'pin', // what a click in the correspondence view does: 'pin' or 'distance'
+    matchedFor: '', // the matching options state.matched answers (see matchingKey)
     playing: false,
   };
 
@@ -130,12 +138,19 @@
     for (const k in seq) seq[k]++; // answers in flight are for the old keys
     messages.delete('export');
     messages.delete('pins');
+    messages.delete('distances');
     state.pins = [];
     state.pendingPin = null;
+    state.distances = [];
+    state.pendingDistance = null;
+    if (state.keys.length > 2) state.corrMode = 'pin';
     state.matched = null;
+    state.matchedFor = '';
     state.report = null;
     renderKeys();
     renderPins();
+    renderDistances();
+    renderCorrMode();
     renderCorr();
     renderReport();
     updateOptionAvailability();
@@ -286,8 +301,12 @@
     const size = intIn('#opt-size', 16, 4096, 480);
     if (size !== 480) opts.push(['--size', String(size)]);
     if (twoKeys) for (const p of state.pins) opts.push(['--pin', p]);
+    if (twoKeys) for (const d of state.distances) opts.push(['--distance', distanceFlag(d)]);
     return opts;
   }
+
+  // The options that make the matching (and so the numbering of its points), as one string.
+  const matchingKey = (opts) => JSON.stringify(opts.filter((o) => o[0] === '--correspond' || o[0] === '--pin'));
 
   function updateOptionAvailability() {
     $('#opt-anchor-vertex').hidden = val('#opt-anchor') !== 'vertex';
@@ -382,8 +401,10 @@
       frameDataChanged();
     }));
     if (state.keys.length === 2) {
+      const matchingFor = matchingKey(opts);
       batch.push(request('matched', 'matched', opts, (a) => {
         state.matched = a.result;
+        state.matchedFor = matchingFor;
         setMessages('matched', warningsOf(a));
         renderCorr();
       }, (err) => {
@@ -636,7 +657,7 @@
     svg.classList.toggle('empty', !L);
     if (!L) {
       note.textContent = state.keys.length < 2 ? 'Two keys: their matching shows here.'
-        : state.keys.length > 2 ? 'The matching view and pins need exactly two keys.'
+        : state.keys.length > 2 ? 'The matching view, pins and kept distances need exactly two keys.'
           : (messages.has('matched') && messages.get('matched').some((m) => m.level === 'error') ? 'No matching: see the messages above.' : 'Matching…');
       return;
     }
@@ -687,6 +708,14 @@
       pinned.b.add(`${pair.from[1]}:${j}`);
       el('line', { class: 'pin-line', x1: fmt(pa[0]), y1: fmt(pa[1]), x2: fmt(pb[0] + L.dx), y2: fmt(pb[1]) }, pinLayer);
     }
+    drawDistances(svg, m, L.dx);
+    section.classList.toggle('distance-mode', state.corrMode === 'distance');
+    section.classList.toggle('picking-distance', !!state.pendingDistance);
+    if (state.corrMode === 'distance') {
+      section.classList.remove('picking');
+      drawMatchedPoints(svg, m, r);
+      return;
+    }
     // Vertices of the keys as read, clickable.
     const pend = state.pendingPin;
     const partner = pend ? partnerOf(pend.contour) : null;
@@ -713,7 +742,45 @@
     section.classList.toggle('picking', !!pend);
   }
 
+  // The kept distances as dashed lines between their two points, on A and (lighter) on B.
+  function drawDistances(svg, m, dx) {
+    const layer = el('g', { class: 'distance-lines' }, svg);
+    for (const d of state.distances) {
+      for (const [side, keyData, off] of [['a', m.a, 0], ['b', m.b, dx]]) {
+        const c = keyData && keyData.contours[d.contour];
+        if (!c || !c[d.i] || !c[d.j]) continue;
+        const line = el('line', {
+          class: 'distance-line key-' + side,
+          x1: fmt(c[d.i][0] + off), y1: fmt(c[d.i][1]), x2: fmt(c[d.j][0] + off), y2: fmt(c[d.j][1]),
+        }, layer);
+        el('title', {}, line).textContent = `kept distance --distance ${distanceFlag(d)} (${side.toUpperCase()}: ${fmt(Math.hypot(c[d.j][0] - c[d.i][0], c[d.j][1] - c[d.i][1]))})`;
+      }
+    }
+  }
+
+  // The matched points of A, clickable in distance mode: the points --distance numbers.
+  function drawMatchedPoints(svg, m, r) {
+    if (!m.a) return;
+    const pend = state.pendingDistance;
+    const kept = new Set(state.distances.flatMap((d) => [`${d.contour}:${d.i}`, `${d.contour}:${d.j}`]));
+    const layer = el('g', { class: 'matched-points', 'stroke-width': fmt(r * 1.4) }, svg);
+    m.a.contours.forEach((c, k) => {
+      const name = contourName(k);
+      c.forEach((pt, i) => {
+        const cls = ['matched-vertex'];
+        if (kept.has(`${k}:${i}`)) cls.push('kept');
+        if (pend && pend.contour === k) cls.push(pend.index === i ? 'selected' : 'same-contour');
+        const circ = el('circle', {
+          class: cls.join(' '), cx: fmt(pt[0]), cy: fmt(pt[1]), r: fmt(r * 0.7),
+          'data-contour': k, 'data-index': i,
+        }, layer);
+        el('title', {}, circ).textContent = `${name}, matched point ${i}`;
+      });
+    });
+  }
+
   function onCorrClick(ev) {
+    if (state.corrMode === 'distance') { onDistanceClick(ev); return; }
     const c = ev.target.closest && ev.target.closest('circle.vertex');
     if (!c) {
       if (state.pendingPin) { state.pendingPin = null; setMessages('pins', []); renderCorr(); }
@@ -769,6 +836,7 @@
     state.pins.push(pin);
     state.pendingPin = null;
     say('pins', 'info', `pinned: vertex ${pend.index} of A's contour ${pend.contour} goes to vertex ${index} of B's contour ${contour} (--pin ${pin})`);
+    matchingChanged();
     renderPins();
     renderCorr();
     schedule(0);
@@ -787,6 +855,7 @@
       const rm = button('✕', `remove pin ${p}`, () => {
         state.pins = state.pins.filter((q) => q !== p);
         setMessages('pins', []);
+        matchingChanged();
         renderPins();
         renderCorr();
         schedule(0);
@@ -798,6 +867,157 @@
     $('#pins-hint').textContent = state.keys.length > 2
       ? 'Pins need exactly two keys.'
       : 'Fix the matching: click a vertex of A, then the vertex of B it should go to, in the correspondence view.';
+  }
+
+  // ---------------------------------------------------- kept distances
+  function distanceFlag(d) { return `${d.c}:${d.i},${d.j}`; }
+
+  // The matched contour k by the name the messages use: A's contour as read it comes from.
+  function contourName(k) {
+    const pair = state.matched && state.matched.pairs.pairs[k];
+    const c = pair && pair.from ? pair.from[0] : null;
+    return c === null || c === undefined ? `A's grown contour (matched contour ${k})` : `A's contour ${c}`;
+  }
+
+  // Why no distance can be kept on matched contour k ('' when one can).
+  function distanceRefusal(k) {
+    const pair = state.matched.pairs.pairs[k];
+    if (!pair || !pair.from) return `matched contour ${k} is not in the matching`;
+    const [ca, cb] = pair.from;
+    if (ca === null || ca === undefined) {
+      return `that contour grows from a point in A (it is contour ${cb} of B); distances are kept on matched contours`;
+    }
+    if (pair.closed === false) return `contour ${ca} of A is an open path; distances are kept on closed contours (by the wire)`;
+    if (cb === null || cb === undefined) {
+      return `contour ${ca} of A has no partner in B (it shrinks to a point); distances are kept on matched contours`;
+    }
+    return '';
+  }
+
+  // Whether the matching drawn is the one the options ask for (a pin or a correspondence
+  // change renumbers its points; the new one is on its way).
+  function matchingCurrent() {
+    return !!state.matched && state.matchedFor === matchingKey(currentOptions());
+  }
+
+  function onDistanceClick(ev) {
+    const c = ev.target.closest && ev.target.closest('circle.matched-vertex');
+    if (!c) { cancelPicks(); return; }
+    if (!state.matched) return;
+    if (!matchingCurrent()) {
+      say('distances', 'info', 'the matching is being recomputed; pick the points once it is drawn again');
+      return;
+    }
+    const k = Number(c.dataset.contour);
+    const i = Number(c.dataset.index);
+    const why = distanceRefusal(k);
+    if (why) {
+      state.pendingDistance = null;
+      say('distances', 'error', why);
+      renderCorr();
+      return;
+    }
+    const pend = state.pendingDistance;
+    if (pend && pend.contour === k && pend.index === i) { cancelPicks(); return; }
+    if (!pend) {
+      state.pendingDistance = { contour: k, index: i };
+      say('distances', 'info', `${contourName(k)}, matched point ${i}: now click another matched point of the same contour (Escape cancels)`);
+      renderCorr();
+      return;
+    }
+    if (pend.contour !== k) {
+      say('distances', 'error', `that point is on ${contourName(k)}, the first on ${contourName(pend.contour)}: a kept distance joins two points of one contour (--distance C:I,J); click another point of ${contourName(pend.contour)} (highlighted), or Escape to start again`);
+      return;
+    }
+    addDistance(k, pend.index, i);
+  }
+
+  function addDistance(k, i1, i2) {
+    const [i, j] = i1 < i2 ? [i1, i2] : [i2, i1];
+    const d = { contour: k, c: state.matched.pairs.pairs[k].from[0], i, j };
+    state.pendingDistance = null;
+    if (state.distances.some((e) => distanceFlag(e) === distanceFlag(d))) {
+      say('distances', 'info', `that distance is kept already (--distance ${distanceFlag(d)})`);
+      renderCorr();
+      return;
+    }
+    state.distances.push(d);
+    say('distances', 'info', `kept: the distance between matched points ${i} and ${j} of ${contourName(k)} is interpolated (--distance ${distanceFlag(d)})`);
+    renderDistances();
+    renderCorr();
+    schedule(0);
+  }
+
+  // A pin or a correspondence option changed: the matched points are numbered anew, so the
+  // kept distances, which name them, no longer hold.
+  function matchingChanged() {
+    if (!state.distances.length && !state.pendingDistance) return;
+    state.distances = [];
+    state.pendingDistance = null;
+    say('distances', 'warning', 'kept distances cleared: the matching changed');
+    renderDistances();
+    renderCorr();
+  }
+
+  function renderDistances() {
+    const ul = $('#distances');
+    ul.textContent = '';
+    for (const d of state.distances) {
+      const li = document.createElement('li');
+      li.className = 'distance';
+      const code = document.createElement('code');
+      code.textContent = '--distance ' + distanceFlag(d);
+      code.title = `the distance between matched points ${d.i} and ${d.j} of contour ${d.c} of A (and their partners in B) is interpolated`;
+      const rm = button('✕', `remove distance ${distanceFlag(d)}`, () => {
+        state.distances = state.distances.filter((e) => e !== d);
+        setMessages('distances', []);
+        renderDistances();
+        renderCorr();
+        schedule(0);
+      });
+      rm.classList.add('remove');
+      li.append(code, rm);
+      ul.appendChild(li);
+    }
+    $('#distances-hint').textContent = state.keys.length > 2
+      ? 'Kept distances need exactly two keys.'
+      : 'Click “Keep a distance” in the correspondence view, then two points of A: their distance is interpolated (by the wire). A pin or a new correspondence clears them.';
+  }
+
+  // ------------------------------------------------------ click modes
+  const MODE_HINTS = {
+    pin: 'click a vertex of A, then its vertex in B',
+    distance: 'click two points of one contour of A',
+  };
+
+  function setCorrMode(mode) {
+    if (mode === state.corrMode) return;
+    cancelPicks();
+    state.corrMode = mode;
+    renderCorrMode();
+    renderCorr();
+  }
+
+  function renderCorrMode() {
+    const two = state.keys.length === 2;
+    for (const b of document.querySelectorAll('#corr-mode button[data-mode]')) {
+      const on = b.dataset.mode === state.corrMode;
+      b.setAttribute('aria-pressed', String(on));
+      b.classList.toggle('active', on);
+      b.disabled = !two;
+    }
+    $('#mode-hint').textContent = state.keys.length > 2 ? 'two keys only' : (two ? MODE_HINTS[state.corrMode] : '');
+  }
+
+  // Drops a half-made pin or distance; whether there was one.
+  function cancelPicks() {
+    if (!state.pendingPin && !state.pendingDistance) return false;
+    if (state.pendingPin) setMessages('pins', []);
+    if (state.pendingDistance) setMessages('distances', []);
+    state.pendingPin = null;
+    state.pendingDistance = null;
+    renderCorr();
+    return true;
   }
 
   // -------------------------------------------------------------- report
@@ -937,6 +1157,7 @@
     // Options: any change re-blends, debounced.
     for (const input of document.querySelectorAll('#options select, #options input')) {
       const onChange = () => {
+        if (input.id === 'opt-correspond') matchingChanged();
         updateOptionAvailability();
         if (input.id === 'opt-fps' && state.playing) setPlaying(true);
         schedule();
@@ -955,13 +1176,18 @@
     }
     document.addEventListener('keydown', (e) => {
       const tag = (e.target && e.target.tagName) || '';
+      // Escape drops a half-made pick wherever the focus is (the mode buttons keep it), but a
+      // select's own Escape (closing its list) is its own.
+      if (e.key === 'Escape' && tag !== 'SELECT') { cancelPicks(); return; }
       if (/^(INPUT|TEXTAREA|SELECT|BUTTON)$/.test(tag)) return;
       if (e.key === 'ArrowRight') { setPlaying(false); setIndex(state.index + 1); }
       else if (e.key === 'ArrowLeft') { setPlaying(false); setIndex(state.index - 1); }
       else if (e.key === ' ') { e.preventDefault(); setPlaying(!state.playing); }
-      else if (e.key === 'Escape' && state.pendingPin) { state.pendingPin = null; setMessages('pins', []); renderCorr(); }
     });
     $('#corr-view').addEventListener('click', onCorrClick);
+    for (const b of document.querySelectorAll('#corr-mode button[data-mode]')) {
+      b.addEventListener('click', () => setCorrMode(b.dataset.mode));
+    }
     $('#copy-command').addEventListener('click', copyCommand);
     for (const b of document.querySelectorAll('button[data-export]')) {
       b.addEventListener('click', () => exportFile(b.dataset.export, b));
@@ -990,6 +1216,8 @@
     updateOptionAvailability();
     renderKeys();
     renderPins();
+    renderDistances();
+    renderCorrMode();
     renderCorr();
     renderReport();
     renderCommand();
