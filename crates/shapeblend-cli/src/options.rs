@@ -19,7 +19,7 @@ pub enum ClosureArg {
     Edges,
     /// Stretch and bend like a wire (section 2.2).
     Wire,
-    /// The edge tweak, or the wire where the tweak changes lengths too much (the default).
+    /// The edge tweak, or the wire where the tweak changes lengths too much, or the wire keeping the interpolated area where the tweak balloons it (the default).
     Auto,
 }
 

@@ -38,6 +38,7 @@ fn main() -> Result<(), shapeblend::Error> {
                 let name = match c {
                     AutoChoice::KeepEdgeTweak => "edges",
                     AutoChoice::UseWire => "wire",
+                    AutoChoice::KeepArea => "wire keeping area",
                 };
                 choice = format!("{name} ({excess:.3})");
             }

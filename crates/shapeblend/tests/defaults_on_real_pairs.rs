@@ -171,8 +171,16 @@ fn different_drawings_of_an_upright_figure_stay_upright() {
         Ring::new(c.b.clone()).unwrap(),
     );
     let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+    // Nor balloon: the edge tweak's in-betweens of these keys were 2.07× the interpolated
+    // area at t = ¾; the automatic closure keeps the area with the wire instead.
+    let guards = KeyGuards::new(&c.a, &c.b);
     for t in [0.25, 0.5, 0.75] {
         let frame = blend.at(t).unwrap();
+        let area = guards.check(&frame.points, t).area_ratio;
+        assert!(
+            (0.999..=1.001).contains(&area),
+            "t = {t}: the area is {area:.3}× the interpolated area"
+        );
         let turn = procrustes_rotation(&c.a, &frame.points);
         assert!(
             turn.abs() <= 2.0 * TURN_MARGIN,

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use common::*;
 use kurbo::{Point, Vec2};
 use proptest::prelude::*;
-use shapeblend::{Blend, BlendOptions, EdgeTweak, Ring};
+use shapeblend::{Blend, BlendOptions, Closure, EdgeTweak, Ring};
 
 /// Random small pairs of compatible keys (3 to 7 vertices) and a blend parameter.
 fn small_pair() -> impl Strategy<Value = (Vec<Point>, Vec<Point>, f64)> {
@@ -83,11 +83,16 @@ fn edge_tweak_matches_an_independent_kkt_solution() {
             want.iter().filter(|l| **l <= 0.0).count()
         );
 
-        // The frame from Blend::at: its edge lengths (closing edge included) are |L_i|.
+        // The frame from Blend::at with the edge tweak (auto may keep the area with the wire
+        // for such random keys): its edge lengths (closing edge included) are |L_i|.
+        let options = BlendOptions {
+            closure: Closure::EdgeTweak,
+            ..BlendOptions::default()
+        };
         let blend = Blend::new(
             &Ring::new(a.clone()).unwrap(),
             &Ring::new(b.clone()).unwrap(),
-            &BlendOptions::default(),
+            &options,
         )
         .unwrap();
         prop_assert_eq!(blend.branch_moves(), 0);

@@ -123,9 +123,8 @@ impl Blend {
             let d = |r: &Ring| (r.points()[j] - r.points()[i]).hypot();
             distances.push((i, j, d(a), d(b)));
         }
-        let area = options
-            .keep_area
-            .then(|| (fa.signed_area(), fb.signed_area()));
+        let key_areas = (fa.signed_area(), fb.signed_area());
+        let mut area = options.keep_area.then_some(key_areas);
         let auto = (options.closure == Closure::Auto
             && options.method == Method::Intrinsic
             && area.is_none()
@@ -138,8 +137,11 @@ impl Blend {
                 db: &db,
                 shape_turn: shape_turn.as_deref(),
             };
-            auto_probe(&tweak, &targets, options.auto_threshold)
+            auto_probe(&tweak, &targets, options.auto_threshold, key_areas)
         });
+        if matches!(auto, Some((AutoChoice::KeepArea, _))) {
+            area = Some(key_areas);
+        }
         let placement = match options.method {
             Method::Intrinsic => Some(Placement::new(
                 a,
@@ -155,7 +157,8 @@ impl Blend {
         let constrained = area.is_some() || !distances.is_empty();
         let wants_wire = match (options.closure, auto) {
             _ if constrained => true,
-            (Closure::Auto, Some((AutoChoice::UseWire, _))) | (Closure::Wire, _) => true,
+            (Closure::Auto, Some((AutoChoice::UseWire | AutoChoice::KeepArea, _)))
+            | (Closure::Wire, _) => true,
             _ => false,
         };
         let plan = match options.method {
@@ -175,7 +178,10 @@ impl Blend {
                     },
                     area,
                     distances,
-                    falls_back: matches!(auto, Some((AutoChoice::UseWire, _))),
+                    falls_back: matches!(
+                        auto,
+                        Some((AutoChoice::UseWire | AutoChoice::KeepArea, _))
+                    ),
                 }))
             }
             Method::Intrinsic => Plan::Tweak {
@@ -228,10 +234,19 @@ impl Blend {
     }
 }
 
-fn auto_probe(tweak: &EdgeTweak, targets: &Targets<'_>, threshold: f64) -> (AutoChoice, f64) {
+/// Auto's decision (module `closure/auto.rs`): the largest excess of the edge tweak over the
+/// probe times, and whether some probe's area leaves [`auto::AUTO_AREA_RANGE`] × the
+/// interpolated area of the keys' areas `key_areas`.
+fn auto_probe(
+    tweak: &EdgeTweak,
+    targets: &Targets<'_>,
+    threshold: f64,
+    key_areas: (f64, f64),
+) -> (AutoChoice, f64) {
     let (la, lb) = (targets.la, targets.lb);
     let n = la.len();
     let mut worst = 0.0_f64;
+    let mut balloons = false;
     let mut lengths = vec![0.0; n];
     for &t in &auto::AUTO_PROBES {
         let lbar: Vec<f64> = (0..n).map(|i| targets.length(i, t)).collect();
@@ -243,10 +258,29 @@ fn auto_probe(tweak: &EdgeTweak, targets: &Targets<'_>, threshold: f64) -> (Auto
         match tweak.close(&lbar, &dirs, &mut lengths) {
             Some(report) if report.non_positive == 0 => {
                 worst = worst.max(auto::excess(la, lb, &lbar, &lengths));
+                // The closed polygon's area (shoelace over the walk of L_i·d_i).
+                let (mut p, mut area2) = (Vec2::ZERO, 0.0);
+                for (l, d) in lengths.iter().zip(&dirs) {
+                    let e = *d * *l;
+                    area2 += p.cross(e);
+                    p += e;
+                }
+                // Keys of one orientation only: their interpolated area stays away from 0.
+                if key_areas.0 * key_areas.1 > 0.0 {
+                    let expected = (1.0 - t) * key_areas.0 + t * key_areas.1;
+                    let ratio = 0.5 * area2 / expected;
+                    let (lo, hi) = auto::AUTO_AREA_RANGE;
+                    balloons |= !(lo..=hi).contains(&ratio);
+                }
             }
             // Folded or singular: the edge tweak cannot be trusted here.
             _ => worst = f64::INFINITY,
         }
     }
-    (auto::choose(worst, 0, threshold), worst)
+    let choice = if balloons {
+        AutoChoice::KeepArea
+    } else {
+        auto::choose(worst, 0, threshold)
+    };
+    (choice, worst)
 }

@@ -29,8 +29,10 @@ pub struct BlendOptions {
     /// makes angles rigid. Must be positive.
     pub bend_weight: f64,
     /// [`Closure::Auto`] uses the wire when some edge-tweaked length leaves the range of its
-    /// key lengths by more than this fraction of itself (or is not positive); see
-    /// [`crate::closure::auto`]. Must not be negative.
+    /// key lengths by more than this fraction of itself (or is not positive), and the wire
+    /// keeping the interpolated area when the tweaked area leaves
+    /// [`AUTO_AREA_RANGE`](crate::closure::AUTO_AREA_RANGE); see [`crate::closure::auto`].
+    /// Must not be negative.
     pub auto_threshold: f64,
     /// Make each in-between's signed area `(1 − t)·area(A) + t·area(B)` (implies the wire).
     pub keep_area: bool,

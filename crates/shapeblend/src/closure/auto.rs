@@ -13,9 +13,18 @@
 //!
 //! The tweak is *excessive* when some `excess_i` exceeds [`AUTO_THRESHOLD`] or some tweaked
 //! length is not positive; then every frame is closed by the [`Wire`](super::Wire), with
-//! bending weight [`DEFAULT_BEND_WEIGHT`] unless the options say otherwise. If the wire does
-//! not converge for a frame, that frame keeps the edge tweak's answer and its diagnostics
-//! say so.
+//! bending weight [`DEFAULT_BEND_WEIGHT`] unless the options say otherwise.
+//!
+//! The tweak *balloons* when, for keys of one orientation (whose interpolated area stays away
+//! from zero), a probe's closed polygon has an area outside [`AUTO_AREA_RANGE`] × the
+//! interpolated area `(1 − t)·A_A + t·A_B`. Two different drawings matched as well as they can
+//! be do that: a bust and a standing figure, whose interpolated lengths and angles close into
+//! a polygon twice as fat as either key. Then every frame is closed by the wire *keeping the
+//! interpolated area* (as `keep_area` asks), which changes lengths and angles as little as
+//! that allows. This is decided before the excess.
+//!
+//! If the wire does not converge for a frame, that frame keeps the edge tweak's answer and its
+//! diagnostics say so.
 //!
 //! # Why the excess and not `|S_i| / L̄_i`
 //!
@@ -39,6 +48,11 @@ pub const DEFAULT_BEND_WEIGHT: f64 = 1.0;
 /// Blend parameters at which auto probes the edge tweak.
 pub const AUTO_PROBES: [f64; 3] = [0.25, 0.5, 0.75];
 
+/// A probe's area outside this range times the interpolated area makes auto keep the area
+/// with the wire (the same range as the correspondence's area guard,
+/// [`crate::correspond::AREA_GUARD`]).
+pub const AUTO_AREA_RANGE: (f64, f64) = crate::correspond::AREA_GUARD;
+
 /// What the policy decided.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AutoChoice {
@@ -46,6 +60,8 @@ pub enum AutoChoice {
     KeepEdgeTweak,
     /// The tweak is excessive: use the wire.
     UseWire,
+    /// The tweak balloons (or shrivels): use the wire, keeping the interpolated area.
+    KeepArea,
 }
 
 /// Largest `excess_i` of closed lengths `lengths` against key lengths `la`, `lb` and

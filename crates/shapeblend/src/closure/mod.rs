@@ -21,7 +21,7 @@ pub(crate) mod lanes;
 mod newton;
 mod wire;
 
-pub use auto::{AutoChoice, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};
+pub use auto::{AutoChoice, AUTO_AREA_RANGE, AUTO_PROBES, AUTO_THRESHOLD, DEFAULT_BEND_WEIGHT};
 pub use edge_tweak::{EdgeTweak, TweakReport, RIGID_TOL, TOL_FRACTION};
 pub use wire::{
     Constraint, Unmet, Wire, WireFailure, WireReport, WireScratch, WireSettings, ANGLE_RIGID_TOL,
@@ -36,7 +36,8 @@ pub enum Closure {
     EdgeTweak,
     /// The wire model: change lengths and turning angles (section 2.2, [`Wire`]).
     Wire,
-    /// The edge tweak, switching to the wire when the tweak is excessive ([`auto`]).
+    /// The edge tweak, switching to the wire when the tweak is excessive, and to the wire
+    /// keeping the interpolated area when the tweak's in-betweens balloon ([`auto`]).
     #[default]
     Auto,
 }
