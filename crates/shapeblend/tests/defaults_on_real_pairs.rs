@@ -121,6 +121,17 @@ fn head_hands_and_feet_land_near_their_partners() {
     assert!(mean <= 0.025, "mean {:.2} %", 100.0 * mean);
 }
 
+/// The default correspondence of `a` and `b`, and the default blend of the matched keys.
+fn default_blend(a: &[Point], b: &[Point]) -> (Correspondence, Blend) {
+    let c = correspond(a, b, &CorrespondOptions::default()).unwrap();
+    let (ka, kb) = (
+        Ring::new(c.a.clone()).unwrap(),
+        Ring::new(c.b.clone()).unwrap(),
+    );
+    let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+    (c, blend)
+}
+
 #[test]
 fn default_blends_of_real_pairs_keep_the_guards() {
     for (a, b) in [
@@ -129,13 +140,7 @@ fn default_blends_of_real_pairs_keep_the_guards() {
         ("horse-01.json", "horse-02.json"),
         ("horse-03.json", "horse-04.json"),
     ] {
-        let (ra, rb) = (silhouette(a), silhouette(b));
-        let c = correspond(&ra, &rb, &CorrespondOptions::default()).unwrap();
-        let (ka, kb) = (
-            Ring::new(c.a.clone()).unwrap(),
-            Ring::new(c.b.clone()).unwrap(),
-        );
-        let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+        let (c, blend) = default_blend(&silhouette(a), &silhouette(b));
         let guards = KeyGuards::new(&c.a, &c.b);
         for t in [0.25, 0.5, 0.75] {
             let frame = blend.at(t).unwrap();
@@ -165,12 +170,7 @@ fn different_drawings_of_an_upright_figure_stay_upright() {
             .expect("a contour")
     };
     let (bust, body) = (lowest("account.svg"), lowest("human.svg"));
-    let c = correspond(&bust, &body, &CorrespondOptions::default()).unwrap();
-    let (ka, kb) = (
-        Ring::new(c.a.clone()).unwrap(),
-        Ring::new(c.b.clone()).unwrap(),
-    );
-    let blend = Blend::new(&ka, &kb, &BlendOptions::default()).unwrap();
+    let (c, blend) = default_blend(&bust, &body);
     // Nor balloon: the edge tweak's in-betweens of these keys were 2.07× the interpolated
     // area at t = ¾; the automatic closure keeps the area with the wire instead.
     let guards = KeyGuards::new(&c.a, &c.b);

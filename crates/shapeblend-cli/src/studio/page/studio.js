@@ -147,12 +147,7 @@
     state.matched = null;
     state.matchedFor = '';
     state.report = null;
-    renderKeys();
-    renderPins();
-    renderDistances();
-    renderCorrMode();
-    renderCorr();
-    renderReport();
+    renderPanels();
     updateOptionAvailability();
     if (state.keys.length < 2) {
       state.frames = { intrinsic: null, linear: null };
@@ -842,27 +837,36 @@
     schedule(0);
   }
 
+  // One entry of the pins' or the distances' list: its flag, what it means, a remove button
+  // that runs `onRemove` and then re-blends.
+  function flagItem(ul, kind, flag, title, onRemove) {
+    const li = document.createElement('li');
+    li.className = kind;
+    const code = document.createElement('code');
+    code.textContent = flag;
+    code.title = title;
+    const rm = button('✕', `remove ${flag}`, () => {
+      onRemove();
+      renderCorr();
+      schedule(0);
+    });
+    rm.classList.add('remove');
+    li.append(code, rm);
+    ul.appendChild(li);
+  }
+
   function renderPins() {
     const ul = $('#pins');
     ul.textContent = '';
     for (const p of state.pins) {
-      const li = document.createElement('li');
-      li.className = 'pin';
-      const code = document.createElement('code');
-      code.textContent = '--pin ' + p;
       const [c, i, j] = p.split(':');
-      code.title = `vertex ${i} of contour ${c} of A goes to vertex ${j} of its partner in B`;
-      const rm = button('✕', `remove pin ${p}`, () => {
-        state.pins = state.pins.filter((q) => q !== p);
-        setMessages('pins', []);
-        matchingChanged();
-        renderPins();
-        renderCorr();
-        schedule(0);
-      });
-      rm.classList.add('remove');
-      li.append(code, rm);
-      ul.appendChild(li);
+      flagItem(ul, 'pin', '--pin ' + p,
+        `vertex ${i} of contour ${c} of A goes to vertex ${j} of its partner in B`, () => {
+          state.pins = state.pins.filter((q) => q !== p);
+          setMessages('pins', []);
+          matchingChanged();
+          renderPins();
+        });
     }
     $('#pins-hint').textContent = state.keys.length > 2
       ? 'Pins need exactly two keys.'
@@ -963,21 +967,12 @@
     const ul = $('#distances');
     ul.textContent = '';
     for (const d of state.distances) {
-      const li = document.createElement('li');
-      li.className = 'distance';
-      const code = document.createElement('code');
-      code.textContent = '--distance ' + distanceFlag(d);
-      code.title = `the distance between matched points ${d.i} and ${d.j} of contour ${d.c} of A (and their partners in B) is interpolated`;
-      const rm = button('✕', `remove distance ${distanceFlag(d)}`, () => {
-        state.distances = state.distances.filter((e) => e !== d);
-        setMessages('distances', []);
-        renderDistances();
-        renderCorr();
-        schedule(0);
-      });
-      rm.classList.add('remove');
-      li.append(code, rm);
-      ul.appendChild(li);
+      flagItem(ul, 'distance', '--distance ' + distanceFlag(d),
+        `the distance between matched points ${d.i} and ${d.j} of contour ${d.c} of A (and their partners in B) is interpolated`, () => {
+          state.distances = state.distances.filter((e) => e !== d);
+          setMessages('distances', []);
+          renderDistances();
+        });
     }
     $('#distances-hint').textContent = state.keys.length > 2
       ? 'Kept distances need exactly two keys.'
@@ -1211,15 +1206,20 @@
     })());
   }
 
-  function start() {
-    wire();
-    updateOptionAvailability();
+  // Every panel that shows the keys, the pins, the distances, the matching and the report.
+  function renderPanels() {
     renderKeys();
     renderPins();
     renderDistances();
     renderCorrMode();
     renderCorr();
     renderReport();
+  }
+
+  function start() {
+    wire();
+    updateOptionAvailability();
+    renderPanels();
     renderCommand();
     renderFrames(true);
     loadSession();
