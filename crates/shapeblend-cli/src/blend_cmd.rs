@@ -463,6 +463,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     report(cmd, &pairs, &frames, warnings);
     let turns = cmd.blend.turns.iter().any(|&k| k != 0);
     warnings.extend(guard_warnings(&pairs, &matched.contours, &frames, turns));
+    warnings.extend(straightened_note(&blend, &matched.contours));
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
     let compare = match cmd.io.compare {
@@ -572,6 +573,42 @@ pub fn guard_warnings(
         }
     }
     out
+}
+
+/// The open polylines that the size guard put on straight lines (`shapeblend::open`), said
+/// once for all of them: a drawing's strokes matched to strokes of another build.
+pub fn straightened_note(
+    blend: &shapeblend::ShapeBlend,
+    numbers: &[(Option<usize>, Option<usize>)],
+) -> Option<String> {
+    use shapeblend::SIZE_GUARD;
+    let strayed: Vec<(usize, f64)> = blend
+        .open_contours()
+        .filter_map(|(k, b)| b.straightened().map(|r| (k, r)))
+        .collect();
+    let worst = strayed
+        .iter()
+        .map(|x| x.1)
+        .max_by(|x, y| x.ln().abs().total_cmp(&y.ln().abs()))?;
+    let name = |k: usize| match numbers.get(k) {
+        Some((Some(i), _)) => i.to_string(),
+        _ => k.to_string(),
+    };
+    let mut listed: Vec<String> = strayed.iter().take(6).map(|x| name(x.0)).collect();
+    if strayed.len() > listed.len() {
+        listed.push("…".to_string());
+    }
+    Some(format!(
+        "note: {} open contour{} of the first key ({}) move{} on straight lines: {} intrinsic in-betweens reach {worst:.2}× the interpolated size (the guard is {}–{}×); --angle-line fit keeps {} intrinsic",
+        strayed.len(),
+        if strayed.len() == 1 { "" } else { "s" },
+        listed.join(", "),
+        if strayed.len() == 1 { "s" } else { "" },
+        if strayed.len() == 1 { "its" } else { "their" },
+        SIZE_GUARD.0,
+        SIZE_GUARD.1,
+        if strayed.len() == 1 { "it" } else { "them" },
+    ))
 }
 
 /// What a closed contour's placement resolved to, for `--verbose`.

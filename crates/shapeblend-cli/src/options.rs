@@ -248,11 +248,18 @@ impl BlendArgs {
         }))
     }
 
-    /// The library options for open polylines: anchored at the first point and oriented by the
-    /// first edge unless the flags say otherwise (`auto`, which finds rigid parts of rings,
-    /// means this too).
+    /// The library options for open polylines: the same as for rings. `auto` places a
+    /// polyline by its vertex mean and the vertex fit, and puts a pair whose intrinsic
+    /// in-betweens stray far from the keys' size on straight lines (`shapeblend::open`).
     pub fn open_options(&self) -> BlendOptions {
-        let mut options = self.options_with(Anchor::Vertex(0), AngleLine::Edge(0));
+        self.options()
+    }
+
+    /// The library options for open polylines through three or more keys: anchored at the
+    /// first point and oriented by the first edge unless the flags say otherwise (the
+    /// splines through the keys have no vertex fit).
+    pub fn sequence_open_options(&self) -> BlendOptions {
+        let mut options = self.options();
         if options.anchor == Anchor::Auto {
             options.anchor = Anchor::Vertex(0);
         }

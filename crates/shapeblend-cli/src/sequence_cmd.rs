@@ -82,7 +82,7 @@ pub fn run(
         key_times,
         pair_by(&cmd.blend),
         &correspond_options(&cmd.blend),
-        (&cmd.blend.options(), &cmd.blend.open_options()),
+        (&cmd.blend.options(), &cmd.blend.sequence_open_options()),
         &segment_turns(cmd),
     )
     .map_err(|e| from_lib(&names.join(", "), e))?;

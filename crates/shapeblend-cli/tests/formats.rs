@@ -11,7 +11,7 @@ fn here(rel: &str) -> PathBuf {
 }
 
 mod common;
-use common::bin;
+use common::{bin, stderr, write};
 
 fn run(dir: &Path, args: &[&str]) -> Output {
     let o = bin().current_dir(dir).args(args).output().expect("spawn");
@@ -215,6 +215,85 @@ fn open_strokes_stay_open_and_reproduce_both_keys() {
             assert!(near < 1e-9, "{k:?}: {near}");
         }
         assert!((pts[0].0 - 10.0).abs() < 1e-9 && (pts[0].1 - 10.0).abs() < 1e-9);
+    }
+}
+
+/// Strokes of two different builds, as two drawings give them: a short tick matched to a loop
+/// would unroll into something far larger than either key. With no options the pair moves
+/// on straight lines instead, and a note says so once; a stroke that turns rigidly keeps
+/// its length and turns about the motion's fixed point.
+#[test]
+fn strokes_of_different_build_stay_in_place() {
+    let d = tempfile::tempdir().unwrap();
+    let svg = |paths: &[String]| {
+        let body: String = paths
+            .iter()
+            .map(|p| format!("<path d=\"M{p}\" fill=\"none\" stroke=\"black\"/>"))
+            .collect();
+        format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">{body}</svg>")
+    };
+    let pts = |p: &[(f64, f64)]| {
+        p.iter()
+            .map(|(x, y)| format!("{x} {y}"))
+            .collect::<Vec<_>>()
+            .join(" L")
+    };
+    // The tick: a short straight stroke. The loop: a circle of radius 20 drawn as one stroke.
+    let tick: Vec<(f64, f64)> = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
+    let circle: Vec<(f64, f64)> = (0..24)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 23.0;
+            (50.0 + 20.0 * a.cos(), 50.0 + 20.0 * a.sin())
+        })
+        .collect();
+    // An L-shaped stroke, and the same turned by 90° about (20, 80).
+    let ell = [(20.0, 80.0), (30.0, 80.0), (30.0, 74.0)];
+    let turned: Vec<(f64, f64)> = ell
+        .iter()
+        .map(|&(x, y)| (20.0 + (80.0 - y), 80.0 + (x - 20.0)))
+        .collect();
+    write(d.path(), "a.svg", &svg(&[pts(&tick), pts(&ell)]));
+    write(d.path(), "b.svg", &svg(&[pts(&circle), pts(&turned)]));
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.svg",
+            "b.svg",
+            "--t",
+            "0.5",
+            "--correspond",
+            "index",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(
+        err.matches("move on straight lines").count()
+            + err.matches("moves on straight lines").count(),
+        1,
+        "{err}"
+    );
+    assert!(err.contains("1 open contour of the first key (0)"), "{err}");
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let mid = contour_points(&v["frames"][0]["contours"][0]);
+    for ((p, a), b) in mid.iter().zip(&tick).zip(&circle) {
+        let want = (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
+        assert!(
+            (p.0 - want.0).hypot(p.1 - want.1) < 1e-4,
+            "{p:?} vs {want:?}"
+        );
+    }
+    // The L turns by 45° about (20, 80): every vertex on its circle about that point.
+    let mid = contour_points(&v["frames"][0]["contours"][1]);
+    let (s, c) = std::f64::consts::FRAC_PI_4.sin_cos();
+    for (p, q) in mid.iter().zip(&ell) {
+        let (x, y) = (q.0 - 20.0, q.1 - 80.0);
+        let want = (20.0 + c * x - s * y, 80.0 + s * x + c * y);
+        assert!(
+            (p.0 - want.0).hypot(p.1 - want.1) < 1e-4,
+            "{p:?} vs {want:?}"
+        );
     }
 }
 

@@ -100,7 +100,7 @@ pub use easing::{Easing, StepPosition, BEZIER_TOLERANCE};
 pub use error::{Error, Key, Result};
 pub use intrinsic::{nearest_branch, unwrap_directions, wrap_angle, IntrinsicForm};
 pub use key_sequence::KeySequence;
-pub use open::{OpenBlend, Polyline};
+pub use open::{OpenBlend, Polyline, SIZE_GUARD};
 pub use placement::{Anchor, AngleLine};
 pub use ring::{
     area_centroid, area_moments, procrustes_rotation, procrustes_rotation_of, signed_area,

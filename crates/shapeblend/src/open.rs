@@ -5,10 +5,25 @@
 //! directions (eq. 3, 4, 8) and walking the edges (eq. 18) gives an in-between that is already
 //! valid. Placement follows section 3 with the same [`Anchor`] and [`AngleLine`] choices as
 //! rings, except that a polyline has no area: [`Anchor::Centroid`] means its vertex mean and
-//! [`AngleLine::PrincipalAxis`] is refused. Automatic placement is for rings: on a polyline
-//! [`Anchor::Auto`] and [`AngleLine::Auto`] (the defaults of [`BlendOptions`]) keep the
-//! behaviour those defaults had before it, the vertex mean and the mean rotation. By default (in the command line) an open polyline
-//! is anchored at its first point and oriented by its first edge.
+//! [`AngleLine::PrincipalAxis`] is refused.
+//!
+//! **Automatic placement** ([`Anchor::Auto`], [`AngleLine::Auto`], the defaults of
+//! [`BlendOptions`]) anchors a polyline at its vertex mean and turns it by the vertex fit
+//! ([`AngleLine::VertexFit`]): the least-squares rotation of the first key onto the
+//! in-between, vertex to vertex, is `t·ω`, `ω` that rotation onto the second key. A stroke's
+//! single edges may turn every way between two drawings (a zigzag hatching matched to a
+//! smooth one); its first edge, or the mean of its edge rotations, then swings the whole
+//! stroke away from both keys, and the fit does not.
+//!
+//! **The size guard.** Two strokes of different build — a short tick matched to a closed
+//! loop, a zigzag to a straight line — have intrinsic in-betweens that unroll or tangle into
+//! something much larger than either key: no closure reins them in. With automatic
+//! orientation the blend measures the in-betweens at `t = ¼, ½, ¾`: when the root mean square
+//! distance of some frame's vertices from their mean leaves [[`SIZE_GUARD`]`.0`,
+//! [`SIZE_GUARD`]`.1`] × the interpolated one `(1 − t)·r_A + t·r_B`, the pair moves on straight
+//! lines instead ([`OpenBlend::straightened`] says by how much it strayed). A stroke that
+//! bends (a limb, a hair, a rolled-up line) stays within it: a straight line rolled into a
+//! circle passes through 1.1×.
 
 use std::f64::consts::TAU;
 
@@ -17,8 +32,32 @@ use kurbo::{Point, Vec2};
 use crate::blend::{BlendOptions, Frame, FrameDiagnostics, Method};
 use crate::error::{Error, Result};
 use crate::intrinsic::{unwrap_directions, wrap_angle};
-use crate::placement::{Anchor, AngleLine};
-use crate::ring::vertex_mean;
+use crate::placement::{Anchor, AnchorPath, AngleLine};
+use crate::ring::{procrustes_rotation, vertex_mean};
+
+/// The range of an open polyline's size (root mean square distance of its vertices from
+/// their mean) over the interpolated size in which automatic placement keeps its intrinsic
+/// in-betweens; outside, the pair moves on straight lines (module docs).
+pub const SIZE_GUARD: (f64, f64) = (0.7, 1.4);
+
+/// The times at which the size guard measures the in-betweens.
+const GUARD_TIMES: [f64; 3] = [0.25, 0.5, 0.75];
+
+/// How an open blend turns its in-betweens (section 3).
+#[derive(Clone, Copy, Debug)]
+enum OpenLine {
+    /// The edges' own interpolated directions (the mean edge rotation).
+    Mean,
+    /// The line from vertex `i` to vertex `j`, at `phi_a` in the first key, turning by `delta`.
+    Directed {
+        i: usize,
+        j: usize,
+        phi_a: f64,
+        delta: f64,
+    },
+    /// The vertex fit: the first key's least-squares rotation onto the in-between is `t·ω`.
+    Fit { omega: f64 },
+}
 
 /// Normalised arc-length parameters of the points of `p` (0 at the first, 1 at the last);
 /// `None` for a total length that is zero or not finite.
@@ -133,8 +172,12 @@ pub struct OpenBlend {
     da: Vec<f64>,
     db: Vec<f64>,
     anchor: (Point, Point, Anchor),
-    line: Option<(usize, usize, f64, f64)>,
+    /// The anchor's path from `anchor.0` to `anchor.1`.
+    path: AnchorPath,
+    line: OpenLine,
     spin: f64,
+    /// The size guard's worst ratio when it put the pair on straight lines.
+    straightened: Option<f64>,
 }
 
 impl OpenBlend {
@@ -192,7 +235,12 @@ impl OpenBlend {
                 v.y.atan2(v.x)
             };
             let pa = phi(&a.points);
-            (i, j, pa, wrap_angle(phi(&b.points) - pa))
+            OpenLine::Directed {
+                i,
+                j,
+                phi_a: pa,
+                delta: wrap_angle(phi(&b.points) - pa),
+            }
         };
         let line = match options.angle_line {
             AngleLine::Edge(k) => {
@@ -204,7 +252,7 @@ impl OpenBlend {
                         len: n - 1,
                     });
                 }
-                Some(directed(k, k + 1))
+                directed(k, k + 1)
             }
             AngleLine::Vertices(i, j) => {
                 let (i, j) = (check("angle-line vertex", i)?, check("angle-line vertex", j)?);
@@ -213,21 +261,36 @@ impl OpenBlend {
                         "contour {contour}: the angle line needs two different vertices, got {i} and {j}"
                     )));
                 }
-                Some(directed(i, j))
+                directed(i, j)
             }
             AngleLine::PrincipalAxis => {
                 return Err(Error::InvalidOption(format!(
                     "contour {contour} is an open polyline: it has no principal axis of area; use edge:K, vertices:I,J or mean"
                 )))
             }
-            AngleLine::VertexFit => {
-                return Err(Error::InvalidOption(format!(
-                    "contour {contour} is an open polyline: the vertex fit is for closed contours; use edge:K, vertices:I,J or mean"
-                )))
-            }
-            AngleLine::Auto | AngleLine::MeanRotation => None,
+            AngleLine::Auto | AngleLine::VertexFit => OpenLine::Fit {
+                omega: procrustes_rotation(&a.points, &b.points),
+            },
+            AngleLine::MeanRotation => OpenLine::Mean,
         };
-        Ok(OpenBlend {
+        let spin = TAU * f64::from(options.turns);
+        // A polyline that moves nearly rigidly as a whole turns about the motion's fixed
+        // point: its vertex mean follows the arc of the fit's rotation, not the chord, so a
+        // rigid motion stays rigid (automatic placement; section 3 leaves the path open).
+        let path = match line {
+            OpenLine::Fit { omega }
+                if options.anchor == Anchor::Auto
+                    && options.angle_line == AngleLine::Auto
+                    && crate::placement::is_nearly_rigid(&a.points, &b.points, omega) =>
+            {
+                AnchorPath::arc(anchor.0, anchor.1, omega + spin)
+            }
+            _ => AnchorPath::Chord {
+                from: anchor.0,
+                to: anchor.1,
+            },
+        };
+        let mut blend = OpenBlend {
             a: a.points.clone(),
             b: b.points.clone(),
             method: options.method,
@@ -236,9 +299,49 @@ impl OpenBlend {
             da,
             db,
             anchor,
+            path,
             line,
-            spin: TAU * f64::from(options.turns),
-        })
+            spin,
+            straightened: None,
+        };
+        if options.angle_line == AngleLine::Auto && options.method == Method::Intrinsic {
+            blend.straightened = blend.size_guard();
+        }
+        Ok(blend)
+    }
+
+    /// The size guard (module docs): [`OpenBlend::size_ratio`] when it leaves [`SIZE_GUARD`].
+    fn size_guard(&self) -> Option<f64> {
+        let ratio = self.size_ratio();
+        (!(SIZE_GUARD.0..=SIZE_GUARD.1).contains(&ratio)).then_some(ratio)
+    }
+
+    /// The in-between's size over the interpolated size, the ratio farthest from 1 over
+    /// [`GUARD_TIMES`] (1 when no size is defined); NaN sizes count as far.
+    fn size_ratio(&self) -> f64 {
+        let (ra, rb) = (rms_radius(&self.a), rms_radius(&self.b));
+        let mut worst = 1.0f64;
+        for t in GUARD_TIMES {
+            let expected = (1.0 - t) * ra + t * rb;
+            let Ok(frame) = self.at(t) else { continue };
+            if expected.is_nan() || expected <= 0.0 {
+                continue;
+            }
+            let ratio = rms_radius(&frame.points) / expected;
+            if ratio.is_nan() {
+                worst = f64::INFINITY;
+            } else if ratio.ln().abs() > worst.ln().abs() {
+                worst = ratio;
+            }
+        }
+        worst
+    }
+
+    /// When the size guard put this pair on straight lines (automatic placement only; module
+    /// docs): the in-between's size over the interpolated size, the ratio farthest from 1 at
+    /// `t = ¼, ½, ¾`. `None`: the in-betweens are intrinsic.
+    pub fn straightened(&self) -> Option<f64> {
+        self.straightened
     }
 
     /// Number of points.
@@ -252,7 +355,7 @@ impl OpenBlend {
         if !t.is_finite() {
             return Err(Error::NonFiniteT(t));
         }
-        if self.method == Method::Linear {
+        if self.method == Method::Linear || self.straightened.is_some() {
             let points = self
                 .a
                 .iter()
@@ -265,10 +368,9 @@ impl OpenBlend {
                 diagnostics: FrameDiagnostics::default(),
             });
         }
-        let frame_spin = if self.line.is_none() {
-            self.spin * t
-        } else {
-            0.0
+        let frame_spin = match self.line {
+            OpenLine::Mean => self.spin * t,
+            _ => 0.0,
         };
         // eq. 3–5 and 8, then eq. 18: no closure is needed for an open polyline.
         let mut points = Vec::with_capacity(self.len());
@@ -281,17 +383,23 @@ impl OpenBlend {
             points.push(p);
         }
         let rotation = match self.line {
-            None => 0.0,
-            Some((i, j, phi_a, delta)) => {
+            OpenLine::Mean => 0.0,
+            OpenLine::Directed { i, j, phi_a, delta } => {
                 let v = points[j] - points[i];
                 phi_a + t * (delta + self.spin) - v.y.atan2(v.x)
+            }
+            // The fit's rotation is interpolated like a line's: t·(ω + 2π·turns); the walk's
+            // own turn from A is taken on the branch nearest t·ω.
+            OpenLine::Fit { omega } => {
+                let turn = procrustes_rotation(&self.a, &points);
+                wrap_angle(t * omega - turn) + t * self.spin
             }
         };
         let own = match self.anchor.2 {
             Anchor::Vertex(k) => points[k],
             _ => vertex_mean(&points),
         };
-        let target = self.anchor.0.lerp(self.anchor.1, t);
+        let target = self.path.at(t);
         let map = kurbo::Affine::translate(target.to_vec2())
             * kurbo::Affine::rotate(rotation)
             * kurbo::Affine::translate(-own.to_vec2());
@@ -305,6 +413,13 @@ impl OpenBlend {
             },
         })
     }
+}
+
+/// The root mean square distance of `p`'s points from their mean.
+fn rms_radius(p: &[Point]) -> f64 {
+    let c = vertex_mean(p);
+    let sum: f64 = p.iter().map(|q| (*q - c).hypot2()).sum();
+    (sum / p.len().max(1) as f64).sqrt()
 }
 
 #[cfg(test)]
@@ -354,5 +469,54 @@ mod tests {
         };
         assert!(OpenBlend::new(&a, &a, &opts, 0).is_err());
         assert!(Polyline::new(vec![Point::new(0., 0.)]).is_err());
+    }
+
+    fn circle(n: usize, r: f64, closed: bool) -> Vec<Point> {
+        let m = if closed { n - 1 } else { n };
+        (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / m as f64;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    /// A short tick matched to a loop unrolls into something far larger than either key; the
+    /// guard puts it on straight lines. A straight line rolled into a circle of its own length
+    /// stays intrinsic (it passes through about 1.1× the interpolated size).
+    #[test]
+    fn the_size_guard_straightens_strokes_that_unroll() {
+        let tick: Vec<Point> = (0..40).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
+        let lap = std::f64::consts::TAU;
+        let loop_ = circle(40, 40.0 / lap * 3.0, true);
+        let (a, b) = (Polyline::new(tick).unwrap(), Polyline::new(loop_).unwrap());
+        let auto = OpenBlend::new(&a, &b, &BlendOptions::default(), 0).unwrap();
+        let ratio = auto.straightened().expect("the tick unrolls");
+        assert!(ratio > SIZE_GUARD.1, "{ratio}");
+        let linear = BlendOptions {
+            method: Method::Linear,
+            ..BlendOptions::default()
+        };
+        let straight = OpenBlend::new(&a, &b, &linear, 0).unwrap();
+        for t in [0.0, 0.3, 0.5, 1.0] {
+            assert_eq!(auto.at(t).unwrap().points, straight.at(t).unwrap().points);
+        }
+        // Asked for by name, the placement is the user's: no guard.
+        let fit = BlendOptions {
+            angle_line: AngleLine::VertexFit,
+            ..BlendOptions::default()
+        };
+        assert_eq!(
+            OpenBlend::new(&a, &b, &fit, 0).unwrap().straightened(),
+            None
+        );
+
+        let line: Vec<Point> = (0..64).map(|k| Point::new(k as f64, 0.0)).collect();
+        let rolled = circle(64, 63.0 / lap, false);
+        let (a, b) = (Polyline::new(line).unwrap(), Polyline::new(rolled).unwrap());
+        let auto = OpenBlend::new(&a, &b, &BlendOptions::default(), 0).unwrap();
+        assert_eq!(auto.straightened(), None);
+        let worst = auto.size_ratio();
+        assert!(worst > 1.0 && worst < 1.2, "{worst}");
     }
 }

@@ -50,6 +50,7 @@
 
 mod anchor_path;
 mod rigid_part;
+pub(crate) use rigid_part::is_nearly_rigid;
 
 use std::f64::consts::{PI, TAU};
 
@@ -76,8 +77,9 @@ pub use rigid_part::{
 pub enum Anchor {
     /// A vertex of the most rigid part of the outline, moving on the arc of that part's
     /// rotation; the area centroid on the chord when no part is rigid (see the
-    /// [module documentation](self)). The default for rings; an open polyline
-    /// ([`crate::OpenBlend`]) takes it as its vertex mean.
+    /// [module documentation](self)). The default; an open polyline ([`crate::OpenBlend`])
+    /// takes it as its vertex mean, on the arc of the fit's rotation when the whole polyline
+    /// moves nearly rigidly (`crate::open`).
     #[default]
     Auto,
     /// Vertex `k` (the paper's choice is `P_0`).
@@ -93,8 +95,8 @@ pub enum Anchor {
 pub enum AngleLine {
     /// The line through two far-apart vertices of the most rigid part of the outline; the
     /// vertex fit ([`AngleLine::VertexFit`]) when no part is rigid (see the [module documentation](self)). The
-    /// default for rings; an open polyline ([`crate::OpenBlend`]) takes it as the mean
-    /// rotation.
+    /// default; an open polyline ([`crate::OpenBlend`]) takes it as the vertex fit, with
+    /// its size guard ([`crate::SIZE_GUARD`]).
     #[default]
     Auto,
     /// Edge `k`, directed from `P_k` to `P_{k+1}` (the paper's figure 3 uses `L_0`).

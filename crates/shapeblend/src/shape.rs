@@ -167,6 +167,14 @@ impl ShapeBlend {
         })
     }
 
+    /// The blends of the matched open polylines, with their contour numbers.
+    pub fn open_contours(&self) -> impl Iterator<Item = (usize, &OpenBlend)> {
+        self.parts.iter().enumerate().filter_map(|(k, p)| match p {
+            Part::Open(b) => Some((k, b.as_ref())),
+            _ => None,
+        })
+    }
+
     /// Number of contours.
     #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {

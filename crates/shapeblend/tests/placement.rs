@@ -185,30 +185,45 @@ fn the_arc_tends_to_the_chord_as_the_rotation_vanishes() {
     }
 }
 
+/// Automatic placement of an open polyline is the vertex mean and the vertex fit: the first
+/// key's least-squares rotation onto each in-between is `t·ω`.
 #[test]
-fn open_polylines_keep_their_defaults() {
+fn open_polylines_are_placed_by_the_vertex_fit() {
     let a = Polyline::new(vec![
         Point::new(0.0, 0.0),
         Point::new(1.0, 0.0),
         Point::new(2.0, 1.0),
+        Point::new(2.5, 0.5),
     ])
     .unwrap();
     let b = Polyline::new(vec![
         Point::new(0.0, 1.0),
         Point::new(1.0, 2.0),
         Point::new(1.0, 3.0),
+        Point::new(0.2, 3.1),
     ])
     .unwrap();
     let auto = OpenBlend::new(&a, &b, &BlendOptions::default(), 0).unwrap();
-    let mean = OpenBlend::new(
-        &a,
-        &b,
-        &with(Anchor::VertexMean, AngleLine::MeanRotation),
-        0,
-    )
-    .unwrap();
-    for t in [0.0, 0.4, 1.0] {
-        assert_eq!(auto.at(t).unwrap(), mean.at(t).unwrap());
+    let fit = OpenBlend::new(&a, &b, &with(Anchor::VertexMean, AngleLine::VertexFit), 0).unwrap();
+    assert_eq!(auto.straightened(), None);
+    let omega = shapeblend::procrustes_rotation(a.points(), b.points());
+    for t in [0.0, 0.4, 0.7, 1.0] {
+        let frame = auto.at(t).unwrap();
+        assert_eq!(frame, fit.at(t).unwrap());
+        let turn = shapeblend::procrustes_rotation(a.points(), &frame.points);
+        assert!(
+            (turn - t * omega).abs() < 1e-12,
+            "t = {t}: {turn} vs {}",
+            t * omega
+        );
+        let mean = shapeblend::vertex_mean(&frame.points);
+        let expected =
+            shapeblend::vertex_mean(a.points()).lerp(shapeblend::vertex_mean(b.points()), t);
+        assert!((mean - expected).hypot() < 1e-12, "t = {t}");
+    }
+    let key = auto.at(1.0).unwrap();
+    for (p, q) in key.points.iter().zip(b.points()) {
+        assert!((*p - *q).hypot() < 1e-12);
     }
 }
 
@@ -236,6 +251,36 @@ proptest! {
         )
         .unwrap();
         prop_assert!(blend.rigid_part().is_some());
+        let frame = blend.at(t).unwrap();
+        for ((p, qa), qb) in frame.points.iter().zip(&a).zip(&b) {
+            let want = AnchorPath::arc(*qa, *qb, theta).at(t);
+            prop_assert!((*p - want).hypot() < 1e-9, "{:?} vs {:?}", p, want);
+        }
+    }
+
+    /// The same for an open polyline (a stroke): with the default placement every vertex
+    /// moves on its arc about the motion's fixed centre.
+    #[test]
+    fn a_rigid_motion_of_a_stroke_is_reproduced_on_its_arc(
+        n in 3usize..40,
+        wobble in 0.0f64..0.4,
+        phase in 0.0f64..TAU,
+        theta in -3.0f64..3.0,
+        dx in -5.0f64..5.0,
+        dy in -5.0f64..5.0,
+        t in -0.5f64..1.5,
+    ) {
+        // Two thirds of a star: an open arc of its outline.
+        let a = star(n + n / 2, wobble, phase, Point::new(0.5, -0.3))[..n].to_vec();
+        let b: Vec<Point> = a.iter().map(|p| rotate(*p, theta) + Vec2::new(dx, dy)).collect();
+        let blend = OpenBlend::new(
+            &Polyline::new(a.clone()).unwrap(),
+            &Polyline::new(b.clone()).unwrap(),
+            &BlendOptions::default(),
+            0,
+        )
+        .unwrap();
+        prop_assert!(blend.straightened().is_none());
         let frame = blend.at(t).unwrap();
         for ((p, qa), qb) in frame.points.iter().zip(&a).zip(&b) {
             let want = AnchorPath::arc(*qa, *qb, theta).at(t);
@@ -314,8 +359,9 @@ fn the_vertex_fit_moves_a_rigid_ring_rigidly() {
     }
 }
 
+/// The vertex fit, asked for explicitly, places open polylines too (it is their default).
 #[test]
-fn the_vertex_fit_is_refused_for_open_polylines() {
+fn the_vertex_fit_places_open_polylines() {
     let a = Polyline::new(vec![
         Point::ZERO,
         Point::new(1.0, 0.0),
@@ -328,8 +374,13 @@ fn the_vertex_fit_is_refused_for_open_polylines() {
         Point::new(1.0, 2.0),
     ])
     .unwrap();
-    let err = OpenBlend::new(&a, &b, &with(Anchor::Auto, AngleLine::VertexFit), 0).unwrap_err();
-    assert!(err.to_string().contains("vertex fit"), "{err}");
+    let blend = OpenBlend::new(&a, &b, &with(Anchor::Auto, AngleLine::VertexFit), 0).unwrap();
+    let f = blend.at(1.0).unwrap();
+    assert!(f
+        .points
+        .iter()
+        .zip(b.points())
+        .all(|(p, q)| (*p - *q).hypot() < 1e-12));
 }
 
 /// The paper's diver (section 3): with `anchor_gravity` the anchor falls on the parabola
