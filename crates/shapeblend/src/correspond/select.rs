@@ -50,6 +50,10 @@
 //!    earlier candidate in the order turning, least work (the notes' bending), least work
 //!    (turning-angle bending), arc length.
 //!
+//! Rings of 1 000 vertices or more together build the candidates and judge them on two
+//! threads (scoped, joined before the choice; one thread where the platform has none): the
+//! matching is the same, bit for bit (tested).
+//!
 //! Pins name vertices for the least-work programme, so with pins [`Strategy::Auto`] is least
 //! work alone; simplification ([`CorrespondOptions::simplify`]) applies to the least-work
 //! candidate only (the others resample anyway).
@@ -417,6 +421,16 @@ pub(super) fn correspond_auto(
     b: &[Point],
     opts: &CorrespondOptions,
 ) -> Result<Correspondence, CorrespondError> {
+    auto_on_threads(a, b, opts, a.len() + b.len() >= PARALLEL_VERTICES)
+}
+
+/// [`correspond_auto`], its candidates computed and judged on two threads when `parallel`.
+fn auto_on_threads(
+    a: &[Point],
+    b: &[Point],
+    opts: &CorrespondOptions,
+    parallel: bool,
+) -> Result<Correspondence, CorrespondError> {
     if !opts.pins.is_empty() {
         return correspond_least_work(a, b, opts);
     }
@@ -427,32 +441,40 @@ pub(super) fn correspond_auto(
         .map(|s| keys.shifted(s, opts))
         .collect();
     let arc = keys.along(&ArcMap::uniform(offset), opts);
-    let mut others: Vec<Correspondence> = Vec::with_capacity(3);
-    if let Some(c) = turning_candidate(&keys, offset, opts) {
-        others.push(c);
-    }
-    let least = correspond_least_work(a, b, opts).ok().map(|c| {
-        others.push(c);
-        others.len() - 1
-    });
     // Least work with bending as change of turning angle: articulated limbs.
     let limbs = CorrespondOptions {
         work: opts.work.limbs_variant(),
         model: super::WorkModel::Given,
         ..opts.clone()
     };
-    if limbs.work != opts.work {
-        if let Ok(c) = correspond_least_work(a, b, &limbs) {
-            others.push(c);
-        }
-    }
+    // The candidates are independent: on large rings the notes' least work (the costliest)
+    // runs on a second thread beside the others. The result is the same either way.
+    let (least, (turning, limbs)) = beside(
+        parallel,
+        || correspond_least_work(a, b, opts).ok(),
+        || {
+            let turning = turning_candidate(&keys, offset, opts);
+            let limbs = (limbs.work != opts.work)
+                .then(|| correspond_least_work(a, b, &limbs).ok())
+                .flatten();
+            (turning, limbs)
+        },
+    );
+    let mut others: Vec<Correspondence> = Vec::with_capacity(4);
+    others.extend(turning);
+    let least = least.map(|c| {
+        others.push(c);
+        others.len() - 1
+    });
+    others.extend(limbs);
     others.push(arc);
     let judge = |list: &[Correspondence]| -> Option<(InBetweenQuality, usize)> {
-        let judged: Vec<(InBetweenQuality, usize)> = list
-            .iter()
-            .enumerate()
-            .filter_map(|(k, c)| in_between_quality(&c.a, &c.b).map(|q| (q, k)))
-            .collect();
+        let judged: Vec<(InBetweenQuality, usize)> =
+            judged_in_parallel(list, parallel, |c| in_between_quality(&c.a, &c.b))
+                .into_iter()
+                .enumerate()
+                .filter_map(|(k, q)| q.map(|q| (q, k)))
+                .collect();
         let mut best: Option<(InBetweenQuality, usize)> = None;
         for (q, k) in &judged {
             if best.as_ref().is_none_or(|(b, _)| q.beats(b)) {
@@ -491,10 +513,9 @@ pub(super) fn correspond_auto(
             .map(|x| (x.0, x.1))
     };
     // The given labelling first: kept against everything else, the shifted one included.
-    let quality: Vec<Option<InBetweenQuality>> = structural
-        .iter()
-        .map(|c| judge_in_betweens(&c.a, &c.b, Labelling::Given))
-        .collect();
+    let quality: Vec<Option<InBetweenQuality>> = judged_in_parallel(&structural, parallel, |c| {
+        judge_in_betweens(&c.a, &c.b, Labelling::Given)
+    });
     let best_other = judge(&others);
     let kept = (0..structural.len()).find(|&k| {
         quality[k].as_ref().is_some_and(|q| {
@@ -513,6 +534,51 @@ pub(super) fn correspond_auto(
         Some(k) => Ok(others.swap_remove(k)),
         None => others.pop().ok_or(CorrespondError::NoPath),
     }
+}
+
+/// Rings with at least this many vertices together compute their candidates on two threads.
+const PARALLEL_VERTICES: usize = 1_000;
+
+/// `judge` of every candidate, in order; the first half on a second thread when `parallel`.
+fn judged_in_parallel(
+    list: &[Correspondence],
+    parallel: bool,
+    judge: impl Fn(&Correspondence) -> Option<InBetweenQuality> + Sync,
+) -> Vec<Option<InBetweenQuality>> {
+    let (front, back) = list.split_at(list.len() / 2);
+    let each = |part: &[Correspondence]| part.iter().map(&judge).collect::<Vec<_>>();
+    let (mut front, back) = beside(parallel && !front.is_empty(), || each(front), || each(back));
+    front.extend(back);
+    front
+}
+
+/// `(first(), second())`, `first` on a scoped thread of its own when `parallel` (and the
+/// platform can start one), else one after the other. A panic in `first` is passed on.
+fn beside<A: Send, B>(
+    parallel: bool,
+    first: impl FnOnce() -> A + Send,
+    second: impl FnOnce() -> B,
+) -> (A, B) {
+    if !parallel {
+        return (first(), second());
+    }
+    // Whichever thread takes `first` out of the cell runs it: the spawned one, or this one
+    // on a platform that cannot start threads.
+    let cell = std::sync::Mutex::new(Some(first));
+    let take = || cell.lock().ok().and_then(|mut f| f.take());
+    std::thread::scope(|scope| {
+        let spawned = std::thread::Builder::new().spawn_scoped(scope, || take().map(|f| f()));
+        let b = second();
+        let a = match spawned.map(|h| h.join()) {
+            Ok(Ok(a)) => a,
+            Ok(Err(panic)) => std::panic::resume_unwind(panic),
+            Err(_) => None,
+        };
+        match a.or_else(|| take().map(|f| f())) {
+            Some(a) => (a, b),
+            None => unreachable!("`first` is taken once and run"),
+        }
+    })
 }
 
 /// Whether a structural candidate of quality `q` is kept against the best other `o`: unless
@@ -625,6 +691,31 @@ mod tests {
         let m = kurbo::Affine::translate((5.0, 1.0)) * kurbo::Affine::rotate(0.8);
         let b: Vec<Point> = a.iter().map(|p| m * *p).collect();
         assert!((procrustes_rotation(&a, &b) - 0.8).abs() < 1e-12);
+    }
+
+    /// Two threads or one, the same matching, bit for bit; `beside` keeps the order of its
+    /// results and passes a panic on.
+    #[test]
+    fn threads_do_not_change_the_matching() {
+        let ring = |n: usize, phase: f64, wobble: f64| -> Vec<Point> {
+            (0..n)
+                .map(|k| {
+                    let th = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = 1.0 + wobble * (3.0 * th + phase).sin() + 0.05 * (17.0 * th).cos();
+                    Point::new(r * th.cos(), r * th.sin())
+                })
+                .collect()
+        };
+        let (a, b) = (ring(420, 0.0, 0.3), ring(610, 0.9, 0.2));
+        let opts = CorrespondOptions::default();
+        let one = auto_on_threads(&a, &b, &opts, false).unwrap();
+        let two = auto_on_threads(&a, &b, &opts, true).unwrap();
+        assert_eq!((one.a, one.b, one.start), (two.a, two.b, two.start));
+        assert_eq!(one.work.to_bits(), two.work.to_bits());
+        assert_eq!(beside(true, || 1, || 2), (1, 2));
+        assert_eq!(beside(false, || "a", || "b"), ("a", "b"));
+        let caught = std::panic::catch_unwind(|| beside(true, || panic!("first"), || 2));
+        assert!(caught.is_err());
     }
 
     #[test]
