@@ -401,6 +401,9 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     output_options(&cmd.io, None)?;
     let kind = output_kind(cmd)?;
     refuse_ignored_combinations(cmd, kind.as_ref())?;
+    if let Some(file) = &cmd.show_correspondence {
+        crate::exports::check_correspondence_file(file)?;
+    }
     if let Some(kind) = &kind {
         let raster = !matches!(
             kind,
@@ -445,7 +448,8 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         crate::exports::export_matched(dir, &pairs, &matched.contours, &keys, &matched.styling)?;
     }
     if let Some(file) = &cmd.show_correspondence {
-        crate::exports::show_correspondence(file, &pairs)?;
+        let io = output_options(&cmd.io, None)?;
+        crate::exports::show_correspondence(file, &pairs, io.size, io.background)?;
     }
     let options = with_route(cmd.blend.options(), &cmd.blend, &read)?;
     let open = cmd.blend.open_options();

@@ -75,8 +75,7 @@ fn folder_file(dir: &Path, name: &str) -> Result<String, Failure> {
 }
 
 fn put(name: &str, text: &str) -> Result<(), Failure> {
-    shapeblend_io::write_atomic(Path::new(name), text.as_bytes())
-        .map_err(|e| Failure::input(e.to_string()))
+    put_bytes(name, text.as_bytes())
 }
 
 /// The keys as read, for `pairs.json`: every contour of each key, in file order.
@@ -174,23 +173,39 @@ pub fn export_matched(
     Ok(())
 }
 
-/// `--show-correspondence FILE.svg`: the first key in blue, the second in orange, and a thin
-/// grey line from every point of the first to its partner in the second.
-pub fn show_correspondence(file: &str, pairs: &[ContourPair]) -> Result<(), Failure> {
+/// `--show-correspondence FILE.svg` or `FILE.png`: the first key in blue, the second in
+/// orange, and a thin grey line from every point of the first to its partner in the second.
+/// A `.png` is drawn `size` pixels on its larger side on `background`.
+pub fn show_correspondence(
+    file: &str,
+    pairs: &[ContourPair],
+    size: u32,
+    background: Option<shapeblend_io::Color>,
+) -> Result<(), Failure> {
     let (a, b) = sides(pairs);
     let view = view_of(&[&a, &b]);
     let w = 0.004 * view.width().max(view.height());
-    let mut body = String::new();
-    for (ca, cb) in a.iter().zip(&b) {
-        for (p, q) in ca.points.iter().zip(&cb.points) {
-            let _ = writeln!(
-                body,
-                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#999\" stroke-width=\"{}\"/>",
-                p.x, p.y, q.x, q.y, 0.5 * w
-            );
-        }
+    let lines: Vec<(Point, Point)> = a
+        .iter()
+        .zip(&b)
+        .flat_map(|(ca, cb)| ca.points.iter().copied().zip(cb.points.iter().copied()))
+        .collect();
+    const KEYS: [&str; 2] = ["#1f77b4", "#ff7f0e"];
+    check_correspondence_file(file)?;
+    if extension(file).as_deref() == Some("png") {
+        let png = correspondence_png(view, w, &lines, [&a, &b], size, background)?;
+        return put_bytes(file, &png);
     }
-    for (contours, colour) in [(&a, "#1f77b4"), (&b, "#ff7f0e")] {
+    let mut body = String::new();
+    for (p, q) in &lines {
+        let _ =
+            writeln!(
+            body,
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#999\" stroke-width=\"{}\"/>",
+            p.x, p.y, q.x, q.y, 0.5 * w
+        );
+    }
+    for (contours, colour) in [(&a, KEYS[0]), (&b, KEYS[1])] {
         let _ = writeln!(
             body,
             "<path d=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{w}\"/>",
@@ -207,4 +222,74 @@ pub fn show_correspondence(file: &str, pairs: &[ContourPair]) -> Result<(), Fail
         }
     }
     put(file, &svg_doc(view, &body))
+}
+
+/// Refuse a `--show-correspondence` file that is neither `.svg` nor `.png` (a usage error,
+/// before any work).
+pub fn check_correspondence_file(file: &str) -> Result<(), Failure> {
+    match extension(file).as_deref() {
+        Some("svg" | "png") => Ok(()),
+        _ => Err(Failure::usage(format!(
+            "--show-correspondence writes .svg or .png, not {file}"
+        ))),
+    }
+}
+
+/// The lower-case extension of `file`, if any.
+fn extension(file: &str) -> Option<String> {
+    Path::new(file)
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+}
+
+/// The picture of [`show_correspondence`] as PNG bytes: the same lines, outlines and points,
+/// drawn by the raster writer (a point is a round-capped stroke of no length).
+fn correspondence_png(
+    view: Rect,
+    w: f64,
+    lines: &[(Point, Point)],
+    keys: [&[Contour]; 2],
+    size: u32,
+    background: Option<shapeblend_io::Color>,
+) -> Result<Vec<u8>, Failure> {
+    use shapeblend_io::{Color, Item, Scene, Styling};
+    let grey = Color::rgb(0x99, 0x99, 0x99);
+    let colours = [Color::rgb(0x1f, 0x77, 0xb4), Color::rgb(0xff, 0x7f, 0x0e)];
+    let line = |lines: Vec<Vec<Point>>, width: f64, color: Color| Item::Lines {
+        offset: kurbo::Vec2::ZERO,
+        lines,
+        width,
+        color,
+    };
+    let mut items = vec![line(
+        lines.iter().map(|(p, q)| vec![*p, *q]).collect(),
+        0.5 * w,
+        grey,
+    )];
+    for (contours, colour) in keys.into_iter().zip(colours) {
+        let outlines = contours
+            .iter()
+            .map(|c| {
+                let mut p = c.points.clone();
+                if c.closed {
+                    p.extend(c.points.first().copied());
+                }
+                p
+            })
+            .collect();
+        items.push(line(outlines, w, colour));
+        let dots = contours
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| vec![*p, *p]))
+            .collect();
+        items.push(line(dots, 2.0 * w, colour));
+    }
+    let scene = Scene { view, items };
+    let pm = shapeblend_io::render_scene(&scene, &Styling::default(), size, background)
+        .ok_or_else(|| Failure::usage(format!("--size {size} is too large to draw")))?;
+    shapeblend_io::encode_png(&pm).map_err(Failure::input)
+}
+
+fn put_bytes(name: &str, bytes: &[u8]) -> Result<(), Failure> {
+    shapeblend_io::write_atomic(Path::new(name), bytes).map_err(|e| Failure::input(e.to_string()))
 }

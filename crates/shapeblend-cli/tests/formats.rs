@@ -218,6 +218,76 @@ fn open_strokes_stay_open_and_reproduce_both_keys() {
     }
 }
 
+/// `--show-correspondence` draws the matching as SVG or as PNG by the file's extension, and
+/// refuses other names before any work (nothing is written).
+#[test]
+fn correspondence_is_drawn_as_svg_or_png() {
+    let d = tempfile::tempdir().unwrap();
+    write(d.path(), "a.json", "[[0,0],[4,0],[4,4],[0,4]]");
+    write(d.path(), "b.json", "[[1,0],[5,1],[4,5],[2,6],[0,3]]");
+    let args = |file: &str| {
+        vec![
+            "blend",
+            "a.json",
+            "b.json",
+            "--t",
+            "0.5",
+            "--size",
+            "120",
+            "--show-correspondence",
+            file,
+            "-o",
+            "out.json",
+        ]
+        .into_iter()
+        .map(String::from)
+        .collect::<Vec<_>>()
+    };
+    let go = |file: &str| {
+        let a = args(file);
+        let refs: Vec<&str> = a.iter().map(String::as_str).collect();
+        bin()
+            .current_dir(d.path())
+            .args(&refs)
+            .output()
+            .expect("spawn")
+    };
+    let o = go("c.svg");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(d.path().join("c.svg")).unwrap();
+    // One grey line per matched point pair, at least one per vertex of the larger key.
+    assert!(svg.matches("<line").count() >= 5, "{svg}");
+    let o = go("c.png");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let file = std::fs::File::open(d.path().join("c.png")).unwrap();
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .unwrap();
+    let info = reader.info();
+    assert_eq!(info.width.max(info.height), 120);
+    let mut pixels = vec![0; reader.output_buffer_size().unwrap()];
+    reader.next_frame(&mut pixels).unwrap();
+    // Both keys' colours are drawn: the first key's blue, the second's orange (lines are
+    // drawn at 80 % opacity, so the hue, not the exact colour).
+    let count = |f: &dyn Fn(i32, i32) -> bool| {
+        pixels
+            .chunks(4)
+            .filter(|p| f(i32::from(p[0]), i32::from(p[2])))
+            .count()
+    };
+    let (blue, orange) = (count(&|r, b| b > r + 80), count(&|r, b| r > b + 80));
+    assert!(blue > 50 && orange > 50, "blue {blue}, orange {orange}");
+    std::fs::remove_file(d.path().join("out.json")).unwrap();
+    let o = go("c.gif");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--show-correspondence writes .svg or .png, not c.gif"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!d.path().join("c.gif").exists() && !d.path().join("out.json").exists());
+}
+
 /// Strokes of two different builds, as two drawings give them: a short tick matched to a loop
 /// would unroll into something far larger than either key. With no options the pair moves
 /// on straight lines instead, and a note says so once; a stroke that turns rigidly keeps

@@ -1394,6 +1394,17 @@ fn unknown_output_format() {
 }
 
 #[test]
+fn correspondence_picture_format() {
+    let d = Dir::new();
+    d.file("a.json", SQUARE);
+    d.refuses(
+        &["blend", "a.json", "a.json", "--show-correspondence", "c.gif"],
+        2,
+        "--show-correspondence writes .svg or .png, not c.gif",
+    );
+}
+
+#[test]
 fn output_without_extension() {
     let d = Dir::new();
     d.file("a.json", SQUARE);
