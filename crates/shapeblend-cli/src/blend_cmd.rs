@@ -603,7 +603,7 @@ pub fn straightened_note(
         listed.push("…".to_string());
     }
     Some(format!(
-        "note: {} open contour{} of the first key ({}) move{} on straight lines: {} intrinsic in-betweens reach {worst:.2}× the interpolated size (the guard is {}–{}×); --angle-line fit keeps {} intrinsic",
+        "note: {} open contour{} of the first key ({}) move{} on straight lines: {} intrinsic in-betweens reach {worst:.2}× the interpolated size (the guard is {}–{}×); --angle-line fit (for every contour) keeps {} intrinsic",
         strayed.len(),
         if strayed.len() == 1 { "" } else { "s" },
         listed.join(", "),
