@@ -1398,7 +1398,13 @@ fn correspondence_picture_format() {
     let d = Dir::new();
     d.file("a.json", SQUARE);
     d.refuses(
-        &["blend", "a.json", "a.json", "--show-correspondence", "c.gif"],
+        &[
+            "blend",
+            "a.json",
+            "a.json",
+            "--show-correspondence",
+            "c.gif",
+        ],
         2,
         "--show-correspondence writes .svg or .png, not c.gif",
     );

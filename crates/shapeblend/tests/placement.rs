@@ -230,8 +230,9 @@ fn open_polylines_are_placed_by_the_vertex_fit() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
-    /// A rigid motion of a ring is reproduced at every `t`: the in-between is the ring turned
-    /// by `t·θ` about the motion's fixed centre (every vertex on its arc).
+    /// A rigid motion of a ring, or of an open polyline (a stroke), is reproduced at every `t`
+    /// by the default placement: the in-between is the key turned by `t·θ` about the motion's
+    /// fixed centre (every vertex on its arc).
     #[test]
     fn a_rigid_motion_is_reproduced_on_its_arc(
         n in 3usize..60,
@@ -241,47 +242,26 @@ proptest! {
         dx in -5.0f64..5.0,
         dy in -5.0f64..5.0,
         t in -0.5f64..1.5,
+        stroke in proptest::bool::ANY,
     ) {
-        let a = star(n, wobble, phase, Point::new(0.5, -0.3));
+        let a = if stroke {
+            // Two thirds of a star: an open arc of its outline.
+            star(n + n / 2, wobble, phase, Point::new(0.5, -0.3))[..n].to_vec()
+        } else {
+            star(n, wobble, phase, Point::new(0.5, -0.3))
+        };
         let b: Vec<Point> = a.iter().map(|p| rotate(*p, theta) + Vec2::new(dx, dy)).collect();
-        let blend = Blend::new(
-            &Ring::new(a.clone()).unwrap(),
-            &Ring::new(b.clone()).unwrap(),
-            &BlendOptions::default(),
-        )
-        .unwrap();
-        prop_assert!(blend.rigid_part().is_some());
-        let frame = blend.at(t).unwrap();
-        for ((p, qa), qb) in frame.points.iter().zip(&a).zip(&b) {
-            let want = AnchorPath::arc(*qa, *qb, theta).at(t);
-            prop_assert!((*p - want).hypot() < 1e-9, "{:?} vs {:?}", p, want);
-        }
-    }
-
-    /// The same for an open polyline (a stroke): with the default placement every vertex
-    /// moves on its arc about the motion's fixed centre.
-    #[test]
-    fn a_rigid_motion_of_a_stroke_is_reproduced_on_its_arc(
-        n in 3usize..40,
-        wobble in 0.0f64..0.4,
-        phase in 0.0f64..TAU,
-        theta in -3.0f64..3.0,
-        dx in -5.0f64..5.0,
-        dy in -5.0f64..5.0,
-        t in -0.5f64..1.5,
-    ) {
-        // Two thirds of a star: an open arc of its outline.
-        let a = star(n + n / 2, wobble, phase, Point::new(0.5, -0.3))[..n].to_vec();
-        let b: Vec<Point> = a.iter().map(|p| rotate(*p, theta) + Vec2::new(dx, dy)).collect();
-        let blend = OpenBlend::new(
-            &Polyline::new(a.clone()).unwrap(),
-            &Polyline::new(b.clone()).unwrap(),
-            &BlendOptions::default(),
-            0,
-        )
-        .unwrap();
-        prop_assert!(blend.straightened().is_none());
-        let frame = blend.at(t).unwrap();
+        let frame = if stroke {
+            let (pa, pb) = (Polyline::new(a.clone()).unwrap(), Polyline::new(b.clone()).unwrap());
+            let blend = OpenBlend::new(&pa, &pb, &BlendOptions::default(), 0).unwrap();
+            prop_assert!(blend.straightened().is_none());
+            blend.at(t).unwrap()
+        } else {
+            let (ra, rb) = (Ring::new(a.clone()).unwrap(), Ring::new(b.clone()).unwrap());
+            let blend = Blend::new(&ra, &rb, &BlendOptions::default()).unwrap();
+            prop_assert!(blend.rigid_part().is_some());
+            blend.at(t).unwrap()
+        };
         for ((p, qa), qb) in frame.points.iter().zip(&a).zip(&b) {
             let want = AnchorPath::arc(*qa, *qb, theta).at(t);
             prop_assert!((*p - want).hypot() < 1e-9, "{:?} vs {:?}", p, want);
