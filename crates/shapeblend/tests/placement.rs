@@ -233,6 +233,36 @@ proptest! {
     /// A rigid motion of a ring, or of an open polyline (a stroke), is reproduced at every `t`
     /// by the default placement: the in-between is the key turned by `t·θ` about the motion's
     /// fixed centre (every vertex on its arc).
+
+    /// Any two strokes of one point count, with the default placement: the keys at `t = 0`
+    /// and `1` (intrinsic or straightened by the size guard), finite frames between, and
+    /// straightened pairs exactly the straight-line blend.
+    #[test]
+    fn strokes_reproduce_their_keys(
+        a in proptest::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 2..30),
+        seed in proptest::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 30),
+        t in 0.0f64..1.0,
+    ) {
+        let to_points = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect::<Vec<_>>();
+        let (pa, pb) = (to_points(&a), to_points(&seed[..a.len()]));
+        let (Ok(ka), Ok(kb)) = (Polyline::new(pa.clone()), Polyline::new(pb.clone())) else {
+            return Ok(());
+        };
+        let blend = OpenBlend::new(&ka, &kb, &BlendOptions::default(), 0).unwrap();
+        for (s, key) in [(0.0, &pa), (1.0, &pb)] {
+            let frame = blend.at(s).unwrap();
+            for (p, q) in frame.points.iter().zip(key) {
+                prop_assert!((*p - *q).hypot() < 1e-9, "t = {}: {:?} vs {:?}", s, p, q);
+            }
+        }
+        let frame = blend.at(t).unwrap();
+        prop_assert!(frame.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()));
+        if blend.straightened().is_some() {
+            for ((p, qa), qb) in frame.points.iter().zip(&pa).zip(&pb) {
+                prop_assert_eq!(*p, qa.lerp(*qb, t));
+            }
+        }
+    }
     #[test]
     fn a_rigid_motion_is_reproduced_on_its_arc(
         n in 3usize..60,
