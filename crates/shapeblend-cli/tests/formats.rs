@@ -218,6 +218,51 @@ fn open_strokes_stay_open_and_reproduce_both_keys() {
     }
 }
 
+/// The README's three poses: from the greeting to hands up the raised arm swings by about
+/// 150°. Least work (the notes' model), least work with the limbs' bending and the turning
+/// programme all close and keep their area alike (scores within 0.005); the notes' model
+/// slides one side of the arm past the other, and its in-betweens widen the arm into a wedge
+/// (checked by eye in `docs/three-keys.png`, frames 6–8). The default takes the matching that
+/// bends the outline's pieces least, here the limbs' least work, whose arm keeps its width.
+#[test]
+fn the_raised_arm_is_matched_in_step() {
+    let d = tempfile::tempdir().unwrap();
+    let key = |name: &str| {
+        here(&format!("assets/mdi/{name}.svg"))
+            .display()
+            .to_string()
+    };
+    let (a, b) = (key("human-greeting"), key("human-handsup"));
+    // The body (output contour 1; contour 0 is the head) of both matched keys.
+    let matched = |dir: &str, extra: &[&str]| {
+        let mut args = vec![
+            "blend",
+            a.as_str(),
+            b.as_str(),
+            "--t",
+            "0.5",
+            "--export-matched",
+            dir,
+            "-o",
+            "x.json",
+        ];
+        args.extend_from_slice(extra);
+        run(d.path(), &args);
+        ["a.json", "b.json"].map(|f| {
+            let text = std::fs::read_to_string(d.path().join(dir).join(f)).unwrap();
+            let v: Value = serde_json::from_str(&text).unwrap();
+            contour_points(&v["contours"][1])
+        })
+    };
+    let default = matched("default", &[]);
+    assert!(default[0].len() > 30, "the body: {}", default[0].len());
+    assert_eq!(
+        default,
+        matched("limbs", &["--correspond", "least-work", "--work", "limbs"])
+    );
+    assert_ne!(default, matched("notes", &["--correspond", "least-work"]));
+}
+
 /// `--show-correspondence` draws the matching as SVG or as PNG by the file's extension, and
 /// refuses other names before any work (nothing is written).
 #[test]

@@ -58,6 +58,8 @@
 //! | `pins.rs` | pin validation and order |
 //! | `compatible.rs` | from the path to two rings of equal count ([`Origin`]) |
 //! | `simplify.rs` | Douglas–Peucker on closed rings ([`simplify()`]) |
+//! | `select.rs` | the default choice among candidate matchings ([`Strategy::Auto`]) |
+//! | `misfit.rs` | how far a matching bends the outline's pieces ([`local_misfit`]) |
 //! | `contours.rs` | pairing several contours ([`pair_contours`], [`collapsed_partner`]) |
 //! | `shapes.rs` | pairing and matching whole shapes ([`correspond_contours`]) |
 //!
@@ -132,6 +134,7 @@ mod error;
 mod guess;
 mod keys;
 mod least_work;
+mod misfit;
 mod open;
 mod outlines;
 mod pins;
@@ -151,12 +154,13 @@ pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, PairBy, P
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
 pub use keys::correspond_keys;
+pub use misfit::local_misfit;
 pub use open::{correspond_open, correspond_open_keys};
 pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
     in_between_quality, FrameGuard, InBetweenQuality, KeyGuards, Strategy, AREA_GUARD,
-    CREDIBLE_SCORE, DEVIATION_TIE, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
+    CREDIBLE_SCORE, DEVIATION_TIE, SCORE_EQUAL, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

@@ -46,9 +46,13 @@
 //!    ([`TWIN_TOLERANCE`]), matchings that differ by a symmetry of the keys such as the two
 //!    ends of a uniform limb — are told apart by where the keys are: the one whose rigid part
 //!    moves least (the root of a limb, which stays about its joint) wins, the choice the
-//!    placement makes between equally long rigid parts. Remaining exact ties go to the
-//!    earlier candidate in the order turning, least work (the notes' bending), least work
-//!    (turning-angle bending), arc length.
+//!    placement makes between equally long rigid parts. Candidates that are not twins but
+//!    score within [`SCORE_EQUAL`] of the winner (and as near the arc-length map) close and
+//!    keep their area alike; of those, the one that bends the outline's pieces least
+//!    ([`local_misfit`]) wins — the raised arm of two figures matched in step, not with one
+//!    side sliding past the other, which the in-betweens would widen into a wedge. Remaining
+//!    exact ties go to the earlier candidate in the order turning, least work (the notes'
+//!    bending), least work (turning-angle bending), arc length.
 //!
 //! Rings of 1 000 vertices or more together build the candidates and judge them on two
 //! threads (scoped, joined before the choice; one thread where the platform has none): the
@@ -64,6 +68,7 @@ use super::arc_length::{best_offset, normalized_samples, OFFSET_SAMPLES};
 use super::arc_map::{from_map, ArcMap};
 use super::auto::{largest_gap, SCORE_TIMES};
 use super::compatible::{Origin, Working};
+use super::misfit::local_misfit;
 use super::ring::{cumulative_arc, perimeter, signed_area, validate};
 use super::turning::{turning_map, SAMPLES};
 use super::{
@@ -504,7 +509,22 @@ fn auto_on_threads(
             .map(|x| (x.0, x.1))
             .collect();
         if twins.len() < 2 {
-            return Some((q, k));
+            // Scores equal to SCORE_EQUAL (the in-betweens close and keep their area alike):
+            // the matching that bends the outline's pieces least (`misfit.rs`).
+            let equal: Vec<(InBetweenQuality, usize, f64)> = tied
+                .iter()
+                .filter(|x| {
+                    x.2 <= nearest + DEVIATION_TIE && x.0.score() <= q.score() + SCORE_EQUAL
+                })
+                .map(|x| (x.0, x.1, local_misfit(&list[x.1].a, &list[x.1].b)))
+                .collect();
+            if equal.len() < 2 {
+                return Some((q, k));
+            }
+            return equal
+                .iter()
+                .min_by(|x, y| x.2.total_cmp(&y.2))
+                .map(|x| (x.0, x.1));
         }
         twins
             .into_iter()
@@ -591,6 +611,10 @@ fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
 /// Candidates whose scores are within this of the best (and that trip the same guards) are
 /// near-ties, decided by their distance from the uniform arc-length map (the mean distance from it in fractions of a lap).
 pub const SCORE_TIE: f64 = 0.02;
+
+/// Near-tied candidates (not twins) whose scores are within this of the winner's score count
+/// as equal, and the local misfit ([`local_misfit`]) decides between them (module docs).
+pub const SCORE_EQUAL: f64 = 0.002;
 
 /// Arc deviations (the mean distance from the uniform arc-length map, in fractions of a lap) within this of the nearest count as
 /// equal among near-ties.
