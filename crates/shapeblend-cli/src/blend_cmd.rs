@@ -585,33 +585,45 @@ pub fn straightened_note(
     blend: &shapeblend::ShapeBlend,
     numbers: &[(Option<usize>, Option<usize>)],
 ) -> Option<String> {
-    use shapeblend::SIZE_GUARD;
     let strayed: Vec<(usize, f64)> = blend
         .open_contours()
         .filter_map(|(k, b)| b.straightened().map(|r| (k, r)))
         .collect();
-    let worst = strayed
-        .iter()
-        .map(|x| x.1)
-        .max_by(|x, y| x.ln().abs().total_cmp(&y.ln().abs()))?;
     let name = |k: usize| match numbers.get(k) {
         Some((Some(i), _)) => i.to_string(),
         _ => k.to_string(),
     };
+    straightened_message(&strayed, name, "of the first key", "--angle-line fit")
+}
+
+/// The note of [`straightened_note`] for `strayed` (contour, ratio) pairs named by `name`,
+/// `whose` saying where the numbers count, `keep` the option that keeps them intrinsic.
+pub fn straightened_message(
+    strayed: &[(usize, f64)],
+    name: impl Fn(usize) -> String,
+    whose: &str,
+    keep: &str,
+) -> Option<String> {
+    use shapeblend::SIZE_GUARD;
+    let worst = strayed
+        .iter()
+        .map(|x| x.1)
+        .max_by(|x, y| x.ln().abs().total_cmp(&y.ln().abs()))?;
     let mut listed: Vec<String> = strayed.iter().take(6).map(|x| name(x.0)).collect();
     if strayed.len() > listed.len() {
         listed.push("…".to_string());
     }
+    let one = strayed.len() == 1;
     Some(format!(
-        "note: {} open contour{} of the first key ({}) move{} on straight lines: {} intrinsic in-betweens reach {worst:.2}× the interpolated size (the guard is {}–{}×); --angle-line fit (for every contour) keeps {} intrinsic",
+        "note: {} open contour{} {whose} ({}) move{} on straight lines: {} intrinsic in-betweens reach {worst:.2}× the interpolated size (the guard is {}–{}×); {keep} (for every contour) keeps {} intrinsic",
         strayed.len(),
-        if strayed.len() == 1 { "" } else { "s" },
+        if one { "" } else { "s" },
         listed.join(", "),
-        if strayed.len() == 1 { "s" } else { "" },
-        if strayed.len() == 1 { "its" } else { "their" },
+        if one { "s" } else { "" },
+        if one { "its" } else { "their" },
         SIZE_GUARD.0,
         SIZE_GUARD.1,
-        if strayed.len() == 1 { "it" } else { "them" },
+        if one { "it" } else { "them" },
     ))
 }
 

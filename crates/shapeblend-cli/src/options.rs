@@ -256,15 +256,12 @@ impl BlendArgs {
     }
 
     /// The library options for open polylines through three or more keys: anchored at the
-    /// first point and oriented by the first edge unless the flags say otherwise (the
-    /// splines through the keys have no vertex fit).
+    /// first point unless the flags say otherwise (the anchor splines have no arc), turned by
+    /// the vertex fit with the size guard like two keys (`auto`).
     pub fn sequence_open_options(&self) -> BlendOptions {
         let mut options = self.options();
         if options.anchor == Anchor::Auto {
             options.anchor = Anchor::Vertex(0);
-        }
-        if options.angle_line == AngleLine::Auto {
-            options.angle_line = AngleLine::Edge(0);
         }
         options
     }

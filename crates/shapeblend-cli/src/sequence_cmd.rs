@@ -100,6 +100,19 @@ pub fn run(
             warnings.push(format!("note: {note}"));
         }
     }
+    let name = |k: usize| {
+        let t = &tracks[k];
+        match t.first_key {
+            0 => t.contours[0].to_string(),
+            f => format!("{} of {}", t.contours[0], names[f]),
+        }
+    };
+    warnings.extend(crate::blend_cmd::straightened_message(
+        &seq.straightened(),
+        name,
+        "of the first key",
+        "--angle-line mean",
+    ));
     let styling = track_styling(&keys, tracks);
     let vertices: usize = seq.lens().sum();
     crate::blend_cmd::check_output_points(vertices, times.len(), cmd.io.compare.is_some())?;

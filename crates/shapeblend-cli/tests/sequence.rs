@@ -464,3 +464,65 @@ fn lottie_keyframes_thin_at_a_tolerance() {
     );
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+/// A tick, a loop and the tick again, as strokes through three keys: the intrinsic path would
+/// unroll the loop far beyond every key, so the stroke moves on straight lines through the
+/// keys, and a note says so once, naming the option that keeps it intrinsic.
+#[test]
+fn a_stroke_that_would_unroll_moves_on_straight_lines() {
+    let d = tempfile::tempdir().unwrap();
+    let svg = |points: &[(f64, f64)]| {
+        let d: Vec<String> = points.iter().map(|(x, y)| format!("{x} {y}")).collect();
+        format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path d="M{}" fill="none" stroke="black"/></svg>"#,
+            d.join(" L")
+        )
+    };
+    let tick: Vec<(f64, f64)> = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
+    let lap: Vec<(f64, f64)> = (0..24)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 23.0;
+            (50.0 + 20.0 * a.cos(), 50.0 + 20.0 * a.sin())
+        })
+        .collect();
+    write(d.path(), "a.svg", &svg(&tick));
+    write(d.path(), "b.svg", &svg(&lap));
+    write(d.path(), "c.svg", &svg(&tick));
+    let o = run(
+        d.path(),
+        &["blend", "a.svg", "b.svg", "c.svg", "--t", "0.25"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.matches("moves on straight lines").count(), 1, "{err}");
+    assert!(
+        err.contains("--angle-line mean (for every contour) keeps it intrinsic"),
+        "{err}"
+    );
+    // Straight lines from points of the tick (inside the loop) to points of the loop stay in
+    // the loop's disc; the unrolled loop would reach far out of it.
+    let inside = |f: &[(f64, f64)]| {
+        f.iter()
+            .all(|p| (p.0 - 50.0).hypot(p.1 - 50.0) <= 20.0 + 1e-6)
+    };
+    assert!(inside(&frames(&o.stdout)[0]));
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "a.svg",
+            "b.svg",
+            "c.svg",
+            "--t",
+            "0.25",
+            "--angle-line",
+            "mean",
+        ],
+    );
+    assert!(
+        o.status.success() && !stderr(&o).contains("straight lines"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!inside(&frames(&o.stdout)[0]));
+}

@@ -22,6 +22,13 @@
 //!   `k` with [`Anchor::Vertex`]) moves on the same kind of spline through the keys' anchors.
 //!   Its orientation is that of the interpolated directions (the angle line of
 //!   [`AngleLine::MeanRotation`]).
+//! * **Open polylines** (strokes, [`KeySequence::open`]) need no closure. With
+//!   [`AngleLine::Auto`] they are turned by the vertex fit, as two keys turn them
+//!   ([`crate::OpenBlend`]): the least-squares rotation of the first key onto the frame is
+//!   the spline through the keys' own (`ω_k`, key 0 onto key `k`, on the branch of the
+//!   directions). And their size guard ([`crate::SIZE_GUARD`], checked at `¼, ½, ¾` of every
+//!   segment against the interpolated root-mean-square radius) puts strokes that unroll or
+//!   tangle on straight lines through the keys ([`KeySequence::straightened`]).
 //!
 //! With two keys a sequence is exactly [`crate::Blend`] (every option of it), at
 //! `t = (τ − τ_0)/(τ_1 − τ_0)`. With more, the sequence takes the options that make sense for
@@ -57,10 +64,10 @@ use kurbo::{Point, Vec2};
 
 use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
-use crate::intrinsic::{unwrap_directions, IntrinsicForm};
-use crate::open::Polyline;
+use crate::intrinsic::{unwrap_directions, wrap_angle, IntrinsicForm};
+use crate::open::{rms_radius, Polyline};
 use crate::placement::{Anchor, AngleLine};
-use crate::ring::{area_centroid, vertex_mean, Ring};
+use crate::ring::{area_centroid, procrustes_rotation, vertex_mean, Ring};
 use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method, OpenBlend};
 
 /// A blend through `N ≥ 2` compatible keys at increasing times.
@@ -75,6 +82,8 @@ use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method, OpenBlend};
 pub struct KeySequence {
     times: Vec<f64>,
     motion: Motion,
+    /// The size guard's worst ratio when it put an open polyline on straight lines.
+    straightened: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -106,6 +115,9 @@ struct Splines {
     anchor_vertex: Option<usize>,
     /// The edge tweak of a closed ring; `None` for an open polyline, which needs no closure.
     tweak: Option<EdgeTweak>,
+    /// The vertex fit of an open polyline ([`AngleLine::Auto`]): the first key, and the
+    /// rotation `ω_k` of the first key onto each key with its tangents.
+    fit: Option<(Vec<Point>, Vec<f64>, Vec<f64>)>,
     contour: usize,
 }
 
@@ -177,6 +189,7 @@ impl KeySequence {
             || keys.iter().map(|k| k.points().to_vec()).collect(),
             || Splines::open(keys, times, options, turns, contour),
         )
+        .map(|seq| seq.guard_size(keys))
     }
 
     /// The sequence of keys with vertex counts `lens`, checked, with its motion: the pair's
@@ -206,7 +219,54 @@ impl KeySequence {
         Ok(KeySequence {
             times: times.to_vec(),
             motion,
+            straightened: None,
         })
+    }
+
+    /// When the size guard put this open polyline on straight lines through the keys
+    /// ([`AngleLine::Auto`] only; module docs): the frame's size over the interpolated size,
+    /// the ratio farthest from 1. `None`: the motion is what its method says. Two keys: as
+    /// [`OpenBlend::straightened`].
+    pub fn straightened(&self) -> Option<f64> {
+        match &self.motion {
+            Motion::OpenPair(b) => b.straightened(),
+            _ => self.straightened,
+        }
+    }
+
+    /// The size guard of an open polyline through three or more keys (module docs).
+    fn guard_size(mut self, keys: &[Polyline]) -> KeySequence {
+        let Motion::Intrinsic(s) = &self.motion else {
+            return self;
+        };
+        if s.fit.is_none() {
+            return self;
+        }
+        let radii: Vec<f64> = keys.iter().map(|k| rms_radius(k.points())).collect();
+        let mut worst = 1.0f64;
+        for k in 0..keys.len() - 1 {
+            for u in [0.25, 0.5, 0.75] {
+                let tau = self.times[k] + u * (self.times[k + 1] - self.times[k]);
+                let expected = (1.0 - u) * radii[k] + u * radii[k + 1];
+                let Ok(frame) = s.at(&self.times, tau) else {
+                    continue;
+                };
+                if expected.is_nan() || expected <= 0.0 {
+                    continue;
+                }
+                let ratio = rms_radius(&frame.points) / expected;
+                if ratio.is_nan() {
+                    worst = f64::INFINITY;
+                } else if ratio.ln().abs() > worst.ln().abs() {
+                    worst = ratio;
+                }
+            }
+        }
+        if !(crate::SIZE_GUARD.0..=crate::SIZE_GUARD.1).contains(&worst) {
+            self.motion = Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect());
+            self.straightened = Some(worst);
+        }
+        self
     }
 
     /// The key times.
@@ -402,14 +462,38 @@ impl Splines {
                 None => vertex_mean(k.points()),
             })
             .collect();
-        Ok(Splines::build(
+        // The vertex fit: ω_k of the first key onto key k, on the branch of the directions
+        // (their length-weighted mean rotation from the first key).
+        let fit = (options.angle_line == AngleLine::Auto).then(|| {
+            let first = keys[0].points();
+            let omegas: Vec<f64> = (0..keys.len())
+                .map(|k| {
+                    let (mut num, mut den) = (0.0, 0.0);
+                    for i in 0..lengths[0].len() {
+                        let w = lengths[0][i] + lengths[k][i];
+                        num += w * (directions[k][i] - directions[0][i]);
+                        den += w;
+                    }
+                    let mean = if den > 0.0 { num / den } else { 0.0 };
+                    crate::intrinsic::nearest_branch(
+                        procrustes_rotation(first, keys[k].points()),
+                        mean,
+                    )
+                })
+                .collect();
+            let slopes = monotone_slopes(times, &omegas);
+            (first.to_vec(), omegas, slopes)
+        });
+        let mut splines = Splines::build(
             (lengths, directions),
             anchors,
             anchor_vertex,
             times,
             false,
             contour,
-        ))
+        );
+        splines.fit = fit;
+        Ok(splines)
     }
 
     /// The tangents of every spline, and the tweak's weights for a ring.
@@ -461,6 +545,7 @@ impl Splines {
             anchor_slopes,
             anchor_vertex,
             tweak,
+            fit: None,
             contour,
         }
     }
@@ -505,6 +590,14 @@ impl Splines {
         for i in 0..vertices - 1 {
             p += lengths[i] * dirs[i];
             points.push(p);
+        }
+        // An open polyline's vertex fit: turned so that the first key's least-squares rotation
+        // onto it is the spline of ω through the keys.
+        if let Some((first, omegas, slopes)) = &self.fit {
+            let target = hermite(u, h, (omegas[k], omegas[k + 1]), (slopes[k], slopes[k + 1]));
+            let turn = wrap_angle(target - procrustes_rotation(first, &points));
+            let rotate = kurbo::Affine::rotate(turn);
+            points.iter_mut().for_each(|q| *q = rotate * *q);
         }
         // Placement: the anchor on its spline.
         let (a0, a1) = (self.anchors[k], self.anchors[k + 1]);

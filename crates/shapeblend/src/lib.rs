@@ -65,7 +65,8 @@
 //!
 //! Tolerances are stated where they are used: [`COLLINEAR_TOL`],
 //! [`closure::TOL_FRACTION`] and [`closure::RIGID_TOL`] (eq. 7), [`AXIS_TOLERANCE`], the
-//! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`] and [`closure::STEP_TOL`], and auto's [`closure::AUTO_THRESHOLD`].
+//! wire's [`closure::GAP_TOL`], [`closure::EXTRA_TOL`] and [`closure::STEP_TOL`], auto's
+//! [`closure::AUTO_THRESHOLD`], and the size guard of open polylines, [`SIZE_GUARD`].
 
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]

@@ -415,8 +415,9 @@ impl OpenBlend {
     }
 }
 
-/// The root mean square distance of `p`'s points from their mean.
-fn rms_radius(p: &[Point]) -> f64 {
+/// The root mean square distance of `p`'s points from their mean (the size the guard
+/// compares).
+pub(crate) fn rms_radius(p: &[Point]) -> f64 {
     let c = vertex_mean(p);
     let sum: f64 = p.iter().map(|q| (*q - c).hypot2()).sum();
     (sum / p.len().max(1) as f64).sqrt()

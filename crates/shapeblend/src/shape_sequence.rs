@@ -232,6 +232,19 @@ impl ShapeSequence {
         &self.tracks
     }
 
+    /// The tracks (by index) whose open paths the size guard put on straight lines through
+    /// their keys ([`KeySequence::straightened`]), with the ratio of size that tripped it.
+    pub fn straightened(&self) -> Vec<(usize, f64)> {
+        self.motions
+            .iter()
+            .enumerate()
+            .filter_map(|(k, m)| match m {
+                Motion::Keys(seq) => seq.straightened().map(|r| (k, r)),
+                Motion::Still(_) => None,
+            })
+            .collect()
+    }
+
     /// The key times.
     pub fn times(&self) -> &[f64] {
         &self.times

@@ -278,3 +278,93 @@ fn strokes_move_through_their_keys() {
         assert_eq!(pair.at(u).unwrap().points, blend.at(u).unwrap().points);
     }
 }
+
+/// Strokes through three keys, as two keys place them: a zigzag hatching, a smooth stroke
+/// and the zigzag again, all lying level, are turned by the vertex fit, so no frame turns
+/// outside the keys' own range; and a tick matched to a loop and back, which would unroll far
+/// beyond both, moves on straight lines through the keys.
+#[test]
+fn strokes_through_keys_keep_their_orientation_and_size() {
+    use shapeblend::{procrustes_rotation, Polyline};
+    // A sawtooth: long teeth rising by 30°, short ones falling steeply; its chord lies level.
+    let mut zigzag = vec![Point::ZERO];
+    for k in 0..10 {
+        let last = zigzag[zigzag.len() - 1];
+        let (len, angle) = if k % 2 == 0 {
+            (2.0, 30f64)
+        } else {
+            (
+                2.0 * 30f64.to_radians().sin() / 80f64.to_radians().sin(),
+                -80.0,
+            )
+        };
+        zigzag.push(last + len * kurbo::Vec2::from_angle(angle.to_radians()));
+    }
+    let smooth: Vec<Point> = (0..11).map(|k| Point::new(1.5 * k as f64, 0.0)).collect();
+    let keys = [zigzag.clone(), smooth, zigzag].map(|p| Polyline::new(p).unwrap());
+    let times = [0.0, 0.5, 1.0];
+    let options = BlendOptions {
+        anchor: shapeblend::Anchor::Vertex(0),
+        ..BlendOptions::default()
+    };
+    let seq = KeySequence::open(&keys, &times, &options, &[0, 0], 0).unwrap();
+    assert_eq!(seq.straightened(), None);
+    let omegas: Vec<f64> = keys
+        .iter()
+        .map(|k| procrustes_rotation(keys[0].points(), k.points()))
+        .collect();
+    let (lo, hi) = omegas
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &w| (l.min(w), h.max(w)));
+    for k in 0..=40 {
+        let tau = k as f64 / 40.0;
+        let frame = seq.at(tau).unwrap().points;
+        let turn = procrustes_rotation(keys[0].points(), &frame);
+        assert!(
+            turn >= lo - 1e-9 && turn <= hi + 1e-9,
+            "τ = {tau}: {turn} outside [{lo}, {hi}]"
+        );
+    }
+    // The mean edge rotation (the splines' own directions) turns it away from both.
+    let mean = BlendOptions {
+        angle_line: shapeblend::AngleLine::MeanRotation,
+        ..options.clone()
+    };
+    let swung = KeySequence::open(&keys, &times, &mean, &[0, 0], 0).unwrap();
+    let far = (0..=40)
+        .map(|k| procrustes_rotation(keys[0].points(), &swung.at(k as f64 / 40.0).unwrap().points))
+        .fold(0.0f64, |m, w| m.max((w - w.clamp(lo, hi)).abs()));
+    assert!(far > 0.05, "{far}");
+
+    let tick: Vec<Point> = (0..30).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
+    let lap: Vec<Point> = (0..30)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 29.0;
+            Point::new(8.0 * a.cos(), 8.0 * a.sin())
+        })
+        .collect();
+    let keys = [tick.clone(), lap, tick].map(|p| Polyline::new(p).unwrap());
+    let seq = KeySequence::open(&keys, &times, &options, &[0, 0], 0).unwrap();
+    assert!(seq
+        .straightened()
+        .is_some_and(|r| r > shapeblend::SIZE_GUARD.1));
+    for k in 0..=10 {
+        let u = k as f64 / 10.0;
+        let (a, b) = if u <= 0.5 {
+            (&keys[0], &keys[1])
+        } else {
+            (&keys[1], &keys[2])
+        };
+        let v = if u <= 0.5 { 2.0 * u } else { 2.0 * u - 1.0 };
+        for ((p, qa), qb) in seq
+            .at(u)
+            .unwrap()
+            .points
+            .iter()
+            .zip(a.points())
+            .zip(b.points())
+        {
+            assert!(p.distance(qa.lerp(*qb, v)) < 1e-12, "τ = {u}");
+        }
+    }
+}
