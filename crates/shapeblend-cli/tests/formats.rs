@@ -353,14 +353,7 @@ fn strokes_of_different_build_stay_in_place() {
             .collect::<Vec<_>>()
             .join(" L")
     };
-    // The tick: a short straight stroke. The loop: a circle of radius 20 drawn as one stroke.
-    let tick: Vec<(f64, f64)> = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
-    let circle: Vec<(f64, f64)> = (0..24)
-        .map(|k| {
-            let a = std::f64::consts::TAU * k as f64 / 23.0;
-            (50.0 + 20.0 * a.cos(), 50.0 + 20.0 * a.sin())
-        })
-        .collect();
+    let (tick, circle) = common::tick_and_loop();
     // An L-shaped stroke, and the same turned by 90° about (20, 80).
     let ell = [(20.0, 80.0), (30.0, 80.0), (30.0, 74.0)];
     let turned: Vec<(f64, f64)> = ell

@@ -478,13 +478,7 @@ fn a_stroke_that_would_unroll_moves_on_straight_lines() {
             d.join(" L")
         )
     };
-    let tick: Vec<(f64, f64)> = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
-    let lap: Vec<(f64, f64)> = (0..24)
-        .map(|k| {
-            let a = std::f64::consts::TAU * k as f64 / 23.0;
-            (50.0 + 20.0 * a.cos(), 50.0 + 20.0 * a.sin())
-        })
-        .collect();
+    let (tick, lap) = common::tick_and_loop();
     write(d.path(), "a.svg", &svg(&tick));
     write(d.path(), "b.svg", &svg(&lap));
     write(d.path(), "c.svg", &svg(&tick));

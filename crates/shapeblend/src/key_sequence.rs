@@ -65,7 +65,7 @@ use kurbo::{Point, Vec2};
 use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
 use crate::intrinsic::{unwrap_directions, wrap_angle, IntrinsicForm};
-use crate::open::{rms_radius, Polyline};
+use crate::open::{farthest_size_ratio, rms_radius, Polyline};
 use crate::placement::{Anchor, AngleLine};
 use crate::ring::{area_centroid, procrustes_rotation, vertex_mean, Ring};
 use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method, OpenBlend};
@@ -243,25 +243,12 @@ impl KeySequence {
             return self;
         }
         let radii: Vec<f64> = keys.iter().map(|k| rms_radius(k.points())).collect();
-        let mut worst = 1.0f64;
-        for k in 0..keys.len() - 1 {
-            for u in [0.25, 0.5, 0.75] {
-                let tau = self.times[k] + u * (self.times[k + 1] - self.times[k]);
-                let expected = (1.0 - u) * radii[k] + u * radii[k + 1];
-                let Ok(frame) = s.at(&self.times, tau) else {
-                    continue;
-                };
-                if expected.is_nan() || expected <= 0.0 {
-                    continue;
-                }
-                let ratio = rms_radius(&frame.points) / expected;
-                if ratio.is_nan() {
-                    worst = f64::INFINITY;
-                } else if ratio.ln().abs() > worst.ln().abs() {
-                    worst = ratio;
-                }
-            }
-        }
+        let probes = (0..keys.len() - 1).flat_map(|k| [0.25, 0.5, 0.75].map(|u| (k, u)));
+        let worst = farthest_size_ratio(probes.filter_map(|(k, u)| {
+            let tau = self.times[k] + u * (self.times[k + 1] - self.times[k]);
+            let frame = s.at(&self.times, tau).ok()?;
+            Some((frame.points, (1.0 - u) * radii[k] + u * radii[k + 1]))
+        }));
         if !(crate::SIZE_GUARD.0..=crate::SIZE_GUARD.1).contains(&worst) {
             self.motion = Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect());
             self.straightened = Some(worst);

@@ -317,24 +317,13 @@ impl OpenBlend {
     }
 
     /// The in-between's size over the interpolated size, the ratio farthest from 1 over
-    /// [`GUARD_TIMES`] (1 when no size is defined); NaN sizes count as far.
+    /// [`GUARD_TIMES`] ([`farthest_size_ratio`]).
     fn size_ratio(&self) -> f64 {
         let (ra, rb) = (rms_radius(&self.a), rms_radius(&self.b));
-        let mut worst = 1.0f64;
-        for t in GUARD_TIMES {
-            let expected = (1.0 - t) * ra + t * rb;
-            let Ok(frame) = self.at(t) else { continue };
-            if expected.is_nan() || expected <= 0.0 {
-                continue;
-            }
-            let ratio = rms_radius(&frame.points) / expected;
-            if ratio.is_nan() {
-                worst = f64::INFINITY;
-            } else if ratio.ln().abs() > worst.ln().abs() {
-                worst = ratio;
-            }
-        }
-        worst
+        farthest_size_ratio(GUARD_TIMES.iter().filter_map(|&t| {
+            let frame = self.at(t).ok()?;
+            Some((frame.points, (1.0 - t) * ra + t * rb))
+        }))
     }
 
     /// When the size guard put this pair on straight lines (automatic placement only; module
@@ -413,6 +402,25 @@ impl OpenBlend {
             },
         })
     }
+}
+
+/// Of `frames` (a frame's points and its interpolated size), the ratio of size
+/// ([`rms_radius`]) to the interpolated size farthest from 1 (1 when none has a size; frames
+/// whose interpolated size is not positive are skipped; a NaN ratio counts as infinitely far).
+pub(crate) fn farthest_size_ratio(frames: impl Iterator<Item = (Vec<Point>, f64)>) -> f64 {
+    let mut worst = 1.0f64;
+    for (points, expected) in frames {
+        if expected.is_nan() || expected <= 0.0 {
+            continue;
+        }
+        let ratio = rms_radius(&points) / expected;
+        if ratio.is_nan() {
+            worst = f64::INFINITY;
+        } else if ratio.ln().abs() > worst.ln().abs() {
+            worst = ratio;
+        }
+    }
+    worst
 }
 
 /// The root mean square distance of `p`'s points from their mean (the size the guard

@@ -30,3 +30,17 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// Two strokes of different build, as two drawings give them: a short straight tick at the
+/// centre of a 100-unit view, and a loop (a circle of radius 20 about the same centre drawn
+/// as one open stroke), 24 points each.
+pub fn tick_and_loop() -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+    let tick = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
+    let lap = (0..24)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 23.0;
+            (50.0 + 20.0 * a.cos(), 50.0 + 20.0 * a.sin())
+        })
+        .collect();
+    (tick, lap)
+}
