@@ -31,10 +31,13 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     p
 }
 
+/// The points of a stroke, `(x, y)`.
+pub type Stroke = Vec<(f64, f64)>;
+
 /// Two strokes of different build, as two drawings give them: a short straight tick at the
 /// centre of a 100-unit view, and a loop (a circle of radius 20 about the same centre drawn
 /// as one open stroke), 24 points each.
-pub fn tick_and_loop() -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+pub fn tick_and_loop() -> (Stroke, Stroke) {
     let tick = (0..24).map(|k| (48.0 + 0.2 * k as f64, 50.0)).collect();
     let lap = (0..24)
         .map(|k| {
