@@ -201,12 +201,25 @@ try {
   studio = await startStudio();
   check(true, `studio started at ${studio.url}`);
 
-  browser = await chromium.launch({
+  // Chromium now and then exits while it starts on a loaded machine ("Target page, context or
+  // browser has been closed" with no log): that says nothing of the studio, so a launch is
+  // tried up to three times, and every failed attempt is reported.
+  const launch = () => chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
       '--disable-component-update', '--disable-sync'],
   });
+  for (let attempt = 1; ; attempt++) {
+    try {
+      browser = await launch();
+      break;
+    } catch (e) {
+      if (attempt >= 3) throw e;
+      console.log(`note Chromium did not start (attempt ${attempt} of 3): ${String(e.message || e).split('\n')[0]}`);
+      await new Promise((r) => setTimeout(r, 1000));
+    }
+  }
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const pageErrors = [];
