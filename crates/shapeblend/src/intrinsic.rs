@@ -31,6 +31,19 @@ pub fn nearest_branch(a: f64, near: f64) -> f64 {
     a + TAU * ((near - a) / TAU).round()
 }
 
+/// The length-weighted mean rotation `ρ̄ = Σ w_i·(to_i − from_i) / Σ w_i` of the directions
+/// `from` onto `to`, with `w_i = la_i + lb_i` (the two keys' edge lengths): the rotation whose
+/// branch, within `[−π, π]` of 0, the second key's directions are taken on (eq. 8 across keys).
+pub(crate) fn mean_rotation(from: &[f64], to: &[f64], (la, lb): (&[f64], &[f64])) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..from.len() {
+        let w = la[i] + lb[i];
+        num += w * (to[i] - from[i]);
+        den += w;
+    }
+    num / den
+}
+
 /// Intrinsic description of a [`Ring`]: edge lengths, directions and turning angles.
 ///
 /// ```

@@ -64,8 +64,10 @@ use kurbo::{Point, Vec2};
 
 use crate::closure::{Closure, EdgeTweak, TweakReport};
 use crate::error::{Error, Result};
-use crate::intrinsic::{unwrap_directions, wrap_angle, IntrinsicForm};
-use crate::open::{farthest_size_ratio, rms_radius, Polyline};
+use crate::intrinsic::{
+    mean_rotation, nearest_branch, unwrap_directions, wrap_angle, IntrinsicForm,
+};
+use crate::open::{farthest_size_ratio, outside_size_guard, rms_radius, Polyline};
 use crate::placement::{Anchor, AngleLine};
 use crate::ring::{area_centroid, procrustes_rotation, vertex_mean, Ring};
 use crate::{Blend, BlendOptions, Frame, FrameDiagnostics, Method, OpenBlend};
@@ -249,7 +251,7 @@ impl KeySequence {
             let frame = s.at(&self.times, tau).ok()?;
             Some((frame.points, (1.0 - u) * radii[k] + u * radii[k + 1]))
         }));
-        if !(crate::SIZE_GUARD.0..=crate::SIZE_GUARD.1).contains(&worst) {
+        if let Some(worst) = outside_size_guard(worst) {
             self.motion = Motion::Linear(keys.iter().map(|k| k.points().to_vec()).collect());
             self.straightened = Some(worst);
         }
@@ -455,17 +457,9 @@ impl Splines {
             let first = keys[0].points();
             let omegas: Vec<f64> = (0..keys.len())
                 .map(|k| {
-                    let (mut num, mut den) = (0.0, 0.0);
-                    for i in 0..lengths[0].len() {
-                        let w = lengths[0][i] + lengths[k][i];
-                        num += w * (directions[k][i] - directions[0][i]);
-                        den += w;
-                    }
-                    let mean = if den > 0.0 { num / den } else { 0.0 };
-                    crate::intrinsic::nearest_branch(
-                        procrustes_rotation(first, keys[k].points()),
-                        mean,
-                    )
+                    let mean =
+                        mean_rotation(&directions[0], &directions[k], (&lengths[0], &lengths[k]));
+                    nearest_branch(procrustes_rotation(first, keys[k].points()), mean)
                 })
                 .collect();
             let slopes = monotone_slopes(times, &omegas);
@@ -671,13 +665,7 @@ fn checked_anchor(options: &BlendOptions, n: usize, contour: usize) -> Result<Op
 /// `prev` (the key before) lies in `[−π, π]` (the shorter way round, as for two keys), plus
 /// `turns` whole turns; the two keys' edge lengths weigh the edges.
 fn shorter_way(prev: &[f64], d: &mut [f64], (lp, lk): (&[f64], &[f64]), turns: i32) {
-    let (mut num, mut den) = (0.0, 0.0);
-    for i in 0..d.len() {
-        let w = lp[i] + lk[i];
-        num += w * (d[i] - prev[i]);
-        den += w;
-    }
-    let shift = -TAU * (num / den / TAU).round() + TAU * f64::from(turns);
+    let shift = -TAU * (mean_rotation(prev, d, (lp, lk)) / TAU).round() + TAU * f64::from(turns);
     for x in d.iter_mut() {
         *x += shift;
     }

@@ -31,7 +31,7 @@ use kurbo::{Point, Vec2};
 
 use crate::blend::{BlendOptions, Frame, FrameDiagnostics, Method};
 use crate::error::{Error, Result};
-use crate::intrinsic::{unwrap_directions, wrap_angle};
+use crate::intrinsic::{mean_rotation, unwrap_directions, wrap_angle};
 use crate::placement::{Anchor, AnchorPath, AngleLine};
 use crate::ring::{procrustes_rotation, vertex_mean};
 
@@ -199,12 +199,7 @@ impl OpenBlend {
         let (la, da) = a.lengths_and_directions();
         let (lb, mut db) = b.lengths_and_directions();
         // Second key's branch: length-weighted mean edge rotation in [−π, π].
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..la.len() {
-            num += (la[i] + lb[i]) * (db[i] - da[i]);
-            den += la[i] + lb[i];
-        }
-        let shift = -TAU * (num / den / TAU).round();
+        let shift = -TAU * (mean_rotation(&da, &db, (&la, &lb)) / TAU).round();
         db.iter_mut().for_each(|d| *d += shift);
         let check = |what: &'static str, index: usize| {
             if index < n {
@@ -281,7 +276,7 @@ impl OpenBlend {
             OpenLine::Fit { omega }
                 if options.anchor == Anchor::Auto
                     && options.angle_line == AngleLine::Auto
-                    && crate::placement::is_nearly_rigid(&a.points, &b.points, omega) =>
+                    && crate::placement::is_nearly_rigid(&a.points, &b.points) =>
             {
                 AnchorPath::arc(anchor.0, anchor.1, omega + spin)
             }
@@ -312,8 +307,7 @@ impl OpenBlend {
 
     /// The size guard (module docs): [`OpenBlend::size_ratio`] when it leaves [`SIZE_GUARD`].
     fn size_guard(&self) -> Option<f64> {
-        let ratio = self.size_ratio();
-        (!(SIZE_GUARD.0..=SIZE_GUARD.1).contains(&ratio)).then_some(ratio)
+        outside_size_guard(self.size_ratio())
     }
 
     /// The in-between's size over the interpolated size, the ratio farthest from 1 over
@@ -402,6 +396,11 @@ impl OpenBlend {
             },
         })
     }
+}
+
+/// `ratio` (a [`farthest_size_ratio`]) when it leaves [`SIZE_GUARD`]: the guard trips.
+pub(crate) fn outside_size_guard(ratio: f64) -> Option<f64> {
+    (!(SIZE_GUARD.0..=SIZE_GUARD.1).contains(&ratio)).then_some(ratio)
 }
 
 /// Of `frames` (a frame's points and its interpolated size), the ratio of size

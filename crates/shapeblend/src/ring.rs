@@ -198,6 +198,27 @@ pub fn procrustes_rotation(from: &[Point], to: &[Point]) -> f64 {
 
 /// [`procrustes_rotation`] of the pairs `(from, to)` of an iterator (walked twice).
 pub fn procrustes_rotation_of(pairs: impl Iterator<Item = (Point, Point)> + Clone) -> f64 {
+    rigid_fit_of(pairs).rotation
+}
+
+/// The least-squares rigid fit (Procrustes) of the points `a` of some pairs onto their
+/// partners `b`, about their means (`a′`, `b′` the centred points; `D = Σ a′·b′`,
+/// `C = Σ a′×b′`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct RigidFit {
+    /// The pairs fitted.
+    pub count: f64,
+    /// The rotation, `atan2(C, D)` ([`procrustes_rotation`]; 0 for no pairs).
+    pub rotation: f64,
+    /// The least sum of squared distances of a rigid motion of the `a` onto the `b`:
+    /// `Σ|a′|² + Σ|b′|² − 2·√(D² + C²)`, at least 0.
+    pub residual: f64,
+    /// `Σ|a′|² + Σ|b′|²`, the pairs' spread about their means (the residual's bound).
+    pub spread: f64,
+}
+
+/// The [`RigidFit`] of the pairs `(a, b)` of an iterator (walked twice).
+pub(crate) fn rigid_fit_of(pairs: impl Iterator<Item = (Point, Point)> + Clone) -> RigidFit {
     let (mut m, mut sa, mut sb) = (0.0, Vec2::ZERO, Vec2::ZERO);
     for (p, q) in pairs.clone() {
         m += 1.0;
@@ -205,16 +226,27 @@ pub fn procrustes_rotation_of(pairs: impl Iterator<Item = (Point, Point)> + Clon
         sb += q.to_vec2();
     }
     if m == 0.0 {
-        return 0.0;
+        return RigidFit {
+            count: 0.0,
+            rotation: 0.0,
+            residual: 0.0,
+            spread: 0.0,
+        };
     }
     let (ma, mb) = (sa / m, sb / m);
-    let (mut dot, mut cross) = (0.0, 0.0);
+    let (mut dot, mut cross, mut spread) = (0.0, 0.0, 0.0);
     for (p, q) in pairs {
         let (u, v) = (p.to_vec2() - ma, q.to_vec2() - mb);
         dot += u.dot(v);
         cross += u.cross(v);
+        spread += u.hypot2() + v.hypot2();
     }
-    cross.atan2(dot)
+    RigidFit {
+        count: m,
+        rotation: cross.atan2(dot),
+        residual: (spread - 2.0 * dot.hypot(cross)).max(0.0),
+        spread,
+    }
 }
 
 /// Area moments of a closed polygon about its area centroid.

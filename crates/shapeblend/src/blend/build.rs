@@ -48,13 +48,7 @@ impl Blend {
             crate::intrinsic::unwrap_directions(&raw, &theta_b)
         };
         // Branch of the second key: length-weighted mean rotation ρ̄ in [−π, π].
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in 0..a.len() {
-            let w = fa.lengths()[i] + fb.lengths()[i];
-            num += w * (db[i] - da[i]);
-            den += w;
-        }
-        let rho = num / den;
+        let rho = crate::intrinsic::mean_rotation(&da, &db, (fa.lengths(), fb.lengths()));
         let shift = -TAU * (rho / TAU).round();
         for d in &mut db {
             *d += shift;

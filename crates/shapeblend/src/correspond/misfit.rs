@@ -22,9 +22,10 @@
 //! windows. It is invariant to moving, turning and scaling both keys together, and it does not
 //! depend on where the ring starts.
 
-use kurbo::{Point, Vec2};
+use kurbo::Point;
 
 use super::ring::cumulative_arc;
+use crate::ring::rigid_fit_of;
 
 /// Samples along the first key.
 const SAMPLES: usize = 200;
@@ -67,21 +68,12 @@ pub fn local_misfit(a: &[Point], b: &[Point]) -> f64 {
         pa.push(a[e].lerp(a[(e + 1) % n], f));
         pb.push(b[e].lerp(b[(e + 1) % n], f));
     }
-    let m = (2 * HALF_WINDOW + 1) as f64;
     let mut sum = 0.0;
     for j in 0..SAMPLES {
         let window = (0..=2 * HALF_WINDOW).map(|d| (j + SAMPLES + d - HALF_WINDOW) % SAMPLES);
-        let ca = window.clone().fold(Vec2::ZERO, |s, i| s + pa[i].to_vec2()) / m;
-        let cb = window.clone().fold(Vec2::ZERO, |s, i| s + pb[i].to_vec2()) / m;
-        let (mut dot, mut cross, mut spread) = (0.0, 0.0, 0.0);
-        for i in window {
-            let (p, q) = (pa[i].to_vec2() - ca, pb[i].to_vec2() - cb);
-            dot += p.dot(q);
-            cross += p.cross(q);
-            spread += p.hypot2() + q.hypot2();
-        }
-        if spread > 0.0 {
-            sum += ((spread - 2.0 * dot.hypot(cross)) / spread).max(0.0);
+        let fit = rigid_fit_of(window.map(|i| (pa[i], pb[i])));
+        if fit.spread > 0.0 {
+            sum += fit.residual / fit.spread;
         }
     }
     sum / SAMPLES as f64

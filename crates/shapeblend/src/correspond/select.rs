@@ -496,10 +496,21 @@ fn auto_on_threads(
             .map(|&(q, k)| (q, k, arc_deviation(&list[k], &keys, offset)))
             .collect();
         let nearest = tied.iter().map(|x| x.2).fold(f64::INFINITY, f64::min);
-        let (q, k, _) = *tied
+        let near: Vec<&(InBetweenQuality, usize, f64)> = tied
             .iter()
             .filter(|x| x.2 <= nearest + DEVIATION_TIE)
+            .collect();
+        let &&(q, k, _) = near
+            .iter()
             .min_by(|x, y| x.0.score().total_cmp(&y.0.score()))?;
+        // The least of `among` by `key` (the first of equals).
+        let least = |among: Vec<(InBetweenQuality, usize)>, key: &dyn Fn(usize) -> f64| {
+            among
+                .into_iter()
+                .map(|(q, k)| (q, k, key(k)))
+                .min_by(|x, y| x.2.total_cmp(&y.2))
+                .map(|x| (x.0, x.1))
+        };
         // Twins (the same score to rounding: matchings that differ by a symmetry of the
         // keys, as the two ends of a uniform limb) are told apart by where the keys are,
         // not by the arc-length map, which is as ambiguous as they are.
@@ -508,29 +519,20 @@ fn auto_on_threads(
             .filter(|x| is_twin(&x.0, &q))
             .map(|x| (x.0, x.1))
             .collect();
-        if twins.len() < 2 {
-            // Scores equal to SCORE_EQUAL (the in-betweens close and keep their area alike):
-            // the matching that bends the outline's pieces least (`misfit.rs`).
-            let equal: Vec<(InBetweenQuality, usize, f64)> = tied
-                .iter()
-                .filter(|x| {
-                    x.2 <= nearest + DEVIATION_TIE && x.0.score() <= q.score() + SCORE_EQUAL
-                })
-                .map(|x| (x.0, x.1, local_misfit(&list[x.1].a, &list[x.1].b)))
-                .collect();
-            if equal.len() < 2 {
-                return Some((q, k));
-            }
-            return equal
-                .iter()
-                .min_by(|x, y| x.2.total_cmp(&y.2))
-                .map(|x| (x.0, x.1));
+        if twins.len() >= 2 {
+            return least(twins, &|k| rigid_displacement(&list[k]));
         }
-        twins
-            .into_iter()
-            .map(|(q, k)| (q, k, rigid_displacement(&list[k])))
-            .min_by(|x, y| x.2.total_cmp(&y.2))
+        // Scores equal to SCORE_EQUAL (the in-betweens close and keep their area alike):
+        // the matching that bends the outline's pieces least (`misfit.rs`).
+        let equal: Vec<(InBetweenQuality, usize)> = near
+            .iter()
+            .filter(|x| x.0.score() <= q.score() + SCORE_EQUAL)
             .map(|x| (x.0, x.1))
+            .collect();
+        if equal.len() < 2 {
+            return Some((q, k));
+        }
+        least(equal, &|k| local_misfit(&list[k].a, &list[k].b))
     };
     // The given labelling first: kept against everything else, the shifted one included.
     let quality: Vec<Option<InBetweenQuality>> = judged_in_parallel(&structural, parallel, |c| {

@@ -151,21 +151,12 @@ fn size(a: &[Point], b: &[Point]) -> f64 {
 /// root-mean-square residual of the least-squares rigid fit is at most
 /// [`NEAR_RIGID_TOLERANCE`] times the size of the keys. For open polylines, which are placed
 /// as a whole.
-pub(crate) fn is_nearly_rigid(a: &[Point], b: &[Point], rotation: f64) -> bool {
+pub(crate) fn is_nearly_rigid(a: &[Point], b: &[Point]) -> bool {
     if a.is_empty() || a.len() != b.len() {
         return false;
     }
-    let (ca, cb) = (crate::ring::vertex_mean(a), crate::ring::vertex_mean(b));
-    let (s, c) = rotation.sin_cos();
-    let residual: f64 = a
-        .iter()
-        .zip(b)
-        .map(|(p, q)| {
-            let (p, q) = (*p - ca, *q - cb);
-            (Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y) - q).hypot2()
-        })
-        .sum();
-    (residual / a.len() as f64).sqrt() <= NEAR_RIGID_TOLERANCE * size(a, b)
+    let fit = crate::ring::rigid_fit_of(a.iter().copied().zip(b.iter().copied()));
+    (fit.residual / fit.count).sqrt() <= NEAR_RIGID_TOLERANCE * size(a, b)
 }
 
 /// The least-squares rigid fit of `a[k]` onto `b[k]` over the part's vertices: rotation,
