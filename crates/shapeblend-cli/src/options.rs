@@ -89,7 +89,8 @@ pub struct BlendArgs {
     #[arg(long = "distance", value_parser = parse_distance)]
     pub distances: Vec<DistanceArg>,
     /// Anchor point: auto (a vertex of the most rigid part, moving on the arc of its
-    /// rotation; the area centroid when no part is rigid), vertex:K, centroid or mean
+    /// rotation; the area centroid when no part is rigid, or the vertex mean where an in-between
+    /// folds so that its centroid would lie off its vertices), vertex:K, centroid or mean
     /// [default: auto; vertex:0 for open paths, where auto means vertex:0 too].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,

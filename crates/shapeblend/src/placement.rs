@@ -25,7 +25,16 @@
 //! angle line's `Δ + 2π·turns` about a fixed centre ([`AnchorPath::Arc`]): that is exactly how
 //! a rigid part moves, so a rigid motion of the whole ring is reproduced at every `t`. When
 //! no part is rigid (two drawings in different poses), `Auto` is the area centroid on the
-//! chord and the vertex fit, exactly as [`Anchor::Centroid`] and [`AngleLine::VertexFit`].
+//! chord and the vertex fit, exactly as [`Anchor::Centroid`] and [`AngleLine::VertexFit`] —
+//! unless the centroid **strays**: when the area centroid of some in-between at the probe
+//! times [`CENTROID_PROBES`] lies outside the disc about its vertex mean that holds all its
+//! vertices, the anchor of the whole blend is the vertex
+//! mean instead. The centroid of a simple polygon lies in its convex hull, inside that disc,
+//! so this changes nothing for in-betweens that do not cross themselves; it takes over where
+//! an in-between folds so that its signed area nearly cancels and the "centroid", moments
+//! over that area, lies far from every vertex (a large contour of one drawing matched to a
+//! tiny one of another), which would throw the in-between far off the picture. The choice is
+//! made once, when the blend is built, so every frame is still a function of `t` alone.
 //!
 //! The **vertex fit** turns the in-between so that the least-squares (Procrustes) rotation
 //! of the first key onto it, vertex to vertex, is `t·ω`, `ω` being that rotation of the first
@@ -76,8 +85,8 @@ pub use rigid_part::{
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Anchor {
     /// A vertex of the most rigid part of the outline, moving on the arc of that part's
-    /// rotation; the area centroid on the chord when no part is rigid (see the
-    /// [module documentation](self)). The default; an open polyline ([`crate::OpenBlend`])
+    /// rotation; the area centroid on the chord when no part is rigid, or the vertex mean
+    /// where that centroid strays (see the [module documentation](self)). The default; an open polyline ([`crate::OpenBlend`])
     /// takes it as its vertex mean, on the arc of the fit's rotation when the whole polyline
     /// moves nearly rigidly (`crate::open`).
     #[default]
@@ -135,6 +144,10 @@ pub(crate) struct Placement {
     contour: usize,
     /// The anchor, resolved: never [`Anchor::Auto`].
     anchor: Anchor,
+    /// Whether the anchor is the area centroid because [`Anchor::Auto`] found no rigid part
+    /// (it then yields to the vertex mean where the centroid strays: see
+    /// [`Placement::anchor_at_vertex_mean`]).
+    auto_centroid: bool,
     /// The path of the anchor from the first key to the second.
     path: AnchorPath,
     /// Whether the path is the arc of the line's rotation ([`Anchor::Auto`] with a part);
@@ -155,6 +168,10 @@ pub(crate) struct Placement {
     fit_indices: Vec<usize>,
     fit_from: Vec<Point>,
 }
+
+/// The times at which a blend checks whether the centroid of its in-betweens strays (module
+/// docs): `t = k/8`, `k = 1 … 7`.
+pub const CENTROID_PROBES: [f64; 7] = [0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875];
 
 /// Number of intervals at which [`Placement::set_axis_track`] samples the in-between's axis.
 pub(crate) const AXIS_TRACK_INTERVALS: usize = 64;
@@ -346,6 +363,7 @@ impl Placement {
         let mut placement = Placement {
             contour,
             anchor,
+            auto_centroid: options.anchor == Anchor::Auto && part.is_none(),
             path: AnchorPath::Chord {
                 from: anchor_a,
                 to: anchor_b,
@@ -404,6 +422,21 @@ impl Placement {
             };
             self.path = AnchorPath::arc(from, to, self.line_rotation());
         }
+    }
+
+    /// Whether the anchor is the area centroid only for want of a rigid part (see the
+    /// module docs): such an anchor yields to the vertex mean where an in-between's centroid
+    /// strays from its vertices.
+    pub(crate) fn centroid_may_yield(&self) -> bool {
+        self.auto_centroid
+    }
+
+    /// Anchor every in-between at its vertex mean, on the same kind of path between the
+    /// keys' vertex means `a`, `b` (module docs: a straying centroid).
+    pub(crate) fn anchor_at_vertex_mean(&mut self, a: Point, b: Point) {
+        self.anchor = Anchor::VertexMean;
+        self.auto_centroid = false;
+        self.path = self.path.with_ends(a, b);
     }
 
     /// The rigid part that automatic placement resolved to, if any.

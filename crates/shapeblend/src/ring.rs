@@ -360,9 +360,50 @@ pub fn area_centroid(points: &[Point]) -> Point {
     }
 }
 
+/// Whether the area centroid of `points` lies outside the disc about their vertex mean that
+/// holds them all (beyond its radius by more than 10⁻⁹ of it): a centroid that no simple
+/// polygon has, since a simple polygon's centroid lies in its convex hull. A polygon whose
+/// area is flat ([`area_moments`] is `None`) has no centroid and does not stray.
+pub(crate) fn centroid_strays(points: &[Point]) -> bool {
+    let Some(m) = area_moments(points) else {
+        return false;
+    };
+    let mean = vertex_mean(points);
+    let radius2 = points
+        .iter()
+        .map(|p| (*p - mean).hypot2())
+        .fold(0.0_f64, f64::max);
+    (m.centroid - mean).hypot2() > radius2 * (1.0 + 2e-9)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_centroid_strays_only_from_a_folded_polygon() {
+        let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(Point::from);
+        assert!(!centroid_strays(&square));
+        // A long thin L: its centroid is off the vertex mean but inside the disc.
+        let l = [
+            (0.0, 0.0),
+            (10.0, 0.0),
+            (10.0, 0.1),
+            (0.1, 0.1),
+            (0.1, 10.0),
+            (0.0, 10.0),
+        ]
+        .map(Point::from);
+        assert!(!centroid_strays(&l));
+        // A bow tie whose two loops nearly cancel: its "centroid" is far outside it.
+        let bow = [(0.0, 0.0), (2.0, 1.0), (2.0, 0.0), (0.0, 1.02)].map(Point::from);
+        let c = area_centroid(&bow);
+        assert!(c.x.abs() > 10.0, "{c:?}");
+        assert!(centroid_strays(&bow));
+        // No area, no centroid: nothing strays.
+        let flat = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)].map(Point::from);
+        assert!(!centroid_strays(&flat));
+    }
 
     fn pts(v: &[(f64, f64)]) -> Vec<Point> {
         v.iter().map(|&(x, y)| Point::new(x, y)).collect()

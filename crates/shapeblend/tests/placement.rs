@@ -447,3 +447,98 @@ fn the_divers_anchor_lies_on_its_parabola() {
     assert!((second - gravity).hypot() < 1e-6, "{second:?}");
     assert_eq!((path.at(0.0), path.at(1.0)), (ca, cb));
 }
+
+/// A contour pair of two different drawings (a large shape matched to a tiny one, as
+/// `shapeblend blend` matches the horses of openclipart's `cavallo_architetto_franc_06` and
+/// `_07`): its edge-tweak in-betweens fold until their signed area nearly cancels.
+fn folding_pair() -> (Ring, Ring) {
+    let path = format!(
+        "{}/tests/data/cavallo-contour-pair.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let ring = |k: usize| {
+        let points = doc["contours"][k]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect();
+        Ring::new(points).unwrap()
+    };
+    (ring(0), ring(1))
+}
+
+/// Whether `p` lies in the bounding box of both keys, widened by a tenth of its size.
+fn near_keys(p: Point, a: &Ring, b: &Ring) -> bool {
+    let all = a.points().iter().chain(b.points());
+    let (mut lo, mut hi) = (
+        Point::new(f64::MAX, f64::MAX),
+        Point::new(f64::MIN, f64::MIN),
+    );
+    for q in all {
+        lo = Point::new(lo.x.min(q.x), lo.y.min(q.y));
+        hi = Point::new(hi.x.max(q.x), hi.y.max(q.y));
+    }
+    let pad = 0.1 * (hi - lo).hypot();
+    (lo.x - pad..=hi.x + pad).contains(&p.x) && (lo.y - pad..=hi.y + pad).contains(&p.y)
+}
+
+#[test]
+fn a_straying_centroid_gives_the_anchor_to_the_vertex_mean() {
+    let (a, b) = folding_pair();
+    let size = (a.points()[0] - a.centroid()).hypot() + a.perimeter();
+    // Anchored at the area centroid as asked, an in-between is thrown far off the picture:
+    // its centroid (moments over a nearly cancelled area) is far from all its vertices.
+    let centroid = Blend::new(&a, &b, &with(Anchor::Centroid, AngleLine::Auto)).unwrap();
+    let thrown = centroid.at(0.25).unwrap();
+    assert!(!near_keys(shapeblend::vertex_mean(&thrown.points), &a, &b));
+    // The default anchor finds no rigid part, sees the centroid stray and takes the vertex
+    // mean, on the chord between the keys' vertex means, for the whole blend.
+    let blend = Blend::new(&a, &b, &BlendOptions::default()).unwrap();
+    let (ma, mb) = (a.vertex_mean(), b.vertex_mean());
+    for k in 0..=20 {
+        let t = k as f64 / 20.0;
+        let f = blend.at(t).unwrap();
+        let mean = shapeblend::vertex_mean(&f.points);
+        assert!(
+            (mean - ma.lerp(mb, t)).hypot() < 1e-9 * size,
+            "t = {t}: {mean:?}"
+        );
+        assert!(f.points.iter().all(|&p| near_keys(p, &a, &b)), "t = {t}");
+    }
+    // The keys come back.
+    for (t, key) in [(0.0, &a), (1.0, &b)] {
+        let f = blend.at(t).unwrap();
+        for (p, q) in f.points.iter().zip(key.points()) {
+            assert!((*p - *q).hypot() < 1e-9 * size, "t = {t}");
+        }
+    }
+}
+
+#[test]
+fn a_centroid_that_stays_inside_keeps_the_anchor() {
+    // Two lumpy rings of one vertex count, no rigid part: the area centroid moves on the
+    // chord, as section 3's centroid anchor does.
+    let lumpy = |lobes: f64, phase: f64, scale: f64, at: Vec2| {
+        let points = (0..40)
+            .map(|k| {
+                let th = TAU * k as f64 / 40.0;
+                let r = scale * (1.0 + 0.3 * (lobes * th + phase).sin());
+                Point::new(r * th.cos(), r * th.sin()) + at
+            })
+            .collect();
+        Ring::new(points).unwrap()
+    };
+    let a = lumpy(3.0, 0.0, 1.0, Vec2::ZERO);
+    let b = lumpy(5.0, 1.0, 1.5, Vec2::new(4.0, 1.0));
+    let blend = Blend::new(&a, &b, &BlendOptions::default()).unwrap();
+    let (ca, cb) = (a.centroid(), b.centroid());
+    for k in 0..=10 {
+        let t = k as f64 / 10.0;
+        let f = blend.at(t).unwrap();
+        let c = shapeblend::area_centroid(&f.points);
+        assert!((c - ca.lerp(cb, t)).hypot() < 1e-9, "t = {t}: {c:?}");
+    }
+}

@@ -224,6 +224,26 @@ impl Blend {
                 }
             }
         }
+        // An automatic centroid anchor yields to the vertex mean for the whole blend when
+        // the centroid of some in-between strays from its vertices (`placement` module docs).
+        // The check is a rigid-motion invariant of the unplaced in-between, so its frame
+        // spin is left out.
+        if blend
+            .placement
+            .as_ref()
+            .is_some_and(Placement::centroid_may_yield)
+        {
+            let mut q = Vec::with_capacity(blend.len());
+            let strays = crate::placement::CENTROID_PROBES
+                .iter()
+                .any(|&t| blend.walk(t, 0.0, &mut q).is_ok() && crate::ring::centroid_strays(&q));
+            if strays {
+                let (ma, mb) = (blend.a.vertex_mean(), blend.b.vertex_mean());
+                if let Some(p) = blend.placement.as_mut() {
+                    p.anchor_at_vertex_mean(ma, mb);
+                }
+            }
+        }
         Ok(blend)
     }
 }

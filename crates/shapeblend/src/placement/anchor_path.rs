@@ -138,6 +138,24 @@ fn sinc(x: f64) -> f64 {
 }
 
 impl AnchorPath {
+    /// The same kind of path between other ends (an arc keeps its rotation).
+    pub(crate) fn with_ends(&self, from: Point, to: Point) -> AnchorPath {
+        match self {
+            AnchorPath::Chord { .. } => AnchorPath::Chord { from, to },
+            AnchorPath::Parabola { gravity, .. } => AnchorPath::Parabola {
+                from,
+                to,
+                gravity: *gravity,
+            },
+            AnchorPath::Route { route, .. } => AnchorPath::Route {
+                from,
+                to,
+                route: route.clone(),
+            },
+            AnchorPath::Arc { rotation, .. } => AnchorPath::arc(from, to, *rotation),
+        }
+    }
+
     /// The arc of a rotation by `rotation` from `from` to `to`, or the chord when the
     /// rotation is whole turns (see [`ARC_MIN_SINE`]) or not finite.
     pub fn arc(from: Point, to: Point, rotation: f64) -> AnchorPath {
