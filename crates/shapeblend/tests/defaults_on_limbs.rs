@@ -62,7 +62,12 @@ fn defaults_follow_the_limbs_through_resampled_keys() {
     // Measured 0.0019 (0.396 when the twin matchings from the two ends of the uniform coil were
     // decided by the arc-length map, which picked the tip's end).
     assert!(of("coil9") <= 0.01, "{errors:?}");
-    // Measured mean 0.109 (0.139 before the twins were told apart, 0.185 before the side points).
+    // The L whose bend reverses with its root in place, mirrored: the root stays (measured
+    // 3e-16; 0.40 when least work's rigid swap of root and tip won, before the in-place
+    // candidate).
+    assert!(of("arm2-reverse") <= 0.01, "{errors:?}");
+    // Measured mean 0.074 (0.109 before the in-place candidate, 0.139 before the twins
+    // were told apart, 0.185 before the side points).
     let mean = errors.iter().map(|e| e.1).sum::<f64>() / errors.len() as f64;
-    assert!(mean <= 0.12, "mean {mean}: {errors:?}");
+    assert!(mean <= 0.085, "mean {mean}: {errors:?}");
 }

@@ -54,6 +54,19 @@
 //!    exact ties go to the earlier candidate in the order turning, least work (the notes'
 //!    bending), least work (turning-angle bending), arc length.
 //!
+//! 3. **In place.** Every matching above is found on the outlines alone, and none knows
+//!    where the keys stand. When the winner moves a rigid part (`find_rigid_part`), one more
+//!    candidate is built: least work of limbs with one pin, the nearest pair of like corners
+//!    of the keys as they stand ([`in_place_pin`]). It replaces the winner when it trips no
+//!    guard that the winner does not, scores within [`SCORE_TIE`] of it, and either keeps a
+//!    rigid part exactly where both keys have it (displacement at most [`STANDING`] × the
+//!    perimeter: keys made by moving some points of one path, with points added, as a
+//!    forearm swung while the upper arm stays) or the winner moves the whole ring rigidly
+//!    and the pinned matching moves its part less than [`IN_PLACE_GAIN`] times as far (an L
+//!    and its mirror image with the root in place: the whole-ring rigid matching swaps root
+//!    and tip). Drawings with no rigid part never ask for it, so the nearest corners of two
+//!    unrelated outlines decide nothing.
+//!
 //! Rings of 1 000 vertices or more together build the candidates and judge them on two
 //! threads (scoped, joined before the choice; one thread where the platform has none): the
 //! matching is the same, bit for bit (tested).
@@ -387,6 +400,78 @@ fn turning_candidate(keys: &Keys, prior: f64, opts: &CorrespondOptions) -> Optio
     Some(keys.along(&map, opts))
 }
 
+/// A rigid part whose vertices move by at most this times the keys' perimeter (root mean
+/// square) stands where it is: the keys share it ([`in_place_pin`]).
+pub const STANDING: f64 = 1e-9;
+
+/// How a matching's rigid part moves, for the in-place candidate.
+#[derive(Clone, Copy)]
+struct RigidMotion {
+    /// Root-mean-square displacement of its vertices.
+    displacement: f64,
+    /// Whether the part is the whole ring.
+    whole: bool,
+}
+
+/// The rigid part of a matching ([`crate::placement::find_rigid_part`]) and how it moves.
+fn rigid_motion(c: &Correspondence) -> Option<RigidMotion> {
+    let (a, b) = (Ring::new(c.a.clone()).ok()?, Ring::new(c.b.clone()).ok()?);
+    crate::placement::find_rigid_part(&a, &b).map(|p| RigidMotion {
+        displacement: p.displacement,
+        whole: p.edges >= a.len(),
+    })
+}
+
+/// A winner that moves the whole ring rigidly yields to the in-place candidate when that
+/// moves its rigid part less than this fraction as far ([`in_place_pin`]).
+pub const IN_PLACE_GAIN: f64 = 0.5;
+
+/// Vertices turning by at least this (radians) are corners for [`in_place_pin`].
+pub const IN_PLACE_CORNER: f64 = 0.5;
+
+/// The pin of the **in-place** candidate: the nearest pair of like corners of the keys as
+/// they stand, or `None` when a key has no corner.
+///
+/// The matchings found on the outlines alone ignore where the keys stand. Two poses of a limb
+/// whose root stays put while its bend reverses (an L and its mirror image) are congruent
+/// with root and tip swapped: least work finds that rigid swap for free and the normalised
+/// arc-length offset takes it too, though the root has not moved. A corner that stays where
+/// it is — a vertex of A and one of B that turn the same way by [`IN_PLACE_CORNER`] or more
+/// and lie nearest each other in the plane — is the likeliest fixed point of the motion: it
+/// is pinned, and least work of limbs matches the rest (module docs: when it is asked for and
+/// when it replaces the winner).
+fn in_place_pin(keys: &Keys) -> Option<(usize, usize)> {
+    let turns = |r: &[Point]| -> Vec<f64> {
+        let n = r.len();
+        (0..n)
+            .map(|k| {
+                let (u, v) = (r[k] - r[(k + n - 1) % n], r[(k + 1) % n] - r[k]);
+                u.cross(v).atan2(u.dot(v))
+            })
+            .collect()
+    };
+    let (ta, tb) = (turns(&keys.a), turns(&keys.b));
+    let corners = |t: &[f64]| -> Vec<usize> {
+        (0..t.len())
+            .filter(|&k| t[k].abs() >= IN_PLACE_CORNER)
+            .collect()
+    };
+    let (ca, cb) = (corners(&ta), corners(&tb));
+    let mut best: Option<(f64, usize, usize)> = None;
+    for &i in &ca {
+        for &j in &cb {
+            if ta[i].signum() != tb[j].signum() {
+                continue;
+            }
+            let d = keys.a[i].distance_squared(keys.b[j]);
+            if best.is_none_or(|(e, _, _)| d < e) {
+                best = Some((d, i, j));
+            }
+        }
+    }
+    best.map(|(_, i, j)| (keys.index_a[i], keys.index_b[j]))
+}
+
 /// The keys checked, their working rings, and the offset of their uniform arc-length map.
 fn prepared(
     a: &[Point],
@@ -447,7 +532,7 @@ fn auto_on_threads(
         .collect();
     let arc = keys.along(&ArcMap::uniform(offset), opts);
     // Least work with bending as change of turning angle: articulated limbs.
-    let limbs = CorrespondOptions {
+    let limbs_opts = CorrespondOptions {
         work: opts.work.limbs_variant(),
         model: super::WorkModel::Given,
         ..opts.clone()
@@ -459,13 +544,13 @@ fn auto_on_threads(
         || correspond_least_work(a, b, opts).ok(),
         || {
             let turning = turning_candidate(&keys, offset, opts);
-            let limbs = (limbs.work != opts.work)
-                .then(|| correspond_least_work(a, b, &limbs).ok())
+            let limbs = (limbs_opts.work != opts.work)
+                .then(|| correspond_least_work(a, b, &limbs_opts).ok())
                 .flatten();
             (turning, limbs)
         },
     );
-    let mut others: Vec<Correspondence> = Vec::with_capacity(4);
+    let mut others: Vec<Correspondence> = Vec::with_capacity(5);
     others.extend(turning);
     let least = least.map(|c| {
         others.push(c);
@@ -538,7 +623,35 @@ fn auto_on_threads(
     let quality: Vec<Option<InBetweenQuality>> = judged_in_parallel(&structural, parallel, |c| {
         judge_in_betweens(&c.a, &c.b, Labelling::Given)
     });
-    let best_other = judge(&others);
+    let mut best_other = judge(&others);
+    // The in-place candidate (`in_place_pin`), asked for when the winner moves its rigid part.
+    let size = perimeter(&keys.a).max(perimeter(&keys.b));
+    if let Some((q, k)) = best_other {
+        let moves = |m: &RigidMotion| m.displacement > STANDING * size;
+        if let Some(winner) = rigid_motion(&others[k]).filter(moves) {
+            let pinned = in_place_pin(&keys).and_then(|pin| {
+                let o = CorrespondOptions {
+                    pins: vec![pin],
+                    ..limbs_opts.clone()
+                };
+                correspond_least_work(a, b, &o).ok()
+            });
+            let replaces = pinned.and_then(|c| {
+                let m = rigid_motion(&c)?;
+                let stands = m.displacement <= STANDING * size;
+                let unswaps = winner.whole && m.displacement < IN_PLACE_GAIN * winner.displacement;
+                if !(stands || unswaps) {
+                    return None;
+                }
+                let p = in_between_quality(&c.a, &c.b)?;
+                ((!p.guard || q.guard) && p.score() <= q.score() + SCORE_TIE).then_some((p, c))
+            });
+            if let Some((p, c)) = replaces {
+                others.push(c);
+                best_other = Some((p, others.len() - 1));
+            }
+        }
+    }
     let kept = (0..structural.len()).find(|&k| {
         quality[k].as_ref().is_some_and(|q| {
             quality[k + 1..]
@@ -696,10 +809,7 @@ pub const TWIN_TOLERANCE: f64 = 1e-9;
 /// joint) is the one the keys' positions tell: the placement makes the same choice between
 /// equally long rigid parts.
 fn rigid_displacement(c: &Correspondence) -> f64 {
-    let (Ok(a), Ok(b)) = (Ring::new(c.a.clone()), Ring::new(c.b.clone())) else {
-        return f64::INFINITY;
-    };
-    crate::placement::find_rigid_part(&a, &b).map_or(f64::INFINITY, |p| p.displacement)
+    rigid_motion(c).map_or(f64::INFINITY, |m| m.displacement)
 }
 
 /// The absolute slack of the rule that keeps a structural candidate: kept unless its score exceeds
@@ -717,6 +827,29 @@ mod tests {
         let m = kurbo::Affine::translate((5.0, 1.0)) * kurbo::Affine::rotate(0.8);
         let b: Vec<Point> = a.iter().map(|p| m * *p).collect();
         assert!((procrustes_rotation(&a, &b) - 0.8).abs() < 1e-12);
+    }
+
+    /// The in-place pin of an L bent down and the same L bent up about a root that stays at
+    /// the origin: the root's corners (the nearest like corners), not the tips.
+    #[test]
+    fn the_in_place_pin_holds_the_root() {
+        let pts = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect();
+        // Counter-clockwise, root edge on the y axis from (0, −0.25) to (0, 0.25).
+        let down: Vec<Point> = pts(&[
+            (0.0, -0.25),
+            (2.75, -0.25),
+            (2.75, -3.0),
+            (3.25, -3.0),
+            (3.25, 0.25),
+            (0.0, 0.25),
+        ]);
+        let up: Vec<Point> = down.iter().map(|p| Point::new(p.x, -p.y)).rev().collect();
+        let keys = Keys::new(&down, &up, &CorrespondOptions::default());
+        let (i, j) = in_place_pin(&keys).expect("both have corners");
+        assert!(
+            down[i].x == 0.0 && down[i].distance(up[j]) < 1e-12,
+            "{i} {j}"
+        );
     }
 
     /// Two threads or one, the same matching, bit for bit; `beside` keeps the order of its
