@@ -249,3 +249,90 @@ fn points_that_stay_put_stay_matched_to_themselves() {
 /// up to 23 pixels (a known defect; the in-place candidate is not asked for, since the winner
 /// keeps a rigid part standing).
 const SWINGS: [(usize, usize, f64); 3] = [(10, 12, 30.0), (40, 10, -25.0), (80, 8, 20.0)];
+
+/// The largest distance from a vertex of `ring` mirrored in the vertical line through its
+/// area centroid to the ring, over `√|area|`: 0 for an outline symmetric left to right.
+fn left_right_asymmetry(ring: &[Point]) -> f64 {
+    let c = centroid(ring);
+    let n = ring.len();
+    let to_ring = |p: Point| {
+        (0..n)
+            .map(|k| {
+                kurbo::ParamCurveNearest::nearest(
+                    &kurbo::Line::new(ring[k], ring[(k + 1) % n]),
+                    p,
+                    0.0,
+                )
+                .distance_sq
+            })
+            .fold(f64::INFINITY, f64::min)
+            .sqrt()
+    };
+    let worst = ring
+        .iter()
+        .map(|p| to_ring(Point::new(2.0 * c.x - p.x, p.y)))
+        .fold(0.0_f64, f64::max);
+    worst / shapeblend::signed_area(ring).abs().sqrt()
+}
+
+#[test]
+fn in_betweens_of_two_symmetric_drawings_stay_symmetric() {
+    // MDI `account` (a bust) and `human-handsup` (a figure with raised arms), both symmetric
+    // left to right: the default in-between raised one arm before the other and leaned (its
+    // body 0.49 √area from its own mirror image at t = ¼) before the judge asked for symmetry.
+    let tolerance = 24.0 * std::f64::consts::SQRT_2 / 1000.0;
+    let largest = |name: &str| {
+        icon_contours_within(name, tolerance)
+            .into_iter()
+            .max_by(|p, q| {
+                let area = |r: &[Point]| shapeblend::signed_area(r).abs();
+                area(p).total_cmp(&area(q))
+            })
+            .expect("a contour")
+    };
+    let (bust, figure) = (largest("account.svg"), largest("human-handsup.svg"));
+    for key in [&bust, &figure] {
+        assert!(left_right_asymmetry(key) < 0.01);
+    }
+    let (_, blend) = default_blend(&bust, &figure);
+    for t in [0.25, 0.5, 0.75] {
+        let frame = blend.at(t).unwrap();
+        let e = left_right_asymmetry(&frame.points);
+        assert!(e < 0.02, "t = {t}: {e:.3} √area from its mirror image");
+    }
+}
+
+#[test]
+fn an_arrow_turned_round_turns_rigidly() {
+    // MDI `arrow-down` turned about its centroid by a half turn, give or take a little: the
+    // matching that turns it rigidly was refused as a tumble whenever its in-between went
+    // round the other way from the half turn measured (±π are one rotation), and the default
+    // then folded the arrow through a spike. Every in-between is the arrow itself, turned.
+    let tolerance = 24.0 * std::f64::consts::SQRT_2 / 1000.0;
+    let down = icon_contours_within("arrow-down.svg", tolerance).remove(0);
+    let lengths = |r: &[Point]| -> Vec<f64> {
+        (0..r.len())
+            .map(|k| (r[(k + 1) % r.len()] - r[k]).hypot())
+            .collect()
+    };
+    for delta in [-1e-6, -1e-9, 0.0, 1e-9, 1e-6] {
+        let turn = kurbo::Affine::rotate_about(std::f64::consts::PI + delta, centroid(&down));
+        let up: Vec<Point> = down.iter().map(|p| turn * *p).collect();
+        let (c, blend) = default_blend(&down, &up);
+        let key = lengths(&c.a);
+        for t in [0.25, 0.5, 0.75] {
+            let frame = blend.at(t).unwrap();
+            for (l, k) in lengths(&frame.points).iter().zip(&key) {
+                assert!(
+                    (l - k).abs() < 1e-9 * 24.0,
+                    "δ = {delta}, t = {t}: {l} against {k}"
+                );
+            }
+            let turned = procrustes_rotation(&c.a, &frame.points).abs();
+            assert!(
+                (turned - t * std::f64::consts::PI).abs() < 1e-5,
+                "δ = {delta}, t = {t}: turned {turned}"
+            );
+        }
+    }
+}

@@ -143,6 +143,7 @@ mod select;
 mod shapes;
 mod simplify;
 mod structure;
+mod symmetry;
 mod turning;
 mod work;
 
@@ -160,7 +161,8 @@ pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
     in_between_quality, FrameGuard, InBetweenQuality, KeyGuards, Strategy, AREA_GUARD,
-    CREDIBLE_SCORE, DEVIATION_TIE, SCORE_EQUAL, SCORE_TIE, STRUCTURE_SLACK, TURN_MARGIN,
+    CONGRUENT_RESIDUAL, CREDIBLE_SCORE, DEVIATION_TIE, SCORE_EQUAL, SCORE_TIE, STRUCTURE_SLACK,
+    TURN_MARGIN,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

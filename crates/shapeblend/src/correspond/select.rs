@@ -35,10 +35,21 @@
 //!      its swing; a head-and-shoulders bust matched to a standing figure by a path that
 //!      implies a turn of 130° does not close, and its in-betweens must stay upright.
 //!
+//!      A half turn has no sense of its own: when the matched keys are congruent (their
+//!      rigid fit leaves a residual of at most [`CONGRUENT_RESIDUAL`] of their spread, an
+//!      arrow pointing down and one pointing up) and `ω` is within [`TURN_MARGIN`] of ±π, the
+//!      in-between may turn either way round.
+//!    * the **asymmetry** `S`: when both keys are mirror-symmetric (`symmetry.rs`: a person
+//!      or an animal seen from the front, a bust, a bell), how far the frame at `t = ½` is
+//!      from a mirror symmetry of its own — its mirror error beyond the keys' tolerance, a
+//!      fraction of `√|area|`. A matching that pairs the keys' halves keeps the symmetry; one
+//!      that slides round the outline by part of a limb raises one arm before the other and
+//!      leans, although it may close and keep its area as well.
+//!
 //!    A candidate **trips a guard** when some frame's area leaves
 //!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
 //!    candidates that trip no guard beat those that do; among equals the least
-//!    `score = G + A / 4 + X / 50 + R` wins. **Near-ties** — candidates within [`SCORE_TIE`] of
+//!    `score = G + A / 4 + X / 50 + R + S` wins. **Near-ties** — candidates within [`SCORE_TIE`] of
 //!    the best score that trip the same guards, as the several matchings of a limb symmetric
 //!    end to end that all close — go to the one nearest the uniform arc-length map (its mean
 //!    distance from it, [`DEVIATION_TIE`] apart or more; closer than that the score decides).
@@ -83,6 +94,7 @@ use super::auto::{largest_gap, SCORE_TIMES};
 use super::compatible::{Origin, Working};
 use super::misfit::local_misfit;
 use super::ring::{cumulative_arc, perimeter, signed_area, validate};
+use super::symmetry::{mirror_error, SYMMETRIC};
 use super::turning::{turning_map, SAMPLES};
 use super::{
     correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
@@ -135,6 +147,9 @@ pub struct InBetweenQuality {
     pub folds: usize,
     /// Radians the middle frame turns outside the keys' range of orientation.
     pub tumble: f64,
+    /// How far the middle frame is from the mirror symmetry that both keys have (its mirror
+    /// error beyond the tolerance, a fraction of `√|area|`; 0 when a key is not symmetric).
+    pub asymmetry: f64,
     /// Whether an area left [`AREA_GUARD`] or the middle frame tumbled.
     pub guard: bool,
 }
@@ -142,7 +157,7 @@ pub struct InBetweenQuality {
 impl InBetweenQuality {
     /// The score of the rule (smaller is better).
     pub fn score(&self) -> f64 {
-        self.shape_score() + self.tumble
+        self.shape_score() + self.tumble + self.asymmetry
     }
 
     /// The score without the tumble, `G + A / 4 + X / 50`: how well the in-betweens close and
@@ -180,6 +195,9 @@ pub struct KeyGuards<'a> {
     area_b: f64,
     /// `ω`: [`procrustes_rotation`]`(a, b)`.
     omega: f64,
+    /// Whether the keys are congruent under their matching ([`CONGRUENT_RESIDUAL`]) and `ω`
+    /// is a half turn within [`TURN_MARGIN`]: the in-betweens may turn either way round.
+    half_turn: bool,
 }
 
 impl<'a> KeyGuards<'a> {
@@ -192,11 +210,14 @@ impl<'a> KeyGuards<'a> {
     /// The same with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
     /// [`TURN_MARGIN`]) for the given `ω`.
     fn with_rotation(a: &'a [Point], b: &[Point], omega: f64) -> KeyGuards<'a> {
+        let fit = crate::ring::rigid_fit_of(a.iter().copied().zip(b.iter().copied()));
+        let congruent = fit.residual <= CONGRUENT_RESIDUAL * fit.spread;
         KeyGuards {
             a,
             area_a: signed_area(a),
             area_b: signed_area(b),
             omega,
+            half_turn: congruent && omega.abs() > std::f64::consts::PI - TURN_MARGIN,
         }
     }
 
@@ -205,14 +226,29 @@ impl<'a> KeyGuards<'a> {
     pub fn check(&self, frame: &[Point], t: f64) -> FrameGuard {
         let expected = (1.0 - t) * self.area_a + t * self.area_b;
         let turn = procrustes_rotation(self.a, frame);
-        let omega = self.omega;
-        let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
+        let mut excess = turn_excess(turn, self.omega);
+        if self.half_turn {
+            // A half turn has no sense of its own.
+            let other_way = self.omega - std::f64::consts::TAU.copysign(self.omega);
+            excess = excess.min(turn_excess(turn, other_way));
+        }
         FrameGuard {
             area_ratio: signed_area(frame) / expected,
-            turn_excess: (lo - turn).max(turn - hi).max(0.0),
+            turn_excess: excess,
         }
     }
 }
+
+/// Radians by which `turn` lies outside `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`].
+fn turn_excess(turn: f64, omega: f64) -> f64 {
+    let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
+    (lo - turn).max(turn - hi).max(0.0)
+}
+
+/// Keys whose least-squares rigid fit, vertex to vertex, leaves a residual of at most this
+/// fraction of their spread are congruent under their matching: when it turns them by a half
+/// turn (within [`TURN_MARGIN`]), their in-betweens may go either way round.
+pub const CONGRUENT_RESIDUAL: f64 = 1e-6;
 
 impl FrameGuard {
     /// Whether the area left [`AREA_GUARD`] (or is not comparable).
@@ -257,6 +293,7 @@ fn judge_in_betweens(a: &[Point], b: &[Point], source: Labelling) -> Option<InBe
         area: 0.0,
         folds: 0,
         tumble: 0.0,
+        asymmetry: 0.0,
         guard: false,
     };
     for t in SCORE_TIMES {
@@ -281,6 +318,11 @@ fn judge_in_betweens(a: &[Point], b: &[Point], source: Labelling) -> Option<InBe
             let own = KeyGuards::with_rotation(a, b, alignment_rotation(a, b));
             q.tumble = own.check(frame, 0.5).turn_excess;
         }
+    }
+    // A mirror symmetry of both keys is kept by a matching that pairs their halves.
+    let symmetric = |r: &[Point]| mirror_error(r).is_some_and(|e| e <= SYMMETRIC);
+    if let Some(frame) = middle.as_deref().filter(|_| symmetric(a) && symmetric(b)) {
+        q.asymmetry = mirror_error(frame).map_or(0.0, |e| (e - SYMMETRIC).max(0.0));
     }
     q.guard |= q.tumble > 0.0;
     (q.gap.is_finite()).then_some(q)
@@ -402,7 +444,7 @@ fn turning_candidate(keys: &Keys, prior: f64, opts: &CorrespondOptions) -> Optio
 
 /// A rigid part whose vertices move by at most this times the keys' perimeter (root mean
 /// square) stands where it is: the keys share it ([`in_place_pin`]).
-pub const STANDING: f64 = 1e-9;
+pub(crate) const STANDING: f64 = 1e-9;
 
 /// How a matching's rigid part moves, for the in-place candidate.
 #[derive(Clone, Copy)]
@@ -424,10 +466,10 @@ fn rigid_motion(c: &Correspondence) -> Option<RigidMotion> {
 
 /// A winner that moves the whole ring rigidly yields to the in-place candidate when that
 /// moves its rigid part less than this fraction as far ([`in_place_pin`]).
-pub const IN_PLACE_GAIN: f64 = 0.5;
+pub(crate) const IN_PLACE_GAIN: f64 = 0.5;
 
 /// Vertices turning by at least this (radians) are corners for [`in_place_pin`].
-pub const IN_PLACE_CORNER: f64 = 0.5;
+pub(crate) const IN_PLACE_CORNER: f64 = 0.5;
 
 /// The pin of the **in-place** candidate: the nearest pair of like corners of the keys as
 /// they stand, or `None` when a key has no corner.
@@ -894,6 +936,7 @@ mod tests {
             area: 0.0,
             folds: 0,
             tumble: 0.0,
+            asymmetry: 0.0,
             guard,
         };
         assert!(q(0.5, false).beats(&q(0.01, true)));
