@@ -94,7 +94,7 @@ use super::auto::{largest_gap, SCORE_TIMES};
 use super::compatible::{Origin, Working};
 use super::misfit::local_misfit;
 use super::ring::{cumulative_arc, perimeter, signed_area, validate};
-use super::symmetry::{mirror_error, SYMMETRIC};
+use super::symmetry::{is_symmetric, mirror_error, SYMMETRIC};
 use super::turning::{turning_map, SAMPLES};
 use super::{
     correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
@@ -320,8 +320,10 @@ fn judge_in_betweens(a: &[Point], b: &[Point], source: Labelling) -> Option<InBe
         }
     }
     // A mirror symmetry of both keys is kept by a matching that pairs their halves.
-    let symmetric = |r: &[Point]| mirror_error(r).is_some_and(|e| e <= SYMMETRIC);
-    if let Some(frame) = middle.as_deref().filter(|_| symmetric(a) && symmetric(b)) {
+    if let Some(frame) = middle
+        .as_deref()
+        .filter(|_| is_symmetric(a) && is_symmetric(b))
+    {
         q.asymmetry = mirror_error(frame).map_or(0.0, |e| (e - SYMMETRIC).max(0.0));
     }
     q.guard |= q.tumble > 0.0;

@@ -34,6 +34,19 @@ pub(crate) const AXIS_ANISOTROPY: f64 = 0.02;
 /// The mirror error of `ring` about the better of its principal axes of area (module docs), or
 /// `None` when the ring is flat or has no defined principal axes.
 pub(crate) fn mirror_error(ring: &[Point]) -> Option<f64> {
+    mirror_error_within(ring, f64::INFINITY)
+}
+
+/// Whether `ring` is mirror-symmetric: its [`mirror_error`] is at most [`SYMMETRIC`]. (The
+/// error about an axis stops being measured at the first sample beyond the tolerance, so an
+/// outline that is not symmetric costs a few samples.)
+pub(crate) fn is_symmetric(ring: &[Point]) -> bool {
+    mirror_error_within(ring, SYMMETRIC).is_some_and(|e| e <= SYMMETRIC)
+}
+
+/// [`mirror_error`], measured about each axis only until a sample exceeds `limit` (the error
+/// returned is then above `limit`, not the largest).
+fn mirror_error_within(ring: &[Point], limit: f64) -> Option<f64> {
     let m = crate::ring::area_moments(ring)?;
     let (angle, anisotropy) = m.principal_axis();
     if anisotropy < AXIS_ANISOTROPY {
@@ -42,11 +55,14 @@ pub(crate) fn mirror_error(ring: &[Point]) -> Option<f64> {
     let scale = m.area.abs().sqrt();
     let samples = arc_samples(ring, MIRROR_SAMPLES);
     let about = |direction: Vec2| -> f64 {
-        let worst = samples
-            .iter()
-            .map(|&p| distance_to(ring, reflect(p, m.centroid, direction)))
-            .fold(0.0_f64, f64::max);
-        worst / scale
+        let mut worst = 0.0_f64;
+        for &p in &samples {
+            worst = worst.max(distance_to(ring, reflect(p, m.centroid, direction)) / scale);
+            if worst > limit {
+                break;
+            }
+        }
+        worst
     };
     let major = Vec2::from_angle(angle);
     Some(about(major).min(about(major.turn_90())))
@@ -89,6 +105,7 @@ mod tests {
         for ring in [&house, &turned] {
             let e = mirror_error(ring).expect("a principal axis");
             assert!(e < 1e-9, "{e}");
+            assert!(is_symmetric(ring));
         }
     }
 
@@ -98,6 +115,7 @@ mod tests {
         let lopsided = pts(&[(0.0, 0.0), (4.0, 0.0), (4.0, 3.0), (3.0, 5.0), (0.0, 3.0)]);
         let e = mirror_error(&lopsided).expect("a principal axis");
         assert!(e > 0.1, "{e}");
+        assert!(!is_symmetric(&lopsided));
     }
 
     #[test]
