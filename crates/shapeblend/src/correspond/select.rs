@@ -48,7 +48,9 @@
 //!
 //!    A candidate **trips a guard** when some frame's area leaves
 //!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
-//!    candidates that trip no guard beat those that do; among equals the least
+//!    candidates that trip no guard beat those that trip the area guard only, and those beat
+//!    the ones that tumble (the automatic closure keeps a ballooning in-between's area with
+//!    the wire; nothing turns a tumbling one back); among equals the least
 //!    `score = G + A / 4 + X / 50 + R + S` wins. **Near-ties** — candidates within [`SCORE_TIE`] of
 //!    the best score that trip the same guards, as the several matchings of a limb symmetric
 //!    end to end that all close — go to the one nearest the uniform arc-length map (its mean
@@ -168,10 +170,21 @@ impl InBetweenQuality {
 
     /// Whether `self` beats `other` by the rule (guards first, then the score).
     pub fn beats(&self, other: &InBetweenQuality) -> bool {
-        match (self.guard, other.guard) {
-            (false, true) => true,
-            (true, false) => false,
-            _ => self.score() < other.score(),
+        match self.trips().cmp(&other.trips()) {
+            std::cmp::Ordering::Less => true,
+            std::cmp::Ordering::Greater => false,
+            std::cmp::Ordering::Equal => self.score() < other.score(),
+        }
+    }
+
+    /// Which guards the in-betweens trip, worst last: 0 none, 1 the area only, 2 the turn. An
+    /// in-between that tumbles is worse than one that balloons: the automatic closure keeps
+    /// a ballooning in-between's area with the wire, but nothing turns a tumbling one back.
+    fn trips(&self) -> u8 {
+        match (self.guard, self.tumble > 0.0) {
+            (_, true) => 2,
+            (true, false) => 1,
+            (false, false) => 0,
         }
     }
 }
@@ -621,7 +634,7 @@ fn auto_on_threads(
         let (top, _) = best?;
         let tied: Vec<(InBetweenQuality, usize, f64)> = judged
             .iter()
-            .filter(|(q, _)| q.guard == top.guard && q.score() <= top.score() + SCORE_TIE)
+            .filter(|(q, _)| q.trips() == top.trips() && q.score() <= top.score() + SCORE_TIE)
             .map(|&(q, k)| (q, k, arc_deviation(&list[k], &keys, offset)))
             .collect();
         let nearest = tied.iter().map(|x| x.2).fold(f64::INFINITY, f64::min);
@@ -688,7 +701,7 @@ fn auto_on_threads(
                     return None;
                 }
                 let p = in_between_quality(&c.a, &c.b)?;
-                ((!p.guard || q.guard) && p.score() <= q.score() + SCORE_TIE).then_some((p, c))
+                (p.trips() <= q.trips() && p.score() <= q.score() + SCORE_TIE).then_some((p, c))
             });
             if let Some((p, c)) = replaces {
                 others.push(c);
@@ -764,7 +777,7 @@ fn beside<A: Send, B>(
 /// it trips a guard that `o` does not, or its score exceeds `2·score(o) +`
 /// [`STRUCTURE_SLACK`].
 fn keeps_structure(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
-    (o.guard || !q.guard) && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
+    q.trips() <= o.trips() && q.score() <= 2.0 * o.score() + STRUCTURE_SLACK
 }
 
 /// Candidates whose scores are within this of the best (and that trip the same guards) are
@@ -837,7 +850,7 @@ fn position_on(ring: &[Point], p: Point) -> f64 {
 
 /// Whether two qualities are the same to rounding ([`TWIN_TOLERANCE`]): twins.
 fn is_twin(q: &InBetweenQuality, o: &InBetweenQuality) -> bool {
-    q.guard == o.guard
+    q.trips() == o.trips()
         && q.folds == o.folds
         && (q.score() - o.score()).abs() <= TWIN_TOLERANCE * q.score().abs().max(o.score().abs())
 }
@@ -944,5 +957,12 @@ mod tests {
         assert!(q(0.5, false).beats(&q(0.01, true)));
         assert!(q(0.01, false).beats(&q(0.02, false)));
         assert!(!q(0.02, false).beats(&q(0.02, false)));
+        // A tumble is worse than a balloon, whatever the scores.
+        let tumbles = InBetweenQuality {
+            tumble: 0.01,
+            ..q(0.0, true)
+        };
+        assert!(q(0.5, true).beats(&tumbles));
+        assert!(!tumbles.beats(&q(0.5, true)));
     }
 }
