@@ -102,7 +102,7 @@ use super::{
     correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
     CorrespondOptions, Correspondence, Key,
 };
-use crate::metrics::self_intersections_capped;
+use crate::metrics::{self_intersections_capped, turning_angles};
 use crate::ring::procrustes_rotation;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
 
@@ -498,16 +498,7 @@ pub(crate) const IN_PLACE_CORNER: f64 = 0.5;
 /// is pinned, and least work of limbs matches the rest (module docs: when it is asked for and
 /// when it replaces the winner).
 fn in_place_pin(keys: &Keys) -> Option<(usize, usize)> {
-    let turns = |r: &[Point]| -> Vec<f64> {
-        let n = r.len();
-        (0..n)
-            .map(|k| {
-                let (u, v) = (r[k] - r[(k + n - 1) % n], r[(k + 1) % n] - r[k]);
-                u.cross(v).atan2(u.dot(v))
-            })
-            .collect()
-    };
-    let (ta, tb) = (turns(&keys.a), turns(&keys.b));
+    let (ta, tb) = (turning_angles(&keys.a), turning_angles(&keys.b));
     let corners = |t: &[f64]| -> Vec<usize> {
         (0..t.len())
             .filter(|&k| t[k].abs() >= IN_PLACE_CORNER)
