@@ -131,7 +131,9 @@ mod contours;
 mod costs;
 mod cyclic;
 mod error;
+mod guards;
 mod guess;
+mod in_place;
 mod keys;
 mod least_work;
 mod misfit;
@@ -154,15 +156,15 @@ pub use compatible::Origin;
 pub use contours::{collapsed_partner, pair_contours, CollapsedPartner, PairBy, Pairing};
 pub use cyclic::StartSearch;
 pub use error::{CorrespondError, Key};
+pub use guards::{FrameGuard, KeyGuards, AREA_GUARD, CONGRUENT_RESIDUAL, TURN_MARGIN};
 pub use keys::correspond_keys;
 pub use misfit::local_misfit;
 pub use open::{correspond_open, correspond_open_keys};
 pub use outlines::{correspond_outlines, OutlineMatch};
 use ring::signed_area;
 pub use select::{
-    in_between_quality, FrameGuard, InBetweenQuality, KeyGuards, Strategy, AREA_GUARD,
-    CONGRUENT_RESIDUAL, CREDIBLE_SCORE, DEVIATION_TIE, SCORE_EQUAL, SCORE_TIE, STRUCTURE_SLACK,
-    TURN_MARGIN,
+    in_between_quality, InBetweenQuality, Strategy, CREDIBLE_SCORE, DEVIATION_TIE, SCORE_EQUAL,
+    SCORE_TIE, STRUCTURE_SLACK,
 };
 pub use shapes::{correspond_contours, correspond_contours_pinned, ContourMatch};
 pub use simplify::simplify;

@@ -20,8 +20,8 @@
 //!    * the **area deviation** `A`: the largest `|ln(area / ((1 − t)·area_A + t·area_B))|`;
 //!    * **folds** `X`: the number of the three frames that cross themselves;
 //!    * the **tumble** `R`: how far (radians) the frame at `t = ½` turns outside the keys' own
-//!      range of orientation, `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`], where `ω`
-//!      is the least-squares (Procrustes) rotation of the matched A onto the matched B, vertex
+//!      range of orientation, `[min(0, ω), max(0, ω)]` widened by `TURN_MARGIN` (`guards.rs`),
+//!      where `ω` is the least-squares (Procrustes) rotation of the matched A onto the matched B, vertex
 //!      to vertex, and the frame's rotation the same of A onto the frame. A wrong cyclic offset
 //!      turns the edges by much more than it turns the points, and the in-between placed by
 //!      the mean edge rotation then tumbles away from both keys.
@@ -35,10 +35,9 @@
 //!      its swing; a head-and-shoulders bust matched to a standing figure by a path that
 //!      implies a turn of 130° does not close, and its in-betweens must stay upright.
 //!
-//!      A half turn has no sense of its own: when the matched keys are congruent (their
-//!      rigid fit leaves a residual of at most [`CONGRUENT_RESIDUAL`] of their spread, an
-//!      arrow pointing down and one pointing up) and `ω` is within [`TURN_MARGIN`] of ±π, the
-//!      in-between may turn either way round.
+//!      A half turn has no sense of its own: when the matched keys are congruent (an arrow
+//!      pointing down and one pointing up) and `ω` is within the margin of ±π, the in-between
+//!      may turn either way round (`guards.rs`).
 //!    * the **asymmetry** `S`: when both keys are mirror-symmetric (`symmetry.rs`: a person
 //!      or an animal seen from the front, a bust, a bell), how far the frame at `t = ½` is
 //!      from a mirror symmetry of its own — its mirror error beyond the keys' tolerance, a
@@ -46,13 +45,13 @@
 //!      that slides round the outline by part of a limb raises one arm before the other and
 //!      leans, although it may close and keep its area as well.
 //!
-//!    A candidate **trips a guard** when some frame's area leaves
-//!    [[`AREA_GUARD`]`.0`, [`AREA_GUARD`]`.1`] × the interpolated area or `R > 0`. The rule:
+//!    A candidate **trips a guard** when some frame's area leaves `AREA_GUARD` × the
+//!    interpolated area (`guards.rs`) or `R > 0`. The rule:
 //!    candidates that trip no guard beat those that trip the area guard only, and those beat
 //!    the ones that tumble (the automatic closure keeps a ballooning in-between's area with
 //!    the wire; nothing turns a tumbling one back); among equals the least
-//!    `score = G + A / 4 + X / 50 + R + S` wins. **Near-ties** — candidates within [`SCORE_TIE`] of
-//!    the best score that trip the same guards, as the several matchings of a limb symmetric
+//!    `score = G + A / 4 + X / 50 + R + S` wins. **Near-ties** — candidates within
+//!    [`SCORE_TIE`] of the best score that trip the same guards, as the several matchings of a limb symmetric
 //!    end to end that all close — go to the one nearest the uniform arc-length map (its mean
 //!    distance from it, [`DEVIATION_TIE`] apart or more; closer than that the score decides).
 //!    **Twins** — near-tied candidates with the winner's score to rounding
@@ -94,16 +93,17 @@ use super::arc_length::{best_offset, normalized_samples, OFFSET_SAMPLES};
 use super::arc_map::{from_map, ArcMap};
 use super::auto::{largest_gap, SCORE_TIMES};
 use super::compatible::{Origin, Working};
+use super::guards::KeyGuards;
+use super::in_place::{in_place_pin, rigid_motion, RigidMotion, IN_PLACE_GAIN, STANDING};
 use super::misfit::local_misfit;
-use super::ring::{cumulative_arc, perimeter, signed_area, validate};
+use super::ring::{cumulative_arc, perimeter, validate};
 use super::symmetry::{is_symmetric, mirror_error, SYMMETRIC};
 use super::turning::{turning_map, SAMPLES};
 use super::{
     correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
     CorrespondOptions, Correspondence, Key,
 };
-use crate::metrics::{self_intersections_capped, turning_angles};
-use crate::ring::procrustes_rotation;
+use crate::metrics::self_intersections_capped;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
 
 /// How [`correspond`](super::correspond) matches two closed rings.
@@ -121,12 +121,6 @@ pub enum Strategy {
     /// Uniform arc length with the best offset (no pins).
     ArcLength,
 }
-
-/// A frame's area outside this range times the interpolated area trips a guard.
-pub const AREA_GUARD: (f64, f64) = (0.7, 1.4);
-
-/// Radians by which the in-between may turn beyond the keys' own range of orientation.
-pub const TURN_MARGIN: f64 = 0.35;
 
 /// A matching whose in-betweens score above this (closure gap, area deviation and folds:
 /// `G + A / 4 + X / 50`) does not vouch for the rotation it implies; its tumble is measured
@@ -152,7 +146,7 @@ pub struct InBetweenQuality {
     /// How far the middle frame is from the mirror symmetry that both keys have (its mirror
     /// error beyond the tolerance, a fraction of `√|area|`; 0 when a key is not symmetric).
     pub asymmetry: f64,
-    /// Whether an area left [`AREA_GUARD`] or the middle frame tumbled.
+    /// Whether an area left `AREA_GUARD` (`guards.rs`) or the middle frame tumbled.
     pub guard: bool,
 }
 
@@ -186,87 +180,6 @@ impl InBetweenQuality {
             (true, false) => 1,
             (false, false) => 0,
         }
-    }
-}
-
-/// The guards of one in-between (see the module docs): its area against the interpolated area
-/// and its turn outside the keys' range of orientation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrameGuard {
-    /// The frame's signed area over `(1 − t)·area_A + t·area_B`.
-    pub area_ratio: f64,
-    /// Radians the frame turns outside `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`]
-    /// (0 inside).
-    pub turn_excess: f64,
-}
-
-/// What the guards need of two compatible keys, computed once for all their in-betweens.
-#[derive(Clone, Copy, Debug)]
-pub struct KeyGuards<'a> {
-    a: &'a [Point],
-    area_a: f64,
-    area_b: f64,
-    /// `ω`: [`procrustes_rotation`]`(a, b)`.
-    omega: f64,
-    /// Whether the keys are congruent under their matching ([`CONGRUENT_RESIDUAL`]) and `ω`
-    /// is a half turn within [`TURN_MARGIN`]: the in-betweens may turn either way round.
-    half_turn: bool,
-}
-
-impl<'a> KeyGuards<'a> {
-    /// The guards of the in-betweens of the compatible rings `a`, `b` (vertex `i` travels to
-    /// vertex `i`); the range of orientation is the one this matching implies.
-    pub fn new(a: &'a [Point], b: &[Point]) -> KeyGuards<'a> {
-        KeyGuards::with_rotation(a, b, procrustes_rotation(a, b))
-    }
-
-    /// The same with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
-    /// [`TURN_MARGIN`]) for the given `ω`.
-    fn with_rotation(a: &'a [Point], b: &[Point], omega: f64) -> KeyGuards<'a> {
-        let fit = crate::ring::rigid_fit_of(a.iter().copied().zip(b.iter().copied()));
-        let congruent = fit.residual <= CONGRUENT_RESIDUAL * fit.spread;
-        KeyGuards {
-            a,
-            area_a: signed_area(a),
-            area_b: signed_area(b),
-            omega,
-            half_turn: congruent && omega.abs() > std::f64::consts::PI - TURN_MARGIN,
-        }
-    }
-
-    /// The guards of `frame`, the in-between at `t` (vertex `i` travels with vertex `i` of
-    /// the keys).
-    pub fn check(&self, frame: &[Point], t: f64) -> FrameGuard {
-        let expected = (1.0 - t) * self.area_a + t * self.area_b;
-        let turn = procrustes_rotation(self.a, frame);
-        let mut excess = turn_excess(turn, self.omega);
-        if self.half_turn {
-            // A half turn has no sense of its own.
-            let other_way = self.omega - std::f64::consts::TAU.copysign(self.omega);
-            excess = excess.min(turn_excess(turn, other_way));
-        }
-        FrameGuard {
-            area_ratio: signed_area(frame) / expected,
-            turn_excess: excess,
-        }
-    }
-}
-
-/// Radians by which `turn` lies outside `[min(0, ω), max(0, ω)]` widened by [`TURN_MARGIN`].
-fn turn_excess(turn: f64, omega: f64) -> f64 {
-    let (lo, hi) = (omega.min(0.0) - TURN_MARGIN, omega.max(0.0) + TURN_MARGIN);
-    (lo - turn).max(turn - hi).max(0.0)
-}
-
-/// Keys whose least-squares rigid fit, vertex to vertex, leaves a residual of at most this
-/// fraction of their spread are congruent under their matching: when it turns them by a half
-/// turn (within [`TURN_MARGIN`]), their in-betweens may go either way round.
-pub const CONGRUENT_RESIDUAL: f64 = 1e-6;
-
-impl FrameGuard {
-    /// Whether the area left [`AREA_GUARD`] (or is not comparable).
-    pub fn area_tripped(&self) -> bool {
-        !(AREA_GUARD.0..=AREA_GUARD.1).contains(&self.area_ratio)
     }
 }
 
@@ -457,69 +370,6 @@ fn turning_candidate(keys: &Keys, prior: f64, opts: &CorrespondOptions) -> Optio
     Some(keys.along(&map, opts))
 }
 
-/// A rigid part whose vertices move by at most this times the keys' perimeter (root mean
-/// square) stands where it is: the keys share it ([`in_place_pin`]).
-pub(crate) const STANDING: f64 = 1e-9;
-
-/// How a matching's rigid part moves, for the in-place candidate.
-#[derive(Clone, Copy)]
-struct RigidMotion {
-    /// Root-mean-square displacement of its vertices.
-    displacement: f64,
-    /// Whether the part is the whole ring.
-    whole: bool,
-}
-
-/// The rigid part of a matching ([`crate::placement::find_rigid_part`]) and how it moves.
-fn rigid_motion(c: &Correspondence) -> Option<RigidMotion> {
-    let (a, b) = (Ring::new(c.a.clone()).ok()?, Ring::new(c.b.clone()).ok()?);
-    crate::placement::find_rigid_part(&a, &b).map(|p| RigidMotion {
-        displacement: p.displacement,
-        whole: p.edges >= a.len(),
-    })
-}
-
-/// A winner that moves the whole ring rigidly yields to the in-place candidate when that
-/// moves its rigid part less than this fraction as far ([`in_place_pin`]).
-pub(crate) const IN_PLACE_GAIN: f64 = 0.5;
-
-/// Vertices turning by at least this (radians) are corners for [`in_place_pin`].
-pub(crate) const IN_PLACE_CORNER: f64 = 0.5;
-
-/// The pin of the **in-place** candidate: the nearest pair of like corners of the keys as
-/// they stand, or `None` when a key has no corner.
-///
-/// The matchings found on the outlines alone ignore where the keys stand. Two poses of a limb
-/// whose root stays put while its bend reverses (an L and its mirror image) are congruent
-/// with root and tip swapped: least work finds that rigid swap for free and the normalised
-/// arc-length offset takes it too, though the root has not moved. A corner that stays where
-/// it is — a vertex of A and one of B that turn the same way by [`IN_PLACE_CORNER`] or more
-/// and lie nearest each other in the plane — is the likeliest fixed point of the motion: it
-/// is pinned, and least work of limbs matches the rest (module docs: when it is asked for and
-/// when it replaces the winner).
-fn in_place_pin(keys: &Keys) -> Option<(usize, usize)> {
-    let (ta, tb) = (turning_angles(&keys.a), turning_angles(&keys.b));
-    let corners = |t: &[f64]| -> Vec<usize> {
-        (0..t.len())
-            .filter(|&k| t[k].abs() >= IN_PLACE_CORNER)
-            .collect()
-    };
-    let (ca, cb) = (corners(&ta), corners(&tb));
-    let mut best: Option<(f64, usize, usize)> = None;
-    for &i in &ca {
-        for &j in &cb {
-            if ta[i].signum() != tb[j].signum() {
-                continue;
-            }
-            let d = keys.a[i].distance_squared(keys.b[j]);
-            if best.is_none_or(|(e, _, _)| d < e) {
-                best = Some((d, i, j));
-            }
-        }
-    }
-    best.map(|(_, i, j)| (keys.index_a[i], keys.index_b[j]))
-}
-
 /// The keys checked, their working rings, and the offset of their uniform arc-length map.
 fn prepared(
     a: &[Point],
@@ -677,7 +527,9 @@ fn auto_on_threads(
     if let Some((q, k)) = best_other {
         let moves = |m: &RigidMotion| m.displacement > STANDING * size;
         if let Some(winner) = rigid_motion(&others[k]).filter(moves) {
-            let pinned = in_place_pin(&keys).and_then(|pin| {
+            let pin =
+                in_place_pin(&keys.a, &keys.b).map(|(i, j)| (keys.index_a[i], keys.index_b[j]));
+            let pinned = pin.and_then(|pin| {
                 let o = CorrespondOptions {
                     pins: vec![pin],
                     ..limbs_opts.clone()
@@ -874,30 +726,7 @@ mod tests {
         let a = [(0., 0.), (2., 0.), (2., 1.), (0., 1.)].map(|(x, y)| Point::new(x, y));
         let m = kurbo::Affine::translate((5.0, 1.0)) * kurbo::Affine::rotate(0.8);
         let b: Vec<Point> = a.iter().map(|p| m * *p).collect();
-        assert!((procrustes_rotation(&a, &b) - 0.8).abs() < 1e-12);
-    }
-
-    /// The in-place pin of an L bent down and the same L bent up about a root that stays at
-    /// the origin: the root's corners (the nearest like corners), not the tips.
-    #[test]
-    fn the_in_place_pin_holds_the_root() {
-        let pts = |v: &[(f64, f64)]| v.iter().map(|&(x, y)| Point::new(x, y)).collect();
-        // Counter-clockwise, root edge on the y axis from (0, −0.25) to (0, 0.25).
-        let down: Vec<Point> = pts(&[
-            (0.0, -0.25),
-            (2.75, -0.25),
-            (2.75, -3.0),
-            (3.25, -3.0),
-            (3.25, 0.25),
-            (0.0, 0.25),
-        ]);
-        let up: Vec<Point> = down.iter().map(|p| Point::new(p.x, -p.y)).rev().collect();
-        let keys = Keys::new(&down, &up, &CorrespondOptions::default());
-        let (i, j) = in_place_pin(&keys).expect("both have corners");
-        assert!(
-            down[i].x == 0.0 && down[i].distance(up[j]) < 1e-12,
-            "{i} {j}"
-        );
+        assert!((crate::ring::procrustes_rotation(&a, &b) - 0.8).abs() < 1e-12);
     }
 
     /// Two threads or one, the same matching, bit for bit; `beside` keeps the order of its

@@ -27,7 +27,7 @@ pub(crate) const MIRROR_SAMPLES: usize = 128;
 /// A ring with a mirror error at most this (a fraction of `√|area|`) is mirror-symmetric.
 pub(crate) const SYMMETRIC: f64 = 0.01;
 
-/// Rings whose principal axes have a smaller anisotropy (`(λ₁ − λ₂)/(λ₁ + λ₂)`) have no
+/// Rings whose principal axes have a smaller anisotropy, `(λ₁ − λ₂)/(λ₁ + λ₂)`, have no
 /// defined mirror axis for [`mirror_error`].
 pub(crate) const AXIS_ANISOTROPY: f64 = 0.02;
 
