@@ -36,32 +36,33 @@ pub struct KeyGuards<'a> {
     a: &'a [Point],
     area_a: f64,
     area_b: f64,
-    /// `ω`: [`procrustes_rotation`]`(a, b)`.
+    /// `ω`: [`procrustes_rotation`]`(a, b)`, or the rotation given to
+    /// [`KeyGuards::with_rotation`].
     omega: f64,
-    /// Whether the keys are congruent under their matching ([`CONGRUENT_RESIDUAL`]) and `ω`
-    /// is a half turn within [`TURN_MARGIN`]: the in-betweens may turn either way round.
-    half_turn: bool,
+    /// Whether the keys are congruent under their matching ([`CONGRUENT_RESIDUAL`]): when `ω`
+    /// is a half turn within [`TURN_MARGIN`], the in-betweens may turn either way round.
+    congruent: bool,
 }
 
 impl<'a> KeyGuards<'a> {
     /// The guards of the in-betweens of the compatible rings `a`, `b` (vertex `i` travels to
     /// vertex `i`); the range of orientation is the one this matching implies.
     pub fn new(a: &'a [Point], b: &[Point]) -> KeyGuards<'a> {
-        KeyGuards::with_rotation(a, b, procrustes_rotation(a, b))
-    }
-
-    /// The same with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
-    /// [`TURN_MARGIN`]) for the given `ω`.
-    pub(super) fn with_rotation(a: &'a [Point], b: &[Point], omega: f64) -> KeyGuards<'a> {
+        // One least-squares fit gives both ω and the congruence.
         let fit = crate::ring::rigid_fit_of(a.iter().copied().zip(b.iter().copied()));
-        let congruent = fit.residual <= CONGRUENT_RESIDUAL * fit.spread;
         KeyGuards {
             a,
             area_a: signed_area(a),
             area_b: signed_area(b),
-            omega,
-            half_turn: congruent && omega.abs() > std::f64::consts::PI - TURN_MARGIN,
+            omega: fit.rotation,
+            congruent: fit.residual <= CONGRUENT_RESIDUAL * fit.spread,
         }
+    }
+
+    /// The same keys with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
+    /// [`TURN_MARGIN`]) for the given `ω`.
+    pub(super) fn with_rotation(self, omega: f64) -> KeyGuards<'a> {
+        KeyGuards { omega, ..self }
     }
 
     /// The guards of `frame`, the in-between at `t` (vertex `i` travels with vertex `i` of
@@ -70,7 +71,7 @@ impl<'a> KeyGuards<'a> {
         let expected = (1.0 - t) * self.area_a + t * self.area_b;
         let turn = procrustes_rotation(self.a, frame);
         let mut excess = turn_excess(turn, self.omega);
-        if self.half_turn {
+        if self.congruent && self.omega.abs() > std::f64::consts::PI - TURN_MARGIN {
             // A half turn has no sense of its own.
             let other_way = self.omega - std::f64::consts::TAU.copysign(self.omega);
             excess = excess.min(turn_excess(turn, other_way));

@@ -164,11 +164,7 @@ impl InBetweenQuality {
 
     /// Whether `self` beats `other` by the rule (guards first, then the score).
     pub fn beats(&self, other: &InBetweenQuality) -> bool {
-        match self.trips().cmp(&other.trips()) {
-            std::cmp::Ordering::Less => true,
-            std::cmp::Ordering::Greater => false,
-            std::cmp::Ordering::Equal => self.score() < other.score(),
-        }
+        (self.trips(), self.score()) < (other.trips(), other.score())
     }
 
     /// Which guards the in-betweens trip, worst last: 0 none, 1 the area only, 2 the turn. An
@@ -241,7 +237,7 @@ fn judge_in_betweens(a: &[Point], b: &[Point], source: Labelling) -> Option<InBe
     }
     if source == Labelling::Found && q.shape_score() > CREDIBLE_SCORE {
         if let Some(frame) = &middle {
-            let own = KeyGuards::with_rotation(a, b, alignment_rotation(a, b));
+            let own = guards.with_rotation(alignment_rotation(a, b));
             q.tumble = own.check(frame, 0.5).turn_excess;
         }
     }
