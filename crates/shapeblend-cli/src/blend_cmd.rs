@@ -398,7 +398,7 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     }
     // Check the drawing options and the output's name before any work, even when the options
     // end up unused (JSON output).
-    output_options(&cmd.io, None)?;
+    let drawing = output_options(&cmd.io, None)?;
     let kind = output_kind(cmd)?;
     refuse_ignored_combinations(cmd, kind.as_ref())?;
     if let Some(file) = &cmd.show_correspondence {
@@ -448,11 +448,10 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
         crate::exports::export_matched(dir, &pairs, &matched.contours, &keys, &matched.styling)?;
     }
     if let Some(file) = &cmd.show_correspondence {
-        let io = output_options(&cmd.io, None)?;
-        crate::exports::show_correspondence(file, &pairs, io.size, io.background)?;
+        crate::exports::show_correspondence(file, &pairs, drawing.size, drawing.background)?;
     }
     let options = with_route(cmd.blend.options(), &cmd.blend, &read)?;
-    let open = cmd.blend.open_options();
+    let open = cmd.blend.options();
     let blend = shape_blend(&pairs, &options, &open, &matched.distances, &context)?;
     if cmd.verbose {
         for contour in blend.contours() {

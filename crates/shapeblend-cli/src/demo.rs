@@ -246,7 +246,7 @@ fn icons(cmd: &DemoCmd, times: &[f64]) -> Result<(), Failure> {
         simplify: None,
     };
     let matched = crate::matching::match_keys(&a, &b, &args)?;
-    let (options, open) = (args.options(), args.open_options());
+    let (options, open) = (args.options(), args.options());
     let sequences = [Method::Intrinsic, Method::Linear]
         .into_iter()
         .map(|m| {

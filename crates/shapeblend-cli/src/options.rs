@@ -91,13 +91,15 @@ pub struct BlendArgs {
     /// Anchor point: auto (a vertex of the most rigid part, moving on the arc of its
     /// rotation; the area centroid when no part is rigid, or the vertex mean where an in-between
     /// folds so that its centroid would lie off its vertices), vertex:K, centroid or mean
-    /// [default: auto; vertex:0 for open paths, where auto means vertex:0 too].
+    /// [default: auto; for open paths auto is the vertex mean, and the first point through
+    /// three or more keys].
     #[arg(long, value_parser = parse_anchor)]
     pub anchor: Option<Anchor>,
     /// Angle line: auto (the line through two far-apart vertices of the most rigid part; fit
     /// when no part is rigid), edge:K, vertices:I,J, principal, mean (the mean edge rotation)
-    /// or fit (the least-squares rotation of the vertices, closed contours only) [default:
-    /// auto; edge:0 for open paths, where auto means edge:0 too].
+    /// or fit (the least-squares rotation of the vertices) [default: auto; for open paths
+    /// auto is the fit, and strokes whose in-betweens unroll or tangle move on straight
+    /// lines].
     #[arg(long = "angle-line", value_parser = parse_angle_line)]
     pub angle_line: Option<AngleLine>,
     /// Whole extra turns of the angle line from the first key to the second; with more keys,
@@ -226,8 +228,9 @@ pub fn parse_pin(s: &str) -> Result<PinArg, String> {
 }
 
 impl BlendArgs {
-    /// The library options for closed rings: automatic placement unless the flags say
-    /// otherwise.
+    /// The library options for closed rings and for open polylines between two keys:
+    /// automatic placement unless the flags say otherwise (on a polyline `auto` is its vertex
+    /// mean and the vertex fit, with the size guard of `shapeblend::open`).
     pub fn options(&self) -> BlendOptions {
         self.options_with(Anchor::Auto, AngleLine::Auto)
     }
@@ -247,13 +250,6 @@ impl BlendArgs {
                 segments + 1
             )
         }))
-    }
-
-    /// The library options for open polylines: the same as for rings. `auto` places a
-    /// polyline by its vertex mean and the vertex fit, and puts a pair whose intrinsic
-    /// in-betweens stray far from the keys' size on straight lines (`shapeblend::open`).
-    pub fn open_options(&self) -> BlendOptions {
-        self.options()
     }
 
     /// The library options for open polylines through three or more keys: anchored at the
