@@ -8,7 +8,7 @@
 mod common;
 
 use common::centroid;
-use common::rings::{data_path, icon_contours_within, silhouette};
+use common::rings::{data_path, icon_contours_within, icon_outer_within, silhouette};
 use kurbo::Point;
 use shapeblend::correspond::{
     correspond, CorrespondOptions, Correspondence, FrameGuard, KeyGuards, Origin, TURN_MARGIN,
@@ -281,16 +281,10 @@ fn in_betweens_of_two_symmetric_drawings_stay_symmetric() {
     // left to right: the default in-between raised one arm before the other and leaned (its
     // body 0.49 √area from its own mirror image at t = ¼) before the judge asked for symmetry.
     let tolerance = 24.0 * std::f64::consts::SQRT_2 / 1000.0;
-    let largest = |name: &str| {
-        icon_contours_within(name, tolerance)
-            .into_iter()
-            .max_by(|p, q| {
-                let area = |r: &[Point]| shapeblend::signed_area(r).abs();
-                area(p).total_cmp(&area(q))
-            })
-            .expect("a contour")
-    };
-    let (bust, figure) = (largest("account.svg"), largest("human-handsup.svg"));
+    let (bust, figure) = (
+        icon_outer_within("account.svg", tolerance),
+        icon_outer_within("human-handsup.svg", tolerance),
+    );
     for key in [&bust, &figure] {
         assert!(left_right_asymmetry(key) < 0.01);
     }

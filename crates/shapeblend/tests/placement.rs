@@ -488,7 +488,7 @@ fn near_keys(p: Point, a: &Ring, b: &Ring) -> bool {
 #[test]
 fn a_straying_centroid_gives_the_anchor_to_the_vertex_mean() {
     let (a, b) = folding_pair();
-    let size = (a.points()[0] - a.centroid()).hypot() + a.perimeter();
+    let size = a.perimeter().max(b.perimeter());
     // Anchored at the area centroid as asked, an in-between is thrown far off the picture:
     // its centroid (moments over a nearly cancelled area) is far from all its vertices.
     let centroid = Blend::new(&a, &b, &with(Anchor::Centroid, AngleLine::Auto)).unwrap();

@@ -12,7 +12,12 @@ pub fn data_path(name: &str) -> String {
 
 /// The largest subpath of an MDI icon, flattened.
 pub fn icon_outer(name: &str) -> Vec<Point> {
-    icon_contours(name)
+    icon_outer_within(name, 0.02)
+}
+
+/// The largest subpath (by area) of an MDI icon, flattened to within `tolerance`.
+pub fn icon_outer_within(name: &str, tolerance: f64) -> Vec<Point> {
+    icon_contours_within(name, tolerance)
         .into_iter()
         .max_by(|a, b| shoelace(a).abs().total_cmp(&shoelace(b).abs()))
         .expect("a subpath")
