@@ -202,6 +202,7 @@ fn write_key(
             offset: kurbo::Vec2::ZERO,
             contours,
             alpha: 1.0,
+            t: 0.0,
         }],
     };
     let svg = shapeblend_io::scene_to_svg(&scene, styling, None, None);

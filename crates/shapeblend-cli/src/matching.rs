@@ -234,6 +234,54 @@ pub fn unpartnered(
     format!("{kind} {contour} of {of} has no partner{partner}; it {verb} {at}")
 }
 
+/// Most contours of one kind in one key that get a note each; more are said in one note.
+pub const LISTED_UNPARTNERED: usize = 3;
+
+/// The notes for the contours of one kind (contour, open contour) of the key `of` that have no
+/// partner and all `verb` ("grows from", "shrinks to") a point: one note each
+/// ([`unpartnered`]) for up to [`LISTED_UNPARTNERED`], else one note that lists their numbers
+/// in runs (a drawing of 200 strokes that the other key lacks gets one line, not 200).
+pub fn unpartnered_notes(
+    kind: &str,
+    of: &str,
+    verb: &str,
+    contours: &[(usize, Option<Point>)],
+) -> Vec<String> {
+    if contours.len() <= LISTED_UNPARTNERED {
+        return contours
+            .iter()
+            .map(|&(c, at)| unpartnered(kind, c, of, None, verb, at))
+            .collect();
+    }
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for &(c, _) in contours {
+        match runs.last_mut() {
+            Some((_, last)) if *last + 1 == c => *last = c,
+            _ => runs.push((c, c)),
+        }
+    }
+    let list: Vec<String> = runs
+        .iter()
+        .map(|&(x, y)| {
+            if x == y {
+                format!("{x}")
+            } else {
+                format!("{x}–{y}")
+            }
+        })
+        .collect();
+    let point = if contours.iter().all(|(_, at)| at.is_none()) {
+        "its first point"
+    } else {
+        "a point of the nearest contour of the other key"
+    };
+    vec![format!(
+        "{} {kind}s of {of} have no partner ({}); each {verb} {point}",
+        contours.len(),
+        list.join(", ")
+    )]
+}
+
 /// How `--pair-by` pairs the contours of two keys.
 pub fn pair_by(args: &BlendArgs) -> PairBy {
     match args.pair_by {
@@ -281,10 +329,7 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
     let style_a = |k: usize| a.drawing.styling.shape_of.get(k).copied().unwrap_or(0);
     let style_b = |k: usize| b_offset + b.drawing.styling.shape_of.get(k).copied().unwrap_or(0);
     if styling.shapes.is_empty() {
-        styling.shapes.push(Shape {
-            id: None,
-            style: Default::default(),
-        });
+        styling.shapes.push(Shape::new(None, Default::default()));
     }
     let mut m = Matched {
         pairs: Vec::new(),
@@ -375,6 +420,10 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             .find(|(s, _)| *s == sb)
             .map_or_else(|| style_b(jb), |(_, sa)| *sa)
     };
+    // The contours without a partner, closed ([0]) and open ([1]): (shrinking, growing), each
+    // (contour, the point it shrinks to or grows from).
+    type Alone = Vec<(usize, Option<Point>)>;
+    let mut alone: [(Alone, Alone); 2] = Default::default();
     for x in matches {
         let open = matches!(
             x.pair,
@@ -388,7 +437,6 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
                     ..
                 }
         );
-        let kind = if open { "open contour" } else { "contour" };
         match (&x.pair, x.from) {
             (ContourPair::Matched(..), (Some(ia), Some(jb))) => {
                 if let Some(c) = &x.correspondence {
@@ -404,16 +452,14 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
             }
             (ContourPair::Grows { from, .. }, (_, Some(jb))) => {
                 let at = (!open).then_some(*from);
-                m.notes
-                    .push(unpartnered(kind, jb, &b.name, None, "grows from", at));
+                alone[usize::from(open)].1.push((jb, at));
                 m.styling
                     .shape_of
                     .push(if open { style_b(jb) } else { style_grown(jb) });
             }
             (ContourPair::Shrinks { to, .. }, (Some(ia), _)) => {
                 let at = (!open).then_some(*to);
-                m.notes
-                    .push(unpartnered(kind, ia, &a.name, None, "shrinks to", at));
+                alone[usize::from(open)].0.push((ia, at));
                 m.styling.shape_of.push(style_a(ia));
             }
             _ => m.styling.shape_of.push(0),
@@ -421,7 +467,117 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
         m.contours.push(x.from);
         m.pairs.push(x.pair);
     }
+    for (open, (shrinking, growing)) in alone.iter().enumerate() {
+        let kind = if open == 1 { "open contour" } else { "contour" };
+        m.notes
+            .extend(unpartnered_notes(kind, &a.name, "shrinks to", shrinking));
+        m.notes
+            .extend(unpartnered_notes(kind, &b.name, "grows from", growing));
+    }
+    end_styles(&mut m.styling, &m.pairs, &m.contours, b_offset, shape_of_b);
     Ok(m)
+}
+
+/// The styles the output's shapes end in ([`Shape::end`]): a red square that becomes a blue
+/// circle turns blue on the way, and the frame at `t = 1` is drawn as the second key is.
+///
+/// The output draws its contours in the first key's shapes (paths), so that the frame at
+/// `t = 0` is the first key as drawn. A shape whose contours travel to contours of several
+/// shapes of the second key (the parts of one figure that the second key colours
+/// differently) is split into one shape per partner, each right after the last, in the first
+/// key's order — unless it has holes, which must stay cut out of the same fill: then it
+/// takes the partner of its largest contour (closed contours by area before open ones). A
+/// shape whose contours all shrink keeps its style.
+fn end_styles(
+    styling: &mut Styling,
+    pairs: &[ContourPair],
+    from: &[(Option<usize>, Option<usize>)],
+    b_offset: usize,
+    shape_of_b: impl Fn(usize) -> usize,
+) {
+    let size = |o: &Outline| match o {
+        Outline::Closed(r) => (true, r.signed_area().abs()),
+        Outline::Open(_) => (false, 0.0),
+    };
+    let larger = |x: (bool, f64), y: (bool, f64)| x.0.cmp(&y.0).then(x.1.total_cmp(&y.1)).is_gt();
+    // For every output contour drawn in a shape of the first key: the second key's shape
+    // of its partner (matched, or the contour that grows), and its size.
+    let n = b_offset.min(styling.shapes.len());
+    let mut partner: Vec<Option<(usize, (bool, f64))>> = vec![None; pairs.len()];
+    let mut holes = vec![false; n];
+    for (k, (pair, &(_, jb))) in pairs.iter().zip(from).enumerate() {
+        let s = styling.shape_of[k];
+        if s >= n {
+            continue; // drawn in a shape of the second key already
+        }
+        let outline = match pair {
+            ContourPair::Matched(x, _) => x,
+            ContourPair::Grows { to, .. } => to,
+            ContourPair::Shrinks { .. } => continue,
+        };
+        if let Outline::Closed(r) = outline {
+            holes[s] |= r.signed_area() < 0.0;
+        }
+        if let Some(jb) = jb {
+            partner[k] = Some((b_offset + shape_of_b(jb), size(outline)));
+        }
+    }
+    // Per shape of the first key, its partners' styles (each named by the first partner
+    // shape drawn in it) in order of first appearance, with the size of the largest contour
+    // of each: partners drawn alike need no split.
+    let same = |x: usize, y: usize| styling.shapes[x].style == styling.shapes[y].style;
+    let mut partners: Vec<Vec<(usize, (bool, f64))>> = vec![Vec::new(); n];
+    for (k, p) in partner.iter_mut().enumerate() {
+        let Some((sb, sz)) = p else { continue };
+        let list = &mut partners[styling.shape_of[k]];
+        if let Some(&(first, _)) = list.iter().find(|(s, _)| same(*s, *sb)) {
+            *sb = first;
+        }
+        let (sb, sz) = (*sb, *sz);
+        match list.iter_mut().find(|(s, _)| *s == sb) {
+            Some(entry) if larger(sz, entry.1) => entry.1 = sz,
+            Some(_) => {}
+            None => list.push((sb, sz)),
+        }
+    }
+    // The new shapes: each of the first key's followed by its splits; then the second key's.
+    let old = std::mem::take(&mut styling.shapes);
+    let mut index_of = vec![(0usize, Vec::new()); n]; // (new index, [(sb, new index)])
+    for (sa, list) in partners.iter().enumerate() {
+        let base = &old[sa];
+        let end = |sb: usize| Some(old[sb].style.clone()).filter(|e| *e != base.style);
+        let largest = list
+            .iter()
+            .copied()
+            .reduce(|x, y| if larger(y.1, x.1) { y } else { x });
+        index_of[sa].0 = styling.shapes.len();
+        let mut own = base.clone();
+        own.end = largest.and_then(|(sb, _)| end(sb));
+        styling.shapes.push(own);
+        if holes[sa] || list.len() < 2 {
+            continue;
+        }
+        // One shape per partner; the first partner's contours keep the shape itself.
+        styling.shapes.last_mut().expect("just pushed").end = end(list[0].0);
+        for &(sb, _) in &list[1..] {
+            index_of[sa].1.push((sb, styling.shapes.len()));
+            styling.shapes.push(Shape {
+                end: end(sb),
+                ..base.clone()
+            });
+        }
+    }
+    let b_start = styling.shapes.len();
+    styling.shapes.extend(old.into_iter().skip(n));
+    for (k, s) in styling.shape_of.iter_mut().enumerate() {
+        if *s >= n {
+            *s = b_start + (*s - n);
+            continue;
+        }
+        let (own, splits) = &index_of[*s];
+        let split = partner[k].and_then(|(sb, _)| splits.iter().find(|(x, _)| *x == sb));
+        *s = split.map_or(*own, |&(_, i)| i);
+    }
 }
 
 #[cfg(test)]
@@ -461,6 +617,29 @@ mod tests {
     /// (pins in the options) and what `correspond_contours_pinned` gives (pins on contour 0),
     /// under every option they take: the work constants, pins (`I:J` and `0:I:J`),
     /// simplification, pairing.
+    #[test]
+    fn many_unpartnered_contours_are_one_note_with_their_numbers_in_runs() {
+        let few = unpartnered_notes(
+            "contour",
+            "b.svg",
+            "grows from",
+            &[(2, Some(Point::new(1.0, 2.0)))],
+        );
+        assert_eq!(
+            few,
+            vec!["contour 2 of b.svg has no partner; it grows from (1.0000, 2.0000)".to_string()]
+        );
+        let many: Vec<(usize, Option<Point>)> =
+            [1, 2, 3, 5, 7, 8].iter().map(|&c| (c, None)).collect();
+        assert_eq!(
+            unpartnered_notes("open contour", "a.svg", "shrinks to", &many),
+            vec![
+                "6 open contours of a.svg have no partner (1–3, 5, 7–8); each shrinks to its first point"
+                    .to_string()
+            ]
+        );
+    }
+
     #[test]
     fn single_contours_match_as_correspond_contours_would() {
         let (a, b) = figures();

@@ -188,10 +188,9 @@ fn track_styling(keys: &[Key], tracks: &[Track]) -> Styling {
             .extend(key.drawing.styling.shapes.iter().cloned());
     }
     if styling.shapes.is_empty() {
-        styling.shapes.push(shapeblend_io::Shape {
-            id: None,
-            style: Default::default(),
-        });
+        styling
+            .shapes
+            .push(shapeblend_io::Shape::new(None, Default::default()));
     }
     let shape_in = |k: usize, c: usize| {
         keys[k]

@@ -746,3 +746,160 @@ fn keep_area_converges_on_glyph_pairs() {
         }
     }
 }
+
+/// Key A: one red path of two squares; key B: the same squares as two paths, a blue one and a
+/// green, half-transparent one. The same outlines, so every frame and both keys' own pictures
+/// share their extent, and the colours are all that changes.
+fn two_colourings(dir: &Path) {
+    let svg = |body: &str| {
+        format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 50\">{body}</svg>")
+    };
+    let a = "<path d=\"M10 10H40V40H10Z M60 10H90V40H60Z\" fill=\"#ff0000\"/>";
+    let b = "<path d=\"M10 10H40V40H10Z\" fill=\"#0000ff\"/>\
+             <path d=\"M60 10H90V40H60Z\" fill=\"#00ff00\" fill-opacity=\"0.5\"/>";
+    std::fs::write(dir.join("red.svg"), svg(a)).unwrap();
+    std::fs::write(dir.join("blue-green.svg"), svg(b)).unwrap();
+}
+
+/// The RGB of an RGBA frame at (x, y), fractions of its size.
+fn rgb_at(frame: &(u32, u32, Vec<u8>, usize), x: f64, y: f64) -> [u8; 3] {
+    let (w, h, px, ch) = frame;
+    let (i, j) = ((x * f64::from(*w)) as usize, (y * f64::from(*h)) as usize);
+    let k = (j * *w as usize + i) * ch;
+    [px[k], px[k + 1], px[k + 2]]
+}
+
+#[test]
+fn colours_travel_from_the_first_keys_to_the_second_keys() {
+    // Before, every frame was drawn in the first key's style: the t = 1 frame was two red
+    // squares instead of a blue one and a pale green one.
+    let d = tempfile::tempdir().unwrap();
+    two_colourings(d.path());
+    let frames_of = |a: &str, b: &str, out: &str| {
+        run(
+            d.path(),
+            &[
+                "blend",
+                a,
+                b,
+                "--frames",
+                "3",
+                "--size",
+                "100",
+                "--background",
+                "white",
+                "-o",
+                out,
+            ],
+        );
+        (0..3)
+            .map(|k| png_frames(&d.path().join(format!("{out}frame-{k:03}.png"))).remove(0))
+            .collect::<Vec<_>>()
+    };
+    let ab = frames_of("red.svg", "blue-green.svg", "ab/");
+    let aa = frames_of("red.svg", "red.svg", "aa/");
+    let bb = frames_of("blue-green.svg", "blue-green.svg", "bb/");
+    assert!(
+        ab[0] == aa[0],
+        "the t = 0 frame is not the red key as drawn"
+    );
+    assert!(
+        ab[2] == bb[0],
+        "the t = 1 frame is not the blue and green key as drawn"
+    );
+    // Half way: the left shape purple (red to blue by channel), the right one between red
+    // and the pale green (green at half opacity over white: (128, 255, 128)).
+    let left = rgb_at(&ab[1], 0.25, 0.5);
+    assert!(
+        (110..=145).contains(&left[0]) && left[1] < 20 && (110..=145).contains(&left[2]),
+        "left at t = ½: {left:?}"
+    );
+    let right = rgb_at(&ab[1], 0.75, 0.5);
+    assert!(
+        right[0] > 150 && (100..=220).contains(&right[1]) && right[2] < 120,
+        "right at t = ½: {right:?}"
+    );
+    // Animated SVG: each shape's fill animated to its own partner's colour.
+    run(
+        d.path(),
+        &[
+            "blend",
+            "red.svg",
+            "blue-green.svg",
+            "--frames",
+            "3",
+            "-o",
+            "a.svg",
+        ],
+    );
+    let svg = std::fs::read_to_string(d.path().join("a.svg")).unwrap();
+    assert!(
+        svg.contains("attributeName=\"fill\" dur=\"0.125s\" repeatCount=\"indefinite\" values=\"#ff0000;#800080;#0000ff\""),
+        "{svg}"
+    );
+    assert!(svg.contains("values=\"#ff0000;#808000;#00ff00\""), "{svg}");
+    assert!(
+        svg.contains("attributeName=\"fill-opacity\"") && svg.contains("values=\"1;0.75;0.5\""),
+        "{svg}"
+    );
+    // Lottie: the fills' colours keyed at every frame, ending in the second key's.
+    run(
+        d.path(),
+        &[
+            "blend",
+            "red.svg",
+            "blue-green.svg",
+            "--frames",
+            "3",
+            "-o",
+            "a.lottie.json",
+        ],
+    );
+    let lottie: Value =
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("a.lottie.json")).unwrap())
+            .unwrap();
+    let mut ends = Vec::new();
+    for layer in lottie["layers"].as_array().unwrap() {
+        for item in layer["shapes"][0]["it"].as_array().unwrap() {
+            if item["ty"] == "fl" {
+                assert_eq!(item["c"]["a"], 1, "{item}");
+                let keys = item["c"]["k"].as_array().unwrap();
+                assert_eq!(keys.len(), 3);
+                assert_eq!(keys[0]["s"], serde_json::json!([1.0, 0.0, 0.0, 1.0]));
+                ends.push(keys[2]["s"].clone());
+            }
+        }
+    }
+    ends.sort_by_key(|v| v.to_string());
+    assert_eq!(
+        ends,
+        vec![
+            serde_json::json!([0.0, 0.0, 1.0, 1.0]),
+            serde_json::json!([0.0, 1.0, 0.0, 1.0])
+        ]
+    );
+}
+
+#[test]
+fn a_stroke_that_shrinks_away_leaves_no_dot() {
+    // A stroke only the first key has shrinks to its first point; at t = 1 its round caps drew
+    // a dot there, so the last frame was not the second key.
+    let d = tempfile::tempdir().unwrap();
+    let svg = |body: &str| {
+        format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 50 50\">{body}</svg>")
+    };
+    let square = "<path d=\"M10 10H40V40H10Z\" fill=\"#ff0000\"/>";
+    let line = "<path d=\"M20 20L30 30\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"4\"/>";
+    std::fs::write(d.path().join("a.svg"), svg(&format!("{square}{line}"))).unwrap();
+    std::fs::write(d.path().join("b.svg"), svg(square)).unwrap();
+    for (a, b, out) in [("a.svg", "b.svg", "ab/"), ("b.svg", "b.svg", "bb/")] {
+        run(
+            d.path(),
+            &["blend", a, b, "--frames", "2", "--size", "50", "-o", out],
+        );
+    }
+    let last = png_frames(&d.path().join("ab/frame-001.png"));
+    let own = png_frames(&d.path().join("bb/frame-000.png"));
+    assert!(last[0] == own[0], "the t = 1 frame is not the square alone");
+    assert_eq!(rgb_at(&last[0], 0.4, 0.4), [255, 0, 0]);
+}

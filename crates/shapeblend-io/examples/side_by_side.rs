@@ -28,6 +28,7 @@ fn last_frame(path: &str, height: u32) -> Result<(u32, u32, Vec<u8>), Box<dyn st
                 offset: kurbo::Vec2::ZERO,
                 contours: &d.contours,
                 alpha: 1.0,
+                t: 0.0,
             }],
         };
         let pm = shapeblend_io::render_scene(

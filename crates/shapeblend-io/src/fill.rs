@@ -197,13 +197,7 @@ mod tests {
         let d = Drawing {
             contours: vec![sq.clone(), tie, sq.clone()],
             styling: Styling {
-                shapes: vec![
-                    crate::model::Shape {
-                        id: None,
-                        style: Default::default(),
-                    };
-                    3
-                ],
+                shapes: vec![crate::model::Shape::new(None, Default::default()); 3],
                 shape_of: vec![0, 1, 2],
             },
             view_box: kurbo::Rect::new(0.0, 0.0, 6.0, 2.0),

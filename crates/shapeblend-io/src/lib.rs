@@ -52,6 +52,7 @@ mod model;
 mod output;
 mod raster;
 mod scene;
+mod style_blend;
 mod svg_in;
 mod svg_out;
 

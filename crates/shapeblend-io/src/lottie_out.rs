@@ -4,6 +4,9 @@
 //! One shape layer per shape of the styling (the shapes the keys' contours were drawn in,
 //! topmost first, as Lottie draws its first layer on top), each a group of one path per
 //! contour, its fill (colour, opacity, and the fill rule: 1 nonzero, 2 even-odd) and its stroke.
+//! A shape drawn in another style at the second key ([`crate::Shape::end`]) has its colours,
+//! opacities and stroke width keyed at every frame like its paths (the fill rule, which Lottie
+//! cannot animate, is the first key's).
 //! Every contour's path is animated by one keyframe per frame, at frame numbers `0, 1, …`, the
 //! vertices as they are (straight edges: in and out tangents zero), linear between keyframes;
 //! the frame rate is the output's, and the canvas is the view box moved to the origin and
@@ -21,7 +24,7 @@
 use kurbo::{Point, Rect};
 use serde_json::{json, Value};
 
-use crate::model::{Contour, FillRule, FrameData, Styling};
+use crate::model::{Contour, FillRule, FrameData, Style, Styling};
 
 /// The Bodymovin version the file declares.
 const VERSION: &str = "5.7.4";
@@ -39,6 +42,32 @@ fn rgba(c: crate::model::Color) -> Value {
 /// A static property.
 fn fixed(v: Value) -> Value {
     json!({ "a": 0, "k": v })
+}
+
+/// A property with one value per frame (frame numbers `0, 1, …`, linear between them), or
+/// static when every frame has the same.
+fn keyed(values: Vec<Value>) -> Value {
+    match values.first() {
+        Some(v) if values.iter().all(|x| x == v) => fixed(v.clone()),
+        None => fixed(Value::Null),
+        Some(_) => {
+            let n = values.len();
+            let keys: Vec<Value> = values
+                .into_iter()
+                .enumerate()
+                .map(|(k, v)| {
+                    // Lottie keyframes of scalars hold arrays.
+                    let s = if v.is_array() { v } else { json!([v]) };
+                    if k + 1 < n {
+                        json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
+                    } else {
+                        json!({ "t": k, "s": s })
+                    }
+                })
+                .collect();
+            json!({ "a": 1, "k": keys })
+        }
+    }
 }
 
 /// A path of `contour`, moved by `-origin` and scaled by `scale` (y down, as in SVG).
@@ -114,26 +143,64 @@ pub fn frames_to_lottie(
             .iter()
             .map(|&c| json!({ "ty": "sh", "nm": format!("contour {c}"), "ks": animated(c) }))
             .collect();
-        let style = &shape.style;
-        if let Some(fill) = style.fill {
-            let c = fill.color();
-            items.push(json!({
-                "ty": "fl",
-                "c": fixed(rgba(c)),
-                "o": fixed(json!(100.0 * style.fill_opacity * f64::from(c.a) / 255.0)),
-                "r": match style.fill_rule { FillRule::NonZero => 1, FillRule::EvenOdd => 2 },
-            }));
-        }
-        if let Some(stroke) = style.stroke {
-            let c = stroke.color();
-            items.push(json!({
-                "ty": "st",
-                "c": fixed(rgba(c)),
-                "o": fixed(json!(100.0 * style.stroke_opacity * f64::from(c.a) / 255.0)),
-                "w": fixed(json!(style.stroke_width * scale)),
-                "lc": 2,
-                "lj": 2,
-            }));
+        // The style of every frame (one when it does not change between the keys).
+        let styles: Vec<Style> = match &shape.end {
+            Some(_) if count > 1 => frames.iter().map(|f| shape.style_at(f.t)).collect(),
+            _ => vec![shape.style.clone()],
+        };
+        // A paint drawn in some frame: its colour and opacity in each (0 where it is not).
+        let paint_in = |s: &Style, fill: bool| {
+            let (paint, opacity) = if fill {
+                (s.fill, s.fill_opacity)
+            } else {
+                (s.stroke, s.stroke_opacity)
+            };
+            paint.map(|p| {
+                let c = p.color();
+                (rgba(c), json!(100.0 * opacity * f64::from(c.a) / 255.0))
+            })
+        };
+        for fill in [true, false] {
+            let Some((first_colour, _)) = styles.iter().find_map(|s| paint_in(s, fill)) else {
+                continue;
+            };
+            let (mut colours, mut opacities) = (Vec::new(), Vec::new());
+            for s in &styles {
+                let (c, o) = paint_in(s, fill).unwrap_or((first_colour.clone(), json!(0.0)));
+                colours.push(c);
+                opacities.push(o);
+            }
+            let mut item = json!({
+                "ty": if fill { "fl" } else { "st" },
+                "c": keyed(colours),
+                "o": keyed(opacities),
+            });
+            if fill {
+                let rule = |s: &Style| match s.fill_rule {
+                    FillRule::NonZero => 1,
+                    FillRule::EvenOdd => 2,
+                };
+                // Lottie's fill rule cannot change: the first key's, whose contours the
+                // shape was oriented for.
+                item["r"] = json!(styles.first().map_or(1, rule));
+            } else {
+                // Frames without the stroke (it fades in or out) keep the width it is drawn with.
+                let drawn = styles
+                    .iter()
+                    .find(|s| s.stroke.is_some())
+                    .map_or(1.0, |s| s.stroke_width);
+                let width = |s: &Style| {
+                    if s.stroke.is_some() {
+                        s.stroke_width
+                    } else {
+                        drawn
+                    }
+                };
+                item["w"] = keyed(styles.iter().map(|s| json!(width(s) * scale)).collect());
+                item["lc"] = json!(2);
+                item["lj"] = json!(2);
+            }
+            items.push(item);
         }
         items.push(transform.clone());
         let name = shape.id.clone().unwrap_or_else(|| format!("shape {s}"));
@@ -235,17 +302,14 @@ mod tests {
             .collect();
         let styling = Styling {
             shapes: vec![
-                Shape {
-                    id: Some("big".into()),
-                    style: Style::default(),
-                },
-                Shape {
-                    id: None,
-                    style: Style {
+                Shape::new(Some("big".into()), Style::default()),
+                Shape::new(
+                    None,
+                    Style {
                         fill_rule: FillRule::EvenOdd,
                         ..Style::default()
                     },
-                },
+                ),
             ],
             shape_of: vec![0, 1],
         };

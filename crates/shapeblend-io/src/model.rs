@@ -41,6 +41,13 @@ impl Contour {
         }
     }
 
+    /// `true` if every vertex is at the same place: a contour at the start of its growth from
+    /// a point or at the end of its shrinking to one, which pictures leave out (it covers
+    /// nothing, but a stroke's round caps would draw a dot).
+    pub fn is_point(&self) -> bool {
+        self.points.iter().all(|p| Some(p) == self.points.first())
+    }
+
     /// `true` if this closed contour is a hole (negative signed area).
     pub fn is_hole(&self) -> bool {
         self.closed && self.signed_area() < 0.0
@@ -186,8 +193,31 @@ impl Style {
 pub struct Shape {
     /// The element's `id`, if it had one.
     pub id: Option<String>,
-    /// How it looks.
+    /// How it looks (at the first key, when [`end`](Self::end) is given).
     pub style: Style,
+    /// How it looks at the second key (`t = 1`), when that differs: a frame at `t` is then
+    /// drawn in `style.blend(end, t)` ([`Style::blend`], [`Shape::style_at`]). `None`: the
+    /// same style in every frame.
+    pub end: Option<Style>,
+}
+
+impl Shape {
+    /// A shape drawn in `style` in every frame.
+    pub fn new(id: Option<String>, style: Style) -> Self {
+        Shape {
+            id,
+            style,
+            end: None,
+        }
+    }
+
+    /// The style of a frame at `t` (see [`Shape::end`]).
+    pub fn style_at(&self, t: f64) -> Style {
+        match &self.end {
+            Some(end) => self.style.blend(end, t),
+            None => self.style.clone(),
+        }
+    }
 }
 
 /// How contours are grouped into shapes and styled.
@@ -206,7 +236,7 @@ impl Styling {
     /// Every contour in one shape with `style` (e.g. for JSON input, which has no style).
     pub fn single(n_contours: usize, style: Style) -> Self {
         Styling {
-            shapes: vec![Shape { id: None, style }],
+            shapes: vec![Shape::new(None, style)],
             shape_of: vec![0; n_contours],
         }
     }
@@ -221,14 +251,8 @@ impl Styling {
         }
         let mut st = Styling {
             shapes: vec![
-                Shape {
-                    id: None,
-                    style: Style::default(),
-                },
-                Shape {
-                    id: None,
-                    style: Style::line(1.0),
-                },
+                Shape::new(None, Style::default()),
+                Shape::new(None, Style::line(1.0)),
             ],
             shape_of: Vec::with_capacity(contours.len()),
         };
@@ -236,6 +260,24 @@ impl Styling {
             st.shape_of.push(if c.closed { 0 } else { 1 });
         }
         st
+    }
+
+    /// Whether some shape is drawn in another style at the second key ([`Shape::end`]).
+    pub fn changes(&self) -> bool {
+        self.shapes.iter().any(|s| s.end.is_some())
+    }
+
+    /// The styling of a frame at `t`: every shape in its style at `t` ([`Shape::style_at`]),
+    /// with no [`end`](Shape::end) left.
+    pub fn at(&self, t: f64) -> Styling {
+        Styling {
+            shapes: self
+                .shapes
+                .iter()
+                .map(|s| Shape::new(s.id.clone(), s.style_at(t)))
+                .collect(),
+            shape_of: self.shape_of.clone(),
+        }
     }
 
     /// The contour indices of each shape, in order (shapes with no contours give empty lists).

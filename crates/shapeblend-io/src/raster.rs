@@ -46,7 +46,7 @@ fn ts_paint(c: Color, opacity: f64) -> tiny_skia::Paint<'static> {
 
 fn build(contours: &[&Contour], a: Affine) -> Option<tiny_skia::Path> {
     let mut pb = PathBuilder::new();
-    for c in contours {
+    for c in contours.iter().filter(|c| !c.is_point()) {
         let mut pts = c.points.iter().map(|&p| a * p);
         let Some(first) = pts.next() else { continue };
         pb.move_to(first.x as f32, first.y as f32);
@@ -66,9 +66,10 @@ fn draw_item(pm: &mut Pixmap, item: &Item, styling: &Styling, base: Affine, scal
             offset,
             contours,
             alpha,
+            t,
         } => {
             let a = base * Affine::translate(*offset);
-            let st = styling.for_contours(contours);
+            let st = styling.for_contours(contours).at(*t);
             for (s, idx) in st.groups().into_iter().enumerate() {
                 let cs: Vec<&Contour> = idx.iter().filter_map(|&i| contours.get(i)).collect();
                 let Some(path) = build(&cs, a) else { continue };

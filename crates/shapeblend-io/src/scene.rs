@@ -38,7 +38,8 @@ pub const KEY_ALPHA: f64 = 0.18;
 /// One thing to draw, in user units, shifted by `offset`.
 #[derive(Debug, Clone)]
 pub enum Item<'a> {
-    /// A frame's contours, styled with the styling, at `alpha` × their own opacity.
+    /// A frame's contours, styled with the styling at the frame's `t`
+    /// ([`Styling::at`](crate::Styling::at)), at `alpha` × their own opacity.
     Shapes {
         /// Shift.
         offset: Vec2,
@@ -46,6 +47,9 @@ pub enum Item<'a> {
         contours: &'a [Contour],
         /// Extra opacity.
         alpha: f64,
+        /// The frame's parameter (0 at the first key, 1 at the second), for shapes whose
+        /// style changes between the keys.
+        t: f64,
     },
     /// Thin polylines (vertex trajectories).
     Lines {
@@ -127,11 +131,13 @@ pub fn overlay_items<'a>(
     cell: Rect,
 ) -> Vec<Item<'a>> {
     let mut items = Vec::new();
-    for k in &overlays.keys {
+    let last = overlays.keys.len().saturating_sub(1).max(1) as f64;
+    for (i, k) in overlays.keys.iter().enumerate() {
         items.push(Item::Shapes {
             offset,
             contours: k,
             alpha: KEY_ALPHA,
+            t: i as f64 / last,
         });
     }
     if let Some(every) = overlays.paths_every {
@@ -207,6 +213,7 @@ pub fn animation_frame<'a>(
                 offset: o,
                 contours: &f.contours,
                 alpha: 1.0,
+                t: f.t,
             });
         }
     }
@@ -266,6 +273,7 @@ pub fn sheet<'a>(
                         offset: o,
                         contours: &f.contours,
                         alpha,
+                        t: f.t,
                     });
                 }
             }
@@ -277,6 +285,7 @@ pub fn sheet<'a>(
                         offset: o,
                         contours: &f.contours,
                         alpha: 1.0,
+                        t: f.t,
                     });
                 }
             }

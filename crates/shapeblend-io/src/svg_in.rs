@@ -146,10 +146,10 @@ pub fn read_svg(
         };
         geom::orient_for_fill(&mut cs, rule);
         let shape = styling.shapes.len();
-        styling.shapes.push(Shape {
-            id: (!p.id().is_empty()).then(|| p.id().to_string()),
+        styling.shapes.push(Shape::new(
+            (!p.id().is_empty()).then(|| p.id().to_string()),
             style,
-        });
+        ));
         styling
             .shape_of
             .extend(std::iter::repeat_n(shape, cs.len()));

@@ -12,7 +12,8 @@
 //! one value per frame, every value with the same command structure (`M` then `L` for each
 //! further vertex, and `Z` for closed contours), so browsers interpolate between neighbouring
 //! frames. `dur` is frames ÷ fps. Fill, fill rule, stroke and opacity come from the input's
-//! style. The coordinates are the input's own (the `viewBox` is the fitted view, see
+//! style; a shape drawn in another style at the second key ([`crate::Shape::end`]) has an
+//! `<animate>` of one value per frame for each presentation attribute that changes. The coordinates are the input's own (the `viewBox` is the fitted view, see
 //! [`crate::fit`]), so re-reading the file gives the frames back within the printed precision.
 //!
 //! # Precision
@@ -94,27 +95,92 @@ fn paint_attr(p: Option<Paint>) -> String {
 
 /// The presentation attributes of a style at extra opacity `alpha`.
 pub fn style_attrs(s: &Style, alpha: f64) -> String {
-    let mut a = format!("fill=\"{}\"", paint_attr(s.fill));
+    let pairs: Vec<String> = style_pairs(s, alpha)
+        .into_iter()
+        .map(|(name, value)| format!("{name}=\"{value}\""))
+        .collect();
+    pairs.join(" ")
+}
+
+/// The presentation attributes of a style at extra opacity `alpha`, as names and values
+/// (opacities of 1 left out).
+fn style_pairs(s: &Style, alpha: f64) -> Vec<(&'static str, String)> {
+    let mut a = vec![("fill", paint_attr(s.fill))];
     if s.fill.is_some() {
-        let _ = write!(a, " fill-rule=\"{}\"", s.fill_rule.as_svg());
+        a.push(("fill-rule", s.fill_rule.as_svg().into()));
         let o = s.fill_opacity * alpha * s.fill.map_or(1.0, |p| f64::from(p.color().a) / 255.0);
         if o < 1.0 {
-            let _ = write!(a, " fill-opacity=\"{}\"", num(o, 3));
+            a.push(("fill-opacity", num(o, 3)));
         }
     }
     if let Some(st) = s.stroke {
-        let _ = write!(
-            a,
-            " stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" stroke-linecap=\"round\"",
-            st.color().to_hex(),
-            num(s.stroke_width, 4)
-        );
+        a.push(("stroke", st.color().to_hex()));
+        a.push(("stroke-width", num(s.stroke_width, 4)));
+        // As ROUND_JOINS.
+        a.push(("stroke-linejoin", "round".into()));
+        a.push(("stroke-linecap", "round".into()));
         let o = s.stroke_opacity * alpha * f64::from(st.color().a) / 255.0;
         if o < 1.0 {
-            let _ = write!(a, " stroke-opacity=\"{}\"", num(o, 3));
+            a.push(("stroke-opacity", num(o, 3)));
         }
     }
     a
+}
+
+/// The joins and caps every stroke is drawn with, as `<path>` attributes.
+const ROUND_JOINS: &str = " stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+
+/// The value SVG takes for a presentation attribute that is not written.
+fn initial_value(name: &str) -> &'static str {
+    match name {
+        "fill" => "black",
+        "fill-rule" => "nonzero",
+        "stroke" => "none",
+        "stroke-width" => "1",
+        _ => "1", // the opacities
+    }
+}
+
+/// `<animate>` elements for the presentation attributes of a shape whose style changes
+/// between the keys: one value per frame for every attribute that is not the same in all
+/// frames (the first frame's are on the `<path>` itself), `fill-rule` as discrete steps. The
+/// joins and caps of a stroke that appears on the way are the `<path>`'s
+/// ([`ROUND_JOINS`]), not animated.
+fn style_animations(styles: &[Style], dur: &str) -> String {
+    let per_frame: Vec<Vec<(&'static str, String)>> =
+        styles.iter().map(|s| style_pairs(s, 1.0)).collect();
+    let mut names: Vec<&'static str> = Vec::new();
+    for (name, _) in per_frame.iter().flatten() {
+        if !names.contains(name) && !matches!(*name, "stroke-linejoin" | "stroke-linecap") {
+            names.push(name);
+        }
+    }
+    let mut out = String::new();
+    for name in names {
+        let values: Vec<&str> = per_frame
+            .iter()
+            .map(|attrs| {
+                attrs
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .map_or(initial_value(name), |(_, v)| v.as_str())
+            })
+            .collect();
+        if values.iter().all(|v| *v == values[0]) {
+            continue;
+        }
+        let discrete = if name == "fill-rule" {
+            " calcMode=\"discrete\""
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            out,
+            "    <animate attributeName=\"{name}\" dur=\"{dur}s\" repeatCount=\"indefinite\"{discrete} values=\"{}\"/>",
+            values.join(";")
+        );
+    }
+    out
 }
 
 fn header(out: &mut String, view: Rect, decimals: usize, background: Option<crate::Color>) {
@@ -159,9 +225,15 @@ fn write_item(out: &mut String, item: &Item, styling: &Styling, decimals: usize)
             offset,
             contours,
             alpha,
+            t,
         } => {
-            let st = styling.for_contours(contours);
-            for (s, cs) in shapes_of(&st, contours) {
+            let st = styling.for_contours(contours).at(*t);
+            for (s, mut cs) in shapes_of(&st, contours) {
+                // A contour collapsed to a point draws nothing (see Contour::is_point).
+                cs.retain(|c| !c.is_point());
+                if cs.is_empty() {
+                    continue;
+                }
                 let _ = writeln!(
                     out,
                     "  <path {} d=\"{}\"/>",
@@ -263,10 +335,17 @@ pub fn animated_svg(
                 .as_deref()
                 .map(|i| format!(" id=\"{}\"", esc(i)))
                 .unwrap_or_default();
+            let shape = &st.shapes[s];
+            let style = shape.style_at(first.t);
+            // A stroke that only later frames draw: its joins and caps, set once.
+            let joins = match &shape.end {
+                Some(end) if style.stroke.is_none() && end.stroke.is_some() => ROUND_JOINS,
+                _ => "",
+            };
             let _ = writeln!(
                 out,
-                "  <path{id} {} d=\"{}\">",
-                style_attrs(&st.shapes[s].style, 1.0),
+                "  <path{id} {}{joins} d=\"{}\">",
+                style_attrs(&style, 1.0),
                 d_of(first)
             );
             if p.frames.len() > 1 {
@@ -277,6 +356,10 @@ pub fn animated_svg(
                     num(dur, 4),
                     values.join(";")
                 );
+                if shape.end.is_some() {
+                    let styles: Vec<Style> = p.frames.iter().map(|f| shape.style_at(f.t)).collect();
+                    out.push_str(&style_animations(&styles, &num(dur, 4)));
+                }
             }
             out.push_str("  </path>\n");
         }
