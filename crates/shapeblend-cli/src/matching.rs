@@ -478,7 +478,7 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
     Ok(m)
 }
 
-/// The styles the output's shapes end in ([`Shape::end`]): a red square that becomes a blue
+/// The styles the output's shapes end in (their [`Shape::stops`] at `t = 0` and `1`): a red square that becomes a blue
 /// circle turns blue on the way, and the frame at `t = 1` is drawn as the second key is.
 ///
 /// The output draws its contours in the first key's shapes (paths), so that the frame at
@@ -545,26 +545,26 @@ fn end_styles(
     let mut index_of = vec![(0usize, Vec::new()); n]; // (new index, [(sb, new index)])
     for (sa, list) in partners.iter().enumerate() {
         let base = &old[sa];
-        let end = |sb: usize| Some(old[sb].style.clone()).filter(|e| *e != base.style);
+        let ending = |sb: usize| {
+            let stops = vec![(0.0, base.style.clone()), (1.0, old[sb].style.clone())];
+            base.clone().with_stops(stops)
+        };
         let largest = list
             .iter()
             .copied()
             .reduce(|x, y| if larger(y.1, x.1) { y } else { x });
         index_of[sa].0 = styling.shapes.len();
-        let mut own = base.clone();
-        own.end = largest.and_then(|(sb, _)| end(sb));
-        styling.shapes.push(own);
         if holes[sa] || list.len() < 2 {
+            styling
+                .shapes
+                .push(largest.map_or_else(|| base.clone(), |(sb, _)| ending(sb)));
             continue;
         }
         // One shape per partner; the first partner's contours keep the shape itself.
-        styling.shapes.last_mut().expect("just pushed").end = end(list[0].0);
+        styling.shapes.push(ending(list[0].0));
         for &(sb, _) in &list[1..] {
             index_of[sa].1.push((sb, styling.shapes.len()));
-            styling.shapes.push(Shape {
-                end: end(sb),
-                ..base.clone()
-            });
+            styling.shapes.push(ending(sb));
         }
     }
     let b_start = styling.shapes.len();

@@ -113,7 +113,7 @@ pub fn run(
         "of the first key",
         "--angle-line mean",
     ));
-    let styling = track_styling(&keys, tracks);
+    let styling = track_styling(&keys, tracks, key_times);
     let vertices: usize = seq.lens().sum();
     crate::blend_cmd::check_output_points(vertices, times.len(), cmd.io.compare.is_some())?;
     let (data, folded) = frames_of(&seq, times, &names, cmd.verbose)?;
@@ -174,8 +174,12 @@ pub fn run(
 /// The styling of the tracks: the shapes of every key, each track in the shape of the key it
 /// first appears in; a contour that appears later in a shape whose other contours were drawn
 /// before (a hole that opens) takes the style their track has, so it is cut out of the same
-/// fill under the same fill rule.
-fn track_styling(keys: &[Key], tracks: &[Track]) -> Styling {
+/// fill under the same fill rule. Each shape takes at each key's time the style that key
+/// draws the largest of its tracks in ([`Shape::stops`](shapeblend_io::Shape::stops)), so
+/// the frame at every key is drawn in that key's colours (closed contours by area before
+/// open ones; a shape whose tracks go to differently coloured shapes is not split, unlike
+/// two keys' shapes in `matching.rs`).
+fn track_styling(keys: &[Key], tracks: &[Track], key_times: &[f64]) -> Styling {
     let mut styling = Styling {
         shapes: Vec::new(),
         shape_of: Vec::with_capacity(tracks.len()),
@@ -213,6 +217,32 @@ fn track_styling(keys: &[Key], tracks: &[Track]) -> Styling {
         styling
             .shape_of
             .push(shared.unwrap_or_else(|| (offsets[f] + own).min(styling.shapes.len() - 1)));
+    }
+    // The style of each shape at each key: that of the key's shape of its largest track.
+    let size = |k: usize, c: usize| match keys[k].outlines.get(c) {
+        Some(Outline::Closed(r)) => (true, r.signed_area().abs()),
+        _ => (false, 0.0),
+    };
+    for s in 0..styling.shapes.len() {
+        let mut stops = Vec::new();
+        for (k, &at) in key_times.iter().enumerate().take(keys.len()) {
+            let largest = tracks
+                .iter()
+                .zip(&styling.shape_of)
+                .filter(|(t, &ts)| ts == s && t.first_key <= k && k <= t.last_key())
+                .map(|(t, _)| t.contours[k - t.first_key])
+                .max_by(|&x, &y| {
+                    let (a, b) = (size(k, x), size(k, y));
+                    a.0.cmp(&b.0).then(a.1.total_cmp(&b.1))
+                });
+            if let Some(c) = largest {
+                let own = offsets[k] + shape_in(k, c);
+                if let Some(shape) = styling.shapes.get(own) {
+                    stops.push((at, shape.style.clone()));
+                }
+            }
+        }
+        styling.shapes[s] = styling.shapes[s].clone().with_stops(stops);
     }
     styling
 }

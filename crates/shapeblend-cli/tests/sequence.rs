@@ -520,3 +520,40 @@ fn a_stroke_that_would_unroll_moves_on_straight_lines() {
     );
     assert!(!inside(&frames(&o.stdout)[0]));
 }
+
+#[test]
+fn colours_pass_through_every_key() {
+    // Three keys of one square, red, blue and green: before, every frame was red.
+    let d = tempfile::tempdir().unwrap();
+    for (name, colour) in [("r", "#ff0000"), ("b", "#0000ff"), ("g", "#00ff00")] {
+        write(
+            d.path(),
+            &format!("{name}.svg"),
+            &format!(
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 50 50\"><path d=\"M10 10H40V40H10Z\" fill=\"{colour}\"/></svg>"
+            ),
+        );
+    }
+    let o = run(
+        d.path(),
+        &[
+            "blend",
+            "r.svg",
+            "b.svg",
+            "g.svg",
+            "--key-times",
+            "0,0.25,1",
+            "--frames",
+            "5",
+            "-o",
+            "a.svg",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(d.path().join("a.svg")).unwrap();
+    // t = 0, ¼ (the blue key), ½, ¾, 1: a third and two thirds of the way from blue to green.
+    assert!(
+        svg.contains("attributeName=\"fill\" dur=\"0.2083s\" repeatCount=\"indefinite\" values=\"#ff0000;#0000ff;#0055aa;#00aa55;#00ff00\""),
+        "{svg}"
+    );
+}

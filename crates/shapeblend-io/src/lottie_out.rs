@@ -4,7 +4,7 @@
 //! One shape layer per shape of the styling (the shapes the keys' contours were drawn in,
 //! topmost first, as Lottie draws its first layer on top), each a group of one path per
 //! contour, its fill (colour, opacity, and the fill rule: 1 nonzero, 2 even-odd) and its stroke.
-//! A shape drawn in another style at the second key ([`crate::Shape::end`]) has its colours,
+//! A shape drawn in other styles at other keys ([`crate::Shape::stops`]) has its colours,
 //! opacities and stroke width keyed at every frame like its paths (the fill rule, which Lottie
 //! cannot animate, is the first key's).
 //! Every contour's path is animated by one keyframe per frame, at frame numbers `0, 1, …`, the
@@ -144,9 +144,10 @@ pub fn frames_to_lottie(
             .map(|&c| json!({ "ty": "sh", "nm": format!("contour {c}"), "ks": animated(c) }))
             .collect();
         // The style of every frame (one when it does not change between the keys).
-        let styles: Vec<Style> = match &shape.end {
-            Some(_) if count > 1 => frames.iter().map(|f| shape.style_at(f.t)).collect(),
-            _ => vec![shape.style.clone()],
+        let styles: Vec<Style> = if shape.stops.is_empty() || count < 2 {
+            vec![shape.style_at(frames.first().map_or(0.0, |f| f.t))]
+        } else {
+            frames.iter().map(|f| shape.style_at(f.t)).collect()
         };
         // A paint drawn in some frame: its colour and opacity in each (0 where it is not).
         let paint_in = |s: &Style, fill: bool| {

@@ -193,12 +193,14 @@ impl Style {
 pub struct Shape {
     /// The element's `id`, if it had one.
     pub id: Option<String>,
-    /// How it looks (at the first key, when [`end`](Self::end) is given).
+    /// How it looks (in every frame when [`stops`](Self::stops) is empty).
     pub style: Style,
-    /// How it looks at the second key (`t = 1`), when that differs: a frame at `t` is then
-    /// drawn in `style.blend(end, t)` ([`Style::blend`], [`Shape::style_at`]). `None`: the
-    /// same style in every frame.
-    pub end: Option<Style>,
+    /// How it looks at the keys, when they draw it differently: `(t, style)` at each key's
+    /// time `t`, ascending. A frame between two stops is drawn in the blend of their styles
+    /// ([`Style::blend`] at the fraction of the way from one to the next), one before the
+    /// first or after the last in that stop's style ([`Shape::style_at`]). Empty: `style` in
+    /// every frame.
+    pub stops: Vec<(f64, Style)>,
 }
 
 impl Shape {
@@ -207,16 +209,44 @@ impl Shape {
         Shape {
             id,
             style,
-            end: None,
+            stops: Vec::new(),
         }
     }
 
-    /// The style of a frame at `t` (see [`Shape::end`]).
+    /// The shape with the styles `stops` at the keys' times (see [`Shape::stops`]); none
+    /// kept when every stop is the shape's own `style`.
+    ///
+    /// ```
+    /// use shapeblend_io::{Color, Paint, Shape, Style};
+    /// let red = Style { fill: Some(Paint::Color(Color::rgb(255, 0, 0))), ..Style::default() };
+    /// let blue = Style { fill: Some(Paint::Color(Color::rgb(0, 0, 255))), ..Style::default() };
+    /// let shape = Shape::new(None, red.clone()).with_stops(vec![(0.0, red.clone()), (1.0, blue)]);
+    /// assert_eq!(shape.style_at(0.0), red);
+    /// assert_eq!(shape.style_at(0.5).fill, Some(Paint::Color(Color::rgb(128, 0, 128))));
+    /// ```
+    pub fn with_stops(mut self, stops: Vec<(f64, Style)>) -> Self {
+        let changes = stops.iter().any(|(_, s)| *s != self.style);
+        self.stops = if changes { stops } else { Vec::new() };
+        self
+    }
+
+    /// The style of a frame at `t` (see [`Shape::stops`]).
     pub fn style_at(&self, t: f64) -> Style {
-        match &self.end {
-            Some(end) => self.style.blend(end, t),
-            None => self.style.clone(),
+        let Some(((t0, first), (t1, last))) = self.stops.first().zip(self.stops.last()) else {
+            return self.style.clone();
+        };
+        if t <= *t0 || t.is_nan() {
+            return first.clone();
         }
+        if t >= *t1 {
+            return last.clone();
+        }
+        // The stops on either side of t.
+        let k = self.stops.partition_point(|(tk, _)| *tk <= t).max(1);
+        let ((ta, a), (tb, b)) = (&self.stops[k - 1], &self.stops[k]);
+        let span = tb - ta;
+        let u = if span > 0.0 { (t - ta) / span } else { 1.0 };
+        a.blend(b, u)
     }
 }
 
@@ -262,13 +292,13 @@ impl Styling {
         st
     }
 
-    /// Whether some shape is drawn in another style at the second key ([`Shape::end`]).
+    /// Whether some shape is drawn in other styles at other keys ([`Shape::stops`]).
     pub fn changes(&self) -> bool {
-        self.shapes.iter().any(|s| s.end.is_some())
+        self.shapes.iter().any(|s| !s.stops.is_empty())
     }
 
     /// The styling of a frame at `t`: every shape in its style at `t` ([`Shape::style_at`]),
-    /// with no [`end`](Shape::end) left.
+    /// with no [`stops`](Shape::stops) left.
     pub fn at(&self, t: f64) -> Styling {
         Styling {
             shapes: self

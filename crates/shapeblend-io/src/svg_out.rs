@@ -12,7 +12,7 @@
 //! one value per frame, every value with the same command structure (`M` then `L` for each
 //! further vertex, and `Z` for closed contours), so browsers interpolate between neighbouring
 //! frames. `dur` is frames ÷ fps. Fill, fill rule, stroke and opacity come from the input's
-//! style; a shape drawn in another style at the second key ([`crate::Shape::end`]) has an
+//! style; a shape drawn in other styles at other keys ([`crate::Shape::stops`]) has an
 //! `<animate>` of one value per frame for each presentation attribute that changes. The coordinates are the input's own (the `viewBox` is the fitted view, see
 //! [`crate::fit`]), so re-reading the file gives the frames back within the printed precision.
 //!
@@ -338,9 +338,11 @@ pub fn animated_svg(
             let shape = &st.shapes[s];
             let style = shape.style_at(first.t);
             // A stroke that only later frames draw: its joins and caps, set once.
-            let joins = match &shape.end {
-                Some(end) if style.stroke.is_none() && end.stroke.is_some() => ROUND_JOINS,
-                _ => "",
+            let later = shape.stops.iter().any(|(_, s)| s.stroke.is_some());
+            let joins = if style.stroke.is_none() && later {
+                ROUND_JOINS
+            } else {
+                ""
             };
             let _ = writeln!(
                 out,
@@ -356,7 +358,7 @@ pub fn animated_svg(
                     num(dur, 4),
                     values.join(";")
                 );
-                if shape.end.is_some() {
+                if !shape.stops.is_empty() {
                     let styles: Vec<Style> = p.frames.iter().map(|f| shape.style_at(f.t)).collect();
                     out.push_str(&style_animations(&styles, &num(dur, 4)));
                 }
