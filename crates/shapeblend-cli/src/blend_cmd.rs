@@ -177,7 +177,7 @@ pub fn with_route(
     let Some(crate::options::AnchorPathArg::Route(spec)) = &args.anchor_path else {
         return Ok(options);
     };
-    let key = read_key(spec, read, false)?;
+    let key = read_key(spec, read, crate::keys::Crossings::Keep)?;
     let Some(first) = key.outlines.first() else {
         return Err(Failure::input(format!(
             "{spec}: the route file has no contour"
@@ -430,8 +430,8 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let read = ReadOptions {
         tolerance: cmd.io.tolerance,
     };
-    let a = read_key(&cmd.a, &read, cmd.io.resolve_crossings)?;
-    let b = read_key(&cmd.b, &read, cmd.io.resolve_crossings)?;
+    let a = read_key(&cmd.a, &read, cmd.io.crossings())?;
+    let b = read_key(&cmd.b, &read, cmd.io.crossings())?;
     let context = format!("{}, {}", a.name, b.name);
     let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     let pairs = matched.pairs;

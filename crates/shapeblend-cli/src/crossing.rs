@@ -12,6 +12,13 @@
 use kurbo::Point;
 use shapeblend::metrics::self_intersections_capped;
 
+/// The end of the warning that names the way out.
+pub const SPLIT_HINT: &str = "; --resolve-crossings splits it as its fill rule fills it";
+
+/// The end of the warning instead of [`SPLIT_HINT`] for a contour that already is what its
+/// shape's fill rule fills (the split's outlines may touch themselves at a point).
+pub const SPLIT_TOUCHES: &str = " (it is the split by its fill rule, which touches itself there)";
+
 /// Most candidate edge pairs the check of one ring may test.
 pub const MAX_PAIR_TESTS: u64 = 20_000_000;
 
@@ -44,7 +51,7 @@ fn capped_warning(
     };
     let n = points.len();
     Some(format!(
-        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too; --resolve-crossings splits it as its fill rule fills it",
+        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too{SPLIT_HINT}",
         (i + 1) % n,
         (j + 1) % n,
         if c.complete { "" } else { "at least " },

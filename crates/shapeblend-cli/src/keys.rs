@@ -33,10 +33,40 @@ pub struct Key {
     pub warnings: Vec<String>,
 }
 
+/// What becomes of a key's contour that crosses itself.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Crossings {
+    /// Resolved in drawings (SVG, font glyphs), which a renderer fills by their fill rule,
+    /// so that the keys blend as they are seen (Inter's `e`, `G`, `P` and `R` are one
+    /// self-crossing contour each, which blended as it is balloons); JSON rings, which are
+    /// taken exactly as given, kept (the default).
+    #[default]
+    Auto,
+    /// Resolved in every key (`--resolve-crossings`).
+    Resolve,
+    /// Kept in every key, blended as drawn (`--keep-crossings`).
+    Keep,
+}
+
+impl Crossings {
+    /// Whether the key `spec` has its crossing contours resolved.
+    fn resolves(self, spec: &str) -> bool {
+        let (file, _) = shapeblend_io::split_selector(spec);
+        let json = std::path::Path::new(file)
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        match self {
+            Crossings::Auto => !json,
+            Crossings::Resolve => true,
+            Crossings::Keep => false,
+        }
+    }
+}
+
 /// Read and validate a key (`file.json`, `file.svg[#id]`, `font.ttf#glyph[@axis=value]`);
-/// with `resolve`, shapes with a contour that crosses itself are first replaced by the simple
-/// contours their fill rule fills ([`resolve_crossings`]).
-pub fn read_key(spec: &str, read: &ReadOptions, resolve: bool) -> Result<Key, Failure> {
+/// shapes with a contour that crosses itself are first replaced by the simple contours their
+/// fill rule fills ([`resolve_crossings`]) as `crossings` says.
+pub fn read_key(spec: &str, read: &ReadOptions, crossings: Crossings) -> Result<Key, Failure> {
     let (file, _) = shapeblend_io::split_selector(spec);
     match std::fs::metadata(file) {
         Err(e) => {
@@ -61,16 +91,25 @@ pub fn read_key(spec: &str, read: &ReadOptions, resolve: bool) -> Result<Key, Fa
     }
     let drawing =
         shapeblend_io::read_input(spec, read).map_err(|e| Failure::input(e.to_string()))?;
-    if !resolve {
+    if !crossings.resolves(spec) {
         return key_from_drawing(spec, drawing);
     }
     let (drawing, note) = resolve_crossings(spec, drawing);
+    let resolved = note.is_some();
     let mut key = key_from_drawing(spec, drawing)?;
+    if resolved {
+        // What is left crossing is the split itself: the way out is not to split again.
+        for w in &mut key.warnings {
+            if let Some(s) = w.strip_suffix(crate::crossing::SPLIT_HINT) {
+                *w = format!("{s}{}", crate::crossing::SPLIT_TOUCHES);
+            }
+        }
+    }
     key.warnings.extend(note);
     Ok(key)
 }
 
-/// `--resolve-crossings`: every shape of `drawing` with a closed contour that crosses itself
+/// Every shape of `drawing` with a closed contour that crosses itself
 /// (the check of [`crate::crossing`]) is replaced by the simple contours its fill rule fills
 /// ([`shapeblend_io::resolve_shapes`]); the note says which contours and what they
 /// became. Shapes without a crossing are left exactly as read.
@@ -106,7 +145,7 @@ pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<Strin
         .iter()
         .fold((0, 0), |(b, a), &(_, was, is)| (b + was, a + is));
     let note = format!(
-        "{spec}: contour{} {} crossed {}; resolved by the fill rule (--resolve-crossings): {before} contour(s) of {} shape(s) became {after} simple contour(s)",
+        "note: {spec}: contour{} {} crossed {}; resolved by the fill rule, as a renderer fills it: {before} contour(s) of {} shape(s) became {after} simple contour(s) (--keep-crossings blends them as drawn)",
         if crossing.len() == 1 { "" } else { "s" },
         list(&crossing),
         if crossing.len() == 1 { "itself" } else { "themselves" },

@@ -607,8 +607,12 @@ mod tests {
     fn figures() -> (Key, Key) {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shapeblend/tests/data");
         let read = |f: &str| {
-            keys::read_key(&format!("{dir}/{f}"), &ReadOptions::default(), false)
-                .unwrap_or_else(|e| panic!("{f}: {e}"))
+            keys::read_key(
+                &format!("{dir}/{f}"),
+                &ReadOptions::default(),
+                keys::Crossings::Keep,
+            )
+            .unwrap_or_else(|e| panic!("{f}: {e}"))
         };
         (read("figure-01.json"), read("figure-05.json"))
     }

@@ -430,9 +430,14 @@ pub struct IoArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub tolerance: Option<f64>,
     /// Split a key contour that crosses itself into simple contours by its fill rule, as a
-    /// renderer fills it (Inter's `e` is one such contour), instead of blending it as it is.
-    #[arg(long = "resolve-crossings")]
+    /// renderer fills it (Inter's `e` is one such contour), in every key: JSON keys too (SVG
+    /// and font keys are split by default).
+    #[arg(long = "resolve-crossings", conflicts_with = "keep_crossings")]
     pub resolve_crossings: bool,
+    /// Blend a key contour that crosses itself as it is drawn instead of splitting it by its
+    /// fill rule (the default for JSON keys only).
+    #[arg(long = "keep-crossings")]
+    pub keep_crossings: bool,
     /// Write a static sheet of all frames instead of an animation (.svg, .png).
     #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "grid")]
     pub sheet: Option<SheetArg>,
@@ -458,6 +463,19 @@ pub struct IoArgs {
     /// Ghost the two keys under every frame.
     #[arg(long = "show-keys")]
     pub show_keys: bool,
+}
+
+impl IoArgs {
+    /// What becomes of a key contour that crosses itself (`--resolve-crossings`,
+    /// `--keep-crossings`, else the default).
+    pub fn crossings(&self) -> crate::keys::Crossings {
+        use crate::keys::Crossings;
+        match (self.resolve_crossings, self.keep_crossings) {
+            (true, _) => Crossings::Resolve,
+            (_, true) => Crossings::Keep,
+            _ => Crossings::Auto,
+        }
+    }
 }
 
 #[cfg(test)]

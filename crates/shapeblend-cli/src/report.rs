@@ -554,8 +554,8 @@ pub fn run(cmd: &ReportCmd) -> Result<(), Failure> {
         )));
     }
     let read = ReadOptions::default();
-    let a = keys::read_key(&cmd.a, &read, false)?;
-    let b = keys::read_key(&cmd.b, &read, false)?;
+    let a = keys::read_key(&cmd.a, &read, keys::Crossings::default())?;
+    let b = keys::read_key(&cmd.b, &read, keys::Crossings::default())?;
     let context = format!("{}, {}", a.name, b.name);
     let matched = crate::matching::match_keys(&a, &b, &cmd.blend)?;
     for note in &matched.notes {

@@ -70,7 +70,7 @@ pub fn run(
     let specs: Vec<&String> = [&cmd.a, &cmd.b].into_iter().chain(&cmd.more).collect();
     let keys: Vec<Key> = specs
         .iter()
-        .map(|s| read_key(s, &read, cmd.io.resolve_crossings))
+        .map(|s| read_key(s, &read, cmd.io.crossings()))
         .collect::<Result<_, _>>()?;
     for key in &keys {
         warnings.extend(key.warnings.iter().cloned());

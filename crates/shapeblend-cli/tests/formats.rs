@@ -654,17 +654,15 @@ fn captions_only_with_compare_in_every_format() {
     }
 }
 
-/// Inter's `e` is one contour whose bar crosses its bowl. The warning names
-/// `--resolve-crossings`; with it the key becomes the outline and the counter that the nonzero
-/// rule fills — the same picture as the glyph itself, now two simple contours.
+/// Inter's `e` is one contour whose bar crosses its bowl. By default (and with
+/// `--resolve-crossings`) the key becomes the outline and the counter that the nonzero rule
+/// fills — the same picture as the glyph itself, now two simple contours; the note names
+/// `--keep-crossings`, which blends the contour as drawn, and its warning names
+/// `--resolve-crossings`.
 #[test]
 fn resolve_crossings_splits_a_self_crossing_glyph_by_its_fill_rule() {
     let d = tempfile::tempdir().unwrap();
     let e = format!("{}#e", inter());
-    let o = run(d.path(), &["blend", &e, &e, "--t", "0", "-o", "plain.json"]);
-    let warning = String::from_utf8_lossy(&o.stderr);
-    assert!(warning.contains("crosses itself"), "{warning}");
-    assert!(warning.contains("--resolve-crossings"), "{warning}");
     let o = run(
         d.path(),
         &[
@@ -674,21 +672,34 @@ fn resolve_crossings_splits_a_self_crossing_glyph_by_its_fill_rule() {
             "--t",
             "0",
             "-o",
-            "resolved.json",
-            "--resolve-crossings",
+            "plain.json",
+            "--keep-crossings",
         ],
     );
-    let note = String::from_utf8_lossy(&o.stderr);
-    assert!(note.contains("became 2 simple contour(s)"), "{note}");
-    assert!(!note.contains("crosses itself"), "{note}");
+    let warning = String::from_utf8_lossy(&o.stderr);
+    assert!(warning.contains("crosses itself"), "{warning}");
+    assert!(warning.contains("--resolve-crossings"), "{warning}");
+    for (out, extra) in [
+        ("resolved.json", None),
+        ("forced.json", Some("--resolve-crossings")),
+    ] {
+        let mut args = vec!["blend", &e, &e, "--t", "0", "-o", out];
+        args.extend(extra);
+        let o = run(d.path(), &args);
+        let note = String::from_utf8_lossy(&o.stderr);
+        assert!(note.contains("became 2 simple contour(s)"), "{note}");
+        assert!(note.contains("--keep-crossings"), "{note}");
+        assert!(!note.contains("crosses itself"), "{note}");
+    }
     let frames = |f: &str| -> Value {
         serde_json::from_str(&std::fs::read_to_string(d.path().join(f)).unwrap()).unwrap()
     };
     let contours = |v: &Value| v["frames"][0]["contours"].as_array().unwrap().len();
     assert_eq!(contours(&frames("plain.json")), 1);
     assert_eq!(contours(&frames("resolved.json")), 2);
+    assert_eq!(frames("resolved.json"), frames("forced.json"));
     // The same picture: the raster of the resolved key against the glyph's own.
-    for (out, extra) in [("plain/", None), ("resolved/", Some("--resolve-crossings"))] {
+    for (out, extra) in [("plain/", Some("--keep-crossings")), ("resolved/", None)] {
         let mut args = vec!["blend", &e, &e, "--frames", "2", "--size", "128", "-o", out];
         args.extend(extra);
         run(d.path(), &args);

@@ -415,7 +415,7 @@ fn self_intersecting_key_resolved() {
         "--resolve-crossings",
     ]);
     assert!(
-        e.starts_with("shapeblend: warning: bow.json: contour 0 crossed itself; resolved by the fill rule (--resolve-crossings): 1 contour(s) of 1 shape(s) became 2 simple contour(s)\n"),
+        e.starts_with("shapeblend: note: bow.json: contour 0 crossed itself; resolved by the fill rule, as a renderer fills it: 1 contour(s) of 1 shape(s) became 2 simple contour(s) (--keep-crossings blends them as drawn)\n"),
         "{e}"
     );
     let out = std::fs::read_to_string(d.path().join("out.json")).expect("the frames");

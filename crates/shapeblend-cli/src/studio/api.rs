@@ -79,6 +79,7 @@ pub const FLAGS: &[(&str, Arity)] = &[
     ("--keyframe-tolerance", Arity::Value),
     ("--tolerance", Arity::Value),
     ("--resolve-crossings", Arity::Switch),
+    ("--keep-crossings", Arity::Switch),
     ("--sheet", Arity::OptionalValue),
     ("--columns", Arity::Value),
     ("--size", Arity::Value),
@@ -118,6 +119,7 @@ const MATCHING_FLAGS: &[&str] = &[
     "--simplify",
     "--tolerance",
     "--resolve-crossings",
+    "--keep-crossings",
 ];
 
 /// What a request asks for.
