@@ -238,19 +238,19 @@ pub fn unpartnered(
 pub const LISTED_UNPARTNERED: usize = 3;
 
 /// The notes for the contours of one kind (contour, open contour) of the key `of` that have no
-/// partner and all `verb` ("grows from", "shrinks to") a point: one note each
-/// ([`unpartnered`]) for up to [`LISTED_UNPARTNERED`], else one note that lists their numbers
-/// in runs (a drawing of 200 strokes that the other key lacks gets one line, not 200).
+/// partner (in the key `partner`, when there are more than two) and all `verb` ("grows
+/// from", "shrinks to") a point: one note each ([`unpartnered`]) for up to
+/// [`LISTED_UNPARTNERED`], else one note that lists their numbers in runs (a drawing of 200
+/// strokes that the other key lacks gets one line, not 200).
 pub fn unpartnered_notes(
-    kind: &str,
-    of: &str,
+    (kind, of, partner): (&str, &str, Option<&str>),
     verb: &str,
     contours: &[(usize, Option<Point>)],
 ) -> Vec<String> {
     if contours.len() <= LISTED_UNPARTNERED {
         return contours
             .iter()
-            .map(|&(c, at)| unpartnered(kind, c, of, None, verb, at))
+            .map(|&(c, at)| unpartnered(kind, c, of, partner, verb, at))
             .collect();
     }
     let mut runs: Vec<(usize, usize)> = Vec::new();
@@ -275,8 +275,9 @@ pub fn unpartnered_notes(
     } else {
         "a point of the nearest contour of the other key"
     };
+    let partner = partner.map_or(String::new(), |p| format!(" in {p}"));
     vec![format!(
-        "{} {kind}s of {of} have no partner ({}); each {verb} {point}",
+        "{} {kind}s of {of} have no partner{partner} ({}); each {verb} {point}",
         contours.len(),
         list.join(", ")
     )]
@@ -469,10 +470,16 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
     }
     for (open, (shrinking, growing)) in alone.iter().enumerate() {
         let kind = if open == 1 { "open contour" } else { "contour" };
-        m.notes
-            .extend(unpartnered_notes(kind, &a.name, "shrinks to", shrinking));
-        m.notes
-            .extend(unpartnered_notes(kind, &b.name, "grows from", growing));
+        m.notes.extend(unpartnered_notes(
+            (kind, &a.name, None),
+            "shrinks to",
+            shrinking,
+        ));
+        m.notes.extend(unpartnered_notes(
+            (kind, &b.name, None),
+            "grows from",
+            growing,
+        ));
     }
     end_styles(&mut m.styling, &m.pairs, &m.contours, b_offset, shape_of_b);
     Ok(m)
@@ -624,8 +631,7 @@ mod tests {
     #[test]
     fn many_unpartnered_contours_are_one_note_with_their_numbers_in_runs() {
         let few = unpartnered_notes(
-            "contour",
-            "b.svg",
+            ("contour", "b.svg", None),
             "grows from",
             &[(2, Some(Point::new(1.0, 2.0)))],
         );
@@ -636,7 +642,7 @@ mod tests {
         let many: Vec<(usize, Option<Point>)> =
             [1, 2, 3, 5, 7, 8].iter().map(|&c| (c, None)).collect();
         assert_eq!(
-            unpartnered_notes("open contour", "a.svg", "shrinks to", &many),
+            unpartnered_notes(("open contour", "a.svg", None), "shrinks to", &many),
             vec![
                 "6 open contours of a.svg have no partner (1–3, 5, 7–8); each shrinks to its first point"
                     .to_string()

@@ -7,13 +7,14 @@
 //! Frame times are global (`t = 0` at the first key, `1` at the last, the keys at
 //! `--key-times`), eased per segment between keys.
 
+use kurbo::Point;
 use shapeblend::{Outline, ShapeSequence, Track};
 use shapeblend_io::{Contour, FrameData, ReadOptions, Styling};
 
 use crate::blend_cmd::{output_options, BlendCmd};
 use crate::fail::{from_lib, Failure};
 use crate::keys::{read_key, Key};
-use crate::matching::{correspond_options, pair_by, unpartnered};
+use crate::matching::{correspond_options, pair_by, unpartnered_notes};
 use crate::output::{write_panels, write_stdout};
 
 /// Options of `blend` that a motion through three or more keys does not take: refused, never
@@ -87,18 +88,32 @@ pub fn run(
     )
     .map_err(|e| from_lib(&names.join(", "), e))?;
     let tracks = seq.tracks();
+    // The contours without a partner in the key before (growing) or after (shrinking), by
+    // key: (contour, point).
+    type Alone = Vec<(usize, Option<Point>)>;
+    let mut alone: Vec<(Alone, Alone)> = vec![Default::default(); keys.len()];
     for t in tracks {
         let (f, l) = (t.first_key, t.last_key());
         if let Some(p) = t.grows_from {
-            let (c, before) = (t.contours[0], Some(names[f - 1]));
-            let note = unpartnered("contour", c, names[f], before, "grows from", Some(p));
-            warnings.push(format!("note: {note}"));
+            alone[f].0.push((t.contours[0], Some(p)));
         }
         if let Some(p) = t.shrinks_to {
-            let (c, after) = (t.contours[t.contours.len() - 1], Some(names[l + 1]));
-            let note = unpartnered("contour", c, names[l], after, "shrinks to", Some(p));
-            warnings.push(format!("note: {note}"));
+            alone[l].1.push((t.contours[t.contours.len() - 1], Some(p)));
         }
+    }
+    for (k, (growing, shrinking)) in alone.iter_mut().enumerate() {
+        growing.sort_by_key(|x| x.0);
+        shrinking.sort_by_key(|x| x.0);
+        let before = k.checked_sub(1).map(|j| names[j]);
+        let after = names.get(k + 1).copied();
+        let notes = unpartnered_notes(("contour", names[k], before), "grows from", growing)
+            .into_iter()
+            .chain(unpartnered_notes(
+                ("contour", names[k], after),
+                "shrinks to",
+                shrinking,
+            ));
+        warnings.extend(notes.map(|n| format!("note: {n}")));
     }
     let name = |k: usize| {
         let t = &tracks[k];
