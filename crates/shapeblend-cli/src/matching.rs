@@ -494,7 +494,10 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
 /// differently) is split into one shape per partner, each right after the last, in the first
 /// key's order — unless it has holes, which must stay cut out of the same fill: then it
 /// takes the partner of its largest contour (closed contours by area before open ones). A
-/// shape whose contours all shrink keeps its style.
+/// shape whose contours all shrink keeps its style. The second key's shapes drawn for its
+/// own contours (those that grow with no partner in their shape) go right after the last
+/// shape whose partner the second key draws before them, so that they are stacked at
+/// `t = 1` much as that key stacks them (the first key's shapes keep their order).
 fn end_styles(
     styling: &mut Styling,
     pairs: &[ContourPair],
@@ -547,8 +550,10 @@ fn end_styles(
             None => list.push((sb, sz)),
         }
     }
-    // The new shapes: each of the first key's followed by its splits; then the second key's.
+    // The new shapes: each of the first key's followed by its splits (`partner_of`: the
+    // second key's shape each ends in); then the second key's.
     let old = std::mem::take(&mut styling.shapes);
+    let mut partner_of: Vec<Option<usize>> = Vec::with_capacity(n);
     let mut index_of = vec![(0usize, Vec::new()); n]; // (new index, [(sb, new index)])
     for (sa, list) in partners.iter().enumerate() {
         let base = &old[sa];
@@ -565,25 +570,48 @@ fn end_styles(
             styling
                 .shapes
                 .push(largest.map_or_else(|| base.clone(), |(sb, _)| ending(sb)));
+            partner_of.push(largest.map(|(sb, _)| sb));
             continue;
         }
         // One shape per partner; the first partner's contours keep the shape itself.
         styling.shapes.push(ending(list[0].0));
+        partner_of.push(Some(list[0].0));
         for &(sb, _) in &list[1..] {
             index_of[sa].1.push((sb, styling.shapes.len()));
             styling.shapes.push(ending(sb));
+            partner_of.push(Some(sb));
         }
     }
+    // The second key's own shapes (its contours that grow with no partner in their shape)
+    // go where that key draws them: right after the last shape whose partner it draws
+    // before them (at the bottom if none), in its order.
+    let mut order: Vec<(usize, usize)> =
+        (0..styling.shapes.len()).map(|p| (2 * p + 1, p)).collect();
+    for sb in n..old.len() {
+        let below = partner_of.iter().rposition(|q| q.is_some_and(|q| q < sb));
+        order.push((
+            below.map_or(0, |p| 2 * p + 2),
+            sb - n + styling.shapes.len(),
+        ));
+    }
+    order.sort_by_key(|&(key, _)| key); // stable: the second key's order among equals
     let b_start = styling.shapes.len();
-    styling.shapes.extend(old.into_iter().skip(n));
+    let mut all: Vec<Option<Shape>> = styling.shapes.drain(..).map(Some).collect();
+    all.extend(old.into_iter().skip(n).map(Some));
+    let mut new_index = vec![0; all.len()];
+    for (to, &(_, from)) in order.iter().enumerate() {
+        new_index[from] = to;
+        styling.shapes.extend(all[from].take());
+    }
     for (k, s) in styling.shape_of.iter_mut().enumerate() {
-        if *s >= n {
-            *s = b_start + (*s - n);
-            continue;
-        }
-        let (own, splits) = &index_of[*s];
-        let split = partner[k].and_then(|(sb, _)| splits.iter().find(|(x, _)| *x == sb));
-        *s = split.map_or(*own, |&(_, i)| i);
+        let at = if *s >= n {
+            b_start + (*s - n)
+        } else {
+            let (own, splits) = &index_of[*s];
+            let split = partner[k].and_then(|(sb, _)| splits.iter().find(|(x, _)| *x == sb));
+            split.map_or(*own, |&(_, i)| i)
+        };
+        *s = new_index[at];
     }
 }
 

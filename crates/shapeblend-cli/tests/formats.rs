@@ -914,3 +914,36 @@ fn a_stroke_that_shrinks_away_leaves_no_dot() {
     assert!(last[0] == own[0], "the t = 1 frame is not the square alone");
     assert_eq!(rgb_at(&last[0], 0.4, 0.4), [255, 0, 0]);
 }
+
+#[test]
+fn a_shape_only_the_second_key_has_is_stacked_where_that_key_draws_it() {
+    // The second key draws a small black square under a blue one (the first key's red
+    // square's partner). The black one grows from a point; it was drawn on top of every
+    // shape, so the t = 1 frame showed it, which the second key hides.
+    let d = tempfile::tempdir().unwrap();
+    let svg = |body: &str| {
+        format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 50 50\">{body}</svg>")
+    };
+    let square = |c: &str| format!("<path d=\"M10 10H40V40H10Z\" fill=\"{c}\"/>");
+    let under = "<path d=\"M20 20H30V30H20Z\" fill=\"#000000\"/>";
+    std::fs::write(d.path().join("a.svg"), svg(&square("#ff0000"))).unwrap();
+    std::fs::write(
+        d.path().join("b.svg"),
+        svg(&format!("{under}{}", square("#0000ff"))),
+    )
+    .unwrap();
+    for (a, b, out) in [("a.svg", "b.svg", "ab/"), ("b.svg", "b.svg", "bb/")] {
+        run(
+            d.path(),
+            &["blend", a, b, "--frames", "2", "--size", "50", "-o", out],
+        );
+    }
+    let last = png_frames(&d.path().join("ab/frame-001.png"));
+    let own = png_frames(&d.path().join("bb/frame-000.png"));
+    assert_eq!(
+        rgb_at(&last[0], 0.5, 0.5),
+        [0, 0, 255],
+        "the black square shows"
+    );
+    assert!(last[0] == own[0], "the t = 1 frame is not the second key");
+}
