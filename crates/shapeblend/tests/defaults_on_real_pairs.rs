@@ -244,11 +244,15 @@ fn points_that_stay_put_stay_matched_to_themselves() {
 }
 
 /// Swings of `points_that_stay_put_stay_matched_to_themselves`: start and length of the run
-/// in % of the ring, angle in degrees. Not yet met, so not listed: the run of 15 % from 60 %
-/// turned by 40°, where the default keeps 178 of 198 standing vertices and slides the rest by
-/// up to 23 pixels (a known defect; the in-place candidate is not asked for, since the winner
-/// keeps a rigid part standing).
-const SWINGS: [(usize, usize, f64); 3] = [(10, 12, 30.0), (40, 10, -25.0), (80, 8, 20.0)];
+/// in % of the ring, angle in degrees. The run of 15 % from 60 % turned by 40° kept only 178
+/// of its 198 standing vertices (the rest slid by up to 23 pixels) before the shared points
+/// pinned the matching (`correspond/shared.rs`).
+const SWINGS: [(usize, usize, f64); 4] = [
+    (10, 12, 30.0),
+    (40, 10, -25.0),
+    (80, 8, 20.0),
+    (60, 15, 40.0),
+];
 
 /// The largest distance from a vertex of `ring` mirrored in the vertical line through its
 /// area centroid to the ring, over `√|area|`: 0 for an outline symmetric left to right.

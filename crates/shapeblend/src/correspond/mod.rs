@@ -143,6 +143,7 @@ mod pins;
 mod ring;
 mod select;
 mod shapes;
+mod shared;
 mod simplify;
 mod structure;
 mod symmetry;

@@ -9,7 +9,11 @@
 //!    points, and a search would spread the bend over inserted vertices to hide it).
 //! 2. Otherwise three **candidates** are built — the turning-angle programme (`turning.rs`),
 //!    least work (the rest of this module) and uniform arc length with the best offset
-//!    (`arc_length.rs`) — and each is judged by its **intrinsic in-betweens** at
+//!    (`arc_length.rs`) — and, when at least half the points of the smaller key stand exactly
+//!    where the other key has them too (`shared.rs`: a key made by moving some points of the
+//!    other and adding some), two that match those points to each other and the runs between
+//!    them by least work of limbs or by arc length. Each is judged by its **intrinsic
+//!    in-betweens** at
 //!    `t = ¼, ½, ¾` ([`InBetweenQuality`], edge tweak on the paper's interpolation, eq. 3–5,
 //!    without the rotation field, which would blend a wrong matching's jumps of direction as
 //!    shape and hide them; placed at the area centroid by the mean edge rotation, so the
@@ -97,6 +101,7 @@ use super::guards::KeyGuards;
 use super::in_place::{in_place_pin, rigid_motion, RigidMotion, IN_PLACE_GAIN, STANDING};
 use super::misfit::local_misfit;
 use super::ring::{cumulative_arc, perimeter, validate};
+use super::shared::shared_pins;
 use super::symmetry::{is_symmetric, mirror_error, SYMMETRIC};
 use super::turning::{turning_map, SAMPLES};
 use super::{
@@ -344,6 +349,54 @@ impl Keys {
     }
 }
 
+/// The candidates of the points both keys share ([`shared_pins`] of the working rings), none
+/// when they share too few: the shared points matched to each other, and the runs between
+/// them by least work of limbs (pinned there; `limbs` its options) or by proportion of arc
+/// length ([`shared_map`]).
+fn shared_candidates(
+    (a, b): (&[Point], &[Point]),
+    keys: &Keys,
+    limbs: &CorrespondOptions,
+    opts: &CorrespondOptions,
+) -> Vec<Correspondence> {
+    let shared = shared_pins(&keys.a, &keys.b);
+    if shared.is_empty() {
+        return Vec::new();
+    }
+    let pinned = CorrespondOptions {
+        pins: shared
+            .iter()
+            .map(|&(i, j)| (keys.index_a[i], keys.index_b[j]))
+            .collect(),
+        ..limbs.clone()
+    };
+    let along = shared_map(keys, &shared).map(|map| keys.along(&map, opts));
+    correspond_least_work(a, b, &pinned)
+        .ok()
+        .into_iter()
+        .chain(along)
+        .collect()
+}
+
+/// The map between arc fractions through `pins`, the points both working rings share
+/// ([`shared_pins`]), straight between them (`None` when they share too few): each shared
+/// point goes onto itself, the runs between by proportion of arc length, which is exact for
+/// a run moved rigidly (a limb turned), whatever points either key adds along it.
+fn shared_map(keys: &Keys, pins: &[(usize, usize)]) -> Option<ArcMap> {
+    let (ca, cb) = (cumulative_arc(&keys.a), cumulative_arc(&keys.b));
+    let (pa, pb) = (*ca.last()?, *cb.last()?);
+    let v0 = cb[pins.first()?.1] / pb;
+    let knots: Vec<(f64, f64)> = pins
+        .iter()
+        .map(|&(i, j)| {
+            let v = cb[j] / pb;
+            // Unwrapped: the pins go round B once from the first.
+            (ca[i] / pa, if v < v0 { v + 1.0 } else { v })
+        })
+        .collect();
+    ArcMap::through(&knots)
+}
+
 /// The offset of the uniform arc-length matching of the working rings.
 fn offset_of(keys: &Keys) -> f64 {
     let (sa, sb) = (
@@ -452,6 +505,7 @@ fn auto_on_threads(
     });
     others.extend(limbs);
     others.push(arc);
+    others.extend(shared_candidates((a, b), &keys, &limbs_opts, opts));
     let judge = |list: &[Correspondence]| -> Option<(InBetweenQuality, usize)> {
         let judged: Vec<(InBetweenQuality, usize)> =
             judged_in_parallel(list, parallel, |c| in_between_quality(&c.a, &c.b))
