@@ -190,7 +190,6 @@ pub fn show_correspondence(
         .zip(&b)
         .flat_map(|(ca, cb)| ca.points.iter().copied().zip(cb.points.iter().copied()))
         .collect();
-    const KEYS: [&str; 2] = ["#1f77b4", "#ff7f0e"];
     check_correspondence_file(file)?;
     if extension(file).as_deref() == Some("png") {
         let png = correspondence_png(view, w, &lines, [&a, &b], size, background)?;
@@ -198,14 +197,19 @@ pub fn show_correspondence(
     }
     let mut body = String::new();
     for (p, q) in &lines {
-        let _ =
-            writeln!(
+        let _ = writeln!(
             body,
-            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#999\" stroke-width=\"{}\"/>",
-            p.x, p.y, q.x, q.y, 0.5 * w
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\"/>",
+            p.x,
+            p.y,
+            q.x,
+            q.y,
+            LINK_COLOUR.to_hex(),
+            0.5 * w
         );
     }
-    for (contours, colour) in [(&a, KEYS[0]), (&b, KEYS[1])] {
+    for (contours, colour) in [(&a, KEY_COLOURS[0]), (&b, KEY_COLOURS[1])] {
+        let colour = colour.to_hex();
         let _ = writeln!(
             body,
             "<path d=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{w}\"/>",
@@ -223,6 +227,15 @@ pub fn show_correspondence(
     }
     put(file, &svg_doc(view, &body))
 }
+
+/// The colours of the first and the second key in the pictures of [`show_correspondence`].
+const KEY_COLOURS: [shapeblend_io::Color; 2] = [
+    shapeblend_io::Color::rgb(0x1f, 0x77, 0xb4),
+    shapeblend_io::Color::rgb(0xff, 0x7f, 0x0e),
+];
+
+/// The colour of the lines between matched points in those pictures.
+const LINK_COLOUR: shapeblend_io::Color = shapeblend_io::Color::rgb(0x99, 0x99, 0x99);
 
 /// Refuse a `--show-correspondence` file that is neither `.svg` nor `.png` (a usage error,
 /// before any work).
@@ -253,8 +266,6 @@ fn correspondence_png(
     background: Option<shapeblend_io::Color>,
 ) -> Result<Vec<u8>, Failure> {
     use shapeblend_io::{Color, Item, Scene, Styling};
-    let grey = Color::rgb(0x99, 0x99, 0x99);
-    let colours = [Color::rgb(0x1f, 0x77, 0xb4), Color::rgb(0xff, 0x7f, 0x0e)];
     let line = |lines: Vec<Vec<Point>>, width: f64, color: Color| Item::Lines {
         offset: kurbo::Vec2::ZERO,
         lines,
@@ -264,9 +275,9 @@ fn correspondence_png(
     let mut items = vec![line(
         lines.iter().map(|(p, q)| vec![*p, *q]).collect(),
         0.5 * w,
-        grey,
+        LINK_COLOUR,
     )];
-    for (contours, colour) in keys.into_iter().zip(colours) {
+    for (contours, colour) in keys.into_iter().zip(KEY_COLOURS) {
         let outlines = contours
             .iter()
             .map(|c| {
