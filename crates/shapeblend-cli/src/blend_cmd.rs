@@ -465,7 +465,12 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
     let frames = blend_frames(&blend, &times, &context)?;
     report(cmd, &pairs, &frames, warnings);
     let turns = cmd.blend.turns.iter().any(|&k| k != 0);
-    warnings.extend(guard_warnings(&pairs, &matched.contours, &frames, turns));
+    warnings.extend(guard_warnings(
+        &pairs,
+        &matched.contours,
+        (&blend, &frames),
+        turns,
+    ));
     warnings.extend(straightened_note(&blend, &matched.contours));
     let closed = closed_flags(&pairs);
     let data = to_frame_data(&frames, &closed);
@@ -508,13 +513,21 @@ fn run_collecting(cmd: &BlendCmd, warnings: &mut Vec<String>) -> Result<(), Fail
 /// and beyond them are not judged. `numbers` gives each output contour's contour numbers in
 /// the two keys (`Matched::contours`), which the messages name. With `turns` (whole extra
 /// turns asked for), turning outside the keys' range is what was asked and is not judged.
+/// A contour that `blend` turns by a half turn the other way round than its matching implies
+/// (with the rest of its shape) is judged against the turn it takes.
 pub fn guard_warnings(
     pairs: &[ContourPair],
     numbers: &[(Option<usize>, Option<usize>)],
-    frames: &[ShapeFrame],
+    (blend, frames): (&shapeblend::ShapeBlend, &[ShapeFrame]),
     turns: bool,
 ) -> Vec<String> {
     use shapeblend::correspond::{KeyGuards, AREA_GUARD};
+    let rotation_of = |k: usize| {
+        blend
+            .contours()
+            .find(|b| b.contour() == k)
+            .and_then(|b| b.rotation())
+    };
     let mut out = Vec::new();
     for (k, pair) in pairs.iter().enumerate() {
         let ContourPair::Matched(Outline::Closed(ra), Outline::Closed(rb)) = pair else {
@@ -528,7 +541,13 @@ pub fn guard_warnings(
             }
             _ => format!("contour {k}"),
         };
-        let guards = KeyGuards::new(a, b);
+        let mut guards = KeyGuards::new(a, b);
+        if let Some(r) = rotation_of(k) {
+            // The other way round of a half turn (`ShapeBlend::new`).
+            if (r - guards.rotation()).abs() > std::f64::consts::PI {
+                guards = guards.with_rotation(r);
+            }
+        }
         let mut area: Vec<(f64, f64)> = Vec::new();
         let mut turn: Vec<(f64, f64)> = Vec::new();
         for f in frames.iter().filter(|f| f.t > 0.0 && f.t < 1.0) {

@@ -947,3 +947,50 @@ fn a_shape_only_the_second_key_has_is_stacked_where_that_key_draws_it() {
     );
     assert!(last[0] == own[0], "the t = 1 frame is not the second key");
 }
+
+/// Even-odd: whether `p` is inside the ring `ring`.
+fn inside(p: (f64, f64), ring: &[(f64, f64)]) -> bool {
+    let mut c = false;
+    for k in 0..ring.len() {
+        let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+        if (a.1 <= p.1) != (b.1 <= p.1) && p.0 < a.0 + (p.1 - a.1) * (b.0 - a.0) / (b.1 - a.1) {
+            c = !c;
+        }
+    }
+    c
+}
+
+#[test]
+fn a_six_turned_into_a_nine_turns_with_its_counter() {
+    // Inter's 9 is its 6 turned by a half turn: outline and counter each turn by ±π, and
+    // each took its own sign, so half way the counter lay outside the outline.
+    let d = tempfile::tempdir().unwrap();
+    let (six, nine) = (format!("{}#6", inter()), format!("{}#9", inter()));
+    let o = run(
+        d.path(),
+        &[
+            "blend", &six, &nine, "--t", "0.25", "--t", "0.5", "--t", "0.75",
+        ],
+    );
+    assert!(
+        !stderr(&o).contains("range of orientation"),
+        "{}",
+        stderr(&o)
+    );
+    for f in frames(&o) {
+        let cs = f["contours"].as_array().unwrap();
+        assert_eq!(cs.len(), 2);
+        let (outer, counter) = (contour_points(&cs[0]), contour_points(&cs[1]));
+        let (outer, counter) = if contour_area(&cs[0]).abs() >= contour_area(&cs[1]).abs() {
+            (outer, counter)
+        } else {
+            (counter, outer)
+        };
+        let out = counter.iter().filter(|p| !inside(**p, &outer)).count();
+        assert_eq!(
+            out, 0,
+            "t = {}: {out} points of the counter outside",
+            f["t"]
+        );
+    }
+}

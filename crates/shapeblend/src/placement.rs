@@ -402,7 +402,7 @@ impl Placement {
 
     /// The rotation of the angle line from the first key to the second, whole turns included:
     /// `Δ + 2π·turns` (for the mean rotation, `ρ̄ + 2π·turns`).
-    fn line_rotation(&self) -> f64 {
+    pub(crate) fn line_rotation(&self) -> f64 {
         let delta = match self.line {
             LinePlan::Directed { delta, .. } | LinePlan::Axis { delta, .. } => delta,
             LinePlan::Mean => self.mean_rotation,

@@ -99,6 +99,54 @@ impl ContourPair {
     }
 }
 
+/// Contours that turn by a half turn go round the way the largest contour goes.
+///
+/// A half turn has no sense of its own: a `6` turned into a `9` turns its outline and its
+/// counter by ±π each, and which sign each contour's angle line takes (section 3) is decided
+/// by rounding. Turned opposite ways, the counter leaves the outline half way. So every
+/// matched closed contour whose rotation ([`Blend::rotation`]) is within
+/// [`TURN_MARGIN`](crate::correspond::TURN_MARGIN) of a half turn, and nearer the largest
+/// contour's (by the first key's area) the other way round, is built again with a whole turn
+/// the other way (`turns = ∓1`); a contour given turns of its own is left as it is.
+fn half_turns_agree(
+    mut parts: Vec<Part>,
+    pairs: &[ContourPair],
+    options: &impl Fn(usize) -> BlendOptions,
+) -> Result<Vec<Part>> {
+    use std::f64::consts::{PI, TAU};
+    let reference = parts
+        .iter()
+        .filter_map(|p| match p {
+            Part::Closed(b) => Some((b.key_a().signed_area().abs(), b.rotation()?)),
+            _ => None,
+        })
+        .max_by(|x, y| x.0.total_cmp(&y.0))
+        .map(|(_, rotation)| rotation);
+    let Some(reference) = reference else {
+        return Ok(parts);
+    };
+    for (k, part) in parts.iter_mut().enumerate() {
+        let Part::Closed(blend) = part else { continue };
+        let Some(rotation) = blend.rotation() else {
+            continue;
+        };
+        let other_way = rotation - TAU.copysign(rotation);
+        let half_turn = rotation.abs() > PI - crate::correspond::TURN_MARGIN;
+        if !half_turn || (other_way - reference).abs() >= (rotation - reference).abs() {
+            continue;
+        }
+        let mut o = options(k);
+        if o.turns != 0 {
+            continue;
+        }
+        o.turns = if rotation > 0.0 { -1 } else { 1 };
+        if let Some(ContourPair::Matched(Outline::Closed(a), Outline::Closed(b))) = pairs.get(k) {
+            **blend = Blend::for_contour(a, b, &o, k)?;
+        }
+    }
+    Ok(parts)
+}
+
 impl ShapeBlend {
     /// Precompute the blend of contour pairs, `pairs[k]` blended with `options(k)` (contour `k`
     /// in messages). Options per pair serve settings that belong to one contour, such as
@@ -155,7 +203,8 @@ impl ShapeBlend {
                     },
                 })
             })
-            .collect::<Result<_>>()?;
+            .collect::<Result<Vec<Part>>>()?;
+        let parts = half_turns_agree(parts, pairs, &options)?;
         Ok(ShapeBlend { parts })
     }
 

@@ -144,6 +144,13 @@ impl Blend {
         self.placement.as_ref().and_then(Placement::rigid_part)
     }
 
+    /// The rotation of the angle line from the first key to the second, whole turns included
+    /// (`Δ + 2π·turns`, section 3): how far and which way round the in-between turns;
+    /// `None` for linear blends.
+    pub fn rotation(&self) -> Option<f64> {
+        self.placement.as_ref().map(Placement::line_rotation)
+    }
+
     /// The anchor as resolved (a vertex, the centroid or the vertex mean; never
     /// [`Anchor::Auto`]) and the path it moves on; `None` for linear blends.
     pub fn anchor_path(&self) -> Option<(Anchor, AnchorPath)> {

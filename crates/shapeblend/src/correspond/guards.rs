@@ -60,9 +60,16 @@ impl<'a> KeyGuards<'a> {
     }
 
     /// The same keys with the range of orientation `[min(0, ω), max(0, ω)]` (widened by
-    /// [`TURN_MARGIN`]) for the given `ω`.
-    pub(super) fn with_rotation(self, omega: f64) -> KeyGuards<'a> {
+    /// [`TURN_MARGIN`]) for the given `ω`: the rotation a blend takes rather than the one
+    /// their matching implies (a half turn that a shape's contours all take the same way round,
+    /// [`crate::ShapeBlend::new`]).
+    pub fn with_rotation(self, omega: f64) -> KeyGuards<'a> {
         KeyGuards { omega, ..self }
+    }
+
+    /// `ω`, the rotation the range of orientation is measured against.
+    pub fn rotation(&self) -> f64 {
+        self.omega
     }
 
     /// The guards of `frame`, the in-between at `t` (vertex `i` travels with vertex `i` of
