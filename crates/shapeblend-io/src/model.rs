@@ -292,11 +292,6 @@ impl Styling {
         st
     }
 
-    /// Whether some shape is drawn in other styles at other keys ([`Shape::stops`]).
-    pub fn changes(&self) -> bool {
-        self.shapes.iter().any(|s| !s.stops.is_empty())
-    }
-
     /// The styling of a frame at `t`: every shape in its style at `t` ([`Shape::style_at`]),
     /// with no [`stops`](Shape::stops) left.
     pub fn at(&self, t: f64) -> Styling {

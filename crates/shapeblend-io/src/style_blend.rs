@@ -113,6 +113,57 @@ impl Style {
 mod tests {
     use super::*;
     use crate::model::FillRule;
+    use proptest::prelude::*;
+
+    /// Any style: a colour or no paint for fill and stroke, any rule, opacities, width.
+    fn style() -> impl Strategy<Value = Style> {
+        let paint = prop_oneof![
+            Just(None),
+            Just(Some(Paint::Other)),
+            any::<[u8; 4]>().prop_map(|[r, g, b, a]| Some(Paint::Color(Color { r, g, b, a }))),
+        ];
+        (
+            paint.clone(),
+            any::<bool>(),
+            0.0..=1.0f64,
+            paint,
+            0.0..10.0f64,
+            0.0..=1.0f64,
+        )
+            .prop_map(
+                |(fill, even_odd, fill_opacity, stroke, stroke_width, stroke_opacity)| Style {
+                    fill,
+                    fill_rule: if even_odd {
+                        FillRule::EvenOdd
+                    } else {
+                        FillRule::NonZero
+                    },
+                    fill_opacity,
+                    stroke,
+                    stroke_width,
+                    stroke_opacity,
+                },
+            )
+    }
+
+    proptest! {
+        #[test]
+        fn the_keys_are_reproduced_and_colours_stay_between(a in style(), b in style(), t in 0.0..=1.0f64) {
+            prop_assert_eq!(&a.blend(&b, 0.0), &a);
+            prop_assert_eq!(&a.blend(&b, 1.0), &b);
+            let s = a.blend(&b, t);
+            if let (Some(Paint::Color(x)), Some(Paint::Color(y)), Some(Paint::Color(z))) = (a.fill, b.fill, s.fill) {
+                for (p, q, r) in [(x.r, y.r, z.r), (x.g, y.g, z.g), (x.b, y.b, z.b), (x.a, y.a, z.a)] {
+                    prop_assert!(p.min(q) <= r && r <= p.max(q));
+                }
+            }
+            let (lo, hi) = (a.fill_opacity.min(b.fill_opacity), a.fill_opacity.max(b.fill_opacity));
+            if a.fill.is_some() && b.fill.is_some() {
+                prop_assert!(lo - 1e-12 <= s.fill_opacity && s.fill_opacity <= hi + 1e-12);
+            }
+            prop_assert!((0.0..=1.0 + 1e-12).contains(&s.stroke_opacity));
+        }
+    }
 
     fn color(r: u8, g: u8, b: u8, a: u8) -> Option<Paint> {
         Some(Paint::Color(Color { r, g, b, a }))
