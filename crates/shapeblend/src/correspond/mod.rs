@@ -149,6 +149,7 @@ mod structure;
 mod symmetry;
 mod turning;
 mod work;
+mod working;
 
 use kurbo::Point;
 

@@ -94,19 +94,18 @@
 use kurbo::{Line, ParamCurveNearest, Point};
 
 use super::arc_length::{best_offset, normalized_samples, OFFSET_SAMPLES};
-use super::arc_map::{from_map, ArcMap};
+use super::arc_map::ArcMap;
 use super::auto::{largest_gap, SCORE_TIMES};
-use super::compatible::{Origin, Working};
 use super::guards::KeyGuards;
 use super::in_place::{in_place_pin, rigid_motion, RigidMotion, IN_PLACE_GAIN, STANDING};
 use super::misfit::local_misfit;
 use super::ring::{cumulative_arc, perimeter, validate};
-use super::shared::shared_pins;
+use super::shared::shared_candidates;
 use super::symmetry::{is_symmetric, mirror_error, SYMMETRIC};
 use super::turning::{turning_map, SAMPLES};
+use super::working::Keys;
 use super::{
-    correspond_by_index, correspond_least_work, structure, working_order, CorrespondError,
-    CorrespondOptions, Correspondence, Key,
+    correspond_least_work, structure, CorrespondError, CorrespondOptions, Correspondence, Key,
 };
 use crate::metrics::self_intersections_capped;
 use crate::{Anchor, AngleLine, Blend, BlendOptions, Closure, Ring};
@@ -275,126 +274,6 @@ fn alignment_rotation(a: &[Point], b: &[Point]) -> f64 {
     crate::ring::procrustes_rotation_of(
         (0..n).map(|k| (sa[k].to_point(), sb[(k + shift) % n].to_point())),
     )
-}
-
-/// The working rings of a map-based matching: A as given, B reversed when the orientations
-/// differ (and [`CorrespondOptions::allow_reverse`]), with the input index of each vertex.
-struct Keys {
-    a: Vec<Point>,
-    index_a: Vec<usize>,
-    b: Vec<Point>,
-    index_b: Vec<usize>,
-    reversed: bool,
-}
-
-impl Keys {
-    fn new(a: &[Point], b: &[Point], opts: &CorrespondOptions) -> Keys {
-        let (reversed, index_b) = working_order(a, b, opts.allow_reverse);
-        Keys {
-            a: a.to_vec(),
-            index_a: (0..a.len()).collect(),
-            b: index_b.iter().map(|&k| b[k]).collect(),
-            index_b,
-            reversed,
-        }
-    }
-
-    /// The correspondence along `map`, its work measured vertex to vertex on the output.
-    fn along(&self, map: &ArcMap, opts: &CorrespondOptions) -> Correspondence {
-        let out = from_map(
-            map,
-            &Working {
-                ring: &self.a,
-                input_index: &self.index_a,
-            },
-            &Working {
-                ring: &self.b,
-                input_index: &self.index_b,
-            },
-        );
-        let work =
-            correspond_by_index(&out.a, &out.b, &opts.work).map_or(f64::INFINITY, |c| c.work);
-        let start = match (out.origin_a.first(), out.origin_b.first()) {
-            (Some(Origin::Vertex(i)), Some(Origin::Vertex(j))) => (*i, *j),
-            _ => (0, self.index_b[0]),
-        };
-        Correspondence {
-            a: out.a,
-            b: out.b,
-            origin_a: out.origin_a,
-            origin_b: out.origin_b,
-            reversed_b: self.reversed,
-            work,
-            start,
-        }
-    }
-
-    /// Vertex `i` of A to vertex `i + s` of the working B.
-    fn shifted(&self, s: usize, opts: &CorrespondOptions) -> Correspondence {
-        let n = self.b.len();
-        let b: Vec<Point> = (0..n).map(|i| self.b[(i + s) % n]).collect();
-        let origin_b: Vec<Origin> = (0..n)
-            .map(|i| Origin::Vertex(self.index_b[(i + s) % n]))
-            .collect();
-        let work = correspond_by_index(&self.a, &b, &opts.work).map_or(f64::INFINITY, |c| c.work);
-        Correspondence {
-            a: self.a.clone(),
-            b,
-            origin_a: (0..self.a.len()).map(Origin::Vertex).collect(),
-            origin_b,
-            reversed_b: self.reversed,
-            work,
-            start: (0, self.index_b[s % n]),
-        }
-    }
-}
-
-/// The candidates of the points both keys share ([`shared_pins`] of the working rings), none
-/// when they share too few: the shared points matched to each other, and the runs between
-/// them by least work of limbs (pinned there; `limbs` its options) or by proportion of arc
-/// length ([`shared_map`]).
-fn shared_candidates(
-    (a, b): (&[Point], &[Point]),
-    keys: &Keys,
-    limbs: &CorrespondOptions,
-    opts: &CorrespondOptions,
-) -> Vec<Correspondence> {
-    let shared = shared_pins(&keys.a, &keys.b);
-    if shared.is_empty() {
-        return Vec::new();
-    }
-    let pinned = CorrespondOptions {
-        pins: shared
-            .iter()
-            .map(|&(i, j)| (keys.index_a[i], keys.index_b[j]))
-            .collect(),
-        ..limbs.clone()
-    };
-    let along = shared_map(keys, &shared).map(|map| keys.along(&map, opts));
-    correspond_least_work(a, b, &pinned)
-        .ok()
-        .into_iter()
-        .chain(along)
-        .collect()
-}
-
-/// The map between arc fractions through `pins`, the points both working rings share
-/// ([`shared_pins`]), straight between them (`None` when they share too few): each shared
-/// point goes onto itself, the runs between by proportion of arc length, which is exact for
-/// a run moved rigidly (a limb turned), whatever points either key adds along it.
-fn shared_map(keys: &Keys, pins: &[(usize, usize)]) -> Option<ArcMap> {
-    let (ca, cb) = (cumulative_arc(&keys.a), cumulative_arc(&keys.b));
-    let (pa, pb) = (*ca.last()?, *cb.last()?);
-    let v0 = cb[pins.first()?.1] / pb;
-    let knots: Vec<(f64, f64)> = pins
-        .iter()
-        .map(|&(i, j)| {
-            let v = cb[j] / pb;
-            // Unwrapped: the pins go round B once from the first.
-            (ca[i] / pa, if v < v0 { v + 1.0 } else { v })
-        })
-        .collect();
-    ArcMap::through(&knots)
 }
 
 /// The offset of the uniform arc-length matching of the working rings.

@@ -10,14 +10,19 @@
 //! (within [`SAME_POINT`] times the larger perimeter; the nearest when several are). Those
 //! that lie in the same cyclic order round both rings (the longest such chain,
 //! [`shared_pins`]) pin the matching when they are at least [`SHARED`] of the smaller ring's
-//! vertices; least work matches the moved runs between them (`select.rs`).
+//! vertices: the default matching (`select.rs`) then judges two more candidates
+//! ([`shared_candidates`]), the runs between them matched by least work of limbs or by arc
+//! length.
 //!
 //! Cost: `O((n_A + n_B) log n)`: a sort of B's vertices by `x`, a search per vertex of A, and
 //! a longest increasing subsequence from a few starts.
 
 use kurbo::Point;
 
-use super::ring::perimeter;
+use super::arc_map::ArcMap;
+use super::ring::{cumulative_arc, perimeter};
+use super::working::Keys;
+use super::{correspond_least_work, CorrespondOptions, Correspondence};
 
 /// Two vertices at most this times the larger perimeter apart are the same point.
 pub(crate) const SAME_POINT: f64 = 1e-9;
@@ -33,7 +38,7 @@ const CHAIN_STARTS: usize = 16;
 /// The shared points of rings `a` and `b` (working order: the same winding) that lie in the
 /// same cyclic order round both, as `(i, j)` vertex pairs in the order of `a` — or nothing
 /// when they are fewer than [`SHARED`] of the smaller ring's vertices (module docs).
-pub(crate) fn shared_pins(a: &[Point], b: &[Point]) -> Vec<(usize, usize)> {
+pub(super) fn shared_pins(a: &[Point], b: &[Point]) -> Vec<(usize, usize)> {
     let (na, nb) = (a.len(), b.len());
     if na < 3 || nb < 3 {
         return Vec::new();
@@ -124,6 +129,54 @@ fn chain_from(pairs: &[(usize, usize)], start: usize, nb: usize) -> Vec<(usize, 
     // Back to the order of a from its lowest index.
     chain.sort_by_key(|&(i, _)| i);
     chain
+}
+
+/// The candidates of the points both keys share ([`shared_pins`] of the working rings), none
+/// when they share too few: the shared points matched to each other, and the runs between
+/// them by least work of limbs (pinned there; `limbs` its options) or by proportion of arc
+/// length ([`shared_map`]).
+pub(super) fn shared_candidates(
+    (a, b): (&[Point], &[Point]),
+    keys: &Keys,
+    limbs: &CorrespondOptions,
+    opts: &CorrespondOptions,
+) -> Vec<Correspondence> {
+    let shared = shared_pins(&keys.a, &keys.b);
+    if shared.is_empty() {
+        return Vec::new();
+    }
+    let pinned = CorrespondOptions {
+        pins: shared
+            .iter()
+            .map(|&(i, j)| (keys.index_a[i], keys.index_b[j]))
+            .collect(),
+        ..limbs.clone()
+    };
+    let along = shared_map(keys, &shared).map(|map| keys.along(&map, opts));
+    correspond_least_work(a, b, &pinned)
+        .ok()
+        .into_iter()
+        .chain(along)
+        .collect()
+}
+
+/// The map between arc fractions through `pins`, the points both working rings share
+/// ([`shared_pins`]), straight between them (`None` when they share too few): each shared
+/// point goes onto itself, the runs between by proportion of arc length, which is exact for
+/// a run moved rigidly (a limb turned), whatever points either key adds along it.
+fn shared_map(keys: &Keys, pins: &[(usize, usize)]) -> Option<ArcMap> {
+    let (ca, cb) = (cumulative_arc(&keys.a), cumulative_arc(&keys.b));
+    let (pa, pb) = (*ca.last()?, *cb.last()?);
+    let v0 = cb[pins.first()?.1] / pb;
+    let knots: Vec<(f64, f64)> = pins
+        .iter()
+        .map(|&(i, j)| {
+            let v = cb[j] / pb;
+            // Unwrapped: the pins go round B once from the first.
+            (ca[i] / pa, if v < v0 { v + 1.0 } else { v })
+        })
+        .collect();
+    ArcMap::through(&knots)
 }
 
 #[cfg(test)]
