@@ -652,10 +652,6 @@ mod tests {
         (read("figure-01.json"), read("figure-05.json"))
     }
 
-    /// With one closed contour per key the direct match is what `correspond_contours` gives
-    /// (pins in the options) and what `correspond_contours_pinned` gives (pins on contour 0),
-    /// under every option they take: the work constants, pins (`I:J` and `0:I:J`),
-    /// simplification, pairing.
     #[test]
     fn many_unpartnered_contours_are_one_note_with_their_numbers_in_runs() {
         let few = unpartnered_notes(
@@ -678,6 +674,10 @@ mod tests {
         );
     }
 
+    /// With one closed contour per key the direct match is what `correspond_contours` gives
+    /// (pins in the options) and what `correspond_contours_pinned` gives (pins on contour 0),
+    /// under every option they take: the work constants, pins (`I:J` and `0:I:J`),
+    /// simplification, pairing.
     #[test]
     fn single_contours_match_as_correspond_contours_would() {
         let (a, b) = figures();
