@@ -44,6 +44,16 @@ fn fixed(v: Value) -> Value {
     json!({ "a": 0, "k": v })
 }
 
+/// Keyframe `k` with value `s`: linear to the next keyframe, or the last (`last`), which
+/// needs no easing.
+fn keyframe(k: usize, s: Value, last: bool) -> Value {
+    if last {
+        json!({ "t": k, "s": s })
+    } else {
+        json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
+    }
+}
+
 /// A property with one value per frame (frame numbers `0, 1, …`, linear between them), or
 /// static when every frame has the same.
 fn keyed(values: Vec<Value>) -> Value {
@@ -58,11 +68,7 @@ fn keyed(values: Vec<Value>) -> Value {
                 .map(|(k, v)| {
                     // Lottie keyframes of scalars hold arrays.
                     let s = if v.is_array() { v } else { json!([v]) };
-                    if k + 1 < n {
-                        json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
-                    } else {
-                        json!({ "t": k, "s": s })
-                    }
+                    keyframe(k, s, k + 1 == n)
                 })
                 .collect();
             json!({ "a": 1, "k": keys })
@@ -114,11 +120,7 @@ pub fn frames_to_lottie(
             .iter()
             .map(|&k| {
                 let s = json!([path(&frames[k].contours[c], origin, scale)]);
-                if k + 1 < count {
-                    json!({ "t": k, "s": s, "i": { "x": [1], "y": [1] }, "o": { "x": [0], "y": [0] } })
-                } else {
-                    json!({ "t": k, "s": s })
-                }
+                keyframe(k, s, k + 1 == count)
             })
             .collect();
         json!({ "a": 1, "k": keys })
