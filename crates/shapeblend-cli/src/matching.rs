@@ -485,6 +485,20 @@ fn match_contours(a: &Key, b: &Key, args: &BlendArgs) -> Result<Matched, Failure
     Ok(m)
 }
 
+/// How large an outline counts when a shape takes the style of its largest contour: closed
+/// contours by area, before every open one ([`size_order`]).
+pub fn drawn_size(o: &Outline) -> (bool, f64) {
+    match o {
+        Outline::Closed(r) => (true, r.signed_area().abs()),
+        Outline::Open(_) => (false, 0.0),
+    }
+}
+
+/// The order of two [`drawn_size`]s, smaller first.
+pub fn size_order(x: (bool, f64), y: (bool, f64)) -> std::cmp::Ordering {
+    x.0.cmp(&y.0).then(x.1.total_cmp(&y.1))
+}
+
 /// The styles the output's shapes end in (their [`Shape::stops`] at `t = 0` and `1`): a red square that becomes a blue
 /// circle turns blue on the way, and the frame at `t = 1` is drawn as the second key is.
 ///
@@ -505,11 +519,7 @@ fn end_styles(
     b_offset: usize,
     shape_of_b: impl Fn(usize) -> usize,
 ) {
-    let size = |o: &Outline| match o {
-        Outline::Closed(r) => (true, r.signed_area().abs()),
-        Outline::Open(_) => (false, 0.0),
-    };
-    let larger = |x: (bool, f64), y: (bool, f64)| x.0.cmp(&y.0).then(x.1.total_cmp(&y.1)).is_gt();
+    let larger = |x: (bool, f64), y: (bool, f64)| size_order(x, y).is_gt();
     // For every output contour drawn in a shape of the first key: the second key's shape
     // of its partner (matched, or the contour that grows), and its size.
     let n = b_offset.min(styling.shapes.len());
@@ -529,7 +539,7 @@ fn end_styles(
             holes[s] |= r.signed_area() < 0.0;
         }
         if let Some(jb) = jb {
-            partner[k] = Some((b_offset + shape_of_b(jb), size(outline)));
+            partner[k] = Some((b_offset + shape_of_b(jb), drawn_size(outline)));
         }
     }
     // Per shape of the first key, its partners' styles (each named by the first partner

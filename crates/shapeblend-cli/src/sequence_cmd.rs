@@ -14,7 +14,7 @@ use shapeblend_io::{Contour, FrameData, ReadOptions, Styling};
 use crate::blend_cmd::{output_options, BlendCmd};
 use crate::fail::{from_lib, Failure};
 use crate::keys::{read_key, Key};
-use crate::matching::{correspond_options, pair_by, unpartnered_notes};
+use crate::matching::{correspond_options, drawn_size, pair_by, size_order, unpartnered_notes};
 use crate::output::{write_panels, write_stdout};
 
 /// Options of `blend` that a motion through three or more keys does not take: refused, never
@@ -234,10 +234,7 @@ fn track_styling(keys: &[Key], tracks: &[Track], key_times: &[f64]) -> Styling {
             .push(shared.unwrap_or_else(|| (offsets[f] + own).min(styling.shapes.len() - 1)));
     }
     // The style of each shape at each key: that of the key's shape of its largest track.
-    let size = |k: usize, c: usize| match keys[k].outlines.get(c) {
-        Some(Outline::Closed(r)) => (true, r.signed_area().abs()),
-        _ => (false, 0.0),
-    };
+    let size = |k: usize, c: usize| keys[k].outlines.get(c).map_or((false, 0.0), drawn_size);
     for s in 0..styling.shapes.len() {
         let mut stops = Vec::new();
         for (k, &at) in key_times.iter().enumerate().take(keys.len()) {
@@ -246,10 +243,7 @@ fn track_styling(keys: &[Key], tracks: &[Track], key_times: &[f64]) -> Styling {
                 .zip(&styling.shape_of)
                 .filter(|(t, &ts)| ts == s && t.first_key <= k && k <= t.last_key())
                 .map(|(t, _)| t.contours[k - t.first_key])
-                .max_by(|&x, &y| {
-                    let (a, b) = (size(k, x), size(k, y));
-                    a.0.cmp(&b.0).then(a.1.total_cmp(&b.1))
-                });
+                .max_by(|&x, &y| size_order(size(k, x), size(k, y)));
             if let Some(c) = largest {
                 let own = offsets[k] + shape_in(k, c);
                 if let Some(shape) = styling.shapes.get(own) {
