@@ -22,9 +22,11 @@ pub const SPLIT_TOUCHES: &str = " (it is the split by its fill rule, which touch
 /// Most candidate edge pairs the check of one ring may test.
 pub const MAX_PAIR_TESTS: u64 = 20_000_000;
 
-/// The warning for a key's contour, if it crosses itself or could not be fully checked.
-pub fn warning(name: &str, contour: usize, points: &[Point]) -> Option<String> {
-    capped_warning(name, contour, points, MAX_PAIR_TESTS)
+/// The warning for a key's contour, if it crosses itself or could not be fully checked;
+/// `hint` ends a crossing's warning ([`SPLIT_HINT`], or [`SPLIT_TOUCHES`] for a contour that
+/// is already the split by its fill rule).
+pub fn warning(name: &str, contour: usize, points: &[Point], hint: &str) -> Option<String> {
+    capped_warning(name, contour, points, MAX_PAIR_TESTS, hint)
 }
 
 /// Whether the ring `points` crosses itself (some pair found within [`MAX_PAIR_TESTS`]).
@@ -40,6 +42,7 @@ fn capped_warning(
     contour: usize,
     points: &[Point],
     max_pair_tests: u64,
+    hint: &str,
 ) -> Option<String> {
     let c = self_intersections_capped(points, max_pair_tests);
     let Some((i, j)) = c.first else {
@@ -51,7 +54,7 @@ fn capped_warning(
     };
     let n = points.len();
     Some(format!(
-        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too{SPLIT_HINT}",
+        "{name}: contour {contour} crosses itself (edge {i}–{} meets edge {j}–{}; {}{} such pair(s)); blending anyway, but the in-betweens may cross too{hint}",
         (i + 1) % n,
         (j + 1) % n,
         if c.complete { "" } else { "at least " },
@@ -72,16 +75,16 @@ mod tests {
     fn a_bow_tie_warns_and_a_square_does_not() {
         let bow = [p(0., 0.), p(2., 2.), p(2., 0.), p(0., 2.)];
         let square = [p(0., 0.), p(2., 0.), p(2., 2.), p(0., 2.)];
-        assert!(warning("sq", 0, &square).is_none());
+        assert!(warning("sq", 0, &square, SPLIT_HINT).is_none());
         assert_eq!(
-            warning("bow.json", 0, &bow).as_deref(),
+            warning("bow.json", 0, &bow, SPLIT_HINT).as_deref(),
             Some(
                 "bow.json: contour 0 crosses itself (edge 0–1 meets edge 2–3; 1 such pair(s)); blending anyway, but the in-betweens may cross too; --resolve-crossings splits it as its fill rule fills it"
             )
         );
         // The last edge wraps round to vertex 0.
         let touch = [p(0., 0.), p(4., 0.), p(4., 4.), p(2., 0.), p(0., 4.)];
-        let w = warning("t", 2, &touch).unwrap_or_default();
+        let w = warning("t", 2, &touch, SPLIT_HINT).unwrap_or_default();
         assert!(
             w.contains("contour 2 crosses itself (edge 0–1 meets edge 2–3; 2 such pair(s))"),
             "{w}"
@@ -100,9 +103,9 @@ mod tests {
                 p(a.cos(), a.sin())
             })
             .collect();
-        assert!(warning("gon.json", 0, &gon).is_none());
+        assert!(warning("gon.json", 0, &gon, SPLIT_HINT).is_none());
         assert_eq!(
-            capped_warning("gon.json", 1, &gon, 10).as_deref(),
+            capped_warning("gon.json", 1, &gon, 10, SPLIT_HINT).as_deref(),
             Some(
                 "gon.json: contour 1: self-intersection check stopped after 10 pair tests; not fully checked"
             )
@@ -129,7 +132,7 @@ mod tests {
                 .map(|_| p((next() * 8.0).floor(), (next() * 8.0).floor()))
                 .collect();
             let core = self_intersections(&pts);
-            let w = warning("k", 0, &pts);
+            let w = warning("k", 0, &pts, SPLIT_HINT);
             match core.first {
                 None => assert!(w.is_none(), "case {case}"),
                 Some((i, j)) => {
@@ -143,7 +146,7 @@ mod tests {
                     assert!(w.contains(&want), "case {case}: {w} lacks {want}");
                 }
             }
-            if let Some(w) = capped_warning("k", 0, &pts, 3) {
+            if let Some(w) = capped_warning("k", 0, &pts, 3, SPLIT_HINT) {
                 if w.contains("at least ") {
                     capped += 1;
                 }

@@ -95,16 +95,12 @@ pub fn read_key(spec: &str, read: &ReadOptions, crossings: Crossings) -> Result<
         return key_from_drawing(spec, drawing);
     }
     let (drawing, note) = resolve_crossings(spec, drawing);
-    let resolved = note.is_some();
-    let mut key = key_from_drawing(spec, drawing)?;
-    if resolved {
-        // What is left crossing is the split itself: the way out is not to split again.
-        for w in &mut key.warnings {
-            if let Some(s) = w.strip_suffix(crate::crossing::SPLIT_HINT) {
-                *w = format!("{s}{}", crate::crossing::SPLIT_TOUCHES);
-            }
-        }
-    }
+    // What is left crossing after a split is the split itself: not to be split again.
+    let hint = match note {
+        Some(_) => crate::crossing::SPLIT_TOUCHES,
+        None => crate::crossing::SPLIT_HINT,
+    };
+    let mut key = checked_key(spec, drawing, hint)?;
     key.warnings.extend(note);
     Ok(key)
 }
@@ -156,6 +152,12 @@ pub fn resolve_crossings(spec: &str, drawing: Drawing) -> (Drawing, Option<Strin
 
 /// Check a drawing read elsewhere (e.g. embedded bytes) and turn it into a key.
 pub fn key_from_drawing(spec: &str, drawing: Drawing) -> Result<Key, Failure> {
+    checked_key(spec, drawing, crate::crossing::SPLIT_HINT)
+}
+
+/// [`key_from_drawing`], a crossing contour's warning ending in `hint`
+/// ([`crate::crossing::warning`]).
+fn checked_key(spec: &str, drawing: Drawing, hint: &str) -> Result<Key, Failure> {
     let total: usize = drawing.contours.iter().map(|c| c.points.len()).sum();
     if total > MAX_VERTICES {
         return Err(Failure::input(format!(
@@ -195,7 +197,7 @@ pub fn key_from_drawing(spec: &str, drawing: Drawing) -> Result<Key, Failure> {
         }
         let outline = if c.closed {
             let ring = Ring::with_contour(points, k).map_err(|e| from_lib(spec, e))?;
-            warnings.extend(crate::crossing::warning(spec, k, ring.points()));
+            warnings.extend(crate::crossing::warning(spec, k, ring.points(), hint));
             Outline::Closed(ring)
         } else {
             Outline::Open(Polyline::with_contour(points, k).map_err(|e| from_lib(spec, e))?)
