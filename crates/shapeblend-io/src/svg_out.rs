@@ -116,9 +116,7 @@ fn style_pairs(s: &Style, alpha: f64) -> Vec<(&'static str, String)> {
     if let Some(st) = s.stroke {
         a.push(("stroke", st.color().to_hex()));
         a.push(("stroke-width", num(s.stroke_width, 4)));
-        // As ROUND_JOINS.
-        a.push(("stroke-linejoin", "round".into()));
-        a.push(("stroke-linecap", "round".into()));
+        a.extend(ROUND_JOINS.map(|(name, value)| (name, value.to_string())));
         let o = s.stroke_opacity * alpha * f64::from(st.color().a) / 255.0;
         if o < 1.0 {
             a.push(("stroke-opacity", num(o, 3)));
@@ -127,8 +125,8 @@ fn style_pairs(s: &Style, alpha: f64) -> Vec<(&'static str, String)> {
     a
 }
 
-/// The joins and caps every stroke is drawn with, as `<path>` attributes.
-const ROUND_JOINS: &str = " stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+/// The joins and caps every stroke is drawn with.
+const ROUND_JOINS: [(&str, &str); 2] = [("stroke-linejoin", "round"), ("stroke-linecap", "round")];
 
 /// The value SVG takes for a presentation attribute that is not written.
 fn initial_value(name: &str) -> &'static str {
@@ -151,7 +149,7 @@ fn style_animations(styles: &[Style], dur: &str) -> String {
         styles.iter().map(|s| style_pairs(s, 1.0)).collect();
     let mut names: Vec<&'static str> = Vec::new();
     for (name, _) in per_frame.iter().flatten() {
-        if !names.contains(name) && !matches!(*name, "stroke-linejoin" | "stroke-linecap") {
+        if !names.contains(name) && !ROUND_JOINS.iter().any(|(n, _)| n == name) {
             names.push(name);
         }
     }
@@ -339,10 +337,13 @@ pub fn animated_svg(
             let style = shape.style_at(first.t);
             // A stroke that only later frames draw: its joins and caps, set once.
             let later = shape.stops.iter().any(|(_, s)| s.stroke.is_some());
-            let joins = if style.stroke.is_none() && later {
+            let joins: String = if style.stroke.is_none() && later {
                 ROUND_JOINS
+                    .iter()
+                    .map(|(name, value)| format!(" {name}=\"{value}\""))
+                    .collect()
             } else {
-                ""
+                String::new()
             };
             let _ = writeln!(
                 out,
