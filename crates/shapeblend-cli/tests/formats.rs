@@ -830,19 +830,21 @@ fn colours_travel_from_the_first_keys_to_the_second_keys() {
         right[0] > 150 && (100..=220).contains(&right[1]) && right[2] < 120,
         "right at t = ½: {right:?}"
     );
+    for out in ["a.svg", "a.lottie.json"] {
+        run(
+            d.path(),
+            &[
+                "blend",
+                "red.svg",
+                "blue-green.svg",
+                "--frames",
+                "3",
+                "-o",
+                out,
+            ],
+        );
+    }
     // Animated SVG: each shape's fill animated to its own partner's colour.
-    run(
-        d.path(),
-        &[
-            "blend",
-            "red.svg",
-            "blue-green.svg",
-            "--frames",
-            "3",
-            "-o",
-            "a.svg",
-        ],
-    );
     let svg = std::fs::read_to_string(d.path().join("a.svg")).unwrap();
     assert!(
         svg.contains("attributeName=\"fill\" dur=\"0.125s\" repeatCount=\"indefinite\" values=\"#ff0000;#800080;#0000ff\""),
@@ -854,18 +856,6 @@ fn colours_travel_from_the_first_keys_to_the_second_keys() {
         "{svg}"
     );
     // Lottie: the fills' colours keyed at every frame, ending in the second key's.
-    run(
-        d.path(),
-        &[
-            "blend",
-            "red.svg",
-            "blue-green.svg",
-            "--frames",
-            "3",
-            "-o",
-            "a.lottie.json",
-        ],
-    );
     let lottie: Value =
         serde_json::from_str(&std::fs::read_to_string(d.path().join("a.lottie.json")).unwrap())
             .unwrap();
